@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.22)
+project(tmprl VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless told otherwise: the physics tests and benchmarks are sized for it.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TMPRL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TMPRL_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+
+add_compile_options(-Wall -Wextra)
+# GCC 12 reports false maybe-uninitialized warnings inside std::string at -O2.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+if(TMPRL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where the data folders live, so tools and tests find worlds/ and models/ from the build tree.
+set(TMPRL_SOURCE_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# --- third-party dependencies (all Debian 12 packages, see tools/install-deps.sh) ---
+# Bullet: Debian's BulletConfig.cmake has broken paths, so use CMake's own FindBullet.
+find_package(Bullet REQUIRED MODULE)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(tmprl_bullet INTERFACE)
+target_include_directories(tmprl_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(tmprl_bullet INTERFACE ${BULLET_LIBRARIES})
+
+add_subdirectory(sim)
+add_subdirectory(planning)
+add_subdirectory(learning)
+add_subdirectory(tools)
+
+if(TMPRL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,23 @@
+# tmprl::sim — world files, the Bullet world, the differential-drive base, lidar and doors.
+# Only this module sees Bullet types; its public headers speak Eigen and the project's own types.
+add_library(tmprl_sim
+  src/diagnostics.cpp
+  src/yaml_reader.cpp
+  src/rng.cpp
+  src/geometry.cpp
+  src/robot_model.cpp
+  src/world_loader.cpp
+  src/world.cpp
+  src/occupancy.cpp
+  src/diff_drive.cpp
+  src/door_controller.cpp
+  src/planar_caster.cpp
+)
+add_library(tmprl::sim ALIAS tmprl_sim)
+target_include_directories(tmprl_sim
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(tmprl_sim
+  PUBLIC Eigen3::Eigen
+  PRIVATE tmprl_bullet yaml-cpp fmt::fmt)
+target_compile_definitions(tmprl_sim PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")

@@ -1,0 +1,36 @@
+#pragma once
+// Seeded random streams. A run has one seed; each component gets its own named stream
+// derived from it (doors, lidar noise, planner sampling, exploration...), so adding a draw
+// in one component never shifts the draws of another. Never seeded from a clock.
+//
+// The generator is xoshiro256** seeded through splitmix64, and the normal variates use our
+// own Marsaglia polar method, so sequences are identical across standard libraries.
+
+#include <cstdint>
+#include <string_view>
+
+namespace tmprl::sim {
+
+/// Mixes a base seed with a stream name (FNV-1a of the name, then splitmix64).
+std::uint64_t deriveSeed(std::uint64_t seed, std::string_view stream);
+/// Mixes a base seed with an index (a run, an episode...).
+std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t index);
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed = 0);
+  /// A stream derived from `seed` and `name`: Rng::stream(seed, "doors").
+  static Rng stream(std::uint64_t seed, std::string_view name) { return Rng(deriveSeed(seed, name)); }
+
+  std::uint64_t next();           ///< 64 uniform bits
+  double uniform();               ///< in [0, 1)
+  double uniform(double lo, double hi);
+  std::uint64_t below(std::uint64_t n);  ///< uniform integer in [0, n), n > 0
+  double normal();                ///< standard normal
+  double normal(double mean, double stddev) { return mean + stddev * normal(); }
+
+ private:
+  std::uint64_t s_[4];
+};
+
+}  // namespace tmprl::sim

@@ -1,0 +1,55 @@
+#include "tmprl/sim/door_controller.hpp"
+
+namespace tmprl::sim {
+
+const char* toString(DoorState s) {
+  switch (s) {
+    case DoorState::Closed: return "closed";
+    case DoorState::Opening: return "opening";
+    case DoorState::Open: return "open";
+  }
+  return "?";
+}
+
+DoorController::DoorController(std::vector<OpenTimeSpec> open_times, Rng rng) : rng_(rng) {
+  for (const auto& spec : open_times) doors_.push_back(Door{spec});
+}
+
+double DoorController::drawOpenDelay(const OpenTimeSpec& spec, Rng& rng) {
+  if (spec.never) return std::numeric_limits<double>::infinity();
+  if (spec.stddev <= 0.0) return spec.mean;
+  // Truncation at zero by rejection. The validator guarantees mean >= 0, so at least half of
+  // all draws are accepted.
+  for (;;) {
+    const double t = rng.normal(spec.mean, spec.stddev);
+    if (t >= 0.0) return t;
+  }
+}
+
+double DoorController::request(int d, double now) {
+  Door& door = doors_.at(d);
+  if (door.state == DoorState::Closed) {
+    door.state = DoorState::Opening;
+    door.open_at = now + drawOpenDelay(door.spec, rng_);
+  }
+  return door.open_at;
+}
+
+void DoorController::update(double now, std::vector<int>& opened) {
+  for (int d = 0; d < size(); ++d) {
+    Door& door = doors_[d];
+    if (door.state == DoorState::Opening && now >= door.open_at) {
+      door.state = DoorState::Open;
+      opened.push_back(d);
+    }
+  }
+}
+
+void DoorController::reset() {
+  for (auto& door : doors_) {
+    door.state = DoorState::Closed;
+    door.open_at = std::numeric_limits<double>::infinity();
+  }
+}
+
+}  // namespace tmprl::sim

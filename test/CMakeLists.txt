@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per module, mirroring the source tree.
+add_executable(test_sim
+  sim/test_rng.cpp
+  sim/test_geometry.cpp
+  sim/test_diff_drive.cpp
+  sim/test_door_controller.cpp
+  sim/test_world_loader.cpp
+  sim/test_lidar.cpp
+  sim/test_world_physics.cpp
+)
+target_link_libraries(test_sim PRIVATE tmprl::sim GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_sim PRIVATE
+  TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
+gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
+
+# The command line itself: exit codes and messages of `tmprl check`, and a smoke run of the benchmark.
+add_test(NAME cli.check_ok COMMAND tmprl check ${TMPRL_SOURCE_DATA_DIR}/worlds/office.yaml)
+set(EXPECT_EXIT sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_exit.sh)
+set(BROKEN ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_worlds)
+add_test(NAME cli.check_broken_exits_2 COMMAND ${EXPECT_EXIT} 2
+  "06_door_not_in_wall.yaml:13:5: error: door 'door' does not sit in a wall"
+  $<TARGET_FILE:tmprl> check ${BROKEN}/06_door_not_in_wall.yaml)
+add_test(NAME cli.check_missing_file_exits_2 COMMAND ${EXPECT_EXIT} 2 "cannot open world file"
+  $<TARGET_FILE:tmprl> check /nonexistent/world.yaml)
+add_test(NAME cli.bench_sim_smoke COMMAND tmprl bench sim --scale 0.02 --out ${CMAKE_BINARY_DIR}/bench/sim_smoke.json)
+set_tests_properties(cli.bench_sim_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"rtf\"")

@@ -1,0 +1,151 @@
+// Physics in the loop, in simulated time: contacts, doors, determinism and exact resets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_helpers.hpp"
+#include "tmprl/sim/world.hpp"
+
+using namespace tmprl::sim;
+
+namespace {
+
+bool touches(const World& w, const std::string& what) {
+  for (const auto& c : w.robotContacts(0.01))
+    if (c.with == what) return true;
+  return false;
+}
+
+struct Sample {
+  double x, y, yaw;
+  bool operator==(const Sample& o) const { return x == o.x && y == o.y && yaw == o.yaw; }
+};
+
+// A fixed scripted drive with a door request, recorded every step.
+std::vector<Sample> scriptedDrive(World& world) {
+  std::vector<Sample> out;
+  world.requestOpen(0);
+  for (int i = 0; i < 1500; ++i) {
+    if (i % 10 == 0) world.command(1.0, 0.8 * std::sin(0.01 * i));
+    world.step();
+    const Pose2 p = world.robotPose();
+    out.push_back({p.position.x(), p.position.y(), p.yaw});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(WorldPhysics, TopSpeedIntoAWallStopsInContact) {
+  World world(test::twoRooms(), 1, {});
+  world.teleportRobot({{2.0, 1.5}, kPi});  // facing the west wall, inner face at x = 0.05
+  const double r = world.spec().robot.footprint_radius;
+  double min_x = 1e9;
+  world.command(world.spec().robot.maxLinearSpeed(), 0.0);
+  for (int i = 0; i < 500; ++i) {
+    world.step();
+    min_x = std::min(min_x, world.robotPose().position.x());
+  }
+  EXPECT_GT(min_x, 0.05 + r - 0.02) << "penetrated the wall";
+  EXPECT_NEAR(world.robotPose().position.x(), 0.05 + r, 0.02);
+  EXPECT_TRUE(touches(world, "wall"));
+  EXPECT_LT(std::abs(world.robotTwist().v), 0.05) << "pressed against the wall, it does not move";
+}
+
+TEST(WorldPhysics, ClosedDoorStopsTheRobotUntilItOpens) {
+  World world(test::twoRooms(), 1, {});
+  const double vmax = world.spec().robot.maxLinearSpeed();
+  world.command(vmax, 0.0);  // from home (2, 3) straight at the door at x = 5
+  double max_x = -1e9;
+  for (int i = 0; i < 600; ++i) {
+    world.step();
+    max_x = std::max(max_x, world.robotPose().position.x());
+  }
+  const double r = world.spec().robot.footprint_radius;
+  EXPECT_LT(max_x, 4.975 - r + 0.02) << "passed into the door";
+  EXPECT_TRUE(touches(world, "door:door"));
+
+  const double opens_at = world.requestOpen(0);
+  EXPECT_GT(opens_at, world.time());
+  while (!world.doorOpen(0)) world.step();
+  EXPECT_NEAR(world.time(), opens_at, world.dt() + 1e-9);
+  world.stepFor(4.0);
+  EXPECT_GT(world.robotPose().position.x(), 6.0) << "drove through the open doorway";
+  EXPECT_LT(world.robotPose().position.x(), 9.95 - r + 0.02);
+}
+
+TEST(WorldPhysics, NeverPassesThroughClosedDoorsOrWalls) {
+  // Seeded drives at top speed from random poses in the west room: nothing reaches the east room.
+  const WorldSpec spec = test::twoRooms();
+  Rng rng(99);
+  for (int trial = 0; trial < 30; ++trial) {
+    World world(spec, trial, {});
+    const Pose2 start{{rng.uniform(0.5, 4.5), rng.uniform(0.5, 5.5)}, rng.uniform(-kPi, kPi)};
+    world.teleportRobot(start);
+    // Aim roughly at the door or the dividing wall.
+    const Vec2 target(5.0, rng.uniform(1.0, 5.0));
+    const Vec2 d = target - start.position;
+    world.teleportRobot({start.position, std::atan2(d.y(), d.x())});
+    world.command(spec.robot.maxLinearSpeed(), 0.0);
+    for (int i = 0; i < 800; ++i) {
+      world.step();
+      ASSERT_LT(world.robotPose().position.x(), 5.0) << "trial " << trial << " passed through at step " << i;
+    }
+  }
+}
+
+TEST(WorldPhysics, SameSeedBitIdenticalTrajectory) {
+  World a(test::twoRooms(), 5, {}), b(test::twoRooms(), 5, {});
+  const auto ta = scriptedDrive(a), tb = scriptedDrive(b);
+  ASSERT_EQ(ta.size(), tb.size());
+  for (std::size_t i = 0; i < ta.size(); ++i) ASSERT_TRUE(ta[i] == tb[i]) << "step " << i;
+  EXPECT_EQ(a.scan().ranges, b.scan().ranges);
+  EXPECT_EQ(a.doors().openTime(0), b.doors().openTime(0));
+}
+
+TEST(WorldPhysics, DifferentSeedsDrawDifferentDoorTimes) {
+  World a(test::twoRooms(), 5, {}), b(test::twoRooms(), 6, {});
+  EXPECT_NE(a.requestOpen(0), b.requestOpen(0));
+}
+
+TEST(WorldPhysics, ResetIsExact) {
+  World fresh(test::twoRooms(), 8, {});
+  const auto reference = scriptedDrive(fresh);
+
+  World reused(test::twoRooms(), 8, {});
+  scriptedDrive(reused);  // an episode that leaves contacts, an open door and moving wheels
+  ObstacleSpec box;
+  box.pose.position = Vec2(3, 1);
+  reused.addObstacle(box);
+  reused.reset(8);
+  EXPECT_EQ(reused.time(), 0.0);
+  EXPECT_FALSE(reused.doorOpen(0));
+  const Pose2 p = reused.robotPose();
+  EXPECT_EQ(p.position, reused.spec().start.position);
+  const auto again = scriptedDrive(reused);
+  for (std::size_t i = 0; i < reference.size(); ++i) ASSERT_TRUE(reference[i] == again[i]) << "step " << i;
+}
+
+TEST(WorldPhysics, ResetClosesDoorsAndReturnsToStart) {
+  World world(test::twoRooms(), 3, {});
+  world.requestOpen(0);
+  world.command(1.0, 0.5);
+  world.stepFor(30.0);
+  ASSERT_TRUE(world.doorOpen(0));
+  world.reset();
+  EXPECT_FALSE(world.doorOpen(0));
+  EXPECT_EQ(world.doors().state(0), DoorState::Closed);
+  EXPECT_TRUE(world.robotPose().position.isApprox(world.spec().start.position));
+  EXPECT_EQ(world.base().twist().v, 0.0);
+  EXPECT_NEAR(world.scanFrom({{2, 3}, 0}).ranges[0], 2.975, 1e-4) << "the door is back in place";
+}
+
+TEST(WorldPhysics, MovesInThePlaneOnly) {
+  World world(test::twoRooms(), 1, {});
+  world.command(1.0, 1.0);
+  world.stepFor(20.0);
+  // A circle of radius v / omega = 1 m around (2, 4): well inside the west room.
+  const Pose2 p = world.robotPose();
+  EXPECT_NEAR((p.position - Vec2(2, 4)).norm(), 1.0, 0.05);
+  EXPECT_FALSE(world.robotInContact());
+}

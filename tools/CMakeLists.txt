@@ -1,0 +1,11 @@
+# The tmprl command line: one program, one subcommand per file in tools/tmprl/.
+add_executable(tmprl
+  tmprl/main.cpp
+  tmprl/cmd_check.cpp
+  tmprl/cmd_bench.cpp
+  tmprl/bench_sim.cpp
+)
+target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
+target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl_bullet
+  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(tmprl PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The README's two set-up commands on a fresh Debian 12 machine.
+#   tools/quickstart.sh run    install, build (Release) and run the main job into results/
+#   tools/quickstart.sh test   install, build (Release) and run every test
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=${1:-}
+case "$mode" in run|test) ;; *) echo "usage: $0 run|test" >&2; exit 64 ;; esac
+
+bash tools/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j2
+
+if [ "$mode" = test ]; then
+  ctest --test-dir build --output-on-failure -j2
+  exit 0
+fi
+
+out=${TMPRL_RESULTS:-results}
+mkdir -p "$out"
+build/bin/tmprl check office | tee "$out/office-check.txt"
+build/bin/tmprl bench sim --out "$out/bench/sim.json"
+echo "results written to $out/"

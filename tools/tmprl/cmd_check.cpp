@@ -1,0 +1,56 @@
+// tmprl check WORLD: validates a world file and prints what it holds.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "tmprl/sim/world_loader.hpp"
+
+namespace tmprl::cli {
+namespace {
+
+std::string openTimeText(const sim::OpenTimeSpec& t) {
+  return t.never ? "never opens" : fmt::format("opens after N({:g} s, {:g} s)", t.mean, t.stddev);
+}
+
+void printSummary(const sim::WorldSpec& w) {
+  std::cout << fmt::format("world '{}' ({}): ok\n", w.name, w.source_file);
+  std::cout << fmt::format("robot '{}': radius {:g} m, top speed {:.2f} m/s, lidar {} rays at {:g} Hz\n",
+                           w.robot.name, w.robot.footprint_radius, w.robot.maxLinearSpeed(),
+                           w.robot.lidar.rays, w.robot.lidar.rate_hz);
+  std::cout << fmt::format("walls: {}, obstacles: {}\n", w.walls.size(), w.obstacles.size());
+  std::cout << fmt::format("regions: {}\n", w.regions.size());
+  for (const auto& r : w.regions)
+    std::cout << fmt::format("  {:<16} {:<9} {:7.1f} m^2\n", r.name, r.kind, std::abs(sim::signedArea(r.polygon)));
+  std::cout << fmt::format("doors: {}\n", w.doors.size());
+  for (const auto& d : w.doors)
+    std::cout << fmt::format("  {:<16} {} <-> {}, {:g} m wide, {}\n", d.name, w.regions[d.regions[0]].name,
+                             w.regions[d.regions[1]].name, d.width, openTimeText(d.open_time));
+  std::cout << fmt::format("landmarks: {}\n", w.landmarks.size());
+  for (const auto& l : w.landmarks)
+    std::cout << fmt::format("  {:<16} in {} at ({:.2f}, {:.2f})\n", l.name, w.regions[l.region].name,
+                             l.pose.position.x(), l.pose.position.y());
+  std::cout << fmt::format("start: ({:.2f}, {:.2f}, {:.0f} deg){}\n", w.start.position.x(), w.start.position.y(),
+                           sim::radToDeg(w.start.yaw),
+                           w.start_landmark >= 0 ? " at landmark " + w.landmarks[w.start_landmark].name : "");
+  // Connectivity: groups of regions joined without crossing a door.
+  std::map<int, std::vector<std::string>> groups;
+  for (std::size_t r = 0; r < w.regions.size(); ++r) groups[w.region_component[r]].push_back(w.regions[r].name);
+  std::cout << fmt::format("connected without a door: {} groups\n", groups.size());
+  for (const auto& [id, names] : groups) std::cout << "  {" << fmt::format("{}", fmt::join(names, ", ")) << "}\n";
+}
+
+}  // namespace
+
+void addCheckCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("check", "Validate a world file and print its regions, doors, landmarks and connectivity");
+  auto world = std::make_shared<std::string>();
+  cmd->add_option("world", *world, "World file, or the name of one in worlds/")->required();
+  cmd->callback([world] {
+    const sim::WorldSpec spec = sim::loadWorld(sim::resolveWorldPath(*world));
+    printSummary(spec);
+  });
+}
+
+}  // namespace tmprl::cli

@@ -1,0 +1,21 @@
+#pragma once
+// The subcommands of the tmprl program. Each registers itself on the app and runs from its
+// callback; errors in user input surface as tmprl::cli::ExitError with exit code 2.
+
+#include <CLI/CLI.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace tmprl::cli {
+
+/// Raised by a subcommand to end the program with a message and an exit code.
+struct ExitError : std::runtime_error {
+  ExitError(int code, const std::string& message) : std::runtime_error(message), code(code) {}
+  int code;
+};
+
+void addCheckCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
+
+}  // namespace tmprl::cli

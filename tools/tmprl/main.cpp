@@ -1,0 +1,27 @@
+// tmprl: task-motion planning with reinforcement learning, with physics in the loop.
+#include <iostream>
+
+#include "commands.hpp"
+#include "tmprl/sim/diagnostics.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tmprl: task-motion planning with reinforcement learning, physics in the loop"};
+  app.require_subcommand(1);
+  tmprl::cli::addCheckCommand(app);
+  tmprl::cli::addBenchCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const tmprl::sim::LoadError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const tmprl::cli::ExitError& e) {
+    std::cerr << "tmprl: " << e.what() << '\n';
+    return e.code;
+  } catch (const std::exception& e) {
+    std::cerr << "tmprl: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
