@@ -2,6 +2,7 @@
 add_executable(tmprl
   tmprl/main.cpp
   tmprl/cmd_check.cpp
+  tmprl/cmd_plan.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
 )

@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"tmprl: task-motion planning with reinforcement learning, physics in the loop"};
   app.require_subcommand(1);
   tmprl::cli::addCheckCommand(app);
+  tmprl::cli::addPlanCommand(app);
   tmprl::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,110 @@
+#pragma once
+// The symbolic navigation domain of the paper's section 5.1, derived from a world.
+//
+// Fluents: in(R), near(X) for a door or landmark X, facing(D), open(D).
+// Actions and their laws:
+//   approach(D)   causes near(D), facing(D), and in(R1) for the side R1 of D connected to the
+//                 robot's region (its own region if D is on it). Nonexecutable when no side of
+//                 D is connected to the robot's region, or when already facing D from there.
+//   open_door(D)  causes open(D). Nonexecutable unless facing(D); or when D is already open.
+//   go_through(D) causes in(R2) for the other side R2 of D, and ends facing(D); near(D) stays.
+//                 Nonexecutable unless facing(D) and open(D).
+// Every other fluent is inertial. A plan ends as soon as in(goal) holds.
+//
+// The state key of learning is the paper's: the near and in fluents true at the time.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tmprl/sim/world_spec.hpp"
+
+namespace tmprl::planning {
+
+enum class ActionType : std::uint8_t { Approach, OpenDoor, GoThrough };
+
+struct Action {
+  ActionType type = ActionType::Approach;
+  int door = -1;
+  bool operator==(const Action& o) const { return type == o.type && door == o.door; }
+  bool operator!=(const Action& o) const { return !(*this == o); }
+  /// approach / open_door / go_through actions move the robot (can be refined by a motion planner).
+  bool isNavigation() const { return type != ActionType::OpenDoor; }
+};
+
+/// near/in: what learning keys its values on. near is an object index (see SymbolicDomain),
+/// or -1 for none.
+struct StateKey {
+  int near = -1;
+  int in = -1;
+  bool operator==(const StateKey& o) const { return near == o.near && in == o.in; }
+};
+
+struct SymbolicState {
+  int in = -1;               ///< region index
+  int near = -1;             ///< object index, -1 for none
+  int facing = -1;           ///< door index, -1 for none
+  std::uint64_t open = 0;    ///< bit d set when door d is open
+  bool operator==(const SymbolicState& o) const {
+    return in == o.in && near == o.near && facing == o.facing && open == o.open;
+  }
+  StateKey key() const { return {near, in}; }
+  bool isOpen(int door) const { return (open >> door) & 1u; }
+};
+
+struct SymbolicStateHash {
+  std::size_t operator()(const SymbolicState& s) const {
+    std::uint64_t h = s.open * 0x9E3779B97F4A7C15ull;
+    h ^= (static_cast<std::uint64_t>(s.in + 1) << 40) ^ (static_cast<std::uint64_t>(s.near + 1) << 20) ^
+         static_cast<std::uint64_t>(s.facing + 1);
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+class SymbolicDomain {
+ public:
+  /// Objects that near() can name: landmarks first, then doors. At most 64 doors.
+  explicit SymbolicDomain(const sim::WorldSpec& world);
+
+  const sim::WorldSpec& world() const { return *world_; }
+  int numDoors() const { return static_cast<int>(world_->doors.size()); }
+  int numLandmarks() const { return static_cast<int>(world_->landmarks.size()); }
+  int numRegions() const { return static_cast<int>(world_->regions.size()); }
+  int doorObject(int door) const { return numLandmarks() + door; }
+  /// The door an object index names, or -1 for a landmark or none.
+  int objectDoor(int object) const { return object >= numLandmarks() ? object - numLandmarks() : -1; }
+  const std::string& objectName(int object) const;
+
+  /// The robot near a landmark, in its region, facing nothing, every door closed.
+  SymbolicState initialState(int landmark) const;
+  /// As initialState, from a region with no landmark (near nothing).
+  SymbolicState initialStateInRegion(int region) const;
+
+  /// All actions, in a fixed order: for each door, approach, open_door, go_through.
+  const std::vector<Action>& actions() const { return actions_; }
+  /// The successor, or nullopt when `a` is not executable in `s`.
+  std::optional<SymbolicState> apply(const SymbolicState& s, const Action& a) const;
+  /// The side (region) approach(D) leads to from region `in`, or -1 if not executable.
+  int approachSide(int in, int door) const;
+
+  /// f(s) of the paper: where the robot is in the plane in state s (a landmark's pose, a door's
+  /// approach pose on the robot's side, or the world's start pose when near nothing).
+  sim::Pose2 poseOf(const StateKey& key) const;
+
+  std::string actionName(const Action& a) const;  ///< e.g. "approach(door_a)"
+  std::optional<Action> parseAction(const std::string& name) const;
+  std::string keyName(const StateKey& k) const;   ///< e.g. "near(door_a),in(corridor)"
+  std::optional<StateKey> parseKey(const std::string& name) const;
+
+  /// All state keys the robot can be in: each landmark in its region, each door on each side,
+  /// and near nothing in every region.
+  std::vector<StateKey> allKeys() const;
+
+ private:
+  const sim::WorldSpec* world_;
+  std::vector<Action> actions_;
+};
+
+}  // namespace tmprl::planning

@@ -1,0 +1,127 @@
+#include "tmprl/planning/symbolic_domain.hpp"
+
+#include <stdexcept>
+
+namespace tmprl::planning {
+
+SymbolicDomain::SymbolicDomain(const sim::WorldSpec& world) : world_(&world) {
+  if (world.doors.size() > 64) throw std::invalid_argument("the symbolic domain supports at most 64 doors");
+  for (int d = 0; d < numDoors(); ++d)
+    for (ActionType t : {ActionType::Approach, ActionType::OpenDoor, ActionType::GoThrough}) actions_.push_back({t, d});
+}
+
+const std::string& SymbolicDomain::objectName(int object) const {
+  static const std::string none = "none";
+  if (object < 0) return none;
+  if (object < numLandmarks()) return world_->landmarks[object].name;
+  return world_->doors[object - numLandmarks()].name;
+}
+
+SymbolicState SymbolicDomain::initialState(int landmark) const {
+  SymbolicState s;
+  s.near = landmark;
+  s.in = world_->landmarks.at(landmark).region;
+  return s;
+}
+
+SymbolicState SymbolicDomain::initialStateInRegion(int region) const {
+  SymbolicState s;
+  s.in = region;
+  return s;
+}
+
+int SymbolicDomain::approachSide(int in, int door) const {
+  const auto& d = world_->doors[door];
+  if (d.regions[0] == in || d.regions[1] == in) return in;
+  for (int k = 0; k < 2; ++k)
+    if (world_->connected(in, d.regions[k])) return d.regions[k];
+  return -1;
+}
+
+std::optional<SymbolicState> SymbolicDomain::apply(const SymbolicState& s, const Action& a) const {
+  const auto& door = world_->doors[a.door];
+  SymbolicState n = s;
+  switch (a.type) {
+    case ActionType::Approach: {
+      const int side = approachSide(s.in, a.door);
+      if (side < 0) return std::nullopt;
+      if (s.facing == a.door && s.in == side) return std::nullopt;  // already there
+      n.in = side;
+      n.near = doorObject(a.door);
+      n.facing = a.door;
+      return n;
+    }
+    case ActionType::OpenDoor:
+      if (s.facing != a.door || s.isOpen(a.door)) return std::nullopt;
+      n.open |= std::uint64_t{1} << a.door;
+      return n;
+    case ActionType::GoThrough: {
+      if (s.facing != a.door || !s.isOpen(a.door)) return std::nullopt;
+      const int side = door.sideOf(s.in);
+      if (side < 0) return std::nullopt;
+      n.in = door.regions[1 - side];
+      n.facing = -1;
+      return n;
+    }
+  }
+  return std::nullopt;
+}
+
+sim::Pose2 SymbolicDomain::poseOf(const StateKey& key) const {
+  if (key.near < 0) return world_->start;
+  if (key.near < numLandmarks()) return world_->landmarks[key.near].pose;
+  const auto& door = world_->doors[key.near - numLandmarks()];
+  const int side = door.sideOf(key.in);
+  return door.approach[side < 0 ? 0 : side];
+}
+
+std::string SymbolicDomain::actionName(const Action& a) const {
+  static const char* names[] = {"approach", "open_door", "go_through"};
+  return std::string(names[static_cast<int>(a.type)]) + "(" + world_->doors[a.door].name + ")";
+}
+
+std::optional<Action> SymbolicDomain::parseAction(const std::string& name) const {
+  const auto open = name.find('(');
+  if (open == std::string::npos || name.back() != ')') return std::nullopt;
+  const std::string verb = name.substr(0, open), arg = name.substr(open + 1, name.size() - open - 2);
+  const int door = world_->doorIndex(arg);
+  if (door < 0) return std::nullopt;
+  if (verb == "approach") return Action{ActionType::Approach, door};
+  if (verb == "open_door") return Action{ActionType::OpenDoor, door};
+  if (verb == "go_through") return Action{ActionType::GoThrough, door};
+  return std::nullopt;
+}
+
+std::string SymbolicDomain::keyName(const StateKey& k) const {
+  return "near(" + objectName(k.near) + "),in(" + world_->regions[k.in].name + ")";
+}
+
+std::optional<StateKey> SymbolicDomain::parseKey(const std::string& name) const {
+  const std::string a = "near(", b = "),in(";
+  const auto mid = name.find(b);
+  if (name.rfind(a, 0) != 0 || mid == std::string::npos || name.back() != ')') return std::nullopt;
+  const std::string object = name.substr(a.size(), mid - a.size());
+  const std::string region = name.substr(mid + b.size(), name.size() - mid - b.size() - 1);
+  StateKey k;
+  k.in = world_->regionIndex(region);
+  if (k.in < 0) return std::nullopt;
+  if (object == "none") return k;
+  k.near = world_->landmarkIndex(object);
+  if (k.near < 0) {
+    const int d = world_->doorIndex(object);
+    if (d < 0) return std::nullopt;
+    k.near = doorObject(d);
+  }
+  return k;
+}
+
+std::vector<StateKey> SymbolicDomain::allKeys() const {
+  std::vector<StateKey> keys;
+  for (int l = 0; l < numLandmarks(); ++l) keys.push_back({l, world_->landmarks[l].region});
+  for (int d = 0; d < numDoors(); ++d)
+    for (int k = 0; k < 2; ++k) keys.push_back({doorObject(d), world_->doors[d].regions[k]});
+  for (int r = 0; r < numRegions(); ++r) keys.push_back({-1, r});
+  return keys;
+}
+
+}  // namespace tmprl::planning
