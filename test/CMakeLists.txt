@@ -17,6 +17,11 @@ target_compile_definitions(test_sim PRIVATE
   TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
+add_executable(test_planning planning/test_task_planner.cpp)
+target_link_libraries(test_planning PRIVATE tmprl::planning GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_planning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
+gtest_discover_tests(test_planning DISCOVERY_TIMEOUT 60)
+
 # The command line itself: exit codes and messages of `tmprl check`, and a smoke run of the benchmark.
 add_test(NAME cli.check_ok COMMAND tmprl check ${TMPRL_SOURCE_DATA_DIR}/worlds/office.yaml)
 set(EXPECT_EXIT sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_exit.sh)
@@ -26,5 +31,11 @@ add_test(NAME cli.check_broken_exits_2 COMMAND ${EXPECT_EXIT} 2
   $<TARGET_FILE:tmprl> check ${BROKEN}/06_door_not_in_wall.yaml)
 add_test(NAME cli.check_missing_file_exits_2 COMMAND ${EXPECT_EXIT} 2 "cannot open world file"
   $<TARGET_FILE:tmprl> check /nonexistent/world.yaml)
+add_test(NAME cli.plan_unknown_landmark_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown landmark 'nowhere'"
+  $<TARGET_FILE:tmprl> plan small --from nowhere --to room_b)
+add_test(NAME cli.plan_unknown_region_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown region 'attic'"
+  $<TARGET_FILE:tmprl> plan small --from west_end --to attic)
+add_test(NAME cli.plan_office COMMAND ${EXPECT_EXIT} 0 "quality"
+  $<TARGET_FILE:tmprl> plan office --from lobby --to office_12)
 add_test(NAME cli.bench_sim_smoke COMMAND tmprl bench sim --scale 0.02 --out ${CMAKE_BINARY_DIR}/bench/sim_smoke.json)
 set_tests_properties(cli.bench_sim_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"rtf\"")
