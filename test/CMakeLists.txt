@@ -39,3 +39,5 @@ add_test(NAME cli.plan_office COMMAND ${EXPECT_EXIT} 0 "quality"
   $<TARGET_FILE:tmprl> plan office --from lobby --to office_12)
 add_test(NAME cli.bench_sim_smoke COMMAND tmprl bench sim --scale 0.02 --out ${CMAKE_BINARY_DIR}/bench/sim_smoke.json)
 set_tests_properties(cli.bench_sim_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"rtf\"")
+add_test(NAME cli.bench_plan_smoke COMMAND tmprl bench plan --scale 0.25 --out ${CMAKE_BINARY_DIR}/bench/plan_smoke.json)
+set_tests_properties(cli.bench_plan_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"quality_mismatches\": 0")

@@ -5,6 +5,7 @@ add_executable(tmprl
   tmprl/cmd_plan.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
+  tmprl/bench_plan.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl_bullet

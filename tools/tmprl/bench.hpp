@@ -18,5 +18,6 @@ struct BenchOptions {
 nlohmann::json machineInfo();
 
 nlohmann::json benchSim(const BenchOptions& options);
+nlohmann::json benchPlan(const BenchOptions& options);
 
 }  // namespace tmprl::cli
