@@ -73,6 +73,13 @@ struct World::Physics {
     shape->setMargin(boxMargin(half));  // keeps the extents, shrinks the implicit box
     return shape;
   }
+
+  static std::unique_ptr<btCollisionShape> obstacle(const ObstacleSpec& o, double height) {
+    if (o.shape == ObstacleSpec::Shape::Box) return box(0.5 * o.size.x(), 0.5 * o.size.y(), 0.5 * height);
+    auto shape = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, 0.5 * height));
+    shape->setMargin(std::min(0.005, 0.2 * o.radius));
+    return shape;
+  }
 };
 
 World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
@@ -113,14 +120,7 @@ void World::buildPhysics() {
   }
   for (std::size_t i = 0; i < spec_.obstacles.size(); ++i) {
     const auto& o = spec_.obstacles[i];
-    std::unique_ptr<btCollisionShape> shape;
-    if (o.shape == ObstacleSpec::Shape::Box) {
-      shape = Physics::box(0.5 * o.size.x(), 0.5 * o.size.y(), 0.5 * h);
-    } else {
-      shape = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, 0.5 * h));
-      shape->setMargin(std::min(0.005, 0.2 * o.radius));
-    }
-    ph.addStatic(std::move(shape), planarTransform(o.pose.position, o.pose.yaw, 0.5 * h), kObstacle,
+    ph.addStatic(Physics::obstacle(o, h), planarTransform(o.pose.position, o.pose.yaw, 0.5 * h), kObstacle,
                  static_cast<int>(i));
   }
   ph.doors.clear();
@@ -333,13 +333,7 @@ int World::addObstacle(const ObstacleSpec& o) {
   const int handle = static_cast<int>(runtime_obstacles_.size());
   runtime_obstacles_.push_back(o);
   const double h = spec_.wall_height;
-  std::unique_ptr<btCollisionShape> shape;
-  if (o.shape == ObstacleSpec::Shape::Box) {
-    shape = Physics::box(0.5 * o.size.x(), 0.5 * o.size.y(), 0.5 * h);
-  } else {
-    shape = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, 0.5 * h));
-    shape->setMargin(std::min(0.005, 0.2 * o.radius));
-  }
+  std::unique_ptr<btCollisionShape> shape = Physics::obstacle(o, h);
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
   info.m_startWorldTransform = planarTransform(o.pose.position, o.pose.yaw, 0.5 * h);
   auto body = std::make_unique<btRigidBody>(info);
