@@ -142,29 +142,97 @@ class NativePlanner final : public TaskPlanner {
   }
 
  private:
+  // An admissible, consistent heuristic for the uniform-cost search: the cheapest way to the
+  // goal in the relaxed problem where every door is open (open_door is never needed, and
+  // skipping it only drops a cost >= 0). Places are states without their open set. Computed
+  // per request by a backward Dijkstra over the places reachable from the start.
+  bool relaxedHeuristic(const PlanRequest& req) {
+    places_.clear();
+    place_index_.clear();
+    SymbolicState start = req.initial;
+    start.open = 0;
+    place_index_[start] = 0;
+    places_.push_back(start);
+    std::vector<std::vector<std::pair<int, double>>> reverse(1);  // predecessor, cost
+    for (std::size_t i = 0; i < places_.size(); ++i) {
+      SymbolicState p = places_[i];
+      if (p.in == req.goal_region) continue;
+      p.open = ~std::uint64_t{0};  // relaxed: every door open
+      const StateKey key = p.key();
+      for (const Action& a : domain_.actions()) {
+        if (a.type == ActionType::OpenDoor) continue;
+        auto next = domain_.apply(p, a);
+        if (!next) continue;
+        const double r = rho(domain_, req.rho, req.defaults, key, a);
+        if (r > 0.0) return false;
+        next->open = 0;
+        auto [it, inserted] = place_index_.try_emplace(*next, static_cast<int>(places_.size()));
+        if (inserted) {
+          places_.push_back(*next);
+          reverse.emplace_back();
+        }
+        reverse[it->second].push_back({static_cast<int>(i), -r});
+      }
+    }
+    h_.assign(places_.size(), std::numeric_limits<double>::infinity());
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    for (std::size_t i = 0; i < places_.size(); ++i)
+      if (places_[i].in == req.goal_region) {
+        h_[i] = 0.0;
+        open.push({0.0, static_cast<int>(i)});
+      }
+    while (!open.empty()) {
+      const auto [d, i] = open.top();
+      open.pop();
+      if (d > h_[i]) continue;
+      for (const auto& [pred, c] : reverse[i])
+        if (d + c < h_[pred]) {
+          h_[pred] = d + c;
+          open.push({h_[pred], pred});
+        }
+    }
+    return true;
+  }
+
+  double heuristic(const SymbolicState& s) const {
+    SymbolicState p = s;
+    p.open = 0;
+    const auto it = place_index_.find(p);
+    return it == place_index_.end() ? 0.0 : h_[it->second];
+  }
+
   // Best plan when every ρ met is <= 0: costs -ρ are non-negative, so the first goal popped is
   // the best plan. Labels (cost, depth) are kept per state unless dominated, which respects the
   // horizon exactly. Sets `positive` and gives up if a ρ > 0 is met.
   PlanResult uniformCost(const PlanRequest& req, bool& positive) {
     nodes_.clear();
     labels_.clear();
-    using Entry = std::tuple<double, int, int>;  // cost, depth, node; ties by depth then order
+    if (!relaxedHeuristic(req)) {
+      positive = true;
+      return {};
+    }
+    if (std::isinf(heuristic(req.initial)))
+      return {PlanStatus::Unreachable, {}, "no plan reaches the goal"};
+    // A*: entries are ordered by f = cost + h, then depth, then order.
+    using Entry = std::tuple<double, int, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     nodes_.push_back({req.initial, 0.0, 0, -1, {}, 0.0});
     labels_[req.initial].push_back({0.0, 0});
-    open.push({0.0, 0, 0});
+    open.push({heuristic(req.initial), 0, 0});
     const double cost_limit = -req.bound;  // a plan must cost less than this
     bool any_goal_possible = false;
     while (!open.empty()) {
-      const auto [cost, depth, idx] = open.top();
+      const auto [f, depth, idx] = open.top();
       open.pop();
       const Node node = nodes_[idx];
+      const double cost = -node.quality;
       if (node.state.in == req.goal_region) {
         if (cost < cost_limit) return {PlanStatus::Found, reconstruct(nodes_, idx), ""};
         return {PlanStatus::NoBetterPlan, {}, ""};
       }
-      if (cost >= cost_limit) {
-        any_goal_possible = true;  // unknown: the rest only gets worse
+      if (f >= cost_limit) {
+        any_goal_possible = true;  // every plan from here on costs at least f
         break;
       }
       if (depth >= req.horizon) continue;
@@ -190,8 +258,10 @@ class NativePlanner final : public TaskPlanner {
         ls.erase(std::remove_if(ls.begin(), ls.end(), [&](const auto& l) { return c2 <= l.first && d2 <= l.second; }),
                  ls.end());
         ls.push_back({c2, d2});
+        const double h = heuristic(*next);
+        if (std::isinf(h)) continue;  // the goal cannot be reached from there
         nodes_.push_back({*next, -c2, d2, idx, a, r});
-        open.push({c2, d2, static_cast<int>(nodes_.size()) - 1});
+        open.push({c2 + h, d2, static_cast<int>(nodes_.size()) - 1});
       }
     }
     if (any_goal_possible) return {PlanStatus::NoBetterPlan, {}, ""};
@@ -252,6 +322,9 @@ class NativePlanner final : public TaskPlanner {
   const SymbolicDomain& domain_;
   std::vector<Node> nodes_;
   std::unordered_map<SymbolicState, std::vector<std::pair<double, int>>, SymbolicStateHash> labels_;
+  std::vector<SymbolicState> places_;
+  std::unordered_map<SymbolicState, int, SymbolicStateHash> place_index_;
+  std::vector<double> h_;
 };
 
 }  // namespace

@@ -31,10 +31,14 @@ nlohmann::json benchPlan(const BenchOptions& options) {
     for (const auto& k : domain.allKeys())
       for (const auto& a : domain.actions())
         if (rng.uniform() < 0.2) p.table.set(k, a, -rng.uniform(0.5, 30.0));
+    // Goals are regions a door opens onto: a region with neither door nor landmark can never
+    // hold in(R) symbolically, since only approach and go_through change in(R).
     const int landmark = static_cast<int>(rng.below(world.landmarks.size()));
     int goal;
-    do goal = static_cast<int>(rng.below(world.regions.size()));
-    while (goal == world.landmarks[landmark].region);
+    do {
+      const auto& door = world.doors[rng.below(world.doors.size())];
+      goal = door.regions[rng.below(2)];
+    } while (goal == world.landmarks[landmark].region);
     p.request.initial = domain.initialState(landmark);
     p.request.goal_region = goal;
     p.request.horizon = 12;
@@ -42,10 +46,15 @@ nlohmann::json benchPlan(const BenchOptions& options) {
   for (auto& p : problems) p.request.rho = &p.table;
 
   std::vector<double> native_q(n), clingo_q(n);
+  std::vector<planning::PlanStatus> native_status(n);
   const int native_repeats = 200;
   auto t0 = Clock::now();
   for (int r = 0; r < native_repeats; ++r)
-    for (int i = 0; i < n; ++i) native_q[i] = native->plan(problems[i].request).plan.quality;
+    for (int i = 0; i < n; ++i) {
+      const auto r = native->plan(problems[i].request);
+      native_q[i] = r.plan.quality;
+      native_status[i] = r.status;
+    }
   const double native_us = 1e6 * std::chrono::duration<double>(Clock::now() - t0).count() / (native_repeats * n);
 
   int failures = 0;
@@ -53,6 +62,7 @@ nlohmann::json benchPlan(const BenchOptions& options) {
   for (int i = 0; i < n; ++i) {
     const auto r = clingo->plan(problems[i].request);
     if (!r.found()) ++failures;
+    if (r.status != native_status[i]) ++failures;
     clingo_q[i] = r.plan.quality;
   }
   const double clingo_us = 1e6 * std::chrono::duration<double>(Clock::now() - t0).count() / n;
