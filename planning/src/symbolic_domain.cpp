@@ -4,6 +4,15 @@
 
 namespace tmprl::planning {
 
+const char* toString(ActionType t) {
+  switch (t) {
+    case ActionType::Approach: return "approach";
+    case ActionType::OpenDoor: return "open_door";
+    case ActionType::GoThrough: return "go_through";
+  }
+  return "?";
+}
+
 SymbolicDomain::SymbolicDomain(const sim::WorldSpec& world) : world_(&world) {
   if (world.doors.size() > 64) throw std::invalid_argument("the symbolic domain supports at most 64 doors");
   for (int d = 0; d < numDoors(); ++d)
@@ -76,8 +85,7 @@ sim::Pose2 SymbolicDomain::poseOf(const StateKey& key) const {
 }
 
 std::string SymbolicDomain::actionName(const Action& a) const {
-  static const char* names[] = {"approach", "open_door", "go_through"};
-  return std::string(names[static_cast<int>(a.type)]) + "(" + world_->doors[a.door].name + ")";
+  return std::string(toString(a.type)) + "(" + world_->doors[a.door].name + ")";
 }
 
 std::optional<Action> SymbolicDomain::parseAction(const std::string& name) const {
@@ -86,9 +94,8 @@ std::optional<Action> SymbolicDomain::parseAction(const std::string& name) const
   const std::string verb = name.substr(0, open), arg = name.substr(open + 1, name.size() - open - 2);
   const int door = world_->doorIndex(arg);
   if (door < 0) return std::nullopt;
-  if (verb == "approach") return Action{ActionType::Approach, door};
-  if (verb == "open_door") return Action{ActionType::OpenDoor, door};
-  if (verb == "go_through") return Action{ActionType::GoThrough, door};
+  for (ActionType t : {ActionType::Approach, ActionType::OpenDoor, ActionType::GoThrough})
+    if (verb == toString(t)) return Action{t, door};
   return std::nullopt;
 }
 

@@ -135,14 +135,14 @@ class NativePlanner final : public TaskPlanner {
       return {PlanStatus::Error, {}, "no such goal region"};
     if (!req.first_found) {
       bool positive = false;
-      PlanResult r = uniformCost(req, positive);
+      PlanResult r = bestFirst(req, positive);
       if (!positive) return r;
     }
     return layered(req);
   }
 
  private:
-  // An admissible, consistent heuristic for the uniform-cost search: the cheapest way to the
+  // An admissible, consistent heuristic for bestFirst(): the cheapest way to the
   // goal in the relaxed problem where every door is open (open_door is never needed, and
   // skipping it only drops a cost >= 0). Places are states without their open set. Computed
   // per request by a backward Dijkstra over the places reachable from the start.
@@ -202,10 +202,11 @@ class NativePlanner final : public TaskPlanner {
     return it == place_index_.end() ? 0.0 : h_[it->second];
   }
 
-  // Best plan when every ρ met is <= 0: costs -ρ are non-negative, so the first goal popped is
-  // the best plan. Labels (cost, depth) are kept per state unless dominated, which respects the
-  // horizon exactly. Sets `positive` and gives up if a ρ > 0 is met.
-  PlanResult uniformCost(const PlanRequest& req, bool& positive) {
+  // Best plan when every ρ met is <= 0: an A* search on costs -ρ >= 0 with the consistent
+  // relaxed heuristic, so the first goal popped is the best plan. Labels (cost, depth) are kept
+  // per state unless dominated, which respects the horizon exactly. Sets `positive` and gives up
+  // if a ρ > 0 is met.
+  PlanResult bestFirst(const PlanRequest& req, bool& positive) {
     nodes_.clear();
     labels_.clear();
     if (!relaxedHeuristic(req)) {
@@ -221,7 +222,7 @@ class NativePlanner final : public TaskPlanner {
     labels_[req.initial].push_back({0.0, 0});
     open.push({heuristic(req.initial), 0, 0});
     const double cost_limit = -req.bound;  // a plan must cost less than this
-    bool any_goal_possible = false;
+    bool stopped_at_bound = false;
     while (!open.empty()) {
       const auto [f, depth, idx] = open.top();
       open.pop();
@@ -232,7 +233,7 @@ class NativePlanner final : public TaskPlanner {
         return {PlanStatus::NoBetterPlan, {}, ""};
       }
       if (f >= cost_limit) {
-        any_goal_possible = true;  // every plan from here on costs at least f
+        stopped_at_bound = true;  // every plan from here on costs at least f
         break;
       }
       if (depth >= req.horizon) continue;
@@ -264,7 +265,7 @@ class NativePlanner final : public TaskPlanner {
         open.push({c2 + h, d2, static_cast<int>(nodes_.size()) - 1});
       }
     }
-    if (any_goal_possible) return {PlanStatus::NoBetterPlan, {}, ""};
+    if (stopped_at_bound) return {PlanStatus::NoBetterPlan, {}, ""};
     return {PlanStatus::Unreachable, {}, "no plan reaches the goal within " + std::to_string(req.horizon) + " actions"};
   }
 

@@ -25,17 +25,8 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 long milli(double v) { return std::lround(v * 1000.0); }
 
-const char* verb(ActionType t) {
-  switch (t) {
-    case ActionType::Approach: return "approach";
-    case ActionType::OpenDoor: return "open_door";
-    case ActionType::GoThrough: return "go_through";
-  }
-  return "?";
-}
-
 std::string actionTerm(const SymbolicDomain& d, const Action& a) {
-  return std::string(verb(a.type)) + "(" + quoted(d.world().doors[a.door].name) + ")";
+  return std::string(toString(a.type)) + "(" + quoted(d.world().doors[a.door].name) + ")";
 }
 
 std::string objectTerm(const SymbolicDomain& d, int object) {

@@ -25,6 +25,9 @@ namespace tmprl::planning {
 
 enum class ActionType : std::uint8_t { Approach, OpenDoor, GoThrough };
 
+/// The action's name in plans and in the ASP encoding: "approach", "open_door", "go_through".
+const char* toString(ActionType t);
+
 struct Action {
   ActionType type = ActionType::Approach;
   int door = -1;

@@ -113,7 +113,7 @@ class TaskPlanner {
   virtual std::string name() const = 0;
 };
 
-/// The exact search: uniform-cost search over (state, depth) labels when every ρ is ≤ 0, an
+/// The exact search: A* over (state, depth) labels with a relaxed heuristic when every ρ is ≤ 0, an
 /// exact layered search over depths otherwise; first-found mode deepens iteratively.
 std::unique_ptr<TaskPlanner> makeNativePlanner(const SymbolicDomain& domain);
 
