@@ -40,6 +40,15 @@ find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
+# OMPL: Debian's omplConfig.cmake names Boost libraries it does not itself pull in, so find the
+# header folder and the one shared library directly. OMPL's headers need Boost's headers.
+find_path(OMPL_INCLUDE_DIR ompl/config.h PATH_SUFFIXES ompl-1.5 ompl-1.6 REQUIRED)
+find_library(OMPL_LIBRARY NAMES ompl REQUIRED)
+find_package(Boost REQUIRED)
+add_library(tmprl_ompl INTERFACE)
+target_include_directories(tmprl_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
+target_link_libraries(tmprl_ompl INTERFACE ${OMPL_LIBRARY})
+
 add_library(tmprl_bullet INTERFACE)
 target_include_directories(tmprl_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(tmprl_bullet INTERFACE ${BULLET_LIBRARIES})

@@ -1,6 +1,11 @@
-# tmprl::planning — the symbolic domain and task planner (native and clingo); motion planning,
-# pure pursuit and the Navigator to come. Depends on sim only; only this module sees OMPL.
+# tmprl::planning — motion planning (OMPL roadmap, exact reference paths), pure pursuit, the
+# Navigator, the symbolic domain and the task planner (native and clingo). Depends on sim
+# only; only this module sees OMPL, and only in its .cpp files.
 add_library(tmprl_planning
+  src/obstacle_field.cpp
+  src/exact_paths.cpp
+  src/path_tightening.cpp
+  src/motion_planner.cpp
   src/symbolic_domain.cpp
   src/task_planner.cpp
   src/task_planner_clingo.cpp
@@ -9,6 +14,6 @@ add_library(tmprl::planning ALIAS tmprl_planning)
 target_include_directories(tmprl_planning
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tmprl_planning PUBLIC tmprl::sim PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(tmprl_planning PUBLIC tmprl::sim PRIVATE nlohmann_json::nlohmann_json tmprl_ompl)
 # The editable ASP encoding is read at run time from the source tree (or TMPRL_ASP_DIR).
 target_compile_definitions(tmprl_planning PRIVATE TMPRL_ASP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/asp")

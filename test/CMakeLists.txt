@@ -17,8 +17,12 @@ target_compile_definitions(test_sim PRIVATE
   TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
-add_executable(test_planning planning/test_task_planner.cpp)
+add_executable(test_planning
+  planning/test_motion_planner.cpp
+  planning/test_task_planner.cpp
+)
 target_link_libraries(test_planning PRIVATE tmprl::planning GTest::gtest GTest::gtest_main)
+target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_planning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_planning DISCOVERY_TIMEOUT 60)
 

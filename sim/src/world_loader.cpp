@@ -655,13 +655,32 @@ void validateWorld(WorldSpec& spec) {
   spec = std::move(p.spec);
 }
 
+namespace {
+std::vector<std::filesystem::path> dataRoots() {
+  std::vector<std::filesystem::path> roots;
+  if (const char* env = std::getenv("TMPRL_DATA_DIR")) roots.emplace_back(env);
+  roots.emplace_back(TMPRL_SOURCE_DATA_DIR);
+  return roots;
+}
+}  // namespace
+
+std::vector<std::filesystem::path> worldFiles() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> out;
+  for (const auto& root : dataRoots()) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(root / "worlds", ec))
+      if (entry.path().extension() == ".yaml") out.push_back(entry.path());
+    if (!out.empty()) break;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::filesystem::path resolveWorldPath(const std::string& name_or_path) {
   namespace fs = std::filesystem;
   if (fs::exists(name_or_path)) return name_or_path;
-  std::vector<fs::path> roots;
-  if (const char* env = std::getenv("TMPRL_DATA_DIR")) roots.emplace_back(env);
-  roots.emplace_back(TMPRL_SOURCE_DATA_DIR);
-  for (const auto& root : roots) {
+  for (const auto& root : dataRoots()) {
     for (const fs::path& c : {root / "worlds" / name_or_path, root / "worlds" / (name_or_path + ".yaml")})
       if (fs::exists(c)) return c;
   }

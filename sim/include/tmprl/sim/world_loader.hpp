@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "tmprl/sim/world_spec.hpp"
 
@@ -23,5 +24,8 @@ void validateWorld(WorldSpec& spec);
 
 /// Resolves a world argument: an existing path, or a name looked up in the worlds/ folder.
 std::filesystem::path resolveWorldPath(const std::string& name_or_path);
+
+/// The world files in the worlds/ folder (TMPRL_DATA_DIR first, then the source tree), sorted.
+std::vector<std::filesystem::path> worldFiles();
 
 }  // namespace tmprl::sim

@@ -1,0 +1,469 @@
+#include "tmprl/planning/motion_planner.hpp"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/ValidStateSampler.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+#include "tmprl/planning/path_tightening.hpp"
+#include "tmprl/sim/rng.hpp"
+
+namespace tmprl::planning {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vec2 toVec(const ob::State* s) {
+  const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+  return {r->values[0], r->values[1]};
+}
+
+// Exact straight-line motion checks against the field, instead of OMPL's sampling along the
+// motion at a resolution that would have to be finer than a wall.
+class ExactMotionValidator : public ob::MotionValidator {
+ public:
+  ExactMotionValidator(const ob::SpaceInformationPtr& si, const ObstacleField& field, double radius, DoorSet open)
+      : ob::MotionValidator(si), field_(field), radius_(radius), open_(std::move(open)) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = field_.segmentFree(toVec(s1), toVec(s2), radius_, open_);
+    if (ok) ++valid_;
+    else ++invalid_;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    // Bisect for the last free fraction of the motion.
+    const Vec2 a = toVec(s1), b = toVec(s2);
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (field_.segmentFree(a, a + mid * (b - a), radius_, open_) ? lo : hi) = mid;
+    }
+    last_valid.second = lo;
+    if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, lo, last_valid.first);
+    return false;
+  }
+
+ private:
+  const ObstacleField& field_;
+  double radius_;
+  DoorSet open_;
+};
+
+// The roadmap's samples: the given seed points first, then a Halton sequence in bases 2 and 3
+// shifted by a random offset (a Cranley-Patterson rotation), which covers the plane more evenly
+// than independent draws. Deterministic for a seed; OMPL's own random streams are not used.
+class SeededSampler : public ob::ValidStateSampler {
+ public:
+  SeededSampler(const ob::SpaceInformation* si, std::vector<Vec2> seeds, Vec2 lo, Vec2 hi, std::uint64_t seed)
+      : ob::ValidStateSampler(si), seeds_(std::move(seeds)), lo_(lo), hi_(hi) {
+    sim::Rng rng(seed);
+    shift_ = Vec2(rng.uniform(), rng.uniform());
+    name_ = "seeded_halton";
+  }
+  bool sample(ob::State* state) override {
+    auto* r = state->as<ob::RealVectorStateSpace::StateType>();
+    while (next_seed_ < seeds_.size()) {
+      const Vec2 p = seeds_[next_seed_++];
+      r->values[0] = p.x();
+      r->values[1] = p.y();
+      if (si_->isValid(state)) return true;
+    }
+    for (unsigned attempt = 0; attempt < attempts_; ++attempt) {
+      const Vec2 p = haltonPoint(index_++);
+      r->values[0] = p.x();
+      r->values[1] = p.y();
+      if (si_->isValid(state)) return true;
+    }
+    return false;
+  }
+  bool sampleNear(ob::State* state, const ob::State* near, double distance) override {
+    // PRM* only calls sample(); a nearby sample is a Halton point scaled into the square.
+    const Vec2 c = toVec(near);
+    auto* r = state->as<ob::RealVectorStateSpace::StateType>();
+    for (unsigned attempt = 0; attempt < attempts_; ++attempt) {
+      const Vec2 u = unitHalton(index_++);
+      r->values[0] = c.x() + (2.0 * u.x() - 1.0) * distance;
+      r->values[1] = c.y() + (2.0 * u.y() - 1.0) * distance;
+      if (si_->satisfiesBounds(state) && si_->isValid(state)) return true;
+    }
+    return false;
+  }
+  std::uint64_t drawn() const { return index_; }
+
+ private:
+  static double radicalInverse(std::uint64_t i, unsigned base) {
+    double f = 1.0, r = 0.0;
+    while (i > 0) {
+      f /= base;
+      r += f * static_cast<double>(i % base);
+      i /= base;
+    }
+    return r;
+  }
+  Vec2 unitHalton(std::uint64_t i) const {
+    Vec2 u(radicalInverse(i + 1, 2) + shift_.x(), radicalInverse(i + 1, 3) + shift_.y());
+    return {u.x() - std::floor(u.x()), u.y() - std::floor(u.y())};
+  }
+  Vec2 haltonPoint(std::uint64_t i) const { return lo_ + unitHalton(i).cwiseProduct(hi_ - lo_); }
+
+  std::vector<Vec2> seeds_;
+  Vec2 lo_, hi_, shift_;
+  std::size_t next_seed_ = 0;
+  std::uint64_t index_ = 0;
+};
+
+struct RoadEdge {
+  int to;
+  double length;
+  int doors_begin, doors_end;  // into Roadmap::doors
+};
+
+struct Roadmap {
+  std::vector<Vec2> points;
+  std::vector<int> start;  // CSR over edges
+  std::vector<RoadEdge> edges;
+  std::vector<int> doors;                 // the doors each edge passes near
+  std::vector<std::vector<int>> point_doors;  // the doors each milestone stands in
+};
+
+struct CacheKey {
+  std::int64_t x0, y0, x1, y1;
+  std::uint64_t doors;
+  bool operator==(const CacheKey& o) const {
+    return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1 && doors == o.doors;
+  }
+};
+struct CacheKeyHash {
+  std::size_t operator()(const CacheKey& k) const {
+    std::uint64_t h = k.doors;
+    for (std::int64_t v : {k.x0, k.y0, k.x1, k.y1}) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+}  // namespace
+
+std::string toString(PathStatus status) {
+  switch (status) {
+    case PathStatus::Exact: return "exact";
+    case PathStatus::Approximate: return "approximate";
+    case PathStatus::NoPath: return "no_path";
+    case PathStatus::InvalidStart: return "invalid_start";
+    case PathStatus::InvalidGoal: return "invalid_goal";
+  }
+  return "unknown";
+}
+
+double pathLength(const std::vector<Vec2>& points) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) len += (points[i] - points[i - 1]).norm();
+  return len;
+}
+
+struct MotionPlanner::Impl {
+  MotionPlannerConfig config;
+  double footprint;
+  double radius;
+  std::size_t door_count;
+  ObstacleField field;
+  Roadmap roadmap;
+  std::unordered_map<CacheKey, MotionPath, CacheKeyHash> cache;
+
+  Impl(const sim::WorldSpec& spec, std::uint64_t seed, const MotionPlannerConfig& c)
+      : config(c),
+        footprint(spec.robot.footprint_radius),
+        radius(spec.robot.footprint_radius + c.margin),
+        door_count(spec.doors.size()),
+        field(spec, std::max(1.0, spec.robot.footprint_radius + c.margin + 0.5)) {
+    build(spec, seed);
+  }
+
+  void build(const sim::WorldSpec& spec, std::uint64_t seed) {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto [lo, hi] = spec.bounds();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, lo.x());
+    bounds.setLow(1, lo.y());
+    bounds.setHigh(0, hi.x());
+    bounds.setHigh(1, hi.y());
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    const DoorSet all_open = DoorSet::allOpen(door_count);
+    si->setStateValidityChecker([this, all_open](const ob::State* s) {
+      return field.pointFree(toVec(s), radius, all_open);
+    });
+    si->setMotionValidator(std::make_shared<ExactMotionValidator>(si, field, radius, all_open));
+
+    // Seed milestones: the points queries start and end at, and each doorway's centre so that
+    // every open door is crossed by the roadmap however narrow its gap.
+    std::vector<Vec2> seeds;
+    for (const auto& l : spec.landmarks) seeds.push_back(l.pose.position);
+    for (const auto& d : spec.doors) {
+      seeds.push_back(d.center);
+      for (const auto& a : d.approach) seeds.push_back(a.position);
+    }
+    const std::uint64_t sampler_seed = sim::deriveSeed(seed, "motion_planner");
+    si->setValidStateSamplerAllocator([seeds, lo, hi, sampler_seed](const ob::SpaceInformation* info) {
+      return std::make_shared<SeededSampler>(info, seeds, lo, hi, sampler_seed);
+    });
+    si->setup();
+
+    // How many milestones: the free area over the spacing squared, the free fraction
+    // estimated on a grid of probes.
+    int probes = 0, free_probes = 0;
+    for (double x = lo.x() + 0.125; x < hi.x(); x += 0.25)
+      for (double y = lo.y() + 0.125; y < hi.y(); y += 0.25) {
+        ++probes;
+        if (field.pointFree({x, y}, radius, all_open)) ++free_probes;
+      }
+    const double free_area = (hi - lo).prod() * free_probes / std::max(1, probes);
+    const auto target = static_cast<unsigned long>(std::clamp(
+        free_area / (config.milestone_spacing * config.milestone_spacing), 16.0, static_cast<double>(config.max_milestones)));
+
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+    og::PRMstar prm(si);
+    prm.setProblemDefinition(pdef);
+    prm.setup();
+    unsigned long stalls = 0, last = 0;
+    prm.growRoadmap(ob::PlannerTerminationCondition([&] {
+      const unsigned long n = prm.milestoneCount();
+      stalls = n == last ? stalls + 1 : 0;  // the sampler found no free point this round
+      last = n;
+      return n >= target || stalls > 8;
+    }));
+
+    ob::PlannerData data(si);
+    prm.getPlannerData(data);
+    const unsigned n = data.numVertices();
+    roadmap.points.resize(n);
+    for (unsigned i = 0; i < n; ++i) roadmap.points[i] = toVec(data.getVertex(i).getState());
+    roadmap.start.assign(n + 1, 0);
+    std::vector<int> near;
+    for (unsigned i = 0; i < n; ++i) {
+      std::vector<unsigned> out;
+      data.getEdges(i, out);
+      std::sort(out.begin(), out.end());
+      for (unsigned j : out) {
+        const Vec2 a = roadmap.points[i], b = roadmap.points[j];
+        field.doorsNear(a, b, radius, near);
+        const int begin = static_cast<int>(roadmap.doors.size());
+        roadmap.doors.insert(roadmap.doors.end(), near.begin(), near.end());
+        roadmap.edges.push_back({static_cast<int>(j), (b - a).norm(), begin, static_cast<int>(roadmap.doors.size())});
+      }
+      roadmap.start[i + 1] = static_cast<int>(roadmap.edges.size());
+    }
+    roadmap.point_doors.resize(n);
+    for (unsigned i = 0; i < n; ++i) field.doorsNear(roadmap.points[i], roadmap.points[i], radius, roadmap.point_doors[i]);
+  }
+
+  bool doorsOpen(const std::vector<int>& doors, const DoorSet& open) const {
+    for (int d : doors)
+      if (!open.open(d)) return false;
+    return true;
+  }
+  bool edgeDoorsOpen(const RoadEdge& e, const DoorSet& open) const {
+    for (int k = e.doors_begin; k < e.doors_end; ++k)
+      if (!open.open(roadmap.doors[k])) return false;
+    return true;
+  }
+
+  MotionPath plan(const Vec2& from, const Vec2& to, const DoorSet& open, const PlanOptions& options);
+};
+
+MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const DoorSet& open_in, const PlanOptions& options) {
+  const DoorSet open = open_in.size() == door_count ? open_in : DoorSet::allClosed(door_count);
+  MotionPath out;
+
+  // Extra obstacles become a field of their own, grown like the world's.
+  std::unique_ptr<ObstacleField> extra;
+  if (options.extra && !options.extra->points.empty()) {
+    std::vector<Core> discs;
+    for (const Vec2& p : options.extra->points) {
+      Core c;
+      c.kind = Core::Kind::Disc;
+      c.centre = p;
+      c.radius = options.extra->radius;
+      discs.push_back(c);
+    }
+    extra = std::make_unique<ObstacleField>(std::move(discs), field.maxRadius(), 0.5);
+  }
+  const DoorSet none;
+  auto clearance = [&](const Vec2& p) {
+    double c = field.clearance(p, open, radius);
+    if (extra) c = std::min(c, extra->clearance(p, none, radius));
+    return c;
+  };
+  auto free = [&](const Vec2& a, const Vec2& b, double r) {
+    return field.segmentFree(a, b, r, open) && (!extra || extra->segmentFree(a, b, r, none));
+  };
+
+  // The start and goal may stand within the margin; segments touching them keep only the
+  // clearance they have.
+  const double start_clear = clearance(from), goal_clear = clearance(to);
+  if (start_clear < footprint) {
+    out.status = PathStatus::InvalidStart;
+    return out;
+  }
+  if (goal_clear < footprint) {
+    out.status = PathStatus::InvalidGoal;
+    return out;
+  }
+  const double r_start = std::min(radius, start_clear), r_goal = std::min(radius, goal_clear);
+
+  auto finish = [&](std::vector<Vec2> pts, std::vector<double> radii, PathStatus status) {
+    PathTightener tightener([&](const Vec2& a, const Vec2& b, double r) { return free(a, b, r); },
+                            [&](const Vec2& a, const Vec2& b, double cap) {
+                              auto best = field.closestApproach(a, b, open, cap);
+                              if (extra) {
+                                const auto e = extra->closestApproach(a, b, none, cap);
+                                if (e.first < best.first) best = e;
+                              }
+                              return best;
+                            },
+                            [&](const Vec2& p, double r) {
+                              Vec2 q = field.pushOut(p, r, open);
+                              return extra ? extra->pushOut(q, r, none) : q;
+                            },
+                            config.refine_tolerance);
+    tightener.tighten(pts, radii);
+    out.points = std::move(pts);
+    out.length = pathLength(out.points);
+    out.status = status;
+    return out;
+  };
+
+  if (free(from, to, std::min(r_start, r_goal))) return finish({from, to}, {r_start, r_goal}, PathStatus::Exact);
+
+  // Join the query points to their nearest visible milestones.
+  const int n = static_cast<int>(roadmap.points.size());
+  auto nearest = [&](const Vec2& p, double r, std::vector<std::pair<int, double>>& joined) {
+    std::vector<std::pair<double, int>> by_distance(n);
+    for (int i = 0; i < n; ++i) by_distance[i] = {(roadmap.points[i] - p).squaredNorm(), i};
+    std::sort(by_distance.begin(), by_distance.end());
+    int tried = 0;
+    for (const auto& [d2, i] : by_distance) {
+      if (!doorsOpen(roadmap.point_doors[i], open)) continue;
+      if (extra && extra->clearance(roadmap.points[i], none, radius) < radius) continue;
+      if (free(p, roadmap.points[i], r)) joined.emplace_back(i, std::sqrt(d2));
+      if (++tried >= config.connect_candidates && !joined.empty()) break;
+      if (tried >= 8 * config.connect_candidates) break;
+    }
+  };
+  std::vector<std::pair<int, double>> from_links, to_links;
+  nearest(from, r_start, from_links);
+  nearest(to, r_goal, to_links);
+
+  // A* from the start to the goal over the milestones. Node n is the goal itself.
+  std::vector<double> g(n + 1, kInf);
+  std::vector<int> parent(n + 1, -1);
+  std::vector<double> to_goal(n, kInf);
+  for (const auto& [i, d] : to_links) to_goal[i] = d;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_list;
+  for (const auto& [i, d] : from_links) {
+    g[i] = d;
+    parent[i] = -2;  // joined to the start
+    open_list.push({d + (roadmap.points[i] - to).norm(), i});
+  }
+  std::vector<char> closed(n + 1, 0);
+  while (!open_list.empty()) {
+    const auto [f, u] = open_list.top();
+    open_list.pop();
+    if (closed[u]) continue;
+    closed[u] = 1;
+    if (u == n) break;
+    if (std::isfinite(to_goal[u]) && g[u] + to_goal[u] < g[n]) {
+      g[n] = g[u] + to_goal[u];
+      parent[n] = u;
+      open_list.push({g[n], n});
+    }
+    for (int k = roadmap.start[u]; k < roadmap.start[u + 1]; ++k) {
+      const RoadEdge& e = roadmap.edges[k];
+      if (closed[e.to]) continue;
+      const double ng = g[u] + e.length;
+      if (ng >= g[e.to]) continue;
+      if (!edgeDoorsOpen(e, open) || !doorsOpen(roadmap.point_doors[e.to], open)) continue;
+      if (extra && !extra->segmentFree(roadmap.points[u], roadmap.points[e.to], radius, none)) continue;
+      g[e.to] = ng;
+      parent[e.to] = u;
+      open_list.push({ng + (roadmap.points[e.to] - to).norm(), e.to});
+    }
+  }
+
+  auto chain = [&](int last_milestone, const Vec2& end, double r_end) {
+    std::vector<Vec2> pts{end};
+    std::vector<double> radii{r_end};
+    for (int v = last_milestone; v >= 0; v = parent[v]) {
+      pts.push_back(roadmap.points[v]);
+      radii.push_back(radius);
+    }
+    pts.push_back(from);
+    radii.push_back(r_start);
+    std::reverse(pts.begin(), pts.end());
+    std::reverse(radii.begin(), radii.end());
+    return std::make_pair(pts, radii);
+  };
+  if (std::isfinite(g[n])) {
+    auto [pts, radii] = chain(parent[n], to, r_goal);
+    return finish(std::move(pts), std::move(radii), PathStatus::Exact);
+  }
+  out.status = PathStatus::NoPath;
+  if (!options.allow_approximate) return out;
+  // The reached milestone nearest the goal.
+  int best = -1;
+  double best_d = kInf;
+  for (int i = 0; i < n; ++i)
+    if (std::isfinite(g[i]) && (roadmap.points[i] - to).norm() < best_d) {
+      best_d = (roadmap.points[i] - to).norm();
+      best = i;
+    }
+  if (best < 0) return out;
+  auto [pts, radii] = chain(parent[best], roadmap.points[best], radius);
+  return finish(std::move(pts), std::move(radii), PathStatus::Approximate);
+}
+
+MotionPlanner::MotionPlanner(const sim::WorldSpec& spec, std::uint64_t seed, MotionPlannerConfig config)
+    : impl_(std::make_unique<Impl>(spec, seed, config)) {}
+MotionPlanner::~MotionPlanner() = default;
+
+MotionPath MotionPlanner::plan(const Vec2& from, const Vec2& to, const DoorSet& open, const PlanOptions& options) {
+  const bool cacheable = impl_->config.cache && !options.extra && !options.allow_approximate;
+  if (!cacheable) return impl_->plan(from, to, open, options);
+  auto q = [](double v) { return static_cast<std::int64_t>(std::llround(v * 1000.0)); };
+  const CacheKey key{q(from.x()), q(from.y()), q(to.x()), q(to.y()), open.hash()};
+  if (auto it = impl_->cache.find(key); it != impl_->cache.end()) return it->second;
+  MotionPath p = impl_->plan(from, to, open, options);
+  impl_->cache.emplace(key, p);
+  return p;
+}
+
+double MotionPlanner::cost(const Vec2& from, const Vec2& to, const DoorSet& open) {
+  const MotionPath p = plan(from, to, open);
+  return p.ok() ? p.length : kInf;
+}
+
+double MotionPlanner::radius() const { return impl_->radius; }
+double MotionPlanner::footprintRadius() const { return impl_->footprint; }
+const ObstacleField& MotionPlanner::field() const { return impl_->field; }
+std::size_t MotionPlanner::milestones() const { return impl_->roadmap.points.size(); }
+std::size_t MotionPlanner::roadmapEdges() const { return impl_->roadmap.edges.size() / 2; }
+std::size_t MotionPlanner::cacheSize() const { return impl_->cache.size(); }
+void MotionPlanner::clearCache() { impl_->cache.clear(); }
+
+}  // namespace tmprl::planning

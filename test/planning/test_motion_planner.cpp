@@ -1,0 +1,255 @@
+// The motion planner and the geometry under it: exact clearance checks, the exact
+// tangent-graph reference, path tightening, and the OMPL roadmap planner measured against the
+// reference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/test_helpers.hpp"
+#include "tmprl/planning/exact_paths.hpp"
+#include "tmprl/planning/motion_planner.hpp"
+#include "tmprl/planning/path_tightening.hpp"
+#include "tmprl/sim/rng.hpp"
+
+using namespace tmprl;
+using namespace tmprl::planning;
+using sim::Vec2;
+
+namespace {
+
+Core rect(Vec2 c, double angle, double hl, double hw) {
+  Core k;
+  k.centre = c;
+  k.axis = Vec2(std::cos(angle), std::sin(angle));
+  k.half_length = hl;
+  k.half_width = hw;
+  return k;
+}
+
+Core disc(Vec2 c, double r) {
+  Core k;
+  k.kind = Core::Kind::Disc;
+  k.centre = c;
+  k.radius = r;
+  return k;
+}
+
+// Distance of a segment to a core by dense sampling: the brute-force reference.
+double sampledDistance(const Core& c, const Vec2& a, const Vec2& b) {
+  double best = 1e9;
+  for (int i = 0; i <= 2000; ++i) best = std::min(best, c.distance(a + (b - a) * (i / 2000.0)));
+  return best;
+}
+
+// Every segment of the path keeps `radius` (less a tolerance) from every present core.
+void expectClear(const ObstacleField& field, const std::vector<Vec2>& path, double radius, const DoorSet& open) {
+  for (std::size_t i = 1; i < path.size(); ++i)
+    EXPECT_TRUE(field.segmentFree(path[i - 1], path[i], radius - 1e-6, open))
+        << "segment " << i << " (" << path[i - 1].transpose() << ") -> (" << path[i].transpose() << ")";
+}
+
+sim::WorldSpec smallWorld() { return sim::loadWorld(sim::test::worldPath("small")); }
+
+std::vector<Vec2> queryPoints(const sim::WorldSpec& w) {
+  std::vector<Vec2> pts;
+  for (const auto& l : w.landmarks) pts.push_back(l.pose.position);
+  for (const auto& d : w.doors)
+    for (const auto& a : d.approach) pts.push_back(a.position);
+  return pts;
+}
+
+}  // namespace
+
+TEST(Core, SegmentDistanceMatchesSampling) {
+  sim::Rng rng(3);
+  const std::vector<Core> cores = {rect({0, 0}, 0.3, 1.0, 0.2), rect({1, 2}, -1.1, 0.05, 2.0), disc({-1, 1}, 0.4)};
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec2 a(rng.uniform(-3, 3), rng.uniform(-3, 3)), b(rng.uniform(-3, 3), rng.uniform(-3, 3));
+    for (const Core& c : cores) {
+      const double exact = c.distance(a, b);
+      EXPECT_NEAR(exact, sampledDistance(c, a, b), 5e-3) << "trial " << trial;
+      EXPECT_LE(exact, sampledDistance(c, a, b) + 1e-12);  // never farther than any sampled point
+    }
+  }
+}
+
+TEST(ObstacleField, AgreesWithBruteForceOnRandomSegments) {
+  const sim::WorldSpec w = smallWorld();
+  const ObstacleField field(w, 1.0, 0.7);
+  const DoorSet closed = DoorSet::allClosed(w.doors.size());
+  sim::Rng rng(5);
+  int free_count = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec2 a(rng.uniform(-1, 13), rng.uniform(-1, 8));
+    const Vec2 b = a + Vec2(rng.uniform(-4, 4), rng.uniform(-4, 4));
+    const double r = rng.uniform(0.05, 0.6);
+    double nearest = 1e9;
+    for (const Core& c : field.cores()) nearest = std::min(nearest, c.distance(a, b));
+    EXPECT_EQ(field.segmentFree(a, b, r, closed), nearest >= r) << "trial " << trial;
+    EXPECT_EQ(field.pointFree(a, r, closed), field.clearance(a, closed, 1.0) >= r);
+    free_count += nearest >= r;
+  }
+  EXPECT_GT(free_count, 200);  // the test saw both answers
+  EXPECT_LT(free_count, 1800);
+}
+
+TEST(ObstacleField, OpenDoorsAreAbsent) {
+  const sim::WorldSpec w = smallWorld();
+  const ObstacleField field(w, 1.0);
+  const int door = w.doorIndex("door_a");
+  const Vec2 south(3, 1.2), north(3, 2.8);  // straight through door_a
+  DoorSet open = DoorSet::allClosed(w.doors.size());
+  EXPECT_FALSE(field.segmentFree(south, north, 0.3, open));
+  open.set(door, true);
+  EXPECT_TRUE(field.segmentFree(south, north, 0.3, open));
+  std::vector<int> near;
+  field.doorsNear(south, north, 0.3, near);
+  EXPECT_EQ(near, std::vector<int>{door});
+}
+
+// Around a 2 x 2 square grown by 0.5 from (-3, 0) to (3, 0): two tangents, two arcs and the
+// top edge, by hand.
+TEST(TangentGraph, ShortestPathAroundASquareIsAnalytic) {
+  const ObstacleField field({rect({0, 0}, 0.0, 1.0, 1.0)}, 1.0);
+  const TangentGraph graph(field, 0.5, DoorSet());
+  const ExactPath p = graph.shortest({-3, 0}, {3, 0});
+  ASSERT_TRUE(p.found);
+  const double d = std::sqrt(5.0), tangent = std::sqrt(d * d - 0.25);
+  const double arc = std::atan2(1.0, 2.0) + std::asin(0.5 / d);
+  EXPECT_NEAR(p.length, 2 * tangent + 2 * 0.5 * arc + 2.0, 1e-6);
+  // A straight shot when nothing is in the way.
+  EXPECT_NEAR(graph.shortest({-3, 2}, {3, 2}).length, 6.0, 1e-9);
+  // Points in collision have no path.
+  EXPECT_FALSE(graph.shortest({0, 1.2}, {3, 0}).found);
+}
+
+TEST(TangentGraph, AroundADiscIsAnalytic) {
+  const ObstacleField field({disc({0, 0}, 0.5)}, 1.0);
+  const TangentGraph graph(field, 0.5, DoorSet());
+  const ExactPath p = graph.shortest({-2, 0}, {2, 0});
+  ASSERT_TRUE(p.found);
+  // Grown radius 1: tangents of length sqrt(3) and an arc of pi/3 on each side.
+  EXPECT_NEAR(p.length, 2 * std::sqrt(3.0) + 2 * sim::kPi / 6, 1e-6);
+}
+
+TEST(PathTightener, PullsAZigZagTautAroundACorner) {
+  const ObstacleField field({rect({0, 0}, 0.0, 1.0, 1.0)}, 1.0);
+  const auto free = [&](const Vec2& a, const Vec2& b, double r) { return field.segmentFree(a, b, r, DoorSet()); };
+  std::vector<Vec2> path = {{-3, 0}, {-3, 2.5}, {-1, 3}, {0, 2.2}, {1, 3}, {3, 2.5}, {3, 0}};
+  std::vector<double> radii(path.size(), 0.5);
+  for (std::size_t i = 1; i < path.size(); ++i) ASSERT_TRUE(free(path[i - 1], path[i], 0.5));
+  const auto approach = [&](const Vec2& a, const Vec2& b, double cap) { return field.closestApproach(a, b, DoorSet(), cap); };
+  const auto push = [&](const Vec2& p, double r) { return field.pushOut(p, r, DoorSet()); };
+  PathTightener(free, approach, push).tighten(path, radii);
+  expectClear(field, path, 0.5, DoorSet());
+  const double optimum = TangentGraph(field, 0.5, DoorSet()).shortest({-3, 0}, {3, 0}).length;
+  EXPECT_LT(pathLength(path), optimum * 1.002);
+  EXPECT_GE(pathLength(path), optimum - 1e-6);
+}
+
+TEST(MotionPlanner, PathsAreCollisionFreeAndWithinTwoPercentOfTheOptimum) {
+  const sim::WorldSpec w = smallWorld();
+  MotionPlanner planner(w, 1);
+  const DoorSet open = DoorSet::allOpen(w.doors.size());
+  const TangentGraph exact(planner.field(), planner.radius(), open);
+  const std::vector<Vec2> pts = queryPoints(w);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = 0; j < pts.size(); ++j) {
+      if (i == j) continue;
+      const MotionPath p = planner.plan(pts[i], pts[j], open);
+      ASSERT_EQ(p.status, PathStatus::Exact) << i << " -> " << j;
+      EXPECT_EQ(p.points.front(), pts[i]);
+      EXPECT_EQ(p.points.back(), pts[j]);
+      EXPECT_NEAR(p.length, pathLength(p.points), 1e-9);
+      // Start and goal may sit within the margin; the rest keeps the full radius.
+      expectClear(planner.field(), p.points, planner.footprintRadius(), open);
+      const ExactPath best = exact.shortest(pts[i], pts[j]);
+      ASSERT_TRUE(best.found);
+      EXPECT_GE(p.length, best.length - 1e-6);
+      EXPECT_LE(p.length, 1.02 * best.length) << i << " -> " << j;
+      worst = std::max(worst, p.length / best.length);
+    }
+  RecordProperty("worst_ratio", std::to_string(worst));
+}
+
+TEST(MotionPlanner, ClosedDoorsRouteAroundOrLeaveNoPath) {
+  const sim::WorldSpec w = smallWorld();
+  MotionPlanner planner(w, 2);
+  const Vec2 desk_a = w.landmarks[w.landmarkIndex("desk_a")].pose.position;
+  const Vec2 west_end = w.landmarks[w.landmarkIndex("west_end")].pose.position;
+  DoorSet doors = DoorSet::allClosed(w.doors.size());
+  EXPECT_EQ(planner.plan(desk_a, west_end, doors).status, PathStatus::NoPath);
+  EXPECT_TRUE(std::isinf(planner.cost(desk_a, west_end, doors)));
+
+  // Through door_b and door_ab only: the long way round, through room_b.
+  doors.set(w.doorIndex("door_b"), true);
+  doors.set(w.doorIndex("door_ab"), true);
+  const MotionPath around = planner.plan(desk_a, west_end, doors);
+  ASSERT_EQ(around.status, PathStatus::Exact);
+  expectClear(planner.field(), around.points, planner.footprintRadius(), doors);
+  bool via_room_b = false;
+  for (const Vec2& p : around.points) via_room_b |= p.x() > 6.5;
+  EXPECT_TRUE(via_room_b);
+
+  doors.set(w.doorIndex("door_a"), true);
+  const MotionPath direct = planner.plan(desk_a, west_end, doors);
+  ASSERT_EQ(direct.status, PathStatus::Exact);
+  EXPECT_LT(direct.length, around.length - 3.0);
+
+  // Approximate: the reachable point nearest the goal, inside room_a.
+  PlanOptions approx;
+  approx.allow_approximate = true;
+  const MotionPath part = planner.plan(desk_a, west_end, DoorSet::allClosed(w.doors.size()), approx);
+  ASSERT_EQ(part.status, PathStatus::Approximate);
+  EXPECT_EQ(w.regionAt(part.points.back()), w.regionIndex("room_a"));
+}
+
+TEST(MotionPlanner, InvalidStartAndGoal) {
+  const sim::WorldSpec w = smallWorld();
+  MotionPlanner planner(w, 1);
+  const DoorSet open = DoorSet::allOpen(w.doors.size());
+  EXPECT_EQ(planner.plan({4, 2.05}, {1, 1}, open).status, PathStatus::InvalidStart);  // in a wall
+  EXPECT_EQ(planner.plan({1, 1}, {0.1, 1}, open).status, PathStatus::InvalidGoal);    // against one
+  // Within the margin but clear of the footprint is a valid start (the robot stops there).
+  const Vec2 in_margin(1, 0.05 + planner.footprintRadius() + 0.02);
+  EXPECT_LT(planner.field().clearance(in_margin, open, 1.0), planner.radius());
+  EXPECT_EQ(planner.plan(in_margin, {11, 1}, open).status, PathStatus::Exact);
+}
+
+TEST(MotionPlanner, SameSeedSamePathsAndCachedCosts) {
+  const sim::WorldSpec w = smallWorld();
+  MotionPlanner a(w, 9), b(w, 9);
+  EXPECT_EQ(a.milestones(), b.milestones());
+  EXPECT_EQ(a.roadmapEdges(), b.roadmapEdges());
+  const DoorSet open = DoorSet::allOpen(w.doors.size());
+  const MotionPath pa = a.plan({1, 1}, {10.5, 5.5}, open), pb = b.plan({1, 1}, {10.5, 5.5}, open);
+  ASSERT_EQ(pa.points.size(), pb.points.size());
+  for (std::size_t i = 0; i < pa.points.size(); ++i) EXPECT_EQ(pa.points[i], pb.points[i]);
+
+  a.clearCache();
+  const double c1 = a.cost({1, 1}, {10.5, 5.5}, open);
+  EXPECT_EQ(a.cacheSize(), 1u);
+  EXPECT_EQ(a.cost({1, 1}, {10.5, 5.5}, open), c1);
+  EXPECT_EQ(a.cacheSize(), 1u);
+  a.cost({1, 1}, {10.5, 5.5}, DoorSet::allClosed(w.doors.size()));  // another door set, another entry
+  EXPECT_EQ(a.cacheSize(), 2u);
+}
+
+TEST(MotionPlanner, ExtraObstaclesBlockTheCorridor) {
+  const sim::WorldSpec w = smallWorld();
+  MotionPlanner planner(w, 1);
+  const DoorSet closed = DoorSet::allClosed(w.doors.size());
+  ExtraObstacles wall_of_points;
+  wall_of_points.radius = 0.02;
+  for (double y = 0.05; y < 2.0; y += 0.05) wall_of_points.points.push_back({6, y});
+  PlanOptions options;
+  options.extra = &wall_of_points;
+  EXPECT_EQ(planner.plan({1, 1}, {11, 1}, closed, options).status, PathStatus::NoPath);
+  // With door_a, door_ab and door_b open the robot goes round through the rooms.
+  const MotionPath around = planner.plan({1, 1}, {11, 1}, DoorSet::allOpen(w.doors.size()), options);
+  ASSERT_EQ(around.status, PathStatus::Exact);
+  std::vector<Core> discs;
+  for (const Vec2& q : wall_of_points.points) discs.push_back(disc(q, wall_of_points.radius));
+  expectClear(ObstacleField(discs, 1.0), around.points, planner.footprintRadius(), DoorSet());
+}
