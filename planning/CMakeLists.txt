@@ -6,6 +6,8 @@ add_library(tmprl_planning
   src/exact_paths.cpp
   src/path_tightening.cpp
   src/motion_planner.cpp
+  src/pure_pursuit.cpp
+  src/navigator.cpp
   src/symbolic_domain.cpp
   src/task_planner.cpp
   src/task_planner_clingo.cpp

@@ -3,9 +3,11 @@ add_executable(tmprl
   tmprl/main.cpp
   tmprl/cmd_check.cpp
   tmprl/cmd_plan.cpp
+  tmprl/cmd_navigate.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
   tmprl/bench_plan.cpp
+  tmprl/bench_nav.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl_bullet

@@ -19,5 +19,6 @@ nlohmann::json machineInfo();
 
 nlohmann::json benchSim(const BenchOptions& options);
 nlohmann::json benchPlan(const BenchOptions& options);
+nlohmann::json benchNav(const BenchOptions& options);
 
 }  // namespace tmprl::cli

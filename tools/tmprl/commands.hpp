@@ -18,5 +18,6 @@ struct ExitError : std::runtime_error {
 void addCheckCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
+void addNavigateCommand(CLI::App& app);
 
 }  // namespace tmprl::cli

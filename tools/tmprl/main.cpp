@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   tmprl::cli::addCheckCommand(app);
   tmprl::cli::addPlanCommand(app);
+  tmprl::cli::addNavigateCommand(app);
   tmprl::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << '\n';
     return 2;
   } catch (const tmprl::cli::ExitError& e) {
-    std::cerr << "tmprl: " << e.what() << '\n';
+    if (*e.what()) std::cerr << "tmprl: " << e.what() << '\n';
     return e.code;
   } catch (const std::exception& e) {
     std::cerr << "tmprl: error: " << e.what() << '\n';

@@ -48,7 +48,7 @@ struct MotionPath {
 };
 
 struct MotionPlannerConfig {
-  double margin = 0.05;            ///< metres added to the footprint radius
+  double margin = 0.08;            ///< metres added to the footprint radius
   double milestone_spacing = 0.45; ///< metres; the roadmap has about free area / spacing^2 milestones
   int max_milestones = 20000;
   int connect_candidates = 24;     ///< nearest milestones tried when joining a query point

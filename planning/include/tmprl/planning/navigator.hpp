@@ -1,0 +1,91 @@
+#pragma once
+// Navigator: runs one navigation goal against the physics. It plans with the MotionPlanner,
+// follows the path with PurePursuit at the controller's rate through the differential-drive
+// base, watches progress on the simulated clock, and returns an outcome with the simulated
+// time taken and the distance driven.
+//
+//   Reached  within the goal tolerance (and heading, if the goal has one), at rest
+//   Blocked  a closed door stands on the path: the robot stopped in front of it, facing it,
+//            without touching it
+//   NoPath   the planner finds no way to the goal (or the goal is in collision)
+//   Stuck    no progress for stuck_timeout seconds: an unknown obstacle with no way around
+//            it, or the robot boxed in
+//   Timeout  the goal's time budget ran out
+//
+// Obstacles the lidar sees on the path that are not a known closed door are avoided: the
+// Navigator replans with the scan's returns as extra obstacles, and waits (replanning every
+// second) while none leaves a way through. It also replans when the robot strays from the
+// path. Everything runs on the world's clock; nothing reads the wall clock.
+//
+//   Navigator nav(world, planner);
+//   NavResult r = nav.navigate({goal_pose});
+//   if (r.outcome == NavOutcome::Blocked) world.requestOpen(door);
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tmprl/planning/motion_planner.hpp"
+#include "tmprl/planning/pure_pursuit.hpp"
+#include "tmprl/sim/world.hpp"
+
+namespace tmprl::planning {
+
+enum class NavOutcome { Reached, Blocked, NoPath, Stuck, Timeout };
+const char* toString(NavOutcome outcome);
+
+struct NavGoal {
+  Pose2 pose;
+  bool use_heading = true;  ///< end facing pose.yaw
+  /// The doors the planner may pass. Unset: the doors open in the world right now.
+  std::optional<DoorSet> open;
+};
+
+struct NavigatorConfig {
+  PursuitParams pursuit;         ///< footprint_radius is taken from the robot model
+  double control_rate_hz = 20.0;
+  double timeout = 0.0;          ///< s; 0 = 30 s + 3x the planned path at the desired speed
+  double stuck_timeout = 8.0;    ///< s without progress
+  double progress_step = 0.1;    ///< m: less than this toward the goal is no progress
+  double replan_deviation = 0.5; ///< m off the path triggers a replan
+  double replan_wait = 1.0;      ///< s between replans while blocked by an unknown obstacle
+  double door_match = 0.15;      ///< m: scan returns this close to a door's panel are the door
+  double settle_speed = 0.02;    ///< m/s: at rest below this
+  bool record_trajectory = false;
+};
+
+struct TrajectorySample {
+  double t;
+  Pose2 pose;
+};
+
+struct NavResult {
+  NavOutcome outcome = NavOutcome::NoPath;
+  PathStatus plan_status = PathStatus::NoPath;  ///< of the first plan
+  double sim_time = 0.0;          ///< simulated seconds from start to outcome
+  double path_length = 0.0;       ///< m, of the first plan
+  double distance_driven = 0.0;   ///< m, integrated from the robot's motion
+  int replans = 0;
+  double contact_time = 0.0;      ///< simulated seconds the robot touched anything
+  int blocked_door = -1;          ///< the door in the way, when Blocked
+  Pose2 final_pose;
+  std::vector<Vec2> path;         ///< the first plan's points
+  std::vector<TrajectorySample> trajectory;  ///< at the control rate, when recorded
+};
+
+class Navigator {
+ public:
+  Navigator(sim::World& world, MotionPlanner& planner, NavigatorConfig config = {});
+  const NavigatorConfig& config() const { return config_; }
+
+  NavResult navigate(const NavGoal& goal);
+
+ private:
+  DoorSet currentDoors() const;
+
+  sim::World& world_;
+  MotionPlanner& planner_;
+  NavigatorConfig config_;
+};
+
+}  // namespace tmprl::planning

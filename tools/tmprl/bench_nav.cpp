@@ -1,0 +1,208 @@
+// bench nav: how close the motion planner's paths are to the exact optimum, how long a query
+// takes, and how fast a whole navigation runs through physics.
+//
+// On the largest world in worlds/ (by the area of its bounds), for every pair of landmarks
+// and door approach poses with every door open: the ratio of the planner's path length to the
+// exact shortest path (TangentGraph), and the time of one uncached query. As a baseline, a
+// grid Dijkstra at 5 cm (8-connected, like ROS global_planner) on the longest pair. Then one
+// navigation between the two points farthest apart, with lidar and controller running, gives
+// the real-time factor.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+
+#include "bench.hpp"
+#include "tmprl/planning/exact_paths.hpp"
+#include "tmprl/planning/motion_planner.hpp"
+#include "tmprl/planning/navigator.hpp"
+#include "tmprl/sim/occupancy.hpp"
+#include "tmprl/sim/world.hpp"
+#include "tmprl/sim/world_loader.hpp"
+
+namespace tmprl::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return 1e3 * std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+sim::WorldSpec largestWorld() {
+  sim::WorldSpec best;
+  double best_area = -1.0;
+  for (const auto& file : sim::worldFiles()) {
+    try {
+      sim::WorldSpec w = sim::loadWorld(file);
+      auto [lo, hi] = w.bounds();
+      const double area = (hi - lo).prod();
+      if (area > best_area) {
+        best_area = area;
+        best = std::move(w);
+      }
+    } catch (const sim::LoadError&) {
+      // a broken world is not a benchmark; `tmprl check` reports it
+    }
+  }
+  if (best_area < 0) throw std::runtime_error("bench nav: no loadable world in worlds/");
+  return best;
+}
+
+// Shortest 8-connected path length on the grid of cells free for a disc of radius `radius`.
+double gridDijkstra(const sim::WorldSpec& spec, const sim::Vec2& from, const sim::Vec2& to, double radius) {
+  const sim::GridMap g = sim::rasterize(spec, /*doors_closed=*/false, 0.05, radius);
+  auto cell = [&](const sim::Vec2& p) {
+    const int ix = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
+    const int iy = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution));
+    return g.index(ix, iy);
+  };
+  const int source = cell(from), target = cell(to);
+  std::vector<double> dist(g.blocked.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist[source] = 0.0;
+  open.push({0.0, source});
+  const double r = g.resolution, diag = r * std::sqrt(2.0);
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > dist[u]) continue;
+    if (u == target) break;
+    const int ux = u % g.width, uy = u / g.width;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !g.contains(ux + dx, uy + dy)) continue;
+        const int v = g.index(ux + dx, uy + dy);
+        if (g.blocked[v]) continue;
+        const double nd = d + (dx != 0 && dy != 0 ? diag : r);
+        if (nd < dist[v]) {
+          dist[v] = nd;
+          open.push({nd, v});
+        }
+      }
+  }
+  return dist[target];
+}
+
+}  // namespace
+
+nlohmann::json benchNav(const BenchOptions& options) {
+  const sim::WorldSpec world = options.world.empty() ? largestWorld() : sim::loadWorld(sim::resolveWorldPath(options.world));
+  const planning::DoorSet open = planning::DoorSet::allOpen(world.doors.size());
+
+  struct Point {
+    std::string name;
+    sim::Pose2 pose;
+  };
+  std::vector<Point> points;
+  for (const auto& l : world.landmarks) points.push_back({l.name, l.pose});
+  for (const auto& d : world.doors)
+    for (int k = 0; k < 2; ++k) points.push_back({d.name + "@" + world.regions[d.regions[k]].name, d.approach[k]});
+
+  auto t0 = Clock::now();
+  planning::MotionPlannerConfig config;
+  config.cache = false;
+  planning::MotionPlanner planner(world, options.seed, config);
+  const double build_ms = msSince(t0);
+
+  t0 = Clock::now();
+  const planning::TangentGraph exact(planner.field(), planner.radius(), open);
+  const double exact_build_ms = msSince(t0);
+
+  std::vector<double> ratios, query_ms;
+  double worst = 0.0, longest = 0.0;
+  std::string worst_pair;
+  int longest_i = 0, longest_j = 1, failures = 0;
+  // Pairs up to the scale: all of them at scale 1.
+  const std::size_t max_pairs = static_cast<std::size_t>(std::max(4.0, options.scale * points.size() * points.size()));
+  for (std::size_t i = 0; i < points.size() && ratios.size() < max_pairs; ++i) {
+    std::vector<sim::Vec2> targets;
+    for (std::size_t j = i + 1; j < points.size(); ++j) targets.push_back(points[j].pose.position);
+    const std::vector<double> optimum = exact.shortestLengths(points[i].pose.position, targets);
+    for (std::size_t j = i + 1; j < points.size() && ratios.size() < max_pairs; ++j) {
+      const auto q0 = Clock::now();
+      const planning::MotionPath path = planner.plan(points[i].pose.position, points[j].pose.position, open);
+      query_ms.push_back(msSince(q0));
+      const double best = optimum[j - i - 1];
+      if (!path.ok() || !std::isfinite(best)) {
+        ++failures;
+        continue;
+      }
+      const double ratio = path.length / best;
+      ratios.push_back(ratio);
+      if (ratio > worst) {
+        worst = ratio;
+        worst_pair = points[i].name + " -> " + points[j].name;
+      }
+      if (best > longest) {
+        longest = best;
+        longest_i = static_cast<int>(i);
+        longest_j = static_cast<int>(j);
+      }
+    }
+  }
+
+  // The grid baseline on the longest pair.
+  const sim::Vec2 a = points[longest_i].pose.position, b = points[longest_j].pose.position;
+  t0 = Clock::now();
+  const double grid_length = gridDijkstra(world, a, b, planner.radius());
+  const double grid_ms = msSince(t0);
+  t0 = Clock::now();
+  const planning::MotionPath ours = planner.plan(a, b, open);
+  const double ours_ms = msSince(t0);
+
+  // One whole navigation across the world through physics.
+  sim::World sim_world(world, options.seed);
+  sim_world.teleportRobot(points[longest_i].pose);
+  planning::Navigator navigator(sim_world, planner);
+  planning::NavGoal goal;
+  goal.pose = points[longest_j].pose;
+  goal.open = open;
+  double latest = 0.0;  // every door open before setting off
+  for (int d = 0; d < static_cast<int>(world.doors.size()); ++d) {
+    const double at = sim_world.requestOpen(d);
+    if (std::isfinite(at)) latest = std::max(latest, at);
+  }
+  sim_world.stepFor(latest + sim_world.dt());
+  t0 = Clock::now();
+  const planning::NavResult nav = navigator.navigate(goal);
+  const double nav_wall_s = msSince(t0) / 1e3;
+
+  nlohmann::json f;
+  f["world"] = world.name;
+  f["points"] = points.size();
+  f["pairs"] = ratios.size() + failures;
+  f["failures"] = failures;
+  f["ratio_max"] = worst;
+  f["ratio_median"] = median(ratios);
+  f["worst_pair"] = worst_pair;
+  f["query_ms_median"] = median(query_ms);
+  f["query_ms_max"] = query_ms.empty() ? 0.0 : *std::max_element(query_ms.begin(), query_ms.end());
+  f["roadmap_build_ms"] = build_ms;
+  f["milestones"] = planner.milestones();
+  f["roadmap_edges"] = planner.roadmapEdges();
+  f["exact_graph_build_ms"] = exact_build_ms;
+  f["baseline"] = {{"name", "grid Dijkstra, 5 cm, 8-connected"},
+                   {"pair", points[longest_i].name + " -> " + points[longest_j].name},
+                   {"optimum_m", longest},
+                   {"grid_ratio", grid_length / longest},
+                   {"grid_ms", grid_ms},
+                   {"ours_ratio", ours.length / longest},
+                   {"ours_ms", ours_ms},
+                   {"speedup", grid_ms / std::max(ours_ms, 1e-6)}};
+  f["navigation"] = {{"outcome", planning::toString(nav.outcome)},
+                     {"sim_s", nav.sim_time},
+                     {"wall_s", nav_wall_s},
+                     {"distance_m", nav.distance_driven},
+                     {"path_m", nav.path_length}};
+  f["rtf"] = nav.sim_time / std::max(nav_wall_s, 1e-9);
+  f["targets"] = {{"ratio_max", 1.02}, {"ratio_median", 1.01}, {"query_ms_median", 10.0}, {"rtf", 1500.0}};
+  return f;
+}
+
+}  // namespace tmprl::cli

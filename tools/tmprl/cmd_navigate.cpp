@@ -1,0 +1,116 @@
+// tmprl navigate WORLD --from LANDMARK --to LANDMARK --seed N: one navigation goal, headless.
+// Prints the outcome, the simulated time, the path length and the distance driven (or JSON).
+// Exit code 0 when the goal is reached, 1 for any other outcome, 2 for bad input.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "tmprl/planning/navigator.hpp"
+#include "tmprl/sim/world_loader.hpp"
+
+namespace tmprl::cli {
+namespace {
+
+struct NavigateArgs {
+  std::string world;
+  std::string from, to;
+  std::uint64_t seed = 1;
+  std::string doors = "open";
+  bool json = false;
+  std::string trajectory;
+};
+
+// A place: a landmark, or DOOR@REGION for a door's approach pose on that side.
+sim::Pose2 place(const sim::WorldSpec& w, const std::string& name) {
+  if (const auto at = name.find('@'); at != std::string::npos) {
+    const int d = w.doorIndex(name.substr(0, at));
+    if (d < 0) throw ExitError(2, "unknown door '" + name.substr(0, at) + "'");
+    const int r = w.regionIndex(name.substr(at + 1));
+    const int side = r < 0 ? -1 : w.doors[d].sideOf(r);
+    if (side < 0) throw ExitError(2, "door '" + name.substr(0, at) + "' does not open onto '" + name.substr(at + 1) + "'");
+    return w.doors[d].approach[side];
+  }
+  const int l = w.landmarkIndex(name);
+  if (l < 0) throw ExitError(2, "unknown landmark '" + name + "'");
+  return w.landmarks[l].pose;
+}
+
+void run(const NavigateArgs& a) {
+  const sim::WorldSpec spec = sim::loadWorld(sim::resolveWorldPath(a.world));
+  const sim::Pose2 from = a.from.empty() ? spec.start : place(spec, a.from);
+  const sim::Pose2 to = place(spec, a.to);
+
+  sim::World world(spec, a.seed);
+  world.teleportRobot(from);
+  planning::MotionPlanner planner(spec, a.seed);
+  planning::NavigatorConfig config;
+  config.record_trajectory = !a.trajectory.empty();
+  planning::Navigator navigator(world, planner, config);
+  planning::NavGoal goal;
+  goal.pose = to;
+  if (a.doors == "open") goal.open = planning::DoorSet::allOpen(spec.doors.size());
+  else if (a.doors == "closed") goal.open = planning::DoorSet::allClosed(spec.doors.size());
+  // "open" also opens them in the world; "assume-open" plans through doors that stay shut.
+  if (a.doors == "open")
+    for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d) world.requestOpen(d);
+  if (a.doors == "assume-open") goal.open = planning::DoorSet::allOpen(spec.doors.size());
+  // Doors asked to open open after their drawn delay; give them that time before setting off.
+  if (a.doors == "open") {
+    double latest = 0.0;
+    for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d)
+      if (std::isfinite(world.doors().openTime(d))) latest = std::max(latest, world.doors().openTime(d));
+    world.stepFor(latest + world.dt());
+  }
+  const double t_start = world.time();
+  const planning::NavResult r = navigator.navigate(goal);
+
+  if (!a.trajectory.empty()) {
+    std::ofstream out(a.trajectory);
+    out << "t,x,y,yaw\n";
+    for (const auto& s : r.trajectory)
+      out << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f}\n", s.t, s.pose.position.x(), s.pose.position.y(), s.pose.yaw);
+    if (!out) throw ExitError(1, "cannot write " + a.trajectory);
+  }
+  const std::string blocked = r.blocked_door >= 0 ? spec.doors[r.blocked_door].name : "";
+  if (a.json) {
+    nlohmann::json j = {{"world", spec.name},          {"from", a.from.empty() ? "start" : a.from},
+                        {"to", a.to},                  {"seed", a.seed},
+                        {"outcome", toString(r.outcome)}, {"plan_status", planning::toString(r.plan_status)},
+                        {"sim_time_s", r.sim_time},    {"start_time_s", t_start},
+                        {"path_length_m", r.path_length}, {"distance_driven_m", r.distance_driven},
+                        {"replans", r.replans},        {"blocked_door", blocked},
+                        {"contact_time_s", r.contact_time},
+                        {"final_pose", {r.final_pose.position.x(), r.final_pose.position.y(), r.final_pose.yaw}}};
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << fmt::format("outcome: {}\n", toString(r.outcome));
+    if (!blocked.empty()) std::cout << fmt::format("blocked by: {}\n", blocked);
+    std::cout << fmt::format("sim time: {:.2f} s\npath length: {:.3f} m\ndistance driven: {:.3f} m\nreplans: {}\ncontact: {:.2f} s\n",
+                             r.sim_time, r.path_length, r.distance_driven, r.replans, r.contact_time);
+  }
+  if (r.outcome != planning::NavOutcome::Reached) throw ExitError(1, "");
+}
+
+}  // namespace
+
+void addNavigateCommand(CLI::App& app) {
+  auto args = std::make_shared<NavigateArgs>();
+  auto* cmd = app.add_subcommand("navigate", "Drive one navigation goal through the physics, headless");
+  cmd->add_option("world", args->world, "World name or file")->required();
+  cmd->add_option("--from", args->from, "Start landmark, or DOOR@REGION (default: the world's start)");
+  cmd->add_option("--to", args->to, "Goal landmark, or DOOR@REGION for a door's approach pose")->required();
+  cmd->add_option("--seed", args->seed, "Seed of the run");
+  cmd->add_option("--doors", args->doors,
+                  "open: open every door first; closed: plan around closed doors; assume-open: plan "
+                  "through doors that stay closed")
+      ->check(CLI::IsMember({"open", "closed", "assume-open"}));
+  cmd->add_flag("--json", args->json, "Print the result as JSON");
+  cmd->add_option("--trajectory", args->trajectory, "Write the trajectory (t,x,y,yaw) to this CSV file");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace tmprl::cli
