@@ -19,6 +19,8 @@ gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
 add_executable(test_planning
   planning/test_motion_planner.cpp
+  planning/test_pure_pursuit.cpp
+  planning/test_navigator.cpp
   planning/test_task_planner.cpp
 )
 target_link_libraries(test_planning PRIVATE tmprl::planning GTest::gtest GTest::gtest_main)
@@ -45,3 +47,17 @@ add_test(NAME cli.bench_sim_smoke COMMAND tmprl bench sim --scale 0.02 --out ${C
 set_tests_properties(cli.bench_sim_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"rtf\"")
 add_test(NAME cli.bench_plan_smoke COMMAND tmprl bench plan --scale 0.25 --out ${CMAKE_BINARY_DIR}/bench/plan_smoke.json)
 set_tests_properties(cli.bench_plan_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"quality_mismatches\": 0")
+
+# tmprl navigate: one goal through the physics, its exit codes and its report.
+add_test(NAME cli.navigate_reached COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
+  $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_b --seed 3)
+add_test(NAME cli.navigate_blocked_by_closed_door COMMAND ${EXPECT_EXIT} 1 "blocked by: door_a"
+  $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_a --doors assume-open)
+add_test(NAME cli.navigate_no_path_with_doors_closed COMMAND ${EXPECT_EXIT} 1 "outcome: no_path"
+  $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_a --doors closed)
+add_test(NAME cli.navigate_unknown_landmark_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown landmark 'nowhere'"
+  $<TARGET_FILE:tmprl> navigate small --from west_end --to nowhere)
+add_test(NAME cli.navigate_to_door_approach COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
+  $<TARGET_FILE:tmprl> navigate small --from desk_a --to door_ab@room_a --doors closed)
+add_test(NAME cli.bench_nav_smoke COMMAND tmprl bench nav --scale 0.05 --out ${CMAKE_BINARY_DIR}/bench/nav_smoke.json)
+set_tests_properties(cli.bench_nav_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ratio_max\"")

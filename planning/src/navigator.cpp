@@ -117,6 +117,7 @@ NavResult Navigator::navigate(const NavGoal& goal) {
   PurePursuit pursuit(config_.pursuit);
   pursuit.setPath(plan.points, goal_yaw);
   double best_remaining = kInf, last_progress = world_.time(), last_replan = -kInf;
+  std::int64_t blocked_at_scan = -1;  // the scan count when the robot last stopped for an obstacle
 
   // Replans from where the robot is, around the unknown returns; false if no path remains.
   auto replan = [&] {
@@ -153,6 +154,10 @@ NavResult Navigator::navigate(const NavGoal& goal) {
         return finish(NavOutcome::Reached);
       case PursuitState::Blocked: {
         world_.command(0.0, 0.0);
+        // Judge only on a scan taken after the stop began: the one that stopped the robot may
+        // predate a door's opening.
+        if (blocked_at_scan < 0) blocked_at_scan = world_.scanCount();
+        if (world_.scanCount() <= blocked_at_scan) break;
         // A door the plan went through, closed: stop in front of it and say so.
         const Vec2 at = pursuit.path().at(out.progress + (std::isfinite(out.free_distance) ? out.free_distance : 0.0));
         const double reach = config_.pursuit.footprint_radius + config_.pursuit.safety_margin + config_.door_match;
@@ -167,6 +172,7 @@ NavResult Navigator::navigate(const NavGoal& goal) {
         break;
       }
       default:
+        blocked_at_scan = -1;
         world_.command(out.command.v, out.command.omega);
         if (out.lateral_error > config_.replan_deviation && now - last_replan >= config_.replan_wait) replan();
         break;

@@ -1,0 +1,156 @@
+// The Navigator with physics in the loop: every goal is driven through the Bullet world on
+// simulated time, with the lidar and the controller running.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/test_helpers.hpp"
+#include "tmprl/planning/navigator.hpp"
+
+using namespace tmprl;
+using namespace tmprl::planning;
+using sim::Vec2;
+
+namespace {
+
+struct Rig {
+  explicit Rig(std::uint64_t seed = 1)
+      : spec(sim::loadWorld(sim::test::worldPath("small"))), world(spec, seed), planner(spec, seed),
+        navigator(world, planner) {}
+  sim::Pose2 landmark(const std::string& name) const { return spec.landmarks[spec.landmarkIndex(name)].pose; }
+  NavGoal goal(const std::string& name, std::optional<DoorSet> open = std::nullopt) const {
+    NavGoal g;
+    g.pose = landmark(name);
+    g.open = std::move(open);
+    return g;
+  }
+  void openAllDoors() {
+    double latest = 0.0;
+    for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d) latest = std::max(latest, world.requestOpen(d));
+    world.stepFor(latest - world.time() + world.dt());
+    for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d) ASSERT_TRUE(world.doorOpen(d));
+  }
+  sim::WorldSpec spec;
+  sim::World world;
+  MotionPlanner planner;
+  Navigator navigator;
+};
+
+double headingError(const sim::Pose2& pose, double yaw) { return std::abs(sim::wrapAngle(pose.yaw - yaw)); }
+
+}  // namespace
+
+TEST(Navigator, EveryLandmarkReachesEveryOtherWithoutContact) {
+  Rig rig;
+  rig.openAllDoors();
+  const PursuitParams& pp = rig.navigator.config().pursuit;
+  for (const auto& from : rig.spec.landmarks)
+    for (const auto& to : rig.spec.landmarks) {
+      if (from.name == to.name) continue;
+      rig.world.teleportRobot(from.pose);
+      const double t0 = rig.world.time();
+      const NavResult r = rig.navigator.navigate(rig.goal(to.name));
+      SCOPED_TRACE(from.name + " -> " + to.name);
+      ASSERT_EQ(r.outcome, NavOutcome::Reached);
+      EXPECT_EQ(r.contact_time, 0.0);
+      EXPECT_LE((r.final_pose.position - to.pose.position).norm(), pp.goal_tolerance_xy + 0.01);
+      EXPECT_LE(headingError(r.final_pose, to.pose.yaw), pp.goal_tolerance_yaw + 0.01);
+      EXPECT_NEAR(r.sim_time, rig.world.time() - t0, 1e-9);
+      // Driving takes at least the path at top speed, and the robot drives about the path.
+      EXPECT_GE(r.sim_time, r.path_length / rig.spec.robot.maxLinearSpeed());
+      EXPECT_NEAR(r.distance_driven, r.path_length, 0.05 * r.path_length + 0.2);
+    }
+}
+
+TEST(Navigator, ClosedDoorBlocksInFrontOfItThenOpensTheWay) {
+  Rig rig;
+  const int door = rig.spec.doorIndex("door_a");
+  const NavGoal through = rig.goal("desk_a", DoorSet::allOpen(rig.spec.doors.size()));
+  const NavResult blocked = rig.navigator.navigate(through);
+  ASSERT_EQ(blocked.outcome, NavOutcome::Blocked);
+  EXPECT_EQ(blocked.blocked_door, door);
+  EXPECT_EQ(blocked.contact_time, 0.0);
+  EXPECT_FALSE(rig.world.robotInContact(0.02));
+  // In front of it: on the corridor side, close, and facing it.
+  const auto& d = rig.spec.doors[door];
+  const Vec2 p = blocked.final_pose.position;
+  EXPECT_EQ(rig.spec.regionAt(p), rig.spec.regionIndex("corridor"));
+  EXPECT_LT((p - d.center).norm(), 1.0);
+  const Vec2 to_door = d.center - p;
+  EXPECT_LT(headingError(blocked.final_pose, std::atan2(to_door.y(), to_door.x())), 0.15);
+
+  // Once it opens, the same goal is reached.
+  const double opens_at = rig.world.requestOpen(door);
+  rig.world.stepFor(opens_at - rig.world.time() + rig.world.dt());
+  ASSERT_TRUE(rig.world.doorOpen(door));
+  const NavResult reached = rig.navigator.navigate(through);
+  EXPECT_EQ(reached.outcome, NavOutcome::Reached);
+  EXPECT_EQ(reached.contact_time, 0.0);
+}
+
+TEST(Navigator, UnreachableGoalIsNoPath) {
+  Rig rig;
+  const double t0 = rig.world.time();
+  // Every door closed: room_a cannot be reached from the corridor.
+  const NavResult r = rig.navigator.navigate(rig.goal("desk_a", DoorSet::allClosed(rig.spec.doors.size())));
+  EXPECT_EQ(r.outcome, NavOutcome::NoPath);
+  EXPECT_EQ(r.plan_status, PathStatus::NoPath);
+  EXPECT_LT(rig.world.time() - t0, 2.5);  // no driving, only braking to rest
+  NavGoal in_wall;
+  in_wall.pose = {{4, 2}, 0.0};
+  EXPECT_EQ(rig.navigator.navigate(in_wall).plan_status, PathStatus::InvalidGoal);
+}
+
+TEST(Navigator, BoxedInIsStuckWithoutHanging) {
+  Rig rig;
+  const sim::Pose2 start{{4, 1}, 0.0};
+  rig.world.teleportRobot(start);
+  for (const auto& [x, y, w, h] : std::vector<std::array<double, 4>>{
+           {4.0, 1.6, 1.3, 0.1}, {4.0, 0.4, 1.3, 0.1}, {3.4, 1.0, 0.1, 1.3}, {4.6, 1.0, 0.1, 1.3}}) {
+    sim::ObstacleSpec box;
+    box.name = "box";
+    box.pose = {{x, y}, 0.0};
+    box.size = {w, h};
+    rig.world.addObstacle(box);
+  }
+  rig.world.stepFor(0.2);  // a scan of the box
+  const double t0 = rig.world.time();
+  const NavResult r = rig.navigator.navigate(rig.goal("east_end"));
+  EXPECT_EQ(r.outcome, NavOutcome::Stuck);
+  EXPECT_EQ(r.contact_time, 0.0);
+  EXPECT_LT(rig.world.time() - t0, rig.navigator.config().stuck_timeout + 5.0);
+}
+
+TEST(Navigator, GoesRoundAnObstacleTheMapDoesNotKnow) {
+  Rig rig;
+  sim::ObstacleSpec crate;
+  crate.name = "crate";
+  crate.pose = {{6, 1.3}, 0.0};
+  crate.size = {0.6, 0.6};
+  rig.world.addObstacle(crate);
+  rig.world.stepFor(0.2);
+  const NavResult r = rig.navigator.navigate(rig.goal("east_end"));
+  EXPECT_EQ(r.outcome, NavOutcome::Reached);
+  EXPECT_GE(r.replans, 1);
+  EXPECT_EQ(r.contact_time, 0.0);
+}
+
+TEST(Navigator, SameSeedSameTrajectory) {
+  std::vector<std::vector<TrajectorySample>> runs;
+  for (int run = 0; run < 2; ++run) {
+    Rig rig(42);
+    NavigatorConfig config;
+    config.record_trajectory = true;
+    Navigator nav(rig.world, rig.planner, config);
+    rig.openAllDoors();
+    const NavResult r = nav.navigate(rig.goal("desk_b"));
+    ASSERT_EQ(r.outcome, NavOutcome::Reached);
+    runs.push_back(r.trajectory);
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  for (std::size_t i = 0; i < runs[0].size(); ++i) {
+    EXPECT_EQ(runs[0][i].t, runs[1][i].t);
+    EXPECT_EQ(runs[0][i].pose.position, runs[1][i].pose.position);
+    EXPECT_EQ(runs[0][i].pose.yaw, runs[1][i].pose.yaw);
+  }
+}
