@@ -20,5 +20,8 @@ fi
 out=${TMPRL_RESULTS:-results}
 mkdir -p "$out"
 build/bin/tmprl check office | tee "$out/office-check.txt"
+build/bin/tmprl navigate office --from lobby --to printer --seed 1 --json \
+  --trajectory "$out/navigate-office.csv" | tee "$out/navigate-office.json"
 build/bin/tmprl bench sim --out "$out/bench/sim.json"
+build/bin/tmprl bench nav --out "$out/bench/nav.json"
 echo "results written to $out/"
