@@ -1,7 +1,6 @@
 #include "tmprl/planning/motion_planner.hpp"
 
 #include <ompl/base/MotionValidator.h>
-#include <ompl/base/PlannerData.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/ValidStateSampler.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -248,17 +247,20 @@ struct MotionPlanner::Impl {
       return n >= target || stalls > 8;
     }));
 
-    ob::PlannerData data(si);
-    prm.getPlannerData(data);
-    const unsigned n = data.numVertices();
+    // Read the roadmap straight from PRM's graph (vertex descriptors are indices).
+    const og::PRM::Graph& graph = prm.getRoadmap();
+    const auto n = static_cast<unsigned>(boost::num_vertices(graph));
+    const auto state = boost::get(og::PRM::vertex_state_t(), graph);
     roadmap.points.resize(n);
-    for (unsigned i = 0; i < n; ++i) roadmap.points[i] = toVec(data.getVertex(i).getState());
+    for (unsigned i = 0; i < n; ++i) roadmap.points[i] = toVec(state[i]);
     roadmap.start.assign(n + 1, 0);
     std::vector<int> near;
+    std::vector<unsigned> out;
     for (unsigned i = 0; i < n; ++i) {
-      std::vector<unsigned> out;
-      data.getEdges(i, out);
+      out.clear();
+      for (auto [it, end] = boost::adjacent_vertices(i, graph); it != end; ++it) out.push_back(static_cast<unsigned>(*it));
       std::sort(out.begin(), out.end());
+      out.erase(std::unique(out.begin(), out.end()), out.end());
       for (unsigned j : out) {
         const Vec2 a = roadmap.points[i], b = roadmap.points[j];
         field.doorsNear(a, b, radius, near);

@@ -156,22 +156,29 @@ nlohmann::json benchNav(const BenchOptions& options) {
   const planning::MotionPath ours = planner.plan(a, b, open);
   const double ours_ms = msSince(t0);
 
-  // One whole navigation across the world through physics.
-  sim::World sim_world(world, options.seed);
-  sim_world.teleportRobot(points[longest_i].pose);
-  planning::Navigator navigator(sim_world, planner);
-  planning::NavGoal goal;
-  goal.pose = points[longest_j].pose;
-  goal.open = open;
-  double latest = 0.0;  // every door open before setting off
-  for (int d = 0; d < static_cast<int>(world.doors.size()); ++d) {
-    const double at = sim_world.requestOpen(d);
-    if (std::isfinite(at)) latest = std::max(latest, at);
+  // One whole navigation across the world through physics, three times over (the same seed,
+  // so the same drive); the real-time factor is the median of the three.
+  planning::NavResult nav;
+  std::vector<double> rtfs;
+  double nav_wall_s = 0.0;
+  for (int run = 0; run < 3; ++run) {
+    sim::World sim_world(world, options.seed);
+    sim_world.teleportRobot(points[longest_i].pose);
+    planning::Navigator navigator(sim_world, planner);
+    planning::NavGoal goal;
+    goal.pose = points[longest_j].pose;
+    goal.open = open;
+    double latest = 0.0;  // every door open before setting off
+    for (int d = 0; d < static_cast<int>(world.doors.size()); ++d) {
+      const double at = sim_world.requestOpen(d);
+      if (std::isfinite(at)) latest = std::max(latest, at);
+    }
+    sim_world.stepFor(latest + sim_world.dt());
+    t0 = Clock::now();
+    nav = navigator.navigate(goal);
+    nav_wall_s = msSince(t0) / 1e3;
+    rtfs.push_back(nav.sim_time / std::max(nav_wall_s, 1e-9));
   }
-  sim_world.stepFor(latest + sim_world.dt());
-  t0 = Clock::now();
-  const planning::NavResult nav = navigator.navigate(goal);
-  const double nav_wall_s = msSince(t0) / 1e3;
 
   nlohmann::json f;
   f["world"] = world.name;
@@ -199,8 +206,10 @@ nlohmann::json benchNav(const BenchOptions& options) {
                      {"sim_s", nav.sim_time},
                      {"wall_s", nav_wall_s},
                      {"distance_m", nav.distance_driven},
+                     {"contact_s", nav.contact_time},
                      {"path_m", nav.path_length}};
-  f["rtf"] = nav.sim_time / std::max(nav_wall_s, 1e-9);
+  f["rtf"] = median(rtfs);
+  f["rtf_runs"] = rtfs;
   f["targets"] = {{"ratio_max", 1.02}, {"ratio_median", 1.01}, {"query_ms_median", 10.0}, {"rtf", 1500.0}};
   return f;
 }
