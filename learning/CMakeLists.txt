@@ -1,5 +1,16 @@
-# tmprl::learning — R-learning, the TMP / TP-RL / TMP-RL agents and the experiment runner.
-# Depends on planning (and through it sim); never on Bullet or OMPL directly.
-add_library(tmprl_learning INTERFACE)
+# tmprl::learning — R-learning, the TMP / TP-RL / TMP-RL agents, the executor of symbolic
+# actions and the experiment runner. Depends on planning and sim through their own types;
+# never on Bullet or OMPL directly.
+add_library(tmprl_learning
+  src/r_learner.cpp
+  src/agent.cpp
+  src/executor.cpp
+  src/experiment.cpp
+)
 add_library(tmprl::learning ALIAS tmprl_learning)
-target_link_libraries(tmprl_learning INTERFACE tmprl::planning)
+target_include_directories(tmprl_learning
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(tmprl_learning
+  PUBLIC tmprl::planning tmprl::sim
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)

@@ -18,6 +18,6 @@ target_include_directories(tmprl_sim
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tmprl_sim
-  PUBLIC Eigen3::Eigen
-  PRIVATE tmprl_bullet yaml-cpp fmt::fmt)
+  PUBLIC Eigen3::Eigen yaml-cpp
+  PRIVATE tmprl_bullet fmt::fmt)
 target_compile_definitions(tmprl_sim PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")

@@ -4,6 +4,7 @@ add_executable(tmprl
   tmprl/cmd_check.cpp
   tmprl/cmd_plan.cpp
   tmprl/cmd_navigate.cpp
+  tmprl/cmd_experiment.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
   tmprl/bench_plan.cpp

@@ -136,6 +136,10 @@ NavResult Navigator::navigate(const NavGoal& goal) {
   for (;;) {
     const double now = world_.time();
     if (now - t0 > timeout) return finish(NavOutcome::Timeout);
+    if (config_.on_tick) {
+      config_.on_tick(world_, now - t0);
+      last_position = world_.robotPose().position;  // a push is not driving
+    }
     readScan();
     const Pose2 pose = world_.robotPose();
     const PursuitOutput out = pursuit.compute(pose, world_.robotTwist(), returns);

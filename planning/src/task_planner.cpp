@@ -32,7 +32,7 @@ double rho(const SymbolicDomain& domain, const RhoTable* table, const RhoDefault
       const auto& door = domain.world().doors[a.door];
       const int side = domain.approachSide(s.in, a.door);
       const sim::Vec2 target = door.approach[std::max(0, door.sideOf(side))].position;
-      return -(target - domain.poseOf(s).position).norm();
+      return -defaults.distance_scale * (target - domain.poseOf(s).position).norm();
     }
     case ActionType::OpenDoor: return defaults.open_door;
     case ActionType::GoThrough: return defaults.other;

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "robot_model_reader.hpp"
-#include "yaml_reader.hpp"
+#include "tmprl/sim/yaml_reader.hpp"
 
 namespace tmprl::sim {
 

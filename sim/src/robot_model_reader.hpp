@@ -2,7 +2,7 @@
 // Reads a robot model from an already-parsed YAML node (the model file's root, or a robot
 // block inlined in a world file).
 #include "tmprl/sim/robot_model.hpp"
-#include "yaml_reader.hpp"
+#include "tmprl/sim/yaml_reader.hpp"
 
 namespace tmprl::sim {
 /// `prefix` is the key path of `root` in diagnostics ("robot" inside a world file).

@@ -9,7 +9,7 @@
 
 #include "robot_model_reader.hpp"
 #include "tmprl/sim/occupancy.hpp"
-#include "yaml_reader.hpp"
+#include "tmprl/sim/yaml_reader.hpp"
 
 #ifndef TMPRL_SOURCE_DATA_DIR
 #define TMPRL_SOURCE_DATA_DIR "."

@@ -1,4 +1,4 @@
-#include "yaml_reader.hpp"
+#include "tmprl/sim/yaml_reader.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -135,6 +135,25 @@ TEST(Navigator, GoesRoundAnObstacleTheMapDoesNotKnow) {
   EXPECT_EQ(r.contact_time, 0.0);
 }
 
+TEST(Navigator, ReplansWhenPushedOffThePath) {
+  Rig rig;
+  rig.openAllDoors();
+  NavigatorConfig config;
+  bool pushed = false;
+  config.on_tick = [&](sim::World& w, double elapsed) {
+    if (pushed || elapsed < 3.0) return;
+    pushed = true;
+    const sim::Pose2 p = w.robotPose();
+    w.teleportRobot({p.position + Vec2(0, 0.6), p.yaw});  // 0.6 m sideways, still in the corridor
+  };
+  Navigator nav(rig.world, rig.planner, config);
+  const NavResult r = nav.navigate(rig.goal("east_end"));
+  EXPECT_TRUE(pushed);
+  EXPECT_EQ(r.outcome, NavOutcome::Reached);
+  EXPECT_GE(r.replans, 1);
+  EXPECT_EQ(r.contact_time, 0.0);
+}
+
 TEST(Navigator, SameSeedSameTrajectory) {
   std::vector<std::vector<TrajectorySample>> runs;
   for (int run = 0; run < 2; ++run) {

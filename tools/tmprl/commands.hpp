@@ -19,5 +19,6 @@ void addCheckCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addNavigateCommand(CLI::App& app);
+void addExperimentCommands(CLI::App& app);
 
 }  // namespace tmprl::cli

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   tmprl::cli::addCheckCommand(app);
   tmprl::cli::addPlanCommand(app);
   tmprl::cli::addNavigateCommand(app);
+  tmprl::cli::addExperimentCommands(app);
   tmprl::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);

@@ -21,6 +21,7 @@
 //   NavResult r = nav.navigate({goal_pose});
 //   if (r.outcome == NavOutcome::Blocked) world.requestOpen(door);
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,9 @@ struct NavigatorConfig {
   double door_match = 0.15;      ///< m: scan returns this close to a door's panel are the door
   double settle_speed = 0.02;    ///< m/s: at rest below this
   bool record_trajectory = false;
+  /// Called at every control tick before the command is sent, with the time since the goal
+  /// began: for disturbances in tests and scenarios (push the robot, drop an obstacle).
+  std::function<void(sim::World&, double elapsed)> on_tick;
 };
 
 struct TrajectorySample {

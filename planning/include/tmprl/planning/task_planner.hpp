@@ -24,6 +24,8 @@ namespace tmprl::planning {
 /// `open_door`; everything else, and everything without it (TP-RL), is worth `other`.
 struct RhoDefaults {
   bool motion_distance = true;
+  /// Multiplies the distance default (1 per metre; 1 / nominal speed to put it in seconds).
+  double distance_scale = 1.0;
   double open_door = -3.0;
   double other = -1.0;
 };

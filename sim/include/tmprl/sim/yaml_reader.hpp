@@ -1,7 +1,7 @@
 #pragma once
 // Strict YAML reading with positions: every value read knows its file:line:col, unknown keys
 // are errors, and every problem goes into one list of diagnostics instead of stopping at the
-// first. Private to the loaders in sim/.
+// first. Used by every loader of the project (worlds, robots, experiment configs).
 
 #include <yaml-cpp/yaml.h>
 

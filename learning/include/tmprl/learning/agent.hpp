@@ -1,0 +1,96 @@
+#pragma once
+// The three agents of section 5, over one symbolic domain:
+//
+//   tmp     (PETLON-like) Algorithm 1 alone: task plans refined by motion-plan costs until no
+//           plan beats the last one's quality; that plan is executed in every episode and
+//           nothing is learned from execution.
+//   tp-rl   (PEORL-like) Algorithm 2 with plain task planning at its line 4: no motion planner,
+//           every default ρ is -1, values are learned from execution only.
+//   tmp-rl  Algorithm 2 with Algorithm 1 at its line 4: motion costs seed the values that
+//           execution then corrects.
+//
+// The quality bound: each episode asks for a plan whose quality (under the values learned so
+// far) beats the quality of the incumbent plan, the one executed last; if none does, the
+// incumbent is executed again. With probability ε a planning call instead evaluates an
+// exploration plan: the best plan under the values each multiplied by a factor drawn from
+// U(0.5, 1.5). docs/learning.md has the details.
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "tmprl/learning/r_learner.hpp"
+#include "tmprl/planning/motion_planner.hpp"
+#include "tmprl/sim/rng.hpp"
+
+namespace tmprl::learning {
+
+enum class AgentKind { Tmp, TpRl, TmpRl };
+const char* toString(AgentKind kind);
+/// "tmp", "tp-rl" or "tmp-rl"; nullopt otherwise.
+std::optional<AgentKind> parseAgent(const std::string& name);
+
+/// How motion-plan costs become rewards: minus metres (the paper: one scale with execution
+/// seconds), or minus seconds at the robot's nominal speed.
+enum class MotionUnits { Metres, Seconds };
+const char* toString(MotionUnits units);
+
+struct AgentParams {
+  LearningParams learning;
+  double epsilon = 0.1;
+  int horizon = 15;
+  MotionUnits motion_units = MotionUnits::Metres;
+  double nominal_speed = 1.0;             ///< m/s, for MotionUnits::Seconds
+  double motion_failure_reward = -1.0e4;  ///< stands in for the paper's -inf of a failed motion plan
+  int max_tmp_iterations = 100;
+};
+
+struct Task {
+  std::string name;
+  int from_landmark = -1;
+  int goal_region = -1;
+};
+
+struct EpisodePlan {
+  planning::Plan plan;          ///< empty when no plan reaches the goal
+  bool explored = false;        ///< an exploration plan
+  int tmp_iterations = 0;       ///< Algorithm 1 iterations this episode
+  std::string status;           ///< what planning ended with
+};
+
+class Agent {
+ public:
+  /// `motion` may be null for tp-rl; tmp and tmp-rl need it.
+  Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::TaskPlanner& planner,
+        planning::MotionPlanner* motion, AgentParams params, sim::Rng explore);
+
+  AgentKind kind() const { return kind_; }
+  /// Line 4 of Algorithm 2 (or, for tmp, the plan of its single Algorithm 1 run).
+  EpisodePlan plan(const Task& task);
+  /// One executed transition (the outer loop's learning; tmp learns nothing from execution).
+  void observe(const StateKey& s, const Action& a, double reward, const StateKey& next, bool terminal);
+  /// A task switch without keeping values: everything learned is forgotten.
+  void resetValues();
+
+  const RLearner& learner() const { return learner_; }
+  /// The quality of a plan under the current values.
+  double quality(const planning::Plan& plan) const;
+
+ private:
+  planning::PlanResult search(const Task& task, double bound, bool explore);
+  EpisodePlan taskMotionPlan(const Task& task, double bound);  // Algorithm 1
+  void evaluateWithMotion(const planning::Plan& plan, const Task& task);
+
+  AgentKind kind_;
+  const planning::SymbolicDomain& domain_;
+  planning::TaskPlanner& planner_;
+  planning::MotionPlanner* motion_;
+  AgentParams params_;
+  sim::Rng explore_;
+  RLearner learner_;
+  std::map<std::string, planning::Plan> incumbent_;  // per task
+};
+
+}  // namespace tmprl::learning

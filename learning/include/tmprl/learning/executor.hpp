@@ -1,0 +1,51 @@
+#pragma once
+// Executor: carries out symbolic actions in the physics world, on simulated time.
+//
+//   approach(D)    the Navigator drives to D's approach pose on the side approach(D) leads to
+//   open_door(D)   asks the door controller, then waits at rest until the door is open, or
+//                  fails once door_timeout seconds have passed (a door that never opens)
+//   go_through(D)  the Navigator drives through D to its approach pose on the far side
+//
+// The reward of an action is minus the simulated seconds it took. A failed action (the
+// Navigator's Blocked, Stuck, Timeout or NoPath, or the door timeout) gets `failure_reward`
+// instead, and the episode ends there.
+
+#include <string>
+
+#include "tmprl/planning/navigator.hpp"
+#include "tmprl/planning/symbolic_domain.hpp"
+
+namespace tmprl::learning {
+
+struct ExecutionParams {
+  double door_timeout = 120.0;    ///< s to wait for a door before open_door fails
+  double failure_reward = -300.0; ///< reward of a failed action
+};
+
+struct ActionOutcome {
+  bool success = false;
+  double reward = 0.0;
+  double sim_time = 0.0;        ///< simulated seconds the action took
+  double distance = 0.0;        ///< metres driven
+  std::string outcome;          ///< "reached", "opened", or the failure: "blocked", "door_timeout", ...
+};
+
+class Executor {
+ public:
+  Executor(sim::World& world, planning::MotionPlanner& planner, const planning::SymbolicDomain& domain,
+           ExecutionParams params = {});
+  const ExecutionParams& params() const { return params_; }
+
+  /// Executes `a` from symbolic state `s` (which must allow it).
+  ActionOutcome execute(const planning::SymbolicState& s, const planning::Action& a);
+
+ private:
+  ActionOutcome drive(const sim::Pose2& target);
+
+  sim::World& world_;
+  const planning::SymbolicDomain& domain_;
+  planning::Navigator navigator_;
+  ExecutionParams params_;
+};
+
+}  // namespace tmprl::learning

@@ -1,0 +1,160 @@
+#include "tmprl/learning/agent.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace tmprl::learning {
+namespace {
+constexpr double kNoBound = -std::numeric_limits<double>::infinity();
+
+planning::RhoDefaults defaultsFor(AgentKind kind, const AgentParams& p) {
+  planning::RhoDefaults d;
+  d.motion_distance = kind != AgentKind::TpRl;
+  d.distance_scale = p.motion_units == MotionUnits::Seconds ? 1.0 / p.nominal_speed : 1.0;
+  return d;
+}
+}  // namespace
+
+const char* toString(AgentKind kind) {
+  switch (kind) {
+    case AgentKind::Tmp: return "tmp";
+    case AgentKind::TpRl: return "tp-rl";
+    case AgentKind::TmpRl: return "tmp-rl";
+  }
+  return "?";
+}
+
+std::optional<AgentKind> parseAgent(const std::string& name) {
+  for (AgentKind k : {AgentKind::Tmp, AgentKind::TpRl, AgentKind::TmpRl})
+    if (name == toString(k)) return k;
+  return std::nullopt;
+}
+
+const char* toString(MotionUnits units) { return units == MotionUnits::Metres ? "metres" : "seconds"; }
+
+Agent::Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::TaskPlanner& planner,
+             planning::MotionPlanner* motion, AgentParams params, sim::Rng explore)
+    : kind_(kind),
+      domain_(domain),
+      planner_(planner),
+      motion_(motion),
+      params_(params),
+      explore_(explore),
+      learner_(domain, defaultsFor(kind, params), params.learning) {
+  if (kind != AgentKind::TpRl && !motion) throw std::invalid_argument("tmp and tmp-rl agents need a motion planner");
+}
+
+double Agent::quality(const planning::Plan& plan) const {
+  double q = 0.0;
+  for (const auto& step : plan.steps) q += learner_.fact(step.key, step.action);
+  return q;
+}
+
+planning::PlanResult Agent::search(const Task& task, double bound, bool explore) {
+  planning::PlanRequest req;
+  req.initial = domain_.initialState(task.from_landmark);
+  req.goal_region = task.goal_region;
+  req.defaults = learner_.defaults();
+  req.bound = bound;
+  req.horizon = params_.horizon;
+  planning::RhoTable perturbed;
+  if (explore) {
+    // Every value, learned or default, times a factor from U(0.5, 1.5), in a fixed order.
+    for (const StateKey& k : domain_.allKeys())
+      for (const Action& a : domain_.actions()) perturbed.set(k, a, learner_.fact(k, a) * explore_.uniform(0.5, 1.5));
+    req.rho = &perturbed;
+  } else {
+    req.rho = &learner_.facts();
+  }
+  planning::PlanResult r = planner_.plan(req);
+  // The plan's step values are the planner's view; report them under the real values.
+  for (auto& step : r.plan.steps) step.rho = learner_.fact(step.key, step.action);
+  r.plan.quality = quality(r.plan);
+  return r;
+}
+
+void Agent::evaluateWithMotion(const planning::Plan& plan, const Task& task) {
+  planning::SymbolicState s = domain_.initialState(task.from_landmark);
+  const double scale = params_.motion_units == MotionUnits::Seconds ? 1.0 / params_.nominal_speed : 1.0;
+  for (const auto& step : plan.steps) {
+    const auto next = domain_.apply(s, step.action);
+    if (!next) break;
+    const StateKey from = s.key(), to = next->key();
+    if (step.action.isNavigation() && !learner_.executed(from, step.action)) {
+      // approach(D) stays within connected regions (every door closed); go_through(D) crosses D.
+      planning::DoorSet doors = planning::DoorSet::allClosed(domain_.numDoors());
+      if (step.action.type == planning::ActionType::GoThrough) doors.set(step.action.door, true);
+      const double length = motion_->cost(domain_.poseOf(from).position, domain_.poseOf(to).position, doors);
+      const double reward = std::isfinite(length) ? -length * scale : params_.motion_failure_reward;
+      learner_.update(from, step.action, reward, to, next->in == task.goal_region, RLearner::Source::Motion);
+    }
+    s = *next;
+  }
+}
+
+EpisodePlan Agent::taskMotionPlan(const Task& task, double bound) {
+  EpisodePlan out;
+  double b = bound;
+  for (; out.tmp_iterations < params_.max_tmp_iterations;) {
+    ++out.tmp_iterations;
+    // tmp explores here, in its only loop; the learners explore in the outer loop.
+    const bool explore = kind_ == AgentKind::Tmp && explore_.uniform() < params_.epsilon;
+    const planning::PlanResult r = search(task, explore ? kNoBound : b, explore);
+    if (!r.found()) {
+      out.status = planning::toString(r.status);
+      break;
+    }
+    evaluateWithMotion(r.plan, task);
+    if (explore) continue;  // an exploration plan informs the values, not the bound
+    out.plan = r.plan;
+    b = quality(out.plan);
+  }
+  out.plan.quality = quality(out.plan);
+  for (auto& step : out.plan.steps) step.rho = learner_.fact(step.key, step.action);
+  return out;
+}
+
+EpisodePlan Agent::plan(const Task& task) {
+  const auto inc = incumbent_.find(task.name);
+  if (kind_ == AgentKind::Tmp) {
+    if (inc != incumbent_.end()) return {inc->second, false, 0, "fixed"};
+    EpisodePlan ep = taskMotionPlan(task, kNoBound);
+    incumbent_[task.name] = ep.plan;
+    return ep;
+  }
+  const bool have_incumbent = inc != incumbent_.end() && !inc->second.empty();
+  const double bound = have_incumbent ? quality(inc->second) : kNoBound;
+  EpisodePlan ep;
+  if (explore_.uniform() < params_.epsilon) {
+    const planning::PlanResult r = search(task, kNoBound, true);
+    ep.plan = r.plan;
+    ep.explored = r.found();
+    ep.status = planning::toString(r.status);
+    if (ep.explored && kind_ == AgentKind::TmpRl) evaluateWithMotion(ep.plan, task);
+  } else if (kind_ == AgentKind::TmpRl) {
+    ep = taskMotionPlan(task, bound);
+  } else {
+    const planning::PlanResult r = search(task, bound, false);
+    ep.plan = r.plan;
+    ep.status = planning::toString(r.status);
+  }
+  if (ep.plan.empty() && have_incumbent) {
+    ep.plan = inc->second;  // nothing beats it: execute the incumbent again
+    ep.status = "incumbent";
+  }
+  ep.plan.quality = quality(ep.plan);
+  incumbent_[task.name] = ep.plan;
+  return ep;
+}
+
+void Agent::observe(const StateKey& s, const Action& a, double reward, const StateKey& next, bool terminal) {
+  if (kind_ == AgentKind::Tmp) return;
+  learner_.update(s, a, reward, next, terminal, RLearner::Source::Execution);
+}
+
+void Agent::resetValues() {
+  learner_.clear();
+  incumbent_.clear();
+}
+
+}  // namespace tmprl::learning

@@ -1,0 +1,52 @@
+#include "tmprl/learning/executor.hpp"
+
+#include <cmath>
+
+namespace tmprl::learning {
+
+Executor::Executor(sim::World& world, planning::MotionPlanner& planner, const planning::SymbolicDomain& domain,
+                   ExecutionParams params)
+    : world_(world), domain_(domain), navigator_(world, planner), params_(params) {}
+
+ActionOutcome Executor::drive(const sim::Pose2& target) {
+  planning::NavGoal goal;
+  goal.pose = target;  // the doors as they are now: closed ones are obstacles
+  const planning::NavResult r = navigator_.navigate(goal);
+  ActionOutcome out;
+  out.success = r.outcome == planning::NavOutcome::Reached;
+  out.sim_time = r.sim_time;
+  out.distance = r.distance_driven;
+  out.outcome = planning::toString(r.outcome);
+  out.reward = out.success ? -r.sim_time : params_.failure_reward;
+  return out;
+}
+
+ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning::Action& a) {
+  const auto& door = domain_.world().doors[a.door];
+  switch (a.type) {
+    case planning::ActionType::Approach: {
+      const int side = door.sideOf(domain_.approachSide(s.in, a.door));
+      return drive(door.approach[std::max(0, side)]);
+    }
+    case planning::ActionType::GoThrough: {
+      const int here = door.sideOf(s.in);
+      return drive(door.approach[here == 0 ? 1 : 0]);
+    }
+    case planning::ActionType::OpenDoor: {
+      const double t0 = world_.time();
+      world_.command(0.0, 0.0);
+      const double opens_at = world_.requestOpen(a.door);
+      const double give_up = t0 + params_.door_timeout;
+      while (!world_.doorOpen(a.door) && world_.time() < give_up) world_.step();
+      ActionOutcome out;
+      out.sim_time = world_.time() - t0;
+      out.success = world_.doorOpen(a.door);
+      out.outcome = out.success ? "opened" : (std::isfinite(opens_at) ? "door_timeout" : "door_never_opens");
+      out.reward = out.success ? -out.sim_time : params_.failure_reward;
+      return out;
+    }
+  }
+  return {};
+}
+
+}  // namespace tmprl::learning
