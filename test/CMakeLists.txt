@@ -61,3 +61,12 @@ add_test(NAME cli.navigate_to_door_approach COMMAND ${EXPECT_EXIT} 0 "outcome: r
   $<TARGET_FILE:tmprl> navigate small --from desk_a --to door_ab@room_a --doors closed)
 add_test(NAME cli.bench_nav_smoke COMMAND tmprl bench nav --scale 0.05 --out ${CMAKE_BINARY_DIR}/bench/nav_smoke.json)
 set_tests_properties(cli.bench_nav_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ratio_max\"")
+
+# The learners and the experiment runner, with physics in the loop.
+add_executable(test_learning
+  learning/test_r_learner.cpp
+  learning/test_experiment.cpp
+)
+target_link_libraries(test_learning PRIVATE tmprl::learning GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_learning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
+gtest_discover_tests(test_learning DISCOVERY_TIMEOUT 60)

@@ -9,6 +9,7 @@ add_executable(tmprl
   tmprl/bench_sim.cpp
   tmprl/bench_plan.cpp
   tmprl/bench_nav.cpp
+  tmprl/bench_experiment.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl_bullet

@@ -35,13 +35,13 @@ ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning
     case planning::ActionType::OpenDoor: {
       const double t0 = world_.time();
       world_.command(0.0, 0.0);
-      const double opens_at = world_.requestOpen(a.door);
+      world_.requestOpen(a.door);
       const double give_up = t0 + params_.door_timeout;
       while (!world_.doorOpen(a.door) && world_.time() < give_up) world_.step();
       ActionOutcome out;
       out.sim_time = world_.time() - t0;
       out.success = world_.doorOpen(a.door);
-      out.outcome = out.success ? "opened" : (std::isfinite(opens_at) ? "door_timeout" : "door_never_opens");
+      out.outcome = out.success ? "opened" : "door_timeout";  // the robot cannot tell "late" from "never"
       out.reward = out.success ? -out.sim_time : params_.failure_reward;
       return out;
     }

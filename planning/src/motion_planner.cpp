@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <queue>
 #include <unordered_map>
@@ -445,9 +446,15 @@ MotionPlanner::MotionPlanner(const sim::WorldSpec& spec, std::uint64_t seed, Mot
 MotionPlanner::~MotionPlanner() = default;
 
 MotionPath MotionPlanner::plan(const Vec2& from, const Vec2& to, const DoorSet& open, const PlanOptions& options) {
-  const bool cacheable = impl_->config.cache && !options.extra && !options.allow_approximate;
+  const bool cacheable = impl_->config.cache && options.use_cache && !options.extra && !options.allow_approximate;
   if (!cacheable) return impl_->plan(from, to, open, options);
-  auto q = [](double v) { return static_cast<std::int64_t>(std::llround(v * 1000.0)); };
+  // Exact keys: a rounded key would hand a query the path of a nearby earlier one, and make
+  // results depend on the order of queries.
+  auto q = [](double v) {
+    std::int64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    return bits;
+  };
   const CacheKey key{q(from.x()), q(from.y()), q(to.x()), q(to.y()), open.hash()};
   if (auto it = impl_->cache.find(key); it != impl_->cache.end()) return it->second;
   MotionPath p = impl_->plan(from, to, open, options);

@@ -106,7 +106,9 @@ NavResult Navigator::navigate(const NavGoal& goal) {
     }
   };
 
-  MotionPath plan = planner_.plan(world_.robotPose().position, goal.pose.position, open);
+  PlanOptions one_off;
+  one_off.use_cache = false;  // from wherever the robot stands: never asked again
+  MotionPath plan = planner_.plan(world_.robotPose().position, goal.pose.position, open, one_off);
   result.plan_status = plan.status;
   if (!plan.ok()) return finish(NavOutcome::NoPath);
   result.path_length = plan.length;
@@ -123,7 +125,7 @@ NavResult Navigator::navigate(const NavGoal& goal) {
   auto replan = [&] {
     last_replan = world_.time();
     ExtraObstacles extra{unknownReturns(), kExtraObstacleRadius};
-    PlanOptions options;
+    PlanOptions options = one_off;
     options.extra = &extra;
     const MotionPath p = planner_.plan(world_.robotPose().position, goal.pose.position, open, options);
     if (!p.ok()) return false;

@@ -234,6 +234,10 @@ TEST(MotionPlanner, SameSeedSamePathsAndCachedCosts) {
   EXPECT_EQ(a.cacheSize(), 1u);
   a.cost({1, 1}, {10.5, 5.5}, DoorSet::allClosed(w.doors.size()));  // another door set, another entry
   EXPECT_EQ(a.cacheSize(), 2u);
+  // A query a tenth of a millimetre away is its own query: it starts where it was asked to.
+  const MotionPath near = a.plan({1.0001, 1}, {10.5, 5.5}, open);
+  EXPECT_EQ(near.points.front(), Vec2(1.0001, 1));
+  EXPECT_EQ(a.cacheSize(), 3u);
 }
 
 TEST(MotionPlanner, ExtraObstaclesBlockTheCorridor) {

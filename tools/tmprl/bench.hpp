@@ -20,5 +20,6 @@ nlohmann::json machineInfo();
 nlohmann::json benchSim(const BenchOptions& options);
 nlohmann::json benchPlan(const BenchOptions& options);
 nlohmann::json benchNav(const BenchOptions& options);
+nlohmann::json benchExperiment(const BenchOptions& options);
 
 }  // namespace tmprl::cli

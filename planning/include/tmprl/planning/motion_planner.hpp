@@ -15,8 +15,8 @@
 //     vertex toward the chord of its neighbours as far as the clearance allows, subdividing
 //     where the path bends around a corner. The result is within a fraction of a percent of
 //     the shortest path of the same homotopy class.
-// Costs (path lengths) are cached per (from, to, doors); the TMP inner loop asks for the same
-// pairs again and again. A planner is not thread-safe; give each thread its own.
+// Paths and costs are cached per exact (from, to, doors); the TMP inner loop asks for the same
+// pairs again and again, and a cached answer is bit for bit what planning again would give. A planner is not thread-safe; give each thread its own.
 //
 //   MotionPlanner planner(spec, seed);
 //   MotionPath p = planner.plan(from, to, DoorSet::allOpen(spec.doors.size()));
@@ -66,6 +66,9 @@ struct ExtraObstacles {
 struct PlanOptions {
   const ExtraObstacles* extra = nullptr;
   bool allow_approximate = false;
+  /// Look up and store the answer in the cache (off for one-off queries, such as the
+  /// Navigator's from wherever the robot stands).
+  bool use_cache = true;
 };
 
 class MotionPlanner {
