@@ -70,3 +70,22 @@ add_executable(test_learning
 target_link_libraries(test_learning PRIVATE tmprl::learning GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_learning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_learning DISCOVERY_TIMEOUT 60)
+
+# tmprl experiment / merge / episode from the command line.
+add_test(NAME cli.experiment_smoke COMMAND ${EXPECT_EXIT} 0 "30 episodes"
+  $<TARGET_FILE:tmprl> experiment ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml --out ${CMAKE_BINARY_DIR}/test-out/smoke)
+set_tests_properties(cli.experiment_smoke PROPERTIES FIXTURES_SETUP smoke_results)
+add_test(NAME cli.plot_learning_curves COMMAND /usr/bin/python3 ${TMPRL_SOURCE_DATA_DIR}/tools/plot_learning.py
+  ${CMAKE_BINARY_DIR}/test-out/smoke --out ${CMAKE_BINARY_DIR}/test-out/smoke/curves.png)
+set_tests_properties(cli.plot_learning_curves PROPERTIES FIXTURES_REQUIRED smoke_results PASS_REGULAR_EXPRESSION "curves.png")
+add_test(NAME cli.experiment_bad_config_exits_2 COMMAND ${EXPECT_EXIT} 2
+  "unknown_agent.yaml:2:15: error: unknown agent 'dqn'"
+  $<TARGET_FILE:tmprl> experiment ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_experiments/unknown_agent.yaml --out ${CMAKE_BINARY_DIR}/test-out/bad)
+add_test(NAME cli.experiment_bad_shard_exits_2 COMMAND ${EXPECT_EXIT} 2 "--shard takes I/N"
+  $<TARGET_FILE:tmprl> experiment ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml --out ${CMAKE_BINARY_DIR}/test-out/bad --shard 2/2)
+add_test(NAME cli.experiment_shards_merge_to_the_whole COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/shards_match.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml ${CMAKE_BINARY_DIR}/test-out/shards)
+add_test(NAME cli.episode_quick_look COMMAND ${EXPECT_EXIT} 0 "approach(door_b) open_door(door_b) go_through(door_b)"
+  $<TARGET_FILE:tmprl> episode slow_door --agent tmp --from west_end --to room_b --episodes 2 --out ${CMAKE_BINARY_DIR}/test-out/episode)
+add_test(NAME cli.bench_experiment_smoke COMMAND tmprl bench experiment --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/experiment_smoke.json)
+set_tests_properties(cli.bench_experiment_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical\": true")

@@ -22,6 +22,12 @@ mkdir -p "$out"
 build/bin/tmprl check office | tee "$out/office-check.txt"
 build/bin/tmprl navigate office --from lobby --to printer --seed 1 --json \
   --trajectory "$out/navigate-office.csv" | tee "$out/navigate-office.json"
+# The agents: on the office world, and on the slow-door world where learning pays.
+build/bin/tmprl experiment experiments/office.yaml --out "$out/office" --threads 2
+build/bin/tmprl experiment experiments/smoke.yaml --out "$out/slow_door" --threads 2
+/usr/bin/python3 tools/plot_learning.py "$out/office"
+/usr/bin/python3 tools/plot_learning.py "$out/slow_door"
 build/bin/tmprl bench sim --out "$out/bench/sim.json"
 build/bin/tmprl bench nav --out "$out/bench/nav.json"
+build/bin/tmprl bench experiment --out "$out/bench/experiment.json"
 echo "results written to $out/"
