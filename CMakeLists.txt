@@ -49,6 +49,15 @@ add_library(tmprl_ompl INTERFACE)
 target_include_directories(tmprl_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 target_link_libraries(tmprl_ompl INTERFACE ${OMPL_LIBRARY})
 
+# Off-screen rendering and models: OSMesa, FreeType, libpng, assimp.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+find_package(assimp REQUIRED)
+add_library(tmprl_render INTERFACE)
+target_link_libraries(tmprl_render INTERFACE PkgConfig::OSMESA Freetype::Freetype PNG::PNG assimp::assimp)
+
 add_library(tmprl_bullet INTERFACE)
 target_include_directories(tmprl_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(tmprl_bullet INTERFACE ${BULLET_LIBRARIES})

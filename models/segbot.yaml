@@ -8,6 +8,7 @@ wheel_radius: 0.1
 mass: 30
 max_wheel_speed: 12.0     # rad/s at each wheel: 1.2 m/s straight ahead
 max_wheel_accel: 20.0     # rad/s^2 at each wheel: 2 m/s^2
+mesh: meshes/segbot.obj   # drawn by the renderer (tools/make_segbot_mesh.py writes it)
 lidar:
   rays: 360
   fov: 360                # degrees

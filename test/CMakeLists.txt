@@ -10,6 +10,7 @@ add_executable(test_sim
   sim/test_world_loader.cpp
   sim/test_lidar.cpp
   sim/test_world_physics.cpp
+  sim/test_renderer.cpp
 )
 target_link_libraries(test_sim PRIVATE tmprl::sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_sim PRIVATE
@@ -77,7 +78,7 @@ add_test(NAME cli.experiment_smoke COMMAND ${EXPECT_EXIT} 0 "30 episodes"
 set_tests_properties(cli.experiment_smoke PROPERTIES FIXTURES_SETUP smoke_results)
 add_test(NAME cli.plot_learning_curves COMMAND /usr/bin/python3 ${TMPRL_SOURCE_DATA_DIR}/tools/plot_learning.py
   ${CMAKE_BINARY_DIR}/test-out/smoke --out ${CMAKE_BINARY_DIR}/test-out/smoke/curves.png)
-set_tests_properties(cli.plot_learning_curves PROPERTIES FIXTURES_REQUIRED smoke_results PASS_REGULAR_EXPRESSION "curves.png")
+set_tests_properties(cli.plot_learning_curves PROPERTIES FIXTURES_REQUIRED smoke_results PASS_REGULAR_EXPRESSION "curves.png.*plan_distribution.png")
 add_test(NAME cli.experiment_bad_config_exits_2 COMMAND ${EXPECT_EXIT} 2
   "unknown_agent.yaml:2:15: error: unknown agent 'dqn'"
   $<TARGET_FILE:tmprl> experiment ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_experiments/unknown_agent.yaml --out ${CMAKE_BINARY_DIR}/test-out/bad)
@@ -89,3 +90,27 @@ add_test(NAME cli.episode_quick_look COMMAND ${EXPECT_EXIT} 0 "approach(door_b) 
   $<TARGET_FILE:tmprl> episode slow_door --agent tmp --from west_end --to room_b --episodes 2 --out ${CMAKE_BINARY_DIR}/test-out/episode)
 add_test(NAME cli.bench_experiment_smoke COMMAND tmprl bench experiment --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/experiment_smoke.json)
 set_tests_properties(cli.bench_experiment_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical\": true")
+
+# tmprl render: maps and snapshots, off-screen, from a navigation's drive and an experiment.
+add_test(NAME cli.navigate_records_a_drive COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
+  $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_b --trajectory ${CMAKE_BINARY_DIR}/test-out/drive.csv)
+set_tests_properties(cli.navigate_records_a_drive PROPERTIES FIXTURES_SETUP drive)
+add_test(NAME cli.render_map_of_a_drive COMMAND ${EXPECT_EXIT} 0 "drive.png"
+  $<TARGET_FILE:tmprl> render small --trajectory ${CMAKE_BINARY_DIR}/test-out/drive.csv=west_end-desk_b --doors open
+  --out ${CMAKE_BINARY_DIR}/test-out/drive.png)
+add_test(NAME cli.render_perspective_snapshot COMMAND ${EXPECT_EXIT} 0 "snap.png"
+  $<TARGET_FILE:tmprl> render small --trajectory ${CMAKE_BINARY_DIR}/test-out/drive.csv --perspective --at 5
+  --out ${CMAKE_BINARY_DIR}/test-out/snap.png)
+set_tests_properties(cli.render_map_of_a_drive cli.render_perspective_snapshot PROPERTIES FIXTURES_REQUIRED drive)
+add_test(NAME cli.render_experiment_plans COMMAND ${EXPECT_EXIT} 0 "plans.png"
+  $<TARGET_FILE:tmprl> render slow_door --experiment ${CMAKE_BINARY_DIR}/test-out/smoke --agent tp-rl
+  --out ${CMAKE_BINARY_DIR}/test-out/plans.png)
+add_test(NAME cli.render_unrecorded_episode_exits_2 COMMAND ${EXPECT_EXIT} 2 "was not recorded"
+  $<TARGET_FILE:tmprl> render slow_door --experiment ${CMAKE_BINARY_DIR}/test-out/smoke --agent tmp --episode 2
+  --out ${CMAKE_BINARY_DIR}/test-out/none.png)
+set_tests_properties(cli.render_experiment_plans cli.render_unrecorded_episode_exits_2 PROPERTIES FIXTURES_REQUIRED smoke_results)
+add_test(NAME cli.experiment_writes_its_pictures COMMAND sh -c
+  "test -s '${CMAKE_BINARY_DIR}/test-out/smoke/images/tmp-rl-plans.png' && test -s '${CMAKE_BINARY_DIR}/test-out/smoke/images/snapshot.png' && test -s '${CMAKE_BINARY_DIR}/test-out/smoke/plan_distribution.png' && echo pictures")
+set_tests_properties(cli.experiment_writes_its_pictures PROPERTIES FIXTURES_REQUIRED smoke_results PASS_REGULAR_EXPRESSION "pictures")
+add_test(NAME cli.bench_render_smoke COMMAND tmprl bench render --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/render_smoke.json)
+set_tests_properties(cli.bench_render_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ms_per_png\"")

@@ -5,11 +5,13 @@ add_executable(tmprl
   tmprl/cmd_plan.cpp
   tmprl/cmd_navigate.cpp
   tmprl/cmd_experiment.cpp
+  tmprl/cmd_render.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
   tmprl/bench_plan.cpp
   tmprl/bench_nav.cpp
   tmprl/bench_experiment.cpp
+  tmprl/bench_render.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl_bullet

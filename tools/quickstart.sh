@@ -22,12 +22,14 @@ mkdir -p "$out"
 build/bin/tmprl check office | tee "$out/office-check.txt"
 build/bin/tmprl navigate office --from lobby --to printer --seed 1 --json \
   --trajectory "$out/navigate-office.csv" | tee "$out/navigate-office.json"
-# The agents: on the office world, and on the slow-door world where learning pays.
+# The agents: on the office world, and on the slow-door world where learning pays. Each
+# experiment draws its own maps (images/) and plots (*.png).
 build/bin/tmprl experiment experiments/office.yaml --out "$out/office" --threads 2
 build/bin/tmprl experiment experiments/smoke.yaml --out "$out/slow_door" --threads 2
-/usr/bin/python3 tools/plot_learning.py "$out/office"
-/usr/bin/python3 tools/plot_learning.py "$out/slow_door"
+build/bin/tmprl render office --trajectory "$out/navigate-office.csv=lobby to printer" --doors open \
+  --out "$out/navigate-office.png"
 build/bin/tmprl bench sim --out "$out/bench/sim.json"
 build/bin/tmprl bench nav --out "$out/bench/nav.json"
 build/bin/tmprl bench experiment --out "$out/bench/experiment.json"
+build/bin/tmprl bench render --out "$out/bench/render.json"
 echo "results written to $out/"

@@ -6,12 +6,20 @@ namespace tmprl::learning {
 
 Executor::Executor(sim::World& world, planning::MotionPlanner& planner, const planning::SymbolicDomain& domain,
                    ExecutionParams params)
-    : world_(world), domain_(domain), navigator_(world, planner), params_(params) {}
+    : world_(world), domain_(domain), navigator_(world, planner, [] {
+        planning::NavigatorConfig c;
+        c.record_trajectory = true;  // cheap: one pose per control tick
+        return c;
+      }()),
+      params_(params) {}
 
 ActionOutcome Executor::drive(const sim::Pose2& target) {
   planning::NavGoal goal;
   goal.pose = target;  // the doors as they are now: closed ones are obstacles
+  const double t0 = world_.time();
   const planning::NavResult r = navigator_.navigate(goal);
+  if (record_)
+    for (const auto& s : r.trajectory) record_->push_back({t0 + s.t, s.pose});
   ActionOutcome out;
   out.success = r.outcome == planning::NavOutcome::Reached;
   out.sim_time = r.sim_time;
@@ -37,7 +45,9 @@ ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning
       world_.command(0.0, 0.0);
       world_.requestOpen(a.door);
       const double give_up = t0 + params_.door_timeout;
+      if (record_) record_->push_back({world_.time(), world_.robotPose()});
       while (!world_.doorOpen(a.door) && world_.time() < give_up) world_.step();
+      if (record_) record_->push_back({world_.time(), world_.robotPose()});
       ActionOutcome out;
       out.sim_time = world_.time() - t0;
       out.success = world_.doorOpen(a.door);

@@ -13,10 +13,12 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include "tmprl/planning/symbolic_domain.hpp"
+#include "tmprl/sim/renderer.hpp"
 #include "tmprl/sim/world.hpp"
 #include "tmprl/sim/world_loader.hpp"
 #include "tmprl/sim/yaml_reader.hpp"
@@ -303,6 +305,12 @@ int runJob(const Shared& sh, int job, planning::MotionPlanner& motion, const fs:
               sim::Rng(sim::deriveSeed(c.seed, fmt::format("explore/{}/{}", agent_name, run))));
   const std::uint64_t episode_base = sim::deriveSeed(c.seed, "episode");
 
+  const fs::path trajectories = parts.parent_path() / "trajectories";
+  fs::create_directories(trajectories);
+  std::vector<planning::TrajectorySample> samples;
+  executor.record(&samples);
+  std::set<std::string> plans_seen;
+
   int episode = 0;
   const auto schedule = c.effectiveSchedule();
   for (std::size_t si = 0; si < schedule.size(); ++si) {
@@ -317,6 +325,8 @@ int runJob(const Shared& sh, int job, planning::MotionPlanner& motion, const fs:
       world.teleportRobot(sh.spec.landmarks[task.from_landmark].pose);
 
       const EpisodePlan ep = agent.plan(task);
+      samples.clear();
+      samples.push_back({world.time(), world.robotPose()});
       planning::SymbolicState s = sh.domain.initialState(task.from_landmark);
       double reward = 0.0;
       bool success = !ep.plan.empty();
@@ -343,6 +353,14 @@ int runJob(const Shared& sh, int job, planning::MotionPlanner& motion, const fs:
                                     ep.plan.size(), num(motionLength(sh.domain, motion, ep.plan, sh.domain.initialState(task.from_landmark))),
                                     ep.explored ? 1 : 0, num(ep.plan.quality), ep.tmp_iterations);
       out.flush();
+      // The drive of each plan's first execution in this job, and of the job's last episode.
+      const std::string plan_text = planText(sh.domain, ep.plan);
+      if (plans_seen.insert(plan_text).second || episode + 1 == c.episodesPerRun()) {
+        std::ofstream t(trajectories / fmt::format("{}-ep{:04d}.csv", name, episode));
+        t << "t,x,y,yaw\n";
+        for (const auto& p : samples)
+          t << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f}\n", p.t, p.pose.position.x(), p.pose.position.y(), p.pose.yaw);
+      }
       ++episodes_done;
     }
   }
@@ -532,8 +550,10 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
     throw std::invalid_argument("shard must be I/N with 0 <= I < N");
   const fs::path out = options.out_dir, parts = out / "parts";
   fs::create_directories(parts);
-  if (!options.resume)
+  if (!options.resume) {
     for (const auto& entry : fs::directory_iterator(parts)) fs::remove(entry.path());
+    fs::remove_all(out / "trajectories");
+  }
   writeAtomically(out / "config.yaml", c.source_text);
 
   const Shared shared(c);
@@ -605,6 +625,110 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
   return report;
 }
 
+namespace {
+// "through door_a, door_ab (6 actions)": how a plan gets where it goes.
+std::string planLabel(const std::string& plan) {
+  std::vector<std::string> through;
+  std::istringstream in(plan);
+  int n = 0;
+  for (std::string action; in >> action; ++n)
+    if (action.rfind("go_through(", 0) == 0) through.push_back(action.substr(11, action.size() - 12));
+  std::string doors;
+  for (const auto& d : through) doors += (doors.empty() ? "" : ", ") + d;
+  return (doors.empty() ? std::string("no door") : "through " + doors) + fmt::format(" ({} actions)", n);
+}
+}  // namespace
+
+std::vector<sim::Trajectory> planTrajectories(const ExperimentConfig& c, const std::string& dir, AgentKind kind, int run) {
+  const fs::path root = dir, trajectories = root / "trajectories";
+  const std::string agent = toString(kind);
+  const auto it = std::find(c.agents.begin(), c.agents.end(), kind);
+  if (it == c.agents.end()) throw std::invalid_argument("the experiment has no agent " + agent);
+  if (run < 0 || run >= c.runs) throw std::invalid_argument(fmt::format("the experiment has runs 0 to {}", c.runs - 1));
+  const std::string job = jobName(c, static_cast<int>(it - c.agents.begin()) * c.runs + run);
+  std::map<std::string, std::pair<int, int>> plans;  // plan -> (first episode, count)
+  std::vector<std::string> order;
+  for (const auto& line : dataLines(root / "episodes.csv")) {
+    const EpisodeFields r = parseEpisode(line);
+    if (r.agent != agent || r.run != run) continue;
+    auto [entry, fresh] = plans.try_emplace(r.plan, r.episode, 0);
+    if (fresh) order.push_back(r.plan);
+    ++entry->second.second;
+  }
+  std::vector<sim::Trajectory> out;
+  for (const auto& plan : order) {
+    const fs::path f = trajectories / fmt::format("{}-ep{:04d}.csv", job, plans[plan].first);
+    if (!fs::exists(f)) continue;
+    const int n = plans[plan].second;
+    out.push_back({sim::positions(sim::readTrajectoryCsv(f.string())),
+                   fmt::format("{}: {} episode{}", planLabel(plan), n, n == 1 ? "" : "s"), std::nullopt});
+  }
+  return out;
+}
+
+std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, AgentKind kind, int run, int episode) {
+  const auto it = std::find(c.agents.begin(), c.agents.end(), kind);
+  if (it == c.agents.end()) throw std::invalid_argument(std::string("the experiment has no agent ") + toString(kind));
+  const std::string job = jobName(c, static_cast<int>(it - c.agents.begin()) * c.runs + run);
+  return (fs::path(dir) / "trajectories" / fmt::format("{}-ep{:04d}.csv", job, episode)).string();
+}
+
+std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const std::string& dir) {
+  const fs::path root = dir, images = root / "images";
+  fs::create_directories(images);
+  const sim::WorldSpec spec = sim::loadWorld(c.world);
+  std::vector<EpisodeFields> rows;
+  for (const auto& line : dataLines(root / "episodes.csv")) rows.push_back(parseEpisode(line));
+  sim::Renderer renderer(1024, 768);
+  std::vector<std::string> written;
+  std::string last_file;
+  for (AgentKind kind : c.agents) {
+    const std::string agent = toString(kind);
+    const EpisodeFields* last = nullptr;
+    for (const auto& r : rows)
+      if (r.agent == agent && r.run == 0) last = &r;
+    if (!last) continue;
+    sim::TopDownScene map;
+    map.world = &spec;
+    map.trajectories = planTrajectories(c, dir, kind, 0);
+    map.title = fmt::format("{}: the {} distinct plans of run 0", agent, map.trajectories.size());
+    const std::string plans_png = (images / (agent + "-plans.png")).string();
+    sim::writePng(plans_png, renderer.topDown(map));
+    written.push_back(plans_png);
+
+    const std::string last_traj = trajectoryFile(c, dir, kind, 0, last->episode);
+    if (fs::exists(last_traj)) {
+      const auto t = sim::readTrajectoryCsv(last_traj);
+      sim::TopDownScene one;
+      one.world = &spec;
+      one.title = fmt::format("{}, run 0, episode {}: reward {:.1f}", agent, last->episode, last->reward);
+      one.trajectories.push_back({sim::positions(t), planLabel(last->plan), std::nullopt});
+      if (!t.empty()) one.robot = t.back().pose;
+      const std::string png = (images / (agent + "-last-episode.png")).string();
+      sim::writePng(png, renderer.topDown(one));
+      written.push_back(png);
+      last_file = last_traj;
+    }
+  }
+  if (!last_file.empty()) {
+    // A perspective snapshot halfway through the last agent's last episode.
+    const auto t = sim::readTrajectoryCsv(last_file);
+    const double at = t.empty() ? 0.0 : 0.5 * t.back().t;
+    std::unique_ptr<sim::Mesh> mesh;
+    if (!spec.robot.mesh.empty()) mesh = std::make_unique<sim::Mesh>(sim::loadMesh(spec.robot.mesh));
+    sim::PerspectiveScene snap;
+    snap.world = &spec;
+    snap.robot = sim::poseAt(t, at);
+    snap.robot_mesh = mesh.get();
+    snap.trail = sim::Trajectory{sim::positions(t), "", std::nullopt};
+    snap.title = fmt::format("t = {:.1f} s", at);
+    const std::string png = (images / "snapshot.png").string();
+    sim::writePng(png, renderer.perspective(snap));
+    written.push_back(png);
+  }
+  return written;
+}
+
 void mergeShards(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw std::invalid_argument("merge needs at least one folder");
   const std::string text = readFile(fs::path(dirs.front()) / "config.yaml");
@@ -617,6 +741,13 @@ void mergeShards(const std::vector<std::string>& dirs, const std::string& out_di
   fs::create_directories(parts);
   std::vector<fs::path> part_dirs;
   for (const auto& d : dirs) part_dirs.push_back(fs::path(d) / "parts");
+  fs::create_directories(out / "trajectories");
+  for (const auto& d : dirs) {
+    const fs::path t = fs::path(d) / "trajectories";
+    if (fs::exists(t) && fs::absolute(t) != fs::absolute(out / "trajectories"))
+      for (const auto& entry : fs::directory_iterator(t))
+        fs::copy_file(entry.path(), out / "trajectories" / entry.path().filename(), fs::copy_options::overwrite_existing);
+  }
   int missing = 0;
   for (int job = 0; job < c.jobs(); ++job) {
     const std::string name = jobName(c, job);

@@ -1,5 +1,6 @@
 #include "tmprl/sim/robot_model.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -20,7 +21,15 @@ void readRobotModel(yaml::Context& ctx, const YAML::Node& root, RobotModel& m, c
   r.readPositive("mass", m.mass);
   r.readPositive("max_wheel_speed", m.max_wheel_speed);
   r.readPositive("max_wheel_accel", m.max_wheel_accel);
-  r.read("mesh", m.mesh);
+  if (YAML::Node mesh = r.get("mesh"); mesh.IsDefined()) {
+    // A visual mesh, relative to the file that names it; the renderer loads it with assimp.
+    if (auto v = yaml::toString(ctx, mesh, r.pathOf("mesh"))) {
+      std::filesystem::path p = *v;
+      if (p.is_relative()) p = std::filesystem::path(ctx.file()).parent_path() / p;
+      if (!std::filesystem::exists(p)) ctx.error(mesh, r.pathOf("mesh"), "mesh file '" + p.string() + "' not found");
+      m.mesh = p.lexically_normal().string();
+    }
+  }
   if (YAML::Node ln = r.get("lidar"); ln.IsDefined()) {
     yaml::MapReader l(ctx, ln, lp);
     if (l.valid()) {

@@ -21,5 +21,6 @@ nlohmann::json benchSim(const BenchOptions& options);
 nlohmann::json benchPlan(const BenchOptions& options);
 nlohmann::json benchNav(const BenchOptions& options);
 nlohmann::json benchExperiment(const BenchOptions& options);
+nlohmann::json benchRender(const BenchOptions& options);
 
 }  // namespace tmprl::cli

@@ -3,6 +3,7 @@
 // tmprl episode WORLD --agent A --from LANDMARK --to REGION --seed N --episodes K [--out DIR]
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -21,6 +22,18 @@ std::pair<int, int> parseShard(const std::string& text) {
   if (!(in >> i >> slash >> n) || slash != '/' || n < 1 || i < 0 || i >= n || !in.eof())
     throw ExitError(2, "--shard takes I/N with 0 <= I < N, not '" + text + "'");
   return {i, n};
+}
+
+// A finished experiment gets its pictures: maps from the renderer, plots from the plot script
+// (python3-matplotlib). A missing Python is a warning, not a failed experiment.
+void pictures(const learning::ExperimentConfig& config, const std::string& out) {
+  const auto images = learning::renderExperimentImages(config, out);
+  const char* env = std::getenv("TMPRL_DATA_DIR");
+  const std::string script = std::string(env ? env : TMPRL_SOURCE_DATA_DIR) + "/tools/plot_learning.py";
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' > /dev/null";
+  const int rc = std::system(cmd.c_str());
+  std::cerr << fmt::format("tmprl: {} maps in {}/images/{}\n", images.size(), out,
+                           rc == 0 ? ", plots in " + out + "/" : "; the plots failed (" + script + ")");
 }
 
 void report(const learning::ExperimentReport& r, const std::string& out) {
@@ -66,7 +79,9 @@ void addExperimentCommands(CLI::App& app) {
       options.threads = a->threads;
       std::tie(options.shard, options.shards) = parseShard(a->shard);
       options.resume = a->resume;
-      report(learning::runExperiment(config, options), a->out);
+      const auto r = learning::runExperiment(config, options);
+      report(r, a->out);
+      if (!r.interrupted && options.shards == 1) pictures(config, a->out);
     });
   }
   {
@@ -78,6 +93,7 @@ void addExperimentCommands(CLI::App& app) {
     cmd->callback([dirs, out] {
       learning::mergeShards(*dirs, *out);
       std::cerr << fmt::format("tmprl: merged {} folders into {}/\n", dirs->size(), *out);
+      pictures(learning::loadExperimentConfig(*out + "/config.yaml"), *out);
     });
   }
   {
@@ -107,6 +123,7 @@ void addExperimentCommands(CLI::App& app) {
       options.out_dir = a->out;
       options.progress = false;
       report(learning::runExperiment(config, options), a->out);
+      pictures(config, a->out);
       printEpisodes(a->out);
     });
   }

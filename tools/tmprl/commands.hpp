@@ -20,5 +20,6 @@ void addBenchCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addNavigateCommand(CLI::App& app);
 void addExperimentCommands(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 }  // namespace tmprl::cli

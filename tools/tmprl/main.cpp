@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   tmprl::cli::addPlanCommand(app);
   tmprl::cli::addNavigateCommand(app);
   tmprl::cli::addExperimentCommands(app);
+  tmprl::cli::addRenderCommand(app);
   tmprl::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);

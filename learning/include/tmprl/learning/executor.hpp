@@ -39,6 +39,10 @@ class Executor {
   /// Executes `a` from symbolic state `s` (which must allow it).
   ActionOutcome execute(const planning::SymbolicState& s, const planning::Action& a);
 
+  /// While set, every action appends the robot's poses (world time, at the controller's rate)
+  /// to `samples`.
+  void record(std::vector<planning::TrajectorySample>* samples) { record_ = samples; }
+
  private:
   ActionOutcome drive(const sim::Pose2& target);
 
@@ -46,6 +50,7 @@ class Executor {
   const planning::SymbolicDomain& domain_;
   planning::Navigator navigator_;
   ExecutionParams params_;
+  std::vector<planning::TrajectorySample>* record_ = nullptr;
 };
 
 }  // namespace tmprl::learning

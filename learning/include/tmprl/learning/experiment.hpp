@@ -20,6 +20,9 @@
 //   timing.json    wall-clock figures (never in the files above)
 //   parts/         one episodes and one actions file per job, appended and flushed per episode,
 //                  and a .done marker per finished job (what --resume and merge read)
+//   trajectories/  the drive (t,x,y,yaw) of each plan's first execution in a job, and of each
+//                  job's last episode
+//   images/        maps drawn from those (renderExperimentImages)
 
 #include <cstdint>
 #include <string>
@@ -28,6 +31,7 @@
 #include "tmprl/learning/agent.hpp"
 #include "tmprl/learning/executor.hpp"
 #include "tmprl/sim/diagnostics.hpp"
+#include "tmprl/sim/renderer.hpp"
 
 namespace tmprl::learning {
 
@@ -89,6 +93,17 @@ struct ExperimentReport {
 };
 
 ExperimentReport runExperiment(const ExperimentConfig& config, const RunOptions& options);
+
+/// Draws the experiment's maps into DIR/images/: per agent, the distinct plans its first run
+/// executed (the first drive of each) and its first run's last episode; and a perspective
+/// snapshot of the last agent's last episode. Returns the files written.
+std::vector<std::string> renderExperimentImages(const ExperimentConfig& config, const std::string& dir);
+
+/// The first recorded drive of each distinct plan an agent's run executed, labelled with how
+/// the plan goes and how many episodes used it.
+std::vector<sim::Trajectory> planTrajectories(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run);
+/// Where the trajectory of one episode is (or would be, had it been recorded).
+std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run, int episode);
 
 /// Joins shard folders into `out`: the same files one unsharded run writes.
 void mergeShards(const std::vector<std::string>& dirs, const std::string& out);

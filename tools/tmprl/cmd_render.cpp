@@ -1,0 +1,103 @@
+// tmprl render WORLD --out PNG: pictures from a world and recorded drives, headless.
+//   --trajectory FILE[=LABEL] ...             a map with these drives (t,x,y,yaw files)
+//   --experiment DIR --agent A [--run R]      a map of the distinct plans that run executed
+//   --experiment DIR --agent A --episode E    one recorded episode
+//   --perspective --at T                      a perspective snapshot at time T of the (first) drive
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "tmprl/learning/experiment.hpp"
+#include "tmprl/sim/renderer.hpp"
+#include "tmprl/sim/world_loader.hpp"
+
+namespace tmprl::cli {
+namespace {
+
+struct RenderArgs {
+  std::string world, out, experiment, agent = "tmp-rl", doors = "closed", title;
+  std::vector<std::string> trajectories;
+  int run = 0, episode = -1, width = 1024, height = 768;
+  bool perspective = false;
+  double at = 0.0;
+};
+
+void run(const RenderArgs& a) {
+  const sim::WorldSpec spec = sim::loadWorld(sim::resolveWorldPath(a.world));
+  std::vector<sim::Trajectory> drives;
+  std::vector<std::vector<sim::TimedPose>> timed;
+  for (const auto& arg : a.trajectories) {
+    const auto eq = arg.find('=');
+    const std::string file = arg.substr(0, eq);
+    timed.push_back(sim::readTrajectoryCsv(file));
+    drives.push_back({sim::positions(timed.back()), eq == std::string::npos ? std::filesystem::path(file).stem().string() : arg.substr(eq + 1), std::nullopt});
+  }
+  std::string title = a.title;
+  if (!a.experiment.empty()) {
+    const auto kind = learning::parseAgent(a.agent);
+    if (!kind) throw ExitError(2, "unknown agent '" + a.agent + "'");
+    const auto config = learning::loadExperimentConfig((std::filesystem::path(a.experiment) / "config.yaml").string());
+    if (a.episode >= 0) {
+      const std::string f = learning::trajectoryFile(config, a.experiment, *kind, a.run, a.episode);
+      if (!std::filesystem::exists(f))
+        throw ExitError(2, fmt::format("episode {} of {} run {} was not recorded (an experiment records the first "
+                                       "episode of each plan and the last one; see {}/trajectories/)",
+                                       a.episode, a.agent, a.run, a.experiment));
+      timed.push_back(sim::readTrajectoryCsv(f));
+      drives.push_back({sim::positions(timed.back()), fmt::format("{}, run {}, episode {}", a.agent, a.run, a.episode), std::nullopt});
+    } else {
+      for (auto& t : learning::planTrajectories(config, a.experiment, *kind, a.run)) drives.push_back(std::move(t));
+      if (title.empty()) title = fmt::format("{}: the distinct plans of run {}", a.agent, a.run);
+    }
+  }
+  const std::vector<bool> doors(spec.doors.size(), a.doors == "open");
+  sim::Renderer renderer(a.width, a.height);
+  sim::Image image;
+  if (a.perspective) {
+    if (timed.empty()) throw ExitError(2, "--perspective needs a drive: --trajectory FILE or --experiment with --episode");
+    std::unique_ptr<sim::Mesh> mesh;
+    if (!spec.robot.mesh.empty()) mesh = std::make_unique<sim::Mesh>(sim::loadMesh(spec.robot.mesh));
+    sim::PerspectiveScene scene;
+    scene.world = &spec;
+    scene.door_open = doors;
+    scene.robot = sim::poseAt(timed.front(), a.at);
+    scene.robot_mesh = mesh.get();
+    scene.trail = drives.front();
+    scene.title = title.empty() ? fmt::format("t = {:.1f} s", a.at) : title;
+    image = renderer.perspective(scene);
+  } else {
+    sim::TopDownScene scene;
+    scene.world = &spec;
+    scene.door_open = doors;
+    scene.trajectories = drives;
+    scene.title = title.empty() ? spec.name : title;
+    image = renderer.topDown(scene);
+  }
+  sim::writePng(a.out, image);
+  std::cout << a.out << '\n';
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand("render", "Draw a world with recorded drives into a PNG, off-screen");
+  cmd->add_option("world", a->world, "World name or file")->required();
+  cmd->add_option("--out", a->out, "PNG to write")->required();
+  cmd->add_option("--trajectory", a->trajectories, "A drive to draw: FILE (t,x,y,yaw) or FILE=LABEL");
+  cmd->add_option("--experiment", a->experiment, "An experiment's output folder");
+  cmd->add_option("--agent", a->agent, "The experiment's agent to draw");
+  cmd->add_option("--run", a->run, "The experiment's run")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--episode", a->episode, "One recorded episode instead of the distinct plans")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--perspective", a->perspective, "A lit perspective snapshot instead of the top-down map");
+  cmd->add_option("--at", a->at, "Simulated time of the snapshot, seconds into the drive");
+  cmd->add_option("--doors", a->doors, "Draw the doors open or closed")->check(CLI::IsMember({"open", "closed"}));
+  cmd->add_option("--width", a->width, "Pixels")->check(CLI::Range(64, 8192));
+  cmd->add_option("--height", a->height, "Pixels")->check(CLI::Range(64, 8192));
+  cmd->add_option("--title", a->title, "Title drawn at the top");
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace tmprl::cli
