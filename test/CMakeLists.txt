@@ -93,11 +93,16 @@ set_tests_properties(cli.bench_experiment_smoke PROPERTIES PASS_REGULAR_EXPRESSI
 
 # tmprl render: maps and snapshots, off-screen, from a navigation's drive and an experiment.
 add_test(NAME cli.navigate_records_a_drive COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
-  $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_b --trajectory ${CMAKE_BINARY_DIR}/test-out/drive.csv)
+  $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_b --trajectory ${CMAKE_BINARY_DIR}/test-out/drive.csv
+  --scans ${CMAKE_BINARY_DIR}/test-out/scans.csv)
 set_tests_properties(cli.navigate_records_a_drive PROPERTIES FIXTURES_SETUP drive)
 add_test(NAME cli.render_map_of_a_drive COMMAND ${EXPECT_EXIT} 0 "drive.png"
   $<TARGET_FILE:tmprl> render small --trajectory ${CMAKE_BINARY_DIR}/test-out/drive.csv=west_end-desk_b --doors open
   --out ${CMAKE_BINARY_DIR}/test-out/drive.png)
+add_test(NAME cli.render_scan_at_a_time COMMAND ${EXPECT_EXIT} 0 "scan.png"
+  $<TARGET_FILE:tmprl> render small --trajectory ${CMAKE_BINARY_DIR}/test-out/drive.csv --scans ${CMAKE_BINARY_DIR}/test-out/scans.csv
+  --at 6 --out ${CMAKE_BINARY_DIR}/test-out/scan.png)
+set_tests_properties(cli.render_scan_at_a_time PROPERTIES FIXTURES_REQUIRED drive)
 add_test(NAME cli.render_perspective_snapshot COMMAND ${EXPECT_EXIT} 0 "snap.png"
   $<TARGET_FILE:tmprl> render small --trajectory ${CMAKE_BINARY_DIR}/test-out/drive.csv --perspective --at 5
   --out ${CMAKE_BINARY_DIR}/test-out/snap.png)

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "tmprl/planning/navigator.hpp"
+#include "tmprl/sim/renderer.hpp"
 #include "tmprl/sim/world_loader.hpp"
 
 namespace tmprl::cli {
@@ -22,6 +23,8 @@ struct NavigateArgs {
   std::string doors = "open";
   bool json = false;
   std::string trajectory;
+  std::string scans;
+  double scan_period = 1.0;
 };
 
 // A place: a landmark, or DOOR@REGION for a door's approach pose on that side.
@@ -49,6 +52,22 @@ void run(const NavigateArgs& a) {
   planning::MotionPlanner planner(spec, a.seed);
   planning::NavigatorConfig config;
   config.record_trajectory = !a.trajectory.empty();
+  std::ofstream scans;
+  double last_scan = -1e9;
+  if (!a.scans.empty()) {
+    scans.open(a.scans);
+    if (!scans) throw ExitError(1, "cannot write " + a.scans);
+    scans << sim::scanCsvHeader() << '\n';
+    // Every scan_period seconds of simulated time, the latest scan, at the controller's ticks.
+    // Times are from the start of the goal, as in the trajectory file.
+    config.on_tick = [&](sim::World& w, double elapsed) {
+      sim::LidarScan s = w.scan();
+      s.time -= w.time() - elapsed;
+      if (w.scan().ranges.empty() || s.time < last_scan + a.scan_period - 1e-9) return;
+      last_scan = s.time;
+      scans << sim::scanCsvLine(s) << '\n';
+    };
+  }
   planning::Navigator navigator(world, planner, config);
   planning::NavGoal goal;
   goal.pose = to;
@@ -110,6 +129,8 @@ void addNavigateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"open", "closed", "assume-open"}));
   cmd->add_flag("--json", args->json, "Print the result as JSON");
   cmd->add_option("--trajectory", args->trajectory, "Write the trajectory (t,x,y,yaw) to this CSV file");
+  cmd->add_option("--scans", args->scans, "Write lidar scans to this CSV file (see --scan-period)");
+  cmd->add_option("--scan-period", args->scan_period, "Simulated seconds between recorded scans")->check(CLI::PositiveNumber);
   cmd->callback([args] { run(*args); });
 }
 

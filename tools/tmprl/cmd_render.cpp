@@ -19,6 +19,7 @@ namespace {
 struct RenderArgs {
   std::string world, out, experiment, agent = "tmp-rl", doors = "closed", title;
   std::vector<std::string> trajectories;
+  std::string scans;
   int run = 0, episode = -1, width = 1024, height = 768;
   bool perspective = false;
   double at = 0.0;
@@ -72,6 +73,19 @@ void run(const RenderArgs& a) {
     scene.world = &spec;
     scene.door_open = doors;
     scene.trajectories = drives;
+    std::vector<sim::LidarScan> scans;
+    if (!a.scans.empty()) {
+      // The last scan taken at or before --at, and the robot where it was taken.
+      scans = sim::readScansCsv(a.scans);
+      const sim::LidarScan* pick = nullptr;
+      for (const auto& s : scans)
+        if (!pick || s.time <= a.at + 1e-9) pick = &s;
+        else break;
+      if (pick) {
+        scene.scan = pick;
+        scene.robot = pick->pose;
+      }
+    }
     scene.title = title.empty() ? spec.name : title;
     image = renderer.topDown(scene);
   }
@@ -91,6 +105,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--agent", a->agent, "The experiment's agent to draw");
   cmd->add_option("--run", a->run, "The experiment's run")->check(CLI::NonNegativeNumber);
   cmd->add_option("--episode", a->episode, "One recorded episode instead of the distinct plans")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--scans", a->scans, "Draw the scan of this file (from tmprl navigate --scans) taken at --at");
   cmd->add_flag("--perspective", a->perspective, "A lit perspective snapshot instead of the top-down map");
   cmd->add_option("--at", a->at, "Simulated time of the snapshot, seconds into the drive");
   cmd->add_option("--doors", a->doors, "Draw the doors open or closed")->check(CLI::IsMember({"open", "closed"}));

@@ -83,6 +83,13 @@ std::vector<Vec2> positions(const std::vector<TimedPose>& trajectory);
 /// The pose at time t (the nearest sample at or before it; the first or last outside).
 Pose2 poseAt(const std::vector<TimedPose>& trajectory, double t);
 
+/// Scan files: a `t,x,y,yaw,angle_min,angle_increment,range_max,ranges` header, then one scan
+/// per line with its ranges separated by ';'.
+std::string scanCsvHeader();
+std::string scanCsvLine(const LidarScan& scan);
+/// Throws LoadError with file:line:col on a bad line.
+std::vector<LidarScan> readScansCsv(const std::string& path);
+
 class Renderer {
  public:
   Renderer(int width, int height);
