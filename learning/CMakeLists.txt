@@ -6,6 +6,7 @@ add_library(tmprl_learning
   src/agent.cpp
   src/executor.cpp
   src/experiment.cpp
+  src/evaluation.cpp
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning

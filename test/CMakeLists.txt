@@ -43,7 +43,7 @@ add_test(NAME cli.plan_unknown_landmark_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknow
 add_test(NAME cli.plan_unknown_region_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown region 'attic'"
   $<TARGET_FILE:tmprl> plan small --from west_end --to attic)
 add_test(NAME cli.plan_office COMMAND ${EXPECT_EXIT} 0 "quality"
-  $<TARGET_FILE:tmprl> plan office --from lobby --to office_12)
+  $<TARGET_FILE:tmprl> plan office --from start_area --to target)
 add_test(NAME cli.bench_sim_smoke COMMAND tmprl bench sim --scale 0.02 --out ${CMAKE_BINARY_DIR}/bench/sim_smoke.json)
 set_tests_properties(cli.bench_sim_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"rtf\"")
 add_test(NAME cli.bench_plan_smoke COMMAND tmprl bench plan --scale 0.25 --out ${CMAKE_BINARY_DIR}/bench/plan_smoke.json)
@@ -119,3 +119,12 @@ add_test(NAME cli.experiment_writes_its_pictures COMMAND sh -c
 set_tests_properties(cli.experiment_writes_its_pictures PROPERTIES FIXTURES_REQUIRED smoke_results PASS_REGULAR_EXPRESSION "pictures")
 add_test(NAME cli.bench_render_smoke COMMAND tmprl bench render --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/render_smoke.json)
 set_tests_properties(cli.bench_render_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ms_per_png\"")
+
+# The paper, quick: Table 2, the three agents, transfer and report.md; the claims that follow
+# from the mechanism must hold in the report.
+add_test(NAME cli.reproduce_quick COMMAND ${EXPECT_EXIT} 0 "report.md"
+  $<TARGET_FILE:tmprl> reproduce --quick --out ${CMAKE_BINARY_DIR}/test-out/paper --threads 2)
+set_tests_properties(cli.reproduce_quick PROPERTIES FIXTURES_SETUP paper_report TIMEOUT 600)
+add_test(NAME cli.reproduce_must_hold_claims_hold COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_report.py
+  ${CMAKE_BINARY_DIR}/test-out/paper/report.md)
+set_tests_properties(cli.reproduce_must_hold_claims_hold PROPERTIES FIXTURES_REQUIRED paper_report)

@@ -6,6 +6,7 @@ add_executable(tmprl
   tmprl/cmd_navigate.cpp
   tmprl/cmd_experiment.cpp
   tmprl/cmd_render.cpp
+  tmprl/cmd_reproduce.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
   tmprl/bench_plan.cpp

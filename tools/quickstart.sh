@@ -20,13 +20,13 @@ fi
 out=${TMPRL_RESULTS:-results}
 mkdir -p "$out"
 build/bin/tmprl check office | tee "$out/office-check.txt"
-build/bin/tmprl navigate office --from lobby --to printer --seed 1 --json \
+build/bin/tmprl navigate office --from start_area --to mail_room --seed 1 --json \
   --trajectory "$out/navigate-office.csv" | tee "$out/navigate-office.json"
-# The agents: on the office world, and on the slow-door world where learning pays. Each
-# experiment draws its own maps (images/) and plots (*.png).
-build/bin/tmprl experiment experiments/office.yaml --out "$out/office" --threads 2
+# The paper, reduced to about a minute: Table 2, the three agents, transfer, report.md.
+build/bin/tmprl reproduce --quick --out "$out/paper" --threads 2
+# The slow-door world, where learning pays off quickly; it draws its own maps and plots.
 build/bin/tmprl experiment experiments/smoke.yaml --out "$out/slow_door" --threads 2
-build/bin/tmprl render office --trajectory "$out/navigate-office.csv=lobby to printer" --doors open \
+build/bin/tmprl render office --trajectory "$out/navigate-office.csv=start_area to mail_room" --doors open \
   --out "$out/navigate-office.png"
 build/bin/tmprl bench sim --out "$out/bench/sim.json"
 build/bin/tmprl bench nav --out "$out/bench/nav.json"

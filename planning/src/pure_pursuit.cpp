@@ -42,6 +42,10 @@ double proximityScale(double gap, const PursuitParams& p) {
   return std::clamp(gap / p.proximity_distance, p.proximity_min_scale, 1.0);
 }
 
+double turnSpeedCap(double turning, const PursuitParams& p) {
+  return p.desired_speed * (1.0 - p.turn_slowdown * std::min(1.0, turning / (0.5 * sim::kPi)));
+}
+
 double rotateInPlaceSpeed(double heading_error, const PursuitParams& p) {
   const double e = sim::wrapAngle(heading_error);
   const double w = std::min({p.rotate_gain * std::abs(e), p.max_rotate_speed,
@@ -122,6 +126,18 @@ Vec2 PathTrack::lookaheadPoint(const Vec2& p, double s_robot, double lookahead) 
     a = b;
   }
   return points_.back();
+}
+
+double PathTrack::turningAhead(double s, double distance) const {
+  double total = 0.0;
+  for (std::size_t i = 1; i + 1 < points_.size(); ++i) {
+    if (s_[i] <= s) continue;
+    if (s_[i] > s + distance) break;
+    const Vec2 a = points_[i] - points_[i - 1], b = points_[i + 1] - points_[i];
+    if (a.squaredNorm() < 1e-18 || b.squaredNorm() < 1e-18) continue;
+    total += std::abs(std::atan2(sim::cross(a, b), a.dot(b)));
+  }
+  return total;
 }
 
 double PathTrack::freeDistance(double s_robot, const std::vector<Vec2>& obstacles, double clearance,
@@ -241,7 +257,8 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
   double nearest = kInf;
   for (const Vec2& q : obstacles) nearest = std::min(nearest, (q - pose.position).squaredNorm());
   const double gap = std::sqrt(nearest) - p.footprint_radius;
-  const double v = regulatedSpeed(k, out.distance_to_goal, out.free_distance, p) * proximityScale(gap, p);
+  const double v = std::min(regulatedSpeed(k, out.distance_to_goal, out.free_distance, p) * proximityScale(gap, p),
+                            std::max(p.min_regulated_speed, turnSpeedCap(track_.turningAhead(progress_, p.turn_horizon), p)));
   out.state = PursuitState::Following;
   out.command = {v, v * k};
   if (v < 1e-3) out.state = PursuitState::Blocked;

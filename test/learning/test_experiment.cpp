@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 
+#include "tmprl/learning/evaluation.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/sim/world_loader.hpp"
 
@@ -231,4 +232,30 @@ TEST(Experiment, BadConfigsGetFileLineColumnErrors) {
   expectError(configText("slow_door", 0, 1, 1), "runs must be at least 1");
   expectError("world: slow_door\ntasks: [{from: west_end, to: room_b}]\nschedule:\n  - {task: other, episodes: 2}\n",
               "unknown task 'other'");
+}
+
+TEST(PaperOffice, HasTheLayoutAndTheMotionLengthsOfTable2) {
+  const sim::WorldSpec w = sim::loadWorld(sim::resolveWorldPath("office"));
+  EXPECT_EQ(w.regions.size(), 30u);
+  EXPECT_EQ(w.doors.size(), 12u);
+  EXPECT_EQ(w.doors[w.doorIndex("door_bottom")].open_time.mean, 60.0);
+  for (const auto& d : w.doors)
+    if (d.name != "door_bottom") EXPECT_EQ(d.open_time.mean, 20.0) << d.name;
+  // The motion lengths of the three competitive plans, as our motion planner measures them,
+  // within 5% of the paper's Table 2 (one execution each, to check they run).
+  auto through = [](std::vector<std::string> doors) {
+    std::vector<std::string> a;
+    for (const auto& d : doors)
+      for (const char* verb : {"approach", "open_door", "go_through"}) a.push_back(std::string(verb) + "(" + d + ")");
+    return a;
+  };
+  const std::vector<std::pair<std::vector<std::string>, double>> plans = {
+      {through({"door_top"}), 60.8}, {through({"door_1", "door_2", "door_3"}), 45.5}, {through({"door_bottom"}), 53.1}};
+  for (const auto& [actions, paper] : plans) {
+    const PlanMeasurement m = measurePlan(w, actions, "start_area", 1, 3);
+    EXPECT_NEAR(m.motion_length, paper, 0.05 * paper) << m.plan;
+    EXPECT_EQ(m.successes, 1) << m.plan;
+    EXPECT_FALSE(m.first_drive.empty());
+  }
+  EXPECT_THROW(measurePlan(w, {"go_through(door_top)"}, "start_area", 1, 3), std::invalid_argument);
 }

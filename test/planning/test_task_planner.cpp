@@ -146,16 +146,16 @@ TEST(TaskPlanner, LongerPlansWhenRhoFavoursThem) {
 }
 
 TEST(TaskPlanner, PlansThroughSeveralDoors) {
-  // office_12 opens only onto office_22, which opens onto the north corridor: two doors.
+  // room_b opens only onto room_a and the target, and room_a onto the lobby: two doors.
   Fixture f("office");
   auto planner = makeNativePlanner(f.domain);
-  PlanRequest req = f.request("lobby", "office_12");
+  PlanRequest req = f.request("start_area", "room_b");
   const PlanResult r = planner->plan(req);
   ASSERT_TRUE(r.found());
   EXPECT_EQ(validatePlan(f.domain, req, r.plan), "");
   EXPECT_EQ(names(f.domain, r.plan),
-            (std::vector<std::string>{"approach(door_22)", "open_door(door_22)", "go_through(door_22)", "approach(door_12)",
-                                      "open_door(door_12)", "go_through(door_12)"}));
+            (std::vector<std::string>{"approach(door_1)", "open_door(door_1)", "go_through(door_1)", "approach(door_2)",
+                                      "open_door(door_2)", "go_through(door_2)"}));
   req.horizon = 5;
   EXPECT_EQ(planner->plan(req).status, PlanStatus::Unreachable);
 }
@@ -238,7 +238,7 @@ TEST(ClingoPlanner, AgreesWithNativeOnRandomTables) {
     const std::vector<std::pair<std::string, std::string>> tasks =
         std::string(world) == "small"
             ? std::vector<std::pair<std::string, std::string>>{{"west_end", "room_b"}, {"desk_a", "room_b"}, {"east_end", "room_a"}}
-            : std::vector<std::pair<std::string, std::string>>{{"lobby", "office_12"}, {"mail_room", "office_10"}, {"kitchen", "office_01"}};
+            : std::vector<std::pair<std::string, std::string>>{{"start_area", "target"}, {"mail_room", "room_b"}, {"kitchen", "office_n4"}};
     const int trials = std::string(world) == "small" ? 8 : 3;
     for (int trial = 0; trial < trials; ++trial) {
       const auto& [from, to] = tasks[trial % tasks.size()];

@@ -42,12 +42,13 @@ TEST(WorldLoader, SmallWorldContents) {
 
 TEST(WorldLoader, ConnectivityComesFromTheGeometry) {
   const WorldSpec w = loadWorld(test::worldPath("office"));
-  // The corridors form one group without doors; every office is its own.
+  // The lobby and the corridors form one group without doors; every room is its own.
   const int s1 = w.regionIndex("corridor_s1");
-  for (const char* c : {"corridor_s5", "corridor_n3", "corridor_w2", "corridor_e4"})
+  for (const char* c : {"corridor_s8", "corridor_n3", "lobby_1", "lobby_4"})
     EXPECT_TRUE(w.connected(s1, w.regionIndex(c))) << c;
-  EXPECT_FALSE(w.connected(s1, w.regionIndex("office_00")));
-  EXPECT_FALSE(w.connected(w.regionIndex("office_01"), w.regionIndex("office_11")));
+  EXPECT_FALSE(w.connected(s1, w.regionIndex("office_n1")));
+  EXPECT_FALSE(w.connected(s1, w.regionIndex("target")));
+  EXPECT_FALSE(w.connected(w.regionIndex("room_a"), w.regionIndex("room_b")));
 
   // An opening in a wall without a door joins two regions.
   const WorldSpec open = test::twoRooms();

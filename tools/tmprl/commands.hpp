@@ -21,5 +21,6 @@ void addPlanCommand(CLI::App& app);
 void addNavigateCommand(CLI::App& app);
 void addExperimentCommands(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addReproduceCommand(CLI::App& app);
 
 }  // namespace tmprl::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   tmprl::cli::addNavigateCommand(app);
   tmprl::cli::addExperimentCommands(app);
   tmprl::cli::addRenderCommand(app);
+  tmprl::cli::addReproduceCommand(app);
   tmprl::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);

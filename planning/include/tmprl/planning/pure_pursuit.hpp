@@ -13,7 +13,10 @@
 //                           sqrt(2 a max(0, s_free - stop_buffer)))    (stop before obstacles)
 //                   and no lower than min_regulated_speed while curving (never below 0);
 //                   then scaled by clamp((d - r) / proximity_distance, proximity_min_scale, 1)
-//                   with d - r the gap between the footprint and the nearest scan return
+//                   with d - r the gap between the footprint and the nearest scan return, and
+//                   capped at v_desired (1 - turn_slowdown min(1, θ / (π/2))) for θ the path's
+//                   total turning within turn_horizon ahead (so it slows before a doorway's
+//                   corner instead of cutting it)
 //   omega           = v * k
 // Turning in place toward the path at the start, and toward the goal heading at the end, uses
 //   omega = clamp(k_rot * e, -w_max, w_max), limited to sqrt(2 alpha |e|) so it stops on target.
@@ -50,7 +53,9 @@ struct PursuitParams {
   double max_angular_accel = 3.0;    ///< rad/s^2 the controller assumes when stopping a turn
   double goal_tolerance_xy = 0.08;   ///< m
   double goal_tolerance_yaw = 0.08;  ///< rad
-  double proximity_distance = 0.35;  ///< m of free space around the footprint below which it slows
+  double proximity_distance = 0.06;  ///< m of free space around the footprint below which it slows
+  double turn_horizon = 1.5;         ///< m of path ahead whose turning slows the robot
+  double turn_slowdown = 0.65;       ///< the speed lost for a quarter turn within the horizon
   double proximity_min_scale = 0.35; ///< the slowest it goes near obstacles, as a fraction
   double safety_margin = 0.03;       ///< m beyond the footprint that scan returns must keep
   double stop_buffer = 0.2;          ///< m: stop when the free distance ahead falls to this
@@ -69,6 +74,8 @@ double regulatedSpeed(double curvature, double distance_to_goal, double free_dis
 /// The slow-down factor near obstacles, for a gap (m) between the footprint and the nearest
 /// scan return.
 double proximityScale(double gap, const PursuitParams& p);
+/// The speed cap for `turning` radians of path ahead.
+double turnSpeedCap(double turning, const PursuitParams& p);
 /// Angular speed for turning in place to cancel `heading_error`.
 double rotateInPlaceSpeed(double heading_error, const PursuitParams& p);
 /// Stopping distance from `speed` at the assumed deceleration.
@@ -94,6 +101,8 @@ class PathTrack {
   /// The first point at or after arc length s_robot that is `lookahead` away from p (the end
   /// of the path if none is).
   Vec2 lookaheadPoint(const Vec2& p, double s_robot, double lookahead) const;
+  /// Total absolute turning (radians) of the path's vertices in (s, s + distance].
+  double turningAhead(double s, double distance) const;
   /// How far along the path from s_robot the centre of a disc of radius `clearance` can go
   /// before it meets one of `obstacles`, looking at most `horizon` ahead (+inf if it never
   /// does). Returns that distance.
