@@ -239,8 +239,11 @@ TEST(PaperOffice, HasTheLayoutAndTheMotionLengthsOfTable2) {
   EXPECT_EQ(w.regions.size(), 30u);
   EXPECT_EQ(w.doors.size(), 12u);
   EXPECT_EQ(w.doors[w.doorIndex("door_bottom")].open_time.mean, 60.0);
-  for (const auto& d : w.doors)
-    if (d.name != "door_bottom") EXPECT_EQ(d.open_time.mean, 20.0) << d.name;
+  for (const auto& d : w.doors) {
+    if (d.name != "door_bottom") {
+      EXPECT_EQ(d.open_time.mean, 20.0) << d.name;
+    }
+  }
   // The motion lengths of the three competitive plans, as our motion planner measures them,
   // within 5% of the paper's Table 2 (one execution each, to check they run).
   auto through = [](std::vector<std::string> doors) {

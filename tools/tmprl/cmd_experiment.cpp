@@ -24,18 +24,6 @@ std::pair<int, int> parseShard(const std::string& text) {
   return {i, n};
 }
 
-// A finished experiment gets its pictures: maps from the renderer, plots from the plot script
-// (python3-matplotlib). A missing Python is a warning, not a failed experiment.
-void pictures(const learning::ExperimentConfig& config, const std::string& out) {
-  const auto images = learning::renderExperimentImages(config, out);
-  const char* env = std::getenv("TMPRL_DATA_DIR");
-  const std::string script = std::string(env ? env : TMPRL_SOURCE_DATA_DIR) + "/tools/plot_learning.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' > /dev/null";
-  const int rc = std::system(cmd.c_str());
-  std::cerr << fmt::format("tmprl: {} maps in {}/images/{}\n", images.size(), out,
-                           rc == 0 ? ", plots in " + out + "/" : "; the plots failed (" + script + ")");
-}
-
 void report(const learning::ExperimentReport& r, const std::string& out) {
   std::cerr << fmt::format("tmprl: {} jobs run, {} already done, {} episodes in {:.1f} s; results in {}/\n",
                            r.jobs_run, r.jobs_skipped, r.episodes, r.wall_seconds, out);
@@ -57,6 +45,18 @@ void printEpisodes(const std::string& dir) {
 }
 
 }  // namespace
+
+// A finished experiment gets its pictures: maps from the renderer, plots from the plot script
+// (python3-matplotlib). A missing Python is a warning, not a failed experiment.
+void experimentPictures(const learning::ExperimentConfig& config, const std::string& out) {
+  const auto images = learning::renderExperimentImages(config, out);
+  const char* env = std::getenv("TMPRL_DATA_DIR");
+  const std::string script = std::string(env ? env : TMPRL_SOURCE_DATA_DIR) + "/tools/plot_learning.py";
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' > /dev/null";
+  const int rc = std::system(cmd.c_str());
+  std::cerr << fmt::format("tmprl: {} maps in {}/images/{}\n", images.size(), out,
+                           rc == 0 ? ", plots in " + out + "/" : "; the plots failed (" + script + ")");
+}
 
 void addExperimentCommands(CLI::App& app) {
   {
@@ -81,7 +81,7 @@ void addExperimentCommands(CLI::App& app) {
       options.resume = a->resume;
       const auto r = learning::runExperiment(config, options);
       report(r, a->out);
-      if (!r.interrupted && options.shards == 1) pictures(config, a->out);
+      if (!r.interrupted && options.shards == 1) experimentPictures(config, a->out);
     });
   }
   {
@@ -93,7 +93,7 @@ void addExperimentCommands(CLI::App& app) {
     cmd->callback([dirs, out] {
       learning::mergeShards(*dirs, *out);
       std::cerr << fmt::format("tmprl: merged {} folders into {}/\n", dirs->size(), *out);
-      pictures(learning::loadExperimentConfig(*out + "/config.yaml"), *out);
+      experimentPictures(learning::loadExperimentConfig(*out + "/config.yaml"), *out);
     });
   }
   {
@@ -123,7 +123,7 @@ void addExperimentCommands(CLI::App& app) {
       options.out_dir = a->out;
       options.progress = false;
       report(learning::runExperiment(config, options), a->out);
-      pictures(config, a->out);
+      experimentPictures(config, a->out);
       printEpisodes(a->out);
     });
   }

@@ -74,7 +74,7 @@ double runConfig(const std::string& text, const std::string& name, const fs::pat
   o.out_dir = (out / name).string();
   o.threads = threads;
   const auto r = learning::runExperiment(config, o);
-  learning::renderExperimentImages(config, o.out_dir);
+  experimentPictures(config, o.out_dir);
   std::cerr << fmt::format("tmprl: {}: {} episodes in {:.1f} s\n", name, r.episodes, r.wall_seconds);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

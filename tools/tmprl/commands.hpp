@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tmprl/learning/experiment.hpp"
+
 namespace tmprl::cli {
 
 /// Raised by a subcommand to end the program with a message and an exit code.
@@ -22,5 +24,8 @@ void addNavigateCommand(CLI::App& app);
 void addExperimentCommands(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
+
+/// Draws a finished experiment's maps (renderer) and plots (tools/plot_learning.py) into `out`.
+void experimentPictures(const learning::ExperimentConfig& config, const std::string& out);
 
 }  // namespace tmprl::cli
