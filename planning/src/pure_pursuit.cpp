@@ -130,7 +130,8 @@ Vec2 PathTrack::lookaheadPoint(const Vec2& p, double s_robot, double lookahead) 
 
 double PathTrack::turningAhead(double s, double distance) const {
   double total = 0.0;
-  for (std::size_t i = 1; i + 1 < points_.size(); ++i) {
+  const auto from = static_cast<std::size_t>(std::upper_bound(s_.begin(), s_.end(), s) - s_.begin());
+  for (std::size_t i = std::max<std::size_t>(1, from); i + 1 < points_.size(); ++i) {
     if (s_[i] <= s) continue;
     if (s_[i] > s + distance) break;
     const Vec2 a = points_[i] - points_[i - 1], b = points_[i + 1] - points_[i];
@@ -148,11 +149,19 @@ double PathTrack::freeDistance(double s_robot, const std::vector<Vec2>& obstacle
   const std::size_t first = std::max<std::size_t>(
       1, static_cast<std::size_t>(std::upper_bound(s_.begin(), s_.end(), s_robot) - s_.begin()));
   const Vec2 origin = at(s_robot);
-  const double reach = (s_end - s_robot) + clearance;
+  // The stretch's bounding box grown by the clearance: returns outside it cannot meet the disc.
+  Vec2 lo = origin, hi = origin;
+  for (std::size_t i = first; i < points_.size() && s_[i - 1] <= s_end; ++i) {
+    const Vec2 p = s_[i] <= s_end ? points_[i] : at(s_end);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  lo.array() -= clearance;
+  hi.array() += clearance;
   double best = kInf;
   const double c2 = clearance * clearance;
   for (const Vec2& q : obstacles) {
-    if ((q - origin).squaredNorm() > reach * reach) continue;
+    if (q.x() < lo.x() || q.y() < lo.y() || q.x() > hi.x() || q.y() > hi.y()) continue;
     // Where along [s_robot, s_end] the disc centred on the path first comes within
     // `clearance` of q: on each segment, the smallest t with |a + t d - q| <= c.
     for (std::size_t i = first; i < points_.size(); ++i) {
