@@ -56,7 +56,9 @@ find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 find_package(assimp REQUIRED)
 add_library(tmprl_render INTERFACE)
-target_link_libraries(tmprl_render INTERFACE PkgConfig::OSMESA Freetype::Freetype PNG::PNG assimp::assimp)
+# OSMesa by its full library paths, so the installed package needs no pkg-config.
+target_include_directories(tmprl_render SYSTEM INTERFACE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(tmprl_render INTERFACE ${OSMESA_LINK_LIBRARIES} Freetype::Freetype PNG::PNG assimp::assimp)
 
 add_library(tmprl_bullet INTERFACE)
 target_include_directories(tmprl_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
@@ -66,6 +68,33 @@ add_subdirectory(sim)
 add_subdirectory(planning)
 add_subdirectory(learning)
 add_subdirectory(tools)
+
+add_subdirectory(testing)
+
+# --- the installed package: libraries, headers, data, the program, and tmprlConfig.cmake ---
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(tmprl_bullet PROPERTIES EXPORT_NAME bullet_deps)
+set_target_properties(tmprl_ompl PROPERTIES EXPORT_NAME ompl_deps)
+set_target_properties(tmprl_render PROPERTIES EXPORT_NAME render_deps)
+install(TARGETS tmprl_sim tmprl_planning tmprl_learning tmprl_testing tmprl_bullet tmprl_ompl tmprl_render
+  EXPORT tmprlTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS tmprl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir sim/include planning/include learning/include testing/include)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(DIRECTORY worlds models experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl)
+install(DIRECTORY planning/asp DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl)
+install(PROGRAMS tools/plot_learning.py tools/paper_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl/tools)
+install(EXPORT tmprlTargets NAMESPACE tmprl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tmprl)
+configure_package_config_file(cmake/tmprlConfig.cmake.in ${CMAKE_BINARY_DIR}/tmprlConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tmprl PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/tmprlConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/tmprlConfig.cmake ${CMAKE_BINARY_DIR}/tmprlConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tmprl)
 
 if(TMPRL_BUILD_TESTS)
   enable_testing()

@@ -10,8 +10,9 @@ add_library(tmprl_learning
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tmprl_learning
   PUBLIC tmprl::planning tmprl::sim
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+set_target_properties(tmprl_learning PROPERTIES EXPORT_NAME learning)

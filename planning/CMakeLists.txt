@@ -14,8 +14,9 @@ add_library(tmprl_planning
 )
 add_library(tmprl::planning ALIAS tmprl_planning)
 target_include_directories(tmprl_planning
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tmprl_planning PUBLIC tmprl::sim PRIVATE nlohmann_json::nlohmann_json tmprl_ompl)
 # The editable ASP encoding is read at run time from the source tree (or TMPRL_ASP_DIR).
 target_compile_definitions(tmprl_planning PRIVATE TMPRL_ASP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/asp")
+set_target_properties(tmprl_planning PROPERTIES EXPORT_NAME planning)

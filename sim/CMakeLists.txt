@@ -19,9 +19,10 @@ add_library(tmprl_sim
 )
 add_library(tmprl::sim ALIAS tmprl_sim)
 target_include_directories(tmprl_sim
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tmprl_sim
   PUBLIC Eigen3::Eigen yaml-cpp
   PRIVATE tmprl_bullet fmt::fmt tmprl_render)
 target_compile_definitions(tmprl_sim PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
+set_target_properties(tmprl_sim PROPERTIES EXPORT_NAME sim)

@@ -63,6 +63,11 @@ add_test(NAME cli.navigate_to_door_approach COMMAND ${EXPECT_EXIT} 0 "outcome: r
 add_test(NAME cli.bench_nav_smoke COMMAND tmprl bench nav --scale 0.05 --out ${CMAKE_BINARY_DIR}/bench/nav_smoke.json)
 set_tests_properties(cli.bench_nav_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ratio_max\"")
 
+# The testing kit's self-tests.
+add_executable(test_kit testing/test_kit.cpp)
+target_link_libraries(test_kit PRIVATE tmprl::testing GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_kit DISCOVERY_TIMEOUT 60)
+
 # The learners and the experiment runner, with physics in the loop.
 add_executable(test_learning
   learning/test_r_learner.cpp
@@ -128,3 +133,10 @@ set_tests_properties(cli.reproduce_quick PROPERTIES FIXTURES_SETUP paper_report 
 add_test(NAME cli.reproduce_must_hold_claims_hold COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_report.py
   ${CMAKE_BINARY_DIR}/test-out/paper/report.md)
 set_tests_properties(cli.reproduce_must_hold_claims_hold PROPERTIES FIXTURES_REQUIRED paper_report)
+
+# The installed package: install into a fresh prefix, build examples/downstream against it (its
+# own controller, tested with the kit), run its tests.
+add_test(NAME downstream.builds_and_passes_against_the_installed_package
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/downstream.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-out/downstream
+  ${TMPRL_SOURCE_DATA_DIR})
+set_tests_properties(downstream.builds_and_passes_against_the_installed_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -116,7 +116,9 @@ NavResult Navigator::navigate(const NavGoal& goal) {
   const double timeout = config_.timeout > 0.0 ? config_.timeout
                                                : 30.0 + 3.0 * plan.length / std::max(0.1, config_.pursuit.desired_speed);
 
-  PurePursuit pursuit(config_.pursuit);
+  std::shared_ptr<LocalController> controller =
+      config_.controller ? config_.controller : std::make_shared<PurePursuit>(config_.pursuit);
+  LocalController& pursuit = *controller;
   pursuit.setPath(plan.points, goal_yaw);
   double best_remaining = kInf, last_progress = world_.time(), last_replan = -kInf;
   std::int64_t blocked_at_scan = -1;  // the scan count when the robot last stopped for an obstacle

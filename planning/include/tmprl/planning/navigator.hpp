@@ -22,6 +22,7 @@
 //   if (r.outcome == NavOutcome::Blocked) world.requestOpen(door);
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +57,8 @@ struct NavigatorConfig {
   /// Called at every control tick before the command is sent, with the time since the goal
   /// began: for disturbances in tests and scenarios (push the robot, drop an obstacle).
   std::function<void(sim::World&, double elapsed)> on_tick;
+  /// The local controller; unset: a PurePursuit with `pursuit`. Called on one goal at a time.
+  std::shared_ptr<LocalController> controller;
 };
 
 struct TrajectorySample {

@@ -127,18 +127,30 @@ struct PursuitOutput {
   double distance_to_goal = 0.0;  ///< m along the path
 };
 
-class PurePursuit {
+/// What the Navigator drives with: anything that follows a path. Plug in your own (see
+/// docs/api.md); PurePursuit is the default. The Navigator reads `state`, `progress`,
+/// `lateral_error`, `free_distance` and `distance_to_goal` of each output: report Blocked when
+/// an obstacle stops you, Reached when at the goal.
+class LocalController {
+ public:
+  virtual ~LocalController() = default;
+  /// A new path to follow (world metres); `goal_yaw` is the heading to end at, if any.
+  virtual void setPath(std::vector<Vec2> points, std::optional<double> goal_yaw) = 0;
+  /// The path being followed, as given (for progress and for where a blockage is).
+  virtual const PathTrack& path() const = 0;
+  /// One control step from the robot's pose and actual speed (m/s, rad/s), with the latest
+  /// scan's returns as world points.
+  virtual PursuitOutput compute(const Pose2& pose, const Twist& twist, const std::vector<Vec2>& obstacles) = 0;
+};
+
+class PurePursuit : public LocalController {
  public:
   explicit PurePursuit(PursuitParams params = {}) : params_(params) {}
   const PursuitParams& params() const { return params_; }
 
-  /// A new path to follow; `goal_yaw` is the heading to end at, if any.
-  void setPath(std::vector<Vec2> points, std::optional<double> goal_yaw);
-  const PathTrack& path() const { return track_; }
-
-  /// One control step from the robot's pose and actual speed, with the scan's returns as
-  /// world points.
-  PursuitOutput compute(const Pose2& pose, const Twist& twist, const std::vector<Vec2>& obstacles);
+  void setPath(std::vector<Vec2> points, std::optional<double> goal_yaw) override;
+  const PathTrack& path() const override { return track_; }
+  PursuitOutput compute(const Pose2& pose, const Twist& twist, const std::vector<Vec2>& obstacles) override;
 
  private:
   PursuitParams params_;
