@@ -9,9 +9,10 @@ namespace tmprl::planning {
 namespace {
 
 // Liang-Barsky: whether the segment a + t (b - a), t in [0, 1], meets the box |x| <= hx,
-// |y| <= hy (both in the box's frame).
-bool segmentMeetsBox(const Vec2& a, const Vec2& b, double hx, double hy, double* entry = nullptr) {
-  double t0 = 0.0, t1 = 1.0;
+// |y| <= hy (both in the box's frame); [t0, t1] is the part inside when it does.
+bool clipToBox(const Vec2& a, const Vec2& b, double hx, double hy, double& t0, double& t1) {
+  t0 = 0.0;
+  t1 = 1.0;
   const Vec2 d = b - a;
   const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
   const double q[4] = {a.x() + hx, hx - a.x(), a.y() + hy, hy - a.y()};
@@ -25,6 +26,12 @@ bool segmentMeetsBox(const Vec2& a, const Vec2& b, double hx, double hy, double*
     else t1 = std::min(t1, t);
     if (t0 > t1) return false;
   }
+  return true;
+}
+
+bool segmentMeetsBox(const Vec2& a, const Vec2& b, double hx, double hy, double* entry = nullptr) {
+  double t0, t1;
+  if (!clipToBox(a, b, hx, hy, t0, t1)) return false;
   if (entry) *entry = t0;
   return true;
 }
@@ -205,20 +212,9 @@ bool ObstacleField::visitAlong(const Vec2& a0, const Vec2& b0, Visit&& visit) co
   const Vec2 half = 0.5 * size, mid = origin_ + half;
   Vec2 a = a0 - mid, b = b0 - mid;
   {
-    double t0 = 0.0, t1 = 1.0;
+    double t0, t1;
+    if (!clipToBox(a, b, half.x(), half.y(), t0, t1)) return true;
     const Vec2 d = b - a;
-    const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
-    const double q[4] = {a.x() + half.x(), half.x() - a.x(), a.y() + half.y(), half.y() - a.y()};
-    for (int i = 0; i < 4; ++i) {
-      if (p[i] == 0.0) {
-        if (q[i] < 0.0) return true;
-        continue;
-      }
-      const double t = q[i] / p[i];
-      if (p[i] < 0.0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-      if (t0 > t1) return true;
-    }
     const Vec2 a1 = a + t0 * d, b1 = a + t1 * d;
     a = a1 + mid - origin_;
     b = b1 + mid - origin_;
