@@ -103,6 +103,37 @@ TEST(WorldPhysics, SameSeedBitIdenticalTrajectory) {
   EXPECT_EQ(a.doors().openTime(0), b.doors().openTime(0));
 }
 
+TEST(WorldPhysics, AThousandTopSpeedDrivesIntoThinWallsAndClosedDoorsNeverPassThrough) {
+  // Walls and the door 2 cm thick; drives from up to 1.5 m away at random angles toward the
+  // dividing wall (x = 5), at the top speed, for two simulated seconds each.
+  std::string text = test::kTwoRooms;
+  text = "wall_thickness: 0.02\n" + text;
+  const std::string door = "    width: 1.0\n";
+  text.replace(text.find(door), door.size(), "    width: 1.0\n    thickness: 0.02\n");
+  const WorldSpec spec = parseWorld(text, "thin.yaml", ".");
+  ASSERT_NEAR(spec.doors[0].thickness, 0.02, 1e-12);
+  WorldConfig config;
+  config.lidar_enabled = false;  // not needed to drive into walls; keeps the thousand drives quick
+  World world(spec, 1, config);
+  Rng rng(2024);
+  int passes = 0, drives = 0;
+  for (; drives < 1000; ++drives) {
+    const Vec2 p(rng.uniform(3.5, 4.7), rng.uniform(0.4, 5.6));
+    const double angle = rng.uniform(-1.2, 1.2);  // within about 70 degrees of straight at the wall
+    world.teleportRobot({p, angle});
+    world.command(spec.robot.maxLinearSpeed(), 0.0);
+    bool through = false;
+    for (int i = 0; i < 200; ++i) {
+      world.step();
+      through = through || world.robotPose().position.x() > 5.0;
+    }
+    passes += through;
+  }
+  RecordProperty("drives", drives);
+  RecordProperty("passes", passes);
+  EXPECT_EQ(passes, 0) << passes << " of " << drives << " drives passed through";
+}
+
 TEST(WorldPhysics, DifferentSeedsDrawDifferentDoorTimes) {
   World a(test::twoRooms(), 5, {}), b(test::twoRooms(), 6, {});
   EXPECT_NE(a.requestOpen(0), b.requestOpen(0));
