@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libbullet-dev libompl-dev libeigen3-dev libassimp-dev
+  libbullet-dev libompl-dev libboost-dev libeigen3-dev libassimp-dev
   libosmesa6-dev libgl-dev libfreetype-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev

@@ -358,9 +358,16 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
   auto nearest = [&](const Vec2& p, double r, std::vector<std::pair<int, double>>& joined) {
     std::vector<std::pair<double, int>> by_distance(n);
     for (int i = 0; i < n; ++i) by_distance[i] = {(roadmap.points[i] - p).squaredNorm(), i};
-    std::sort(by_distance.begin(), by_distance.end());
+    // Only the nearest few are ever looked at: order those, and the rest only if reached.
+    std::size_t sorted = std::min<std::size_t>(by_distance.size(), 16u * config.connect_candidates);
+    std::partial_sort(by_distance.begin(), by_distance.begin() + sorted, by_distance.end());
     int tried = 0;
-    for (const auto& [d2, i] : by_distance) {
+    for (std::size_t k = 0; k < by_distance.size(); ++k) {
+      if (k == sorted) {
+        std::sort(by_distance.begin() + sorted, by_distance.end());
+        sorted = by_distance.size();
+      }
+      const auto [d2, i] = by_distance[k];
       if (!doorsOpen(roadmap.point_doors[i], open)) continue;
       if (extra && extra->clearance(roadmap.points[i], none, radius) < radius) continue;
       if (free(p, roadmap.points[i], r)) joined.emplace_back(i, std::sqrt(d2));
