@@ -30,6 +30,13 @@ std::optional<AgentKind> parseAgent(const std::string& name) {
   return std::nullopt;
 }
 
+double navigationMotionLength(const planning::SymbolicDomain& domain, planning::MotionPlanner& motion,
+                              const StateKey& from, const Action& action, const StateKey& to) {
+  planning::DoorSet doors = planning::DoorSet::allClosed(domain.numDoors());
+  if (action.type == planning::ActionType::GoThrough) doors.set(action.door, true);
+  return motion.cost(domain.poseOf(from).position, domain.poseOf(to).position, doors);
+}
+
 const char* toString(MotionUnits units) { return units == MotionUnits::Metres ? "metres" : "seconds"; }
 
 Agent::Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::TaskPlanner& planner,
@@ -81,10 +88,7 @@ void Agent::evaluateWithMotion(const planning::Plan& plan, const Task& task) {
     if (!next) break;
     const StateKey from = s.key(), to = next->key();
     if (step.action.isNavigation() && !learner_.executed(from, step.action)) {
-      // approach(D) stays within connected regions (every door closed); go_through(D) crosses D.
-      planning::DoorSet doors = planning::DoorSet::allClosed(domain_.numDoors());
-      if (step.action.type == planning::ActionType::GoThrough) doors.set(step.action.door, true);
-      const double length = motion_->cost(domain_.poseOf(from).position, domain_.poseOf(to).position, doors);
+      const double length = navigationMotionLength(domain_, *motion_, from, step.action, to);
       const double reward = std::isfinite(length) ? -length * scale : params_.motion_failure_reward;
       learner_.update(from, step.action, reward, to, next->in == task.goal_region, RLearner::Source::Motion);
     }

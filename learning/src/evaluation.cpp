@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tmprl/learning/agent.hpp"
 #include "tmprl/sim/world.hpp"
 
 namespace tmprl::learning {
@@ -22,18 +23,13 @@ PlanMeasurement measurePlan(const sim::WorldSpec& world, const std::vector<std::
   planning::MotionPlanner motion(world, sim::deriveSeed(seed, "motion"));
   PlanMeasurement m;
   m.actions = static_cast<int>(plan.size());
-  // Motion length, as Algorithm 1 evaluates the plan (approach with the doors closed,
-  // go_through with its door open); and the plan's applicability.
+  // Motion length, as Algorithm 1 evaluates the plan, and the plan's applicability.
   planning::SymbolicState s = domain.initialState(landmark);
   for (const auto& a : plan) {
     m.plan += (m.plan.empty() ? "" : " ") + domain.actionName(a);
     const auto next = domain.apply(s, a);
     if (!next) throw std::invalid_argument("action '" + domain.actionName(a) + "' cannot be executed there");
-    if (a.isNavigation()) {
-      planning::DoorSet doors = planning::DoorSet::allClosed(domain.numDoors());
-      if (a.type == planning::ActionType::GoThrough) doors.set(a.door, true);
-      m.motion_length += motion.cost(domain.poseOf(s.key()).position, domain.poseOf(next->key()).position, doors);
-    }
+    if (a.isNavigation()) m.motion_length += navigationMotionLength(domain, motion, s.key(), a, next->key());
     s = *next;
   }
   sim::World w(world, seed);

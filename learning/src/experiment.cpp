@@ -256,11 +256,7 @@ double motionLength(const planning::SymbolicDomain& d, planning::MotionPlanner& 
   for (const auto& step : plan.steps) {
     const auto next = d.apply(s, step.action);
     if (!next) break;
-    if (step.action.isNavigation()) {
-      planning::DoorSet doors = planning::DoorSet::allClosed(d.numDoors());
-      if (step.action.type == planning::ActionType::GoThrough) doors.set(step.action.door, true);
-      total += motion.cost(d.poseOf(s.key()).position, d.poseOf(next->key()).position, doors);
-    }
+    if (step.action.isNavigation()) total += navigationMotionLength(d, motion, s.key(), step.action, next->key());
     s = *next;
   }
   return total;
@@ -356,10 +352,7 @@ int runJob(const Shared& sh, int job, planning::MotionPlanner& motion, const fs:
       // The drive of each plan's first execution in this job, and of the job's last episode.
       const std::string plan_text = planText(sh.domain, ep.plan);
       if (plans_seen.insert(plan_text).second || episode + 1 == c.episodesPerRun()) {
-        std::ofstream t(trajectories / fmt::format("{}-ep{:04d}.csv", name, episode));
-        t << "t,x,y,yaw\n";
-        for (const auto& p : samples)
-          t << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f}\n", p.t, p.pose.position.x(), p.pose.position.y(), p.pose.yaw);
+        sim::writeTrajectoryCsv((trajectories / fmt::format("{}-ep{:04d}.csv", name, episode)).string(), samples);
       }
       ++episodes_done;
     }

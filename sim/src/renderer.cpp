@@ -112,6 +112,19 @@ std::vector<TimedPose> readTrajectoryCsv(const std::string& path) {
   return out;
 }
 
+void writeTrajectoryCsv(const std::string& path, const std::vector<TimedPose>& trajectory) {
+  std::ofstream out(path);
+  out << "t,x,y,yaw\n";
+  out.setf(std::ios::fixed);
+  for (const auto& p : trajectory) {
+    out.precision(3);
+    out << p.t << ',';
+    out.precision(4);
+    out << p.pose.position.x() << ',' << p.pose.position.y() << ',' << p.pose.yaw << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
 std::vector<Vec2> positions(const std::vector<TimedPose>& trajectory) {
   std::vector<Vec2> out;
   for (const auto& p : trajectory) out.push_back(p.pose.position);

@@ -296,6 +296,15 @@ void World::takeScan(LidarScan& out, const Pose2& sensor, bool noise) {
   if (noise) addRangeNoise(lidar, lidar_rng_, out.ranges);
 }
 
+double World::requestAllOpen() {
+  double latest = time();
+  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) {
+    const double at = requestOpen(d);
+    if (std::isfinite(at)) latest = std::max(latest, at);
+  }
+  return latest;
+}
+
 LidarScan World::scanNow() {
   LidarScan s;
   takeScan(s, robotPose(), config_.lidar_noise);

@@ -25,9 +25,7 @@ struct Rig {
     return g;
   }
   void openAllDoors() {
-    double latest = 0.0;
-    for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d) latest = std::max(latest, world.requestOpen(d));
-    world.stepFor(latest - world.time() + world.dt());
+    world.stepFor(world.requestAllOpen() - world.time() + world.dt());
     for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d) ASSERT_TRUE(world.doorOpen(d));
   }
   sim::WorldSpec spec;

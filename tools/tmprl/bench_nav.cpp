@@ -168,12 +168,7 @@ nlohmann::json benchNav(const BenchOptions& options) {
     planning::NavGoal goal;
     goal.pose = points[longest_j].pose;
     goal.open = open;
-    double latest = 0.0;  // every door open before setting off
-    for (int d = 0; d < static_cast<int>(world.doors.size()); ++d) {
-      const double at = sim_world.requestOpen(d);
-      if (std::isfinite(at)) latest = std::max(latest, at);
-    }
-    sim_world.stepFor(latest + sim_world.dt());
+    sim_world.stepFor(sim_world.requestAllOpen() - sim_world.time() + sim_world.dt());  // every door open first
     t0 = Clock::now();
     nav = navigator.navigate(goal);
     nav_wall_s = msSince(t0) / 1e3;

@@ -73,27 +73,14 @@ void run(const NavigateArgs& a) {
   goal.pose = to;
   if (a.doors == "open") goal.open = planning::DoorSet::allOpen(spec.doors.size());
   else if (a.doors == "closed") goal.open = planning::DoorSet::allClosed(spec.doors.size());
-  // "open" also opens them in the world; "assume-open" plans through doors that stay shut.
-  if (a.doors == "open")
-    for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d) world.requestOpen(d);
+  // "open" also opens them in the world, waiting for the last; "assume-open" plans through
+  // doors that stay shut.
   if (a.doors == "assume-open") goal.open = planning::DoorSet::allOpen(spec.doors.size());
-  // Doors asked to open open after their drawn delay; give them that time before setting off.
-  if (a.doors == "open") {
-    double latest = 0.0;
-    for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d)
-      if (std::isfinite(world.doors().openTime(d))) latest = std::max(latest, world.doors().openTime(d));
-    world.stepFor(latest + world.dt());
-  }
+  if (a.doors == "open") world.stepFor(world.requestAllOpen() - world.time() + world.dt());
   const double t_start = world.time();
   const planning::NavResult r = navigator.navigate(goal);
 
-  if (!a.trajectory.empty()) {
-    std::ofstream out(a.trajectory);
-    out << "t,x,y,yaw\n";
-    for (const auto& s : r.trajectory)
-      out << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f}\n", s.t, s.pose.position.x(), s.pose.position.y(), s.pose.yaw);
-    if (!out) throw ExitError(1, "cannot write " + a.trajectory);
-  }
+  if (!a.trajectory.empty()) sim::writeTrajectoryCsv(a.trajectory, r.trajectory);
   const std::string blocked = r.blocked_door >= 0 ? spec.doors[r.blocked_door].name : "";
   if (a.json) {
     nlohmann::json j = {{"world", spec.name},          {"from", a.from.empty() ? "start" : a.from},

@@ -101,7 +101,7 @@ void reproduce(bool quick, const std::string& out_dir, int threads) {
                      {"paper_time_s", p.paper_time_s}});
     sim::Trajectory t;
     t.label = fmt::format("{}: {:.1f} m, {:.1f} s", p.name, m.motion_length, m.time_mean);
-    for (const auto& s : m.first_drive) t.points.push_back(s.pose.position);
+    t.points = sim::positions(m.first_drive);
     map.trajectories.push_back(t);
     std::cerr << fmt::format("tmprl: {}: {:.1f} m, {:.1f} +- {:.1f} s over {} executions\n", p.name, m.motion_length,
                              m.time_mean, m.time_sd, m.successes);

@@ -83,12 +83,7 @@ class WorldTest : public ::testing::Test {
 
   /// Opens every door and waits, in simulated time, until all are open.
   void openAllDoors() {
-    double latest = world_->time();
-    for (int d = 0; d < static_cast<int>(spec_->doors.size()); ++d) {
-      const double at = world_->requestOpen(d);
-      if (std::isfinite(at)) latest = std::max(latest, at);
-    }
-    stepFor(latest - world_->time() + world_->dt());
+    stepFor(world_->requestAllOpen() - world_->time() + world_->dt());
   }
 
   /// Steps `seconds` of simulated time with the current command, recording.
@@ -129,7 +124,7 @@ class WorldTest : public ::testing::Test {
       std::vector<planning::TrajectorySample> drive;
       exec.record(&drive);
       const learning::ActionOutcome o = exec.execute(s, *a);
-      for (const auto& p : drive) recording_.poses.push_back({p.t, p.pose});
+      recording_.poses.insert(recording_.poses.end(), drive.begin(), drive.end());
       reward += o.reward;
       if (!o.success) return reward;
       s = *domain.apply(s, *a);

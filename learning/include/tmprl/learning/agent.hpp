@@ -47,6 +47,12 @@ struct AgentParams {
   int max_tmp_iterations = 100;
 };
 
+/// The motion length of one navigation action as Algorithm 1 evaluates it: approach(D) with
+/// every door closed (it stays within connected regions), go_through(D) with D open; from f(s)
+/// to f(s'). +inf when the motion planner finds no path.
+double navigationMotionLength(const planning::SymbolicDomain& domain, planning::MotionPlanner& motion,
+                              const StateKey& from, const Action& action, const StateKey& to);
+
 struct Task {
   std::string name;
   int from_landmark = -1;

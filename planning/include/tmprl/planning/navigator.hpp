@@ -29,6 +29,7 @@
 
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/pure_pursuit.hpp"
+#include "tmprl/sim/trajectory.hpp"
 #include "tmprl/sim/world.hpp"
 
 namespace tmprl::planning {
@@ -61,10 +62,8 @@ struct NavigatorConfig {
   std::shared_ptr<LocalController> controller;
 };
 
-struct TrajectorySample {
-  double t;
-  Pose2 pose;
-};
+/// One recorded pose (the same type trajectory files and the renderer use).
+using TrajectorySample = sim::TimedPose;
 
 struct NavResult {
   NavOutcome outcome = NavOutcome::NoPath;

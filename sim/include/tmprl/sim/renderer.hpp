@@ -22,6 +22,7 @@
 #include "tmprl/sim/image.hpp"
 #include "tmprl/sim/lidar.hpp"
 #include "tmprl/sim/mesh.hpp"
+#include "tmprl/sim/trajectory.hpp"
 #include "tmprl/sim/world_spec.hpp"
 
 namespace tmprl::sim {
@@ -69,19 +70,6 @@ struct Palette {
   /// The i-th trajectory colour.
   static Rgba trajectory(std::size_t i);
 };
-
-/// A pose at a time, as trajectory files hold them.
-struct TimedPose {
-  double t = 0.0;
-  Pose2 pose;
-};
-/// Reads a trajectory file: a `t,x,y,yaw` header, then one pose per line (metres, radians).
-/// Throws LoadError with file:line:col on a bad line.
-std::vector<TimedPose> readTrajectoryCsv(const std::string& path);
-/// The points of a trajectory, for drawing.
-std::vector<Vec2> positions(const std::vector<TimedPose>& trajectory);
-/// The pose at time t (the nearest sample at or before it; the first or last outside).
-Pose2 poseAt(const std::vector<TimedPose>& trajectory, double t);
 
 /// Scan files: a `t,x,y,yaw,angle_min,angle_increment,range_max,ranges` header, then one scan
 /// per line with its ranges separated by ';'.

@@ -77,6 +77,9 @@ class World {
   // --- doors --------------------------------------------------------------------------------
   /// open_door: asks the door controller; returns when the door will open (+inf for never).
   double requestOpen(int door) { return doors_.request(door, time()); }
+  /// Asks every door to open; returns when the last of them will (doors that never open aside;
+  /// now, if none will).
+  double requestAllOpen();
   bool doorOpen(int door) const { return doors_.isOpen(door); }
   const DoorController& doors() const { return doors_; }
 
