@@ -10,6 +10,7 @@ add_library(tmprl_sim
   src/world_loader.cpp
   src/world.cpp
   src/occupancy.cpp
+  src/ros_map.cpp
   src/diff_drive.cpp
   src/door_controller.cpp
   src/planar_caster.cpp

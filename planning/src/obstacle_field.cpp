@@ -118,12 +118,7 @@ std::vector<Vec2> Core::corners() const {
 
 std::vector<Core> worldCores(const sim::WorldSpec& spec) {
   std::vector<Core> cores;
-  for (const auto& w : spec.walls) {
-    const Vec2 d = w.to - w.from;
-    const double len = d.norm();
-    if (len <= 0.0) continue;
-    cores.push_back(rectCore(0.5 * (w.from + w.to), d / len, 0.5 * (len + w.thickness), 0.5 * w.thickness));
-  }
+  for (const auto& w : spec.walls) cores.push_back(rectCore(w.center(), w.axis(), w.halfLength(), w.halfWidth()));
   for (const auto& o : spec.obstacles) {
     if (o.shape == sim::ObstacleSpec::Shape::Box) {
       cores.push_back(rectCore(o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y()));

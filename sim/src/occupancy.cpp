@@ -39,13 +39,8 @@ GridMap rasterize(const WorldSpec& spec, bool doors_closed, double resolution, d
   g.height = static_cast<int>(std::ceil((hi.y() - g.origin.y()) / resolution)) + 1;
   g.blocked.assign(static_cast<std::size_t>(g.width) * g.height, 0);
 
-  for (const auto& w : spec.walls) {
-    const Vec2 d = w.to - w.from;
-    const double len = d.norm();
-    if (len <= 0.0) continue;
-    stampRect(g, 0.5 * (w.from + w.to), d / len, 0.5 * len + 0.5 * w.thickness, 0.5 * w.thickness,
-              inflation);
-  }
+  for (const auto& w : spec.walls)
+    stampRect(g, w.center(), w.axis(), w.halfLength(), w.halfWidth(), inflation);
   for (const auto& o : spec.obstacles) {
     if (o.shape == ObstacleSpec::Shape::Box)
       stampRect(g, o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y(), inflation);

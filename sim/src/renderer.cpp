@@ -33,12 +33,8 @@ struct WallBox {
 
 std::vector<WallBox> wallBoxes(const WorldSpec& w) {
   std::vector<WallBox> out;
-  for (const auto& wall : w.walls) {
-    const Vec2 d = wall.to - wall.from;
-    const double len = d.norm();
-    if (len <= 0.0) continue;
-    out.push_back({rectCorners(0.5 * (wall.from + wall.to), d / len, 0.5 * (len + wall.thickness), 0.5 * wall.thickness)});
-  }
+  for (const auto& wall : w.walls)
+    out.push_back({rectCorners(wall.center(), wall.axis(), wall.halfLength(), wall.halfWidth())});
   return out;
 }
 

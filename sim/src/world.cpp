@@ -112,10 +112,9 @@ void World::buildPhysics() {
 
   for (std::size_t i = 0; i < spec_.walls.size(); ++i) {
     const auto& w = spec_.walls[i];
-    const Vec2 d = w.to - w.from;
-    const double len = d.norm();
-    ph.addStatic(Physics::box(0.5 * len + 0.5 * w.thickness, 0.5 * w.thickness, 0.5 * h),
-                 planarTransform(0.5 * (w.from + w.to), std::atan2(d.y(), d.x()), 0.5 * h), kWall,
+    const Vec2 u = w.axis();
+    ph.addStatic(Physics::box(w.halfLength(), w.halfWidth(), 0.5 * h),
+                 planarTransform(w.center(), std::atan2(u.y(), u.x()), 0.5 * h), kWall,
                  static_cast<int>(i));
   }
   for (std::size_t i = 0; i < spec_.obstacles.size(); ++i) {

@@ -9,6 +9,7 @@
 
 #include "robot_model_reader.hpp"
 #include "tmprl/sim/occupancy.hpp"
+#include "tmprl/sim/ros_map.hpp"
 #include "tmprl/sim/yaml_reader.hpp"
 
 #ifndef TMPRL_SOURCE_DATA_DIR
@@ -82,6 +83,11 @@ struct Parsed {
   Where start_where;
   std::string start_landmark_name;
   std::optional<double> start_yaw;  ///< an explicit start yaw, overriding the landmark's
+  /// Regions [0, map_regions) came from a map's annotations: one that no door reaches is a
+  /// note, not an error (real floors have rooms whose doors nobody annotated).
+  std::size_t map_regions = 0;
+  std::map<std::string, std::vector<std::string>> map_connectivity;
+  bool has_map_connectivity = false;
 };
 
 void readWalls(Context& ctx, const YAML::Node& list, double default_thickness, Parsed& p) {
@@ -95,6 +101,7 @@ void readWalls(Context& ctx, const YAML::Node& list, double default_thickness, P
     WallSpec w;
     w.thickness = default_thickness;
     w.where = ctx.at(n);
+    bool explicit_thickness = false;
     if (n.IsSequence()) {
       auto v = yaml::toNumbers(ctx, n, path, 4);
       if (!v) continue;
@@ -106,14 +113,17 @@ void readWalls(Context& ctx, const YAML::Node& list, double default_thickness, P
       const YAML::Node from = r.require("from"), to = r.require("to");
       auto a = from.IsDefined() ? yaml::toVec2(ctx, from, r.pathOf("from")) : std::nullopt;
       auto b = to.IsDefined() ? yaml::toVec2(ctx, to, r.pathOf("to")) : std::nullopt;
+      explicit_thickness = r.has("thickness");
       r.readPositive("thickness", w.thickness);
       r.finish();
       if (!a || !b) continue;
       w.from = *a;
       w.to = *b;
     }
-    if ((w.to - w.from).norm() < 1e-6) {
-      ctx.error(n, path, "wall has zero length");
+    // from == to is a square pillar, but only when its size is written out: in the short
+    // form it is far more likely a typo.
+    if ((w.to - w.from).norm() < 1e-6 && !explicit_thickness) {
+      ctx.error(n, path, "wall has zero length (write {from, to, thickness} for a square pillar)");
       continue;
     }
     p.spec.walls.push_back(w);
@@ -323,6 +333,154 @@ void readLandmarks(Context& ctx, const YAML::Node& list, Parsed& p) {
   }
 }
 
+// BWI's corner points mark a doorway's edges only roughly: on 3NE they fall up to a few cells
+// short of the raster wall. Each end moves outwards along the door's line to the first blocked
+// cell, at most kDoorSnap, and then one cell into it, so that the door closes its doorway. An
+// end with no wall within reach stays where it was, and validation reports the door.
+const double kDoorSnap = 0.5;  // metres
+
+std::pair<Vec2, Vec2> spanDoorway(const OccupancyMap& map, const Vec2& a, const Vec2& b) {
+  const Vec2 u = (b - a).normalized();
+  auto reach = [&](const Vec2& end, const Vec2& out) {
+    const double step = 0.25 * map.resolution;
+    for (double t = 0.0; t <= kDoorSnap; t += step) {
+      int col, row;
+      const Vec2 q = end + t * out;
+      if (!map.cellOf(q, col, row)) break;
+      if (map.blocked(col, row)) return Vec2(q + map.resolution * out);
+    }
+    return end;
+  };
+  return {reach(a, -u), reach(b, u)};
+}
+
+// `map:` — static geometry from a ROS map_server map, with BWI annotations (docs/real-maps.md).
+// Its walls, regions, doors and landmarks come first; the world file's own are added after.
+void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& base_dir, Parsed& p) {
+  MapReader r(ctx, n, "map");
+  if (!r.valid()) return;
+  std::string file, doors, locations, objects, connectivity;
+  r.read("file", file, true);
+  r.read("doors", doors);
+  r.read("locations", locations);
+  r.read("objects", objects);
+  r.read("connectivity", connectivity);
+  OpenTimeSpec default_open;
+  if (const YAML::Node o = r.get("open_time"); o.IsDefined()) readOpenTime(ctx, o, "map.open_time", default_open);
+  std::map<std::string, std::pair<OpenTimeSpec, Where>> open_times;
+  if (const YAML::Node o = r.get("open_times"); o.IsDefined()) {
+    MapReader orr(ctx, o, "map.open_times");
+    if (orr.valid())
+      for (const auto& kv : o) {
+        const std::string key = kv.first.Scalar();
+        OpenTimeSpec spec = default_open;
+        readOpenTime(ctx, orr.get(key), orr.pathOf(key), spec);
+        open_times[key] = {spec, {ctx.at(kv.first), orr.pathOf(key)}};
+      }
+  }
+  std::vector<std::pair<std::string, Where>> corridors;
+  if (const YAML::Node c = r.get("corridors"); c.IsDefined()) {
+    if (!c.IsSequence()) ctx.error(c, "map.corridors", "expected a list of region names");
+    else
+      for (std::size_t i = 0; i < c.size(); ++i)
+        if (auto s = yaml::toString(ctx, c[i], indexPath("map.corridors", i)))
+          corridors.push_back({*s, {ctx.at(c[i]), indexPath("map.corridors", i)}});
+  }
+  r.finish();
+  if (ctx.failed() || file.empty()) return;
+
+  // Each file reports its own file:line:col; gather them all before giving up.
+  auto collect = [&](const LoadError& e) {
+    for (const auto& d : e.diagnostics()) ctx.diagnostics().push_back(d);
+  };
+  OccupancyMap map;
+  try {
+    map = loadOccupancyMap(base_dir / file);
+  } catch (const LoadError& e) {
+    collect(e);
+    return;
+  }
+  WorldSpec& s = p.spec;
+  s.map_file = map.source_file;
+  for (auto& w : rectangleWalls(map, mergeBlockedCells(map))) {
+    p.wall_where.push_back({w.where, "map.file"});
+    s.walls.push_back(std::move(w));
+  }
+  try {
+    if (!locations.empty())
+      for (auto& mr : loadMapRegions(base_dir / locations, map)) {
+        RegionSpec reg;
+        reg.name = mr.name;
+        reg.polygon = mr.polygon;
+        reg.where = mr.where;
+        s.regions.push_back(reg);
+        p.region_where.push_back({mr.where, "region '" + mr.name + "'"});
+      }
+  } catch (const LoadError& e) {
+    collect(e);
+  }
+  p.map_regions = s.regions.size();
+  for (const auto& [name, where] : corridors) {
+    const int i = s.regionIndex(name);
+    if (i < 0) ctx.error(where.loc, where.path, "corridor names unknown region '" + name + "'");
+    else s.regions[i].kind = "corridor";
+  }
+  try {
+    if (!doors.empty())
+      for (const auto& md : loadMapDoors(base_dir / doors)) {
+        DoorSpec d;
+        d.name = md.name;
+        d.where = md.where;
+        const auto [end1, end2] = spanDoorway(map, md.corner1, md.corner2);
+        const Vec2 span = end2 - end1;
+        d.center = 0.5 * (end1 + end2);
+        d.yaw = std::atan2(span.y(), span.x());
+        d.width = span.norm();
+        if (auto it = open_times.find(d.name); it != open_times.end()) d.open_time = it->second.first;
+        else d.open_time = default_open;
+        std::array<std::pair<std::string, Where>, 2> between;
+        std::map<std::string, std::pair<Pose2, Where>> approach;
+        for (int k = 0; k < 2; ++k) {
+          const auto& [from, pose] = md.approach[k];
+          const Where w{md.approach_where[k], "door '" + md.name + "' approach from " + from};
+          between[k] = {from, w};
+          // Our approach pose faces the door; BWI's yaw is the heading after passing through.
+          const Vec2 face = d.center - pose.position;
+          approach[from] = {Pose2{pose.position, std::atan2(face.y(), face.x())}, w};
+        }
+        s.doors.push_back(d);
+        p.door_between.push_back(between);
+        p.door_approach.push_back(approach);
+        p.door_where.push_back({d.where, "door '" + d.name + "'"});
+      }
+  } catch (const LoadError& e) {
+    collect(e);
+  }
+  for (const auto& [name, ow] : open_times)
+    if (s.doorIndex(name) < 0) ctx.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
+  try {
+    if (!objects.empty())
+      for (const auto& ml : loadMapLandmarks(base_dir / objects)) {
+        LandmarkSpec l;
+        l.name = ml.name;
+        l.pose = ml.pose;
+        l.where = ml.where;
+        s.landmarks.push_back(l);
+        p.landmark_where.push_back({ml.where, "object '" + ml.name + "'"});
+      }
+  } catch (const LoadError& e) {
+    collect(e);
+  }
+  try {
+    if (!connectivity.empty()) {
+      p.map_connectivity = loadMapConnectivity(base_dir / connectivity);
+      p.has_map_connectivity = true;
+    }
+  } catch (const LoadError& e) {
+    collect(e);
+  }
+}
+
 void readStart(Context& ctx, const YAML::Node& n, Parsed& p) {
   MapReader r(ctx, n, "start");
   if (!r.valid()) return;
@@ -351,10 +509,7 @@ double distanceToWalls(const WorldSpec& spec, const Vec2& p, int* which = nullpt
   double best = 1e300;
   for (std::size_t i = 0; i < spec.walls.size(); ++i) {
     const auto& w = spec.walls[i];
-    const Vec2 d = w.to - w.from;
-    const double len = d.norm();
-    const double dist = distanceToRect(p, 0.5 * (w.from + w.to), d / len, 0.5 * len + 0.5 * w.thickness,
-                                       0.5 * w.thickness);
+    const double dist = distanceToRect(p, w.center(), w.axis(), w.halfLength(), w.halfWidth());
     if (dist < best) {
       best = dist;
       if (which) *which = static_cast<int>(i);
@@ -537,7 +692,10 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
     if (s.region_component[r] < 0) continue;
     const bool reached = std::any_of(cells_of[r].begin(), cells_of[r].end(),
                                      [&](int c) { return open[c] == start_comp; });
-    if (!reached)
+    if (reached) continue;
+    if (r < p.map_regions)
+      s.notes.push_back("map region '" + s.regions[r].name + "' is unreachable from the start, even with every door open");
+    else
       out.push_back({p.region_where[r].loc, "region '" + s.regions[r].name + "' is unreachable from the start, even with every door open",
                      p.region_where[r].path});
   }
@@ -573,6 +731,8 @@ void validate(Parsed& p, std::vector<Diagnostic>& out) {
   }
   resolveDoors(out, p);
   checkRegions(out, p);
+  if (p.has_map_connectivity && out.empty())
+    for (auto& line : compareConnectivity(s, p.map_connectivity)) s.notes.push_back(std::move(line));
 }
 
 Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& base_dir,
@@ -599,9 +759,13 @@ Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& 
   r.readPositive("wall_height", p.spec.wall_height);
   double wall_thickness = 0.1;
   r.readPositive("wall_thickness", wall_thickness);
-  if (const YAML::Node w = r.require("walls"); w.IsDefined()) readWalls(ctx, w, wall_thickness, p);
+  if (const YAML::Node m = r.get("map"); m.IsDefined()) readMap(ctx, m, base_dir, p);
+  const bool has_map = r.has("map");
+  if (const YAML::Node w = has_map ? r.get("walls") : r.require("walls"); w.IsDefined())
+    readWalls(ctx, w, wall_thickness, p);
   if (const YAML::Node o = r.get("obstacles"); o.IsDefined()) readObstacles(ctx, o, p);
-  if (const YAML::Node g = r.require("regions"); g.IsDefined()) readRegions(ctx, g, p);
+  if (const YAML::Node g = has_map ? r.get("regions") : r.require("regions"); g.IsDefined())
+    readRegions(ctx, g, p);
   if (const YAML::Node d = r.get("doors"); d.IsDefined()) readDoors(ctx, d, p);
   if (const YAML::Node l = r.get("landmarks"); l.IsDefined()) readLandmarks(ctx, l, p);
   if (const YAML::Node st = r.require("start"); st.IsDefined()) readStart(ctx, st, p);

@@ -25,10 +25,7 @@ std::vector<PlanarScene::Segment> specBoxEdges(const WorldSpec& w, bool doors_cl
     const Vec2 k[4] = {c - hl * u - hw * n, c + hl * u - hw * n, c + hl * u + hw * n, c - hl * u + hw * n};
     for (int i = 0; i < 4; ++i) edges.push_back({k[i], k[(i + 1) % 4]});
   };
-  for (const auto& wall : w.walls) {
-    const Vec2 d = wall.to - wall.from;
-    box(0.5 * (wall.from + wall.to), d.normalized(), 0.5 * d.norm() + 0.5 * wall.thickness, 0.5 * wall.thickness);
-  }
+  for (const auto& wall : w.walls) box(wall.center(), wall.axis(), wall.halfLength(), wall.halfWidth());
   if (doors_closed)
     for (const auto& door : w.doors) box(door.center, door.axis(), 0.5 * door.width, 0.5 * door.thickness);
   return edges;
@@ -64,11 +61,8 @@ void expectSameHit(const std::vector<PlanarScene::Segment>& edges, const Vec2& o
 
 double clearance(const WorldSpec& w, const Vec2& p) {
   double c = 1e9;
-  for (const auto& wall : w.walls) {
-    const Vec2 d = wall.to - wall.from;
-    c = std::min(c, distanceToRect(p, 0.5 * (wall.from + wall.to), d.normalized(), 0.5 * d.norm() + 0.5 * wall.thickness,
-                                   0.5 * wall.thickness));
-  }
+  for (const auto& wall : w.walls)
+    c = std::min(c, distanceToRect(p, wall.center(), wall.axis(), wall.halfLength(), wall.halfWidth()));
   return c;
 }
 

@@ -39,6 +39,11 @@ void printSummary(const sim::WorldSpec& w) {
   for (std::size_t r = 0; r < w.regions.size(); ++r) groups[w.region_component[r]].push_back(w.regions[r].name);
   std::cout << fmt::format("connected without a door: {} groups\n", groups.size());
   for (const auto& [id, names] : groups) std::cout << "  {" << fmt::format("{}", fmt::join(names, ", ")) << "}\n";
+  if (!w.map_file.empty()) std::cout << fmt::format("static geometry from the map {}\n", w.map_file);
+  if (!w.notes.empty()) {
+    std::cout << fmt::format("notes: {}\n", w.notes.size());
+    for (const auto& n : w.notes) std::cout << "  " << n << "\n";
+  }
 }
 
 }  // namespace

@@ -16,12 +16,23 @@
 namespace tmprl::sim {
 
 /// A straight wall: a box over the segment [from, to], extended by thickness/2 at both ends
-/// so that walls meeting at a corner close it.
+/// so that walls meeting at a corner close it. A wall with from == to is a square pillar of
+/// side `thickness` (map imports write square cells of occupancy this way).
 struct WallSpec {
   Vec2 from = Vec2::Zero();
   Vec2 to = Vec2::Zero();
   double thickness = 0.1;
   SourceLocation where;
+
+  Vec2 center() const { return 0.5 * (from + to); }
+  /// Unit direction from `from` to `to`; +x for a square pillar.
+  Vec2 axis() const {
+    const Vec2 d = to - from;
+    const double len = d.norm();
+    return len > 0.0 ? Vec2(d / len) : Vec2(1.0, 0.0);
+  }
+  double halfLength() const { return 0.5 * ((to - from).norm() + thickness); }
+  double halfWidth() const { return 0.5 * thickness; }
 };
 
 /// A rigid obstacle that is neither wall nor door (a pillar, a cabinet).
@@ -90,6 +101,12 @@ struct WorldSpec {
   /// crossing a door (the paper's connected(R1, R2)); computed by flood fill with every
   /// door closed.
   std::vector<int> region_component;
+
+  /// The map_server map the static geometry came from, if any (see docs/real-maps.md).
+  std::string map_file;
+  /// What validation noticed and accepted: map regions that no door reaches, and where a map's
+  /// connectivity file disagrees with the geometry. `tmprl check` prints them.
+  std::vector<std::string> notes;
 
   int regionIndex(const std::string& name) const;
   int doorIndex(const std::string& name) const;
