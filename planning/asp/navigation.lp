@@ -72,7 +72,8 @@ turns(T)  :- occurs(go_through(_), T).
 in(R, T)     :- in(R, T - 1), step(T), not moves(T).
 near(X, T)   :- near(X, T - 1), step(T), not occurs(approach(_), T).
 facing(D, T) :- facing(D, T - 1), step(T), not turns(T).
-open(D, T)   :- open(D, T - 1), step(T).
+% a door stays open while the robot is at it, and closes behind it once it moves on
+open(D, T)   :- open(D, T - 1), step(T), not occurs(approach(_), T).
 
 % --- plan quality -------------------------------------------------------------------------
 % default rho(s, a) = V, overridden by learned values

@@ -58,6 +58,7 @@ std::optional<SymbolicState> SymbolicDomain::apply(const SymbolicState& s, const
       n.in = side;
       n.near = doorObject(a.door);
       n.facing = a.door;
+      n.open = 0;  // a door closes behind the robot once it moves on (docs/task-planning.md)
       return n;
     }
     case ActionType::OpenDoor:

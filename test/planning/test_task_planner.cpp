@@ -73,12 +73,16 @@ TEST(SymbolicDomain, ActionLaws) {
   EXPECT_EQ(f.world.regions[s3->in].name, "room_a");
   EXPECT_EQ(s3->facing, -1);
   EXPECT_EQ(f.domain.keyName(s3->key()), "near(door_a),in(room_a)");
-  // From room_a, door_ab is approachable, and door_a again from this side.
+  // From room_a, door_ab is approachable, and door_a again from this side. The door closed
+  // behind the robot when it moved on, so going back needs open_door again.
   EXPECT_TRUE(f.domain.apply(*s3, f.act("approach(door_ab)")));
   const auto back = f.domain.apply(*s3, f.act("approach(door_a)"));
   ASSERT_TRUE(back);
-  EXPECT_TRUE(back->isOpen(f.world.doorIndex("door_a")));
-  EXPECT_TRUE(f.domain.apply(*back, f.act("go_through(door_a)")));
+  EXPECT_FALSE(back->isOpen(f.world.doorIndex("door_a")));
+  EXPECT_FALSE(f.domain.apply(*back, f.act("go_through(door_a)"))) << "closed behind the robot";
+  const auto reopened = f.domain.apply(*back, f.act("open_door(door_a)"));
+  ASSERT_TRUE(reopened);
+  EXPECT_TRUE(f.domain.apply(*reopened, f.act("go_through(door_a)")));
 }
 
 TEST(SymbolicDomain, DefaultRhoFollowsSection51) {
