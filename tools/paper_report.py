@@ -5,9 +5,10 @@ rewards, the wall time, and every claim of the paper's section 5.3 checked again
 
     tools/paper_report.py DIR
 
-It reads DIR/table2.json, DIR/timing.json, DIR/main/, DIR/transfer_kept/ and
-DIR/transfer_scratch/ (each an experiment's output) and draws DIR/transfer.png and
-DIR/plan_groups.png. Headless (Agg backend).
+It reads DIR/scenario.json (the world, its start and its three competitive plans; the office
+when absent), DIR/table2.json, DIR/timing.json, DIR/main/ and, when the scenario has one, the
+transfer experiment in DIR/transfer_kept/ and DIR/transfer_scratch/ (each an experiment's
+output), and draws DIR/plan_groups.png and DIR/transfer.png. Headless (Agg backend).
 """
 import collections
 import csv
@@ -29,22 +30,35 @@ def through(doors):
     return " ".join(f"{v}({d})" for d in doors for v in ("approach", "open_door", "go_through"))
 
 
-PLANS = {"plan 1": through(["door_top"]), "plan 2": through(["door_1", "door_2", "door_3"]),
-         "plan 3": through(["door_bottom"])}
-NAME_OF = {v: k for k, v in PLANS.items()}
+OFFICE = {"world": "office", "start": "start_area", "target": "target", "transfer": True,
+          "plans": {"plan 1": ["door_top"], "plan 2": ["door_1", "door_2", "door_3"], "plan 3": ["door_bottom"]}}
+SCENARIO = OFFICE
+PLANS = {}
+NAME_OF = {}
+
+
+def set_scenario(scenario):
+    global SCENARIO, PLANS, NAME_OF
+    SCENARIO = scenario
+    PLANS = {k: through(v) for k, v in scenario["plans"].items()}
+    NAME_OF = {v: k for k, v in PLANS.items()}
+
+
+set_scenario(OFFICE)
 
 
 def group(plan):
-    """How the robot enters the target room."""
+    """How the robot enters the target room: by plan 1's door, plan 3's, or plan 2's route."""
     last = [a for a in plan.split() if a.startswith("go_through(")]
     if not last:
         return "other"
     door = last[-1][len("go_through("):-1]
-    if door == "door_top":
+    doors = SCENARIO["plans"]
+    if door == doors["plan 1"][-1]:
         return "top door"
-    if door == "door_bottom":
+    if door == doors["plan 3"][-1]:
         return "bottom door"
-    if door == "door_3" and "go_through(door_1)" in plan and "go_through(door_2)" in plan:
+    if door == doors["plan 2"][-1] and all(f"go_through({d})" in plan for d in doors["plan 2"]):
         return "3-door route"
     return "other"
 
@@ -99,6 +113,10 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
+    scenario_file = os.path.join(out, "scenario.json")
+    if os.path.exists(scenario_file):
+        set_scenario(load(scenario_file))
+    world = SCENARIO["world"]
     table = load(os.path.join(out, "table2.json"))
     timing = load(os.path.join(out, "timing.json"))
     rows = episodes(os.path.join(out, "main"))
@@ -110,23 +128,31 @@ def main():
     w("# Reproducing Jiang, Yang, Zhang and Stone: TMP-RL, with physics in the loop\n")
     quick = timing.get("quick")
     w(f"{'A **quick** run (reduced runs and episodes; numbers are noisier).' if quick else 'The full reproduction.'} "
-      f"World `office` (`worlds/office.yaml`), {summary['runs']} runs × {n_episodes} episodes per agent, "
+      f"World `{world}` (`worlds/{world}.yaml`), {summary['runs']} runs × {n_episodes} episodes per agent, "
       f"ε = {summary['epsilon']}, α = {summary['alpha']}, β = {summary['beta']}, motion costs in "
       f"{summary['motion_units']}. Wall time of the whole reproduction: **{timing['wall_s']:.1f} s** on "
-      f"{timing['threads']} threads (Table 2 {timing['table2_s']:.1f} s, main experiment {timing['main_s']:.1f} s, "
-      f"transfer {timing['transfer_kept_s'] + timing['transfer_scratch_s']:.1f} s).\n")
+      f"{timing['threads']} threads (Table 2 {timing['table2_s']:.1f} s, main experiment {timing['main_s']:.1f} s"
+      + (f", transfer {timing['transfer_kept_s'] + timing['transfer_scratch_s']:.1f} s)" if SCENARIO["transfer"] else ")")
+      + ".\n")
 
     # Table 2.
     w("## Table 2: the three competitive plans\n")
     w("Measured in physics: the motion length by our motion planner (approach with the doors closed, "
       "go_through with its door open), the execution time as the mean ± sd of "
-      f"{table[0]['executions']} seeded executions from `start_area`.\n")
+      f"{table[0]['executions']} seeded executions from `{SCENARIO['start']}` into `{SCENARIO['target']}`. "
+      + ", ".join(f"{k} goes through {', '.join('`' + d + '`' for d in v)}" for k, v in SCENARIO["plans"].items())
+      + ".\n")
     w("| plan | actions (ours / paper) | motion m (ours / paper) | execution s (ours / paper) |")
     w("|---|---|---|---|")
     for t in table:
         w(f"| {t['plan']} | {t['n_actions']} / {t['paper_n_actions']} | {t['motion_m']:.1f} / {t['paper_motion_m']} | "
           f"{t['time_mean_s']:.1f} ± {t['time_sd_s']:.1f} / {t['paper_time_s']} |")
     w("\n![the three plans](images/plans.png)\n")
+    if world != "office":
+        ratio = [t["motion_m"] / t["paper_motion_m"] for t in table]
+        w(f"On this real floor our motion lengths are {min(ratio):.2f}–{max(ratio):.2f} of the paper's. The paper's "
+          "public code used twice the path length as the motion cost, which would account for a factor near 2; "
+          "nothing here is scaled to match.\n")
 
     # Per agent.
     w("## The agents\n")
@@ -176,7 +202,14 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(out, "plan_groups.png"))
 
-    # Transfer.
+    early = transfer_section(out, w) if SCENARIO["transfer"] else None
+    claims(w, table, rows, stats, summary, n_episodes, early)
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def transfer_section(out, w):
+    """Figure 4b: values kept across task switches against learning from scratch."""
     kept, scratch = episodes(os.path.join(out, "transfer_kept")), episodes(os.path.join(out, "transfer_scratch"))
     tsum = load(os.path.join(out, "transfer_kept", "summary.json"))
     segs = next(iter(tsum["agents"].values()))["segments"]
@@ -213,10 +246,17 @@ def main():
         for task, mk, ms in vals:
             w(f"| {a} | {task} | {mk:.1f} | {ms:.1f} |")
     w("")
+    return early
 
-    # Claims.
+
+def claims(w, table, rows, stats, summary, n_episodes, early):
+    """Every claim of the paper's section 5.3, marked holds or does not hold."""
     w("## The paper's claims, checked\n")
-    w("These follow from the mechanism and must hold:\n")
+    if SCENARIO["world"] == "office":
+        w("These follow from the mechanism and must hold:\n")
+    else:
+        w("On the office these follow from the mechanism and must hold; on this floor they depend on its geometry "
+          "and door times, and are measured:\n")
     t = {x["plan"].split(" (")[0]: x for x in table}
     ok1 = t["plan 1"]["time_mean_s"] < min(t["plan 2"]["time_mean_s"], t["plan 3"]["time_mean_s"]) and \
         t["plan 2"]["motion_m"] < min(t["plan 1"]["motion_m"], t["plan 3"]["motion_m"])
@@ -246,14 +286,17 @@ def main():
     ok7 = sd["tmp"] < sd["tp-rl"] and sd["tmp-rl"] < sd["tp-rl"]
     w(f"- `tmp` and `tmp-rl` vary less across runs than `tp-rl` (mean over episodes of the reward's sd across runs): "
       f"{mark(ok7)} (tmp {sd['tmp']:.1f}, tmp-rl {sd['tmp-rl']:.1f}, tp-rl {sd['tp-rl']:.1f} s).")
-    better = [(a, task) for a, vals in early.items() for task, mk, ms in vals if mk > ms]
-    total = sum(len(v) for v in early.values())
-    w(f"- Transfer beats learning from scratch in the early episodes of later tasks: {mark(len(better) == total)} "
-      f"({len(better)} of {total} agent–task pairs have a higher mean reward over their first 5 episodes with values kept).\n")
+    if early is not None:
+        better = [(a, task) for a, vals in early.items() for task, mk, ms in vals if mk > ms]
+        total = sum(len(v) for v in early.values())
+        w(f"- Transfer beats learning from scratch in the early episodes of later tasks: {mark(len(better) == total)} "
+          f"({len(better)} of {total} agent–task pairs have a higher mean reward over their first 5 episodes with "
+          "values kept).\n")
+    w("")
     w("Where a claim does not hold, the numbers above say by how much; nothing here was tuned to match the paper. "
-      "The world was laid out once for the motion lengths of Table 2; the execution times come from the physics.\n")
-    with open(os.path.join(out, "report.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
+      + ("The world was laid out once for the motion lengths of Table 2; " if SCENARIO["world"] == "office" else
+         "The floor is BWI's real map, unchanged; ")
+      + "the execution times come from the physics.\n")
 
 
 if __name__ == "__main__":

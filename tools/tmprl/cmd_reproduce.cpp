@@ -1,8 +1,9 @@
-// tmprl reproduce [--quick] --out DIR [--threads N]: the paper's experiments in physics, with a
-// report. Table 2 (each competitive plan measured), the main experiment (experiments/paper.yaml),
-// the transfer experiment with values kept and from scratch (experiments/paper-transfer.yaml),
-// pictures, and DIR/report.md written by tools/paper_report.py. --quick runs fewer runs,
-// episodes and executions, to finish in about a minute.
+// tmprl reproduce [--world office|bwi-3ne] [--quick] --out DIR [--threads N]: the paper's
+// experiments in physics, with a report. Table 2 (each competitive plan measured), the main
+// experiment, on the office also the transfer experiment with values kept and from scratch,
+// pictures, and DIR/report.md written by tools/paper_report.py. The scenario (world, start, the
+// three competitive plans, configs) goes to DIR/scenario.json for the report. --quick runs
+// fewer runs, episodes and executions, to finish in about a minute.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -44,13 +45,11 @@ std::string setKey(std::string text, const std::string& key, int value) {
 // The paper's three competitive plans, by the doors they use.
 struct PaperPlan {
   std::string name;
-  std::vector<std::string> actions;
+  std::vector<std::string> doors;
   int paper_actions;
   double paper_motion_m, paper_time_s;
-};
 
-std::vector<PaperPlan> paperPlans() {
-  auto through = [](std::vector<std::string> doors) {
+  std::vector<std::string> actions() const {
     std::vector<std::string> a;
     for (const auto& d : doors) {
       a.push_back("approach(" + d + ")");
@@ -58,10 +57,31 @@ std::vector<PaperPlan> paperPlans() {
       a.push_back("go_through(" + d + ")");
     }
     return a;
-  };
-  return {{"plan 1 (top door)", through({"door_top"}), 3, 60.8, 80.6},
-          {"plan 2 (three doors)", through({"door_1", "door_2", "door_3"}), 9, 45.5, 126.9},
-          {"plan 3 (bottom door)", through({"door_bottom"}), 3, 53.1, 116.6}};
+  }
+};
+
+// Where the paper's experiments run: a world, the landmark the robot starts at, the three
+// competitive plans into the target room, and the experiment configs in experiments/.
+struct Scenario {
+  std::string world, start, target;
+  std::vector<PaperPlan> plans;
+  std::string main_config, transfer_config;  // transfer empty: none on this world
+};
+
+Scenario scenarioOf(const std::string& world) {
+  if (world == "office")
+    return {"office", "start_area", "target",
+            {{"plan 1 (top door)", {"door_top"}, 3, 60.8, 80.6},
+             {"plan 2 (three doors)", {"door_1", "door_2", "door_3"}, 9, 45.5, 126.9},
+             {"plan 3 (bottom door)", {"door_bottom"}, 3, 53.1, 116.6}},
+            "paper.yaml", "paper-transfer.yaml"};
+  if (world == "bwi-3ne")
+    return {"bwi-3ne", "open_area", "l3_414b",
+            {{"plan 1 (top door)", {"d3_414b2"}, 3, 60.8, 80.6},
+             {"plan 2 (three doors)", {"d3_414a1", "d3_414a3", "d3_414b3"}, 9, 45.5, 126.9},
+             {"plan 3 (bottom door)", {"d3_414b1"}, 3, 53.1, 116.6}},
+            "bwi-3ne.yaml", ""};
+  throw ExitError(2, "no paper scenario for world '" + world + "' (office or bwi-3ne)");
 }
 
 double runConfig(const std::string& text, const std::string& name, const fs::path& out, int threads) {
@@ -79,22 +99,29 @@ double runConfig(const std::string& text, const std::string& name, const fs::pat
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void reproduce(bool quick, const std::string& out_dir, int threads) {
+void reproduce(const std::string& world_name, bool quick, const std::string& out_dir, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
+  const Scenario sc = scenarioOf(world_name);
   const fs::path out = out_dir;
   fs::create_directories(out / "images");
   nlohmann::json timing;
+  {
+    nlohmann::json s = {{"world", sc.world}, {"start", sc.start}, {"target", sc.target},
+                        {"main_config", sc.main_config}, {"transfer", !sc.transfer_config.empty()}};
+    for (const auto& p : sc.plans) s["plans"][p.name.substr(0, p.name.find(" ("))] = p.doors;
+    std::ofstream(out / "scenario.json") << s.dump(2) << '\n';
+  }
 
   // Table 2 in physics.
-  const sim::WorldSpec world = sim::loadWorld(sim::resolveWorldPath("office"));
+  const sim::WorldSpec world = sim::loadWorld(sim::resolveWorldPath(sc.world));
   const int executions = quick ? 6 : 30;
   nlohmann::json table = nlohmann::json::array();
   sim::TopDownScene map;
   map.world = &world;
-  map.title = "office: the three competitive plans (first executions)";
+  map.title = sc.world + ": the three competitive plans (first executions)";
   const auto t_table = std::chrono::steady_clock::now();
-  for (const auto& p : paperPlans()) {
-    const auto m = learning::measurePlan(world, p.actions, "start_area", executions, 2019);
+  for (const auto& p : sc.plans) {
+    const auto m = learning::measurePlan(world, p.actions(), sc.start, executions, 2019);
     table.push_back({{"plan", p.name}, {"actions", m.plan}, {"n_actions", m.actions}, {"motion_m", m.motion_length},
                      {"executions", m.executions}, {"successes", m.successes}, {"time_mean_s", m.time_mean},
                      {"time_sd_s", m.time_sd}, {"paper_n_actions", p.paper_actions}, {"paper_motion_m", p.paper_motion_m},
@@ -109,23 +136,25 @@ void reproduce(bool quick, const std::string& out_dir, int threads) {
   timing["table2_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_table).count();
   std::ofstream(out / "table2.json") << table.dump(2) << '\n';
   {
-    sim::Renderer r(1200, 800);
+    sim::Renderer r(world.name == "office" ? 1200 : 1600, 800);
     map.door_open.assign(world.doors.size(), true);
     sim::writePng((out / "images" / "plans.png").string(), r.topDown(map));
   }
 
   // The main experiment, and the transfer experiment kept and from scratch.
-  std::string main = readText(fs::path(dataDir()) / "experiments" / "paper.yaml");
-  std::string transfer = readText(fs::path(dataDir()) / "experiments" / "paper-transfer.yaml");
-  if (quick) {
-    main = setKey(setKey(main, "runs", 6), "episodes", 25);
-    transfer = setKey(transfer, "runs", 4);
-    transfer = std::regex_replace(transfer, std::regex("episodes: 15"), "episodes: 8");
-  }
-  const std::string scratch = std::regex_replace(transfer, std::regex("keep_values: true"), "keep_values: false");
+  std::string main = readText(fs::path(dataDir()) / "experiments" / sc.main_config);
+  if (quick) main = setKey(setKey(main, "runs", 6), "episodes", 25);
   timing["main_s"] = runConfig(main, "main", out, threads);
-  timing["transfer_kept_s"] = runConfig(transfer, "transfer_kept", out, threads);
-  timing["transfer_scratch_s"] = runConfig(scratch, "transfer_scratch", out, threads);
+  if (!sc.transfer_config.empty()) {
+    std::string transfer = readText(fs::path(dataDir()) / "experiments" / sc.transfer_config);
+    if (quick) {
+      transfer = setKey(transfer, "runs", 4);
+      transfer = std::regex_replace(transfer, std::regex("episodes: 15"), "episodes: 8");
+    }
+    const std::string scratch = std::regex_replace(transfer, std::regex("keep_values: true"), "keep_values: false");
+    timing["transfer_kept_s"] = runConfig(transfer, "transfer_kept", out, threads);
+    timing["transfer_scratch_s"] = runConfig(scratch, "transfer_scratch", out, threads);
+  }
   timing["quick"] = quick;
   timing["threads"] = threads;
   timing["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -141,13 +170,16 @@ void reproduce(bool quick, const std::string& out_dir, int threads) {
 
 void addReproduceCommand(CLI::App& app) {
   auto quick = std::make_shared<bool>(false);
+  auto world = std::make_shared<std::string>("office");
   auto out = std::make_shared<std::string>();
   auto threads = std::make_shared<int>(2);
   auto* cmd = app.add_subcommand("reproduce", "Run the paper's experiments in physics and write report.md");
+  cmd->add_option("--world", *world, "The paper's scenario on: office (our layout) or bwi-3ne (the paper's real floor)")
+      ->check(CLI::IsMember({"office", "bwi-3ne"}));
   cmd->add_flag("--quick", *quick, "A reduced version that finishes in about a minute");
   cmd->add_option("--out", *out, "Output folder")->required();
   cmd->add_option("--threads", *threads, "Runs in parallel")->check(CLI::Range(1, 256));
-  cmd->callback([quick, out, threads] { reproduce(*quick, *out, *threads); });
+  cmd->callback([world, quick, out, threads] { reproduce(*world, *quick, *out, *threads); });
 }
 
 }  // namespace tmprl::cli
