@@ -11,6 +11,7 @@ add_library(tmprl_sim
   src/world.cpp
   src/occupancy.cpp
   src/ros_map.cpp
+  src/world_writer.cpp
   src/diff_drive.cpp
   src/door_controller.cpp
   src/planar_caster.cpp

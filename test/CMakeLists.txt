@@ -11,6 +11,7 @@ add_executable(test_sim
   sim/test_lidar.cpp
   sim/test_world_physics.cpp
   sim/test_renderer.cpp
+  sim/test_ros_map.cpp
 )
 target_link_libraries(test_sim PRIVATE tmprl::sim GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_sim PRIVATE
@@ -23,6 +24,7 @@ add_executable(test_planning
   planning/test_pure_pursuit.cpp
   planning/test_navigator.cpp
   planning/test_task_planner.cpp
+  planning/test_real_map_navigation.cpp
 )
 target_link_libraries(test_planning PRIVATE tmprl::planning GTest::gtest GTest::gtest_main)
 target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,12 +7,14 @@ add_executable(tmprl
   tmprl/cmd_experiment.cpp
   tmprl/cmd_render.cpp
   tmprl/cmd_reproduce.cpp
+  tmprl/cmd_import_ros.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
   tmprl/bench_plan.cpp
   tmprl/bench_nav.cpp
   tmprl/bench_experiment.cpp
   tmprl/bench_render.cpp
+  tmprl/bench_realmap.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl_bullet

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -143,6 +144,26 @@ GrayImage readImage(const std::filesystem::path& file, std::string& why) {
     why = e.what();
     return {};
   }
+}
+
+// Andrew's monotone chain; counter-clockwise, without collinear points.
+Polygon convexHull(Polygon pts) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  if (pts.size() < 3) return pts;
+  Polygon hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], pts[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 1] - hull[k - 2], pts[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(k - 1);
+  return hull;
 }
 
 std::string fmtNum(double v) {
@@ -379,6 +400,10 @@ std::vector<MapRegion> loadMapRegions(const std::filesystem::path& file, const O
       ctx.error(pn, ppath, "region '" + reg.name + "' has zero area");
       continue;
     }
+    if (selfIntersects(reg.polygon)) {
+      reg.polygon = convexHull(reg.polygon);
+      reg.repaired = true;
+    }
     if (signedArea(reg.polygon) < 0) std::reverse(reg.polygon.begin(), reg.polygon.end());
     if (!seen.insert(reg.name).second) {
       ctx.error(names[i], indexPath("locations", i), "duplicate region name '" + reg.name + "'");
@@ -478,13 +503,36 @@ std::vector<std::string> compareConnectivity(const WorldSpec& world,
 }
 
 double marchRay(const OccupancyMap& map, const Vec2& from, double angle, double range_max) {
+  // Amanatides and Woo's traversal: every cell the ray passes, in order, with the distance at
+  // which it enters each; a corner clipped by a hair counts.
   const Vec2 d(std::cos(angle), std::sin(angle));
-  const double step = 0.25 * map.resolution;
-  for (double t = 0.0; t < range_max; t += step) {
-    int col, row;
-    if (!map.cellOf(from + t * d, col, row) || map.blocked(col, row)) return t;
+  int col, row;
+  if (!map.cellOf(from, col, row) || map.blocked(col, row)) return 0.0;
+  // Grid coordinates with y up: gy = height - 1 - row.
+  const double fx = (from.x() - map.origin.x()) / map.resolution;
+  const double fy = (from.y() - map.origin.y()) / map.resolution;
+  int gx = col, gy = map.height - 1 - row;
+  const int sx = d.x() > 0 ? 1 : -1, sy = d.y() > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dx = std::abs(d.x()) > 1e-15 ? map.resolution / std::abs(d.x()) : inf;
+  const double dy = std::abs(d.y()) > 1e-15 ? map.resolution / std::abs(d.y()) : inf;
+  double tx = std::abs(d.x()) > 1e-15 ? ((sx > 0 ? gx + 1 - fx : fx - gx) * dx) : inf;
+  double ty = std::abs(d.y()) > 1e-15 ? ((sy > 0 ? gy + 1 - fy : fy - gy) * dy) : inf;
+  for (;;) {
+    double t;
+    if (tx < ty) {
+      t = tx;
+      gx += sx;
+      tx += dx;
+    } else {
+      t = ty;
+      gy += sy;
+      ty += dy;
+    }
+    if (t >= range_max) return range_max;
+    if (gx < 0 || gy < 0 || gx >= map.width || gy >= map.height) return t;
+    if (map.blocked(gx, map.height - 1 - gy)) return t;
   }
-  return range_max;
 }
 
 }  // namespace tmprl::sim

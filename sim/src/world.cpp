@@ -62,6 +62,10 @@ struct World::Physics {
     body->setUserIndex(kind);
     body->setUserIndex2(index);
     world.addRigidBody(body.get());
+    // Asleep, a static body keeps its pairs with the (always active) robot, but Bullet stops
+    // recomputing its bounding box every step: on a real map with hundreds of wall boxes that
+    // was 40% of the step. A door that moves updates its own box (applyDoorState).
+    body->setActivationState(ISLAND_SLEEPING);
     shapes.push_back(std::move(shape));
     statics.push_back(std::move(body));
     return statics.back().get();
@@ -107,6 +111,7 @@ void World::buildPhysics() {
   physics_ = std::make_unique<Physics>();
   Physics& ph = *physics_;
   ph.world.setGravity(btVector3(0, 0, 0));
+  ph.world.setForceUpdateAllAabbs(false);
   ph.world.getSolverInfo().m_numIterations = config_.solver_iterations;
   const double h = spec_.wall_height;
 

@@ -413,6 +413,9 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
         reg.name = mr.name;
         reg.polygon = mr.polygon;
         reg.where = mr.where;
+        if (mr.repaired)
+          s.notes.push_back("region '" + mr.name + "': its polygon in " + locations +
+                            " crosses itself; its convex hull is used");
         s.regions.push_back(reg);
         p.region_where.push_back({mr.where, "region '" + mr.name + "'"});
       }

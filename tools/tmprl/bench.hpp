@@ -22,5 +22,6 @@ nlohmann::json benchPlan(const BenchOptions& options);
 nlohmann::json benchNav(const BenchOptions& options);
 nlohmann::json benchExperiment(const BenchOptions& options);
 nlohmann::json benchRender(const BenchOptions& options);
+nlohmann::json benchRealmap(const BenchOptions& options);
 
 }  // namespace tmprl::cli

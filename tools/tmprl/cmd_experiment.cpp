@@ -50,8 +50,7 @@ void printEpisodes(const std::string& dir) {
 // (python3-matplotlib). A missing Python is a warning, not a failed experiment.
 void experimentPictures(const learning::ExperimentConfig& config, const std::string& out) {
   const auto images = learning::renderExperimentImages(config, out);
-  const char* env = std::getenv("TMPRL_DATA_DIR");
-  const std::string script = std::string(env ? env : TMPRL_SOURCE_DATA_DIR) + "/tools/plot_learning.py";
+  const std::string script = dataDirectory() + "/tools/plot_learning.py";
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' > /dev/null";
   const int rc = std::system(cmd.c_str());
   std::cerr << fmt::format("tmprl: {} maps in {}/images/{}\n", images.size(), out,

@@ -25,11 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string dataDir() {
-  const char* env = std::getenv("TMPRL_DATA_DIR");
-  return env ? env : TMPRL_SOURCE_DATA_DIR;
-}
-
 std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) throw ExitError(2, "cannot read " + p.string());
@@ -142,11 +137,11 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   }
 
   // The main experiment, and the transfer experiment kept and from scratch.
-  std::string main = readText(fs::path(dataDir()) / "experiments" / sc.main_config);
+  std::string main = readText(fs::path(dataDirectory()) / "experiments" / sc.main_config);
   if (quick) main = setKey(setKey(main, "runs", 6), "episodes", 25);
   timing["main_s"] = runConfig(main, "main", out, threads);
   if (!sc.transfer_config.empty()) {
-    std::string transfer = readText(fs::path(dataDir()) / "experiments" / sc.transfer_config);
+    std::string transfer = readText(fs::path(dataDirectory()) / "experiments" / sc.transfer_config);
     if (quick) {
       transfer = setKey(transfer, "runs", 4);
       transfer = std::regex_replace(transfer, std::regex("episodes: 15"), "episodes: 8");
@@ -161,7 +156,7 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   std::ofstream(out / "timing.json") << timing.dump(2) << '\n';
 
   // The report, with its plots.
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}/tools/paper_report.py' '{}'", dataDir(), out.string());
+  const std::string cmd = fmt::format("/usr/bin/python3 '{}/tools/paper_report.py' '{}'", dataDirectory(), out.string());
   if (std::system(cmd.c_str()) != 0) throw ExitError(1, "the report script failed: " + cmd);
   std::cout << (out / "report.md").string() << '\n';
 }

@@ -24,6 +24,10 @@ void addNavigateCommand(CLI::App& app);
 void addExperimentCommands(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
+void addImportRosCommand(CLI::App& app);
+
+/// The folder with worlds/, models/, experiments/ and tools/: TMPRL_DATA_DIR, else the source tree.
+std::string dataDirectory();
 
 /// Draws a finished experiment's maps (renderer) and plots (tools/plot_learning.py) into `out`.
 void experimentPictures(const learning::ExperimentConfig& config, const std::string& out);

@@ -1,8 +1,14 @@
 // tmprl: task-motion planning with reinforcement learning, with physics in the loop.
+#include <cstdlib>
 #include <iostream>
 
 #include "commands.hpp"
 #include "tmprl/sim/diagnostics.hpp"
+
+std::string tmprl::cli::dataDirectory() {
+  const char* env = std::getenv("TMPRL_DATA_DIR");
+  return env ? env : TMPRL_SOURCE_DATA_DIR;
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"tmprl: task-motion planning with reinforcement learning, physics in the loop"};
@@ -13,6 +19,7 @@ int main(int argc, char** argv) {
   tmprl::cli::addExperimentCommands(app);
   tmprl::cli::addRenderCommand(app);
   tmprl::cli::addReproduceCommand(app);
+  tmprl::cli::addImportRosCommand(app);
   tmprl::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);

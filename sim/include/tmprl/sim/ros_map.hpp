@@ -7,6 +7,7 @@
 // (BWI's polygons) name cell corners: pixel (px, py) is the world point
 // origin + resolution * (px, height - py). A cell is blocked when it is occupied or unknown.
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -34,8 +35,10 @@ struct OccupancyMap {
   Cell at(int col, int row) const { return static_cast<Cell>(cells[static_cast<std::size_t>(row) * width + col]); }
   bool blocked(int col, int row) const { return at(col, row) != Free; }
   /// World point of an image-frame pixel coordinate (cell-corner convention).
+  /// Rounded to the nanometre, so that 7.8 is written 7.8 and not 7.8000000000000025.
   Vec2 pixelToWorld(double px, double py) const {
-    return {origin.x() + px * resolution, origin.y() + (height - py) * resolution};
+    auto nm = [](double v) { return std::round(v * 1e9) / 1e9; };
+    return {nm(origin.x() + px * resolution), nm(origin.y() + (height - py) * resolution)};
   }
   /// The cell containing world point p; false when p is off the map.
   bool cellOf(const Vec2& p, int& col, int& row) const;
@@ -78,6 +81,8 @@ struct MapRegion {
   std::string name;
   Polygon polygon;  ///< world coordinates, counter-clockwise, without a repeated last point
   SourceLocation where;
+  /// The file's polygon crosses itself (3NE's l3_508 does); `polygon` is then its convex hull.
+  bool repaired = false;
 };
 
 struct MapLandmark {
@@ -103,7 +108,8 @@ std::vector<std::string> compareConnectivity(const WorldSpec& world,
                                              const std::map<std::string, std::vector<std::string>>& listed);
 
 /// Ray marching through the grid itself: the distance from `from` along `angle` to the first
-/// blocked cell, in steps of resolution / 4, capped at range_max. A reference for the lidar.
+/// blocked cell (or the map's edge) that the ray enters, visiting every cell it passes, capped
+/// at range_max. A reference for the lidar.
 double marchRay(const OccupancyMap& map, const Vec2& from, double angle, double range_max);
 
 }  // namespace tmprl::sim

@@ -1,0 +1,108 @@
+// tmprl import-ros MAP.yaml --doors doors.yaml --locations locations.yaml [--objects F]
+//   [--connectivity F] --out world.yaml [--name N] [--start LANDMARK | --start-pose X,Y]
+// Reads a ROS map_server map and BWI's annotations, validates them as a world, and writes an
+// editable world file with every wall, region, door and landmark explicit.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "tmprl/sim/ros_map.hpp"
+#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/sim/world_writer.hpp"
+
+namespace tmprl::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ImportOptions {
+  std::string map, doors, locations, objects, connectivity, out, name, start, robot;
+  std::vector<double> start_pose;
+  double open_mean = 20.0, open_stddev = 10.0;
+};
+
+std::string quoted(const std::string& s) { return nlohmann::json(s).dump(); }
+std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
+
+void importRos(const ImportOptions& o) {
+  const std::string robot = o.robot.empty() ? (fs::path(dataDirectory()) / "models" / "segbot.yaml").string() : o.robot;
+  std::ostringstream text;
+  text << "name: " << quoted(o.name.empty() ? fs::path(o.out).stem().string() : o.name) << '\n';
+  text << "robot: " << quoted(absolute(robot)) << '\n';
+  text << "map:\n  file: " << quoted(absolute(o.map)) << '\n';
+  text << "  open_time: {mean: " << o.open_mean << ", stddev: " << o.open_stddev << "}\n";
+  for (const auto& [key, value] : {std::pair{"doors", o.doors}, {"locations", o.locations}, {"objects", o.objects},
+                                   {"connectivity", o.connectivity}})
+    if (!value.empty()) text << "  " << key << ": " << quoted(absolute(value)) << '\n';
+  if (!o.start.empty()) {
+    text << "start: {landmark: " << quoted(o.start) << "}\n";
+  } else if (o.start_pose.size() == 2) {
+    text << "start: {pose: [" << o.start_pose[0] << ", " << o.start_pose[1] << "]}\n";
+  } else {
+    // No start given: the first object, else the first door's first approach point.
+    std::string start;
+    if (!o.objects.empty()) {
+      const auto objects = sim::loadMapLandmarks(o.objects);
+      if (!objects.empty()) start = "{landmark: " + quoted(objects.front().name) + "}";
+    }
+    if (start.empty() && !o.doors.empty()) {
+      const auto doors = sim::loadMapDoors(o.doors);
+      if (!doors.empty()) {
+        const sim::Vec2 p = doors.front().approach.front().second.position;
+        start = fmt::format("{{pose: [{}, {}]}}", p.x(), p.y());
+      }
+    }
+    if (start.empty()) throw ExitError(2, "import-ros: give --start or --start-pose (no objects or doors to start at)");
+    text << "start: " << start << '\n';
+  }
+  const sim::WorldSpec world = sim::parseWorld(text.str(), o.map + " (import)", fs::current_path());
+
+  const fs::path out = fs::absolute(o.out);
+  // Relative to the new file when it sits near the robot model, so the pair can move together.
+  std::string robot_ref = fs::relative(fs::absolute(robot), out.parent_path()).string();
+  if (robot_ref.rfind("../../../", 0) == 0) robot_ref = absolute(robot);
+  std::string header = fmt::format(
+      "Imported by `tmprl import-ros` from the ROS map {} ({} walls from merged occupied and unknown cells)",
+      o.map, world.walls.size());
+  if (!o.doors.empty()) header += "\nwith doors from " + o.doors;
+  if (!o.locations.empty()) header += "\nand regions from " + o.locations;
+  header += "\nUnits are metres; angles are degrees. Edit freely: `tmprl check` validates it.";
+  for (const auto& n : world.notes) header += "\nnote: " + n;
+  fs::create_directories(out.parent_path());
+  const std::string tmp = out.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << sim::worldToYaml(world, robot_ref, header);
+    if (!f) throw ExitError(1, "cannot write " + tmp);
+  }
+  fs::rename(tmp, out);
+  for (const auto& n : world.notes) std::cerr << "tmprl: note: " << n << '\n';
+  std::cout << fmt::format("{}: {} walls, {} regions, {} doors, {} landmarks\n", out.string(), world.walls.size(),
+                           world.regions.size(), world.doors.size(), world.landmarks.size());
+}
+
+}  // namespace
+
+void addImportRosCommand(CLI::App& app) {
+  auto o = std::make_shared<ImportOptions>();
+  auto* cmd = app.add_subcommand("import-ros", "Write an editable world file from a ROS map_server map and BWI door and region files");
+  cmd->add_option("map", o->map, "map_server YAML (image, resolution, origin, thresholds)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--doors", o->doors, "BWI doors.yaml")->check(CLI::ExistingFile);
+  cmd->add_option("--locations", o->locations, "BWI locations.yaml (region polygons in pixels)")->check(CLI::ExistingFile);
+  cmd->add_option("--objects", o->objects, "BWI objects.yaml (landmarks)")->check(CLI::ExistingFile);
+  cmd->add_option("--connectivity", o->connectivity, "BWI connectivity.yaml, compared with the geometry")->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "World file to write")->required();
+  cmd->add_option("--name", o->name, "World name (default: the output file's stem)");
+  cmd->add_option("--start", o->start, "Start landmark (default: the first object)");
+  cmd->add_option("--start-pose", o->start_pose, "Start position X Y instead")->expected(2);
+  cmd->add_option("--robot", o->robot, "Robot model file (default: models/segbot.yaml)");
+  cmd->add_option("--open-mean", o->open_mean, "Mean door open time, seconds")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--open-stddev", o->open_stddev, "Door open time sd, seconds")->check(CLI::NonNegativeNumber);
+  cmd->callback([o] { importRos(*o); });
+}
+
+}  // namespace tmprl::cli
