@@ -127,6 +127,25 @@ set_tests_properties(cli.experiment_writes_its_pictures PROPERTIES FIXTURES_REQU
 add_test(NAME cli.bench_render_smoke COMMAND tmprl bench render --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/render_smoke.json)
 set_tests_properties(cli.bench_render_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ms_per_png\"")
 
+# Real maps: BWI 3NE imported into an editable world file, which then checks clean; a broken map
+# gets its file:line:col; the benchmark runs.
+set(BWI ${TMPRL_SOURCE_DATA_DIR}/worlds/maps/bwi-3ne)
+add_test(NAME cli.import_ros_bwi_3ne COMMAND ${EXPECT_EXIT} 0 "323 walls, 32 regions, 25 doors, 2 landmarks"
+  $<TARGET_FILE:tmprl> import-ros ${BWI}/3ne.yaml --doors ${BWI}/doors.yaml --locations ${BWI}/locations.yaml
+  --objects ${BWI}/objects.yaml --connectivity ${BWI}/connectivity.yaml --out ${CMAKE_BINARY_DIR}/test-out/3ne/world.yaml)
+set_tests_properties(cli.import_ros_bwi_3ne PROPERTIES FIXTURES_SETUP imported_3ne)
+add_test(NAME cli.imported_world_checks_ok COMMAND ${EXPECT_EXIT} 0 "doors: 25"
+  $<TARGET_FILE:tmprl> check ${CMAKE_BINARY_DIR}/test-out/3ne/world.yaml)
+set_tests_properties(cli.imported_world_checks_ok PROPERTIES FIXTURES_REQUIRED imported_3ne)
+add_test(NAME cli.import_ros_bad_map_exits_2 COMMAND ${EXPECT_EXIT} 2 "bad_map.yaml:2:13: error: expected a finite number (resolution)"
+  $<TARGET_FILE:tmprl> import-ros ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_maps/bad_map.yaml
+  --out ${CMAKE_BINARY_DIR}/test-out/bad/world.yaml)
+add_test(NAME cli.check_bwi_3ne_reports_connectivity COMMAND ${EXPECT_EXIT} 0
+  "connectivity says l3_404 and l3_402 connect, but no door joins them and walls separate them"
+  $<TARGET_FILE:tmprl> check bwi-3ne)
+add_test(NAME cli.bench_realmap_smoke COMMAND tmprl bench realmap --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/realmap_smoke.json)
+set_tests_properties(cli.bench_realmap_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"load_ms\"")
+
 # The paper, quick: Table 2, the three agents, transfer and report.md; the claims that follow
 # from the mechanism must hold in the report.
 add_test(NAME cli.reproduce_quick COMMAND ${EXPECT_EXIT} 0 "report.md"

@@ -24,6 +24,8 @@ build/bin/tmprl navigate office --from start_area --to mail_room --seed 1 --json
   --trajectory "$out/navigate-office.csv" | tee "$out/navigate-office.json"
 # The paper, reduced to about a minute: Table 2, the three agents, transfer, report.md.
 build/bin/tmprl reproduce --quick --out "$out/paper" --threads 2
+# The same on the paper's real floor, BWI 3NE (a ROS map with BWI's doors and regions).
+build/bin/tmprl reproduce --world bwi-3ne --quick --out "$out/paper-bwi-3ne" --threads 2
 # The slow-door world, where learning pays off quickly; it draws its own maps and plots.
 build/bin/tmprl experiment experiments/smoke.yaml --out "$out/slow_door" --threads 2
 build/bin/tmprl render office --trajectory "$out/navigate-office.csv=start_area to mail_room" --doors open \
@@ -32,4 +34,5 @@ build/bin/tmprl bench sim --out "$out/bench/sim.json"
 build/bin/tmprl bench nav --out "$out/bench/nav.json"
 build/bin/tmprl bench experiment --out "$out/bench/experiment.json"
 build/bin/tmprl bench render --out "$out/bench/render.json"
+build/bin/tmprl bench realmap --out "$out/bench/realmap.json"
 echo "results written to $out/"

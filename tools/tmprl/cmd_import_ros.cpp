@@ -29,6 +29,7 @@ std::string quoted(const std::string& s) { return nlohmann::json(s).dump(); }
 std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
 
 void importRos(const ImportOptions& o) {
+  sim::loadOccupancyMap(o.map);  // a broken map is reported first, with its own file:line:col
   const std::string robot = o.robot.empty() ? (fs::path(dataDirectory()) / "models" / "segbot.yaml").string() : o.robot;
   std::ostringstream text;
   text << "name: " << quoted(o.name.empty() ? fs::path(o.out).stem().string() : o.name) << '\n';
