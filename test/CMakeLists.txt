@@ -146,6 +146,13 @@ add_test(NAME cli.check_bwi_3ne_reports_connectivity COMMAND ${EXPECT_EXIT} 0
 add_test(NAME cli.bench_realmap_smoke COMMAND tmprl bench realmap --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/realmap_smoke.json)
 set_tests_properties(cli.bench_realmap_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"load_ms\"")
 
+# Scale-out on a real one-node Slurm cluster (started and stopped by the test itself): a job
+# array merged equals one unsharded run, also after a task is killed and resubmitted alone;
+# mismatched and incomplete shard sets are refused.
+add_test(NAME slurm.array_merges_to_the_single_machine_result COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_cluster.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/slurm)
+set_tests_properties(slurm.array_merges_to_the_single_machine_result PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
 # The paper, quick: Table 2, the three agents, transfer and report.md; the claims that follow
 # from the mechanism must hold in the report.
 add_test(NAME cli.reproduce_quick COMMAND ${EXPECT_EXIT} 0 "report.md"

@@ -8,6 +8,7 @@ add_executable(tmprl
   tmprl/cmd_render.cpp
   tmprl/cmd_reproduce.cpp
   tmprl/cmd_import_ros.cpp
+  tmprl/cmd_slurm.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
   tmprl/bench_plan.cpp

@@ -25,6 +25,7 @@ void addExperimentCommands(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
 void addImportRosCommand(CLI::App& app);
+void addSlurmCommand(CLI::App& app);
 
 /// The folder with worlds/, models/, experiments/ and tools/: TMPRL_DATA_DIR, else the source tree.
 std::string dataDirectory();

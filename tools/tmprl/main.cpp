@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   tmprl::cli::addRenderCommand(app);
   tmprl::cli::addReproduceCommand(app);
   tmprl::cli::addImportRosCommand(app);
+  tmprl::cli::addSlurmCommand(app);
   tmprl::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);

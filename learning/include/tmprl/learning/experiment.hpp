@@ -105,7 +105,9 @@ std::vector<sim::Trajectory> planTrajectories(const ExperimentConfig& config, co
 /// Where the trajectory of one episode is (or would be, had it been recorded).
 std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run, int episode);
 
-/// Joins shard folders into `out`: the same files one unsharded run writes.
+/// Joins shard folders into `out`: the same files one unsharded run writes. Refuses, with
+/// std::runtime_error and before writing anything, when the folders hold different configs
+/// (seed included) or when some job is finished in none of them.
 void mergeShards(const std::vector<std::string>& dirs, const std::string& out);
 
 }  // namespace tmprl::learning
