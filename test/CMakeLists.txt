@@ -66,8 +66,9 @@ add_test(NAME cli.bench_nav_smoke COMMAND tmprl bench nav --scale 0.05 --out ${C
 set_tests_properties(cli.bench_nav_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ratio_max\"")
 
 # The testing kit's self-tests.
-add_executable(test_kit testing/test_kit.cpp)
+add_executable(test_kit testing/test_kit.cpp testing/test_faults.cpp)
 target_link_libraries(test_kit PRIVATE tmprl::testing GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_kit PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_kit DISCOVERY_TIMEOUT 60)
 
 # The learners and the experiment runner, with physics in the loop.
