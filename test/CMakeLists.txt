@@ -147,6 +147,12 @@ add_test(NAME cli.check_bwi_3ne_reports_connectivity COMMAND ${EXPECT_EXIT} 0
 add_test(NAME cli.bench_realmap_smoke COMMAND tmprl bench realmap --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/realmap_smoke.json)
 set_tests_properties(cli.bench_realmap_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"load_ms\"")
 
+# A run killed by SIGINT or SIGKILL at seeded random moments, then --resume: byte-identical to
+# the uninterrupted run.
+add_test(NAME cli.killed_at_random_and_resumed_equals_uninterrupted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/kill_resume)
+set_tests_properties(cli.killed_at_random_and_resumed_equals_uninterrupted PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+
 # Scale-out on a real one-node Slurm cluster (started and stopped by the test itself): a job
 # array merged equals one unsharded run, also after a task is killed and resubmitted alone;
 # mismatched and incomplete shard sets are refused.

@@ -235,6 +235,7 @@ struct Shared {
   const ExperimentConfig& config;
   sim::WorldSpec spec;
   planning::SymbolicDomain domain;
+  const std::atomic<bool>* stop = nullptr;
   explicit Shared(const ExperimentConfig& c) : config(c), spec(sim::loadWorld(c.world)), domain(spec) {}
 };
 
@@ -317,6 +318,7 @@ int runJob(const Shared& sh, int job, planning::MotionPlanner& motion, const fs:
     if (si > 0 && !item.keep_values) agent.resetValues();
     for (int e = 0; e < item.episodes; ++e, ++episode) {
       if (budget.fetch_sub(1) <= 0) return episode;  // killed, for the resume tests
+      if (sh.stop && sh.stop->load()) return episode;  // asked to stop: --resume goes on from here
       const std::uint64_t seed = sim::deriveSeed(episode_base, static_cast<std::uint64_t>(run) * 1000000u + episode);
       world.reset(seed);
       world.teleportRobot(sh.spec.landmarks[task.from_landmark].pose);
@@ -550,7 +552,8 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
   }
   writeAtomically(out / "config.yaml", c.source_text);
 
-  const Shared shared(c);
+  Shared shared(c);
+  shared.stop = options.stop;
   std::vector<int> jobs;
   ExperimentReport report;
   for (int job = options.shard; job < c.jobs(); job += options.shards) {

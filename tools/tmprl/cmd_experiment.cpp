@@ -3,6 +3,8 @@
 // tmprl episode WORLD --agent A --from LANDMARK --to REGION --seed N --episodes K [--out DIR]
 #include <fmt/format.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +24,14 @@ std::pair<int, int> parseShard(const std::string& text) {
   if (!(in >> i >> slash >> n) || slash != '/' || n < 1 || i < 0 || i >= n || !in.eof())
     throw ExitError(2, "--shard takes I/N with 0 <= I < N, not '" + text + "'");
   return {i, n};
+}
+
+// SIGINT and SIGTERM (Ctrl-C, scancel, a Slurm time limit) ask the run to stop after the
+// episodes under way; a second signal kills at once.
+std::atomic<bool> g_stop{false};
+void onStopSignal(int sig) {
+  g_stop.store(true);
+  std::signal(sig, SIG_DFL);
 }
 
 void report(const learning::ExperimentReport& r, const std::string& out) {
@@ -78,8 +88,13 @@ void addExperimentCommands(CLI::App& app) {
       options.threads = a->threads;
       std::tie(options.shard, options.shards) = parseShard(a->shard);
       options.resume = a->resume;
+      options.stop = &g_stop;
+      std::signal(SIGINT, onStopSignal);
+      std::signal(SIGTERM, onStopSignal);
       const auto r = learning::runExperiment(config, options);
       report(r, a->out);
+      if (g_stop.load())
+        throw ExitError(130, fmt::format("interrupted: the finished jobs are in {}/; rerun with --resume to finish", a->out));
       if (!r.interrupted && options.shards == 1) experimentPictures(config, a->out);
     });
   }

@@ -24,6 +24,7 @@
 //                  job's last episode
 //   images/        maps drawn from those (renderExperimentImages)
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -82,6 +83,9 @@ struct RunOptions {
   bool resume = false;
   bool progress = true;   ///< progress on stderr
   int stop_after_episodes = -1;  ///< for tests: stop (as if killed) after this many episodes
+  /// When set (by a SIGINT or SIGTERM handler, say), every job stops before its next episode;
+  /// what is finished stays on disk and --resume completes the rest.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct ExperimentReport {
