@@ -15,6 +15,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(TMPRL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TMPRL_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
+option(TMPRL_FUZZ "Build the libFuzzer programs in fuzz/ (clang; implies TMPRL_SANITIZE)" OFF)
+if(TMPRL_FUZZ)
+  set(TMPRL_SANITIZE ON)
+  # Coverage for libFuzzer in all of the project's code, not only in the fuzz programs.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports false maybe-uninitialized warnings inside std::string at -O2.
@@ -70,6 +76,7 @@ add_subdirectory(learning)
 add_subdirectory(tools)
 
 add_subdirectory(testing)
+add_subdirectory(fuzz)
 
 # --- the installed package: libraries, headers, data, the program, and tmprlConfig.cmake ---
 include(GNUInstallDirs)

@@ -16,6 +16,7 @@ add_executable(tmprl
   tmprl/bench_experiment.cpp
   tmprl/bench_render.cpp
   tmprl/bench_realmap.cpp
+  tmprl/bench_soak.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl_bullet

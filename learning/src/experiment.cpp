@@ -220,11 +220,10 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
 }
 
 ExperimentConfig loadExperimentConfig(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw sim::LoadError({sim::Diagnostic{{path, 0, 0}, "cannot open experiment config", ""}});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseExperimentConfig(ss.str(), path);
+  std::string text;
+  if (std::string why = sim::readInputFile(path, "experiment config", text); !why.empty())
+    throw sim::LoadError({sim::Diagnostic{{path, 0, 0}, why, ""}});
+  return parseExperimentConfig(text, path);
 }
 
 // --- one job: one agent's one run --------------------------------------------------------------

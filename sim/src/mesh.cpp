@@ -24,6 +24,7 @@ std::pair<Eigen::Vector3f, Eigen::Vector3f> Mesh::bounds() const {
 Mesh loadMesh(const std::string& file) {
   auto fail = [&](const std::string& why) { throw LoadError({Diagnostic{{file, 0, 0}, "cannot load mesh: " + why, ""}}); };
   if (!std::filesystem::exists(file)) fail("no such file");
+  if (!std::filesystem::is_regular_file(file)) fail("not a regular file");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |

@@ -63,16 +63,14 @@ void readRobotModel(yaml::Context& ctx, const YAML::Node& root, RobotModel& m, c
 
 RobotModel loadRobotModel(const std::filesystem::path& file) {
   yaml::Context ctx(file.string());
-  std::ifstream in(file);
-  if (!in) {
-    ctx.error(SourceLocation{file.string(), 0, 0}, "", "cannot open robot model file");
+  std::string text;
+  if (std::string why = readInputFile(file, "robot model file", text); !why.empty()) {
+    ctx.error(SourceLocation{file.string(), 0, 0}, "", why);
     ctx.throwIfFailed();
   }
-  std::stringstream text;
-  text << in.rdbuf();
   RobotModel m;
   m.source_file = file.string();
-  YAML::Node root = ctx.parse(text.str());
+  YAML::Node root = ctx.parse(text);
   if (!ctx.failed()) readRobotModel(ctx, root, m, "");
   ctx.throwIfFailed();
   return m;

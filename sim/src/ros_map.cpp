@@ -21,14 +21,12 @@ using yaml::MapReader;
 
 // Reads a whole file into a parsed YAML document; a missing file or bad syntax is reported.
 YAML::Node readYaml(Context& ctx, const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    ctx.error(SourceLocation{file.string(), 0, 0}, "", "cannot open file");
+  std::string text;
+  if (std::string why = readInputFile(file, "file", text); !why.empty()) {
+    ctx.error(SourceLocation{file.string(), 0, 0}, "", why);
     return YAML::Node(YAML::NodeType::Null);
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return ctx.parse(text.str());
+  return ctx.parse(text);
 }
 
 // --- images -----------------------------------------------------------------------------------
@@ -59,11 +57,12 @@ bool pnmToken(std::istream& in, std::string& tok) {
 // Reads P2 (ASCII) or P5 (binary, 8 or 16 bit) greymaps. Returns an empty image and sets
 // `why` on failure.
 GrayImage readPgm(const std::filesystem::path& file, std::string& why) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    why = "cannot open image '" + file.string() + "'";
+  std::string bytes;
+  if (std::string err = readInputFile(file, "image '" + file.string() + "'", bytes); !err.empty()) {
+    why = err;
     return {};
   }
+  std::istringstream in(bytes);
   std::string magic, tw, th, tm;
   if (!pnmToken(in, magic) || (magic != "P5" && magic != "P2") || !pnmToken(in, tw) || !pnmToken(in, th) ||
       !pnmToken(in, tm)) {
@@ -127,6 +126,11 @@ GrayImage readImage(const std::filesystem::path& file, std::string& why) {
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext != ".png") return readPgm(file, why);
+  std::string unused;
+  if (std::string err = readInputFile(file, "image '" + file.string() + "'", unused); !err.empty()) {
+    why = err;
+    return {};
+  }
   try {
     const Image rgba = readPng(file.string());
     GrayImage img;

@@ -792,11 +792,10 @@ WorldSpec parseWorld(const std::string& text, const std::string& file_name,
 }
 
 WorldSpec loadWorld(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw LoadError({Diagnostic{{file.string(), 0, 0}, "cannot open world file", ""}});
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseWorld(text.str(), file.string(), file.parent_path());
+  std::string text;
+  if (std::string why = readInputFile(file, "world file", text); !why.empty())
+    throw LoadError({Diagnostic{{file.string(), 0, 0}, why, ""}});
+  return parseWorld(text, file.string(), file.parent_path());
 }
 
 void validateWorld(WorldSpec& spec) {

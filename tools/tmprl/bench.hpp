@@ -23,5 +23,6 @@ nlohmann::json benchNav(const BenchOptions& options);
 nlohmann::json benchExperiment(const BenchOptions& options);
 nlohmann::json benchRender(const BenchOptions& options);
 nlohmann::json benchRealmap(const BenchOptions& options);
+nlohmann::json benchSoak(const BenchOptions& options);
 
 }  // namespace tmprl::cli

@@ -3,6 +3,8 @@
 // reported as `file:line:col: error: message (where)`, and loading throws LoadError
 // carrying all of them. Bad input never reaches the simulator.
 
+#include <cstdint>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,5 +37,14 @@ class LoadError : public std::runtime_error {
  private:
   std::vector<Diagnostic> diagnostics_;
 };
+
+/// Input files larger than this are refused rather than read (a world, config or map is far
+/// smaller; a path to /dev/zero or a wrong file should not hang or exhaust memory).
+constexpr std::uintmax_t kMaxInputFileBytes = 256u << 20;
+
+/// Reads a whole input file into `text`. Returns an empty string on success, else why not:
+/// it does not exist, is not a regular file (a folder, a device, a pipe), is larger than
+/// kMaxInputFileBytes, or cannot be read. `what` names the file in the message ("world file").
+std::string readInputFile(const std::filesystem::path& file, const std::string& what, std::string& text);
 
 }  // namespace tmprl::sim

@@ -1,0 +1,21 @@
+# expect: 13:5: error: door 'door' does not sit in a wall: its end at (2.5, 2.5) touches no wall (doors[0])
+walls:
+  - [0, 0, 10, 0]
+  - [10, 0, 10, 6]
+  - [10, 6, 0, 6]
+  - [0, 6, 0, 0]
+  - [5, 0, 5, 2.5]
+  - [5, 3.5, 5, 6]
+regions:
+  - {name: west, rect: [0, 0, 5, 6]}
+  - {name: east, rect: [5, 0, 10, 6]}
+doors:
+  - name: door
+    between: [west, east]
+    center: [2.5, 3]
+    yaw: 90
+    width: 1.0
+    open_time: {mean: 20, stddev: 10}
+landmarks:
+  - {name: home, pose: [1, 1, 0]}
+start: {landmark: home}

@@ -1,0 +1,20 @@
+# expect: 12:5: error: door 'door' is inside a wall; leave a gap in the wall for the doorway (doors[0])
+walls:
+  - [0, 0, 10, 0]
+  - [10, 0, 10, 6]
+  - [10, 6, 0, 6]
+  - [0, 6, 0, 0]
+  - [5, 0, 5, 6]
+regions:
+  - {name: west, rect: [0, 0, 5, 6]}
+  - {name: east, rect: [5, 0, 10, 6]}
+doors:
+  - name: door
+    between: [west, east]
+    center: [5, 3]
+    yaw: 90
+    width: 1.0
+    open_time: {mean: 20, stddev: 10}
+landmarks:
+  - {name: home, pose: [1, 1, 0]}
+start: {landmark: home}
