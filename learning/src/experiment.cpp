@@ -484,23 +484,58 @@ nlohmann::json summarize(const ExperimentConfig& c, const std::vector<EpisodeFie
 
 // Writes episodes.csv, actions.csv and summary.json in canonical order from the finished jobs'
 // part files (in any of `part_dirs`).
+// A file written under a temporary name and renamed into place on commit(), streamed so that
+// the whole text is never held in memory.
+class AtomicFile {
+ public:
+  explicit AtomicFile(fs::path path) : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
+    out_.open(tmp_, std::ios::binary | std::ios::trunc);
+    if (!out_) throw std::runtime_error("cannot write " + tmp_.string());
+  }
+  std::ofstream& stream() { return out_; }
+  void commit() {
+    out_.close();
+    if (!out_) throw std::runtime_error("cannot write " + tmp_.string());
+    fs::rename(tmp_, path_);
+  }
+
+ private:
+  fs::path path_, tmp_;
+  std::ofstream out_;
+};
+
+// Copies the data lines (all but the header) of a part file, handing each to `each`.
+template <class F>
+void streamDataLines(const fs::path& p, std::ofstream& to, F&& each) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line))
+    if (!line.empty()) {
+      to << line << '\n';
+      each(line);
+    }
+}
+
+// Writes episodes.csv, actions.csv and summary.json from the finished jobs' part files, in job
+// order. Streamed line by line: memory stays flat however long the experiment (bench soak).
 void assemble(const ExperimentConfig& c, const std::vector<fs::path>& part_dirs, const fs::path& out) {
-  std::string episodes = std::string(kEpisodeHeader) + "\n", actions = std::string(kActionHeader) + "\n";
+  AtomicFile episodes(out / "episodes.csv"), actions(out / "actions.csv");
+  episodes.stream() << kEpisodeHeader << '\n';
+  actions.stream() << kActionHeader << '\n';
   std::vector<EpisodeFields> rows;
   for (int job = 0; job < c.jobs(); ++job) {
     const std::string name = jobName(c, job);
     for (const auto& dir : part_dirs) {
       if (!fs::exists(dir / (name + ".done"))) continue;
-      for (const auto& line : dataLines(dir / (name + ".episodes.csv"))) {
-        episodes += line + "\n";
-        rows.push_back(parseEpisode(line));
-      }
-      for (const auto& line : dataLines(dir / (name + ".actions.csv"))) actions += line + "\n";
+      streamDataLines(dir / (name + ".episodes.csv"), episodes.stream(),
+                      [&](const std::string& line) { rows.push_back(parseEpisode(line)); });
+      streamDataLines(dir / (name + ".actions.csv"), actions.stream(), [](const std::string&) {});
       break;
     }
   }
-  writeAtomically(out / "episodes.csv", episodes);
-  writeAtomically(out / "actions.csv", actions);
+  episodes.commit();
+  actions.commit();
   writeAtomically(out / "summary.json", summarize(c, rows).dump(2) + "\n");
 }
 

@@ -187,7 +187,9 @@ void TangentGraph::dijkstra(const Query& q, int source, std::vector<double>& dis
   dist[source] = 0.0;
   open.push({0.0, source});
   while (!open.empty()) {
-    const auto [d, u] = open.top();
+    // Plain variables, not a structured binding: clang 14 cannot capture those in a lambda.
+    const double d = open.top().first;
+    const int u = open.top().second;
     open.pop();
     if (d > dist[u]) continue;
     auto relax = [&](const Edge& e) {
