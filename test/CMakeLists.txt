@@ -175,3 +175,9 @@ add_test(NAME downstream.builds_and_passes_against_the_installed_package
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/downstream.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test-out/downstream
   ${TMPRL_SOURCE_DATA_DIR})
 set_tests_properties(downstream.builds_and_passes_against_the_installed_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# Saved fuzz inputs, replayed through the fuzz targets' bodies (fuzz/targets.hpp).
+add_executable(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp)
+target_link_libraries(test_fuzz_regressions PRIVATE tmprl_fuzz_targets GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_fuzz_regressions PRIVATE TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(test_fuzz_regressions DISCOVERY_TIMEOUT 60)

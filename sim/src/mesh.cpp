@@ -4,6 +4,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -40,6 +41,8 @@ Mesh loadMesh(const std::string& file) {
     const unsigned base = static_cast<unsigned>(out.vertices.size());
     for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
       const aiVector3D& v = mesh->mVertices[i];
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        fail("vertex " + std::to_string(i) + " of mesh " + std::to_string(m) + " is not finite");
       out.vertices.emplace_back(v.x, v.y, v.z);
       const aiVector3D n = mesh->HasNormals() ? mesh->mNormals[i] : aiVector3D(0, 0, 1);
       out.normals.emplace_back(n.x, n.y, n.z);

@@ -101,6 +101,47 @@ TEST(Mesh, TheShippedRobotMeshLoadsWithItsTrianglesAndBounds) {
   EXPECT_EQ(mesh.normals.size(), mesh.vertices.size());
 }
 
+TEST(Mesh, HostileMeshesGetAClearErrorAndNoCrash) {
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"empty.obj", ""},
+      {"garbage.ply", std::string("ply\nformat binary_little_endian 1.0\nelement vertex 4294967295\n"
+                                  "property float x\nend_header\n") + std::string(64, '\xff')},
+      {"faces-only.obj", "f 1 2 3\nf 4 5 6\n"},
+      {"nan.obj", "v nan nan nan\nv inf 0 0\nv 0 -inf 0\nf 1 2 3\n"},
+      {"noise.dae", std::string(512, '\x01')},
+  };
+  // A binary STL header claiming a billion triangles, then nothing.
+  std::string stl(80, ' ');
+  const std::uint32_t billion = 1000000000u;
+  stl.append(reinterpret_cast<const char*>(&billion), 4);
+  files.push_back({"truncated.stl", stl});
+  for (const auto& [name, bytes] : files) {
+    const fs::path f = tempFile(name);
+    std::ofstream(f, std::ios::binary) << bytes;
+    try {
+      const Mesh m = loadMesh(f.string());
+      // Whatever assimp makes of it, a mesh that loads has only finite, indexed triangles.
+      for (unsigned i : m.indices) ASSERT_LT(i, m.vertices.size()) << name;
+      for (const auto& v : m.vertices) ASSERT_TRUE(v.allFinite()) << name;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot load mesh"), std::string::npos) << name << ": " << e.what();
+    }
+    fs::remove(f);
+  }
+  // Not a regular file: a folder named like a mesh, and a device.
+  const fs::path dir = tempFile("folder.obj");
+  fs::create_directories(dir);
+  for (const std::string& f : {dir.string(), std::string("/dev/zero")}) {
+    try {
+      loadMesh(f);
+      ADD_FAILURE() << "no error for " << f;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Mesh, MissingOrCorruptMeshesNameTheFile) {
   const fs::path bad = tempFile("corrupt.obj");
   std::ofstream(bad) << "v 0 0 0\nv 1 0\nf 1 2 9\nthis is not an obj file\n";
