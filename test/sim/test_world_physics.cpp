@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 
 #include "test_helpers.hpp"
 #include "tmprl/sim/world.hpp"
@@ -179,4 +181,74 @@ TEST(WorldPhysics, MovesInThePlaneOnly) {
   const Pose2 p = world.robotPose();
   EXPECT_NEAR((p.position - Vec2(2, 4)).norm(), 1.0, 0.05);
   EXPECT_FALSE(world.robotInContact());
+}
+
+namespace {
+
+// FNV-1a over 64-bit words.
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(std::int64_t v) {
+    for (int i = 0; i < 8; ++i) {
+      h ^= static_cast<std::uint64_t>(v >> (8 * i)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  }
+  void add(double v, double quantum) { add(static_cast<std::int64_t>(std::llround(v / quantum))); }
+};
+
+// A fingerprint of the math library's results that the physics depends on (Bullet here is
+// single precision): glibc picks its sin, cos, atan2, exp... by CPU features at run time, so
+// two machines can differ in the last bit, and chaotic contact dynamics amplify that.
+std::uint64_t mathFingerprint() {
+  Fnv f;
+  std::uint64_t x = 88172645463325252ull;
+  for (int i = 0; i < 2000; ++i) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    const double a = static_cast<double>(x % 2000003) / 2000003.0 * 40.0 - 20.0;
+    const float af = static_cast<float>(a);
+    for (double v : {std::sin(a), std::cos(a), std::atan2(a, 1.7), std::exp(a * 0.1), std::log(std::abs(a) + 1e-3),
+                     std::hypot(a, 0.3), std::sqrt(std::abs(a)), std::pow(std::abs(a), 0.7)})
+      f.add(static_cast<std::int64_t>(*reinterpret_cast<const std::uint64_t*>(&v)));
+    for (float v : {std::sin(af), std::cos(af), std::atan2(af, 1.7f), std::sqrt(std::abs(af)), std::exp(af * 0.1f)})
+      f.add(static_cast<std::int64_t>(*reinterpret_cast<const std::uint32_t*>(&v)));
+  }
+  return f.h;
+}
+
+}  // namespace
+
+// The golden test: a fixed world, seed and number of steps, a drive with turns, a door opening
+// and wall contact, hashed (poses every 10 steps to 1 µm and 1 µrad, the door's open time, the
+// last scan to 0.1 mm). It fails when the physics changes behaviour; update kGolden only on
+// purpose, with the reason in the commit. The hash assumes bit-identical math: on a machine
+// whose libm gives other last bits (another CPU's code paths), it is skipped, saying so.
+TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
+  constexpr std::uint64_t kMathFingerprint = 0x91e549485aa5b635ull;  // AMD EPYC, glibc 2.36, Debian 12
+  constexpr std::uint64_t kGolden = 0xf920f9aa6394835dull;
+  World world(test::twoRooms(), 2026, {});
+  Fnv f;
+  world.requestOpen(0);
+  for (int i = 0; i < 4000; ++i) {
+    if (i % 10 == 0) world.command(i < 3000 ? 1.0 : -0.6, i < 3000 ? 0.9 * std::sin(0.004 * i) : 0.3);
+    world.step();
+    if (i % 10 == 0) {
+      const Pose2 p = world.robotPose();
+      f.add(p.position.x(), 1e-6);
+      f.add(p.position.y(), 1e-6);
+      f.add(p.yaw, 1e-6);
+      f.add(world.doorOpen(0) ? 1 : 0);
+    }
+  }
+  f.add(world.doors().openTime(0), 1e-9);
+  for (float r : world.scan().ranges) f.add(r, 1e-4);
+  const std::uint64_t fingerprint = mathFingerprint();
+  std::printf("math fingerprint 0x%016llx, golden hash 0x%016llx, final pose (%.6f, %.6f, %.6f)\n",
+              static_cast<unsigned long long>(fingerprint), static_cast<unsigned long long>(f.h),
+              world.robotPose().position.x(), world.robotPose().position.y(), world.robotPose().yaw);
+  if (fingerprint != kMathFingerprint)
+    GTEST_SKIP() << "this machine's libm differs from the one kGolden was recorded with; the physics hash is "
+                 << std::hex << f.h;
+  EXPECT_EQ(f.h, kGolden) << std::hex << "the physics changed behaviour: hash 0x" << f.h << " against 0x" << kGolden
+                          << "; update kGolden only on purpose";
 }
