@@ -194,7 +194,9 @@ struct MotionPlanner::Impl {
 
   void build(const sim::WorldSpec& spec, std::uint64_t seed) {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    auto [lo, hi] = spec.bounds();
+    // Not a structured binding: clang 14 cannot capture those in the sampler's lambda below.
+    const std::pair<Vec2, Vec2> box = spec.bounds();
+    const Vec2 lo = box.first, hi = box.second;
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     ob::RealVectorBounds bounds(2);
     bounds.setLow(0, lo.x());
