@@ -38,6 +38,8 @@ set(BROKEN ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_worlds)
 add_test(NAME cli.check_broken_exits_2 COMMAND ${EXPECT_EXIT} 2
   "06_door_not_in_wall.yaml:13:5: error: door 'door' does not sit in a wall"
   $<TARGET_FILE:tmprl> check ${BROKEN}/06_door_not_in_wall.yaml)
+add_test(NAME cli.check_a_device_exits_2 COMMAND ${EXPECT_EXIT} 2 "/dev/zero:0:0: error: cannot open world file: not a regular file"
+  $<TARGET_FILE:tmprl> check /dev/zero)
 add_test(NAME cli.check_missing_file_exits_2 COMMAND ${EXPECT_EXIT} 2 "cannot open world file"
   $<TARGET_FILE:tmprl> check /nonexistent/world.yaml)
 add_test(NAME cli.plan_unknown_landmark_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown landmark 'nowhere'"

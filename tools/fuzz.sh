@@ -26,7 +26,7 @@ run() {
   local t=$1
   mkdir -p "build-fuzz/corpus/$t" "build-fuzz/artifacts/$t"
   cp -n test/data/fuzz/"$t"/* "build-fuzz/corpus/$t/" 2>/dev/null || true
-  build-fuzz/fuzz/fuzz_"$t" "build-fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  build-fuzz/bin/fuzz_"$t" "build-fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -max_len=16384 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$t/" > "build-fuzz/fuzz_$t.log" 2>&1 \
     || echo "fuzz: $t stopped with a finding; see build-fuzz/fuzz_$t.log" >&2
   echo "fuzz: $t: $(grep -E 'stat::number_of_executed_units' "build-fuzz/fuzz_$t.log" | awk '{print $2}') executions, " \

@@ -1,6 +1,7 @@
 // bench soak: a long experiment in one process, with its resident memory sampled as it runs.
-// 3 agents x 1 run x 3400 episodes (10 200 episodes) on the slow-door world, one thread; the
-// resident set size is read from /proc/self/statm ten times a second. Growth is measured from
+// 3 agents x 85 runs x 40 episodes (10 200 episodes; the paper's shape of run) on the
+// slow-door world, one thread; the resident set size is read from /proc/self/statm ten times
+// a second. Growth is measured from
 // the end of the warm-up (the first 10% of the wall time) to the end: `rss_growth` is
 // (max after warm-up - RSS at warm-up) / RSS at warm-up, against a bound of 5%.
 #include <unistd.h>
@@ -30,10 +31,11 @@ double rssMiB() {
 nlohmann::json benchSoak(const BenchOptions& options) {
   namespace fs = std::filesystem;
   using Clock = std::chrono::steady_clock;
-  const int episodes = std::max(20, static_cast<int>(std::lround(3400 * options.scale)));
+  const int runs = std::max(2, static_cast<int>(std::lround(85 * options.scale)));
+  const int episodes = 40;
   const std::string world = options.world.empty() ? "slow_door" : options.world;
   std::ostringstream text;
-  text << "world: " << world << "\nagents: [tmp, tp-rl, tmp-rl]\nruns: 1\nepisodes: " << episodes
+  text << "world: " << world << "\nagents: [tmp, tp-rl, tmp-rl]\nruns: " << runs << "\nepisodes: " << episodes
        << "\nseed: " << options.seed << "\ntasks:\n  - {from: west_end, to: room_b}\n";
   const auto config = learning::parseExperimentConfig(text.str(), "bench-soak.yaml");
   const fs::path out = fs::temp_directory_path() / ("tmprl-bench-soak-" + std::to_string(::getpid()));
@@ -74,6 +76,8 @@ nlohmann::json benchSoak(const BenchOptions& options) {
   nlohmann::json f;
   f["world"] = world;
   f["episodes"] = r.episodes;
+  f["runs_per_agent"] = runs;
+  f["episodes_per_run"] = episodes;
   f["wall_s"] = r.wall_seconds;
   f["episodes_per_s"] = r.episodes / std::max(r.wall_seconds, 1e-9);
   f["rss_mib_at_warmup"] = at_warm;
