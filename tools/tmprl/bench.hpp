@@ -4,7 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <string>
+#include <vector>
 
 namespace tmprl::cli {
 
@@ -16,6 +19,19 @@ struct BenchOptions {
 
 /// The machine the figures were taken on: host name, CPU model, core count.
 nlohmann::json machineInfo();
+
+using BenchClock = std::chrono::steady_clock;
+/// Wall milliseconds since t0.
+inline double msSince(BenchClock::time_point t0) {
+  return 1e3 * std::chrono::duration<double>(BenchClock::now() - t0).count();
+}
+/// The median; 0 for none.
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 nlohmann::json benchSim(const BenchOptions& options);
 nlohmann::json benchPlan(const BenchOptions& options);
