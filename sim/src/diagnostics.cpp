@@ -27,6 +27,13 @@ std::string joinDiagnostics(const std::vector<Diagnostic>& diagnostics) {
 LoadError::LoadError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(joinDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
+std::string shortNumber(double v, int significant) {
+  std::ostringstream o;
+  o.precision(significant);
+  o << v;
+  return o.str();
+}
+
 std::string readInputFile(const std::filesystem::path& file, const std::string& what, std::string& text) {
   namespace fs = std::filesystem;
   std::error_code ec;

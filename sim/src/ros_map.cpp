@@ -170,12 +170,7 @@ Polygon convexHull(Polygon pts) {
   return hull;
 }
 
-std::string fmtNum(double v) {
-  std::ostringstream o;
-  o.precision(4);
-  o << v;
-  return o.str();
-}
+std::string fmtNum(double v) { return shortNumber(v, 4); }
 
 }  // namespace
 

@@ -532,12 +532,7 @@ double distanceToObstacles(const WorldSpec& spec, const Vec2& p) {
   return best;
 }
 
-std::string fmtNum(double v) {
-  std::ostringstream o;
-  o.precision(3);
-  o << v;
-  return o.str();
-}
+std::string fmtNum(double v) { return shortNumber(v, 3); }
 
 // A pose the robot must be able to stand at: inside a region and clear of walls and obstacles.
 void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const Vec2& p, const Where& w,

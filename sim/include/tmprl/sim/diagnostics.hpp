@@ -38,6 +38,9 @@ class LoadError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+/// A number for a message, to `significant` digits ("0.1", "2.5e+03").
+std::string shortNumber(double v, int significant = 3);
+
 /// Input files larger than this are refused rather than read (a world, config or map is far
 /// smaller; a path to /dev/zero or a wrong file should not hang or exhaust memory).
 constexpr std::uintmax_t kMaxInputFileBytes = 256u << 20;
