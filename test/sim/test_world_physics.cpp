@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 
 #include "test_helpers.hpp"
 #include "tmprl/sim/world.hpp"
@@ -197,6 +198,14 @@ struct Fnv {
   void add(double v, double quantum) { add(static_cast<std::int64_t>(std::llround(v / quantum))); }
 };
 
+template <class Bits, class T>
+Bits bitsOf(T v) {
+  static_assert(sizeof(Bits) == sizeof(T));
+  Bits b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
 // A fingerprint of the math library's results that the physics depends on (Bullet here is
 // single precision): glibc picks its sin, cos, atan2, exp... by CPU features at run time, so
 // two machines can differ in the last bit, and chaotic contact dynamics amplify that.
@@ -209,9 +218,9 @@ std::uint64_t mathFingerprint() {
     const float af = static_cast<float>(a);
     for (double v : {std::sin(a), std::cos(a), std::atan2(a, 1.7), std::exp(a * 0.1), std::log(std::abs(a) + 1e-3),
                      std::hypot(a, 0.3), std::sqrt(std::abs(a)), std::pow(std::abs(a), 0.7)})
-      f.add(static_cast<std::int64_t>(*reinterpret_cast<const std::uint64_t*>(&v)));
+      f.add(static_cast<std::int64_t>(bitsOf<std::uint64_t>(v)));
     for (float v : {std::sin(af), std::cos(af), std::atan2(af, 1.7f), std::sqrt(std::abs(af)), std::exp(af * 0.1f)})
-      f.add(static_cast<std::int64_t>(*reinterpret_cast<const std::uint32_t*>(&v)));
+      f.add(static_cast<std::int64_t>(bitsOf<std::uint32_t>(v)));
   }
   return f.h;
 }
