@@ -69,12 +69,14 @@ GrayImage readPgm(const std::filesystem::path& file, std::string& why) {
     why = "image '" + file.string() + "' is not a PGM (expected a P2 or P5 header)";
     return {};
   }
+  // Whole tokens only: "16255ey" is not a height.
+  auto number = [](const std::string& t, long& v) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return false;
+    v = std::stol(t);
+    return true;
+  };
   long w = 0, h = 0, maxval = 0;
-  try {
-    w = std::stol(tw);
-    h = std::stol(th);
-    maxval = std::stol(tm);
-  } catch (const std::exception&) {
+  if (!number(tw, w) || !number(th, h) || !number(tm, maxval)) {
     why = "image '" + file.string() + "' has a malformed PGM header";
     return {};
   }
@@ -83,15 +85,25 @@ GrayImage readPgm(const std::filesystem::path& file, std::string& why) {
     why = "image '" + file.string() + "' has a PGM header out of range (" + tw + " x " + th + ", maxval " + tm + ")";
     return {};
   }
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  // The pixels must be there before anything is allocated for them: a header can claim a
+  // billion pixels in a file of twenty bytes (found by fuzzing).
+  const std::size_t rest = bytes.size() - std::min<std::size_t>(bytes.size(), static_cast<std::size_t>(in.tellg()));
+  const int bytes_per_pixel = maxval < 256 ? 1 : 2;
+  const std::size_t least = magic == "P5" ? n * bytes_per_pixel + 1 : 2 * n - 1;  // P2: a digit and a space each
+  if (rest < least) {
+    why = "image '" + file.string() + "' is truncated: its header says " + tw + " x " + th + " pixels, but only " +
+          std::to_string(rest) + " bytes follow it";
+    return {};
+  }
   GrayImage img;
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
-  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   img.value.resize(n);
   const double scale = 255.0 / static_cast<double>(maxval);
   if (magic == "P5") {
     in.get();  // the single whitespace after maxval
-    const int bytes = maxval < 256 ? 1 : 2;
+    const int bytes = bytes_per_pixel;
     std::vector<unsigned char> raw(n * bytes);
     in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
     if (static_cast<std::size_t>(in.gcount()) != raw.size()) {

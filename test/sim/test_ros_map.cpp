@@ -212,6 +212,14 @@ TEST(RealMap, BadInputGetsItsMessage) {
   std::string cut = kBoxYaml;
   cut.replace(0, 14, "image: cut.pgm");
   EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("d.yaml", cut)); }).find("is truncated"), std::string::npos);
+  // Found by fuzzing: a header claiming 8181 x 16251 pixels over a few bytes was allocated
+  // (a gigabyte) before the data was checked; and "16255ey" was read as a number.
+  s.write("cut.pgm", std::string("P5\n8181 16251\n2\n") + std::string(2, '\0'));
+  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("d.yaml", cut)); })
+                .find("is truncated: its header says 8181 x 16251 pixels, but only 3 bytes follow it"),
+            std::string::npos);
+  s.write("cut.pgm", "P5\n\n8181\n16255ey\n2\0\0");
+  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("d.yaml", cut)); }).find("malformed PGM header"), std::string::npos);
   // A door outside any wall, a region off the image, an approach point inside an obstacle.
   s.write("box.yaml", kBoxYaml);
   s.write("loc.yaml", "locations: [inside]\npolygons:\n  - [1, 1, 19, 1, 19, 9, 1, 9, 1, 1]\n");
