@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes the loaders with libFuzzer under ASan and UBSan.
-#   tools/fuzz.sh [SECONDS]    build the fuzz programs into build-fuzz/ (clang, TMPRL_FUZZ=ON) and
-#                              run each target for SECONDS (default 600), two at a time
+#   tools/fuzz.sh [SECONDS [TARGET...]]   build the fuzz programs into build-fuzz/ (clang,
+#                              TMPRL_FUZZ=ON) and run each target (default: all three) for
+#                              SECONDS (default 600), two at a time
 # Targets (fuzz/targets.hpp): world files, experiment configs, map_server images. Each starts
 # from the seed corpus in test/data/fuzz/TARGET/ (worlds/, experiments/, the broken corpora).
 # Crashes, leaks and hangs land in build-fuzz/artifacts/TARGET/; copy each into
@@ -9,6 +10,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(world config occupancy_map)
 bash tools/install-deps.sh
 need=()
 command -v clang++ >/dev/null || need+=(clang)
@@ -32,5 +36,9 @@ run() {
   echo "fuzz: $t: $(grep -E 'stat::number_of_executed_units' "build-fuzz/fuzz_$t.log" | awk '{print $2}') executions, " \
        "$(find "build-fuzz/artifacts/$t" -type f | wc -l) findings"
 }
-run world & run config & wait
-run occupancy_map
+# Two at a time, on two cores.
+for ((i = 0; i < ${#targets[@]}; i += 2)); do
+  run "${targets[i]}" &
+  [ $((i + 1)) -lt ${#targets[@]} ] && run "${targets[i + 1]}" &
+  wait
+done

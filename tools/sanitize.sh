@@ -11,4 +11,6 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMPRL_SANITIZE=ON
 cmake --build build-asan -j2
 export LSAN_OPTIONS="suppressions=$PWD/tools/sanitizers/lsan.supp"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# A huge allocation throws std::bad_alloc, as it does without ASan, instead of aborting.
+export ASAN_OPTIONS="allocator_may_return_null=1"
 ctest --test-dir build-asan --output-on-failure -j2 -E downstream

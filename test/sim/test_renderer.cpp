@@ -116,6 +116,7 @@ TEST(Mesh, HostileMeshesGetAClearErrorAndNoCrash) {
   stl.append(reinterpret_cast<const char*>(&billion), 4);
   files.push_back({"truncated.stl", stl});
   for (const auto& [name, bytes] : files) {
+    SCOPED_TRACE(name);
     const fs::path f = tempFile(name);
     std::ofstream(f, std::ios::binary) << bytes;
     try {
@@ -131,6 +132,22 @@ TEST(Mesh, HostileMeshesGetAClearErrorAndNoCrash) {
   // Not a regular file: a folder named like a mesh, and a device.
   const fs::path dir = tempFile("folder.obj");
   fs::create_directories(dir);
+  // Absurd declared counts are refused before assimp allocates for them.
+  for (const std::string name : {"garbage.ply", "truncated.stl"}) {
+    const fs::path f = tempFile(name);
+    for (const auto& [n, bytes] : files)
+      if (n == name) std::ofstream(f, std::ios::binary) << bytes;
+    try {
+      loadMesh(f.string());
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(name == std::string("garbage.ply") ? "declares 4294967295 vertex elements"
+                                                                                : "declaring 1000000000 triangles"),
+                std::string::npos)
+          << e.what();
+    }
+    fs::remove(f);
+  }
   for (const std::string& f : {dir.string(), std::string("/dev/zero")}) {
     try {
       loadMesh(f);

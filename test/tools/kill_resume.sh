@@ -21,7 +21,8 @@ for at in $moments; do
   kill -s "$sig" "$pid" 2>/dev/null || true
   set +e; wait "$pid" 2>/dev/null; rc=$?; set -e
   if [ "$sig" = INT ] && [ "$rc" -ne 130 ] && [ "$rc" -ne 0 ]; then echo "FAIL: SIGINT gave exit $rc"; exit 1; fi
-  done_jobs=$(find "$out/parts" -name '*.done' 2>/dev/null | wc -l)
+  # (killed early, the folder may not exist yet: --resume then starts from nothing)
+  done_jobs=$({ find "$out/parts" -name '*.done' 2>/dev/null || true; } | wc -l)
   "$tmprl" experiment "$work/config.yaml" --out "$out" --threads 2 --resume > "$out.resume.log" 2>&1
   for f in episodes.csv actions.csv summary.json; do
     cmp "$work/whole/$f" "$out/$f" || { echo "FAIL: SIG$sig at $at s: $f differs"; exit 1; }

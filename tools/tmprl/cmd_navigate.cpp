@@ -54,7 +54,9 @@ void run(const NavigateArgs& a) {
   config.record_trajectory = !a.trajectory.empty();
   std::ofstream scans;
   double last_scan = -1e9;
+  if (!a.trajectory.empty()) ensureParentFolder(a.trajectory);
   if (!a.scans.empty()) {
+    ensureParentFolder(a.scans);
     scans.open(a.scans);
     if (!scans) throw ExitError(1, "cannot write " + a.scans);
     scans << sim::scanCsvHeader() << '\n';

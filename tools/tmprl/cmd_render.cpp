@@ -89,6 +89,7 @@ void run(const RenderArgs& a) {
     scene.title = title.empty() ? spec.name : title;
     image = renderer.topDown(scene);
   }
+  ensureParentFolder(a.out);
   sim::writePng(a.out, image);
   std::cout << a.out << '\n';
 }

@@ -27,6 +27,10 @@ void addReproduceCommand(CLI::App& app);
 void addImportRosCommand(CLI::App& app);
 void addSlurmCommand(CLI::App& app);
 
+/// Creates the folder an output file goes into, so that `--out a/b/c.png` works in a fresh
+/// tree; throws ExitError when it cannot.
+void ensureParentFolder(const std::string& file);
+
 /// The folder with worlds/, models/, experiments/ and tools/: TMPRL_DATA_DIR, else the source tree.
 std::string dataDirectory();
 

@@ -1,9 +1,18 @@
 // tmprl: task-motion planning with reinforcement learning, with physics in the loop.
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "tmprl/sim/diagnostics.hpp"
+
+void tmprl::cli::ensureParentFolder(const std::string& file) {
+  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec) throw ExitError(1, "cannot create the folder " + parent.string() + " for " + file + ": " + ec.message());
+}
 
 std::string tmprl::cli::dataDirectory() {
   const char* env = std::getenv("TMPRL_DATA_DIR");
