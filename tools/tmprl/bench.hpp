@@ -33,6 +33,10 @@ inline double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+/// The three agents on the slow-door world (or options.world), from west_end into room_b: the
+/// experiment that bench experiment and bench soak run, at their own sizes.
+std::string slowDoorExperimentText(const BenchOptions& options, int runs, int episodes);
+
 nlohmann::json benchSim(const BenchOptions& options);
 nlohmann::json benchPlan(const BenchOptions& options);
 nlohmann::json benchNav(const BenchOptions& options);

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "bench.hpp"
@@ -30,14 +29,11 @@ double rssMiB() {
 
 nlohmann::json benchSoak(const BenchOptions& options) {
   namespace fs = std::filesystem;
-  using Clock = std::chrono::steady_clock;
+  using Clock = BenchClock;
   const int runs = std::max(2, static_cast<int>(std::lround(85 * options.scale)));
   const int episodes = 40;
   const std::string world = options.world.empty() ? "slow_door" : options.world;
-  std::ostringstream text;
-  text << "world: " << world << "\nagents: [tmp, tp-rl, tmp-rl]\nruns: " << runs << "\nepisodes: " << episodes
-       << "\nseed: " << options.seed << "\ntasks:\n  - {from: west_end, to: room_b}\n";
-  const auto config = learning::parseExperimentConfig(text.str(), "bench-soak.yaml");
+  const auto config = learning::parseExperimentConfig(slowDoorExperimentText(options, runs, episodes), "bench-soak.yaml");
   const fs::path out = fs::temp_directory_path() / ("tmprl-bench-soak-" + std::to_string(::getpid()));
 
   std::vector<std::pair<double, double>> samples;  // (wall s, RSS MiB)
