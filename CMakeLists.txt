@@ -14,6 +14,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(TMPRL_BUILD_TESTS "Build the GoogleTest suites" ON)
+# Shared libraries, so that a library's own dependencies stay its own: a user of tmprl::planning
+# links no OSMesa, FreeType, libpng or assimp, and finds none of them (docs/architecture.md).
+option(BUILD_SHARED_LIBS "Build tmprl's libraries as shared libraries" ON)
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 option(TMPRL_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
 option(TMPRL_FUZZ "Build the libFuzzer programs in fuzz/ (clang; implies TMPRL_SANITIZE)" OFF)
 if(TMPRL_FUZZ)
@@ -23,6 +28,10 @@ if(TMPRL_FUZZ)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# Calls inside a shared library stay direct and inlinable, as in a static one.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 # GCC 12 reports false maybe-uninitialized warnings inside std::string at -O2.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-maybe-uninitialized)
@@ -61,10 +70,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 find_package(assimp REQUIRED)
-add_library(tmprl_render INTERFACE)
-# OSMesa by its full library paths, so the installed package needs no pkg-config.
-target_include_directories(tmprl_render SYSTEM INTERFACE ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(tmprl_render INTERFACE ${OSMESA_LINK_LIBRARIES} Freetype::Freetype PNG::PNG assimp::assimp)
+add_library(tmprl_render_deps INTERFACE)
+target_include_directories(tmprl_render_deps SYSTEM INTERFACE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(tmprl_render_deps INTERFACE ${OSMESA_LINK_LIBRARIES} Freetype::Freetype PNG::PNG assimp::assimp)
 
 add_library(tmprl_bullet INTERFACE)
 target_include_directories(tmprl_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
@@ -73,24 +81,24 @@ target_link_libraries(tmprl_bullet INTERFACE ${BULLET_LIBRARIES})
 add_subdirectory(sim)
 add_subdirectory(planning)
 add_subdirectory(learning)
+# Exact references for tests and benchmarks (not installed).
+add_subdirectory(test/support)
 add_subdirectory(tools)
 
 add_subdirectory(testing)
 add_subdirectory(fuzz)
 
 # --- the installed package: libraries, headers, data, the program, and tmprlConfig.cmake ---
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-set_target_properties(tmprl_bullet PROPERTIES EXPORT_NAME bullet_deps)
-set_target_properties(tmprl_ompl PROPERTIES EXPORT_NAME ompl_deps)
-set_target_properties(tmprl_render PROPERTIES EXPORT_NAME render_deps)
-install(TARGETS tmprl_sim tmprl_planning tmprl_learning tmprl_testing tmprl_bullet tmprl_ompl tmprl_render
+# Bullet, OMPL and the rendering libraries are private to the shared libraries that use them, so
+# they are not part of the package's interface.
+install(TARGETS tmprl_world tmprl_sim tmprl_render tmprl_planning tmprl_learning tmprl_testing
   EXPORT tmprlTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS tmprl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir sim/include planning/include learning/include testing/include)
+foreach(dir sim/world/include sim/physics/include sim/render/include planning/include learning/include testing/include)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(DIRECTORY worlds models experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl)

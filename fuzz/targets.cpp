@@ -7,8 +7,8 @@
 #include <string>
 
 #include "tmprl/learning/experiment.hpp"
-#include "tmprl/sim/ros_map.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/ros_map.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 #ifndef TMPRL_SOURCE_DATA_DIR
 #define TMPRL_SOURCE_DATA_DIR "."
@@ -19,8 +19,8 @@ namespace tmprl::fuzz {
 void world(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    sim::parseWorld(text, "fuzz-world.yaml", std::filesystem::path(TMPRL_SOURCE_DATA_DIR) / "worlds");
-  } catch (const sim::LoadError&) {
+    world::parseWorld(text, "fuzz-world.yaml", std::filesystem::path(TMPRL_SOURCE_DATA_DIR) / "worlds");
+  } catch (const world::LoadError&) {
   }
 }
 
@@ -28,7 +28,7 @@ void config(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     learning::parseExperimentConfig(text, "fuzz-config.yaml");
-  } catch (const sim::LoadError&) {
+  } catch (const world::LoadError&) {
   }
 }
 
@@ -44,9 +44,9 @@ void occupancyMap(const std::uint8_t* data, std::size_t size) {
   std::ofstream(dir / "map.pgm", std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
                                                                            static_cast<std::streamsize>(size));
   try {
-    const sim::OccupancyMap map = sim::loadOccupancyMap(dir / "map.yaml");
-    sim::mergeBlockedCells(map);
-  } catch (const sim::LoadError&) {
+    const world::OccupancyMap map = world::loadOccupancyMap(dir / "map.yaml");
+    world::mergeBlockedCells(map);
+  } catch (const world::LoadError&) {
   }
 }
 

@@ -13,6 +13,6 @@ target_include_directories(tmprl_learning
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tmprl_learning
-  PUBLIC tmprl::planning tmprl::sim
+  PUBLIC tmprl::planning tmprl::sim tmprl::render
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(tmprl_learning PROPERTIES EXPORT_NAME learning)

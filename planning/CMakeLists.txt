@@ -1,9 +1,8 @@
-# tmprl::planning — motion planning (OMPL roadmap, exact reference paths), pure pursuit, the
+# tmprl::planning — motion planning (OMPL roadmap), pure pursuit, the
 # Navigator, the symbolic domain and the task planner (native and clingo). Depends on sim
 # only; only this module sees OMPL, and only in its .cpp files.
 add_library(tmprl_planning
   src/obstacle_field.cpp
-  src/exact_paths.cpp
   src/path_tightening.cpp
   src/motion_planner.cpp
   src/pure_pursuit.cpp

@@ -1,23 +1,43 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per module, mirroring the source tree.
+# One test program per target, mirroring the source tree. support/ holds the shared helpers and
+# the exact references (tmprl_reference).
+add_executable(test_world
+  world/test_geometry.cpp
+  world/test_world_loader.cpp
+  world/test_ros_map.cpp
+  world/test_trajectory.cpp
+)
+target_link_libraries(test_world PRIVATE tmprl::world tmprl_reference GTest::gtest GTest::gtest_main)
+target_include_directories(test_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/world/src)
+target_compile_definitions(test_world PRIVATE
+  TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
+gtest_discover_tests(test_world DISCOVERY_TIMEOUT 60)
+
 add_executable(test_sim
   sim/test_rng.cpp
-  sim/test_geometry.cpp
   sim/test_diff_drive.cpp
   sim/test_door_controller.cpp
-  sim/test_world_loader.cpp
   sim/test_lidar.cpp
   sim/test_world_physics.cpp
-  sim/test_renderer.cpp
-  sim/test_ros_map.cpp
+  sim/test_real_map_lidar.cpp
 )
-target_link_libraries(test_sim PRIVATE tmprl::sim GTest::gtest GTest::gtest_main)
+target_link_libraries(test_sim PRIVATE tmprl::sim tmprl_reference GTest::gtest GTest::gtest_main)
+target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/physics/src)
 target_compile_definitions(test_sim PRIVATE
   TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
+
+add_executable(test_render render/test_renderer.cpp)
+target_link_libraries(test_render PRIVATE tmprl::render GTest::gtest GTest::gtest_main)
+target_include_directories(test_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_render PRIVATE
+  TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 
 add_executable(test_planning
   planning/test_motion_planner.cpp
@@ -26,8 +46,8 @@ add_executable(test_planning
   planning/test_task_planner.cpp
   planning/test_real_map_navigation.cpp
 )
-target_link_libraries(test_planning PRIVATE tmprl::planning GTest::gtest GTest::gtest_main)
-target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_planning PRIVATE tmprl::planning tmprl_reference GTest::gtest GTest::gtest_main)
+target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/planning/src)
 target_compile_definitions(test_planning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_planning DISCOVERY_TIMEOUT 60)
 
@@ -70,6 +90,7 @@ set_tests_properties(cli.bench_nav_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"r
 # The testing kit's self-tests.
 add_executable(test_kit testing/test_kit.cpp testing/test_faults.cpp)
 target_link_libraries(test_kit PRIVATE tmprl::testing GTest::gtest GTest::gtest_main)
+target_include_directories(test_kit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_kit PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_kit DISCOVERY_TIMEOUT 60)
 
@@ -79,6 +100,7 @@ add_executable(test_learning
   learning/test_experiment.cpp
 )
 target_link_libraries(test_learning PRIVATE tmprl::learning GTest::gtest GTest::gtest_main)
+target_include_directories(test_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/learning/src)
 target_compile_definitions(test_learning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_learning DISCOVERY_TIMEOUT 60)
 

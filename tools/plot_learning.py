@@ -78,7 +78,8 @@ def plan_distribution(results, summary):
     with open(os.path.join(results, "episodes.csv")) as f:
         for row in csv.DictReader(f):
             counts.setdefault(row["agent"], collections.Counter())[plan_label(row["plan"])] += 1
-    plans = sorted({p for c in counts.values() for p in c}, key=lambda p: -sum(c[p] for c in counts.values()))
+    # Most episodes first; ties by name, so the picture does not depend on Python's string hashing.
+    plans = sorted({p for c in counts.values() for p in c}, key=lambda p: (-sum(c[p] for c in counts.values()), p))
     fig, ax = plt.subplots(figsize=(7.0, 0.5 + 0.45 * max(3, len(plans))), dpi=150)
     height = 0.8 / max(1, len(counts))
     for i, (agent, c) in enumerate(counts.items()):

@@ -5,13 +5,13 @@
 
 using namespace tmprl;
 
-void CarrotController::setPath(std::vector<sim::Vec2> points, std::optional<double>) {
+void CarrotController::setPath(std::vector<world::Vec2> points, std::optional<double>) {
   track_ = planning::PathTrack(std::move(points));
   progress_ = 0.0;
 }
 
-planning::PursuitOutput CarrotController::compute(const sim::Pose2& pose, const sim::Twist&,
-                                                  const std::vector<sim::Vec2>& obstacles) {
+planning::PursuitOutput CarrotController::compute(const world::Pose2& pose, const sim::Twist&,
+                                                  const std::vector<world::Vec2>& obstacles) {
   planning::PursuitOutput out;
   double lateral = 0.0;
   progress_ = track_.project(pose.position, progress_, 2.0, &lateral);
@@ -27,9 +27,9 @@ planning::PursuitOutput CarrotController::compute(const sim::Pose2& pose, const 
     out.state = planning::PursuitState::Blocked;
     return out;
   }
-  const sim::Vec2 carrot = track_.at(progress_ + 0.6);
-  const sim::Vec2 d = carrot - pose.position;
-  const double error = sim::wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
+  const world::Vec2 carrot = track_.at(progress_ + 0.6);
+  const world::Vec2 d = carrot - pose.position;
+  const double error = world::wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
   const double speed = std::abs(error) > 0.8 ? 0.0 : 0.6 * std::min(1.0, out.distance_to_goal / 0.5 + 0.2);
   out.command = {speed, std::clamp(2.0 * error, -1.5, 1.5)};
   out.state = speed > 0 ? planning::PursuitState::Following : planning::PursuitState::RotatingToPath;

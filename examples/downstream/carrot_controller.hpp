@@ -5,10 +5,10 @@
 
 class CarrotController : public tmprl::planning::LocalController {
  public:
-  void setPath(std::vector<tmprl::sim::Vec2> points, std::optional<double> goal_yaw) override;
+  void setPath(std::vector<tmprl::world::Vec2> points, std::optional<double> goal_yaw) override;
   const tmprl::planning::PathTrack& path() const override { return track_; }
-  tmprl::planning::PursuitOutput compute(const tmprl::sim::Pose2& pose, const tmprl::sim::Twist& twist,
-                                         const std::vector<tmprl::sim::Vec2>& obstacles) override;
+  tmprl::planning::PursuitOutput compute(const tmprl::world::Pose2& pose, const tmprl::sim::Twist& twist,
+                                         const std::vector<tmprl::world::Vec2>& obstacles) override;
 
  private:
   tmprl::planning::PathTrack track_;

@@ -8,7 +8,7 @@
 
 namespace tmprl::learning {
 
-PlanMeasurement measurePlan(const sim::WorldSpec& world, const std::vector<std::string>& names,
+PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& names,
                             const std::string& from_landmark, int executions, std::uint64_t seed,
                             const ExecutionParams& params) {
   const planning::SymbolicDomain domain(world);

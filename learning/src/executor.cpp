@@ -13,7 +13,7 @@ Executor::Executor(sim::World& world, planning::MotionPlanner& planner, const pl
       }()),
       params_(params) {}
 
-ActionOutcome Executor::drive(const sim::Pose2& target) {
+ActionOutcome Executor::drive(const world::Pose2& target) {
   planning::NavGoal goal;
   goal.pose = target;  // the doors as they are now: closed ones are obstacles
   const double t0 = world_.time();

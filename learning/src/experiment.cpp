@@ -19,10 +19,10 @@
 #include <thread>
 
 #include "tmprl/planning/symbolic_domain.hpp"
-#include "tmprl/sim/renderer.hpp"
+#include "tmprl/render/renderer.hpp"
 #include "tmprl/sim/world.hpp"
-#include "tmprl/sim/world_loader.hpp"
-#include "tmprl/sim/yaml_reader.hpp"
+#include "tmprl/world/world_loader.hpp"
+#include "tmprl/world/yaml_reader.hpp"
 
 namespace tmprl::learning {
 namespace fs = std::filesystem;
@@ -84,8 +84,8 @@ std::string jobName(const ExperimentConfig& c, int job) {
 
 // --- config ----------------------------------------------------------------------------------
 
-void readLearning(sim::yaml::Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
-  sim::yaml::MapReader m(ctx, node, "learning");
+void readLearning(world::yaml::Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
+  world::yaml::MapReader m(ctx, node, "learning");
   if (!m.valid()) return;
   m.readPositive("alpha", c.agent.learning.alpha);
   m.readPositive("beta", c.agent.learning.beta);
@@ -96,7 +96,7 @@ void readLearning(sim::yaml::Context& ctx, const YAML::Node& node, ExperimentCon
   m.read("motion_failure_reward", c.agent.motion_failure_reward);
   m.readPositive("door_timeout", c.execution.door_timeout);
   if (const YAML::Node u = m.get("motion_units"); u.IsDefined()) {
-    const auto s = sim::yaml::toString(ctx, u, m.pathOf("motion_units"));
+    const auto s = world::yaml::toString(ctx, u, m.pathOf("motion_units"));
     if (s && *s == "metres") c.agent.motion_units = MotionUnits::Metres;
     else if (s && *s == "seconds") c.agent.motion_units = MotionUnits::Seconds;
     else if (s) ctx.error(u, m.pathOf("motion_units"), "motion_units must be 'metres' or 'seconds', not '" + *s + "'");
@@ -124,13 +124,13 @@ int ExperimentConfig::episodesPerRun() const {
 }
 
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& file_name) {
-  sim::yaml::Context ctx(file_name);
+  world::yaml::Context ctx(file_name);
   ExperimentConfig c;
   c.source_file = file_name;
   c.source_text = text;
   const YAML::Node root = ctx.parse(text);
   ctx.throwIfFailed();
-  sim::yaml::MapReader m(ctx, root, "");
+  world::yaml::MapReader m(ctx, root, "");
   if (!m.valid()) ctx.throwIfFailed();
   m.read("world", c.world, /*required=*/true);
   m.read("runs", c.runs);
@@ -153,10 +153,10 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
     if (!agents.IsSequence()) ctx.error(agents, "agents", "agents must be a list such as [tmp, tp-rl, tmp-rl]");
     else
       for (std::size_t i = 0; i < agents.size(); ++i) {
-        const auto name = sim::yaml::toString(ctx, agents[i], sim::yaml::indexPath("agents", i));
+        const auto name = world::yaml::toString(ctx, agents[i], world::yaml::indexPath("agents", i));
         if (!name) continue;
         if (const auto k = parseAgent(*name)) c.agents.push_back(*k);
-        else ctx.error(agents[i], sim::yaml::indexPath("agents", i), "unknown agent '" + *name + "' (expected tmp, tp-rl or tmp-rl)");
+        else ctx.error(agents[i], world::yaml::indexPath("agents", i), "unknown agent '" + *name + "' (expected tmp, tp-rl or tmp-rl)");
       }
     if (agents.IsSequence() && agents.size() == 0) ctx.error(agents, "agents", "agents is empty");
   }
@@ -165,7 +165,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
     if (!tasks.IsSequence() || tasks.size() == 0) ctx.error(tasks, "tasks", "tasks must be a non-empty list of {name, from, to}");
     else
       for (std::size_t i = 0; i < tasks.size(); ++i) {
-        sim::yaml::MapReader t(ctx, tasks[i], sim::yaml::indexPath("tasks", i));
+        world::yaml::MapReader t(ctx, tasks[i], world::yaml::indexPath("tasks", i));
         if (!t.valid()) continue;
         TaskSpec spec;
         spec.where = t.where();
@@ -183,7 +183,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
     if (!sched.IsSequence()) ctx.error(sched, "schedule", "schedule must be a list of {task, episodes, keep_values}");
     else
       for (std::size_t i = 0; i < sched.size(); ++i) {
-        sim::yaml::MapReader s(ctx, sched[i], sim::yaml::indexPath("schedule", i));
+        world::yaml::MapReader s(ctx, sched[i], world::yaml::indexPath("schedule", i));
         if (!s.valid()) continue;
         ScheduleItem item;
         item.where = s.where();
@@ -205,10 +205,10 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   fs::path world_path = c.world;
   if (world_path.is_relative() && !fs::exists(world_path)) {
     const fs::path beside = fs::path(file_name).parent_path() / c.world;
-    world_path = fs::exists(beside) ? beside : sim::resolveWorldPath(c.world);
+    world_path = fs::exists(beside) ? beside : world::resolveWorldPath(c.world);
   }
   c.world = world_path.string();
-  const sim::WorldSpec w = sim::loadWorld(c.world);
+  const world::WorldSpec w = world::loadWorld(c.world);
   for (const auto& t : c.tasks) {
     if (w.landmarkIndex(t.from) < 0)
       ctx.error(t.where, "tasks", "task '" + t.name + "': unknown landmark '" + t.from + "' in world '" + w.name + "'");
@@ -221,8 +221,8 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
 
 ExperimentConfig loadExperimentConfig(const std::string& path) {
   std::string text;
-  if (std::string why = sim::readInputFile(path, "experiment config", text); !why.empty())
-    throw sim::LoadError({sim::Diagnostic{{path, 0, 0}, why, ""}});
+  if (std::string why = world::readInputFile(path, "experiment config", text); !why.empty())
+    throw world::LoadError({world::Diagnostic{{path, 0, 0}, why, ""}});
   return parseExperimentConfig(text, path);
 }
 
@@ -232,10 +232,10 @@ namespace {
 
 struct Shared {
   const ExperimentConfig& config;
-  sim::WorldSpec spec;
+  world::WorldSpec spec;
   planning::SymbolicDomain domain;
   const std::atomic<bool>* stop = nullptr;
-  explicit Shared(const ExperimentConfig& c) : config(c), spec(sim::loadWorld(c.world)), domain(spec) {}
+  explicit Shared(const ExperimentConfig& c) : config(c), spec(world::loadWorld(c.world)), domain(spec) {}
 };
 
 std::string planText(const planning::SymbolicDomain& d, const planning::Plan& p) {
@@ -354,7 +354,7 @@ int runJob(const Shared& sh, int job, planning::MotionPlanner& motion, const fs:
       // The drive of each plan's first execution in this job, and of the job's last episode.
       const std::string plan_text = planText(sh.domain, ep.plan);
       if (plans_seen.insert(plan_text).second || episode + 1 == c.episodesPerRun()) {
-        sim::writeTrajectoryCsv((trajectories / fmt::format("{}-ep{:04d}.csv", name, episode)).string(), samples);
+        world::writeTrajectoryCsv((trajectories / fmt::format("{}-ep{:04d}.csv", name, episode)).string(), samples);
       }
       ++episodes_done;
     }
@@ -670,7 +670,7 @@ std::string planLabel(const std::string& plan) {
 }
 }  // namespace
 
-std::vector<sim::Trajectory> planTrajectories(const ExperimentConfig& c, const std::string& dir, AgentKind kind, int run) {
+std::vector<render::Trajectory> planTrajectories(const ExperimentConfig& c, const std::string& dir, AgentKind kind, int run) {
   const fs::path root = dir, trajectories = root / "trajectories";
   const std::string agent = toString(kind);
   const auto it = std::find(c.agents.begin(), c.agents.end(), kind);
@@ -686,12 +686,12 @@ std::vector<sim::Trajectory> planTrajectories(const ExperimentConfig& c, const s
     if (fresh) order.push_back(r.plan);
     ++entry->second.second;
   }
-  std::vector<sim::Trajectory> out;
+  std::vector<render::Trajectory> out;
   for (const auto& plan : order) {
     const fs::path f = trajectories / fmt::format("{}-ep{:04d}.csv", job, plans[plan].first);
     if (!fs::exists(f)) continue;
     const int n = plans[plan].second;
-    out.push_back({sim::positions(sim::readTrajectoryCsv(f.string())),
+    out.push_back({world::positions(world::readTrajectoryCsv(f.string())),
                    fmt::format("{}: {} episode{}", planLabel(plan), n, n == 1 ? "" : "s"), std::nullopt});
   }
   return out;
@@ -707,10 +707,10 @@ std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, Ag
 std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const std::string& dir) {
   const fs::path root = dir, images = root / "images";
   fs::create_directories(images);
-  const sim::WorldSpec spec = sim::loadWorld(c.world);
+  const world::WorldSpec spec = world::loadWorld(c.world);
   std::vector<EpisodeFields> rows;
   for (const auto& line : dataLines(root / "episodes.csv")) rows.push_back(parseEpisode(line));
-  sim::Renderer renderer(1024, 768);
+  render::Renderer renderer(1024, 768);
   std::vector<std::string> written;
   std::string last_file;
   for (AgentKind kind : c.agents) {
@@ -719,42 +719,42 @@ std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const
     for (const auto& r : rows)
       if (r.agent == agent && r.run == 0) last = &r;
     if (!last) continue;
-    sim::TopDownScene map;
+    render::TopDownScene map;
     map.world = &spec;
     map.trajectories = planTrajectories(c, dir, kind, 0);
     map.title = fmt::format("{}: the {} distinct plans of run 0", agent, map.trajectories.size());
     const std::string plans_png = (images / (agent + "-plans.png")).string();
-    sim::writePng(plans_png, renderer.topDown(map));
+    render::writePng(plans_png, renderer.topDown(map));
     written.push_back(plans_png);
 
     const std::string last_traj = trajectoryFile(c, dir, kind, 0, last->episode);
     if (fs::exists(last_traj)) {
-      const auto t = sim::readTrajectoryCsv(last_traj);
-      sim::TopDownScene one;
+      const auto t = world::readTrajectoryCsv(last_traj);
+      render::TopDownScene one;
       one.world = &spec;
       one.title = fmt::format("{}, run 0, episode {}: reward {:.1f}", agent, last->episode, last->reward);
-      one.trajectories.push_back({sim::positions(t), planLabel(last->plan), std::nullopt});
+      one.trajectories.push_back({world::positions(t), planLabel(last->plan), std::nullopt});
       if (!t.empty()) one.robot = t.back().pose;
       const std::string png = (images / (agent + "-last-episode.png")).string();
-      sim::writePng(png, renderer.topDown(one));
+      render::writePng(png, renderer.topDown(one));
       written.push_back(png);
       last_file = last_traj;
     }
   }
   if (!last_file.empty()) {
     // A perspective snapshot halfway through the last agent's last episode.
-    const auto t = sim::readTrajectoryCsv(last_file);
+    const auto t = world::readTrajectoryCsv(last_file);
     const double at = t.empty() ? 0.0 : 0.5 * t.back().t;
-    std::unique_ptr<sim::Mesh> mesh;
-    if (!spec.robot.mesh.empty()) mesh = std::make_unique<sim::Mesh>(sim::loadMesh(spec.robot.mesh));
-    sim::PerspectiveScene snap;
+    std::unique_ptr<render::Mesh> mesh;
+    if (!spec.robot.mesh.empty()) mesh = std::make_unique<render::Mesh>(render::loadMesh(spec.robot.mesh));
+    render::PerspectiveScene snap;
     snap.world = &spec;
-    snap.robot = sim::poseAt(t, at);
+    snap.robot = world::poseAt(t, at);
     snap.robot_mesh = mesh.get();
-    snap.trail = sim::Trajectory{sim::positions(t), "", std::nullopt};
+    snap.trail = render::Trajectory{world::positions(t), "", std::nullopt};
     snap.title = fmt::format("t = {:.1f} s", at);
     const std::string png = (images / "snapshot.png").string();
-    sim::writePng(png, renderer.perspective(snap));
+    render::writePng(png, renderer.perspective(snap));
     written.push_back(png);
   }
   return written;

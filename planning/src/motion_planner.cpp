@@ -15,7 +15,7 @@
 #include <queue>
 #include <unordered_map>
 
-#include "tmprl/planning/path_tightening.hpp"
+#include "path_tightening.hpp"
 #include "tmprl/sim/rng.hpp"
 
 namespace tmprl::planning {
@@ -183,7 +183,7 @@ struct MotionPlanner::Impl {
   Roadmap roadmap;
   std::unordered_map<CacheKey, MotionPath, CacheKeyHash> cache;
 
-  Impl(const sim::WorldSpec& spec, std::uint64_t seed, const MotionPlannerConfig& c)
+  Impl(const world::WorldSpec& spec, std::uint64_t seed, const MotionPlannerConfig& c)
       : config(c),
         footprint(spec.robot.footprint_radius),
         radius(spec.robot.footprint_radius + c.margin),
@@ -192,7 +192,7 @@ struct MotionPlanner::Impl {
     build(spec, seed);
   }
 
-  void build(const sim::WorldSpec& spec, std::uint64_t seed) {
+  void build(const world::WorldSpec& spec, std::uint64_t seed) {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     // Not a structured binding: clang 14 cannot capture those in the sampler's lambda below.
     const std::pair<Vec2, Vec2> box = spec.bounds();
@@ -450,7 +450,7 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
   return finish(std::move(pts), std::move(radii), PathStatus::Approximate);
 }
 
-MotionPlanner::MotionPlanner(const sim::WorldSpec& spec, std::uint64_t seed, MotionPlannerConfig config)
+MotionPlanner::MotionPlanner(const world::WorldSpec& spec, std::uint64_t seed, MotionPlannerConfig config)
     : impl_(std::make_unique<Impl>(spec, seed, config)) {}
 MotionPlanner::~MotionPlanner() = default;
 

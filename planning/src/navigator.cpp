@@ -80,7 +80,7 @@ NavResult Navigator::navigate(const NavGoal& goal) {
     if (world_.scanCount() == scans_read) return;
     scans_read = world_.scanCount();
     returns.clear();
-    const sim::LidarScan& scan = world_.scan();
+    const world::LidarScan& scan = world_.scan();
     for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
       if (scan.ranges[i] < scan.range_max) returns.push_back(scan.point(i));
   };
@@ -99,7 +99,7 @@ NavResult Navigator::navigate(const NavGoal& goal) {
     for (double waited = 0.0; waited < 5.0; waited += steps_per_tick * dt) {
       const Pose2 pose = world_.robotPose();
       const Vec2 d = target - pose.position;
-      const double e = sim::wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
+      const double e = world::wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
       if (std::abs(e) <= config_.pursuit.goal_tolerance_yaw) break;
       world_.command(0.0, rotateInPlaceSpeed(e, config_.pursuit));
       step(steps_per_tick);
@@ -149,7 +149,7 @@ NavResult Navigator::navigate(const NavGoal& goal) {
     const PursuitOutput out = pursuit.compute(pose, world_.robotTwist(), returns);
     record();
 
-    const double remaining = out.distance_to_goal + 0.3 * std::abs(goal_yaw ? sim::wrapAngle(*goal_yaw - pose.yaw) : 0.0);
+    const double remaining = out.distance_to_goal + 0.3 * std::abs(goal_yaw ? world::wrapAngle(*goal_yaw - pose.yaw) : 0.0);
     if (remaining < best_remaining - config_.progress_step || out.state == PursuitState::RotatingToPath ||
         out.state == PursuitState::RotatingToGoal) {
       best_remaining = std::min(best_remaining, remaining);

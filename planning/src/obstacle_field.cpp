@@ -70,24 +70,24 @@ std::uint64_t DoorSet::hash() const {
 double Core::distance(const Vec2& p) const {
   if (kind == Kind::Disc) return std::max((p - centre).norm() - radius, 0.0);
   const Vec2 d = p - centre;
-  const Vec2 local(d.dot(axis), sim::cross(axis, d));
+  const Vec2 local(d.dot(axis), world::cross(axis, d));
   return boxDistance(local, half_length, half_width);
 }
 
 double Core::distance(const Vec2& a, const Vec2& b, double* at) const {
   if (kind == Kind::Disc) {
     if (at) *at = segmentParam(centre, a, b);
-    return std::max(sim::distanceToSegment(centre, a, b) - radius, 0.0);
+    return std::max(world::distanceToSegment(centre, a, b) - radius, 0.0);
   }
   const Vec2 da = a - centre, db = b - centre;
-  const Vec2 la(da.dot(axis), sim::cross(axis, da)), lb(db.dot(axis), sim::cross(axis, db));
+  const Vec2 la(da.dot(axis), world::cross(axis, da)), lb(db.dot(axis), world::cross(axis, db));
   if (segmentMeetsBox(la, lb, half_length, half_width, at)) return 0.0;
   // Apart, the nearest pair of points has an endpoint of the segment or a corner of the box.
   const double d0 = boxDistance(la, half_length, half_width), d1 = boxDistance(lb, half_length, half_width);
   double best = std::min(d0, d1), best_t = d0 <= d1 ? 0.0 : 1.0;
   for (double sx : {-half_length, half_length})
     for (double sy : {-half_width, half_width}) {
-      const double d = sim::distanceToSegment(Vec2(sx, sy), la, lb);
+      const double d = world::distanceToSegment(Vec2(sx, sy), la, lb);
       if (d < best) {
         best = d;
         best_t = segmentParam(Vec2(sx, sy), la, lb);
@@ -105,7 +105,7 @@ Vec2 Core::nearestPoint(const Vec2& p) const {
   }
   const Vec2 d = p - centre, normal(-axis.y(), axis.x());
   const double x = std::clamp(d.dot(axis), -half_length, half_length);
-  const double y = std::clamp(sim::cross(axis, d), -half_width, half_width);
+  const double y = std::clamp(world::cross(axis, d), -half_width, half_width);
   return centre + x * axis + y * normal;
 }
 
@@ -116,11 +116,11 @@ std::vector<Vec2> Core::corners() const {
   return {centre - u - w, centre + u - w, centre + u + w, centre - u + w};
 }
 
-std::vector<Core> worldCores(const sim::WorldSpec& spec) {
+std::vector<Core> worldCores(const world::WorldSpec& spec) {
   std::vector<Core> cores;
   for (const auto& w : spec.walls) cores.push_back(rectCore(w.center(), w.axis(), w.halfLength(), w.halfWidth()));
   for (const auto& o : spec.obstacles) {
-    if (o.shape == sim::ObstacleSpec::Shape::Box) {
+    if (o.shape == world::ObstacleSpec::Shape::Box) {
       cores.push_back(rectCore(o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y()));
     } else {
       Core c;
@@ -137,7 +137,7 @@ std::vector<Core> worldCores(const sim::WorldSpec& spec) {
   return cores;
 }
 
-ObstacleField::ObstacleField(const sim::WorldSpec& spec, double max_radius, double bucket)
+ObstacleField::ObstacleField(const world::WorldSpec& spec, double max_radius, double bucket)
     : ObstacleField(worldCores(spec), max_radius, bucket) {}
 
 ObstacleField::ObstacleField(std::vector<Core> cores, double max_radius, double bucket)

@@ -1,4 +1,4 @@
-#include "tmprl/planning/path_tightening.hpp"
+#include "path_tightening.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 namespace tmprl::planning {
 namespace {
 
-using sim::Vec2;
+using world::Vec2;
 
 constexpr int kBisections = 12;
 constexpr int kMaxSweeps = 200;
@@ -23,7 +23,7 @@ double turnAngle(const Vec2& a, const Vec2& b, const Vec2& c) {
   const Vec2 u = b - a, v = c - b;
   const double nu = u.norm(), nv = v.norm();
   if (nu < 1e-12 || nv < 1e-12) return 0.0;
-  return std::atan2(std::abs(sim::cross(u, v)), u.dot(v));
+  return std::atan2(std::abs(world::cross(u, v)), u.dot(v));
 }
 
 Vec2 closestOnSegment(const Vec2& p, const Vec2& a, const Vec2& b) {

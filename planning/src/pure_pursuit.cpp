@@ -43,11 +43,11 @@ double proximityScale(double gap, const PursuitParams& p) {
 }
 
 double turnSpeedCap(double turning, const PursuitParams& p) {
-  return p.desired_speed * (1.0 - p.turn_slowdown * std::min(1.0, turning / (0.5 * sim::kPi)));
+  return p.desired_speed * (1.0 - p.turn_slowdown * std::min(1.0, turning / (0.5 * world::kPi)));
 }
 
 double rotateInPlaceSpeed(double heading_error, const PursuitParams& p) {
-  const double e = sim::wrapAngle(heading_error);
+  const double e = world::wrapAngle(heading_error);
   const double w = std::min({p.rotate_gain * std::abs(e), p.max_rotate_speed,
                              std::sqrt(2.0 * p.max_angular_accel * std::abs(e))});
   return std::copysign(w, e);
@@ -136,7 +136,7 @@ double PathTrack::turningAhead(double s, double distance) const {
     if (s_[i] > s + distance) break;
     const Vec2 a = points_[i] - points_[i - 1], b = points_[i + 1] - points_[i];
     if (a.squaredNorm() < 1e-18 || b.squaredNorm() < 1e-18) continue;
-    total += std::abs(std::atan2(sim::cross(a, b), a.dot(b)));
+    total += std::abs(std::atan2(world::cross(a, b), a.dot(b)));
   }
   return total;
 }
@@ -228,7 +228,7 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
   if (at_goal_ || (goal - pose.position).norm() <= p.goal_tolerance_xy) {
     at_goal_ = true;
     if (goal_yaw_) {
-      const double e = sim::wrapAngle(*goal_yaw_ - pose.yaw);
+      const double e = world::wrapAngle(*goal_yaw_ - pose.yaw);
       if (std::abs(e) > p.goal_tolerance_yaw) {
         out.state = PursuitState::RotatingToGoal;
         out.command = {0.0, rotateInPlaceSpeed(e, p)};
@@ -247,7 +247,7 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
   const double speed = std::max(0.0, twist.v);
   const Vec2 target = track_.lookaheadPoint(pose.position, progress_, lookaheadDistance(speed, p));
   const Vec2 to_target = target - pose.position;
-  const double heading_error = sim::wrapAngle(std::atan2(to_target.y(), to_target.x()) - pose.yaw);
+  const double heading_error = world::wrapAngle(std::atan2(to_target.y(), to_target.x()) - pose.yaw);
 
   // Turn toward the path first (at the start, or whenever it has swung far off).
   if (std::abs(heading_error) > p.rotate_to_heading_angle || (!started_ && std::abs(heading_error) > 0.15)) {

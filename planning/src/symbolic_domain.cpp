@@ -13,7 +13,7 @@ const char* toString(ActionType t) {
   return "?";
 }
 
-SymbolicDomain::SymbolicDomain(const sim::WorldSpec& world) : world_(&world) {
+SymbolicDomain::SymbolicDomain(const world::WorldSpec& world) : world_(&world) {
   if (world.doors.size() > 64) throw std::invalid_argument("the symbolic domain supports at most 64 doors");
   for (int d = 0; d < numDoors(); ++d)
     for (ActionType t : {ActionType::Approach, ActionType::OpenDoor, ActionType::GoThrough}) actions_.push_back({t, d});
@@ -77,7 +77,7 @@ std::optional<SymbolicState> SymbolicDomain::apply(const SymbolicState& s, const
   return std::nullopt;
 }
 
-sim::Pose2 SymbolicDomain::poseOf(const StateKey& key) const {
+world::Pose2 SymbolicDomain::poseOf(const StateKey& key) const {
   if (key.near < 0) return world_->start;
   if (key.near < numLandmarks()) return world_->landmarks[key.near].pose;
   const auto& door = world_->doors[key.near - numLandmarks()];

@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "tmprl/planning/task_planner.hpp"
-#include "tmprl/sim/diagnostics.hpp"
+#include "tmprl/world/diagnostics.hpp"
 
 namespace tmprl::planning {
 
@@ -31,7 +31,7 @@ double rho(const SymbolicDomain& domain, const RhoTable* table, const RhoDefault
     case ActionType::Approach: {
       const auto& door = domain.world().doors[a.door];
       const int side = domain.approachSide(s.in, a.door);
-      const sim::Vec2 target = door.approach[std::max(0, door.sideOf(side))].position;
+      const world::Vec2 target = door.approach[std::max(0, door.sideOf(side))].position;
       return -defaults.distance_scale * (target - domain.poseOf(s).position).norm();
     }
     case ActionType::OpenDoor: return defaults.open_door;
@@ -42,9 +42,9 @@ double rho(const SymbolicDomain& domain, const RhoTable* table, const RhoDefault
 
 RhoTable RhoTable::load(const std::string& path, const SymbolicDomain& domain) {
   std::ifstream in(path);
-  if (!in) throw sim::LoadError({sim::Diagnostic{{path, 0, 0}, "cannot open rho file", ""}});
+  if (!in) throw world::LoadError({world::Diagnostic{{path, 0, 0}, "cannot open rho file", ""}});
   RhoTable table;
-  std::vector<sim::Diagnostic> errors;
+  std::vector<world::Diagnostic> errors;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     if (line.empty() || line[0] == '#') continue;
@@ -63,7 +63,7 @@ RhoTable RhoTable::load(const std::string& path, const SymbolicDomain& domain) {
       errors.push_back({{path, n, static_cast<int>(key.size() + action.size()) + 3}, "expected a finite number, got '" + value + "'", ""});
     else table.set(*k, *a, v);
   }
-  if (!errors.empty()) throw sim::LoadError(errors);
+  if (!errors.empty()) throw world::LoadError(errors);
   return table;
 }
 

@@ -88,7 +88,7 @@ class ClingoPlanner final : public TaskPlanner {
 
  private:
   std::string instance(const PlanRequest& req) const {
-    const sim::WorldSpec& w = domain_.world();
+    const world::WorldSpec& w = domain_.world();
     std::ostringstream o;
     for (const auto& r : w.regions) o << "region(" << quoted(r.name) << ").\n";
     for (std::size_t a = 0; a < w.regions.size(); ++a)

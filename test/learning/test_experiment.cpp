@@ -13,7 +13,7 @@
 
 #include "tmprl/learning/evaluation.hpp"
 #include "tmprl/learning/experiment.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 using namespace tmprl;
 using namespace tmprl::learning;
@@ -220,7 +220,7 @@ TEST(Experiment, BadConfigsGetFileLineColumnErrors) {
     try {
       parseExperimentConfig(text, "bad.yaml");
       ADD_FAILURE() << "no error for: " << what;
-    } catch (const sim::LoadError& e) {
+    } catch (const world::LoadError& e) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
   };
@@ -235,7 +235,7 @@ TEST(Experiment, BadConfigsGetFileLineColumnErrors) {
 }
 
 TEST(PaperOffice, HasTheLayoutAndTheMotionLengthsOfTable2) {
-  const sim::WorldSpec w = sim::loadWorld(sim::resolveWorldPath("office"));
+  const world::WorldSpec w = world::loadWorld(world::resolveWorldPath("office"));
   EXPECT_EQ(w.regions.size(), 30u);
   EXPECT_EQ(w.doors.size(), 12u);
   EXPECT_EQ(w.doors[w.doorIndex("door_bottom")].open_time.mean, 60.0);

@@ -6,7 +6,7 @@
 
 #include "tmprl/learning/r_learner.hpp"
 #include "tmprl/sim/rng.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 using namespace tmprl;
 using namespace tmprl::learning;
@@ -15,8 +15,8 @@ namespace {
 
 struct Fixture {
   Fixture()
-      : world(sim::loadWorld(std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/small.yaml")), domain(world) {}
-  sim::WorldSpec world;
+      : world(world::loadWorld(std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/small.yaml")), domain(world) {}
+  world::WorldSpec world;
   planning::SymbolicDomain domain;
   Action act(const std::string& name) const { return *domain.parseAction(name); }
   StateKey key(const std::string& name) const { return *domain.parseKey(name); }

@@ -5,15 +5,17 @@
 
 #include <cmath>
 
-#include "sim/test_helpers.hpp"
-#include "tmprl/planning/exact_paths.hpp"
+#include "support/test_helpers.hpp"
+#include "reference/exact_paths.hpp"
 #include "tmprl/planning/motion_planner.hpp"
-#include "tmprl/planning/path_tightening.hpp"
+#include "path_tightening.hpp"
 #include "tmprl/sim/rng.hpp"
 
 using namespace tmprl;
 using namespace tmprl::planning;
-using sim::Vec2;
+using world::Vec2;
+using reference::ExactPath;
+using reference::TangentGraph;
 
 namespace {
 
@@ -48,9 +50,9 @@ void expectClear(const ObstacleField& field, const std::vector<Vec2>& path, doub
         << "segment " << i << " (" << path[i - 1].transpose() << ") -> (" << path[i].transpose() << ")";
 }
 
-sim::WorldSpec smallWorld() { return sim::loadWorld(sim::test::worldPath("small")); }
+world::WorldSpec smallWorld() { return world::loadWorld(tmprl::test::worldPath("small")); }
 
-std::vector<Vec2> queryPoints(const sim::WorldSpec& w) {
+std::vector<Vec2> queryPoints(const world::WorldSpec& w) {
   std::vector<Vec2> pts;
   for (const auto& l : w.landmarks) pts.push_back(l.pose.position);
   for (const auto& d : w.doors)
@@ -74,7 +76,7 @@ TEST(Core, SegmentDistanceMatchesSampling) {
 }
 
 TEST(ObstacleField, AgreesWithBruteForceOnRandomSegments) {
-  const sim::WorldSpec w = smallWorld();
+  const world::WorldSpec w = smallWorld();
   const ObstacleField field(w, 1.0, 0.7);
   const DoorSet closed = DoorSet::allClosed(w.doors.size());
   sim::Rng rng(5);
@@ -94,7 +96,7 @@ TEST(ObstacleField, AgreesWithBruteForceOnRandomSegments) {
 }
 
 TEST(ObstacleField, OpenDoorsAreAbsent) {
-  const sim::WorldSpec w = smallWorld();
+  const world::WorldSpec w = smallWorld();
   const ObstacleField field(w, 1.0);
   const int door = w.doorIndex("door_a");
   const Vec2 south(3, 1.2), north(3, 2.8);  // straight through door_a
@@ -129,7 +131,7 @@ TEST(TangentGraph, AroundADiscIsAnalytic) {
   const ExactPath p = graph.shortest({-2, 0}, {2, 0});
   ASSERT_TRUE(p.found);
   // Grown radius 1: tangents of length sqrt(3) and an arc of pi/3 on each side.
-  EXPECT_NEAR(p.length, 2 * std::sqrt(3.0) + 2 * sim::kPi / 6, 1e-6);
+  EXPECT_NEAR(p.length, 2 * std::sqrt(3.0) + 2 * world::kPi / 6, 1e-6);
 }
 
 TEST(PathTightener, PullsAZigZagTautAroundACorner) {
@@ -148,7 +150,7 @@ TEST(PathTightener, PullsAZigZagTautAroundACorner) {
 }
 
 TEST(MotionPlanner, PathsAreCollisionFreeAndWithinTwoPercentOfTheOptimum) {
-  const sim::WorldSpec w = smallWorld();
+  const world::WorldSpec w = smallWorld();
   MotionPlanner planner(w, 1);
   const DoorSet open = DoorSet::allOpen(w.doors.size());
   const TangentGraph exact(planner.field(), planner.radius(), open);
@@ -174,7 +176,7 @@ TEST(MotionPlanner, PathsAreCollisionFreeAndWithinTwoPercentOfTheOptimum) {
 }
 
 TEST(MotionPlanner, ClosedDoorsRouteAroundOrLeaveNoPath) {
-  const sim::WorldSpec w = smallWorld();
+  const world::WorldSpec w = smallWorld();
   MotionPlanner planner(w, 2);
   const Vec2 desk_a = w.landmarks[w.landmarkIndex("desk_a")].pose.position;
   const Vec2 west_end = w.landmarks[w.landmarkIndex("west_end")].pose.position;
@@ -206,7 +208,7 @@ TEST(MotionPlanner, ClosedDoorsRouteAroundOrLeaveNoPath) {
 }
 
 TEST(MotionPlanner, InvalidStartAndGoal) {
-  const sim::WorldSpec w = smallWorld();
+  const world::WorldSpec w = smallWorld();
   MotionPlanner planner(w, 1);
   const DoorSet open = DoorSet::allOpen(w.doors.size());
   EXPECT_EQ(planner.plan({4, 2.05}, {1, 1}, open).status, PathStatus::InvalidStart);  // in a wall
@@ -218,7 +220,7 @@ TEST(MotionPlanner, InvalidStartAndGoal) {
 }
 
 TEST(MotionPlanner, SameSeedSamePathsAndCachedCosts) {
-  const sim::WorldSpec w = smallWorld();
+  const world::WorldSpec w = smallWorld();
   MotionPlanner a(w, 9), b(w, 9);
   EXPECT_EQ(a.milestones(), b.milestones());
   EXPECT_EQ(a.roadmapEdges(), b.roadmapEdges());
@@ -241,7 +243,7 @@ TEST(MotionPlanner, SameSeedSamePathsAndCachedCosts) {
 }
 
 TEST(MotionPlanner, ExtraObstaclesBlockTheCorridor) {
-  const sim::WorldSpec w = smallWorld();
+  const world::WorldSpec w = smallWorld();
   MotionPlanner planner(w, 1);
   const DoorSet closed = DoorSet::allClosed(w.doors.size());
   ExtraObstacles wall_of_points;

@@ -4,20 +4,20 @@
 
 #include <cmath>
 
-#include "sim/test_helpers.hpp"
+#include "support/test_helpers.hpp"
 #include "tmprl/planning/navigator.hpp"
 
 using namespace tmprl;
 using namespace tmprl::planning;
-using sim::Vec2;
+using world::Vec2;
 
 namespace {
 
 struct Rig {
   explicit Rig(std::uint64_t seed = 1)
-      : spec(sim::loadWorld(sim::test::worldPath("small"))), world(spec, seed), planner(spec, seed),
+      : spec(world::loadWorld(tmprl::test::worldPath("small"))), world(spec, seed), planner(spec, seed),
         navigator(world, planner) {}
-  sim::Pose2 landmark(const std::string& name) const { return spec.landmarks[spec.landmarkIndex(name)].pose; }
+  world::Pose2 landmark(const std::string& name) const { return spec.landmarks[spec.landmarkIndex(name)].pose; }
   NavGoal goal(const std::string& name, std::optional<DoorSet> open = std::nullopt) const {
     NavGoal g;
     g.pose = landmark(name);
@@ -28,13 +28,13 @@ struct Rig {
     world.stepFor(world.requestAllOpen() - world.time() + world.dt());
     for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d) ASSERT_TRUE(world.doorOpen(d));
   }
-  sim::WorldSpec spec;
+  world::WorldSpec spec;
   sim::World world;
   MotionPlanner planner;
   Navigator navigator;
 };
 
-double headingError(const sim::Pose2& pose, double yaw) { return std::abs(sim::wrapAngle(pose.yaw - yaw)); }
+double headingError(const world::Pose2& pose, double yaw) { return std::abs(world::wrapAngle(pose.yaw - yaw)); }
 
 }  // namespace
 
@@ -101,11 +101,11 @@ TEST(Navigator, UnreachableGoalIsNoPath) {
 
 TEST(Navigator, BoxedInIsStuckWithoutHanging) {
   Rig rig;
-  const sim::Pose2 start{{4, 1}, 0.0};
+  const world::Pose2 start{{4, 1}, 0.0};
   rig.world.teleportRobot(start);
   for (const auto& [x, y, w, h] : std::vector<std::array<double, 4>>{
            {4.0, 1.6, 1.3, 0.1}, {4.0, 0.4, 1.3, 0.1}, {3.4, 1.0, 0.1, 1.3}, {4.6, 1.0, 0.1, 1.3}}) {
-    sim::ObstacleSpec box;
+    world::ObstacleSpec box;
     box.name = "box";
     box.pose = {{x, y}, 0.0};
     box.size = {w, h};
@@ -121,7 +121,7 @@ TEST(Navigator, BoxedInIsStuckWithoutHanging) {
 
 TEST(Navigator, GoesRoundAnObstacleTheMapDoesNotKnow) {
   Rig rig;
-  sim::ObstacleSpec crate;
+  world::ObstacleSpec crate;
   crate.name = "crate";
   crate.pose = {{6, 1.3}, 0.0};
   crate.size = {0.6, 0.6};
@@ -141,7 +141,7 @@ TEST(Navigator, ReplansWhenPushedOffThePath) {
   config.on_tick = [&](sim::World& w, double elapsed) {
     if (pushed || elapsed < 3.0) return;
     pushed = true;
-    const sim::Pose2 p = w.robotPose();
+    const world::Pose2 p = w.robotPose();
     w.teleportRobot({p.position + Vec2(0, 0.6), p.yaw});  // 0.6 m sideways, still in the corridor
   };
   Navigator nav(rig.world, rig.planner, config);

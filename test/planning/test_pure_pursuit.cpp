@@ -6,7 +6,7 @@
 #include "tmprl/planning/pure_pursuit.hpp"
 
 using namespace tmprl::planning;
-using tmprl::sim::kPi;
+using tmprl::world::kPi;
 
 TEST(PursuitLaws, LookaheadGrowsWithSpeedWithinItsBounds) {
   const PursuitParams p;

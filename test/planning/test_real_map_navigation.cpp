@@ -2,22 +2,22 @@
 // from BWI's door file, everything driven through the physics on simulated time.
 #include <gtest/gtest.h>
 
-#include "sim/test_helpers.hpp"
+#include "support/test_helpers.hpp"
 #include "tmprl/planning/navigator.hpp"
 
 using namespace tmprl;
 using namespace tmprl::planning;
-using sim::Vec2;
+using world::Vec2;
 
 namespace {
 
 struct Floor {
-  Floor() : spec(sim::loadWorld(sim::test::worldPath("bwi-3ne"))), world(spec, 7), planner(spec, 7) {}
-  sim::Pose2 approach(const std::string& door, const std::string& region) const {
+  Floor() : spec(world::loadWorld(tmprl::test::worldPath("bwi-3ne"))), world(spec, 7), planner(spec, 7) {}
+  world::Pose2 approach(const std::string& door, const std::string& region) const {
     const auto& d = spec.doors[spec.doorIndex(door)];
     return d.approach[d.sideOf(spec.regionIndex(region))];
   }
-  sim::WorldSpec spec;
+  world::WorldSpec spec;
   sim::World world;
   MotionPlanner planner;
 };
@@ -29,7 +29,7 @@ TEST(RealMapNavigation, DrivesAcrossTheCorridorComponentWithTheDoorsClosed) {
   NavigatorConfig config;
   Navigator nav(f.world, f.planner, config);
   // The corridors, the open area and the rooms they open onto are one component.
-  const std::vector<std::pair<std::string, sim::Pose2>> goals = {
+  const std::vector<std::pair<std::string, world::Pose2>> goals = {
       {"o3_410f in l3_410", f.spec.landmarks[f.spec.landmarkIndex("o3_410f")].pose},
       {"d3_414b2 from l3_400", f.approach("d3_414b2", "l3_400")},
       {"d3_436a from l3_400 (the far east)", f.approach("d3_436a", "l3_400")},
@@ -75,7 +75,7 @@ TEST(RealMapNavigation, EntersTheTargetRoomByEachOfItsThreeDoors) {
       const Vec2 a = r.trajectory[i - 1].pose.position, b = r.trajectory[i].pose.position;
       const Vec2 e0 = spec_door.center - 0.5 * spec_door.width * spec_door.axis();
       const Vec2 e1 = spec_door.center + 0.5 * spec_door.width * spec_door.axis();
-      crossed |= sim::segmentsIntersect(a, b, e0, e1);
+      crossed |= world::segmentsIntersect(a, b, e0, e1);
     }
     EXPECT_TRUE(crossed);
   }

@@ -6,7 +6,7 @@
 
 #include "tmprl/planning/task_planner.hpp"
 #include "tmprl/sim/rng.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 using namespace tmprl;
 using namespace tmprl::planning;
@@ -18,7 +18,7 @@ std::string worldPath(const std::string& name) {
 }
 
 struct Fixture {
-  explicit Fixture(const std::string& name) : world(sim::loadWorld(worldPath(name))), domain(world) {}
+  explicit Fixture(const std::string& name) : world(world::loadWorld(worldPath(name))), domain(world) {}
   PlanRequest request(const std::string& from, const std::string& to) const {
     PlanRequest r;
     r.initial = domain.initialState(world.landmarkIndex(from));
@@ -26,7 +26,7 @@ struct Fixture {
     return r;
   }
   Action act(const std::string& name) const { return *domain.parseAction(name); }
-  sim::WorldSpec world;
+  world::WorldSpec world;
   SymbolicDomain domain;
 };
 
@@ -89,7 +89,7 @@ TEST(SymbolicDomain, DefaultRhoFollowsSection51) {
   Fixture f("small");
   const StateKey at_start{f.world.landmarkIndex("west_end"), f.world.regionIndex("corridor")};
   const Action approach_b = f.act("approach(door_b)");
-  const double dist = (f.world.doors[1].approach[0].position - sim::Vec2(1, 1)).norm();
+  const double dist = (f.world.doors[1].approach[0].position - world::Vec2(1, 1)).norm();
   EXPECT_NEAR(rho(f.domain, nullptr, {}, at_start, approach_b), -dist, 1e-12);
   const StateKey at_door{f.domain.doorObject(1), f.world.regionIndex("corridor")};
   EXPECT_EQ(rho(f.domain, nullptr, {}, at_door, f.act("open_door(door_b)")), -3.0);
@@ -181,9 +181,9 @@ TEST(TaskPlanner, PositiveRhoUsesTheExactLayeredSearch) {
   EXPECT_EQ(names(f.domain, r.plan),
             (std::vector<std::string>{"approach(door_a)", "open_door(door_a)", "go_through(door_a)", "approach(door_ab)",
                                       "open_door(door_ab)", "go_through(door_ab)"}));
-  const sim::DoorSpec& door_a = f.world.doors[f.world.doorIndex("door_a")];
-  const sim::DoorSpec& door_ab = f.world.doors[f.world.doorIndex("door_ab")];
-  const double to_door_a = (door_a.approach[0].position - sim::Vec2(1, 1)).norm();
+  const world::DoorSpec& door_a = f.world.doors[f.world.doorIndex("door_a")];
+  const world::DoorSpec& door_ab = f.world.doors[f.world.doorIndex("door_ab")];
+  const double to_door_a = (door_a.approach[0].position - world::Vec2(1, 1)).norm();
   EXPECT_NEAR(r.plan.quality, -to_door_a - 3 - 1 + 5 - 3 - 1, 1e-9);
   // With room to spare, the loop approach(door_ab) +5 / approach(door_a) -2.81 pays, and the
   // exact search takes it as often as the horizon allows.
@@ -226,7 +226,7 @@ TEST(TaskPlanner, RhoFileRoundTripAndErrors) {
   try {
     RhoTable::load(bad, f.domain);
     FAIL();
-  } catch (const sim::LoadError& e) {
+  } catch (const world::LoadError& e) {
     EXPECT_EQ(e.diagnostics()[0].format(),
               bad + ":2:1: error: unknown state key 'near(west_end),in(attic)' (expected near(X),in(R))");
   }

@@ -3,6 +3,7 @@
 #include "tmprl/sim/diff_drive.hpp"
 
 using namespace tmprl::sim;
+using namespace tmprl::world;
 
 TEST(DiffDrive, KinematicsRoundTrip) {
   RobotModel m;

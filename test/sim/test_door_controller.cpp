@@ -5,6 +5,7 @@
 #include "tmprl/sim/door_controller.hpp"
 
 using namespace tmprl::sim;
+using namespace tmprl::world;
 
 namespace {
 // Moments of N(mu, sigma) truncated below at zero.

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "test_helpers.hpp"
+#include "support/test_helpers.hpp"
+#include "planar_caster.hpp"
 #include "tmprl/sim/world.hpp"
 
 using namespace tmprl::sim;
+using namespace tmprl::world;
 
 namespace {
 
@@ -80,7 +82,7 @@ std::vector<Pose2> randomFreePoses(const WorldSpec& w, int n, std::uint64_t seed
 }  // namespace
 
 TEST(Lidar, RangesMatchAnalyticWallDistances) {
-  World world(test::twoRooms(), 1, noiseless());
+  World world(tmprl::test::twoRooms(), 1, noiseless());
   const Vec2 o(2.0, 3.0);
   const LidarScan scan = world.scanFrom({o, 0.0});
   ASSERT_EQ(scan.ranges.size(), 360u);
@@ -103,7 +105,7 @@ TEST(Lidar, RangesMatchAnalyticWallDistances) {
 }
 
 TEST(Lidar, PlanarCasterIsExactAgainstBruteForce) {
-  const WorldSpec w = loadWorld(test::worldPath("office"));
+  const WorldSpec w = loadWorld(tmprl::test::worldPath("office"));
   World world(w, 1, noiseless());
   const auto edges = specBoxEdges(w, true);
   for (const Pose2& p : randomFreePoses(w, 60, 11, 0.01)) {
@@ -115,7 +117,7 @@ TEST(Lidar, PlanarCasterIsExactAgainstBruteForce) {
 }
 
 TEST(Lidar, PartialFieldOfView) {
-  WorldSpec w = loadWorld(test::worldPath("office"));
+  WorldSpec w = loadWorld(tmprl::test::worldPath("office"));
   w.robot.lidar.fov = degToRad(270);
   w.robot.lidar.rays = 271;
   World world(w, 1, noiseless());
@@ -134,7 +136,7 @@ TEST(Lidar, PartialFieldOfView) {
 // about a centimetre across the surface, which grows along grazing rays. So the cross-check is
 // statistical: nearly every ray agrees within 1 cm, and the typical ray within millimetres.
 TEST(Lidar, AgreesWithBulletRayTest) {
-  const WorldSpec w = loadWorld(test::worldPath("office"));
+  const WorldSpec w = loadWorld(tmprl::test::worldPath("office"));
   World world(w, 1, noiseless());
   std::vector<double> diffs;
   for (const Pose2& p : randomFreePoses(w, 40, 13, w.robot.footprint_radius)) {
@@ -149,7 +151,7 @@ TEST(Lidar, AgreesWithBulletRayTest) {
 }
 
 TEST(Lidar, SeesDoorsInTheirCurrentState) {
-  World world(test::twoRooms(), 1, noiseless());
+  World world(tmprl::test::twoRooms(), 1, noiseless());
   EXPECT_NEAR(world.scanFrom({{2, 3}, 0}).ranges[0], 2.975, 1e-5);  // the closed door
   world.requestOpen(0);
   world.stepFor(60.0);
@@ -158,7 +160,7 @@ TEST(Lidar, SeesDoorsInTheirCurrentState) {
 }
 
 TEST(Lidar, SeesObstaclesAddedAtRunTime) {
-  World world(test::twoRooms(), 1, noiseless());
+  World world(tmprl::test::twoRooms(), 1, noiseless());
   ObstacleSpec bin;
   bin.name = "bin";
   bin.shape = ObstacleSpec::Shape::Cylinder;
@@ -172,8 +174,8 @@ TEST(Lidar, SeesObstaclesAddedAtRunTime) {
 }
 
 TEST(Lidar, NoiseHasTheModelsStandardDeviation) {
-  World exact(test::twoRooms(), 1, noiseless());
-  World noisy(test::twoRooms(), 1, {});
+  World exact(tmprl::test::twoRooms(), 1, noiseless());
+  World noisy(tmprl::test::twoRooms(), 1, {});
   const LidarScan truth = exact.scanNow();
   double s = 0, s2 = 0;
   int n = 0;
@@ -191,7 +193,7 @@ TEST(Lidar, NoiseHasTheModelsStandardDeviation) {
 }
 
 TEST(Lidar, ScansAtItsRateWhileStepping) {
-  World world(test::twoRooms(), 1, {});
+  World world(tmprl::test::twoRooms(), 1, {});
   world.stepFor(1.0);
   EXPECT_EQ(world.scanCount(), 10);  // 10 Hz
   EXPECT_NEAR(world.scan().time, 1.0, 1e-9);

@@ -6,10 +6,11 @@
 #include <cstdio>
 #include <cstring>
 
-#include "test_helpers.hpp"
+#include "support/test_helpers.hpp"
 #include "tmprl/sim/world.hpp"
 
 using namespace tmprl::sim;
+using namespace tmprl::world;
 
 namespace {
 
@@ -40,7 +41,7 @@ std::vector<Sample> scriptedDrive(World& world) {
 }  // namespace
 
 TEST(WorldPhysics, TopSpeedIntoAWallStopsInContact) {
-  World world(test::twoRooms(), 1, {});
+  World world(tmprl::test::twoRooms(), 1, {});
   world.teleportRobot({{2.0, 1.5}, kPi});  // facing the west wall, inner face at x = 0.05
   const double r = world.spec().robot.footprint_radius;
   double min_x = 1e9;
@@ -56,7 +57,7 @@ TEST(WorldPhysics, TopSpeedIntoAWallStopsInContact) {
 }
 
 TEST(WorldPhysics, ClosedDoorStopsTheRobotUntilItOpens) {
-  World world(test::twoRooms(), 1, {});
+  World world(tmprl::test::twoRooms(), 1, {});
   const double vmax = world.spec().robot.maxLinearSpeed();
   world.command(vmax, 0.0);  // from home (2, 3) straight at the door at x = 5
   double max_x = -1e9;
@@ -79,7 +80,7 @@ TEST(WorldPhysics, ClosedDoorStopsTheRobotUntilItOpens) {
 
 TEST(WorldPhysics, NeverPassesThroughClosedDoorsOrWalls) {
   // Seeded drives at top speed from random poses in the west room: nothing reaches the east room.
-  const WorldSpec spec = test::twoRooms();
+  const WorldSpec spec = tmprl::test::twoRooms();
   Rng rng(99);
   for (int trial = 0; trial < 30; ++trial) {
     World world(spec, trial, {});
@@ -98,7 +99,7 @@ TEST(WorldPhysics, NeverPassesThroughClosedDoorsOrWalls) {
 }
 
 TEST(WorldPhysics, SameSeedBitIdenticalTrajectory) {
-  World a(test::twoRooms(), 5, {}), b(test::twoRooms(), 5, {});
+  World a(tmprl::test::twoRooms(), 5, {}), b(tmprl::test::twoRooms(), 5, {});
   const auto ta = scriptedDrive(a), tb = scriptedDrive(b);
   ASSERT_EQ(ta.size(), tb.size());
   for (std::size_t i = 0; i < ta.size(); ++i) ASSERT_TRUE(ta[i] == tb[i]) << "step " << i;
@@ -109,7 +110,7 @@ TEST(WorldPhysics, SameSeedBitIdenticalTrajectory) {
 TEST(WorldPhysics, AThousandTopSpeedDrivesIntoThinWallsAndClosedDoorsNeverPassThrough) {
   // Walls and the door 2 cm thick; drives from up to 1.5 m away at random angles toward the
   // dividing wall (x = 5), at the top speed, for two simulated seconds each.
-  std::string text = test::kTwoRooms;
+  std::string text = tmprl::test::kTwoRooms;
   text = "wall_thickness: 0.02\n" + text;
   const std::string door = "    width: 1.0\n";
   text.replace(text.find(door), door.size(), "    width: 1.0\n    thickness: 0.02\n");
@@ -138,15 +139,15 @@ TEST(WorldPhysics, AThousandTopSpeedDrivesIntoThinWallsAndClosedDoorsNeverPassTh
 }
 
 TEST(WorldPhysics, DifferentSeedsDrawDifferentDoorTimes) {
-  World a(test::twoRooms(), 5, {}), b(test::twoRooms(), 6, {});
+  World a(tmprl::test::twoRooms(), 5, {}), b(tmprl::test::twoRooms(), 6, {});
   EXPECT_NE(a.requestOpen(0), b.requestOpen(0));
 }
 
 TEST(WorldPhysics, ResetIsExact) {
-  World fresh(test::twoRooms(), 8, {});
+  World fresh(tmprl::test::twoRooms(), 8, {});
   const auto reference = scriptedDrive(fresh);
 
-  World reused(test::twoRooms(), 8, {});
+  World reused(tmprl::test::twoRooms(), 8, {});
   scriptedDrive(reused);  // an episode that leaves contacts, an open door and moving wheels
   ObstacleSpec box;
   box.pose.position = Vec2(3, 1);
@@ -161,7 +162,7 @@ TEST(WorldPhysics, ResetIsExact) {
 }
 
 TEST(WorldPhysics, ResetClosesDoorsAndReturnsToStart) {
-  World world(test::twoRooms(), 3, {});
+  World world(tmprl::test::twoRooms(), 3, {});
   world.requestOpen(0);
   world.command(1.0, 0.5);
   world.stepFor(30.0);
@@ -175,7 +176,7 @@ TEST(WorldPhysics, ResetClosesDoorsAndReturnsToStart) {
 }
 
 TEST(WorldPhysics, MovesInThePlaneOnly) {
-  World world(test::twoRooms(), 1, {});
+  World world(tmprl::test::twoRooms(), 1, {});
   world.command(1.0, 1.0);
   world.stepFor(20.0);
   // A circle of radius v / omega = 1 m around (2, 4): well inside the west room.
@@ -235,7 +236,7 @@ std::uint64_t mathFingerprint() {
 TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
   constexpr std::uint64_t kMathFingerprint = 0x91e549485aa5b635ull;  // AMD EPYC, glibc 2.36, Debian 12
   constexpr std::uint64_t kGolden = 0xf920f9aa6394835dull;
-  World world(test::twoRooms(), 2026, {});
+  World world(tmprl::test::twoRooms(), 2026, {});
   Fnv f;
   world.requestOpen(0);
   for (int i = 0; i < 4000; ++i) {

@@ -29,8 +29,8 @@ std::string slowDoorWith(const std::string& door_b_open_time) {
   return file.string();
 }
 
-sim::ObstacleSpec box(const std::string& name, double x, double y, double w, double h) {
-  sim::ObstacleSpec b;
+world::ObstacleSpec box(const std::string& name, double x, double y, double w, double h) {
+  world::ObstacleSpec b;
   b.name = name;
   b.pose = {{x, y}, 0.0};
   b.size = {w, h};
@@ -101,7 +101,7 @@ TEST_F(Faults, ACorridorBlockedMidDriveFailsCleanlyInBoundedTime) {
 TEST_F(Faults, ARobotHeldInPlaceIsStuckWithinBoundedTime) {
   load("small", 3);
   planning::NavigatorConfig config;
-  std::optional<sim::Pose2> held;
+  std::optional<world::Pose2> held;
   // After a second of driving, something holds the robot where it is: every tick puts it back.
   config.on_tick = [&](sim::World& w, double elapsed) {
     if (elapsed < 1.0) return;
@@ -117,7 +117,7 @@ TEST_F(Faults, ARobotHeldInPlaceIsStuckWithinBoundedTime) {
 TEST_F(Faults, AMotionPlanningFailureFailsThatActionOnlyAndTheNextEpisodeSucceeds) {
   load("slow_door", 5);
   // Something stands on door_a's approach pose, so planning the approach has no valid goal.
-  const sim::Pose2 at = spec().doors[spec().doorIndex("door_a")].approach[0];
+  const world::Pose2 at = spec().doors[spec().doorIndex("door_a")].approach[0];
   const int handle = world().addObstacle(box("cart", at.position.x(), at.position.y(), 0.8, 0.8));
   world().stepFor(0.2);
   learning::ExecutionParams params;

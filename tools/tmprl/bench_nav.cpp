@@ -13,31 +13,31 @@
 #include <queue>
 
 #include "bench.hpp"
-#include "tmprl/planning/exact_paths.hpp"
+#include "reference/exact_paths.hpp"
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/navigator.hpp"
-#include "tmprl/sim/occupancy.hpp"
+#include "tmprl/world/occupancy.hpp"
 #include "tmprl/sim/world.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 namespace {
 
 using Clock = BenchClock;
 
-sim::WorldSpec largestWorld() {
-  sim::WorldSpec best;
+world::WorldSpec largestWorld() {
+  world::WorldSpec best;
   double best_area = -1.0;
-  for (const auto& file : sim::worldFiles()) {
+  for (const auto& file : world::worldFiles()) {
     try {
-      sim::WorldSpec w = sim::loadWorld(file);
+      world::WorldSpec w = world::loadWorld(file);
       auto [lo, hi] = w.bounds();
       const double area = (hi - lo).prod();
       if (area > best_area) {
         best_area = area;
         best = std::move(w);
       }
-    } catch (const sim::LoadError&) {
+    } catch (const world::LoadError&) {
       // a broken world is not a benchmark; `tmprl check` reports it
     }
   }
@@ -46,9 +46,9 @@ sim::WorldSpec largestWorld() {
 }
 
 // Shortest 8-connected path length on the grid of cells free for a disc of radius `radius`.
-double gridDijkstra(const sim::WorldSpec& spec, const sim::Vec2& from, const sim::Vec2& to, double radius) {
-  const sim::GridMap g = sim::rasterize(spec, /*doors_closed=*/false, 0.05, radius);
-  auto cell = [&](const sim::Vec2& p) {
+double gridDijkstra(const world::WorldSpec& spec, const world::Vec2& from, const world::Vec2& to, double radius) {
+  const world::GridMap g = world::rasterize(spec, /*doors_closed=*/false, 0.05, radius);
+  auto cell = [&](const world::Vec2& p) {
     const int ix = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
     const int iy = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution));
     return g.index(ix, iy);
@@ -84,12 +84,12 @@ double gridDijkstra(const sim::WorldSpec& spec, const sim::Vec2& from, const sim
 }  // namespace
 
 nlohmann::json benchNav(const BenchOptions& options) {
-  const sim::WorldSpec world = options.world.empty() ? largestWorld() : sim::loadWorld(sim::resolveWorldPath(options.world));
+  const world::WorldSpec world = options.world.empty() ? largestWorld() : world::loadWorld(world::resolveWorldPath(options.world));
   const planning::DoorSet open = planning::DoorSet::allOpen(world.doors.size());
 
   struct Point {
     std::string name;
-    sim::Pose2 pose;
+    world::Pose2 pose;
   };
   std::vector<Point> points;
   for (const auto& l : world.landmarks) points.push_back({l.name, l.pose});
@@ -103,7 +103,7 @@ nlohmann::json benchNav(const BenchOptions& options) {
   const double build_ms = msSince(t0);
 
   t0 = Clock::now();
-  const planning::TangentGraph exact(planner.field(), planner.radius(), open);
+  const reference::TangentGraph exact(planner.field(), planner.radius(), open);
   const double exact_build_ms = msSince(t0);
 
   std::vector<double> ratios, query_ms;
@@ -113,7 +113,7 @@ nlohmann::json benchNav(const BenchOptions& options) {
   // Pairs up to the scale: all of them at scale 1.
   const std::size_t max_pairs = static_cast<std::size_t>(std::max(4.0, options.scale * points.size() * points.size()));
   for (std::size_t i = 0; i < points.size() && ratios.size() < max_pairs; ++i) {
-    std::vector<sim::Vec2> targets;
+    std::vector<world::Vec2> targets;
     for (std::size_t j = i + 1; j < points.size(); ++j) targets.push_back(points[j].pose.position);
     const std::vector<double> optimum = exact.shortestLengths(points[i].pose.position, targets);
     for (std::size_t j = i + 1; j < points.size() && ratios.size() < max_pairs; ++j) {
@@ -140,7 +140,7 @@ nlohmann::json benchNav(const BenchOptions& options) {
   }
 
   // The grid baseline on the longest pair.
-  const sim::Vec2 a = points[longest_i].pose.position, b = points[longest_j].pose.position;
+  const world::Vec2 a = points[longest_i].pose.position, b = points[longest_j].pose.position;
   t0 = Clock::now();
   const double grid_length = gridDijkstra(world, a, b, planner.radius());
   const double grid_ms = msSince(t0);

@@ -7,13 +7,13 @@
 #include "bench.hpp"
 #include "tmprl/planning/task_planner.hpp"
 #include "tmprl/sim/rng.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 
 nlohmann::json benchPlan(const BenchOptions& options) {
   using Clock = std::chrono::steady_clock;
-  const sim::WorldSpec world = sim::loadWorld(sim::resolveWorldPath(options.world.empty() ? "office" : options.world));
+  const world::WorldSpec world = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
   const planning::SymbolicDomain domain(world);
   auto native = planning::makeNativePlanner(domain);
   auto clingo = planning::makeClingoPlanner(domain);

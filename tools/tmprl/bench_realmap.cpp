@@ -8,9 +8,9 @@
 #include "bench.hpp"
 #include "commands.hpp"
 #include "tmprl/planning/navigator.hpp"
-#include "tmprl/sim/ros_map.hpp"
+#include "tmprl/world/ros_map.hpp"
 #include "tmprl/sim/world.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 namespace {
@@ -20,26 +20,26 @@ using Clock = BenchClock;
 }  // namespace
 
 nlohmann::json benchRealmap(const BenchOptions& options) {
-  const auto path = sim::resolveWorldPath(options.world.empty() ? "bwi-3ne" : options.world);
+  const auto path = world::resolveWorldPath(options.world.empty() ? "bwi-3ne" : options.world);
   // Loading: the whole world (map, merge, annotations, validation), and the map alone.
   std::vector<double> load_ms, map_ms;
-  sim::WorldSpec spec;
+  world::WorldSpec spec;
   for (int i = 0; i < 5; ++i) {
     auto t0 = Clock::now();
-    spec = sim::loadWorld(path);
+    spec = world::loadWorld(path);
     load_ms.push_back(msSince(t0));
   }
   if (spec.map_file.empty()) throw ExitError(2, "bench realmap: world '" + path.string() + "' has no map:");
   std::size_t boxes = 0;
   for (int i = 0; i < 5; ++i) {
     auto t0 = Clock::now();
-    const sim::OccupancyMap m = sim::loadOccupancyMap(spec.map_file);
-    boxes = sim::mergeBlockedCells(m).size();
+    const world::OccupancyMap m = world::loadOccupancyMap(spec.map_file);
+    boxes = world::mergeBlockedCells(m).size();
     map_ms.push_back(msSince(t0));
   }
 
   // The longest drive: from the start to the door approach pose farthest from it, every door open.
-  sim::Pose2 goal_pose = spec.start;
+  world::Pose2 goal_pose = spec.start;
   std::string goal_name;
   for (const auto& d : spec.doors)
     for (int k = 0; k < 2; ++k)
@@ -75,7 +75,7 @@ nlohmann::json benchRealmap(const BenchOptions& options) {
   t0 = Clock::now();
   const int bullet_scans = std::max(1, scans / 10);
   for (int i = 0; i < bullet_scans; ++i) {
-    const sim::LidarScan s = world.scanFrom(spec.start);
+    const world::LidarScan s = world.scanFrom(spec.start);
     for (int r = 0; r < lidar.rays; ++r) world.bulletRayRange(spec.start.position, spec.start.yaw + s.angleOf(r), lidar.range_max);
   }
   const double bullet_scan_us = 1e3 * msSince(t0) / bullet_scans - scan_us;

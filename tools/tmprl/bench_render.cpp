@@ -7,25 +7,25 @@
 #include <filesystem>
 
 #include "bench.hpp"
-#include "tmprl/sim/renderer.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/render/renderer.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 
 nlohmann::json benchRender(const BenchOptions& options) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point t0) { return 1e3 * std::chrono::duration<double>(Clock::now() - t0).count(); };
-  const sim::WorldSpec world = sim::loadWorld(sim::resolveWorldPath(options.world.empty() ? "office" : options.world));
+  const world::WorldSpec world = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
   // A drive that visits every landmark and door approach pose in turn.
-  sim::Trajectory drive;
+  render::Trajectory drive;
   drive.label = "a drive";
   for (const auto& l : world.landmarks) drive.points.push_back(l.pose.position);
   for (const auto& d : world.doors) drive.points.push_back(d.approach[0].position);
-  sim::TopDownScene scene;
+  render::TopDownScene scene;
   scene.world = &world;
   scene.trajectories = {drive};
   scene.title = world.name;
-  sim::Renderer renderer(1024, 768);
+  render::Renderer renderer(1024, 768);
   const std::string file =
       (std::filesystem::temp_directory_path() / ("tmprl-bench-render-" + std::to_string(::getpid()) + ".png")).string();
   const int n = std::max(3, static_cast<int>(std::lround(20 * options.scale)));
@@ -33,13 +33,13 @@ nlohmann::json benchRender(const BenchOptions& options) {
   double render = 0.0, encode = 0.0, encode_default = 0.0;
   for (int i = 0; i < n; ++i) {
     auto t0 = Clock::now();
-    const sim::Image img = renderer.topDown(scene);
+    const render::Image img = renderer.topDown(scene);
     render += ms(t0);
     t0 = Clock::now();
-    sim::writePng(file, img, 1);
+    render::writePng(file, img, 1);
     encode += ms(t0);
     t0 = Clock::now();
-    sim::writePng(file, img, 6);
+    render::writePng(file, img, 6);
     encode_default += ms(t0);
   }
   const auto bytes = std::filesystem::file_size(file);

@@ -8,7 +8,7 @@
 
 #include "bench.hpp"
 #include "tmprl/sim/world.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 namespace {
@@ -21,7 +21,7 @@ double secondsSince(Clock::time_point t0) {
 
 // A lidar-reactive wander: full speed ahead, turning away when something is close in front.
 void wanderStep(sim::World& world) {
-  const sim::LidarScan& scan = world.scan();
+  const world::LidarScan& scan = world.scan();
   const double vmax = world.spec().robot.maxLinearSpeed();
   if (scan.ranges.empty()) {
     world.command(vmax, 0.0);
@@ -29,7 +29,7 @@ void wanderStep(sim::World& world) {
   }
   double front = scan.range_max, left = 0.0, right = 0.0;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double a = sim::wrapAngle(scan.angleOf(static_cast<int>(i)));
+    const double a = world::wrapAngle(scan.angleOf(static_cast<int>(i)));
     const double r = scan.ranges[i];
     if (std::abs(a) < 0.5) front = std::min(front, r);
     else if (a > 0 && a < 1.6) left += r;
@@ -47,7 +47,7 @@ struct DriveResult {
   int contacts;  // steps that ended in contact
 };
 
-DriveResult drive(const sim::WorldSpec& spec, std::uint64_t seed, sim::LidarBackend backend, double sim_seconds) {
+DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBackend backend, double sim_seconds) {
   sim::WorldConfig cfg;
   cfg.lidar_backend = backend;
   sim::World world(spec, seed, cfg);
@@ -55,7 +55,7 @@ DriveResult drive(const sim::WorldSpec& spec, std::uint64_t seed, sim::LidarBack
   for (int d = 0; d < static_cast<int>(spec.doors.size()); d += 2) world.requestOpen(d);
   const std::int64_t steps = std::llround(sim_seconds / world.dt());
   DriveResult r{0, 0, 0, 0};
-  sim::Vec2 last = world.robotPose().position;
+  world::Vec2 last = world.robotPose().position;
   const auto t0 = Clock::now();
   for (std::int64_t i = 0; i < steps; ++i) {
     if (i % 10 == 0) wanderStep(world);  // controller at 10 Hz, on the latest scan
@@ -71,7 +71,7 @@ DriveResult drive(const sim::WorldSpec& spec, std::uint64_t seed, sim::LidarBack
 }  // namespace
 
 nlohmann::json benchSim(const BenchOptions& options) {
-  const sim::WorldSpec spec = sim::loadWorld(sim::resolveWorldPath(options.world.empty() ? "office" : options.world));
+  const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
   const double scale = options.scale;
 
   // 1. Real-time factor, robot driving, lidar on: ours and the naive rayTest lidar.
@@ -94,26 +94,26 @@ nlohmann::json benchSim(const BenchOptions& options) {
   // 3. µs per scan at random free poses, planar caster against Bullet rayTest at the same poses.
   sim::World world(spec, options.seed, {});
   sim::Rng rng = sim::Rng::stream(options.seed, "bench-poses");
-  std::vector<sim::Pose2> poses;
+  std::vector<world::Pose2> poses;
   auto [lo, hi] = spec.bounds();
   const int n_poses = std::max(20, static_cast<int>(std::lround(2000 * scale)));
   while (static_cast<int>(poses.size()) < n_poses) {
-    const sim::Vec2 p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
-    if (spec.regionAt(p) >= 0) poses.push_back({p, rng.uniform(-sim::kPi, sim::kPi)});
+    const world::Vec2 p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
+    if (spec.regionAt(p) >= 0) poses.push_back({p, rng.uniform(-world::kPi, world::kPi)});
   }
-  std::vector<sim::LidarScan> scans;
+  std::vector<world::LidarScan> scans;
   scans.reserve(poses.size());
   auto t0 = Clock::now();
   for (const auto& p : poses) scans.push_back(world.scanFrom(p));
   const double planar_us = 1e6 * secondsSince(t0) / poses.size();
 
-  const sim::LidarSpec& lidar = spec.robot.lidar;
+  const world::LidarSpec& lidar = spec.robot.lidar;
   const int naive_poses = std::max(5, n_poses / 10);
   std::vector<double> diffs;
   diffs.reserve(static_cast<std::size_t>(naive_poses) * lidar.rays);
   t0 = Clock::now();
   for (int k = 0; k < naive_poses; ++k) {
-    const sim::LidarScan& s = scans[k];
+    const world::LidarScan& s = scans[k];
     for (int i = 0; i < lidar.rays; ++i) {
       const double r = world.bulletRayRange(s.pose.position, s.pose.yaw + s.angleOf(i), lidar.range_max);
       diffs.push_back(std::abs(r - s.ranges[i]));

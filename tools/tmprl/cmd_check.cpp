@@ -5,16 +5,16 @@
 #include <map>
 
 #include "commands.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 namespace {
 
-std::string openTimeText(const sim::OpenTimeSpec& t) {
+std::string openTimeText(const world::OpenTimeSpec& t) {
   return t.never ? "never opens" : fmt::format("opens after N({:g} s, {:g} s)", t.mean, t.stddev);
 }
 
-void printSummary(const sim::WorldSpec& w) {
+void printSummary(const world::WorldSpec& w) {
   std::cout << fmt::format("world '{}' ({}): ok\n", w.name, w.source_file);
   std::cout << fmt::format("robot '{}': radius {:g} m, top speed {:.2f} m/s, lidar {} rays at {:g} Hz\n",
                            w.robot.name, w.robot.footprint_radius, w.robot.maxLinearSpeed(),
@@ -22,7 +22,7 @@ void printSummary(const sim::WorldSpec& w) {
   std::cout << fmt::format("walls: {}, obstacles: {}\n", w.walls.size(), w.obstacles.size());
   std::cout << fmt::format("regions: {}\n", w.regions.size());
   for (const auto& r : w.regions)
-    std::cout << fmt::format("  {:<16} {:<9} {:7.1f} m^2\n", r.name, r.kind, std::abs(sim::signedArea(r.polygon)));
+    std::cout << fmt::format("  {:<16} {:<9} {:7.1f} m^2\n", r.name, r.kind, std::abs(world::signedArea(r.polygon)));
   std::cout << fmt::format("doors: {}\n", w.doors.size());
   for (const auto& d : w.doors)
     std::cout << fmt::format("  {:<16} {} <-> {}, {:g} m wide, {}\n", d.name, w.regions[d.regions[0]].name,
@@ -32,7 +32,7 @@ void printSummary(const sim::WorldSpec& w) {
     std::cout << fmt::format("  {:<16} in {} at ({:.2f}, {:.2f})\n", l.name, w.regions[l.region].name,
                              l.pose.position.x(), l.pose.position.y());
   std::cout << fmt::format("start: ({:.2f}, {:.2f}, {:.0f} deg){}\n", w.start.position.x(), w.start.position.y(),
-                           sim::radToDeg(w.start.yaw),
+                           world::radToDeg(w.start.yaw),
                            w.start_landmark >= 0 ? " at landmark " + w.landmarks[w.start_landmark].name : "");
   // Connectivity: groups of regions joined without crossing a door.
   std::map<int, std::vector<std::string>> groups;
@@ -53,7 +53,7 @@ void addCheckCommand(CLI::App& app) {
   auto world = std::make_shared<std::string>();
   cmd->add_option("world", *world, "World file, or the name of one in worlds/")->required();
   cmd->callback([world] {
-    const sim::WorldSpec spec = sim::loadWorld(sim::resolveWorldPath(*world));
+    const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(*world));
     printSummary(spec);
   });
 }

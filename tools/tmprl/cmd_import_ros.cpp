@@ -10,9 +10,9 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "tmprl/sim/ros_map.hpp"
-#include "tmprl/sim/world_loader.hpp"
-#include "tmprl/sim/world_writer.hpp"
+#include "tmprl/world/ros_map.hpp"
+#include "tmprl/world/world_loader.hpp"
+#include "tmprl/world/world_writer.hpp"
 
 namespace tmprl::cli {
 namespace {
@@ -29,7 +29,7 @@ std::string quoted(const std::string& s) { return nlohmann::json(s).dump(); }
 std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
 
 void importRos(const ImportOptions& o) {
-  sim::loadOccupancyMap(o.map);  // a broken map is reported first, with its own file:line:col
+  world::loadOccupancyMap(o.map);  // a broken map is reported first, with its own file:line:col
   const std::string robot = o.robot.empty() ? (fs::path(dataDirectory()) / "models" / "segbot.yaml").string() : o.robot;
   std::ostringstream text;
   text << "name: " << quoted(o.name.empty() ? fs::path(o.out).stem().string() : o.name) << '\n';
@@ -47,20 +47,20 @@ void importRos(const ImportOptions& o) {
     // No start given: the first object, else the first door's first approach point.
     std::string start;
     if (!o.objects.empty()) {
-      const auto objects = sim::loadMapLandmarks(o.objects);
+      const auto objects = world::loadMapLandmarks(o.objects);
       if (!objects.empty()) start = "{landmark: " + quoted(objects.front().name) + "}";
     }
     if (start.empty() && !o.doors.empty()) {
-      const auto doors = sim::loadMapDoors(o.doors);
+      const auto doors = world::loadMapDoors(o.doors);
       if (!doors.empty()) {
-        const sim::Vec2 p = doors.front().approach.front().second.position;
+        const world::Vec2 p = doors.front().approach.front().second.position;
         start = fmt::format("{{pose: [{}, {}]}}", p.x(), p.y());
       }
     }
     if (start.empty()) throw ExitError(2, "import-ros: give --start or --start-pose (no objects or doors to start at)");
     text << "start: " << start << '\n';
   }
-  const sim::WorldSpec world = sim::parseWorld(text.str(), o.map + " (import)", fs::current_path());
+  const world::WorldSpec world = world::parseWorld(text.str(), o.map + " (import)", fs::current_path());
 
   const fs::path out = fs::absolute(o.out);
   // Relative to the new file when it sits near the robot model, so the pair can move together.
@@ -77,7 +77,7 @@ void importRos(const ImportOptions& o) {
   const std::string tmp = out.string() + ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary);
-    f << sim::worldToYaml(world, robot_ref, header);
+    f << world::worldToYaml(world, robot_ref, header);
     if (!f) throw ExitError(1, "cannot write " + tmp);
   }
   fs::rename(tmp, out);

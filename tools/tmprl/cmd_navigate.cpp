@@ -10,8 +10,8 @@
 
 #include "commands.hpp"
 #include "tmprl/planning/navigator.hpp"
-#include "tmprl/sim/renderer.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/render/renderer.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 namespace {
@@ -28,7 +28,7 @@ struct NavigateArgs {
 };
 
 // A place: a landmark, or DOOR@REGION for a door's approach pose on that side.
-sim::Pose2 place(const sim::WorldSpec& w, const std::string& name) {
+world::Pose2 place(const world::WorldSpec& w, const std::string& name) {
   if (const auto at = name.find('@'); at != std::string::npos) {
     const int d = w.doorIndex(name.substr(0, at));
     if (d < 0) throw ExitError(2, "unknown door '" + name.substr(0, at) + "'");
@@ -43,9 +43,9 @@ sim::Pose2 place(const sim::WorldSpec& w, const std::string& name) {
 }
 
 void run(const NavigateArgs& a) {
-  const sim::WorldSpec spec = sim::loadWorld(sim::resolveWorldPath(a.world));
-  const sim::Pose2 from = a.from.empty() ? spec.start : place(spec, a.from);
-  const sim::Pose2 to = place(spec, a.to);
+  const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(a.world));
+  const world::Pose2 from = a.from.empty() ? spec.start : place(spec, a.from);
+  const world::Pose2 to = place(spec, a.to);
 
   sim::World world(spec, a.seed);
   world.teleportRobot(from);
@@ -59,15 +59,15 @@ void run(const NavigateArgs& a) {
     ensureParentFolder(a.scans);
     scans.open(a.scans);
     if (!scans) throw ExitError(1, "cannot write " + a.scans);
-    scans << sim::scanCsvHeader() << '\n';
+    scans << world::scanCsvHeader() << '\n';
     // Every scan_period seconds of simulated time, the latest scan, at the controller's ticks.
     // Times are from the start of the goal, as in the trajectory file.
     config.on_tick = [&](sim::World& w, double elapsed) {
-      sim::LidarScan s = w.scan();
+      world::LidarScan s = w.scan();
       s.time -= w.time() - elapsed;
       if (w.scan().ranges.empty() || s.time < last_scan + a.scan_period - 1e-9) return;
       last_scan = s.time;
-      scans << sim::scanCsvLine(s) << '\n';
+      scans << world::scanCsvLine(s) << '\n';
     };
   }
   planning::Navigator navigator(world, planner, config);
@@ -82,7 +82,7 @@ void run(const NavigateArgs& a) {
   const double t_start = world.time();
   const planning::NavResult r = navigator.navigate(goal);
 
-  if (!a.trajectory.empty()) sim::writeTrajectoryCsv(a.trajectory, r.trajectory);
+  if (!a.trajectory.empty()) world::writeTrajectoryCsv(a.trajectory, r.trajectory);
   const std::string blocked = r.blocked_door >= 0 ? spec.doors[r.blocked_door].name : "";
   if (a.json) {
     nlohmann::json j = {{"world", spec.name},          {"from", a.from.empty() ? "start" : a.from},

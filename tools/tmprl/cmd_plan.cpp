@@ -5,7 +5,7 @@
 
 #include "commands.hpp"
 #include "tmprl/planning/task_planner.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 
@@ -31,7 +31,7 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--clingo", o->clingo, "Path of the clingo program");
   cmd->add_option("--timeout", o->timeout, "clingo time limit, seconds")->check(CLI::PositiveNumber);
   cmd->callback([o] {
-    const sim::WorldSpec world = sim::loadWorld(sim::resolveWorldPath(o->world));
+    const world::WorldSpec world = world::loadWorld(world::resolveWorldPath(o->world));
     const planning::SymbolicDomain domain(world);
     const int landmark = world.landmarkIndex(o->from);
     if (landmark < 0) throw ExitError(2, "error: unknown landmark '" + o->from + "' in world '" + world.name + "'");

@@ -10,8 +10,8 @@
 
 #include "commands.hpp"
 #include "tmprl/learning/experiment.hpp"
-#include "tmprl/sim/renderer.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/render/renderer.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 namespace {
@@ -26,14 +26,14 @@ struct RenderArgs {
 };
 
 void run(const RenderArgs& a) {
-  const sim::WorldSpec spec = sim::loadWorld(sim::resolveWorldPath(a.world));
-  std::vector<sim::Trajectory> drives;
-  std::vector<std::vector<sim::TimedPose>> timed;
+  const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(a.world));
+  std::vector<render::Trajectory> drives;
+  std::vector<std::vector<world::TimedPose>> timed;
   for (const auto& arg : a.trajectories) {
     const auto eq = arg.find('=');
     const std::string file = arg.substr(0, eq);
-    timed.push_back(sim::readTrajectoryCsv(file));
-    drives.push_back({sim::positions(timed.back()), eq == std::string::npos ? std::filesystem::path(file).stem().string() : arg.substr(eq + 1), std::nullopt});
+    timed.push_back(world::readTrajectoryCsv(file));
+    drives.push_back({world::positions(timed.back()), eq == std::string::npos ? std::filesystem::path(file).stem().string() : arg.substr(eq + 1), std::nullopt});
   }
   std::string title = a.title;
   if (!a.experiment.empty()) {
@@ -46,38 +46,38 @@ void run(const RenderArgs& a) {
         throw ExitError(2, fmt::format("episode {} of {} run {} was not recorded (an experiment records the first "
                                        "episode of each plan and the last one; see {}/trajectories/)",
                                        a.episode, a.agent, a.run, a.experiment));
-      timed.push_back(sim::readTrajectoryCsv(f));
-      drives.push_back({sim::positions(timed.back()), fmt::format("{}, run {}, episode {}", a.agent, a.run, a.episode), std::nullopt});
+      timed.push_back(world::readTrajectoryCsv(f));
+      drives.push_back({world::positions(timed.back()), fmt::format("{}, run {}, episode {}", a.agent, a.run, a.episode), std::nullopt});
     } else {
       for (auto& t : learning::planTrajectories(config, a.experiment, *kind, a.run)) drives.push_back(std::move(t));
       if (title.empty()) title = fmt::format("{}: the distinct plans of run {}", a.agent, a.run);
     }
   }
   const std::vector<bool> doors(spec.doors.size(), a.doors == "open");
-  sim::Renderer renderer(a.width, a.height);
-  sim::Image image;
+  render::Renderer renderer(a.width, a.height);
+  render::Image image;
   if (a.perspective) {
     if (timed.empty()) throw ExitError(2, "--perspective needs a drive: --trajectory FILE or --experiment with --episode");
-    std::unique_ptr<sim::Mesh> mesh;
-    if (!spec.robot.mesh.empty()) mesh = std::make_unique<sim::Mesh>(sim::loadMesh(spec.robot.mesh));
-    sim::PerspectiveScene scene;
+    std::unique_ptr<render::Mesh> mesh;
+    if (!spec.robot.mesh.empty()) mesh = std::make_unique<render::Mesh>(render::loadMesh(spec.robot.mesh));
+    render::PerspectiveScene scene;
     scene.world = &spec;
     scene.door_open = doors;
-    scene.robot = sim::poseAt(timed.front(), a.at);
+    scene.robot = world::poseAt(timed.front(), a.at);
     scene.robot_mesh = mesh.get();
     scene.trail = drives.front();
     scene.title = title.empty() ? fmt::format("t = {:.1f} s", a.at) : title;
     image = renderer.perspective(scene);
   } else {
-    sim::TopDownScene scene;
+    render::TopDownScene scene;
     scene.world = &spec;
     scene.door_open = doors;
     scene.trajectories = drives;
-    std::vector<sim::LidarScan> scans;
+    std::vector<world::LidarScan> scans;
     if (!a.scans.empty()) {
       // The last scan taken at or before --at, and the robot where it was taken.
-      scans = sim::readScansCsv(a.scans);
-      const sim::LidarScan* pick = nullptr;
+      scans = world::readScansCsv(a.scans);
+      const world::LidarScan* pick = nullptr;
       for (const auto& s : scans)
         if (!pick || s.time <= a.at + 1e-9) pick = &s;
         else break;
@@ -90,7 +90,7 @@ void run(const RenderArgs& a) {
     image = renderer.topDown(scene);
   }
   ensureParentFolder(a.out);
-  sim::writePng(a.out, image);
+  render::writePng(a.out, image);
   std::cout << a.out << '\n';
 }
 

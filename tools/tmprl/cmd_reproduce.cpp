@@ -17,8 +17,8 @@
 #include "commands.hpp"
 #include "tmprl/learning/evaluation.hpp"
 #include "tmprl/learning/experiment.hpp"
-#include "tmprl/sim/renderer.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/render/renderer.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 namespace {
@@ -108,10 +108,10 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   }
 
   // Table 2 in physics.
-  const sim::WorldSpec world = sim::loadWorld(sim::resolveWorldPath(sc.world));
+  const world::WorldSpec world = world::loadWorld(world::resolveWorldPath(sc.world));
   const int executions = quick ? 6 : 30;
   nlohmann::json table = nlohmann::json::array();
-  sim::TopDownScene map;
+  render::TopDownScene map;
   map.world = &world;
   map.title = sc.world + ": the three competitive plans (first executions)";
   const auto t_table = std::chrono::steady_clock::now();
@@ -121,9 +121,9 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
                      {"executions", m.executions}, {"successes", m.successes}, {"time_mean_s", m.time_mean},
                      {"time_sd_s", m.time_sd}, {"paper_n_actions", p.paper_actions}, {"paper_motion_m", p.paper_motion_m},
                      {"paper_time_s", p.paper_time_s}});
-    sim::Trajectory t;
+    render::Trajectory t;
     t.label = fmt::format("{}: {:.1f} m, {:.1f} s", p.name, m.motion_length, m.time_mean);
-    t.points = sim::positions(m.first_drive);
+    t.points = world::positions(m.first_drive);
     map.trajectories.push_back(t);
     std::cerr << fmt::format("tmprl: {}: {:.1f} m, {:.1f} +- {:.1f} s over {} executions\n", p.name, m.motion_length,
                              m.time_mean, m.time_sd, m.successes);
@@ -131,9 +131,9 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   timing["table2_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_table).count();
   std::ofstream(out / "table2.json") << table.dump(2) << '\n';
   {
-    sim::Renderer r(world.name == "office" ? 1200 : 1600, 800);
+    render::Renderer r(world.name == "office" ? 1200 : 1600, 800);
     map.door_open.assign(world.doors.size(), true);
-    sim::writePng((out / "images" / "plans.png").string(), r.topDown(map));
+    render::writePng((out / "images" / "plans.png").string(), r.topDown(map));
   }
 
   // The main experiment, and the transfer experiment kept and from scratch.

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "tmprl/sim/diagnostics.hpp"
+#include "tmprl/world/diagnostics.hpp"
 
 void tmprl::cli::ensureParentFolder(const std::string& file) {
   const std::filesystem::path parent = std::filesystem::path(file).parent_path();
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
-  } catch (const tmprl::sim::LoadError& e) {
+  } catch (const tmprl::world::LoadError& e) {
     std::cerr << e.what() << '\n';
     return 2;
   } catch (const tmprl::cli::ExitError& e) {

@@ -29,9 +29,9 @@
 
 #include "tmprl/learning/executor.hpp"
 #include "tmprl/planning/navigator.hpp"
-#include "tmprl/sim/renderer.hpp"
+#include "tmprl/render/renderer.hpp"
 #include "tmprl/sim/world.hpp"
-#include "tmprl/sim/world_loader.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::testing {
 
@@ -43,7 +43,7 @@ inline std::string artifactDir() {
 
 /// What a test drove: the robot's poses (world time) and every contact, at the control rate.
 struct Recording {
-  std::vector<sim::TimedPose> poses;
+  std::vector<world::TimedPose> poses;
   std::vector<std::pair<double, std::string>> contacts;  ///< (time, "wall" / "door:NAME" / ...)
 };
 
@@ -52,7 +52,7 @@ class WorldTest : public ::testing::Test {
  public:
   /// Loads a world by name (worlds/ or $TMPRL_DATA_DIR/worlds) or by path, seeded.
   void load(const std::string& world, std::uint64_t seed = 1, sim::WorldConfig config = {}) {
-    spec_ = std::make_unique<sim::WorldSpec>(sim::loadWorld(sim::resolveWorldPath(world)));
+    spec_ = std::make_unique<world::WorldSpec>(world::loadWorld(world::resolveWorldPath(world)));
     world_ = std::make_unique<sim::World>(*spec_, seed, config);
     planner_ = std::make_unique<planning::MotionPlanner>(*spec_, seed);
     recording_ = {};
@@ -60,7 +60,7 @@ class WorldTest : public ::testing::Test {
   }
   sim::World& world() { return *world_; }
   const sim::World& world() const { return *world_; }
-  const sim::WorldSpec& spec() const { return *spec_; }
+  const world::WorldSpec& spec() const { return *spec_; }
   planning::MotionPlanner& planner() { return *planner_; }
   const Recording& recording() const { return recording_; }
   void clearRecording() { recording_ = {}; }
@@ -134,16 +134,16 @@ class WorldTest : public ::testing::Test {
 
   /// Draws the recording top-down into artifactDir()/NAME.png and returns the path.
   std::string snapshot(const std::string& name) const {
-    sim::Renderer r(1024, 768);
-    sim::TopDownScene scene;
+    render::Renderer r(1024, 768);
+    render::TopDownScene scene;
     scene.world = spec_.get();
     for (int d = 0; d < static_cast<int>(spec_->doors.size()); ++d) scene.door_open.push_back(world_->doorOpen(d));
-    scene.trajectories.push_back({sim::positions(recording_.poses), "recorded drive", std::nullopt});
+    scene.trajectories.push_back({world::positions(recording_.poses), "recorded drive", std::nullopt});
     if (!recording_.poses.empty()) scene.robot = recording_.poses.back().pose;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     scene.title = info ? std::string(info->test_suite_name()) + "." + info->name() + ": " + name : name;
     const std::string path = (std::filesystem::path(artifactDir()) / (name + ".png")).string();
-    sim::writePng(path, r.topDown(scene));
+    render::writePng(path, r.topDown(scene));
     return path;
   }
 
@@ -153,7 +153,7 @@ class WorldTest : public ::testing::Test {
     for (const auto& c : world_->robotContacts()) recording_.contacts.emplace_back(world_->time(), c.with);
   }
 
-  std::unique_ptr<sim::WorldSpec> spec_;
+  std::unique_ptr<world::WorldSpec> spec_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<planning::MotionPlanner> planner_;
   Recording recording_;

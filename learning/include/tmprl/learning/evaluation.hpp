@@ -22,7 +22,7 @@ struct PlanMeasurement {
 /// Executes `actions` (e.g. {"approach(door_top)", "open_door(door_top)", ...}) `executions`
 /// times from `from_landmark`, each in a world reset with its own seed derived from `seed`.
 /// Throws std::invalid_argument for an unknown or inapplicable action.
-PlanMeasurement measurePlan(const sim::WorldSpec& world, const std::vector<std::string>& actions,
+PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& actions,
                             const std::string& from_landmark, int executions, std::uint64_t seed,
                             const ExecutionParams& params = {});
 

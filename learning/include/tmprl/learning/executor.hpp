@@ -44,7 +44,7 @@ class Executor {
   void record(std::vector<planning::TrajectorySample>* samples) { record_ = samples; }
 
  private:
-  ActionOutcome drive(const sim::Pose2& target);
+  ActionOutcome drive(const world::Pose2& target);
 
   sim::World& world_;
   const planning::SymbolicDomain& domain_;

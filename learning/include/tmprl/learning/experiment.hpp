@@ -31,8 +31,8 @@
 
 #include "tmprl/learning/agent.hpp"
 #include "tmprl/learning/executor.hpp"
-#include "tmprl/sim/diagnostics.hpp"
-#include "tmprl/sim/renderer.hpp"
+#include "tmprl/world/diagnostics.hpp"
+#include "tmprl/render/renderer.hpp"
 
 namespace tmprl::learning {
 
@@ -40,14 +40,14 @@ struct TaskSpec {
   std::string name;
   std::string from;  ///< landmark
   std::string to;    ///< region
-  sim::SourceLocation where;
+  world::SourceLocation where;
 };
 
 struct ScheduleItem {
   std::string task;
   int episodes = 0;
   bool keep_values = true;  ///< keep what was learned when switching to this task
-  sim::SourceLocation where;
+  world::SourceLocation where;
 };
 
 struct ExperimentConfig {
@@ -70,7 +70,7 @@ struct ExperimentConfig {
   int jobs() const { return static_cast<int>(agents.size()) * runs; }
 };
 
-/// Loads and checks a config; throws sim::LoadError with file:line:col diagnostics (the
+/// Loads and checks a config; throws world::LoadError with file:line:col diagnostics (the
 /// world's landmarks and regions are checked too).
 ExperimentConfig loadExperimentConfig(const std::string& path);
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& file_name);
@@ -105,7 +105,7 @@ std::vector<std::string> renderExperimentImages(const ExperimentConfig& config, 
 
 /// The first recorded drive of each distinct plan an agent's run executed, labelled with how
 /// the plan goes and how many episodes used it.
-std::vector<sim::Trajectory> planTrajectories(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run);
+std::vector<render::Trajectory> planTrajectories(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run);
 /// Where the trajectory of one episode is (or would be, had it been recorded).
 std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run, int episode);
 

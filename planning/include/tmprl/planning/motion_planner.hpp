@@ -73,7 +73,7 @@ struct PlanOptions {
 
 class MotionPlanner {
  public:
-  MotionPlanner(const sim::WorldSpec& spec, std::uint64_t seed, MotionPlannerConfig config = {});
+  MotionPlanner(const world::WorldSpec& spec, std::uint64_t seed, MotionPlannerConfig config = {});
   ~MotionPlanner();
   MotionPlanner(const MotionPlanner&) = delete;
   MotionPlanner& operator=(const MotionPlanner&) = delete;

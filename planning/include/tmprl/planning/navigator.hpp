@@ -29,7 +29,7 @@
 
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/pure_pursuit.hpp"
-#include "tmprl/sim/trajectory.hpp"
+#include "tmprl/world/trajectory.hpp"
 #include "tmprl/sim/world.hpp"
 
 namespace tmprl::planning {
@@ -63,7 +63,7 @@ struct NavigatorConfig {
 };
 
 /// One recorded pose (the same type trajectory files and the renderer use).
-using TrajectorySample = sim::TimedPose;
+using TrajectorySample = world::TimedPose;
 
 struct NavResult {
   NavOutcome outcome = NavOutcome::NoPath;

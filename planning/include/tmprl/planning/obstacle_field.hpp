@@ -17,11 +17,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "tmprl/sim/world_spec.hpp"
+#include "tmprl/world/world_spec.hpp"
 
 namespace tmprl::planning {
 
-using sim::Vec2;
+using world::Vec2;
 
 /// Which doors are open. Indexed like WorldSpec::doors.
 class DoorSet {
@@ -66,7 +66,7 @@ struct Core {
 
 /// The cores of a world's walls (boxes over each segment, extended by half the thickness at
 /// both ends, as the simulator builds them), obstacles and doors.
-std::vector<Core> worldCores(const sim::WorldSpec& spec);
+std::vector<Core> worldCores(const world::WorldSpec& spec);
 
 class ObstacleField {
  public:
@@ -74,7 +74,7 @@ class ObstacleField {
   /// `max_radius`; larger ones throw std::invalid_argument.
   ObstacleField(std::vector<Core> cores, double max_radius, double bucket = 1.0);
   /// The world's cores (see worldCores).
-  ObstacleField(const sim::WorldSpec& spec, double max_radius, double bucket = 1.0);
+  ObstacleField(const world::WorldSpec& spec, double max_radius, double bucket = 1.0);
 
   const std::vector<Core>& cores() const { return cores_; }
   double maxRadius() const { return max_radius_; }

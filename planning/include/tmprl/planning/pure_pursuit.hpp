@@ -29,13 +29,13 @@
 #include <vector>
 
 #include "tmprl/sim/diff_drive.hpp"
-#include "tmprl/sim/geometry.hpp"
+#include "tmprl/world/geometry.hpp"
 
 namespace tmprl::planning {
 
-using sim::Pose2;
+using world::Pose2;
 using sim::Twist;
-using sim::Vec2;
+using world::Vec2;
 
 struct PursuitParams {
   double desired_speed = 1.0;        ///< m/s on straight, open path

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "tmprl/sim/world_spec.hpp"
+#include "tmprl/world/world_spec.hpp"
 
 namespace tmprl::planning {
 
@@ -69,9 +69,9 @@ struct SymbolicStateHash {
 class SymbolicDomain {
  public:
   /// Objects that near() can name: landmarks first, then doors. At most 64 doors.
-  explicit SymbolicDomain(const sim::WorldSpec& world);
+  explicit SymbolicDomain(const world::WorldSpec& world);
 
-  const sim::WorldSpec& world() const { return *world_; }
+  const world::WorldSpec& world() const { return *world_; }
   int numDoors() const { return static_cast<int>(world_->doors.size()); }
   int numLandmarks() const { return static_cast<int>(world_->landmarks.size()); }
   int numRegions() const { return static_cast<int>(world_->regions.size()); }
@@ -94,7 +94,7 @@ class SymbolicDomain {
 
   /// f(s) of the paper: where the robot is in the plane in state s (a landmark's pose, a door's
   /// approach pose on the robot's side, or the world's start pose when near nothing).
-  sim::Pose2 poseOf(const StateKey& key) const;
+  world::Pose2 poseOf(const StateKey& key) const;
 
   std::string actionName(const Action& a) const;  ///< e.g. "approach(door_a)"
   std::optional<Action> parseAction(const std::string& name) const;
@@ -106,7 +106,7 @@ class SymbolicDomain {
   std::vector<StateKey> allKeys() const;
 
  private:
-  const sim::WorldSpec* world_;
+  const world::WorldSpec* world_;
   std::vector<Action> actions_;
 };
 

@@ -46,7 +46,7 @@ class RhoTable {
     for (const auto& [k, v] : values_) f(unpackKey(k), unpackAction(k), v);
   }
   /// Loads "state<TAB>action<TAB>value" lines (e.g. `near(a),in(b)	approach(d)	-4.2`);
-  /// throws sim::LoadError with file:line:col on bad lines.
+  /// throws world::LoadError with file:line:col on bad lines.
   static RhoTable load(const std::string& path, const SymbolicDomain& domain);
   void save(const std::string& path, const SymbolicDomain& domain) const;
 

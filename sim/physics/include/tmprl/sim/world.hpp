@@ -1,0 +1,137 @@
+#pragma once
+// sim::World: the Bullet world built from a WorldSpec. It owns every Bullet object (behind
+// a private implementation, so no Bullet type leaks out), steps at a fixed dt in simulated
+// time, drives the differential-drive base, runs the door controller and takes lidar scans
+// at the lidar's rate.
+//
+// The robot is a dynamic upright cylinder that moves in the plane only (no gravity, no ground
+// contact): each step its velocity is set from the wheels, and Bullet's contacts stop it at
+// walls and closed doors. An open door is moved out of the scan plane and out of reach.
+//
+//   World world(loadWorld("worlds/small.yaml"), /*seed=*/7);
+//   world.command(0.8, 0.0);
+//   world.stepFor(2.0);                      // two simulated seconds
+//   const LidarScan& scan = world.scan();    // latest scan at the lidar's rate
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tmprl/sim/diff_drive.hpp"
+#include "tmprl/sim/door_controller.hpp"
+#include "tmprl/sim/lidar.hpp"
+#include "tmprl/world/world_spec.hpp"
+
+namespace tmprl::sim {
+
+using world::ObstacleSpec;
+using world::WorldSpec;
+
+/// How the lidar finds its ranges: the exact planar caster (default), or one Bullet rayTest
+/// per ray, which is the slow reference it is checked and benchmarked against.
+enum class LidarBackend { PlanarCaster, BulletRayTest };
+
+struct WorldConfig {
+  double dt = 0.01;          ///< physics step, seconds (100 Hz)
+  LidarBackend lidar_backend = LidarBackend::PlanarCaster;
+  bool lidar_enabled = true; ///< take scans at the lidar's rate while stepping
+  bool lidar_noise = true;   ///< add the model's Gaussian range noise
+  int solver_iterations = 10;
+};
+
+/// What the robot touches at one moment.
+struct Contact {
+  std::string with;        ///< "wall", "door:<name>", "obstacle:<name>" or "body"
+  double distance = 0.0;   ///< negative when penetrating, metres
+};
+
+class World {
+ public:
+  World(WorldSpec spec, std::uint64_t seed, WorldConfig config = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldSpec& spec() const { return spec_; }
+  const WorldConfig& config() const { return config_; }
+
+  // --- time ---------------------------------------------------------------------------------
+  /// One physics step of dt: doors, motors, Bullet, then the lidar if a scan is due.
+  void step();
+  /// Steps until at least `seconds` more simulated time has passed; returns the steps taken.
+  std::int64_t stepFor(double seconds);
+  double time() const { return static_cast<double>(steps_) * config_.dt; }
+  std::int64_t steps() const { return steps_; }
+  double dt() const { return config_.dt; }
+
+  // --- the robot ----------------------------------------------------------------------------
+  void command(double v, double omega) { base_.command(v, omega); }
+  const DiffDriveBase& base() const { return base_; }
+  Pose2 robotPose() const;
+  /// The body's actual velocity after the last step (differs from the wheels' in contact).
+  Twist robotTwist() const;
+  /// Puts the robot at a pose, at rest (for tests and scenario set-up).
+  void teleportRobot(const Pose2& pose);
+  /// Current contacts of the robot with anything, within `threshold` metres.
+  std::vector<Contact> robotContacts(double threshold = 0.005) const;
+  bool robotInContact(double threshold = 0.005) const { return !robotContacts(threshold).empty(); }
+
+  // --- doors --------------------------------------------------------------------------------
+  /// open_door: asks the door controller; returns when the door will open (+inf for never).
+  double requestOpen(int door) { return doors_.request(door, time()); }
+  /// Asks every door to open; returns when the last of them will (doors that never open aside;
+  /// now, if none will).
+  double requestAllOpen();
+  bool doorOpen(int door) const { return doors_.isOpen(door); }
+  const DoorController& doors() const { return doors_; }
+
+  // --- lidar --------------------------------------------------------------------------------
+  /// The latest scan taken at the lidar's rate (empty before the first).
+  const LidarScan& scan() const { return scan_; }
+  /// Counts scans taken since construction or reset.
+  std::int64_t scanCount() const { return scan_count_; }
+  /// Takes a scan now from the robot's pose, noise as configured (does not replace scan()).
+  LidarScan scanNow();
+  /// Takes a noise-free scan from any pose, ignoring the robot's own body.
+  LidarScan scanFrom(const Pose2& sensor);
+  /// Bullet's own rayTest from `from` along `angle`, in the scan plane, ignoring the robot:
+  /// the reference the planar caster is checked against, and the benchmark's baseline.
+  double bulletRayRange(const Vec2& from, double angle, double range_max) const;
+
+  // --- dynamic obstacles --------------------------------------------------------------------
+  /// Adds a rigid obstacle now (e.g. a corridor blocked mid-episode); returns its handle.
+  int addObstacle(const ObstacleSpec& obstacle);
+  void removeObstacle(int handle);
+
+  // --- episodes -----------------------------------------------------------------------------
+  /// Rebuilds the world pristine: robot at the start, at rest; doors closed; time zero;
+  /// obstacles added at run time removed. The random streams go on.
+  void reset();
+  /// As reset(), with every random stream re-derived from `seed`.
+  void reset(std::uint64_t seed);
+
+ private:
+  struct Physics;  // every Bullet object, in build order
+  struct Caster;   // the lidar's planar caster and its scratch scene
+  void buildPhysics();
+  void takeScan(LidarScan& out, const Pose2& sensor, bool noise);
+  void buildScene(const Vec2& origin);
+  void applyDoorState(int door);
+
+  WorldSpec spec_;
+  WorldConfig config_;
+  std::unique_ptr<Physics> physics_;
+  DiffDriveBase base_;
+  DoorController doors_;
+  Rng lidar_rng_;
+  std::int64_t steps_ = 0;
+  std::int64_t scan_period_steps_ = 10;
+  std::int64_t scan_count_ = 0;
+  LidarScan scan_;
+  std::unique_ptr<Caster> caster_;
+  std::vector<int> opened_;      // scratch
+  std::vector<ObstacleSpec> runtime_obstacles_;
+};
+
+}  // namespace tmprl::sim

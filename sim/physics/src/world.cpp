@@ -1,0 +1,397 @@
+#include "tmprl/sim/world.hpp"
+
+#include "planar_caster.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+namespace tmprl::sim {
+
+using world::cross;
+namespace {
+
+// What a collision object is, kept in its user index; its number in user index 2.
+enum ObjectKind : int { kWall = 1, kDoor = 2, kObstacle = 3, kRobot = 4, kRuntimeObstacle = 5 };
+
+// How far an open door is moved: out of the scan plane and of every contact.
+constexpr double kOpenDoorDrop = 50.0;
+
+btTransform planarTransform(const Vec2& p, double yaw, double z) {
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(p.x(), p.y(), z));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), yaw));
+  return t;
+}
+
+// Box margins are kept small: Bullet rounds a box's edges by its margin, and a door is only a
+// few centimetres thick.
+double boxMargin(const btVector3& half) {
+  return std::min(0.005, 0.2 * std::min({half.x(), half.y(), half.z()}));
+}
+
+}  // namespace
+
+// The lidar's exact caster and the scene it casts against, rebuilt for each scan.
+struct World::Caster {
+  PlanarCaster caster;
+  PlanarScene scene;
+};
+
+// Every Bullet object of one world, in build order; torn down in reverse. The world removes
+// its objects before they are destroyed.
+struct World::Physics {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btRigidBody>> statics;
+  std::vector<btRigidBody*> doors;  // by door index
+  std::unique_ptr<btDefaultMotionState> robot_state;
+  std::unique_ptr<btRigidBody> robot;
+  std::map<int, std::unique_ptr<btRigidBody>> runtime;  // added at run time, by handle
+
+  ~Physics() {
+    for (int i = world.getNumCollisionObjects() - 1; i >= 0; --i)
+      world.removeCollisionObject(world.getCollisionObjectArray()[i]);
+  }
+
+  btRigidBody* addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& t, int kind, int index) {
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+    info.m_startWorldTransform = t;
+    info.m_friction = 0.3;
+    info.m_restitution = 0.0;
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setUserIndex(kind);
+    body->setUserIndex2(index);
+    world.addRigidBody(body.get());
+    // Asleep, a static body keeps its pairs with the (always active) robot, but Bullet stops
+    // recomputing its bounding box every step: on a real map with hundreds of wall boxes that
+    // was 40% of the step. A door that moves updates its own box (applyDoorState).
+    body->setActivationState(ISLAND_SLEEPING);
+    shapes.push_back(std::move(shape));
+    statics.push_back(std::move(body));
+    return statics.back().get();
+  }
+
+  static std::unique_ptr<btCollisionShape> box(double hx, double hy, double hz) {
+    const btVector3 half(hx, hy, hz);
+    auto shape = std::make_unique<btBoxShape>(half);
+    shape->setMargin(boxMargin(half));  // keeps the extents, shrinks the implicit box
+    return shape;
+  }
+
+  static std::unique_ptr<btCollisionShape> obstacle(const ObstacleSpec& o, double height) {
+    if (o.shape == ObstacleSpec::Shape::Box) return box(0.5 * o.size.x(), 0.5 * o.size.y(), 0.5 * height);
+    auto shape = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, 0.5 * height));
+    shape->setMargin(std::min(0.005, 0.2 * o.radius));
+    return shape;
+  }
+};
+
+World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
+    : spec_(std::move(spec)),
+      config_(config),
+      base_(spec_.robot),
+      doors_({}, Rng(0)) {
+  if (!(config_.dt > 0.0)) throw std::invalid_argument("WorldConfig::dt must be > 0");
+  std::vector<OpenTimeSpec> open_times;
+  for (const auto& d : spec_.doors) open_times.push_back(d.open_time);
+  doors_ = DoorController(open_times, Rng::stream(seed, "doors"));
+  lidar_rng_ = Rng::stream(seed, "lidar");
+  const LidarSpec& lidar = spec_.robot.lidar;
+  scan_period_steps_ = std::max<std::int64_t>(1, std::llround(1.0 / (lidar.rate_hz * config_.dt)));
+  double angle_min, increment;
+  lidarAngles(lidar, angle_min, increment);
+  caster_ = std::make_unique<Caster>(Caster{PlanarCaster(angle_min, increment, lidar.rays), {}});
+  buildPhysics();
+}
+
+World::~World() = default;
+
+void World::buildPhysics() {
+  physics_ = std::make_unique<Physics>();
+  Physics& ph = *physics_;
+  ph.world.setGravity(btVector3(0, 0, 0));
+  ph.world.setForceUpdateAllAabbs(false);
+  ph.world.getSolverInfo().m_numIterations = config_.solver_iterations;
+  const double h = spec_.wall_height;
+
+  for (std::size_t i = 0; i < spec_.walls.size(); ++i) {
+    const auto& w = spec_.walls[i];
+    const Vec2 u = w.axis();
+    ph.addStatic(Physics::box(w.halfLength(), w.halfWidth(), 0.5 * h),
+                 planarTransform(w.center(), std::atan2(u.y(), u.x()), 0.5 * h), kWall,
+                 static_cast<int>(i));
+  }
+  for (std::size_t i = 0; i < spec_.obstacles.size(); ++i) {
+    const auto& o = spec_.obstacles[i];
+    ph.addStatic(Physics::obstacle(o, h), planarTransform(o.pose.position, o.pose.yaw, 0.5 * h), kObstacle,
+                 static_cast<int>(i));
+  }
+  ph.doors.clear();
+  for (std::size_t i = 0; i < spec_.doors.size(); ++i) {
+    const auto& d = spec_.doors[i];
+    ph.doors.push_back(ph.addStatic(Physics::box(0.5 * d.width, 0.5 * d.thickness, 0.5 * h),
+                                    planarTransform(d.center, d.yaw, 0.5 * h), kDoor, static_cast<int>(i)));
+  }
+
+  // The robot: an upright cylinder, moving in the plane only.
+  const RobotModel& m = spec_.robot;
+  auto shape = std::make_unique<btCylinderShapeZ>(btVector3(m.footprint_radius, m.footprint_radius, 0.5 * m.height));
+  shape->setMargin(0.01);
+  btVector3 inertia(0, 0, 0);
+  shape->calculateLocalInertia(m.mass, inertia);
+  ph.robot_state = std::make_unique<btDefaultMotionState>(planarTransform(spec_.start.position, spec_.start.yaw, 0.5 * m.height));
+  btRigidBody::btRigidBodyConstructionInfo info(m.mass, ph.robot_state.get(), shape.get(), inertia);
+  info.m_friction = 0.3;
+  info.m_restitution = 0.0;
+  info.m_linearDamping = 0.0;
+  info.m_angularDamping = 0.0;
+  ph.robot = std::make_unique<btRigidBody>(info);
+  ph.robot->setUserIndex(kRobot);
+  ph.robot->setActivationState(DISABLE_DEACTIVATION);
+  ph.robot->setLinearFactor(btVector3(1, 1, 0));
+  ph.robot->setAngularFactor(btVector3(0, 0, 1));
+  // Continuous collision as a second guard against tunnelling through thin doors.
+  ph.robot->setCcdMotionThreshold(0.5 * m.footprint_radius);
+  ph.robot->setCcdSweptSphereRadius(0.8 * m.footprint_radius);
+  ph.world.addRigidBody(ph.robot.get());
+  ph.shapes.push_back(std::move(shape));
+
+  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) applyDoorState(d);
+}
+
+void World::applyDoorState(int door) {
+  const auto& d = spec_.doors[door];
+  const double z = 0.5 * spec_.wall_height - (doors_.isOpen(door) ? kOpenDoorDrop : 0.0);
+  btRigidBody* body = physics_->doors[door];
+  body->setWorldTransform(planarTransform(d.center, d.yaw, z));
+  physics_->world.updateSingleAabb(body);
+}
+
+void World::step() {
+  Physics& ph = *physics_;
+  base_.update(config_.dt);
+  const Twist t = base_.twist();
+  const Pose2 pose = robotPose();
+  ph.robot->setLinearVelocity(btVector3(t.v * std::cos(pose.yaw), t.v * std::sin(pose.yaw), 0));
+  ph.robot->setAngularVelocity(btVector3(0, 0, t.omega));
+  ph.world.stepSimulation(config_.dt, 1, config_.dt);
+  ++steps_;
+
+  opened_.clear();
+  doors_.update(time(), opened_);
+  for (int d : opened_) applyDoorState(d);
+
+  if (config_.lidar_enabled && steps_ % scan_period_steps_ == 0) {
+    takeScan(scan_, robotPose(), config_.lidar_noise);
+    ++scan_count_;
+  }
+}
+
+std::int64_t World::stepFor(double seconds) {
+  const std::int64_t n = std::max<std::int64_t>(0, std::llround(std::ceil(seconds / config_.dt - 1e-9)));
+  for (std::int64_t i = 0; i < n; ++i) step();
+  return n;
+}
+
+Pose2 World::robotPose() const {
+  const btTransform& t = physics_->robot->getWorldTransform();
+  const btMatrix3x3& b = t.getBasis();
+  return Pose2{Vec2(t.getOrigin().x(), t.getOrigin().y()), std::atan2(b[1][0], b[0][0])};
+}
+
+Twist World::robotTwist() const {
+  const btVector3 v = physics_->robot->getLinearVelocity();
+  const Pose2 pose = robotPose();
+  return Twist{v.x() * std::cos(pose.yaw) + v.y() * std::sin(pose.yaw), physics_->robot->getAngularVelocity().z()};
+}
+
+void World::teleportRobot(const Pose2& pose) {
+  btRigidBody* robot = physics_->robot.get();
+  const btTransform t = planarTransform(pose.position, pose.yaw, 0.5 * spec_.robot.height);
+  robot->setWorldTransform(t);
+  robot->getMotionState()->setWorldTransform(t);
+  robot->setInterpolationWorldTransform(t);
+  robot->setLinearVelocity(btVector3(0, 0, 0));
+  robot->setAngularVelocity(btVector3(0, 0, 0));
+  robot->clearForces();
+  physics_->world.updateSingleAabb(robot);
+  base_.reset();
+}
+
+std::vector<Contact> World::robotContacts(double threshold) const {
+  std::vector<Contact> out;
+  btCollisionDispatcher& disp = physics_->dispatcher;
+  const btCollisionObject* robot = physics_->robot.get();
+  for (int m = 0; m < disp.getNumManifolds(); ++m) {
+    const btPersistentManifold* man = disp.getManifoldByIndexInternal(m);
+    const btCollisionObject* other = nullptr;
+    if (man->getBody0() == robot) other = man->getBody1();
+    else if (man->getBody1() == robot) other = man->getBody0();
+    if (!other) continue;
+    double closest = std::numeric_limits<double>::infinity();
+    for (int p = 0; p < man->getNumContacts(); ++p)
+      closest = std::min<double>(closest, man->getContactPoint(p).getDistance());
+    if (!(closest <= threshold)) continue;
+    Contact c;
+    c.distance = closest;
+    const int idx = other->getUserIndex2();
+    switch (other->getUserIndex()) {
+      case kWall: c.with = "wall"; break;
+      case kDoor: c.with = "door:" + spec_.doors[idx].name; break;
+      case kObstacle: c.with = "obstacle:" + spec_.obstacles[idx].name; break;
+      case kRuntimeObstacle: c.with = "obstacle:" + runtime_obstacles_[idx].name; break;
+      default: c.with = "body"; break;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+void World::buildScene(const Vec2& origin) {
+  PlanarScene& scene = caster_->scene;
+  scene.clear();
+  const double plane = spec_.robot.lidar.height;
+  const btCollisionObjectArray& objects = physics_->world.getCollisionObjectArray();
+  const btCollisionObject* robot = physics_->robot.get();
+  for (int i = 0; i < objects.size(); ++i) {
+    const btCollisionObject* obj = objects[i];
+    if (obj == robot) continue;
+    const btTransform& t = obj->getWorldTransform();
+    const btCollisionShape* shape = obj->getCollisionShape();
+    const btVector3& c = t.getOrigin();
+    if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
+      const btVector3 half = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
+      if (plane < c.z() - half.z() || plane > c.z() + half.z()) continue;
+      const btMatrix3x3& b = t.getBasis();
+      const Vec2 ux(b[0][0], b[1][0]), uy(b[0][1], b[1][1]);
+      const Vec2 ctr(c.x(), c.y());
+      // Corners counter-clockwise; an edge faces the sensor when the sensor is on its right.
+      const Vec2 corners[4] = {ctr - half.x() * ux - half.y() * uy, ctr + half.x() * ux - half.y() * uy,
+                               ctr + half.x() * ux + half.y() * uy, ctr - half.x() * ux + half.y() * uy};
+      for (int k = 0; k < 4; ++k) {
+        const Vec2& a = corners[k];
+        const Vec2& e = corners[(k + 1) % 4];
+        if (cross(e - a, origin - a) < 0.0) scene.segments.push_back({a, e});
+      }
+    } else if (shape->getShapeType() == CYLINDER_SHAPE_PROXYTYPE) {
+      const auto* cyl = static_cast<const btCylinderShape*>(shape);
+      const double hz = cyl->getHalfExtentsWithMargin().z();
+      if (plane < c.z() - hz || plane > c.z() + hz) continue;
+      scene.circles.push_back({Vec2(c.x(), c.y()), cyl->getRadius()});
+    }
+    // World builds only boxes and upright cylinders; other shapes are not seen by the lidar.
+  }
+}
+
+void World::takeScan(LidarScan& out, const Pose2& sensor, bool noise) {
+  const LidarSpec& lidar = spec_.robot.lidar;
+  if (config_.lidar_backend == LidarBackend::PlanarCaster) buildScene(sensor.position);
+  out.time = time();
+  out.pose = sensor;
+  lidarAngles(lidar, out.angle_min, out.angle_increment);
+  out.range_max = lidar.range_max;
+  if (config_.lidar_backend == LidarBackend::PlanarCaster) {
+    caster_->caster.cast(caster_->scene, sensor, lidar.range_max, out.ranges);
+  } else {
+    out.ranges.resize(lidar.rays);
+    for (int i = 0; i < lidar.rays; ++i)
+      out.ranges[i] = static_cast<float>(bulletRayRange(sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
+  }
+  if (noise) addRangeNoise(lidar, lidar_rng_, out.ranges);
+}
+
+double World::requestAllOpen() {
+  double latest = time();
+  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) {
+    const double at = requestOpen(d);
+    if (std::isfinite(at)) latest = std::max(latest, at);
+  }
+  return latest;
+}
+
+LidarScan World::scanNow() {
+  LidarScan s;
+  takeScan(s, robotPose(), config_.lidar_noise);
+  return s;
+}
+
+LidarScan World::scanFrom(const Pose2& sensor) {
+  LidarScan s;
+  takeScan(s, sensor, false);
+  return s;
+}
+
+namespace {
+struct RayIgnoring : btCollisionWorld::ClosestRayResultCallback {
+  RayIgnoring(const btVector3& from, const btVector3& to, const btCollisionObject* ignore)
+      : ClosestRayResultCallback(from, to), ignore_(ignore) {}
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    if (proxy->m_clientObject == ignore_) return false;
+    return ClosestRayResultCallback::needsCollision(proxy);
+  }
+  const btCollisionObject* ignore_;
+};
+}  // namespace
+
+double World::bulletRayRange(const Vec2& from, double angle, double range_max) const {
+  const double z = spec_.robot.lidar.height;
+  const btVector3 a(from.x(), from.y(), z);
+  const btVector3 b(from.x() + range_max * std::cos(angle), from.y() + range_max * std::sin(angle), z);
+  RayIgnoring cb(a, b, physics_->robot.get());
+  physics_->world.rayTest(a, b, cb);
+  return cb.hasHit() ? cb.m_closestHitFraction * range_max : range_max;
+}
+
+int World::addObstacle(const ObstacleSpec& o) {
+  const int handle = static_cast<int>(runtime_obstacles_.size());
+  runtime_obstacles_.push_back(o);
+  const double h = spec_.wall_height;
+  std::unique_ptr<btCollisionShape> shape = Physics::obstacle(o, h);
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+  info.m_startWorldTransform = planarTransform(o.pose.position, o.pose.yaw, 0.5 * h);
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setUserIndex(kRuntimeObstacle);
+  body->setUserIndex2(handle);
+  physics_->world.addRigidBody(body.get());
+  physics_->shapes.push_back(std::move(shape));
+  physics_->runtime[handle] = std::move(body);
+  return handle;
+}
+
+void World::removeObstacle(int handle) {
+  auto it = physics_->runtime.find(handle);
+  if (it == physics_->runtime.end()) return;
+  physics_->world.removeRigidBody(it->second.get());
+  physics_->runtime.erase(it);
+}
+
+void World::reset() {
+  runtime_obstacles_.clear();
+  doors_.reset();
+  base_.reset();
+  steps_ = 0;
+  scan_count_ = 0;
+  scan_ = LidarScan{};
+  // Rebuilding every Bullet object leaves no contact cache or solver state behind, so an
+  // episode after reset is exactly an episode in a new world.
+  physics_.reset();
+  buildPhysics();
+}
+
+void World::reset(std::uint64_t seed) {
+  doors_.reseed(Rng::stream(seed, "doors"));
+  lidar_rng_ = Rng::stream(seed, "lidar");
+  reset();
+}
+
+}  // namespace tmprl::sim

@@ -1,0 +1,99 @@
+#pragma once
+// Renderer: off-screen pictures of a world with OSMesa (Mesa's software GL, llvmpipe on
+// Debian 12), read back into an Image (OSMesa's rows run bottom-up; Image's top-down) and
+// written as PNG. No display is needed.
+//
+//   Renderer r(1024, 768);
+//   TopDownScene scene{&spec};
+//   scene.trajectories.push_back({points, "tmp-rl, episode 39"});
+//   writePng("map.png", r.topDown(scene));
+//
+// A top-down map draws region fills, outlines and names, walls and obstacles, doors coloured
+// by state (closed red, open green), landmarks with their names, any number of trajectories
+// in distinct colours with a legend, the robot's footprint and heading, and a scan's hits.
+// A perspective snapshot draws the floor, walls and doors extruded to their heights, lit, and
+// the robot by its mesh (or a cylinder when the model has none).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tmprl/render/image.hpp"
+#include "tmprl/render/mesh.hpp"
+#include "tmprl/world/scan.hpp"
+#include "tmprl/world/world_spec.hpp"
+
+namespace tmprl::render {
+
+using world::LidarScan;
+using world::Pose2;
+using world::Vec2;
+using world::WorldSpec;
+
+struct Trajectory {
+  std::vector<Vec2> points;
+  std::string label;
+  std::optional<Rgba> colour;  ///< default: the palette, in order
+};
+
+struct TopDownScene {
+  const WorldSpec* world = nullptr;
+  std::vector<bool> door_open;  ///< per door; empty: all closed
+  std::vector<Trajectory> trajectories;
+  std::optional<Pose2> robot;
+  const LidarScan* scan = nullptr;
+  std::string title;
+  bool region_names = true;
+  bool landmark_names = true;
+};
+
+struct PerspectiveScene {
+  const WorldSpec* world = nullptr;
+  std::vector<bool> door_open;
+  Pose2 robot;
+  const Mesh* robot_mesh = nullptr;  ///< null: a cylinder of the footprint
+  std::optional<Trajectory> trail;   ///< drawn on the floor
+  /// Camera: behind and above the robot by default, looking at it.
+  double camera_distance = 3.0, camera_height = 5.0;  ///< high enough to see over 2 m walls
+  std::string title;
+};
+
+/// Colours of the map, exposed for tests and legends.
+struct Palette {
+  static constexpr Rgba background{255, 255, 255, 255};
+  static constexpr Rgba floor{246, 246, 242, 255};
+  static constexpr Rgba corridor{238, 234, 222, 255};
+  static constexpr Rgba wall{60, 60, 66, 255};
+  static constexpr Rgba obstacle{120, 120, 128, 255};
+  static constexpr Rgba door_closed{214, 39, 40, 255};
+  static constexpr Rgba door_open{44, 160, 44, 255};
+  static constexpr Rgba landmark{20, 20, 20, 255};
+  static constexpr Rgba robot{255, 127, 14, 255};
+  static constexpr Rgba scan{255, 140, 0, 255};
+  /// The i-th trajectory colour.
+  static Rgba trajectory(std::size_t i);
+};
+
+class Renderer {
+ public:
+  Renderer(int width, int height);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  Image topDown(const TopDownScene& scene);
+  Image perspective(const PerspectiveScene& scene);
+
+  /// Where a world point lands in the last top-down image (pixels, y down).
+  Eigen::Vector2d toPixel(const Vec2& p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int width_, height_;
+};
+
+}  // namespace tmprl::render

@@ -1,0 +1,186 @@
+// The off-screen renderer, checked by its pixels; meshes through assimp; trajectory files.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "support/test_helpers.hpp"
+#include "tmprl/world/diagnostics.hpp"
+#include "tmprl/render/mesh.hpp"
+#include "tmprl/render/renderer.hpp"
+#include "tmprl/world/robot_model.hpp"
+
+using namespace tmprl::render;
+using namespace tmprl::world;
+namespace fs = std::filesystem;
+
+namespace {
+
+int distance(Rgba a, Rgba b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); }
+
+Rgba pixelAt(const Renderer& r, const Image& img, const Vec2& p) {
+  const Eigen::Vector2d q = r.toPixel(p);
+  return img.at(static_cast<int>(q.x()), static_cast<int>(q.y()));
+}
+
+fs::path tempFile(const std::string& name) {
+  return fs::temp_directory_path() / ("tmprl-test-render-" + std::to_string(::getpid()) + "-" + name);
+}
+
+}  // namespace
+
+TEST(Renderer, TopDownPixelsShowWallsFloorTrajectoryAndDoorStates) {
+  const WorldSpec w = tmprl::test::twoRooms();  // 10 x 6, a wall at x = 5 with a door at (5, 3)
+  Renderer r(500, 400);
+  TopDownScene scene;
+  scene.world = &w;
+  scene.region_names = scene.landmark_names = false;
+  scene.trajectories.push_back({{{1, 1}, {4, 1}}, "path", Rgba{0, 0, 255, 255}});
+  const Image closed = r.topDown(scene);
+  EXPECT_EQ(closed.width(), 500);
+  EXPECT_EQ(closed.height(), 400);
+  EXPECT_LT(distance(pixelAt(r, closed, {5.0, 1.0}), Palette::wall), 10);   // on the inner wall
+  EXPECT_LT(distance(pixelAt(r, closed, {7.5, 4.5}), Palette::floor), 10);  // an empty room
+  EXPECT_LT(distance(pixelAt(r, closed, {2.5, 1.0}), {0, 0, 255, 255}), 60);  // along the path
+  EXPECT_GT(distance(pixelAt(r, closed, {2.5, 2.0}), {0, 0, 255, 255}), 200);  // off it
+  EXPECT_LT(distance(pixelAt(r, closed, {5.0, 3.0}), Palette::door_closed), 10);
+  // The same door open looks different, and green.
+  scene.door_open = {true};
+  const Image open = r.topDown(scene);
+  const Rgba door = pixelAt(r, open, {5.0, 3.0});
+  EXPECT_GT(distance(door, Palette::door_closed), 100);
+  EXPECT_GT(door.g, door.r);
+  // Outside the world is background.
+  EXPECT_EQ(open.at(2, open.height() - 3), Palette::background);
+}
+
+TEST(Renderer, PngRoundTripsAndPerspectiveDrawsTheRobot) {
+  const WorldSpec w = tmprl::test::twoRooms();
+  Renderer r(320, 240);
+  TopDownScene scene;
+  scene.world = &w;
+  const Image img = r.topDown(scene);
+  const fs::path png = tempFile("map.png");
+  writePng(png.string(), img);
+  const Image back = readPng(png.string());
+  ASSERT_EQ(back.width(), img.width());
+  for (int y = 0; y < img.height(); y += 17)
+    for (int x = 0; x < img.width(); x += 13) EXPECT_EQ(back.at(x, y), img.at(x, y));
+  fs::remove(png);
+
+  PerspectiveScene p;
+  p.world = &w;
+  p.robot = {{2, 3}, 0.0};
+  const Image with_robot = r.perspective(p);
+  // The robot stands at the centre of the view: its orange cylinder is there (lit orange; the
+  // closed door beyond it is red, the walls grey and the floor light).
+  auto orange = [](const Image& img) {
+    int n = 0;
+    for (int y = 90; y < 200; ++y)
+      for (int x = 110; x < 210; ++x) {
+        const Rgba c = img.at(x, y);
+        n += c.r > 120 && c.g > 40 && c.g < c.r - 40 && c.b < c.g / 2;
+      }
+    return n;
+  };
+  EXPECT_GT(orange(with_robot), 200);
+  EXPECT_EQ(orange(r.topDown(scene)), 0);  // no robot in the map: nothing orange
+}
+
+TEST(Mesh, TheShippedRobotMeshLoadsWithItsTrianglesAndBounds) {
+  const RobotModel m = loadRobotModel(std::string(TMPRL_SOURCE_DATA_DIR) + "/models/segbot.yaml");
+  ASSERT_FALSE(m.mesh.empty());
+  const Mesh mesh = loadMesh(m.mesh);
+  // tools/make_segbot_mesh.py: two cylinders (40 and 20 sides, capped) and two boxes.
+  EXPECT_EQ(mesh.triangles(), (2u * 40 + 2 * 38) + (2u * 20 + 2 * 18) + 12 + 12);
+  const auto [lo, hi] = mesh.bounds();
+  EXPECT_NEAR(lo.x(), -0.25, 1e-3);
+  EXPECT_NEAR(hi.x(), 0.25, 1e-3);
+  EXPECT_NEAR(lo.z(), 0.0, 1e-6);
+  EXPECT_NEAR(hi.z(), 0.98, 1e-6);
+  EXPECT_EQ(mesh.normals.size(), mesh.vertices.size());
+}
+
+TEST(Mesh, HostileMeshesGetAClearErrorAndNoCrash) {
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"empty.obj", ""},
+      {"garbage.ply", std::string("ply\nformat binary_little_endian 1.0\nelement vertex 4294967295\n"
+                                  "property float x\nend_header\n") + std::string(64, '\xff')},
+      {"faces-only.obj", "f 1 2 3\nf 4 5 6\n"},
+      {"nan.obj", "v nan nan nan\nv inf 0 0\nv 0 -inf 0\nf 1 2 3\n"},
+      {"noise.dae", std::string(512, '\x01')},
+  };
+  // A binary STL header claiming a billion triangles, then nothing.
+  std::string stl(80, ' ');
+  const std::uint32_t billion = 1000000000u;
+  stl.append(reinterpret_cast<const char*>(&billion), 4);
+  files.push_back({"truncated.stl", stl});
+  for (const auto& [name, bytes] : files) {
+    SCOPED_TRACE(name);
+    const fs::path f = tempFile(name);
+    std::ofstream(f, std::ios::binary) << bytes;
+    try {
+      const Mesh m = loadMesh(f.string());
+      // Whatever assimp makes of it, a mesh that loads has only finite, indexed triangles.
+      for (unsigned i : m.indices) ASSERT_LT(i, m.vertices.size()) << name;
+      for (const auto& v : m.vertices) ASSERT_TRUE(v.allFinite()) << name;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot load mesh"), std::string::npos) << name << ": " << e.what();
+    }
+    fs::remove(f);
+  }
+  // Not a regular file: a folder named like a mesh, and a device.
+  const fs::path dir = tempFile("folder.obj");
+  fs::create_directories(dir);
+  // Absurd declared counts are refused before assimp allocates for them.
+  for (const std::string name : {"garbage.ply", "truncated.stl"}) {
+    const fs::path f = tempFile(name);
+    for (const auto& [n, bytes] : files)
+      if (n == name) std::ofstream(f, std::ios::binary) << bytes;
+    try {
+      loadMesh(f.string());
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(name == std::string("garbage.ply") ? "declares 4294967295 vertex elements"
+                                                                                : "declaring 1000000000 triangles"),
+                std::string::npos)
+          << e.what();
+    }
+    fs::remove(f);
+  }
+  for (const std::string& f : {dir.string(), std::string("/dev/zero")}) {
+    try {
+      loadMesh(f);
+      ADD_FAILURE() << "no error for " << f;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Mesh, MissingOrCorruptMeshesNameTheFile) {
+  const fs::path bad = tempFile("corrupt.obj");
+  std::ofstream(bad) << "v 0 0 0\nv 1 0\nf 1 2 9\nthis is not an obj file\n";
+  for (const std::string& f : {bad.string(), std::string("/nonexistent/robot.stl")}) {
+    try {
+      loadMesh(f);
+      ADD_FAILURE() << "no error for " << f;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("cannot load mesh"), std::string::npos) << e.what();
+    }
+  }
+  fs::remove(bad);
+  // A robot model naming a mesh that is not there is refused at load time.
+  const fs::path model = tempFile("robot.yaml");
+  std::ofstream(model) << "name: r\nmesh: nowhere.obj\n";
+  try {
+    loadRobotModel(model);
+    ADD_FAILURE() << "no error for a missing mesh";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:7: error: mesh file"), std::string::npos) << e.what();
+  }
+  fs::remove(model);
+}

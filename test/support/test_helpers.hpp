@@ -1,0 +1,42 @@
+#pragma once
+// Shared helpers of the tests: where the worlds are, and small worlds written inline.
+#include <string>
+
+#include "tmprl/world/world_loader.hpp"
+
+namespace tmprl::test {
+
+inline std::string worldPath(const std::string& name) {
+  return std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/" + name + ".yaml";
+}
+
+/// A closed 10 m x 6 m box, split by a wall at x = 5 with a door in the middle of it.
+inline const char* kTwoRooms = R"(
+walls:
+  - [0, 0, 10, 0]
+  - [10, 0, 10, 6]
+  - [10, 6, 0, 6]
+  - [0, 6, 0, 0]
+  - [5, 0, 5, 2.5]
+  - [5, 3.5, 5, 6]
+regions:
+  - {name: west, rect: [0, 0, 5, 6]}
+  - {name: east, rect: [5, 0, 10, 6]}
+doors:
+  - name: door
+    between: [west, east]
+    center: [5, 3]
+    yaw: 90
+    width: 1.0
+    open_time: {mean: 2, stddev: 0.5}
+landmarks:
+  - {name: home, pose: [2, 3, 0]}
+  - {name: away, pose: [8, 3, 180]}
+start: {landmark: home}
+)";
+
+inline world::WorldSpec twoRooms(const std::string& extra = "") {
+  return world::parseWorld(std::string(kTwoRooms) + extra, "two_rooms.yaml", ".");
+}
+
+}  // namespace tmprl::test
