@@ -5,14 +5,22 @@ add_library(tmprl_learning
   src/r_learner.cpp
   src/agent.cpp
   src/executor.cpp
-  src/experiment.cpp
   src/evaluation.cpp
+  src/results.cpp
+  src/summary.cpp
+  src/experiment_config.cpp
+  src/files.cpp
+  src/progress.cpp
+  src/job.cpp
+  src/assemble.cpp
+  src/experiment.cpp
+  src/merge.cpp
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tmprl_learning
-  PUBLIC tmprl::planning tmprl::sim tmprl::render
+  PUBLIC tmprl::planning tmprl::sim
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(tmprl_learning PROPERTIES EXPORT_NAME learning)

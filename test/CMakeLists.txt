@@ -97,7 +97,13 @@ gtest_discover_tests(test_kit DISCOVERY_TIMEOUT 60)
 # The learners and the experiment runner, with physics in the loop.
 add_executable(test_learning
   learning/test_r_learner.cpp
-  learning/test_experiment.cpp
+  learning/test_results.cpp
+  learning/test_summary.cpp
+  learning/test_experiment_config.cpp
+  learning/test_job.cpp
+  learning/test_runner.cpp
+  learning/test_merge.cpp
+  learning/test_agents.cpp
 )
 target_link_libraries(test_learning PRIVATE tmprl::learning GTest::gtest GTest::gtest_main)
 target_include_directories(test_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/learning/src)

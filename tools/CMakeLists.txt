@@ -6,6 +6,7 @@ add_executable(tmprl
   tmprl/cmd_navigate.cpp
   tmprl/cmd_experiment.cpp
   tmprl/cmd_render.cpp
+  tmprl/pictures.cpp
   tmprl/cmd_reproduce.cpp
   tmprl/cmd_import_ros.cpp
   tmprl/cmd_slurm.cpp

@@ -37,6 +37,19 @@ double navigationMotionLength(const planning::SymbolicDomain& domain, planning::
   return motion.cost(domain.poseOf(from).position, domain.poseOf(to).position, doors);
 }
 
+double planMotionLength(const planning::SymbolicDomain& domain, planning::MotionPlanner& motion,
+                        const planning::Plan& plan, const planning::SymbolicState& start) {
+  double total = 0.0;
+  planning::SymbolicState s = start;
+  for (const auto& step : plan.steps) {
+    const auto next = domain.apply(s, step.action);
+    if (!next) break;
+    if (step.action.isNavigation()) total += navigationMotionLength(domain, motion, s.key(), step.action, next->key());
+    s = *next;
+  }
+  return total;
+}
+
 const char* toString(MotionUnits units) { return units == MotionUnits::Metres ? "metres" : "seconds"; }
 
 Agent::Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::TaskPlanner& planner,

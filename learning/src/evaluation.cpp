@@ -14,38 +14,39 @@ PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std
   const planning::SymbolicDomain domain(world);
   const int landmark = world.landmarkIndex(from_landmark);
   if (landmark < 0) throw std::invalid_argument("unknown landmark '" + from_landmark + "'");
-  std::vector<planning::Action> plan;
+  planning::Plan plan;
   for (const auto& n : names) {
     const auto a = domain.parseAction(n);
     if (!a) throw std::invalid_argument("unknown action '" + n + "'");
-    plan.push_back(*a);
+    plan.steps.push_back({{}, *a, 0.0});
+  }
+  planning::SymbolicState s = domain.initialState(landmark);
+  for (const auto& step : plan.steps) {
+    const auto next = domain.apply(s, step.action);
+    if (!next)
+      throw std::invalid_argument("action '" + domain.actionName(step.action) + "' cannot be executed there");
+    s = *next;
   }
   planning::MotionPlanner motion(world, sim::deriveSeed(seed, "motion"));
   PlanMeasurement m;
   m.actions = static_cast<int>(plan.size());
-  // Motion length, as Algorithm 1 evaluates the plan, and the plan's applicability.
-  planning::SymbolicState s = domain.initialState(landmark);
-  for (const auto& a : plan) {
-    m.plan += (m.plan.empty() ? "" : " ") + domain.actionName(a);
-    const auto next = domain.apply(s, a);
-    if (!next) throw std::invalid_argument("action '" + domain.actionName(a) + "' cannot be executed there");
-    if (a.isNavigation()) m.motion_length += navigationMotionLength(domain, motion, s.key(), a, next->key());
-    s = *next;
-  }
+  m.plan = planning::planText(domain, plan);
+  // Motion length, as Algorithm 1 evaluates the plan.
+  m.motion_length = planMotionLength(domain, motion, plan, domain.initialState(landmark));
   sim::World w(world, seed);
   Executor executor(w, motion, domain, params);
   std::vector<double> times;
   for (int e = 0; e < executions; ++e) {
     w.reset(sim::deriveSeed(sim::deriveSeed(seed, "table2"), static_cast<std::uint64_t>(e)));
     w.teleportRobot(world.landmarks[landmark].pose);
-    std::vector<planning::TrajectorySample> drive{{0.0, w.robotPose()}};
+    world::Trajectory drive{{0.0, w.robotPose()}};
     executor.record(&drive);
     planning::SymbolicState st = domain.initialState(landmark);
     bool ok = true;
-    for (const auto& a : plan) {
-      ok = executor.execute(st, a).success;
+    for (const auto& step : plan.steps) {
+      ok = executor.execute(st, step.action).success();
       if (!ok) break;
-      st = *domain.apply(st, a);
+      st = *domain.apply(st, step.action);
     }
     executor.record(nullptr);
     ++m.executions;

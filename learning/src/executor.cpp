@@ -2,7 +2,23 @@
 
 #include <cmath>
 
+#include "tmprl/check.hpp"
+
 namespace tmprl::learning {
+namespace {
+
+ActionStatus statusOf(planning::NavOutcome outcome) {
+  switch (outcome) {
+    case planning::NavOutcome::Reached: return ActionStatus::Reached;
+    case planning::NavOutcome::Blocked: return ActionStatus::Blocked;
+    case planning::NavOutcome::NoPath: return ActionStatus::NoPath;
+    case planning::NavOutcome::Stuck: return ActionStatus::Stuck;
+    case planning::NavOutcome::Timeout: return ActionStatus::Timeout;
+  }
+  TMPRL_CHECK(false, "a navigation outcome without an action status");
+}
+
+}  // namespace
 
 Executor::Executor(sim::World& world, planning::MotionPlanner& planner, const planning::SymbolicDomain& domain,
                    ExecutionParams params)
@@ -21,15 +37,15 @@ ActionOutcome Executor::drive(const world::Pose2& target) {
   if (record_)
     for (const auto& s : r.trajectory) record_->push_back({t0 + s.t, s.pose});
   ActionOutcome out;
-  out.success = r.outcome == planning::NavOutcome::Reached;
+  out.status = statusOf(r.outcome);
   out.sim_time = r.sim_time;
   out.distance = r.distance_driven;
-  out.outcome = planning::toString(r.outcome);
-  out.reward = out.success ? -r.sim_time : params_.failure_reward;
+  out.reward = out.success() ? -r.sim_time : params_.failure_reward;
   return out;
 }
 
 ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning::Action& a) {
+  TMPRL_CHECK(domain_.apply(s, a).has_value(), domain_.actionName(a) + " does not apply in state " + domain_.keyName(s.key()));
   const auto& door = domain_.world().doors[a.door];
   switch (a.type) {
     case planning::ActionType::Approach: {
@@ -50,9 +66,9 @@ ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning
       if (record_) record_->push_back({world_.time(), world_.robotPose()});
       ActionOutcome out;
       out.sim_time = world_.time() - t0;
-      out.success = world_.doorOpen(a.door);
-      out.outcome = out.success ? "opened" : "door_timeout";  // the robot cannot tell "late" from "never"
-      out.reward = out.success ? -out.sim_time : params_.failure_reward;
+      // The robot cannot tell "late" from "never".
+      out.status = world_.doorOpen(a.door) ? ActionStatus::Opened : ActionStatus::DoorTimeout;
+      out.reward = out.success() ? -out.sim_time : params_.failure_reward;
       return out;
     }
   }

@@ -81,6 +81,12 @@ void RhoTable::save(const std::string& path, const SymbolicDomain& domain) const
   for (const auto& l : lines) out << l << '\n';
 }
 
+std::string planText(const SymbolicDomain& domain, const Plan& plan) {
+  std::string s;
+  for (const auto& step : plan.steps) s += (s.empty() ? "" : " ") + domain.actionName(step.action);
+  return s;
+}
+
 std::string validatePlan(const SymbolicDomain& domain, const PlanRequest& request, const Plan& plan) {
   SymbolicState s = request.initial;
   double quality = 0.0;

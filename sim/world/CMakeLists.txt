@@ -2,6 +2,7 @@
 # diagnostics, validation, ROS map_server maps with BWI annotations, the world writer, and the
 # recorded-drive and scan file formats. No Bullet, no rendering; libpng only to read map images.
 add_library(tmprl_world
+  src/check.cpp
   src/diagnostics.cpp
   src/yaml_reader.cpp
   src/geometry.cpp

@@ -153,7 +153,7 @@ TEST(Navigator, ReplansWhenPushedOffThePath) {
 }
 
 TEST(Navigator, SameSeedSameTrajectory) {
-  std::vector<std::vector<TrajectorySample>> runs;
+  std::vector<world::Trajectory> runs;
   for (int run = 0; run < 2; ++run) {
     Rig rig(42);
     NavigatorConfig config;

@@ -17,7 +17,7 @@ nlohmann::json benchRender(const BenchOptions& options) {
   auto ms = [](Clock::time_point t0) { return 1e3 * std::chrono::duration<double>(Clock::now() - t0).count(); };
   const world::WorldSpec world = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
   // A drive that visits every landmark and door approach pose in turn.
-  render::Trajectory drive;
+  render::LabelledPath drive;
   drive.label = "a drive";
   for (const auto& l : world.landmarks) drive.points.push_back(l.pose.position);
   for (const auto& d : world.doors) drive.points.push_back(d.approach[0].position);

@@ -12,7 +12,9 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "pictures.hpp"
 #include "tmprl/learning/experiment.hpp"
+#include "tmprl/learning/merge.hpp"
 
 namespace tmprl::cli {
 namespace {
@@ -41,31 +43,13 @@ void report(const learning::ExperimentReport& r, const std::string& out) {
 
 // A table of the episodes of one folder, for the quick look of `tmprl episode`.
 void printEpisodes(const std::string& dir) {
-  std::ifstream in(std::filesystem::path(dir) / "episodes.csv");
-  std::string line;
-  std::getline(in, line);
   std::cout << fmt::format("{:>3}  {:>9}  {:>8}  {:>3}  {}\n", "ep", "reward", "sim_s", "ok", "plan");
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    if (f.size() < 9) continue;
-    std::cout << fmt::format("{:>3}  {:>9}  {:>8}  {:>3}  {}\n", f[2], f[5], f[6], f[7] == "1" ? "yes" : "no", f[8]);
-  }
+  for (const auto& r : learning::readEpisodeRows(std::filesystem::path(dir) / "episodes.csv"))
+    std::cout << fmt::format("{:>3}  {:>9.4f}  {:>8.4f}  {:>3}  {}\n", r.episode, r.reward, r.sim_time,
+                             r.success ? "yes" : "no", r.plan);
 }
 
 }  // namespace
-
-// A finished experiment gets its pictures: maps from the renderer, plots from the plot script
-// (python3-matplotlib). A missing Python is a warning, not a failed experiment.
-void experimentPictures(const learning::ExperimentConfig& config, const std::string& out) {
-  const auto images = learning::renderExperimentImages(config, out);
-  const std::string script = dataDirectory() + "/tools/plot_learning.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' > /dev/null";
-  const int rc = std::system(cmd.c_str());
-  std::cerr << fmt::format("tmprl: {} maps in {}/images/{}\n", images.size(), out,
-                           rc == 0 ? ", plots in " + out + "/" : "; the plots failed (" + script + ")");
-}
 
 void addExperimentCommands(CLI::App& app) {
   {

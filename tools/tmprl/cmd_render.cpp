@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "pictures.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/render/renderer.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -27,8 +28,8 @@ struct RenderArgs {
 
 void run(const RenderArgs& a) {
   const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(a.world));
-  std::vector<render::Trajectory> drives;
-  std::vector<std::vector<world::TimedPose>> timed;
+  std::vector<render::LabelledPath> drives;
+  std::vector<world::Trajectory> timed;
   for (const auto& arg : a.trajectories) {
     const auto eq = arg.find('=');
     const std::string file = arg.substr(0, eq);
@@ -49,7 +50,7 @@ void run(const RenderArgs& a) {
       timed.push_back(world::readTrajectoryCsv(f));
       drives.push_back({world::positions(timed.back()), fmt::format("{}, run {}, episode {}", a.agent, a.run, a.episode), std::nullopt});
     } else {
-      for (auto& t : learning::planTrajectories(config, a.experiment, *kind, a.run)) drives.push_back(std::move(t));
+      for (auto& t : planTrajectories(config, a.experiment, *kind, a.run)) drives.push_back(std::move(t));
       if (title.empty()) title = fmt::format("{}: the distinct plans of run {}", a.agent, a.run);
     }
   }

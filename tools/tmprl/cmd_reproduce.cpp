@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "pictures.hpp"
 #include "tmprl/learning/evaluation.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/render/renderer.hpp"
@@ -121,7 +122,7 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
                      {"executions", m.executions}, {"successes", m.successes}, {"time_mean_s", m.time_mean},
                      {"time_sd_s", m.time_sd}, {"paper_n_actions", p.paper_actions}, {"paper_motion_m", p.paper_motion_m},
                      {"paper_time_s", p.paper_time_s}});
-    render::Trajectory t;
+    render::LabelledPath t;
     t.label = fmt::format("{}: {:.1f} m, {:.1f} s", p.name, m.motion_length, m.time_mean);
     t.points = world::positions(m.first_drive);
     map.trajectories.push_back(t);

@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "tmprl/learning/experiment_config.hpp"
 
 namespace tmprl::cli {
 namespace {

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "tmprl/learning/experiment.hpp"
 
 namespace tmprl::cli {
 
@@ -33,8 +32,5 @@ void ensureParentFolder(const std::string& file);
 
 /// The folder with worlds/, models/, experiments/ and tools/: TMPRL_DATA_DIR, else the source tree.
 std::string dataDirectory();
-
-/// Draws a finished experiment's maps (renderer) and plots (tools/plot_learning.py) into `out`.
-void experimentPictures(const learning::ExperimentConfig& config, const std::string& out);
 
 }  // namespace tmprl::cli

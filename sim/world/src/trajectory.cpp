@@ -10,16 +10,16 @@
 
 namespace tmprl::world {
 
-std::vector<TimedPose> readTrajectoryCsv(const std::string& path) {
+Trajectory readTrajectoryCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw LoadError({Diagnostic{{path, 0, 0}, "cannot open trajectory file", ""}});
-  std::vector<TimedPose> out;
+  Trajectory out;
   std::vector<Diagnostic> errors;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     if (n == 1 && line.rfind("t,", 0) == 0) continue;  // the header
     if (line.empty()) continue;
-    TimedPose p;
+    TrajectorySample p;
     double x = 0, y = 0;
     char c1 = 0, c2 = 0, c3 = 0;
     std::istringstream fields(line);
@@ -34,7 +34,7 @@ std::vector<TimedPose> readTrajectoryCsv(const std::string& path) {
   return out;
 }
 
-void writeTrajectoryCsv(const std::string& path, const std::vector<TimedPose>& trajectory) {
+void writeTrajectoryCsv(const std::string& path, const Trajectory& trajectory) {
   std::ofstream out(path);
   out << "t,x,y,yaw\n";
   out.setf(std::ios::fixed);
@@ -47,15 +47,15 @@ void writeTrajectoryCsv(const std::string& path, const std::vector<TimedPose>& t
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-std::vector<Vec2> positions(const std::vector<TimedPose>& trajectory) {
+std::vector<Vec2> positions(const Trajectory& trajectory) {
   std::vector<Vec2> out;
   for (const auto& p : trajectory) out.push_back(p.pose.position);
   return out;
 }
 
-Pose2 poseAt(const std::vector<TimedPose>& trajectory, double t) {
+Pose2 poseAt(const Trajectory& trajectory, double t) {
   if (trajectory.empty()) return {};
-  auto it = std::upper_bound(trajectory.begin(), trajectory.end(), t, [](double v, const TimedPose& p) { return v < p.t; });
+  auto it = std::upper_bound(trajectory.begin(), trajectory.end(), t, [](double v, const TrajectorySample& p) { return v < p.t; });
   return it == trajectory.begin() ? trajectory.front().pose : std::prev(it)->pose;
 }
 

@@ -43,7 +43,7 @@ inline std::string artifactDir() {
 
 /// What a test drove: the robot's poses (world time) and every contact, at the control rate.
 struct Recording {
-  std::vector<world::TimedPose> poses;
+  world::Trajectory poses;
   std::vector<std::pair<double, std::string>> contacts;  ///< (time, "wall" / "door:NAME" / ...)
 };
 
@@ -121,12 +121,12 @@ class WorldTest : public ::testing::Test {
     for (const auto& name : actions) {
       const auto a = domain.parseAction(name);
       if (!a || !domain.apply(s, *a)) throw std::invalid_argument("cannot execute '" + name + "' here");
-      std::vector<planning::TrajectorySample> drive;
+      world::Trajectory drive;
       exec.record(&drive);
       const learning::ActionOutcome o = exec.execute(s, *a);
       recording_.poses.insert(recording_.poses.end(), drive.begin(), drive.end());
       reward += o.reward;
-      if (!o.success) return reward;
+      if (!o.success()) return reward;
       s = *domain.apply(s, *a);
     }
     return reward;

@@ -53,6 +53,11 @@ struct AgentParams {
 double navigationMotionLength(const planning::SymbolicDomain& domain, planning::MotionPlanner& motion,
                               const StateKey& from, const Action& action, const StateKey& to);
 
+/// The motion length of a plan from `start`: navigationMotionLength summed over its navigation
+/// actions, in order, up to the first action that does not apply.
+double planMotionLength(const planning::SymbolicDomain& domain, planning::MotionPlanner& motion,
+                        const planning::Plan& plan, const planning::SymbolicState& start);
+
 struct Task {
   std::string name;
   int from_landmark = -1;

@@ -16,7 +16,7 @@ struct PlanMeasurement {
   double motion_length = 0.0;        ///< metres, sum over its navigation actions
   int executions = 0, successes = 0;
   double time_mean = 0.0, time_sd = 0.0;  ///< simulated seconds of the successful executions
-  std::vector<planning::TrajectorySample> first_drive;  ///< the first execution's poses
+  world::Trajectory first_drive;  ///< the first execution's poses
 };
 
 /// Executes `actions` (e.g. {"approach(door_top)", "open_door(door_top)", ...}) `executions`

@@ -12,6 +12,7 @@
 
 #include <string>
 
+#include "tmprl/learning/results.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/planning/symbolic_domain.hpp"
 
@@ -23,11 +24,11 @@ struct ExecutionParams {
 };
 
 struct ActionOutcome {
-  bool success = false;
+  ActionStatus status = ActionStatus::Reached;
   double reward = 0.0;
-  double sim_time = 0.0;        ///< simulated seconds the action took
-  double distance = 0.0;        ///< metres driven
-  std::string outcome;          ///< "reached", "opened", or the failure: "blocked", "door_timeout", ...
+  double sim_time = 0.0;  ///< simulated seconds the action took
+  double distance = 0.0;  ///< metres driven
+  bool success() const { return succeeded(status); }
 };
 
 class Executor {
@@ -36,12 +37,13 @@ class Executor {
            ExecutionParams params = {});
   const ExecutionParams& params() const { return params_; }
 
-  /// Executes `a` from symbolic state `s` (which must allow it).
+  /// Executes `a` from symbolic state `s`. That `a` applies in `s` is the caller's promise, checked
+  /// (InternalError otherwise).
   ActionOutcome execute(const planning::SymbolicState& s, const planning::Action& a);
 
   /// While set, every action appends the robot's poses (world time, at the controller's rate)
   /// to `samples`.
-  void record(std::vector<planning::TrajectorySample>* samples) { record_ = samples; }
+  void record(world::Trajectory* samples) { record_ = samples; }
 
  private:
   ActionOutcome drive(const world::Pose2& target);
@@ -50,7 +52,7 @@ class Executor {
   const planning::SymbolicDomain& domain_;
   planning::Navigator navigator_;
   ExecutionParams params_;
-  std::vector<planning::TrajectorySample>* record_ = nullptr;
+  world::Trajectory* record_ = nullptr;
 };
 
 }  // namespace tmprl::learning

@@ -62,9 +62,6 @@ struct NavigatorConfig {
   std::shared_ptr<LocalController> controller;
 };
 
-/// One recorded pose (the same type trajectory files and the renderer use).
-using TrajectorySample = world::TimedPose;
-
 struct NavResult {
   NavOutcome outcome = NavOutcome::NoPath;
   PathStatus plan_status = PathStatus::NoPath;  ///< of the first plan
@@ -76,7 +73,7 @@ struct NavResult {
   int blocked_door = -1;          ///< the door in the way, when Blocked
   Pose2 final_pose;
   std::vector<Vec2> path;         ///< the first plan's points
-  std::vector<TrajectorySample> trajectory;  ///< at the control rate, when recorded
+  world::Trajectory trajectory;   ///< at the control rate, when recorded
 };
 
 class Navigator {

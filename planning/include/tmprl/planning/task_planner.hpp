@@ -130,6 +130,9 @@ struct ClingoOptions {
 /// by the clingo program. ρ values are scaled to integer milli-units for the solver.
 std::unique_ptr<TaskPlanner> makeClingoPlanner(const SymbolicDomain& domain, ClingoOptions options = {});
 
+/// The plan's actions by name, space-separated: "approach(door_a) open_door(door_a) ...".
+std::string planText(const SymbolicDomain& domain, const Plan& plan);
+
 /// Checks that a plan is executable from `initial`, ends in the goal and has the stated
 /// quality; returns an empty string when it does, else what is wrong.
 std::string validatePlan(const SymbolicDomain& domain, const PlanRequest& request, const Plan& plan);

@@ -31,7 +31,8 @@ using world::Pose2;
 using world::Vec2;
 using world::WorldSpec;
 
-struct Trajectory {
+/// A line drawn on a map (a drive, a plan), with its label in the legend.
+struct LabelledPath {
   std::vector<Vec2> points;
   std::string label;
   std::optional<Rgba> colour;  ///< default: the palette, in order
@@ -40,7 +41,7 @@ struct Trajectory {
 struct TopDownScene {
   const WorldSpec* world = nullptr;
   std::vector<bool> door_open;  ///< per door; empty: all closed
-  std::vector<Trajectory> trajectories;
+  std::vector<LabelledPath> trajectories;
   std::optional<Pose2> robot;
   const LidarScan* scan = nullptr;
   std::string title;
@@ -53,7 +54,7 @@ struct PerspectiveScene {
   std::vector<bool> door_open;
   Pose2 robot;
   const Mesh* robot_mesh = nullptr;  ///< null: a cylinder of the footprint
-  std::optional<Trajectory> trail;   ///< drawn on the floor
+  std::optional<LabelledPath> trail;   ///< drawn on the floor
   /// Camera: behind and above the robot by default, looking at it.
   double camera_distance = 3.0, camera_height = 5.0;  ///< high enough to see over 2 m walls
   std::string title;

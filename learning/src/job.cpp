@@ -1,0 +1,150 @@
+#include "job.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+#include "tmprl/check.hpp"
+#include "tmprl/learning/results.hpp"
+#include "tmprl/sim/world.hpp"
+#include "tmprl/world/trajectory.hpp"
+#include "tmprl/world/world_loader.hpp"
+
+namespace tmprl::learning {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The two part files of one job, with their headers, flushed after every episode.
+class PartWriter {
+ public:
+  PartWriter(const fs::path& dir, const std::string& name)
+      : episodes_(dir / (name + ".episodes.csv"), std::ios::trunc), actions_(dir / (name + ".actions.csv"), std::ios::trunc) {
+    episodes_ << episodeCsvHeader() << '\n';
+    actions_ << actionCsvHeader() << '\n';
+    flush();
+  }
+  void write(const EpisodeRow& row) { episodes_ << toCsv(row) << '\n'; }
+  void write(const ActionRow& row) { actions_ << toCsv(row) << '\n'; }
+  void flush() {
+    episodes_.flush();
+    actions_.flush();
+    if (!episodes_ || !actions_) throw std::runtime_error("cannot write the experiment's part files");
+  }
+
+ private:
+  std::ofstream episodes_, actions_;
+};
+
+// Everything one job runs with.
+struct Run {
+  const JobContext& ctx;
+  Agent& agent;
+  Executor& executor;
+  sim::World& world;
+  planning::MotionPlanner& motion;
+  PartWriter& out;
+  std::string agent_name;
+  int run = 0;
+};
+
+// One episode from the robot at the task's start: plan (line 4 of Algorithm 2), execute each
+// action in physics, learn from every transition. Writes its action rows; returns its row.
+EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed) {
+  const JobContext& ctx = r.ctx;
+  const EpisodePlan ep = r.agent.plan(task);
+  planning::SymbolicState s = ctx.domain.initialState(task.from_landmark);
+  EpisodeRow row;
+  row.agent = r.agent_name;
+  row.run = r.run;
+  row.episode = episode;
+  row.task = task.name;
+  row.seed = seed;
+  row.success = !ep.plan.empty();
+  if (ep.plan.empty()) row.reward = ctx.config.execution.failure_reward;
+  for (std::size_t k = 0; k < ep.plan.steps.size(); ++k) {
+    const planning::Action& a = ep.plan.steps[k].action;
+    const auto next = ctx.domain.apply(s, a);
+    TMPRL_CHECK(next.has_value(), "the planner's plan has " + ctx.domain.actionName(a) + " where it does not apply");
+    const ActionOutcome o = r.executor.execute(s, a);
+    const bool terminal = !o.success() || next->in == task.goal_region || k + 1 == ep.plan.steps.size();
+    r.agent.observe(s.key(), a, o.reward, next->key(), terminal);
+    row.reward += o.reward;
+    r.out.write(ActionRow{r.agent_name, r.run, episode, static_cast<int>(k), ctx.domain.actionName(a), o.status,
+                          o.reward, o.sim_time, o.distance});
+    if (!o.success()) {
+      row.success = false;
+      break;
+    }
+    s = *next;
+  }
+  row.success = row.success && s.in == task.goal_region;
+  row.sim_time = r.world.time();
+  row.plan = planning::planText(ctx.domain, ep.plan);
+  row.n_actions = static_cast<int>(ep.plan.size());
+  row.motion_length = planMotionLength(ctx.domain, r.motion, ep.plan, ctx.domain.initialState(task.from_landmark));
+  row.explored = ep.explored;
+  row.quality = ep.plan.quality;
+  row.tmp_iterations = ep.tmp_iterations;
+  return row;
+}
+
+}  // namespace
+
+JobContext::JobContext(const ExperimentConfig& c) : config(c), spec(world::loadWorld(c.world)), domain(spec) {}
+
+int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, const fs::path& parts,
+           std::atomic<int>& budget, std::atomic<int>& episodes_done) {
+  const ExperimentConfig& c = ctx.config;
+  const AgentKind kind = c.agents[job / c.runs];
+  const int run = job % c.runs;
+  const std::string name = c.jobName(job);
+  const std::string agent_name = toString(kind);
+  PartWriter out(parts, name);
+
+  auto planner = c.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain) : planning::makeNativePlanner(ctx.domain);
+  sim::World world(ctx.spec, c.seed);
+  Executor executor(world, motion, ctx.domain, c.execution);
+  Agent agent(kind, ctx.domain, *planner, kind == AgentKind::TpRl ? nullptr : &motion, c.agent,
+              sim::Rng(sim::deriveSeed(c.seed, fmt::format("explore/{}/{}", agent_name, run))));
+  const std::uint64_t episode_base = sim::deriveSeed(c.seed, "episode");
+  Run r{ctx, agent, executor, world, motion, out, agent_name, run};
+
+  const fs::path trajectories = parts.parent_path() / "trajectories";
+  fs::create_directories(trajectories);
+  world::Trajectory samples;
+  executor.record(&samples);
+  std::set<std::string> plans_seen;
+
+  int episode = 0;
+  const auto schedule = c.effectiveSchedule();
+  for (std::size_t si = 0; si < schedule.size(); ++si) {
+    const ScheduleItem& item = schedule[si];
+    const auto& ts = *std::find_if(c.tasks.begin(), c.tasks.end(), [&](const TaskSpec& t) { return t.name == item.task; });
+    const Task task{ts.name, ctx.spec.landmarkIndex(ts.from), ctx.spec.regionIndex(ts.to)};
+    if (si > 0 && !item.keep_values) agent.resetValues();
+    for (int e = 0; e < item.episodes; ++e, ++episode) {
+      if (budget.fetch_sub(1) <= 0) return episode;     // killed, for the resume tests
+      if (ctx.stop && ctx.stop->load()) return episode;  // asked to stop: --resume goes on from here
+      const std::uint64_t seed = sim::deriveSeed(episode_base, static_cast<std::uint64_t>(run) * 1000000u + episode);
+      world.reset(seed);
+      world.teleportRobot(ctx.spec.landmarks[task.from_landmark].pose);
+      samples.clear();
+      samples.push_back({world.time(), world.robotPose()});
+      const EpisodeRow row = runEpisode(r, task, episode, seed);
+      out.write(row);
+      out.flush();
+      // The drive of each plan's first execution in this job, and of the job's last episode.
+      if (plans_seen.insert(row.plan).second || episode + 1 == c.episodesPerRun())
+        world::writeTrajectoryCsv((trajectories / fmt::format("{}-ep{:04d}.csv", name, episode)).string(), samples);
+      ++episodes_done;
+    }
+  }
+  std::ofstream(parts / (name + ".done")) << episode << '\n';
+  return episode;
+}
+
+}  // namespace tmprl::learning

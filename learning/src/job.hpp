@@ -1,0 +1,36 @@
+#pragma once
+// One job of an experiment: one agent's one run, every episode of its schedule, executed in
+// physics (private to tmprl::learning; the runner in experiment.cpp hands jobs to threads).
+//
+// Seeds: episode e of run r uses deriveSeed(deriveSeed(seed, "episode"), r * 1e6 + e) for the
+// world, the same for every agent (common random numbers); the agent's exploration stream is
+// derived from the seed, the agent and the run. A job's files depend on nothing else.
+
+#include <atomic>
+#include <filesystem>
+
+#include "tmprl/learning/experiment_config.hpp"
+#include "tmprl/planning/motion_planner.hpp"
+#include "tmprl/planning/symbolic_domain.hpp"
+#include "tmprl/world/world_spec.hpp"
+
+namespace tmprl::learning {
+
+/// What every job of one experiment shares, read-only.
+struct JobContext {
+  explicit JobContext(const ExperimentConfig& c);
+  const ExperimentConfig& config;
+  world::WorldSpec spec;
+  planning::SymbolicDomain domain;
+  /// Set by a signal handler: every job stops before its next episode.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// Runs job `job` into PARTS/NAME.episodes.csv and .actions.csv (flushed after every episode),
+/// recording drives into PARTS/../trajectories, and marks it done with PARTS/NAME.done. Each
+/// episode takes one from `budget` (the tests' simulated kill: none left, and the job stops
+/// there without its marker) and adds one to `episodes_done`. Returns the episodes run.
+int runJob(const JobContext& context, int job, planning::MotionPlanner& motion, const std::filesystem::path& parts,
+           std::atomic<int>& budget, std::atomic<int>& episodes_done);
+
+}  // namespace tmprl::learning

@@ -1,0 +1,196 @@
+#include "tmprl/learning/results.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace tmprl::learning {
+namespace {
+
+// One column of a row type: its name, and how a row's field becomes text and back.
+template <class Row>
+struct Column {
+  const char* name;
+  std::string (*encode)(const Row&);
+  void (*decode)(Row&, const std::string&);
+};
+
+std::string num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{:.4f}", v);
+}
+std::string flag(bool b) { return b ? "1" : "0"; }
+int toInt(const std::string& s) { return std::stoi(s); }
+double toDouble(const std::string& s) { return std::stod(s); }
+
+// The columns of episodes.csv, in file order. docs/experiments.md explains each.
+const Column<EpisodeRow> kEpisodeColumns[] = {
+    {"agent", [](const EpisodeRow& r) { return r.agent; }, [](EpisodeRow& r, const std::string& v) { r.agent = v; }},
+    {"run", [](const EpisodeRow& r) { return std::to_string(r.run); },
+     [](EpisodeRow& r, const std::string& v) { r.run = toInt(v); }},
+    {"episode", [](const EpisodeRow& r) { return std::to_string(r.episode); },
+     [](EpisodeRow& r, const std::string& v) { r.episode = toInt(v); }},
+    {"task", [](const EpisodeRow& r) { return r.task; }, [](EpisodeRow& r, const std::string& v) { r.task = v; }},
+    {"seed", [](const EpisodeRow& r) { return std::to_string(r.seed); },
+     [](EpisodeRow& r, const std::string& v) { r.seed = std::stoull(v); }},
+    {"reward", [](const EpisodeRow& r) { return num(r.reward); },
+     [](EpisodeRow& r, const std::string& v) { r.reward = toDouble(v); }},
+    {"sim_time", [](const EpisodeRow& r) { return num(r.sim_time); },
+     [](EpisodeRow& r, const std::string& v) { r.sim_time = toDouble(v); }},
+    {"success", [](const EpisodeRow& r) { return flag(r.success); },
+     [](EpisodeRow& r, const std::string& v) { r.success = v == "1"; }},
+    {"plan", [](const EpisodeRow& r) { return r.plan; }, [](EpisodeRow& r, const std::string& v) { r.plan = v; }},
+    {"n_actions", [](const EpisodeRow& r) { return std::to_string(r.n_actions); },
+     [](EpisodeRow& r, const std::string& v) { r.n_actions = toInt(v); }},
+    {"motion_length", [](const EpisodeRow& r) { return num(r.motion_length); },
+     [](EpisodeRow& r, const std::string& v) { r.motion_length = toDouble(v); }},
+    {"explored", [](const EpisodeRow& r) { return flag(r.explored); },
+     [](EpisodeRow& r, const std::string& v) { r.explored = v == "1"; }},
+    {"quality", [](const EpisodeRow& r) { return num(r.quality); },
+     [](EpisodeRow& r, const std::string& v) { r.quality = toDouble(v); }},
+    {"tmp_iterations", [](const EpisodeRow& r) { return std::to_string(r.tmp_iterations); },
+     [](EpisodeRow& r, const std::string& v) { r.tmp_iterations = toInt(v); }},
+};
+
+// The columns of actions.csv, in file order. `success` is derived from the outcome.
+const Column<ActionRow> kActionColumns[] = {
+    {"agent", [](const ActionRow& r) { return r.agent; }, [](ActionRow& r, const std::string& v) { r.agent = v; }},
+    {"run", [](const ActionRow& r) { return std::to_string(r.run); },
+     [](ActionRow& r, const std::string& v) { r.run = toInt(v); }},
+    {"episode", [](const ActionRow& r) { return std::to_string(r.episode); },
+     [](ActionRow& r, const std::string& v) { r.episode = toInt(v); }},
+    {"step", [](const ActionRow& r) { return std::to_string(r.step); },
+     [](ActionRow& r, const std::string& v) { r.step = toInt(v); }},
+    {"action", [](const ActionRow& r) { return r.action; }, [](ActionRow& r, const std::string& v) { r.action = v; }},
+    {"outcome", [](const ActionRow& r) { return std::string(toString(r.outcome)); },
+     [](ActionRow& r, const std::string& v) {
+       const auto s = parseActionStatus(v);
+       if (!s) throw std::runtime_error("unknown action outcome '" + v + "'");
+       r.outcome = *s;
+     }},
+    {"success", [](const ActionRow& r) { return flag(succeeded(r.outcome)); }, [](ActionRow&, const std::string&) {}},
+    {"reward", [](const ActionRow& r) { return num(r.reward); },
+     [](ActionRow& r, const std::string& v) { r.reward = toDouble(v); }},
+    {"sim_time", [](const ActionRow& r) { return num(r.sim_time); },
+     [](ActionRow& r, const std::string& v) { r.sim_time = toDouble(v); }},
+    {"distance", [](const ActionRow& r) { return num(r.distance); },
+     [](ActionRow& r, const std::string& v) { r.distance = toDouble(v); }},
+};
+
+template <class Row>
+struct Schema;
+template <>
+struct Schema<EpisodeRow> {
+  static constexpr const auto& columns = kEpisodeColumns;
+  static constexpr const char* file = "episodes.csv";
+};
+template <>
+struct Schema<ActionRow> {
+  static constexpr const auto& columns = kActionColumns;
+  static constexpr const char* file = "actions.csv";
+};
+
+template <class Row>
+std::string header() {
+  std::string out;
+  for (const auto& c : Schema<Row>::columns) out += (out.empty() ? "" : ",") + std::string(c.name);
+  return out;
+}
+
+template <class Row>
+std::string encode(const Row& row) {
+  std::string out;
+  bool first = true;
+  for (const auto& c : Schema<Row>::columns) {
+    if (!first) out += ',';
+    out += c.encode(row);
+    first = false;
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* toString(ActionStatus status) {
+  switch (status) {
+    case ActionStatus::Reached: return "reached";
+    case ActionStatus::Opened: return "opened";
+    case ActionStatus::Blocked: return "blocked";
+    case ActionStatus::NoPath: return "no_path";
+    case ActionStatus::Stuck: return "stuck";
+    case ActionStatus::Timeout: return "timeout";
+    case ActionStatus::DoorTimeout: return "door_timeout";
+  }
+  return "unknown";
+}
+
+std::optional<ActionStatus> parseActionStatus(std::string_view text) {
+  for (ActionStatus s : {ActionStatus::Reached, ActionStatus::Opened, ActionStatus::Blocked, ActionStatus::NoPath,
+                         ActionStatus::Stuck, ActionStatus::Timeout, ActionStatus::DoorTimeout})
+    if (text == toString(s)) return s;
+  return std::nullopt;
+}
+
+std::string episodeCsvHeader() { return header<EpisodeRow>(); }
+std::string actionCsvHeader() { return header<ActionRow>(); }
+std::string toCsv(const EpisodeRow& row) { return encode(row); }
+std::string toCsv(const ActionRow& row) { return encode(row); }
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+template <class Row>
+CsvDecoder<Row>::CsvDecoder(const std::string& header_line) {
+  const std::vector<std::string> names = splitCsvLine(header_line);
+  for (const auto& c : Schema<Row>::columns) {
+    int found = -1;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == c.name) found = static_cast<int>(i);
+    if (found < 0)
+      throw std::runtime_error(fmt::format("{} has no column '{}' (header: {})", Schema<Row>::file, c.name, header_line));
+    field_of_.push_back(found);
+  }
+}
+
+template <class Row>
+Row CsvDecoder<Row>::operator()(const std::string& line) const {
+  const std::vector<std::string> fields = splitCsvLine(line);
+  Row row;
+  std::size_t k = 0;
+  for (const auto& c : Schema<Row>::columns) {
+    const auto at = static_cast<std::size_t>(field_of_[k++]);
+    if (at >= fields.size()) throw std::runtime_error(fmt::format("malformed {} row: {}", Schema<Row>::file, line));
+    try {
+      c.decode(row, fields[at]);
+    } catch (const std::logic_error&) {  // std::stoi and friends
+      throw std::runtime_error(fmt::format("bad {} '{}' in {} row: {}", c.name, fields[at], Schema<Row>::file, line));
+    }
+  }
+  return row;
+}
+
+template class CsvDecoder<EpisodeRow>;
+template class CsvDecoder<ActionRow>;
+
+std::vector<EpisodeRow> readEpisodeRows(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  std::string line;
+  std::getline(in, line);
+  const CsvDecoder<EpisodeRow> decode(line);
+  std::vector<EpisodeRow> rows;
+  while (std::getline(in, line))
+    if (!line.empty()) rows.push_back(decode(line));
+  return rows;
+}
+
+}  // namespace tmprl::learning

@@ -1,0 +1,62 @@
+#pragma once
+// Shared helpers of the learning tests: scratch folders, configs on the slow-door world
+// (worlds/slow_door.yaml), and reading results back through the schema.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tmprl/learning/experiment.hpp"
+#include "tmprl/learning/results.hpp"
+
+namespace tmprl::test {
+namespace fs = std::filesystem;
+
+inline const char* kRoomA =
+    "approach(door_a) open_door(door_a) go_through(door_a) approach(door_ab) open_door(door_ab) go_through(door_ab)";
+inline const char* kDoorB = "approach(door_b) open_door(door_b) go_through(door_b)";
+
+inline std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A fresh folder under the system's temporary one, removed when the test program ends.
+inline fs::path scratch(const std::string& name) {
+  static const fs::path root = [] {
+    const fs::path r = fs::temp_directory_path() / ("tmprl-test-learning-" + std::to_string(::getpid()));
+    std::atexit([] { std::error_code ec; fs::remove_all(fs::temp_directory_path() / ("tmprl-test-learning-" + std::to_string(::getpid())), ec); });
+    return r;
+  }();
+  const fs::path p = root / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+inline std::string configText(const std::string& world, int runs, int episodes, std::uint64_t seed,
+                       const std::string& agents = "[tmp, tp-rl, tmp-rl]", const std::string& extra = "") {
+  std::ostringstream s;
+  s << "world: " << world << "\nagents: " << agents << "\nruns: " << runs << "\nepisodes: " << episodes
+    << "\nseed: " << seed << "\ntasks:\n  - {name: into_room_b, from: west_end, to: room_b}\n" << extra;
+  return s.str();
+}
+
+inline std::vector<learning::EpisodeRow> readEpisodes(const fs::path& dir) {
+  return learning::readEpisodeRows(dir / "episodes.csv");
+}
+
+inline learning::RunOptions quiet(const fs::path& out) {
+  learning::RunOptions o;
+  o.out_dir = out.string();
+  o.progress = false;
+  return o;
+}
+
+}  // namespace tmprl::test

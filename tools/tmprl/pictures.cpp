@@ -1,0 +1,136 @@
+#include "pictures.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "tmprl/render/mesh.hpp"
+#include "tmprl/world/trajectory.hpp"
+#include "tmprl/world/world_loader.hpp"
+
+namespace tmprl::cli {
+namespace fs = std::filesystem;
+using learning::AgentKind;
+using learning::EpisodeRow;
+using learning::ExperimentConfig;
+
+namespace {
+
+constexpr int kMapWidth = 1024, kMapHeight = 768;  // pixels
+
+// "through door_a, door_ab (6 actions)": how a plan gets where it goes.
+std::string planLabel(const std::string& plan) {
+  std::vector<std::string> through;
+  std::istringstream in(plan);
+  int n = 0;
+  for (std::string action; in >> action; ++n)
+    if (action.rfind("go_through(", 0) == 0) through.push_back(action.substr(11, action.size() - 12));
+  std::string doors;
+  for (const auto& d : through) doors += (doors.empty() ? "" : ", ") + d;
+  return (doors.empty() ? std::string("no door") : "through " + doors) + fmt::format(" ({} actions)", n);
+}
+
+// The top-down map of one recorded episode, with the robot where it ended.
+void drawEpisode(render::Renderer& renderer, const world::WorldSpec& spec, const world::Trajectory& t,
+                 const EpisodeRow& row, const std::string& png) {
+  render::TopDownScene one;
+  one.world = &spec;
+  one.title = fmt::format("{}, run 0, episode {}: reward {:.1f}", row.agent, row.episode, row.reward);
+  one.trajectories.push_back({world::positions(t), planLabel(row.plan), std::nullopt});
+  if (!t.empty()) one.robot = t.back().pose;
+  render::writePng(png, renderer.topDown(one));
+}
+
+// A perspective snapshot halfway through a recorded episode.
+void drawSnapshot(render::Renderer& renderer, const world::WorldSpec& spec, const world::Trajectory& t,
+                  const std::string& png) {
+  const double at = t.empty() ? 0.0 : 0.5 * t.back().t;
+  std::unique_ptr<render::Mesh> mesh;
+  if (!spec.robot.mesh.empty()) mesh = std::make_unique<render::Mesh>(render::loadMesh(spec.robot.mesh));
+  render::PerspectiveScene snap;
+  snap.world = &spec;
+  snap.robot = world::poseAt(t, at);
+  snap.robot_mesh = mesh.get();
+  snap.trail = render::LabelledPath{world::positions(t), "", std::nullopt};
+  snap.title = fmt::format("t = {:.1f} s", at);
+  render::writePng(png, renderer.perspective(snap));
+}
+
+}  // namespace
+
+std::vector<render::LabelledPath> planTrajectories(const ExperimentConfig& c, const std::string& dir, AgentKind kind,
+                                                   int run) {
+  const std::string agent = toString(kind);
+  if (std::find(c.agents.begin(), c.agents.end(), kind) == c.agents.end())
+    throw std::invalid_argument("the experiment has no agent " + agent);
+  if (run < 0 || run >= c.runs) throw std::invalid_argument(fmt::format("the experiment has runs 0 to {}", c.runs - 1));
+  std::map<std::string, std::pair<int, int>> plans;  // plan -> (first episode, count)
+  std::vector<std::string> order;
+  for (const EpisodeRow& r : learning::readEpisodeRows(fs::path(dir) / "episodes.csv")) {
+    if (r.agent != agent || r.run != run) continue;
+    auto [entry, fresh] = plans.try_emplace(r.plan, r.episode, 0);
+    if (fresh) order.push_back(r.plan);
+    ++entry->second.second;
+  }
+  std::vector<render::LabelledPath> out;
+  for (const auto& plan : order) {
+    const std::string f = learning::trajectoryFile(c, dir, kind, run, plans[plan].first);
+    if (!fs::exists(f)) continue;
+    const int n = plans[plan].second;
+    out.push_back({world::positions(world::readTrajectoryCsv(f)),
+                   fmt::format("{}: {} episode{}", planLabel(plan), n, n == 1 ? "" : "s"), std::nullopt});
+  }
+  return out;
+}
+
+std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const std::string& dir) {
+  const fs::path images = fs::path(dir) / "images";
+  fs::create_directories(images);
+  const world::WorldSpec spec = world::loadWorld(c.world);
+  const std::vector<EpisodeRow> rows = learning::readEpisodeRows(fs::path(dir) / "episodes.csv");
+  render::Renderer renderer(kMapWidth, kMapHeight);
+  std::vector<std::string> written;
+  std::string last_file;
+  for (AgentKind kind : c.agents) {
+    const std::string agent = toString(kind);
+    const EpisodeRow* last = nullptr;
+    for (const auto& r : rows)
+      if (r.agent == agent && r.run == 0) last = &r;
+    if (!last) continue;
+    render::TopDownScene map;
+    map.world = &spec;
+    map.trajectories = planTrajectories(c, dir, kind, 0);
+    map.title = fmt::format("{}: the {} distinct plans of run 0", agent, map.trajectories.size());
+    written.push_back((images / (agent + "-plans.png")).string());
+    render::writePng(written.back(), renderer.topDown(map));
+
+    const std::string last_traj = learning::trajectoryFile(c, dir, kind, 0, last->episode);
+    if (!fs::exists(last_traj)) continue;
+    written.push_back((images / (agent + "-last-episode.png")).string());
+    drawEpisode(renderer, spec, world::readTrajectoryCsv(last_traj), *last, written.back());
+    last_file = last_traj;
+  }
+  if (!last_file.empty()) {
+    written.push_back((images / "snapshot.png").string());
+    drawSnapshot(renderer, spec, world::readTrajectoryCsv(last_file), written.back());
+  }
+  return written;
+}
+
+void experimentPictures(const ExperimentConfig& config, const std::string& out) {
+  const auto images = renderExperimentImages(config, out);
+  const std::string script = dataDirectory() + "/tools/plot_learning.py";
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' > /dev/null";
+  const int rc = std::system(cmd.c_str());
+  std::cerr << fmt::format("tmprl: {} maps in {}/images/{}\n", images.size(), out,
+                           rc == 0 ? ", plots in " + out + "/" : "; the plots failed (" + script + ")");
+}
+
+}  // namespace tmprl::cli
