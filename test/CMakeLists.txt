@@ -97,6 +97,7 @@ gtest_discover_tests(test_kit DISCOVERY_TIMEOUT 60)
 # The learners and the experiment runner, with physics in the loop.
 add_executable(test_learning
   learning/test_r_learner.cpp
+  learning/test_executor.cpp
   learning/test_results.cpp
   learning/test_summary.cpp
   learning/test_experiment_config.cpp

@@ -5,6 +5,8 @@
 
 namespace tmprl::learning {
 namespace {
+// An exploration plan is the best plan under every value times a factor from U(low, high).
+constexpr double kPerturbLow = 0.5, kPerturbHigh = 1.5;
 constexpr double kNoBound = -std::numeric_limits<double>::infinity();
 
 planning::RhoDefaults defaultsFor(AgentKind kind, const AgentParams& p) {
@@ -70,7 +72,7 @@ double Agent::quality(const planning::Plan& plan) const {
   return q;
 }
 
-planning::PlanResult Agent::search(const Task& task, double bound, bool explore) {
+planning::PlanResult Agent::search(const Task& task, double bound, Values values) {
   planning::PlanRequest req;
   req.initial = domain_.initialState(task.from_landmark);
   req.goal_region = task.goal_region;
@@ -78,10 +80,10 @@ planning::PlanResult Agent::search(const Task& task, double bound, bool explore)
   req.bound = bound;
   req.horizon = params_.horizon;
   planning::RhoTable perturbed;
-  if (explore) {
-    // Every value, learned or default, times a factor from U(0.5, 1.5), in a fixed order.
+  if (values == Values::Perturbed) {
+    // Every value, learned or default, times a factor from U(low, high), in a fixed order.
     for (const StateKey& k : domain_.allKeys())
-      for (const Action& a : domain_.actions()) perturbed.set(k, a, learner_.fact(k, a) * explore_.uniform(0.5, 1.5));
+      for (const Action& a : domain_.actions()) perturbed.set(k, a, learner_.fact(k, a) * explore_.uniform(kPerturbLow, kPerturbHigh));
     req.rho = &perturbed;
   } else {
     req.rho = &learner_.facts();
@@ -103,7 +105,7 @@ void Agent::evaluateWithMotion(const planning::Plan& plan, const Task& task) {
     if (step.action.isNavigation() && !learner_.executed(from, step.action)) {
       const double length = navigationMotionLength(domain_, *motion_, from, step.action, to);
       const double reward = std::isfinite(length) ? -length * scale : params_.motion_failure_reward;
-      learner_.update(from, step.action, reward, to, next->in == task.goal_region, RLearner::Source::Motion);
+      learner_.update(from, step.action, reward, to, successor(next->in == task.goal_region), RLearner::Source::Motion);
     }
     s = *next;
   }
@@ -116,7 +118,7 @@ EpisodePlan Agent::taskMotionPlan(const Task& task, double bound) {
     ++out.tmp_iterations;
     // tmp explores here, in its only loop; the learners explore in the outer loop.
     const bool explore = kind_ == AgentKind::Tmp && explore_.uniform() < params_.epsilon;
-    const planning::PlanResult r = search(task, explore ? kNoBound : b, explore);
+    const planning::PlanResult r = search(task, explore ? kNoBound : b, explore ? Values::Perturbed : Values::Learned);
     if (!r.found()) {
       out.status = planning::toString(r.status);
       break;
@@ -143,7 +145,7 @@ EpisodePlan Agent::plan(const Task& task) {
   const double bound = have_incumbent ? quality(inc->second) : kNoBound;
   EpisodePlan ep;
   if (explore_.uniform() < params_.epsilon) {
-    const planning::PlanResult r = search(task, kNoBound, true);
+    const planning::PlanResult r = search(task, kNoBound, Values::Perturbed);
     ep.plan = r.plan;
     ep.explored = r.found();
     ep.status = planning::toString(r.status);
@@ -151,7 +153,7 @@ EpisodePlan Agent::plan(const Task& task) {
   } else if (kind_ == AgentKind::TmpRl) {
     ep = taskMotionPlan(task, bound);
   } else {
-    const planning::PlanResult r = search(task, bound, false);
+    const planning::PlanResult r = search(task, bound, Values::Learned);
     ep.plan = r.plan;
     ep.status = planning::toString(r.status);
   }
@@ -164,9 +166,9 @@ EpisodePlan Agent::plan(const Task& task) {
   return ep;
 }
 
-void Agent::observe(const StateKey& s, const Action& a, double reward, const StateKey& next, bool terminal) {
+void Agent::observe(const StateKey& s, const Action& a, double reward, const StateKey& next, Successor kind) {
   if (kind_ == AgentKind::Tmp) return;
-  learner_.update(s, a, reward, next, terminal, RLearner::Source::Execution);
+  learner_.update(s, a, reward, next, kind, RLearner::Source::Execution);
 }
 
 void Agent::resetValues() {

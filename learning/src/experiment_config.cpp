@@ -18,7 +18,7 @@ void readLearning(world::yaml::Context& ctx, const YAML::Node& node, ExperimentC
   if (!m.valid()) return;
   m.readPositive("alpha", c.agent.learning.alpha);
   m.readPositive("beta", c.agent.learning.beta);
-  m.readPositive("epsilon", c.agent.epsilon, false, /*allow_zero=*/true);
+  m.readNonNegative("epsilon", c.agent.epsilon);
   m.read("horizon", c.agent.horizon);
   m.readPositive("nominal_speed", c.agent.nominal_speed);
   m.read("failure_reward", c.execution.failure_reward);
@@ -65,7 +65,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   ctx.throwIfFailed();
   world::yaml::MapReader m(ctx, root, "");
   if (!m.valid()) ctx.throwIfFailed();
-  m.read("world", c.world, /*required=*/true);
+  m.read("world", c.world, world::yaml::Key::Required);
   m.read("runs", c.runs);
   m.read("episodes", c.episodes);
   if (const YAML::Node s = m.get("seed"); s.IsDefined()) {
@@ -102,8 +102,8 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
         if (!t.valid()) continue;
         TaskSpec spec;
         spec.where = t.where();
-        t.read("from", spec.from, true);
-        t.read("to", spec.to, true);
+        t.read("from", spec.from, world::yaml::Key::Required);
+        t.read("to", spec.to, world::yaml::Key::Required);
         spec.name = spec.from + "->" + spec.to;
         t.read("name", spec.name);
         t.finish();
@@ -123,8 +123,8 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
         if (!s.valid()) continue;
         ScheduleItem item;
         item.where = s.where();
-        s.read("task", item.task, true);
-        s.read("episodes", item.episodes, true);
+        s.read("task", item.task, world::yaml::Key::Required);
+        s.read("episodes", item.episodes, world::yaml::Key::Required);
         s.read("keep_values", item.keep_values);
         s.finish();
         if (item.episodes < 1) ctx.error(item.where, s.path(), "episodes must be at least 1");

@@ -71,7 +71,7 @@ EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
     TMPRL_CHECK(next.has_value(), "the planner's plan has " + ctx.domain.actionName(a) + " where it does not apply");
     const ActionOutcome o = r.executor.execute(s, a);
     const bool terminal = !o.success() || next->in == task.goal_region || k + 1 == ep.plan.steps.size();
-    r.agent.observe(s.key(), a, o.reward, next->key(), terminal);
+    r.agent.observe(s.key(), a, o.reward, next->key(), successor(terminal));
     row.reward += o.reward;
     r.out.write(ActionRow{r.agent_name, r.run, episode, static_cast<int>(k), ctx.domain.actionName(a), o.status,
                           o.reward, o.sim_time, o.distance});

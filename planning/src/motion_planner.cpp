@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "path_tightening.hpp"
+#include "tmprl/check.hpp"
 #include "tmprl/sim/rng.hpp"
 
 namespace tmprl::planning {
@@ -25,6 +26,7 @@ namespace og = ompl::geometric;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kBisections = 30;  // halvings of a blocked motion to find its last free point
 
 Vec2 toVec(const ob::State* s) {
   const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
@@ -48,7 +50,7 @@ class ExactMotionValidator : public ob::MotionValidator {
     // Bisect for the last free fraction of the motion.
     const Vec2 a = toVec(s1), b = toVec(s2);
     double lo = 0.0, hi = 1.0;
-    for (int i = 0; i < 30; ++i) {
+    for (int i = 0; i < kBisections; ++i) {
       const double mid = 0.5 * (lo + hi);
       (field_.segmentFree(a, a + mid * (b - a), radius_, open_) ? lo : hi) = mid;
     }
@@ -140,16 +142,18 @@ struct Roadmap {
   std::vector<std::vector<int>> point_doors;  // the doors each milestone stands in
 };
 
+// A cached query: the exact bits of its end points and its exact door set (the hash only picks
+// the bucket).
 struct CacheKey {
   std::int64_t x0, y0, x1, y1;
-  std::uint64_t doors;
+  DoorSet doors;
   bool operator==(const CacheKey& o) const {
     return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1 && doors == o.doors;
   }
 };
 struct CacheKeyHash {
   std::size_t operator()(const CacheKey& k) const {
-    std::uint64_t h = k.doors;
+    std::uint64_t h = k.doors.hash();
     for (std::int64_t v : {k.x0, k.y0, k.x1, k.y1}) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
     return static_cast<std::size_t>(h);
   }
@@ -174,6 +178,27 @@ double pathLength(const std::vector<Vec2>& points) {
   return len;
 }
 
+// Tuning of the roadmap and of queries (docs/navigation.md has the measurements behind them).
+constexpr double kFieldReach = 0.5;          // m beyond the planning radius that field queries may ask about
+constexpr double kProbeSpacing = 0.25;       // m between the probes that estimate the free area
+constexpr double kMinMilestones = 16.0;      // a roadmap has at least this many milestones
+constexpr unsigned long kMaxStalls = 8;      // growth rounds without a new milestone before giving up
+constexpr int kSortedCandidatesFactor = 16;  // milestones ordered per query: this times connect_candidates
+constexpr int kTriedCandidatesFactor = 8;    // milestones tried at most: this times connect_candidates
+constexpr double kExtraBucket = 0.5;         // m: bucket size of a query's extra-obstacle field
+
+bool doorsOpen(const std::vector<int>& doors, const DoorSet& open) {
+  for (int d : doors)
+    if (!open.open(d)) return false;
+  return true;
+}
+
+bool edgeDoorsOpen(const Roadmap& roadmap, const RoadEdge& e, const DoorSet& open) {
+  for (int k = e.doors_begin; k < e.doors_end; ++k)
+    if (!open.open(roadmap.doors[k])) return false;
+  return true;
+}
+
 struct MotionPlanner::Impl {
   MotionPlannerConfig config;
   double footprint;
@@ -188,116 +213,123 @@ struct MotionPlanner::Impl {
         footprint(spec.robot.footprint_radius),
         radius(spec.robot.footprint_radius + c.margin),
         door_count(spec.doors.size()),
-        field(spec, std::max(1.0, spec.robot.footprint_radius + c.margin + 0.5)) {
+        field(spec, std::max(1.0, spec.robot.footprint_radius + c.margin + kFieldReach)) {
     build(spec, seed);
   }
 
-  void build(const world::WorldSpec& spec, std::uint64_t seed) {
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    // Not a structured binding: clang 14 cannot capture those in the sampler's lambda below.
-    const std::pair<Vec2, Vec2> box = spec.bounds();
-    const Vec2 lo = box.first, hi = box.second;
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0, lo.x());
-    bounds.setLow(1, lo.y());
-    bounds.setHigh(0, hi.x());
-    bounds.setHigh(1, hi.y());
-    space->setBounds(bounds);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    const DoorSet all_open = DoorSet::allOpen(door_count);
-    si->setStateValidityChecker([this, all_open](const ob::State* s) {
-      return field.pointFree(toVec(s), radius, all_open);
-    });
-    si->setMotionValidator(std::make_shared<ExactMotionValidator>(si, field, radius, all_open));
+  void build(const world::WorldSpec& spec, std::uint64_t seed);
+  std::shared_ptr<ob::SpaceInformation> space(const world::WorldSpec& spec, std::uint64_t seed, const Vec2& lo,
+                                              const Vec2& hi) const;
+  unsigned long milestoneTarget(const Vec2& lo, const Vec2& hi) const;
+  void readRoadmap(const og::PRM::Graph& graph);
 
-    // Seed milestones: the points queries start and end at, and each doorway's centre so that
-    // every open door is crossed by the roadmap however narrow its gap.
-    std::vector<Vec2> seeds;
-    for (const auto& l : spec.landmarks) seeds.push_back(l.pose.position);
-    for (const auto& d : spec.doors) {
-      seeds.push_back(d.center);
-      for (const auto& a : d.approach) seeds.push_back(a.position);
-    }
-    const std::uint64_t sampler_seed = sim::deriveSeed(seed, "motion_planner");
-    si->setValidStateSamplerAllocator([seeds, lo, hi, sampler_seed](const ob::SpaceInformation* info) {
-      return std::make_shared<SeededSampler>(info, seeds, lo, hi, sampler_seed);
-    });
-    si->setup();
-
-    // How many milestones: the free area over the spacing squared, the free fraction
-    // estimated on a grid of probes.
-    int probes = 0, free_probes = 0;
-    for (double x = lo.x() + 0.125; x < hi.x(); x += 0.25)
-      for (double y = lo.y() + 0.125; y < hi.y(); y += 0.25) {
-        ++probes;
-        if (field.pointFree({x, y}, radius, all_open)) ++free_probes;
-      }
-    const double free_area = (hi - lo).prod() * free_probes / std::max(1, probes);
-    const auto target = static_cast<unsigned long>(std::clamp(
-        free_area / (config.milestone_spacing * config.milestone_spacing), 16.0, static_cast<double>(config.max_milestones)));
-
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-    og::PRMstar prm(si);
-    prm.setProblemDefinition(pdef);
-    prm.setup();
-    unsigned long stalls = 0, last = 0;
-    prm.growRoadmap(ob::PlannerTerminationCondition([&] {
-      const unsigned long n = prm.milestoneCount();
-      stalls = n == last ? stalls + 1 : 0;  // the sampler found no free point this round
-      last = n;
-      return n >= target || stalls > 8;
-    }));
-
-    // Read the roadmap straight from PRM's graph (vertex descriptors are indices).
-    const og::PRM::Graph& graph = prm.getRoadmap();
-    const auto n = static_cast<unsigned>(boost::num_vertices(graph));
-    const auto state = boost::get(og::PRM::vertex_state_t(), graph);
-    roadmap.points.resize(n);
-    for (unsigned i = 0; i < n; ++i) roadmap.points[i] = toVec(state[i]);
-    roadmap.start.assign(n + 1, 0);
-    std::vector<int> near;
-    std::vector<unsigned> out;
-    for (unsigned i = 0; i < n; ++i) {
-      out.clear();
-      for (auto [it, end] = boost::adjacent_vertices(i, graph); it != end; ++it) out.push_back(static_cast<unsigned>(*it));
-      std::sort(out.begin(), out.end());
-      out.erase(std::unique(out.begin(), out.end()), out.end());
-      for (unsigned j : out) {
-        const Vec2 a = roadmap.points[i], b = roadmap.points[j];
-        field.doorsNear(a, b, radius, near);
-        const int begin = static_cast<int>(roadmap.doors.size());
-        roadmap.doors.insert(roadmap.doors.end(), near.begin(), near.end());
-        roadmap.edges.push_back({static_cast<int>(j), (b - a).norm(), begin, static_cast<int>(roadmap.doors.size())});
-      }
-      roadmap.start[i + 1] = static_cast<int>(roadmap.edges.size());
-    }
-    roadmap.point_doors.resize(n);
-    for (unsigned i = 0; i < n; ++i) field.doorsNear(roadmap.points[i], roadmap.points[i], radius, roadmap.point_doors[i]);
-  }
-
-  bool doorsOpen(const std::vector<int>& doors, const DoorSet& open) const {
-    for (int d : doors)
-      if (!open.open(d)) return false;
-    return true;
-  }
-  bool edgeDoorsOpen(const RoadEdge& e, const DoorSet& open) const {
-    for (int k = e.doors_begin; k < e.doors_end; ++k)
-      if (!open.open(roadmap.doors[k])) return false;
-    return true;
-  }
-
-  MotionPath plan(const Vec2& from, const Vec2& to, const DoorSet& open, const PlanOptions& options);
+  MotionPath plan(const Vec2& from, const Vec2& to, const DoorSet& open, const PlanOptions& options) const;
 };
 
-MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const DoorSet& open_in, const PlanOptions& options) {
-  const DoorSet open = open_in.size() == door_count ? open_in : DoorSet::allClosed(door_count);
-  MotionPath out;
+// The plane with the field's exact checks (every door open) and the seeded sampler.
+std::shared_ptr<ob::SpaceInformation> MotionPlanner::Impl::space(const world::WorldSpec& spec, std::uint64_t seed,
+                                                                 const Vec2& lo, const Vec2& hi) const {
+  auto plane = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, lo.x());
+  bounds.setLow(1, lo.y());
+  bounds.setHigh(0, hi.x());
+  bounds.setHigh(1, hi.y());
+  plane->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(plane);
+  const DoorSet all_open = DoorSet::allOpen(door_count);
+  si->setStateValidityChecker(
+      [this, all_open](const ob::State* s) { return field.pointFree(toVec(s), radius, all_open); });
+  si->setMotionValidator(std::make_shared<ExactMotionValidator>(si, field, radius, all_open));
+  // Seed milestones: the points queries start and end at, and each doorway's centre so that
+  // every open door is crossed by the roadmap however narrow its gap.
+  std::vector<Vec2> seeds;
+  for (const auto& l : spec.landmarks) seeds.push_back(l.pose.position);
+  for (const auto& d : spec.doors) {
+    seeds.push_back(d.center);
+    for (const auto& a : d.approach) seeds.push_back(a.position);
+  }
+  const std::uint64_t sampler_seed = sim::deriveSeed(seed, "motion_planner");
+  si->setValidStateSamplerAllocator([seeds, lo, hi, sampler_seed](const ob::SpaceInformation* info) {
+    return std::make_shared<SeededSampler>(info, seeds, lo, hi, sampler_seed);
+  });
+  si->setup();
+  return si;
+}
 
-  // Extra obstacles become a field of their own, grown like the world's.
-  std::unique_ptr<ObstacleField> extra;
-  if (options.extra && !options.extra->points.empty()) {
+// How many milestones: the free area over the spacing squared, the free fraction estimated on
+// a grid of probes.
+unsigned long MotionPlanner::Impl::milestoneTarget(const Vec2& lo, const Vec2& hi) const {
+  const DoorSet all_open = DoorSet::allOpen(door_count);
+  int probes = 0, free_probes = 0;
+  for (double x = lo.x() + 0.5 * kProbeSpacing; x < hi.x(); x += kProbeSpacing)
+    for (double y = lo.y() + 0.5 * kProbeSpacing; y < hi.y(); y += kProbeSpacing) {
+      ++probes;
+      if (field.pointFree({x, y}, radius, all_open)) ++free_probes;
+    }
+  const double free_area = (hi - lo).prod() * free_probes / std::max(1, probes);
+  return static_cast<unsigned long>(std::clamp(free_area / (config.milestone_spacing * config.milestone_spacing),
+                                               kMinMilestones, static_cast<double>(config.max_milestones)));
+}
+
+// The roadmap straight from PRM's graph (vertex descriptors are indices), each edge tagged
+// with the doors it passes.
+void MotionPlanner::Impl::readRoadmap(const og::PRM::Graph& graph) {
+  const auto n = static_cast<unsigned>(boost::num_vertices(graph));
+  const auto state = boost::get(og::PRM::vertex_state_t(), graph);
+  roadmap.points.resize(n);
+  for (unsigned i = 0; i < n; ++i) roadmap.points[i] = toVec(state[i]);
+  roadmap.start.assign(n + 1, 0);
+  std::vector<int> near;
+  std::vector<unsigned> out;
+  for (unsigned i = 0; i < n; ++i) {
+    out.clear();
+    for (auto [it, end] = boost::adjacent_vertices(i, graph); it != end; ++it) out.push_back(static_cast<unsigned>(*it));
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    for (unsigned j : out) {
+      const Vec2 a = roadmap.points[i], b = roadmap.points[j];
+      field.doorsNear(a, b, radius, near);
+      const int begin = static_cast<int>(roadmap.doors.size());
+      roadmap.doors.insert(roadmap.doors.end(), near.begin(), near.end());
+      roadmap.edges.push_back({static_cast<int>(j), (b - a).norm(), begin, static_cast<int>(roadmap.doors.size())});
+    }
+    roadmap.start[i + 1] = static_cast<int>(roadmap.edges.size());
+  }
+  roadmap.point_doors.resize(n);
+  for (unsigned i = 0; i < n; ++i) field.doorsNear(roadmap.points[i], roadmap.points[i], radius, roadmap.point_doors[i]);
+}
+
+void MotionPlanner::Impl::build(const world::WorldSpec& spec, std::uint64_t seed) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // Not a structured binding: clang 14 cannot capture those in the sampler's lambda.
+  const std::pair<Vec2, Vec2> box = spec.bounds();
+  const Vec2 lo = box.first, hi = box.second;
+  const auto si = space(spec, seed, lo, hi);
+  const unsigned long target = milestoneTarget(lo, hi);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  og::PRMstar prm(si);
+  prm.setProblemDefinition(pdef);
+  prm.setup();
+  unsigned long stalls = 0, last = 0;
+  prm.growRoadmap(ob::PlannerTerminationCondition([&] {
+    const unsigned long n = prm.milestoneCount();
+    stalls = n == last ? stalls + 1 : 0;  // the sampler found no free point this round
+    last = n;
+    return n >= target || stalls > kMaxStalls;
+  }));
+  readRoadmap(prm.getRoadmap());
+}
+
+namespace {
+
+// One query's view of the obstacles: the world's, with the query's doors, plus its extra
+// obstacles as a field of their own, grown like the world's.
+class QueryField {
+ public:
+  QueryField(const ObstacleField& field, const DoorSet& open, const PlanOptions& options) : field_(field), open_(open) {
+    if (!options.extra || options.extra->points.empty()) return;
     std::vector<Core> discs;
     for (const Vec2& p : options.extra->points) {
       Core c;
@@ -306,21 +338,124 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
       c.radius = options.extra->radius;
       discs.push_back(c);
     }
-    extra = std::make_unique<ObstacleField>(std::move(discs), field.maxRadius(), 0.5);
+    extra_ = std::make_unique<ObstacleField>(std::move(discs), field.maxRadius(), kExtraBucket);
   }
-  const DoorSet none;
-  auto clearance = [&](const Vec2& p) {
-    double c = field.clearance(p, open, radius);
-    if (extra) c = std::min(c, extra->clearance(p, none, radius));
+  bool hasExtra() const { return extra_ != nullptr; }
+  double clearance(const Vec2& p, double cap) const {
+    double c = field_.clearance(p, open_, cap);
+    if (extra_) c = std::min(c, extra_->clearance(p, none_, cap));
     return c;
-  };
-  auto free = [&](const Vec2& a, const Vec2& b, double r) {
-    return field.segmentFree(a, b, r, open) && (!extra || extra->segmentFree(a, b, r, none));
-  };
+  }
+  double extraClearance(const Vec2& p, double cap) const { return extra_->clearance(p, none_, cap); }
+  bool free(const Vec2& a, const Vec2& b, double r) const {
+    return field_.segmentFree(a, b, r, open_) && (!extra_ || extra_->segmentFree(a, b, r, none_));
+  }
+  bool extraFree(const Vec2& a, const Vec2& b, double r) const { return !extra_ || extra_->segmentFree(a, b, r, none_); }
+  std::pair<double, double> closestApproach(const Vec2& a, const Vec2& b, double cap) const {
+    auto best = field_.closestApproach(a, b, open_, cap);
+    if (extra_) {
+      const auto e = extra_->closestApproach(a, b, none_, cap);
+      if (e.first < best.first) best = e;
+    }
+    return best;
+  }
+  Vec2 pushOut(const Vec2& p, double r) const {
+    const Vec2 q = field_.pushOut(p, r, open_);
+    return extra_ ? extra_->pushOut(q, r, none_) : q;
+  }
 
+ private:
+  const ObstacleField& field_;
+  const DoorSet& open_;
+  std::unique_ptr<ObstacleField> extra_;
+  const DoorSet none_;
+};
+
+// The A* search over the milestones: costs and parents, with node n standing for the goal.
+struct Search {
+  std::vector<double> g;
+  std::vector<int> parent;  // -1 none, -2 joined to the start
+};
+
+// The milestones visible from a query point, nearest first: (milestone, distance).
+std::vector<std::pair<int, double>> joinMilestones(const Roadmap& roadmap, const QueryField& q, const DoorSet& open,
+                                                   const Vec2& p, double r, double radius, int candidates) {
+  std::vector<std::pair<int, double>> joined;
+  const int n = static_cast<int>(roadmap.points.size());
+  std::vector<std::pair<double, int>> by_distance(n);
+  for (int i = 0; i < n; ++i) by_distance[i] = {(roadmap.points[i] - p).squaredNorm(), i};
+  // Only the nearest few are ever looked at: order those, and the rest only if reached.
+  std::size_t sorted = std::min<std::size_t>(by_distance.size(), kSortedCandidatesFactor * candidates);
+  std::partial_sort(by_distance.begin(), by_distance.begin() + sorted, by_distance.end());
+  int tried = 0;
+  for (std::size_t k = 0; k < by_distance.size(); ++k) {
+    if (k == sorted) {
+      std::sort(by_distance.begin() + sorted, by_distance.end());
+      sorted = by_distance.size();
+    }
+    const auto [d2, i] = by_distance[k];
+    if (!doorsOpen(roadmap.point_doors[i], open)) continue;
+    if (q.hasExtra() && q.extraClearance(roadmap.points[i], radius) < radius) continue;
+    if (q.free(p, roadmap.points[i], r)) joined.emplace_back(i, std::sqrt(d2));
+    if (++tried >= candidates && !joined.empty()) break;
+    if (tried >= kTriedCandidatesFactor * candidates) break;
+  }
+  return joined;
+}
+
+// A* from the start's links to the goal over the milestones; node n is the goal itself.
+Search astar(const Roadmap& roadmap, const QueryField& q, const DoorSet& open, double radius,
+             const std::vector<std::pair<int, double>>& from_links, const std::vector<std::pair<int, double>>& to_links,
+             const Vec2& to) {
+  const int n = static_cast<int>(roadmap.points.size());
+  Search s{std::vector<double>(n + 1, kInf), std::vector<int>(n + 1, -1)};
+  std::vector<double> to_goal(n, kInf);
+  for (const auto& [i, d] : to_links) to_goal[i] = d;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_list;
+  for (const auto& [i, d] : from_links) {
+    s.g[i] = d;
+    s.parent[i] = -2;  // joined to the start
+    open_list.push({d + (roadmap.points[i] - to).norm(), i});
+  }
+  std::vector<char> closed(n + 1, 0);
+  while (!open_list.empty()) {
+    const auto [f, u] = open_list.top();
+    open_list.pop();
+    if (closed[u]) continue;
+    closed[u] = 1;
+    if (u == n) break;
+    if (std::isfinite(to_goal[u]) && s.g[u] + to_goal[u] < s.g[n]) {
+      s.g[n] = s.g[u] + to_goal[u];
+      s.parent[n] = u;
+      open_list.push({s.g[n], n});
+    }
+    for (int k = roadmap.start[u]; k < roadmap.start[u + 1]; ++k) {
+      const RoadEdge& e = roadmap.edges[k];
+      if (closed[e.to]) continue;
+      const double ng = s.g[u] + e.length;
+      if (ng >= s.g[e.to]) continue;
+      if (!edgeDoorsOpen(roadmap, e, open) || !doorsOpen(roadmap.point_doors[e.to], open)) continue;
+      if (!q.extraFree(roadmap.points[u], roadmap.points[e.to], radius)) continue;
+      s.g[e.to] = ng;
+      s.parent[e.to] = u;
+      open_list.push({ng + (roadmap.points[e.to] - to).norm(), e.to});
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const DoorSet& open,
+                                     const PlanOptions& options) const {
+  TMPRL_CHECK(open.size() == door_count,
+              "a DoorSet of " + std::to_string(open.size()) + " doors for a world of " + std::to_string(door_count));
+  MotionPath out;
+  const QueryField q(field, open, options);
   // The start and goal may stand within the margin; segments touching them keep only the
   // clearance they have.
-  const double start_clear = clearance(from), goal_clear = clearance(to);
+  const double start_clear = q.clearance(from, radius), goal_clear = q.clearance(to, radius);
   if (start_clear < footprint) {
     out.status = PathStatus::InvalidStart;
     return out;
@@ -332,96 +467,27 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
   const double r_start = std::min(radius, start_clear), r_goal = std::min(radius, goal_clear);
 
   auto finish = [&](std::vector<Vec2> pts, std::vector<double> radii, PathStatus status) {
-    PathTightener tightener([&](const Vec2& a, const Vec2& b, double r) { return free(a, b, r); },
-                            [&](const Vec2& a, const Vec2& b, double cap) {
-                              auto best = field.closestApproach(a, b, open, cap);
-                              if (extra) {
-                                const auto e = extra->closestApproach(a, b, none, cap);
-                                if (e.first < best.first) best = e;
-                              }
-                              return best;
-                            },
-                            [&](const Vec2& p, double r) {
-                              Vec2 q = field.pushOut(p, r, open);
-                              return extra ? extra->pushOut(q, r, none) : q;
-                            },
-                            config.refine_tolerance);
+    PathTightener tightener([&](const Vec2& a, const Vec2& b, double r) { return q.free(a, b, r); },
+                            [&](const Vec2& a, const Vec2& b, double cap) { return q.closestApproach(a, b, cap); },
+                            [&](const Vec2& p, double r) { return q.pushOut(p, r); }, config.refine_tolerance);
     tightener.tighten(pts, radii);
     out.points = std::move(pts);
     out.length = pathLength(out.points);
     out.status = status;
     return out;
   };
+  if (q.free(from, to, std::min(r_start, r_goal))) return finish({from, to}, {r_start, r_goal}, PathStatus::Exact);
 
-  if (free(from, to, std::min(r_start, r_goal))) return finish({from, to}, {r_start, r_goal}, PathStatus::Exact);
-
-  // Join the query points to their nearest visible milestones.
+  const auto from_links = joinMilestones(roadmap, q, open, from, r_start, radius, config.connect_candidates);
+  const auto to_links = joinMilestones(roadmap, q, open, to, r_goal, radius, config.connect_candidates);
+  const Search search = astar(roadmap, q, open, radius, from_links, to_links, to);
   const int n = static_cast<int>(roadmap.points.size());
-  auto nearest = [&](const Vec2& p, double r, std::vector<std::pair<int, double>>& joined) {
-    std::vector<std::pair<double, int>> by_distance(n);
-    for (int i = 0; i < n; ++i) by_distance[i] = {(roadmap.points[i] - p).squaredNorm(), i};
-    // Only the nearest few are ever looked at: order those, and the rest only if reached.
-    std::size_t sorted = std::min<std::size_t>(by_distance.size(), 16u * config.connect_candidates);
-    std::partial_sort(by_distance.begin(), by_distance.begin() + sorted, by_distance.end());
-    int tried = 0;
-    for (std::size_t k = 0; k < by_distance.size(); ++k) {
-      if (k == sorted) {
-        std::sort(by_distance.begin() + sorted, by_distance.end());
-        sorted = by_distance.size();
-      }
-      const auto [d2, i] = by_distance[k];
-      if (!doorsOpen(roadmap.point_doors[i], open)) continue;
-      if (extra && extra->clearance(roadmap.points[i], none, radius) < radius) continue;
-      if (free(p, roadmap.points[i], r)) joined.emplace_back(i, std::sqrt(d2));
-      if (++tried >= config.connect_candidates && !joined.empty()) break;
-      if (tried >= 8 * config.connect_candidates) break;
-    }
-  };
-  std::vector<std::pair<int, double>> from_links, to_links;
-  nearest(from, r_start, from_links);
-  nearest(to, r_goal, to_links);
 
-  // A* from the start to the goal over the milestones. Node n is the goal itself.
-  std::vector<double> g(n + 1, kInf);
-  std::vector<int> parent(n + 1, -1);
-  std::vector<double> to_goal(n, kInf);
-  for (const auto& [i, d] : to_links) to_goal[i] = d;
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_list;
-  for (const auto& [i, d] : from_links) {
-    g[i] = d;
-    parent[i] = -2;  // joined to the start
-    open_list.push({d + (roadmap.points[i] - to).norm(), i});
-  }
-  std::vector<char> closed(n + 1, 0);
-  while (!open_list.empty()) {
-    const auto [f, u] = open_list.top();
-    open_list.pop();
-    if (closed[u]) continue;
-    closed[u] = 1;
-    if (u == n) break;
-    if (std::isfinite(to_goal[u]) && g[u] + to_goal[u] < g[n]) {
-      g[n] = g[u] + to_goal[u];
-      parent[n] = u;
-      open_list.push({g[n], n});
-    }
-    for (int k = roadmap.start[u]; k < roadmap.start[u + 1]; ++k) {
-      const RoadEdge& e = roadmap.edges[k];
-      if (closed[e.to]) continue;
-      const double ng = g[u] + e.length;
-      if (ng >= g[e.to]) continue;
-      if (!edgeDoorsOpen(e, open) || !doorsOpen(roadmap.point_doors[e.to], open)) continue;
-      if (extra && !extra->segmentFree(roadmap.points[u], roadmap.points[e.to], radius, none)) continue;
-      g[e.to] = ng;
-      parent[e.to] = u;
-      open_list.push({ng + (roadmap.points[e.to] - to).norm(), e.to});
-    }
-  }
-
+  // The path back from `last_milestone` (or the goal) to the start, with each point's radius.
   auto chain = [&](int last_milestone, const Vec2& end, double r_end) {
     std::vector<Vec2> pts{end};
     std::vector<double> radii{r_end};
-    for (int v = last_milestone; v >= 0; v = parent[v]) {
+    for (int v = last_milestone; v >= 0; v = search.parent[v]) {
       pts.push_back(roadmap.points[v]);
       radii.push_back(radius);
     }
@@ -431,8 +497,8 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
     std::reverse(radii.begin(), radii.end());
     return std::make_pair(pts, radii);
   };
-  if (std::isfinite(g[n])) {
-    auto [pts, radii] = chain(parent[n], to, r_goal);
+  if (std::isfinite(search.g[n])) {
+    auto [pts, radii] = chain(search.parent[n], to, r_goal);
     return finish(std::move(pts), std::move(radii), PathStatus::Exact);
   }
   out.status = PathStatus::NoPath;
@@ -441,12 +507,12 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
   int best = -1;
   double best_d = kInf;
   for (int i = 0; i < n; ++i)
-    if (std::isfinite(g[i]) && (roadmap.points[i] - to).norm() < best_d) {
+    if (std::isfinite(search.g[i]) && (roadmap.points[i] - to).norm() < best_d) {
       best_d = (roadmap.points[i] - to).norm();
       best = i;
     }
   if (best < 0) return out;
-  auto [pts, radii] = chain(parent[best], roadmap.points[best], radius);
+  auto [pts, radii] = chain(search.parent[best], roadmap.points[best], radius);
   return finish(std::move(pts), std::move(radii), PathStatus::Approximate);
 }
 
@@ -464,7 +530,7 @@ MotionPath MotionPlanner::plan(const Vec2& from, const Vec2& to, const DoorSet& 
     std::memcpy(&bits, &v, sizeof bits);
     return bits;
   };
-  const CacheKey key{q(from.x()), q(from.y()), q(to.x()), q(to.y()), open.hash()};
+  const CacheKey key{q(from.x()), q(from.y()), q(to.x()), q(to.y()), open};
   if (auto it = impl_->cache.find(key); it != impl_->cache.end()) return it->second;
   MotionPath p = impl_->plan(from, to, open, options);
   impl_->cache.emplace(key, p);

@@ -10,6 +10,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kExtraObstacleRadius = 0.03;  // m: each unknown scan return, as a disc
 constexpr double kKnownReturn = 0.06;          // m: returns this close to the map are the map
 constexpr double kUnknownHorizon = 4.0;        // m: unknown returns farther away are ignored
+constexpr double kMaxBrakeTime = 2.0;          // s: a goal ends once at rest, or after this long braking
+constexpr double kSettleTurnRate = 0.05;       // rad/s: turning slower than this is at rest
+constexpr double kWheelsAtRest = 1e-3;         // m/s the wheels still drive when at rest
+constexpr double kMaxFacingTime = 5.0;         // s: the longest turn to face a closed door
+constexpr double kHeadingProgressWeight = 0.3; // m per rad: how heading left counts toward the goal
+constexpr double kTimeoutBase = 30.0;          // s: the default time budget, plus ...
+constexpr double kTimeoutPathFactor = 3.0;     // ... three times the plan's length at speed
+constexpr double kTimeoutMinSpeed = 0.1;       // m/s: the slowest speed that budget assumes
 }  // namespace
 
 const char* toString(NavOutcome outcome) {
@@ -35,158 +43,217 @@ DoorSet Navigator::currentDoors() const {
   return open;
 }
 
-NavResult Navigator::navigate(const NavGoal& goal) {
-  NavResult result;
-  const double t0 = world_.time();
-  const DoorSet open = goal.open ? *goal.open : currentDoors();
-  const ObstacleField& field = planner_.field();
-  const double dt = world_.dt();
-  const int steps_per_tick = std::max(1, static_cast<int>(std::lround(1.0 / (config_.control_rate_hz * dt))));
-  const std::optional<double> goal_yaw = goal.use_heading ? std::optional<double>(goal.pose.yaw) : std::nullopt;
+namespace {
 
-  Vec2 last_position = world_.robotPose().position;
-  auto advance = [&](int steps) {
-    for (int k = 0; k < steps; ++k) {
-      world_.step();
-      if (world_.robotInContact()) result.contact_time += dt;
-      const Vec2 p = world_.robotPose().position;
-      result.distance_driven += (p - last_position).norm();
-      last_position = p;
+// One goal being driven: the state the control loop keeps between ticks, and one method per
+// thing it does. Everything waits on the world's clock.
+class NavigationRun {
+ public:
+  NavigationRun(sim::World& world, MotionPlanner& planner, const NavigatorConfig& config, const NavGoal& goal,
+                DoorSet open)
+      : world_(world),
+        planner_(planner),
+        config_(config),
+        goal_(goal),
+        open_(std::move(open)),
+        field_(planner.field()),
+        dt_(world.dt()),
+        steps_per_tick_(std::max(1, static_cast<int>(std::lround(1.0 / (config.control_rate_hz * dt_))))),
+        goal_yaw_(goal.use_heading ? std::optional<double>(goal.pose.yaw) : std::nullopt),
+        t0_(world.time()),
+        last_position_(world.robotPose().position) {
+    one_off_.use_cache = false;  // from wherever the robot stands: never asked again
+  }
+
+  NavResult run();
+
+ private:
+  void advance(int steps);
+  void record();
+  NavResult finish(NavOutcome outcome);
+  void readScan();
+  std::vector<Vec2> unknownReturns() const;
+  void faceTowards(const Vec2& target);
+  bool replan();
+  void noteProgress(const PursuitOutput& out, const Pose2& pose, double now);
+  std::optional<NavResult> whenBlocked(const PursuitOutput& out, double now);
+
+  sim::World& world_;
+  MotionPlanner& planner_;
+  const NavigatorConfig& config_;
+  const NavGoal& goal_;
+  const DoorSet open_;
+  const ObstacleField& field_;
+  const double dt_;
+  const int steps_per_tick_;
+  const std::optional<double> goal_yaw_;
+  const double t0_;
+  PlanOptions one_off_;
+  NavResult result_;
+  Vec2 last_position_;
+  std::vector<Vec2> returns_;   // the latest scan's returns as world points
+  std::int64_t scans_read_ = -1;
+  std::shared_ptr<LocalController> controller_;
+  double best_remaining_ = kInf, last_progress_ = 0.0, last_replan_ = -kInf;
+  std::int64_t blocked_at_scan_ = -1;  // the scan count when the robot last stopped for an obstacle
+};
+
+// Steps the physics, integrating the distance driven and the time in contact.
+void NavigationRun::advance(int steps) {
+  for (int k = 0; k < steps; ++k) {
+    world_.step();
+    if (world_.robotInContact()) result_.contact_time += dt_;
+    const Vec2 p = world_.robotPose().position;
+    result_.distance_driven += (p - last_position_).norm();
+    last_position_ = p;
+  }
+}
+
+void NavigationRun::record() {
+  if (config_.record_trajectory) result_.trajectory.push_back({world_.time() - t0_, world_.robotPose()});
+}
+
+// Ends the goal: brakes to rest (at most kMaxBrakeTime) and fills in the result.
+NavResult NavigationRun::finish(NavOutcome outcome) {
+  world_.command(0.0, 0.0);
+  for (int k = 0; k < static_cast<int>(kMaxBrakeTime / dt_); ++k) {
+    const Twist tw = world_.robotTwist();
+    if (std::abs(tw.v) < config_.settle_speed && std::abs(tw.omega) < kSettleTurnRate &&
+        std::abs(world_.base().twist().v) < kWheelsAtRest)
+      break;
+    advance(1);
+  }
+  record();
+  result_.outcome = outcome;
+  result_.sim_time = world_.time() - t0_;
+  result_.final_pose = world_.robotPose();
+  return result_;
+}
+
+// The scan's returns as world points, for the controller's safety check (read again only when
+// a new scan has come in).
+void NavigationRun::readScan() {
+  if (world_.scanCount() == scans_read_) return;
+  scans_read_ = world_.scanCount();
+  returns_.clear();
+  const sim::LidarScan& scan = world_.scan();
+  for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
+    if (scan.ranges[i] < scan.range_max) returns_.push_back(scan.point(i));
+}
+
+// The returns the map does not explain, nearby: what to replan around.
+std::vector<Vec2> NavigationRun::unknownReturns() const {
+  std::vector<Vec2> unknown;
+  const Vec2 here = world_.robotPose().position;
+  for (const Vec2& q : returns_)
+    if ((q - here).norm() < kUnknownHorizon && field_.clearance(q, open_, kKnownReturn) >= kKnownReturn)
+      unknown.push_back(q);
+  return unknown;
+}
+
+// Turns in place to face `target` (at most kMaxFacingTime), on the controller's clock.
+void NavigationRun::faceTowards(const Vec2& target) {
+  for (double waited = 0.0; waited < kMaxFacingTime; waited += steps_per_tick_ * dt_) {
+    const Pose2 pose = world_.robotPose();
+    const Vec2 d = target - pose.position;
+    const double e = world::wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
+    if (std::abs(e) <= config_.pursuit.goal_tolerance_yaw) break;
+    world_.command(0.0, rotateInPlaceSpeed(e, config_.pursuit));
+    advance(steps_per_tick_);
+  }
+}
+
+// Replans from where the robot is, around the unknown returns; false if no path remains.
+bool NavigationRun::replan() {
+  last_replan_ = world_.time();
+  ExtraObstacles extra{unknownReturns(), kExtraObstacleRadius};
+  PlanOptions options = one_off_;
+  options.extra = &extra;
+  const MotionPath p = planner_.plan(world_.robotPose().position, goal_.pose.position, open_, options);
+  if (!p.ok()) return false;
+  controller_->setPath(p.points, goal_yaw_);
+  ++result_.replans;
+  best_remaining_ = kInf;  // a detour may be longer: progress is measured afresh
+  return true;
+}
+
+// Progress is the distance (and heading) left falling by progress_step; turning counts too.
+void NavigationRun::noteProgress(const PursuitOutput& out, const Pose2& pose, double now) {
+  const double heading_left = goal_yaw_ ? std::abs(world::wrapAngle(*goal_yaw_ - pose.yaw)) : 0.0;
+  const double remaining = out.distance_to_goal + kHeadingProgressWeight * heading_left;
+  if (remaining < best_remaining_ - config_.progress_step || out.state == PursuitState::RotatingToPath ||
+      out.state == PursuitState::RotatingToGoal) {
+    best_remaining_ = std::min(best_remaining_, remaining);
+    last_progress_ = now;
+  }
+}
+
+// Stopped for something on the path: a closed door the plan goes through ends the goal
+// Blocked, in front of the door and facing it; anything else is replanned around.
+std::optional<NavResult> NavigationRun::whenBlocked(const PursuitOutput& out, double now) {
+  world_.command(0.0, 0.0);
+  // Judge only on a scan taken after the stop began: the one that stopped the robot may
+  // predate a door's opening.
+  if (blocked_at_scan_ < 0) blocked_at_scan_ = world_.scanCount();
+  if (world_.scanCount() <= blocked_at_scan_) return std::nullopt;
+  const Vec2 at = controller_->path().at(out.progress + (std::isfinite(out.free_distance) ? out.free_distance : 0.0));
+  const double reach = config_.pursuit.footprint_radius + config_.pursuit.safety_margin + config_.door_match;
+  for (const Core& c : field_.cores())
+    if (c.door >= 0 && open_.size() > 0 && open_.open(c.door) && c.distance(at) <= reach) {
+      result_.blocked_door = c.door;
+      faceTowards(c.centre);
+      return finish(NavOutcome::Blocked);
     }
-  };
-  auto record = [&] {
-    if (config_.record_trajectory) result.trajectory.push_back({world_.time() - t0, world_.robotPose()});
-  };
-  // Ends the goal: brakes to rest (at most two seconds) and fills in the result.
-  auto finish = [&](NavOutcome outcome) {
-    world_.command(0.0, 0.0);
-    for (int k = 0; k < static_cast<int>(2.0 / dt); ++k) {
-      const Twist tw = world_.robotTwist();
-      if (std::abs(tw.v) < config_.settle_speed && std::abs(tw.omega) < 0.05 && std::abs(world_.base().twist().v) < 1e-3) break;
-      advance(1);
-    }
-    record();
-    result.outcome = outcome;
-    result.sim_time = world_.time() - t0;
-    result.final_pose = world_.robotPose();
-    return result;
-  };
+  if (now - last_replan_ >= config_.replan_wait) replan();
+  return std::nullopt;
+}
 
-  // The scan's returns as world points, for the controller's safety check (read again only
-  // when a new scan has come in).
-  std::vector<Vec2> returns;
-  std::int64_t scans_read = -1;
-  auto readScan = [&] {
-    if (world_.scanCount() == scans_read) return;
-    scans_read = world_.scanCount();
-    returns.clear();
-    const world::LidarScan& scan = world_.scan();
-    for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
-      if (scan.ranges[i] < scan.range_max) returns.push_back(scan.point(i));
-  };
-  // The returns the map does not explain, nearby: what to replan around.
-  auto unknownReturns = [&] {
-    std::vector<Vec2> unknown;
-    const Vec2 here = world_.robotPose().position;
-    for (const Vec2& q : returns)
-      if ((q - here).norm() < kUnknownHorizon && field.clearance(q, open, kKnownReturn) >= kKnownReturn)
-        unknown.push_back(q);
-    return unknown;
-  };
-
-  // Turns in place to face `target` (at most five seconds), on the controller's clock.
-  auto faceTowards = [&](const Vec2& target, auto&& step) {
-    for (double waited = 0.0; waited < 5.0; waited += steps_per_tick * dt) {
-      const Pose2 pose = world_.robotPose();
-      const Vec2 d = target - pose.position;
-      const double e = world::wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
-      if (std::abs(e) <= config_.pursuit.goal_tolerance_yaw) break;
-      world_.command(0.0, rotateInPlaceSpeed(e, config_.pursuit));
-      step(steps_per_tick);
-    }
-  };
-
-  PlanOptions one_off;
-  one_off.use_cache = false;  // from wherever the robot stands: never asked again
-  MotionPath plan = planner_.plan(world_.robotPose().position, goal.pose.position, open, one_off);
-  result.plan_status = plan.status;
+NavResult NavigationRun::run() {
+  MotionPath plan = planner_.plan(world_.robotPose().position, goal_.pose.position, open_, one_off_);
+  result_.plan_status = plan.status;
   if (!plan.ok()) return finish(NavOutcome::NoPath);
-  result.path_length = plan.length;
-  result.path = plan.points;
+  result_.path_length = plan.length;
+  result_.path = plan.points;
   const double timeout = config_.timeout > 0.0 ? config_.timeout
-                                               : 30.0 + 3.0 * plan.length / std::max(0.1, config_.pursuit.desired_speed);
-
-  std::shared_ptr<LocalController> controller =
-      config_.controller ? config_.controller : std::make_shared<PurePursuit>(config_.pursuit);
-  LocalController& pursuit = *controller;
-  pursuit.setPath(plan.points, goal_yaw);
-  double best_remaining = kInf, last_progress = world_.time(), last_replan = -kInf;
-  std::int64_t blocked_at_scan = -1;  // the scan count when the robot last stopped for an obstacle
-
-  // Replans from where the robot is, around the unknown returns; false if no path remains.
-  auto replan = [&] {
-    last_replan = world_.time();
-    ExtraObstacles extra{unknownReturns(), kExtraObstacleRadius};
-    PlanOptions options = one_off;
-    options.extra = &extra;
-    const MotionPath p = planner_.plan(world_.robotPose().position, goal.pose.position, open, options);
-    if (!p.ok()) return false;
-    pursuit.setPath(p.points, goal_yaw);
-    ++result.replans;
-    best_remaining = kInf;  // a detour may be longer: progress is measured afresh
-    return true;
-  };
+                                               : kTimeoutBase + kTimeoutPathFactor * plan.length /
+                                                                    std::max(kTimeoutMinSpeed, config_.pursuit.desired_speed);
+  controller_ = config_.controller ? config_.controller : std::make_shared<PurePursuit>(config_.pursuit);
+  controller_->setPath(plan.points, goal_yaw_);
+  last_progress_ = world_.time();
 
   for (;;) {
     const double now = world_.time();
-    if (now - t0 > timeout) return finish(NavOutcome::Timeout);
+    if (now - t0_ > timeout) return finish(NavOutcome::Timeout);
     if (config_.on_tick) {
-      config_.on_tick(world_, now - t0);
-      last_position = world_.robotPose().position;  // a push is not driving
+      config_.on_tick(world_, now - t0_);
+      last_position_ = world_.robotPose().position;  // a push is not driving
     }
     readScan();
     const Pose2 pose = world_.robotPose();
-    const PursuitOutput out = pursuit.compute(pose, world_.robotTwist(), returns);
+    const PursuitOutput out = controller_->compute(pose, world_.robotTwist(), returns_);
     record();
-
-    const double remaining = out.distance_to_goal + 0.3 * std::abs(goal_yaw ? world::wrapAngle(*goal_yaw - pose.yaw) : 0.0);
-    if (remaining < best_remaining - config_.progress_step || out.state == PursuitState::RotatingToPath ||
-        out.state == PursuitState::RotatingToGoal) {
-      best_remaining = std::min(best_remaining, remaining);
-      last_progress = now;
-    }
-    if (now - last_progress > config_.stuck_timeout) return finish(NavOutcome::Stuck);
-
+    noteProgress(out, pose, now);
+    if (now - last_progress_ > config_.stuck_timeout) return finish(NavOutcome::Stuck);
     switch (out.state) {
       case PursuitState::Reached:
         return finish(NavOutcome::Reached);
-      case PursuitState::Blocked: {
-        world_.command(0.0, 0.0);
-        // Judge only on a scan taken after the stop began: the one that stopped the robot may
-        // predate a door's opening.
-        if (blocked_at_scan < 0) blocked_at_scan = world_.scanCount();
-        if (world_.scanCount() <= blocked_at_scan) break;
-        // A door the plan went through, closed: stop in front of it and say so.
-        const Vec2 at = pursuit.path().at(out.progress + (std::isfinite(out.free_distance) ? out.free_distance : 0.0));
-        const double reach = config_.pursuit.footprint_radius + config_.pursuit.safety_margin + config_.door_match;
-        for (const Core& c : field.cores())
-          if (c.door >= 0 && open.size() > 0 && open.open(c.door) && c.distance(at) <= reach) {
-            result.blocked_door = c.door;
-            faceTowards(c.centre, advance);
-            return finish(NavOutcome::Blocked);
-          }
-        // Something the map does not know: go round it if there is a way.
-        if (now - last_replan >= config_.replan_wait) replan();
+      case PursuitState::Blocked:
+        if (auto done = whenBlocked(out, now)) return *done;
         break;
-      }
       default:
-        blocked_at_scan = -1;
+        blocked_at_scan_ = -1;
         world_.command(out.command.v, out.command.omega);
-        if (out.lateral_error > config_.replan_deviation && now - last_replan >= config_.replan_wait) replan();
+        if (out.lateral_error > config_.replan_deviation && now - last_replan_ >= config_.replan_wait) replan();
         break;
     }
-    advance(steps_per_tick);
+    advance(steps_per_tick_);
   }
+}
+
+}  // namespace
+
+NavResult Navigator::navigate(const NavGoal& goal) {
+  return NavigationRun(world_, planner_, config_, goal, goal.open ? *goal.open : currentDoors()).run();
 }
 
 }  // namespace tmprl::planning

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tmprl/check.hpp"
+
 namespace tmprl::planning {
 namespace {
 
@@ -142,6 +144,7 @@ ObstacleField::ObstacleField(const world::WorldSpec& spec, double max_radius, do
 
 ObstacleField::ObstacleField(std::vector<Core> cores, double max_radius, double bucket)
     : cores_(std::move(cores)), max_radius_(max_radius), bucket_(bucket) {
+  for (const auto& c : cores_) doors_ = std::max<std::size_t>(doors_, static_cast<std::size_t>(c.door + 1));
   // The grid covers every core grown by max_radius; anything outside it is free.
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   auto extent = [](const Core& c) {
@@ -181,7 +184,13 @@ ObstacleField::ObstacleField(std::vector<Core> cores, double max_radius, double 
   for (const auto& l : lists) items_.insert(items_.end(), l.begin(), l.end());
 }
 
+void ObstacleField::checkDoors(const DoorSet& open) const {
+  TMPRL_CHECK(open.size() == 0 || open.size() == doors_,
+              "a DoorSet of " + std::to_string(open.size()) + " doors for a field of " + std::to_string(doors_));
+}
+
 double ObstacleField::clearance(const Vec2& p, const DoorSet& open, double cap) const {
+  checkDoors(open);
   if (cap > max_radius_) throw std::invalid_argument("ObstacleField: clearance cap above max_radius");
   const int ix = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / bucket_)), 0, nx_ - 1);
   const int iy = std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / bucket_)), 0, ny_ - 1);
@@ -195,6 +204,7 @@ double ObstacleField::clearance(const Vec2& p, const DoorSet& open, double cap) 
 }
 
 bool ObstacleField::pointFree(const Vec2& p, double radius, const DoorSet& open) const {
+  checkDoors(open);
   return clearance(p, open, radius) >= radius;
 }
 
@@ -241,6 +251,7 @@ bool ObstacleField::visitAlong(const Vec2& a0, const Vec2& b0, Visit&& visit) co
 }
 
 bool ObstacleField::segmentFree(const Vec2& a, const Vec2& b, double radius, const DoorSet& open) const {
+  checkDoors(open);
   if (radius > max_radius_) throw std::invalid_argument("ObstacleField: radius above max_radius");
   return visitAlong(a, b, [&](int bucket) {
     for (std::uint32_t i = start_[bucket]; i < start_[bucket + 1]; ++i) {
@@ -252,6 +263,7 @@ bool ObstacleField::segmentFree(const Vec2& a, const Vec2& b, double radius, con
 }
 
 Vec2 ObstacleField::pushOut(const Vec2& p0, double radius, const DoorSet& open) const {
+  checkDoors(open);
   Vec2 p = p0;
   for (int iteration = 0; iteration < 4; ++iteration) {
     const int ix = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / bucket_)), 0, nx_ - 1);
@@ -279,6 +291,7 @@ Vec2 ObstacleField::pushOut(const Vec2& p0, double radius, const DoorSet& open) 
 
 std::pair<double, double> ObstacleField::closestApproach(const Vec2& a, const Vec2& b, const DoorSet& open,
                                                          double cap) const {
+  checkDoors(open);
   double best = cap, best_t = 0.0;
   visitAlong(a, b, [&](int bucket) {
     for (std::uint32_t i = start_[bucket]; i < start_[bucket + 1]; ++i) {

@@ -12,6 +12,7 @@ using world::Vec2;
 
 constexpr int kBisections = 12;
 constexpr int kMaxSweeps = 200;
+constexpr double kStopGainFraction = 0.1;  // relaxation stops when a sweep gains less than this of the tolerance
 constexpr double kTouch = 2e-3;      // metres: a segment this close to its clearance grazes
 constexpr double kMinPinGap = 0.01;  // metres: no pin closer than this to a segment's end
 // Vertices are pushed out this much beyond their clearance, so that the chord between two
@@ -151,7 +152,7 @@ double PathTightener::relax(std::vector<Vec2>& p, const std::vector<double>& r) 
     }
     total += gain;
     dirty.swap(next);
-    if (gain < 0.1 * tolerance_) break;
+    if (gain < kStopGainFraction * tolerance_) break;
   }
   return total;
 }

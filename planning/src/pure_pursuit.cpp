@@ -7,7 +7,12 @@
 namespace tmprl::planning {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-}
+constexpr double kGoalSpeedFloor = 0.02;     // m/s above the braking curve, so the goal is reached
+constexpr double kStartHeadingError = 0.15;  // rad: at the start, turn in place until this well aimed
+constexpr double kLookAheadBeyondStop = 1.0; // m of path watched beyond the stopping distance
+constexpr double kBlockedSpeed = 1e-3;       // m/s: a regulated speed below this is blocked
+constexpr double kMinProjectionWindow = 1.0; // m of path searched ahead for the robot's projection
+}  // namespace
 
 double lookaheadDistance(double speed, const PursuitParams& p) {
   return std::clamp(std::abs(speed) * p.lookahead_time, p.min_lookahead, p.max_lookahead);
@@ -32,7 +37,7 @@ double regulatedSpeed(double curvature, double distance_to_goal, double free_dis
     v = std::max(std::min(v, p.min_regulated_speed), p.desired_speed * (1.0 / k) / p.min_turn_radius);
   if (distance_to_goal < p.approach_distance)
     v = std::min(v, std::max(p.min_approach_speed, p.desired_speed * distance_to_goal / p.approach_distance));
-  v = std::min(v, std::sqrt(2.0 * p.max_linear_accel * std::max(0.0, distance_to_goal)) + 0.02);
+  v = std::min(v, std::sqrt(2.0 * p.max_linear_accel * std::max(0.0, distance_to_goal)) + kGoalSpeedFloor);
   if (std::isfinite(free_distance))
     v = std::min(v, std::sqrt(2.0 * p.max_linear_accel * std::max(0.0, free_distance - p.stop_buffer)));
   return std::max(0.0, v);
@@ -218,7 +223,8 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
     return out;
   }
   double lateral = 0.0;
-  progress_ = track_.project(pose.position, progress_, std::max(1.0, 2.0 * p.max_lookahead), &lateral);
+  // The robot is searched for on the path no further ahead than it can have got since last time.
+  progress_ = track_.project(pose.position, progress_, std::max(kMinProjectionWindow, 2.0 * p.max_lookahead), &lateral);
   out.progress = progress_;
   out.lateral_error = lateral;
   const Vec2 goal = track_.points().back();
@@ -241,7 +247,7 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
 
   // What the lidar leaves free along the path ahead.
   const double clearance = p.footprint_radius + p.safety_margin;
-  const double horizon = stoppingDistance(std::max(p.desired_speed, twist.v), p) + p.stop_buffer + 1.0;
+  const double horizon = stoppingDistance(std::max(p.desired_speed, twist.v), p) + p.stop_buffer + kLookAheadBeyondStop;
   out.free_distance = track_.freeDistance(progress_, obstacles, clearance, horizon);
 
   const double speed = std::max(0.0, twist.v);
@@ -250,7 +256,7 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
   const double heading_error = world::wrapAngle(std::atan2(to_target.y(), to_target.x()) - pose.yaw);
 
   // Turn toward the path first (at the start, or whenever it has swung far off).
-  if (std::abs(heading_error) > p.rotate_to_heading_angle || (!started_ && std::abs(heading_error) > 0.15)) {
+  if (std::abs(heading_error) > p.rotate_to_heading_angle || (!started_ && std::abs(heading_error) > kStartHeadingError)) {
     out.state = PursuitState::RotatingToPath;
     out.command = {0.0, rotateInPlaceSpeed(heading_error, p)};
     return out;
@@ -270,7 +276,7 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
                             std::max(p.min_regulated_speed, turnSpeedCap(track_.turningAhead(progress_, p.turn_horizon), p)));
   out.state = PursuitState::Following;
   out.command = {v, v * k};
-  if (v < 1e-3) out.state = PursuitState::Blocked;
+  if (v < kBlockedSpeed) out.state = PursuitState::Blocked;
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tmprl/check.hpp"
 #include "tmprl/learning/r_learner.hpp"
 #include "tmprl/sim/rng.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -42,7 +43,7 @@ TEST(RLearner, OneUpdateMatchesTheHandComputation) {
   //   R <- 0.9 * 0 + 0.1 * (-4 - (-1) + 0)   = -0.3
   //   ρ <- 0.5 * -1 + 0.5 * (-4 + 0 - 0)     = -2.5
   //   z  = ρ + R - M(s')                     = -2.8
-  l.update(s, a, -4.0, s2, /*terminal=*/false, RLearner::Source::Execution);
+  l.update(s, a, -4.0, s2, Successor::Continues, RLearner::Source::Execution);
   EXPECT_DOUBLE_EQ(l.R(s, a), -0.3);
   EXPECT_DOUBLE_EQ(l.gain(s, a), -2.5);
   EXPECT_DOUBLE_EQ(l.fact(s, a), -2.8);
@@ -53,7 +54,7 @@ TEST(RLearner, OneUpdateMatchesTheHandComputation) {
   // A second transition, from s2, with r = -2, terminal:
   //   R2 <- 0.1 * (-2 + 1)  = -0.1,  ρ2 <- 0.5 * -1 + 0.5 * (-2 - 0) = -1.5,  z2 = -1.6
   const Action b = f.act("open_door(door_a)");
-  l.update(s2, b, -2.0, s2, /*terminal=*/true, RLearner::Source::Motion);
+  l.update(s2, b, -2.0, s2, Successor::Terminal, RLearner::Source::Motion);
   EXPECT_DOUBLE_EQ(l.R(s2, b), -0.1);
   EXPECT_DOUBLE_EQ(l.gain(s2, b), -1.5);
   EXPECT_DOUBLE_EQ(l.fact(s2, b), -1.6);
@@ -63,7 +64,7 @@ TEST(RLearner, OneUpdateMatchesTheHandComputation) {
 
   // Again from s with r = -4: M(s') = 0 still, and the ρ line uses R(s, a) = -0.3.
   //   R <- 0.9 * -0.3 + 0.1 * (-4 + 2.5) = -0.42,  ρ <- 0.5 * -2.5 + 0.5 * (-4 + 0.3) = -3.1
-  l.update(s, a, -4.0, s2, false, RLearner::Source::Execution);
+  l.update(s, a, -4.0, s2, Successor::Continues, RLearner::Source::Execution);
   EXPECT_NEAR(l.R(s, a), -0.42, 1e-12);
   EXPECT_NEAR(l.gain(s, a), -3.1, 1e-12);
   EXPECT_NEAR(l.fact(s, a), -3.52, 1e-12);
@@ -74,9 +75,9 @@ TEST(RLearner, AFactDependsOnTheSuccessorsRelativeValue) {
   RLearner l(f.domain, tpDefaults());
   const StateKey s = f.key("near(west_end),in(corridor)"), s2 = f.key("near(door_a),in(corridor)");
   const Action a = f.act("approach(door_a)"), b = f.act("open_door(door_a)");
-  l.update(s, a, -4.0, s2, false, RLearner::Source::Execution);
+  l.update(s, a, -4.0, s2, Successor::Continues, RLearner::Source::Execution);
   // A positive R at s2 raises M(s2), which lowers z(s, a) by as much.
-  l.update(s2, b, 20.0, s2, true, RLearner::Source::Execution);
+  l.update(s2, b, 20.0, s2, Successor::Terminal, RLearner::Source::Execution);
   const double m = l.maxR(s2);
   EXPECT_GT(m, 0.0);
   EXPECT_NEAR(l.fact(s, a), l.gain(s, a) + l.R(s, a) - m, 1e-12);
@@ -99,9 +100,9 @@ TEST(RLearner, LearnedQualityApproachesAPlansMeanReturn) {
     const int n = 4000;
     for (int i = 0; i < n; ++i) {
       const double r0 = rng.normal(means[0], 1.0), r1 = rng.normal(means[1], 5.0), r2 = rng.normal(means[2], 0.5);
-      l.update(k0, a0, r0, k1, false, RLearner::Source::Execution);
-      l.update(k1, a1, r1, k1, false, RLearner::Source::Execution);
-      l.update(k1, a2, r2, k2, true, RLearner::Source::Execution);
+      l.update(k0, a0, r0, k1, Successor::Continues, RLearner::Source::Execution);
+      l.update(k1, a1, r1, k1, Successor::Continues, RLearner::Source::Execution);
+      l.update(k1, a2, r2, k2, Successor::Terminal, RLearner::Source::Execution);
       if (i >= n / 2) sum += l.fact(k0, a0) + l.fact(k1, a1) + l.fact(k1, a2);
     }
     // Averaged over the second half the learned quality sits at the mean return, -29.
@@ -117,7 +118,7 @@ TEST(RLearner, DeterministicRewardsConvergeGeometrically) {
   // z - r shrinks by (1 - alpha - beta) = 0.4 each update.
   double previous = std::abs(l.fact(s, a) - (-7.0));
   for (int i = 0; i < 10; ++i) {
-    l.update(s, a, -7.0, s2, true, RLearner::Source::Motion);
+    l.update(s, a, -7.0, s2, Successor::Terminal, RLearner::Source::Motion);
     const double err = std::abs(l.fact(s, a) - (-7.0));
     EXPECT_NEAR(err, 0.4 * previous, 1e-9);
     previous = err;
@@ -126,4 +127,14 @@ TEST(RLearner, DeterministicRewardsConvergeGeometrically) {
   EXPECT_FALSE(l.learned(s, a));
   EXPECT_DOUBLE_EQ(l.fact(s, a), -1.0);
   EXPECT_EQ(l.facts().size(), 0u);
+}
+
+TEST(RLearner, AKeyOutsideItsPackedFieldsIsOurBugAndSaysSo) {
+  const world::WorldSpec w = world::loadWorld(std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/small.yaml");
+  const planning::SymbolicDomain d(w);
+  RLearner l(d, planning::RhoDefaults{});
+  const Action a{planning::ActionType::Approach, 0};
+  EXPECT_THROW(l.update({1 << 20, 0}, a, -1.0, {0, 0}, Successor::Terminal, RLearner::Source::Execution), InternalError);
+  EXPECT_THROW(l.R({0, 0}, Action{planning::ActionType::Approach, 1 << 22}), InternalError);
+  EXPECT_EQ(l.R({0, 0}, a), 0.0);
 }

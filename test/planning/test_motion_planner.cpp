@@ -7,6 +7,7 @@
 
 #include "support/test_helpers.hpp"
 #include "reference/exact_paths.hpp"
+#include "tmprl/check.hpp"
 #include "tmprl/planning/motion_planner.hpp"
 #include "path_tightening.hpp"
 #include "tmprl/sim/rng.hpp"
@@ -258,4 +259,48 @@ TEST(MotionPlanner, ExtraObstaclesBlockTheCorridor) {
   std::vector<Core> discs;
   for (const Vec2& q : wall_of_points.points) discs.push_back(disc(q, wall_of_points.radius));
   expectClear(ObstacleField(discs, 1.0), around.points, planner.footprintRadius(), DoorSet());
+}
+
+// --- our own bugs fail loudly -------------------------------------------------------------------
+
+TEST(MotionPlanner, AWrongSizeDoorSetIsOurBugAndSaysSo) {
+  const world::WorldSpec w = smallWorld();
+  MotionPlanner planner(w, 1);
+  const Vec2 a = w.landmarks[0].pose.position, b = w.landmarks[1].pose.position;
+  try {
+    planner.plan(a, b, DoorSet::allOpen(w.doors.size() + 1));
+    ADD_FAILURE() << "a DoorSet of the wrong size was accepted";
+  } catch (const InternalError& e) {
+    EXPECT_NE(std::string(e.what()).find("a DoorSet of " + std::to_string(w.doors.size() + 1) + " doors"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(planner.cost(a, b, DoorSet()), InternalError);  // the planner takes no "empty means closed"
+  EXPECT_THROW(planner.field().pointFree(a, 0.3, DoorSet::allClosed(w.doors.size() - 1)), InternalError);
+  EXPECT_THROW(planner.field().segmentFree(a, b, 0.3, DoorSet::allOpen(w.doors.size() + 2)), InternalError);
+  EXPECT_NO_THROW(planner.field().pointFree(a, 0.3, DoorSet()));  // the field's empty set: all closed
+}
+
+TEST(MotionPlanner, CachedAnswersAreThoseOfTheExactDoorSetAsked) {
+  // Every subset of the small world's doors, asked twice in a shuffled order: each cached answer
+  // is what an uncached planner computes for exactly that door set.
+  const world::WorldSpec w = smallWorld();
+  ASSERT_LE(w.doors.size(), 6u);
+  MotionPlanner cached(w, 5), fresh(w, 5);
+  const Vec2 a = w.landmarks[0].pose.position, b = w.landmarks[w.landmarks.size() - 1].pose.position;
+  const unsigned subsets = 1u << w.doors.size();
+  tmprl::sim::Rng rng(9);
+  for (int round = 0; round < 2; ++round)
+    for (unsigned k = 0; k < subsets; ++k) {
+      const unsigned mask = static_cast<unsigned>(rng.below(subsets));
+      DoorSet open = DoorSet::allClosed(w.doors.size());
+      for (std::size_t d = 0; d < w.doors.size(); ++d) open.set(static_cast<int>(d), (mask >> d) & 1u);
+      PlanOptions uncached;
+      uncached.use_cache = false;
+      const MotionPath want = fresh.plan(a, b, open, uncached);
+      const MotionPath got = cached.plan(a, b, open);
+      EXPECT_EQ(got.status, want.status) << "doors " << mask;
+      EXPECT_EQ(got.points, want.points) << "doors " << mask;
+    }
+  EXPECT_LE(cached.cacheSize(), subsets);
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tmprl/check.hpp"
 #include "tmprl/planning/task_planner.hpp"
 #include "tmprl/sim/rng.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -291,4 +292,16 @@ TEST(ClingoPlanner, TimeoutIsReported) {
   Fixture f("small");
   auto clingo = makeClingoPlanner(f.domain, {fake, 1.0, "", ""});
   EXPECT_EQ(clingo->plan(f.request("west_end", "room_b")).status, PlanStatus::Timeout);
+}
+
+TEST(RhoTable, AKeyOutsideItsPackedFieldsIsOurBugAndSaysSo) {
+  RhoTable t;
+  const Action a{ActionType::Approach, 3};
+  t.set({2, 5}, a, -1.0);  // ordinary keys pack
+  ASSERT_NE(t.find({2, 5}, a), nullptr);
+  // Beyond a field the key would alias another: in + 1 has 20 bits, door + 1 has 18.
+  EXPECT_THROW(t.set({0, 1 << 20}, a, -1.0), InternalError);
+  EXPECT_THROW(t.set({-2, 0}, a, -1.0), InternalError);
+  EXPECT_THROW(t.find({0, 0}, Action{ActionType::OpenDoor, 1 << 18}), InternalError);
+  EXPECT_EQ(t.size(), 1u);
 }

@@ -115,8 +115,8 @@ TEST(WorldLoader, BrokenWorldCorpus) {
 TEST(Occupancy, RasterMarksWallsAndDoors) {
   const WorldSpec w = tmprl::test::twoRooms();
   // Grown by 3/4 of a cell, as the validator does, so a 5 cm door never falls between centres.
-  const GridMap closed = rasterize(w, true, 0.05, 0.0375);
-  const GridMap open = rasterize(w, false, 0.05, 0.0375);
+  const GridMap closed = rasterize(w, Doorways::Closed, 0.05, 0.0375);
+  const GridMap open = rasterize(w, Doorways::Open, 0.05, 0.0375);
   auto at = [](const GridMap& g, double x, double y) {
     const int ix = static_cast<int>((x - g.origin.x()) / g.resolution);
     const int iy = static_cast<int>((y - g.origin.y()) / g.resolution);

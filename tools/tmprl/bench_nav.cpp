@@ -47,7 +47,7 @@ world::WorldSpec largestWorld() {
 
 // Shortest 8-connected path length on the grid of cells free for a disc of radius `radius`.
 double gridDijkstra(const world::WorldSpec& spec, const world::Vec2& from, const world::Vec2& to, double radius) {
-  const world::GridMap g = world::rasterize(spec, /*doors_closed=*/false, 0.05, radius);
+  const world::GridMap g = world::rasterize(spec, world::Doorways::Open, 0.05, radius);
   auto cell = [&](const world::Vec2& p) {
     const int ix = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
     const int iy = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution));

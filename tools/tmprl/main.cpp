@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "tmprl/check.hpp"
 #include "tmprl/world/diagnostics.hpp"
 
 void tmprl::cli::ensureParentFolder(const std::string& file) {
@@ -41,6 +42,10 @@ int main(int argc, char** argv) {
   } catch (const tmprl::cli::ExitError& e) {
     if (*e.what()) std::cerr << "tmprl: " << e.what() << '\n';
     return e.code;
+  } catch (const tmprl::InternalError& e) {
+    // A bug of tmprl's own, not of the input: say so, so that it gets reported.
+    std::cerr << "tmprl: " << e.what() << " (a bug in tmprl; please report it with the command that ran)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "tmprl: error: " << e.what() << '\n';
     return 1;

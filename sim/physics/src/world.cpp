@@ -192,7 +192,7 @@ void World::step() {
   for (int d : opened_) applyDoorState(d);
 
   if (config_.lidar_enabled && steps_ % scan_period_steps_ == 0) {
-    takeScan(scan_, robotPose(), config_.lidar_noise);
+    takeScan(scan_, robotPose(), config_.lidar_noise ? Noise::On : Noise::Off);
     ++scan_count_;
   }
 }
@@ -293,7 +293,7 @@ void World::buildScene(const Vec2& origin) {
   }
 }
 
-void World::takeScan(LidarScan& out, const Pose2& sensor, bool noise) {
+void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise) {
   const LidarSpec& lidar = spec_.robot.lidar;
   if (config_.lidar_backend == LidarBackend::PlanarCaster) buildScene(sensor.position);
   out.time = time();
@@ -307,7 +307,7 @@ void World::takeScan(LidarScan& out, const Pose2& sensor, bool noise) {
     for (int i = 0; i < lidar.rays; ++i)
       out.ranges[i] = static_cast<float>(bulletRayRange(sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
   }
-  if (noise) addRangeNoise(lidar, lidar_rng_, out.ranges);
+  if (noise == Noise::On) addRangeNoise(lidar, lidar_rng_, out.ranges);
 }
 
 double World::requestAllOpen() {
@@ -321,13 +321,13 @@ double World::requestAllOpen() {
 
 LidarScan World::scanNow() {
   LidarScan s;
-  takeScan(s, robotPose(), config_.lidar_noise);
+  takeScan(s, robotPose(), config_.lidar_noise ? Noise::On : Noise::Off);
   return s;
 }
 
 LidarScan World::scanFrom(const Pose2& sensor) {
   LidarScan s;
-  takeScan(s, sensor, false);
+  takeScan(s, sensor, Noise::Off);
   return s;
 }
 

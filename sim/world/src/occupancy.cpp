@@ -30,7 +30,8 @@ void stampRect(GridMap& g, const Vec2& centre, const Vec2& u, double half_length
 
 }  // namespace
 
-GridMap rasterize(const WorldSpec& spec, bool doors_closed, double resolution, double inflation) {
+GridMap rasterize(const WorldSpec& spec, Doorways doors, double resolution, double inflation) {
+  const bool doors_closed = doors == Doorways::Closed;
   GridMap g;
   g.resolution = resolution;
   auto [lo, hi] = spec.bounds();

@@ -47,9 +47,9 @@ void readRobotModel(yaml::Context& ctx, const YAML::Node& root, RobotModel& m, c
         }
       }
       m.lidar.fov = degToRad(fov_deg);
-      l.readPositive("range_min", m.lidar.range_min, false, true);
+      l.readNonNegative("range_min", m.lidar.range_min);
       l.readPositive("range_max", m.lidar.range_max);
-      l.readPositive("noise_stddev", m.lidar.noise_stddev, false, true);
+      l.readNonNegative("noise_stddev", m.lidar.noise_stddev);
       l.readPositive("rate_hz", m.lidar.rate_hz);
       l.readPositive("height", m.lidar.height);
       l.finish();

@@ -71,8 +71,8 @@ OccupancyMap loadOccupancyMap(const std::filesystem::path& yaml_file) {
   MapReader r(ctx, root, "");
   if (!r.valid()) ctx.throwIfFailed();
   std::string image;
-  r.read("image", image, true);
-  r.readPositive("resolution", map.resolution, true);
+  r.read("image", image, yaml::Key::Required);
+  r.readPositive("resolution", map.resolution, yaml::Key::Required);
   std::vector<double> origin{0, 0, 0};
   if (const YAML::Node o = r.require("origin"); o.IsDefined())
     if (auto v = yaml::toNumbers(ctx, o, "origin", 3)) {
@@ -84,8 +84,8 @@ OccupancyMap loadOccupancyMap(const std::filesystem::path& yaml_file) {
   r.read("negate", negate);
   if (negate != 0 && negate != 1) ctx.error(r.get("negate"), "negate", "negate must be 0 or 1");
   double occupied = 0.65, free = 0.196;
-  r.read("occupied_thresh", occupied, true);
-  r.read("free_thresh", free, true);
+  r.read("occupied_thresh", occupied, yaml::Key::Required);
+  r.read("free_thresh", free, yaml::Key::Required);
   if (!(free >= 0.0 && free <= occupied && occupied <= 1.0))
     ctx.error(r.node(), "free_thresh", "thresholds need 0 <= free_thresh <= occupied_thresh <= 1 (got " +
                                            fmtNum(free) + " and " + fmtNum(occupied) + ")");
@@ -182,7 +182,7 @@ std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file) {
     if (!r.valid()) continue;
     MapDoor d;
     d.where = r.where();
-    r.read("name", d.name, true);
+    r.read("name", d.name, yaml::Key::Required);
     bool ok = !d.name.empty();
     for (const char* key : {"door_corner_pt_1", "door_corner_pt_2"}) {
       const YAML::Node c = r.require(key);
@@ -203,7 +203,7 @@ std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file) {
           MapReader ar(ctx, a[k], indexPath(r.pathOf("approach"), k));
           if (!ar.valid()) { ok = false; continue; }
           std::string from;
-          ar.read("from", from, true);
+          ar.read("from", from, yaml::Key::Required);
           const YAML::Node pt = ar.require("point");
           auto v = pt.IsDefined() ? yaml::toNumbers(ctx, pt, ar.pathOf("point"), 3) : std::nullopt;
           ar.finish();
@@ -307,7 +307,7 @@ std::vector<MapLandmark> loadMapLandmarks(const std::filesystem::path& file) {
     if (!r.valid()) continue;
     MapLandmark l;
     l.where = r.where();
-    r.read("name", l.name, true);
+    r.read("name", l.name, yaml::Key::Required);
     const YAML::Node pt = r.require("point");
     auto v = pt.IsDefined() ? yaml::toNumbers(ctx, pt, r.pathOf("point"), 3) : std::nullopt;
     r.finish();

@@ -170,7 +170,7 @@ void readObstacles(Context& ctx, const YAML::Node& list, Parsed& p) {
         o.pose.yaw = wrapAngle(degToRad(yaw_deg));
       } else {
         o.shape = ObstacleSpec::Shape::Cylinder;
-        s.readPositive("radius", o.radius, true);
+        s.readPositive("radius", o.radius, yaml::Key::Required);
       }
       s.finish();
     }
@@ -190,7 +190,7 @@ void readRegions(Context& ctx, const YAML::Node& list, Parsed& p) {
     if (!r.valid()) continue;
     RegionSpec reg;
     reg.where = r.where();
-    r.read("name", reg.name, true);
+    r.read("name", reg.name, yaml::Key::Required);
     r.read("kind", reg.kind);
     if (reg.kind != "room" && reg.kind != "corridor")
       ctx.error(r.get("kind"), r.pathOf("kind"), "kind must be 'room' or 'corridor'");
@@ -242,8 +242,8 @@ void readOpenTime(Context& ctx, const YAML::Node& n, const std::string& path, Op
   }
   MapReader r(ctx, n, path);
   if (!r.valid()) return;
-  r.readPositive("mean", out.mean, true, true);
-  r.readPositive("stddev", out.stddev, true, true);
+  r.readNonNegative("mean", out.mean, yaml::Key::Required);
+  r.readNonNegative("stddev", out.stddev, yaml::Key::Required);
   r.finish();
 }
 
@@ -258,11 +258,11 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
     if (!r.valid()) continue;
     DoorSpec d;
     d.where = r.where();
-    r.read("name", d.name, true);
+    r.read("name", d.name, yaml::Key::Required);
     if (const YAML::Node c = r.require("center"); c.IsDefined())
       if (auto v = yaml::toVec2(ctx, c, r.pathOf("center"))) d.center = *v;
     double yaw_deg = 0.0;
-    r.read("yaw", yaw_deg, true);
+    r.read("yaw", yaw_deg, yaml::Key::Required);
     d.yaw = wrapAngle(degToRad(yaw_deg));
     r.readPositive("width", d.width);
     r.readPositive("thickness", d.thickness);
@@ -284,7 +284,7 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
       if (ar.valid())
         for (const auto& kv : a) {
           const std::string key = kv.first.Scalar();
-          if (auto pose = yaml::toPose(ctx, ar.get(key), ar.pathOf(key), false))
+          if (auto pose = yaml::toPose(ctx, ar.get(key), ar.pathOf(key), yaml::Yaw::Required))
             approach[key] = {*pose, {ctx.at(kv.second), ar.pathOf(key)}};
         }
     }
@@ -314,10 +314,10 @@ void readLandmarks(Context& ctx, const YAML::Node& list, Parsed& p) {
     if (!r.valid()) continue;
     LandmarkSpec l;
     l.where = r.where();
-    r.read("name", l.name, true);
+    r.read("name", l.name, yaml::Key::Required);
     bool ok = false;
     if (const YAML::Node pn = r.require("pose"); pn.IsDefined())
-      if (auto pose = yaml::toPose(ctx, pn, r.pathOf("pose"), true)) {
+      if (auto pose = yaml::toPose(ctx, pn, r.pathOf("pose"), yaml::Yaw::Optional)) {
         l.pose = *pose;
         ok = true;
       }
@@ -360,7 +360,7 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
   MapReader r(ctx, n, "map");
   if (!r.valid()) return;
   std::string file, doors, locations, objects, connectivity;
-  r.read("file", file, true);
+  r.read("file", file, yaml::Key::Required);
   r.read("doors", doors);
   r.read("locations", locations);
   r.read("objects", objects);
@@ -494,9 +494,9 @@ void readStart(Context& ctx, const YAML::Node& n, Parsed& p) {
     r.get("pose");
     ctx.error(n, "start", "start needs exactly one of 'landmark' or 'pose'");
   } else if (by_landmark) {
-    r.read("landmark", p.start_landmark_name, true);
+    r.read("landmark", p.start_landmark_name, yaml::Key::Required);
     p.start_where = {ctx.at(r.get("landmark")), "start.landmark"};
-  } else if (auto pose = yaml::toPose(ctx, r.get("pose"), "start.pose", true)) {
+  } else if (auto pose = yaml::toPose(ctx, r.get("pose"), "start.pose", yaml::Yaw::Optional)) {
     p.spec.start = *pose;
   }
   if (const YAML::Node y = r.get("yaw"); y.IsDefined())
@@ -624,7 +624,7 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
   if (s.regions.empty()) return;
   const double res = 0.05;
   // Region ownership of each cell, to find overlaps.
-  GridMap grid = rasterize(s, /*doors_closed=*/true, res, 0.75 * res);
+  GridMap grid = rasterize(s, Doorways::Closed, res, 0.75 * res);
   std::vector<int> owner(grid.blocked.size(), -1);
   std::map<std::pair<int, int>, int> overlap_cells;
   std::vector<std::vector<int>> cells_of(s.regions.size());
@@ -679,7 +679,7 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
       }
   }
   // Doors open: every region must be reachable from the start.
-  GridMap open_grid = rasterize(s, /*doors_closed=*/false, res, 0.75 * res);
+  GridMap open_grid = rasterize(s, Doorways::Open, res, 0.75 * res);
   std::vector<int> open;
   labelComponents(open_grid, open);
   const int sx = static_cast<int>((s.start.position.x() - grid.origin.x()) / res);

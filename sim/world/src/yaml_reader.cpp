@@ -94,8 +94,8 @@ std::optional<Vec2> toVec2(Context& ctx, const YAML::Node& n, const std::string&
   return Vec2((*v)[0], (*v)[1]);
 }
 
-std::optional<Pose2> toPose(Context& ctx, const YAML::Node& n, const std::string& path,
-                            bool yaw_optional) {
+std::optional<Pose2> toPose(Context& ctx, const YAML::Node& n, const std::string& path, Yaw yaw) {
+  const bool yaw_optional = yaw == Yaw::Optional;
   if (n.IsSequence() && n.size() == 2 && yaw_optional) {
     auto v = toVec2(ctx, n, path);
     if (!v) return std::nullopt;
@@ -159,28 +159,36 @@ YAML::Node MapReader::require(const std::string& key) {
 
 namespace {
 template <class T, class F>
-void readWith(MapReader& r, const std::string& key, T& out, bool required, F convert) {
-  const YAML::Node n = required ? r.require(key) : r.get(key);
+void readWith(MapReader& r, const std::string& key, T& out, Key need, F convert) {
+  const YAML::Node n = need == Key::Required ? r.require(key) : r.get(key);
   if (!n.IsDefined()) return;
   if (auto v = convert(n)) out = *v;
 }
 }  // namespace
 
-void MapReader::read(const std::string& key, double& out, bool required) {
-  readWith(*this, key, out, required, [&](const YAML::Node& n) { return toDouble(ctx_, n, pathOf(key)); });
+void MapReader::read(const std::string& key, double& out, Key need) {
+  readWith(*this, key, out, need, [&](const YAML::Node& n) { return toDouble(ctx_, n, pathOf(key)); });
 }
-void MapReader::read(const std::string& key, int& out, bool required) {
-  readWith(*this, key, out, required, [&](const YAML::Node& n) { return toInt(ctx_, n, pathOf(key)); });
+void MapReader::read(const std::string& key, int& out, Key need) {
+  readWith(*this, key, out, need, [&](const YAML::Node& n) { return toInt(ctx_, n, pathOf(key)); });
 }
-void MapReader::read(const std::string& key, bool& out, bool required) {
-  readWith(*this, key, out, required, [&](const YAML::Node& n) { return toBool(ctx_, n, pathOf(key)); });
+void MapReader::read(const std::string& key, bool& out, Key need) {
+  readWith(*this, key, out, need, [&](const YAML::Node& n) { return toBool(ctx_, n, pathOf(key)); });
 }
-void MapReader::read(const std::string& key, std::string& out, bool required) {
-  readWith(*this, key, out, required, [&](const YAML::Node& n) { return toString(ctx_, n, pathOf(key)); });
+void MapReader::read(const std::string& key, std::string& out, Key need) {
+  readWith(*this, key, out, need, [&](const YAML::Node& n) { return toString(ctx_, n, pathOf(key)); });
 }
 
-void MapReader::readPositive(const std::string& key, double& out, bool required, bool allow_zero) {
-  const YAML::Node n = required ? require(key) : get(key);
+void MapReader::readPositive(const std::string& key, double& out, Key need) {
+  readAtLeastZero(key, out, need, false);
+}
+
+void MapReader::readNonNegative(const std::string& key, double& out, Key need) {
+  readAtLeastZero(key, out, need, true);
+}
+
+void MapReader::readAtLeastZero(const std::string& key, double& out, Key need, bool allow_zero) {
+  const YAML::Node n = need == Key::Required ? require(key) : get(key);
   if (!n.IsDefined()) return;
   auto v = toDouble(ctx_, n, pathOf(key));
   if (!v) return;

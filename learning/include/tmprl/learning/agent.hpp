@@ -81,7 +81,7 @@ class Agent {
   /// Line 4 of Algorithm 2 (or, for tmp, the plan of its single Algorithm 1 run).
   EpisodePlan plan(const Task& task);
   /// One executed transition (the outer loop's learning; tmp learns nothing from execution).
-  void observe(const StateKey& s, const Action& a, double reward, const StateKey& next, bool terminal);
+  void observe(const StateKey& s, const Action& a, double reward, const StateKey& next, Successor kind);
   /// A task switch without keeping values: everything learned is forgotten.
   void resetValues();
 
@@ -90,7 +90,9 @@ class Agent {
   double quality(const planning::Plan& plan) const;
 
  private:
-  planning::PlanResult search(const Task& task, double bound, bool explore);
+  /// Which values a search plans with: the learned ones, or each times a random factor.
+  enum class Values { Learned, Perturbed };
+  planning::PlanResult search(const Task& task, double bound, Values values);
   EpisodePlan taskMotionPlan(const Task& task, double bound);  // Algorithm 1
   void evaluateWithMotion(const planning::Plan& plan, const Task& task);
 

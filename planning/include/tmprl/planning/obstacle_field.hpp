@@ -34,7 +34,7 @@ class DoorSet {
   bool open(int door) const { return open_[static_cast<std::size_t>(door)]; }
   void set(int door, bool open) { open_[static_cast<std::size_t>(door)] = open; }
   bool operator==(const DoorSet& other) const { return open_ == other.open_; }
-  /// A hash of the open doors, for cache keys.
+  /// A hash of the open doors, for hash tables (equality compares the doors themselves).
   std::uint64_t hash() const;
 
  private:
@@ -80,9 +80,13 @@ class ObstacleField {
   double maxRadius() const { return max_radius_; }
   bool empty() const { return cores_.empty(); }
 
+  /// How many doors a DoorSet for this field holds: one past the highest door of any core.
+  std::size_t doors() const { return doors_; }
+
   /// Distance from p to the nearest present core, or `cap` if none is nearer than `cap`
   /// (cap <= max_radius). Doors open in `open` are absent; an empty DoorSet means every
-  /// door is closed.
+  /// door is closed. Any other DoorSet must hold doors() doors (InternalError otherwise), for
+  /// this and every query below.
   double clearance(const Vec2& p, const DoorSet& open, double cap) const;
   bool pointFree(const Vec2& p, double radius, const DoorSet& open) const;
   bool segmentFree(const Vec2& a, const Vec2& b, double radius, const DoorSet& open) const;
@@ -99,6 +103,7 @@ class ObstacleField {
   bool present(const Core& c, const DoorSet& open) const {
     return c.door < 0 || open.size() == 0 || !open.open(c.door);
   }
+  void checkDoors(const DoorSet& open) const;
   int bucketIndex(int ix, int iy) const { return iy * nx_ + ix; }
   template <class Visit>
   bool visitAlong(const Vec2& a, const Vec2& b, Visit&& visit) const;
@@ -106,6 +111,7 @@ class ObstacleField {
   std::vector<Core> cores_;
   double max_radius_;
   double bucket_;
+  std::size_t doors_ = 0;
   Vec2 origin_;
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint32_t> start_;  // CSR: bucket i lists items_[start_[i] .. start_[i+1])

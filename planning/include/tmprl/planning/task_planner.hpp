@@ -15,6 +15,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "tmprl/check.hpp"
 #include "tmprl/planning/symbolic_domain.hpp"
 
 namespace tmprl::planning {
@@ -51,7 +52,13 @@ class RhoTable {
   void save(const std::string& path, const SymbolicDomain& domain) const;
 
  private:
+  // Packed keys: near + 1 in bits 40-63, in + 1 in bits 20-39, door + 1 in bits 2-19, the
+  // action's type in bits 0-1. A value out of its field would alias another key.
   static std::uint64_t pack(const StateKey& s, const Action& a) {
+    TMPRL_CHECK(s.near >= -1 && s.near + 1 < (1 << 24) && s.in >= -1 && s.in + 1 < (1 << 20) && a.door >= -1 &&
+                    a.door + 1 < (1 << 18),
+                "state key (near " + std::to_string(s.near) + ", in " + std::to_string(s.in) + ") and door " +
+                    std::to_string(a.door) + " do not fit a packed rho key");
     return (static_cast<std::uint64_t>(s.near + 1) << 40) | (static_cast<std::uint64_t>(s.in + 1) << 20) |
            (static_cast<std::uint64_t>(a.door + 1) << 2) | static_cast<std::uint64_t>(a.type);
   }

@@ -115,7 +115,8 @@ class World {
   struct Physics;  // every Bullet object, in build order
   struct Caster;   // the lidar's planar caster and its scratch scene
   void buildPhysics();
-  void takeScan(LidarScan& out, const Pose2& sensor, bool noise);
+  enum class Noise { Off, On };
+  void takeScan(LidarScan& out, const Pose2& sensor, Noise noise);
   void buildScene(const Vec2& origin);
   void applyDoorState(int door);
 

@@ -23,9 +23,13 @@ struct GridMap {
   }
 };
 
-/// Rasterizes walls and obstacles (and doors, when `doors_closed`), each grown by `inflation`
-/// metres, over the world's bounds. A cell is blocked when its centre is within the grown shape.
-GridMap rasterize(const WorldSpec& spec, bool doors_closed, double resolution, double inflation);
+/// Whether doors block the raster's cells.
+enum class Doorways { Open, Closed };
+
+/// Rasterizes walls and obstacles (and the doors, when Doorways::Closed), each grown by
+/// `inflation` metres, over the world's bounds. A cell is blocked when its centre is within the
+/// grown shape.
+GridMap rasterize(const WorldSpec& spec, Doorways doors, double resolution, double inflation);
 
 /// Labels 4-connected components of free cells; blocked cells get -1. Returns the count.
 int labelComponents(const GridMap& grid, std::vector<int>& labels);

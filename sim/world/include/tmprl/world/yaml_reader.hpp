@@ -39,6 +39,11 @@ class Context {
   std::vector<Diagnostic> diagnostics_;
 };
 
+/// Whether a key must be present.
+enum class Key { Optional, Required };
+/// Whether a pose may be written without its yaw (`[x, y]`, yaw 0).
+enum class Yaw { Required, Optional };
+
 // Scalar and small-vector conversions. Each reports its own error and returns nullopt.
 std::optional<double> toDouble(Context& ctx, const YAML::Node& n, const std::string& path);
 std::optional<int> toInt(Context& ctx, const YAML::Node& n, const std::string& path);
@@ -46,9 +51,8 @@ std::optional<bool> toBool(Context& ctx, const YAML::Node& n, const std::string&
 std::optional<std::string> toString(Context& ctx, const YAML::Node& n, const std::string& path);
 /// `[x, y]`
 std::optional<Vec2> toVec2(Context& ctx, const YAML::Node& n, const std::string& path);
-/// `[x, y]` or `[x, y, yaw_degrees]`; yaw defaults to 0 when `yaw_optional`.
-std::optional<Pose2> toPose(Context& ctx, const YAML::Node& n, const std::string& path,
-                            bool yaw_optional);
+/// `[x, y, yaw_degrees]`, or also `[x, y]` (yaw 0) when the yaw is optional.
+std::optional<Pose2> toPose(Context& ctx, const YAML::Node& n, const std::string& path, Yaw yaw);
 /// A sequence of `[x, y]`.
 std::optional<Polygon> toPolygon(Context& ctx, const YAML::Node& n, const std::string& path);
 /// `[a, b, c, d]` of numbers.
@@ -72,17 +76,19 @@ class MapReader {
   SourceLocation where() const { return ctx_.at(node_); }
 
   // Typed reads; `out` is left unchanged if the key is absent or bad.
-  void read(const std::string& key, double& out, bool required = false);
-  void read(const std::string& key, int& out, bool required = false);
-  void read(const std::string& key, bool& out, bool required = false);
-  void read(const std::string& key, std::string& out, bool required = false);
-  /// A number that must be > 0 (or >= 0 with allow_zero).
-  void readPositive(const std::string& key, double& out, bool required = false,
-                    bool allow_zero = false);
+  void read(const std::string& key, double& out, Key need = Key::Optional);
+  void read(const std::string& key, int& out, Key need = Key::Optional);
+  void read(const std::string& key, bool& out, Key need = Key::Optional);
+  void read(const std::string& key, std::string& out, Key need = Key::Optional);
+  /// A number that must be > 0.
+  void readPositive(const std::string& key, double& out, Key need = Key::Optional);
+  /// A number that must be >= 0.
+  void readNonNegative(const std::string& key, double& out, Key need = Key::Optional);
 
   void finish();
 
  private:
+  void readAtLeastZero(const std::string& key, double& out, Key need, bool zero_allowed);
   Context& ctx_;
   YAML::Node node_;
   std::string path_;
