@@ -5,7 +5,10 @@ add_library(tmprl_render
   src/image.cpp
   src/font.cpp
   src/mesh.cpp
+  src/gl_draw.cpp
   src/renderer.cpp
+  src/top_down.cpp
+  src/perspective.cpp
 )
 add_library(tmprl::render ALIAS tmprl_render)
 target_include_directories(tmprl_render

@@ -7,6 +7,10 @@ add_library(tmprl_world
   src/yaml_reader.cpp
   src/geometry.cpp
   src/robot_model.cpp
+  src/world_spec.cpp
+  src/world_sections.cpp
+  src/map_section.cpp
+  src/world_validation.cpp
   src/world_loader.cpp
   src/occupancy.cpp
   src/png_file.cpp

@@ -1,0 +1,167 @@
+// The top-down map: regions, walls, obstacles and doors by state, drives with start and end
+// marks, landmarks, a scan's hits, the robot; then names, the title and the legend as text.
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "renderer_impl.hpp"
+
+namespace tmprl::render {
+namespace {
+
+using world::ObstacleSpec;
+using world::WorldSpec;
+
+constexpr double kMapMargin = 0.3;  // m around the world's bounds
+constexpr double kMarkRadius = 5.0;  // pixels: start and end marks, landmarks
+constexpr Rgba kRegionOutline{190, 190, 196, 255};
+constexpr Rgba kRegionName{130, 130, 140, 255};
+constexpr Rgba kText{20, 20, 20, 255};
+
+// Fits the world's bounds, kept square, below the title.
+MapTransform fit(const WorldSpec& w, int width, int height) {
+  auto [lo, hi] = w.bounds();
+  lo -= Vec2(kMapMargin, kMapMargin);
+  hi += Vec2(kMapMargin, kMapMargin);
+  MapTransform t;
+  const double sx = (width - 2.0 * kPad) / (hi.x() - lo.x()), sy = (height - 2.0 * kPad - kTitle) / (hi.y() - lo.y());
+  t.scale = std::min(sx, sy);
+  t.lo = lo;
+  t.hi = hi;
+  t.origin = Eigen::Vector2d((width - t.scale * (hi.x() - lo.x())) / 2.0,
+                             kTitle + (height - kTitle - t.scale * (hi.y() - lo.y())) / 2.0);
+  return t;
+}
+
+// Pixel coordinates, y down, flat colours with blending, a white frame.
+void beginFlat(int width, int height) {
+  glViewport(0, 0, width, height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, height, 0, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glClearColor(1, 1, 1, 1);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
+void drawStructure(const MapPainter& paint, const WorldSpec& w, const std::vector<bool>& door_open) {
+  for (const auto& r : w.regions) paint.fill(r.polygon, r.kind == "corridor" ? Palette::corridor : Palette::floor);
+  for (const auto& r : w.regions) paint.outline(r.polygon, kRegionOutline, 1.0f);
+  for (const auto& b : wallBoxes(w)) paint.quad(b, Palette::wall);
+  for (const auto& o : w.obstacles) {
+    if (o.shape == ObstacleSpec::Shape::Box)
+      paint.quad(rectCorners(o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y()), Palette::obstacle);
+    else paint.fill(circle(o.pose.position, o.radius), Palette::obstacle);
+  }
+  const double min_half_thickness = paint.transform().metres(1.5);  // a door stays visible
+  for (std::size_t d = 0; d < w.doors.size(); ++d) {
+    const auto& door = w.doors[d];
+    const bool open = d < door_open.size() && door_open[d];
+    const auto c = rectCorners(door.center, door.axis(), 0.5 * door.width, std::max(0.5 * door.thickness, min_half_thickness));
+    if (open) {
+      // An open door: its doorway outlined, with a pale fill, so the way through shows.
+      paint.fill(Polygon(c.begin(), c.end()), Palette::door_open, 0.35f);
+      paint.outline(Polygon(c.begin(), c.end()), Palette::door_open, 2.0f);
+    } else {
+      paint.quad(c, Palette::door_closed);
+    }
+  }
+}
+
+void drawPaths(const MapPainter& paint, const std::vector<LabelledPath>& paths) {
+  const double mark = paint.transform().metres(kMarkRadius);
+  glEnable(GL_LINE_SMOOTH);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const auto& t = paths[i];
+    const Rgba c = t.colour.value_or(Palette::trajectory(i));
+    paint.polyline(t.points, c, 3.0f, 0.9f);
+    if (!t.points.empty()) {
+      paint.fill(circle(t.points.front(), mark, 16), c);
+      paint.outline(circle(t.points.back(), mark, 16), c, 2.0f);
+    }
+  }
+  glDisable(GL_LINE_SMOOTH);
+}
+
+void drawMarks(const MapPainter& paint, const TopDownScene& scene) {
+  const WorldSpec& w = *scene.world;
+  const double r = paint.transform().metres(kMarkRadius);
+  for (const auto& l : w.landmarks) {
+    const Vec2 p = l.pose.position;
+    paint.fill({p + Vec2(r, 0), p + Vec2(0, r), p - Vec2(r, 0), p - Vec2(0, r)}, Palette::landmark);
+  }
+  if (scene.scan) {
+    glPointSize(3.0f);
+    colour(Palette::scan);
+    glBegin(GL_POINTS);
+    for (int i = 0; i < static_cast<int>(scene.scan->ranges.size()); ++i)
+      if (scene.scan->ranges[i] < scene.scan->range_max) paint.vertex(scene.scan->point(i));
+    glEnd();
+  }
+  if (scene.robot) {
+    const double fr = w.robot.footprint_radius;
+    paint.fill(circle(scene.robot->position, fr), Palette::robot, 0.5f);
+    paint.outline(circle(scene.robot->position, fr), Palette::robot, 2.0f);
+    glLineWidth(2.0f);
+    colour(Palette::wall);
+    glBegin(GL_LINES);
+    paint.vertex(scene.robot->position);
+    paint.vertex(scene.robot->position + fr * scene.robot->heading());
+    glEnd();
+  }
+}
+
+// Region and landmark names, the title and the legend, drawn into the read-back image.
+void drawText(Image& img, Font& font, const MapTransform& t, const TopDownScene& scene) {
+  const WorldSpec& w = *scene.world;
+  const int small = std::clamp(static_cast<int>(t.scale * 0.45), 9, 14);
+  if (scene.region_names)
+    for (const auto& r : w.regions) {
+      const Eigen::Vector2d c = t.toPixel(world::centroid(r.polygon));
+      const int tw = font.measure(r.name, small);
+      font.draw(img, static_cast<int>(c.x()) - tw / 2, static_cast<int>(c.y()) + small / 2, r.name, small, kRegionName);
+    }
+  if (scene.landmark_names)
+    for (const auto& l : w.landmarks) {
+      const Eigen::Vector2d c = t.toPixel(l.pose.position);
+      font.draw(img, static_cast<int>(c.x()) + 7, static_cast<int>(c.y()) - 5, l.name, small, Palette::landmark);
+    }
+  if (!scene.title.empty()) font.draw(img, kPad, kTitle - 8, scene.title, 18, kText);
+  int ly = kTitle + 10;
+  for (std::size_t i = 0; i < scene.trajectories.size(); ++i) {
+    const auto& path = scene.trajectories[i];
+    if (path.label.empty()) continue;
+    const Rgba c = path.colour.value_or(Palette::trajectory(i));
+    const int tw = font.measure(path.label, 13);
+    img.fillRect(kPad + 2, ly - 12, kPad + 30 + tw + 10, ly + 5, {255, 255, 255, 255});
+    img.fillRect(kPad + 6, ly - 6, kPad + 24, ly - 1, c);
+    font.draw(img, kPad + 30, ly, path.label, 13, kText);
+    ly += 18;
+  }
+}
+
+}  // namespace
+
+Image Renderer::topDown(const TopDownScene& scene) {
+  if (!scene.world) throw std::invalid_argument("Renderer: no world");
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw std::runtime_error("OSMesa could not make its context current");
+  impl_->map = fit(*scene.world, width_, height_);
+  beginFlat(width_, height_);
+  const MapPainter paint(impl_->map, height_);
+  drawStructure(paint, *scene.world, scene.door_open);
+  drawPaths(paint, scene.trajectories);
+  drawMarks(paint, scene);
+  Image img = readBack(impl_->buffer, width_, height_);
+  drawText(img, impl_->font, impl_->map, scene);
+  return img;
+}
+
+}  // namespace tmprl::render

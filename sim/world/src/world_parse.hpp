@@ -1,0 +1,57 @@
+#pragma once
+// The world file's reader, in pieces (private to tmprl::world): the sections of a world file
+// (world_sections.cpp), a `map:` key's ROS map and annotations (map_section.cpp), and the
+// geometric validation that runs once the file is structurally sound (world_validation.cpp).
+// world_loader.cpp joins them.
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tmprl/world/world_spec.hpp"
+#include "tmprl/world/yaml_reader.hpp"
+
+namespace tmprl::world {
+
+// Paths in diagnostics for derived checks, which have no YAML node at hand any more.
+struct Where {
+  SourceLocation loc;
+  std::string path;
+};
+
+/// A world as read, before validation: the spec and where each of its items was written.
+struct Parsed {
+  WorldSpec spec;
+  // Region names per door as written, resolved after all regions are read.
+  std::vector<std::array<std::pair<std::string, Where>, 2>> door_between;
+  std::vector<std::map<std::string, std::pair<Pose2, Where>>> door_approach;
+  std::vector<Where> door_where, region_where, landmark_where, wall_where;
+  Where start_where;
+  std::string start_landmark_name;
+  std::optional<double> start_yaw;  ///< an explicit start yaw, overriding the landmark's
+  /// Regions [0, map_regions) came from a map's annotations: one that no door reaches is a
+  /// note, not an error (real floors have rooms whose doors nobody annotated).
+  std::size_t map_regions = 0;
+  std::map<std::string, std::vector<std::string>> map_connectivity;
+  bool has_map_connectivity = false;
+};
+
+// The sections of a world file; each reports its own problems into `ctx`.
+void readWalls(yaml::Context& ctx, const YAML::Node& list, double default_thickness, Parsed& p);
+void readObstacles(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
+void readRegions(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
+void readOpenTime(yaml::Context& ctx, const YAML::Node& n, const std::string& path, OpenTimeSpec& out);
+void readDoors(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
+void readLandmarks(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
+void readStart(yaml::Context& ctx, const YAML::Node& n, Parsed& p);
+/// `map:`: static geometry, regions, doors and landmarks from a ROS map and BWI's files.
+void readMap(yaml::Context& ctx, const YAML::Node& n, const std::filesystem::path& base_dir, Parsed& p);
+
+/// The geometric checks (docs/world-format.md); fills region_component and the notes.
+void validate(Parsed& p, std::vector<Diagnostic>& out);
+
+}  // namespace tmprl::world

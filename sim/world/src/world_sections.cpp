@@ -1,0 +1,276 @@
+// The sections of a world file: walls, obstacles, regions, doors, landmarks and the start.
+#include <algorithm>
+#include <cmath>
+
+#include "world_parse.hpp"
+
+namespace tmprl::world {
+
+using yaml::Context;
+using yaml::MapReader;
+using yaml::indexPath;
+
+void readWalls(Context& ctx, const YAML::Node& list, double default_thickness, Parsed& p) {
+  if (!list.IsSequence()) {
+    ctx.error(list, "walls", "expected a list of walls");
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = indexPath("walls", i);
+    const YAML::Node n = list[i];
+    WallSpec w;
+    w.thickness = default_thickness;
+    w.where = ctx.at(n);
+    bool explicit_thickness = false;
+    if (n.IsSequence()) {
+      auto v = yaml::toNumbers(ctx, n, path, 4);
+      if (!v) continue;
+      w.from = Vec2((*v)[0], (*v)[1]);
+      w.to = Vec2((*v)[2], (*v)[3]);
+    } else {
+      MapReader r(ctx, n, path);
+      if (!r.valid()) continue;
+      const YAML::Node from = r.require("from"), to = r.require("to");
+      auto a = from.IsDefined() ? yaml::toVec2(ctx, from, r.pathOf("from")) : std::nullopt;
+      auto b = to.IsDefined() ? yaml::toVec2(ctx, to, r.pathOf("to")) : std::nullopt;
+      explicit_thickness = r.has("thickness");
+      r.readPositive("thickness", w.thickness);
+      r.finish();
+      if (!a || !b) continue;
+      w.from = *a;
+      w.to = *b;
+    }
+    // from == to is a square pillar, but only when its size is written out: in the short
+    // form it is far more likely a typo.
+    if ((w.to - w.from).norm() < 1e-6 && !explicit_thickness) {
+      ctx.error(n, path, "wall has zero length (write {from, to, thickness} for a square pillar)");
+      continue;
+    }
+    p.spec.walls.push_back(w);
+    p.wall_where.push_back({w.where, path});
+  }
+}
+
+void readObstacles(Context& ctx, const YAML::Node& list, Parsed& p) {
+  if (!list.IsSequence()) {
+    ctx.error(list, "obstacles", "expected a list of obstacles");
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = indexPath("obstacles", i);
+    MapReader r(ctx, list[i], path);
+    if (!r.valid()) continue;
+    ObstacleSpec o;
+    o.where = r.where();
+    o.name = "obstacle" + std::to_string(i);
+    r.read("name", o.name);
+    const bool is_box = r.has("box"), is_cyl = r.has("cylinder");
+    if (is_box == is_cyl) {
+      r.get("box");
+      r.get("cylinder");
+      ctx.error(r.node(), path, "an obstacle needs exactly one of 'box' or 'cylinder'");
+      r.finish();
+      continue;
+    }
+    MapReader s(ctx, r.get(is_box ? "box" : "cylinder"), r.pathOf(is_box ? "box" : "cylinder"));
+    if (s.valid()) {
+      const YAML::Node c = s.require("center");
+      if (c.IsDefined())
+        if (auto v = yaml::toVec2(ctx, c, s.pathOf("center"))) o.pose.position = *v;
+      if (is_box) {
+        o.shape = ObstacleSpec::Shape::Box;
+        const YAML::Node sz = s.require("size");
+        if (sz.IsDefined())
+          if (auto v = yaml::toVec2(ctx, sz, s.pathOf("size"))) {
+            if (v->minCoeff() <= 0.0) ctx.error(sz, s.pathOf("size"), "sizes must be > 0");
+            else o.size = *v;
+          }
+        double yaw_deg = 0.0;
+        s.read("yaw", yaw_deg);
+        o.pose.yaw = wrapAngle(degToRad(yaw_deg));
+      } else {
+        o.shape = ObstacleSpec::Shape::Cylinder;
+        s.readPositive("radius", o.radius, yaml::Key::Required);
+      }
+      s.finish();
+    }
+    r.finish();
+    p.spec.obstacles.push_back(o);
+  }
+}
+
+void readRegions(Context& ctx, const YAML::Node& list, Parsed& p) {
+  if (!list.IsSequence()) {
+    ctx.error(list, "regions", "expected a list of regions");
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = indexPath("regions", i);
+    MapReader r(ctx, list[i], path);
+    if (!r.valid()) continue;
+    RegionSpec reg;
+    reg.where = r.where();
+    r.read("name", reg.name, yaml::Key::Required);
+    r.read("kind", reg.kind);
+    if (reg.kind != "room" && reg.kind != "corridor")
+      ctx.error(r.get("kind"), r.pathOf("kind"), "kind must be 'room' or 'corridor'");
+    const bool has_rect = r.has("rect"), has_poly = r.has("polygon");
+    if (has_rect == has_poly) {
+      r.get("rect");
+      r.get("polygon");
+      ctx.error(r.node(), path, "a region needs exactly one of 'rect' or 'polygon'");
+    } else if (has_rect) {
+      const YAML::Node rn = r.get("rect");
+      if (auto v = yaml::toNumbers(ctx, rn, r.pathOf("rect"), 4)) {
+        const double x0 = (*v)[0], y0 = (*v)[1], x1 = (*v)[2], y1 = (*v)[3];
+        if (x1 <= x0 || y1 <= y0)
+          ctx.error(rn, r.pathOf("rect"), "rect is [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin");
+        else
+          reg.polygon = {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
+      }
+    } else {
+      const YAML::Node pn = r.get("polygon");
+      if (auto poly = yaml::toPolygon(ctx, pn, r.pathOf("polygon"))) {
+        if (poly->size() < 3) ctx.error(pn, r.pathOf("polygon"), "a polygon needs at least 3 points");
+        else if (std::abs(signedArea(*poly)) < 1e-6) ctx.error(pn, r.pathOf("polygon"), "polygon has zero area");
+        else if (selfIntersects(*poly)) ctx.error(pn, r.pathOf("polygon"), "polygon crosses itself");
+        else {
+          reg.polygon = *poly;
+          if (signedArea(reg.polygon) < 0) std::reverse(reg.polygon.begin(), reg.polygon.end());
+        }
+      }
+    }
+    r.finish();
+    if (reg.name.empty() || reg.polygon.empty()) continue;
+    if (p.spec.regionIndex(reg.name) >= 0) {
+      ctx.error(r.get("name"), r.pathOf("name"), "duplicate region name '" + reg.name + "'");
+      continue;
+    }
+    p.spec.regions.push_back(reg);
+    p.region_where.push_back({reg.where, path});
+  }
+}
+
+void readOpenTime(Context& ctx, const YAML::Node& n, const std::string& path, OpenTimeSpec& out) {
+  if (n.IsScalar()) {
+    if (n.Scalar() == "never") {
+      out.never = true;
+      return;
+    }
+    ctx.error(n, path, "expected 'never' or {mean: seconds, stddev: seconds}");
+    return;
+  }
+  MapReader r(ctx, n, path);
+  if (!r.valid()) return;
+  r.readNonNegative("mean", out.mean, yaml::Key::Required);
+  r.readNonNegative("stddev", out.stddev, yaml::Key::Required);
+  r.finish();
+}
+
+void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
+  if (!list.IsSequence()) {
+    ctx.error(list, "doors", "expected a list of doors");
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = indexPath("doors", i);
+    MapReader r(ctx, list[i], path);
+    if (!r.valid()) continue;
+    DoorSpec d;
+    d.where = r.where();
+    r.read("name", d.name, yaml::Key::Required);
+    if (const YAML::Node c = r.require("center"); c.IsDefined())
+      if (auto v = yaml::toVec2(ctx, c, r.pathOf("center"))) d.center = *v;
+    double yaw_deg = 0.0;
+    r.read("yaw", yaw_deg, yaml::Key::Required);
+    d.yaw = wrapAngle(degToRad(yaw_deg));
+    r.readPositive("width", d.width);
+    r.readPositive("thickness", d.thickness);
+    if (d.thickness >= d.width) ctx.error(r.node(), path, "door thickness must be below its width");
+
+    std::array<std::pair<std::string, Where>, 2> between;
+    if (const YAML::Node b = r.require("between"); b.IsDefined()) {
+      if (!b.IsSequence() || b.size() != 2) {
+        ctx.error(b, r.pathOf("between"), "expected [region, region]");
+      } else {
+        for (std::size_t k = 0; k < 2; ++k)
+          if (auto s = yaml::toString(ctx, b[k], indexPath(r.pathOf("between"), k)))
+            between[k] = {*s, {ctx.at(b[k]), indexPath(r.pathOf("between"), k)}};
+      }
+    }
+    std::map<std::string, std::pair<Pose2, Where>> approach;
+    if (const YAML::Node a = r.get("approach"); a.IsDefined()) {
+      MapReader ar(ctx, a, r.pathOf("approach"));
+      if (ar.valid())
+        for (const auto& kv : a) {
+          const std::string key = kv.first.Scalar();
+          if (auto pose = yaml::toPose(ctx, ar.get(key), ar.pathOf(key), yaml::Yaw::Required))
+            approach[key] = {*pose, {ctx.at(kv.second), ar.pathOf(key)}};
+        }
+    }
+    if (const YAML::Node o = r.require("open_time"); o.IsDefined())
+      readOpenTime(ctx, o, r.pathOf("open_time"), d.open_time);
+    r.finish();
+    if (d.name.empty()) continue;
+    if (p.spec.doorIndex(d.name) >= 0) {
+      ctx.error(r.get("name"), r.pathOf("name"), "duplicate door name '" + d.name + "'");
+      continue;
+    }
+    p.spec.doors.push_back(d);
+    p.door_between.push_back(between);
+    p.door_approach.push_back(approach);
+    p.door_where.push_back({d.where, path});
+  }
+}
+
+void readLandmarks(Context& ctx, const YAML::Node& list, Parsed& p) {
+  if (!list.IsSequence()) {
+    ctx.error(list, "landmarks", "expected a list of landmarks");
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = indexPath("landmarks", i);
+    MapReader r(ctx, list[i], path);
+    if (!r.valid()) continue;
+    LandmarkSpec l;
+    l.where = r.where();
+    r.read("name", l.name, yaml::Key::Required);
+    bool ok = false;
+    if (const YAML::Node pn = r.require("pose"); pn.IsDefined())
+      if (auto pose = yaml::toPose(ctx, pn, r.pathOf("pose"), yaml::Yaw::Optional)) {
+        l.pose = *pose;
+        ok = true;
+      }
+    r.finish();
+    if (l.name.empty() || !ok) continue;
+    if (p.spec.landmarkIndex(l.name) >= 0 || p.spec.doorIndex(l.name) >= 0) {
+      ctx.error(r.get("name"), r.pathOf("name"),
+                "duplicate name '" + l.name + "' (landmarks and doors share one namespace)");
+      continue;
+    }
+    p.spec.landmarks.push_back(l);
+    p.landmark_where.push_back({l.where, path});
+  }
+}
+
+void readStart(Context& ctx, const YAML::Node& n, Parsed& p) {
+  MapReader r(ctx, n, "start");
+  if (!r.valid()) return;
+  p.start_where = {r.where(), "start"};
+  const bool by_landmark = r.has("landmark"), by_pose = r.has("pose");
+  if (by_landmark == by_pose) {
+    r.get("landmark");
+    r.get("pose");
+    ctx.error(n, "start", "start needs exactly one of 'landmark' or 'pose'");
+  } else if (by_landmark) {
+    r.read("landmark", p.start_landmark_name, yaml::Key::Required);
+    p.start_where = {ctx.at(r.get("landmark")), "start.landmark"};
+  } else if (auto pose = yaml::toPose(ctx, r.get("pose"), "start.pose", yaml::Yaw::Optional)) {
+    p.spec.start = *pose;
+  }
+  if (const YAML::Node y = r.get("yaw"); y.IsDefined())
+    if (auto deg = yaml::toDouble(ctx, y, "start.yaw")) p.start_yaw = wrapAngle(degToRad(*deg));
+  r.finish();
+}
+
+}  // namespace tmprl::world

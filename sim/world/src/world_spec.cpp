@@ -1,0 +1,45 @@
+#include "tmprl/world/world_spec.hpp"
+
+#include <algorithm>
+
+namespace tmprl::world {
+
+namespace {
+template <class T>
+int indexByName(const std::vector<T>& items, const std::string& name) {
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
+int WorldSpec::regionIndex(const std::string& n) const { return indexByName(regions, n); }
+int WorldSpec::doorIndex(const std::string& n) const { return indexByName(doors, n); }
+int WorldSpec::landmarkIndex(const std::string& n) const { return indexByName(landmarks, n); }
+
+int WorldSpec::regionAt(const Vec2& p) const {
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    if (pointInPolygon(p, regions[i].polygon)) return static_cast<int>(i);
+  return -1;
+}
+
+std::pair<Vec2, Vec2> WorldSpec::bounds() const {
+  Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
+  auto grow = [&](const Vec2& p, double r) {
+    lo = lo.cwiseMin(p - Vec2::Constant(r));
+    hi = hi.cwiseMax(p + Vec2::Constant(r));
+  };
+  for (const auto& w : walls) {
+    grow(w.from, w.thickness);
+    grow(w.to, w.thickness);
+  }
+  for (const auto& r : regions)
+    for (const auto& p : r.polygon) grow(p, 0.0);
+  for (const auto& o : obstacles) grow(o.pose.position, std::max(o.radius, o.size.norm()));
+  for (const auto& d : doors) grow(d.center, d.width);
+  grow(start.position, robot.footprint_radius);
+  if (lo.x() > hi.x()) return {Vec2::Zero(), Vec2::Zero()};
+  return {lo, hi};
+}
+
+}  // namespace tmprl::world

@@ -1,0 +1,242 @@
+// Geometric validation of a parsed world: landmarks and the start stand free inside regions,
+// doors sit in walls between the regions they name, approach poses are placed and clear,
+// regions do not overlap, are not split by walls and are reachable; connectivity is derived.
+#include <algorithm>
+#include <cmath>
+
+#include "tmprl/world/occupancy.hpp"
+#include "tmprl/world/ros_map.hpp"
+#include "world_parse.hpp"
+
+namespace tmprl::world {
+namespace {
+
+// Distance from p to the nearest wall box (0 inside).
+double distanceToWalls(const WorldSpec& spec, const Vec2& p, int* which = nullptr) {
+  double best = 1e300;
+  for (std::size_t i = 0; i < spec.walls.size(); ++i) {
+    const auto& w = spec.walls[i];
+    const double dist = distanceToRect(p, w.center(), w.axis(), w.halfLength(), w.halfWidth());
+    if (dist < best) {
+      best = dist;
+      if (which) *which = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+double distanceToObstacles(const WorldSpec& spec, const Vec2& p) {
+  double best = 1e300;
+  for (const auto& o : spec.obstacles) {
+    const double d = o.shape == ObstacleSpec::Shape::Box
+                         ? distanceToRect(p, o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y())
+                         : std::max(0.0, (p - o.pose.position).norm() - o.radius);
+    best = std::min(best, d);
+  }
+  return best;
+}
+
+std::string fmtNum(double v) { return shortNumber(v, 3); }
+
+// A pose the robot must be able to stand at: inside a region and clear of walls and obstacles.
+void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const Vec2& p, const Where& w,
+                    const std::string& what) {
+  const double r = spec.robot.footprint_radius;
+  const double dw = distanceToWalls(spec, p), dob = distanceToObstacles(spec, p);
+  if (std::min(dw, dob) < r)
+    out.push_back({w.loc, what + " is " + fmtNum(std::min(dw, dob)) + " m from an obstacle, closer than the robot's radius " + fmtNum(r) + " m", w.path});
+}
+
+const double kDoorInWallTolerance = 0.05;  // metres between a door's end and its wall
+
+void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
+  WorldSpec& s = p.spec;
+  const double approach_distance = std::max(0.75, s.robot.footprint_radius + 0.4);
+  for (std::size_t i = 0; i < s.doors.size(); ++i) {
+    DoorSpec& d = s.doors[i];
+    const Where& dw = p.door_where[i];
+    bool ok = true;
+    for (int k = 0; k < 2; ++k) {
+      const auto& [name, where] = p.door_between[i][k];
+      if (name.empty()) { ok = false; continue; }
+      d.regions[k] = s.regionIndex(name);
+      if (d.regions[k] < 0) {
+        out.push_back({where.loc, "door '" + d.name + "' names unknown region '" + name + "'", where.path});
+        ok = false;
+      }
+    }
+    if (ok && d.regions[0] == d.regions[1]) {
+      out.push_back({p.door_between[i][1].second.loc, "door '" + d.name + "' joins region '" +
+                     s.regions[d.regions[0]].name + "' to itself", p.door_between[i][1].second.path});
+      ok = false;
+    }
+    // A door sits in a wall: both of its ends touch a wall, and its middle is a gap.
+    const Vec2 half = 0.5 * d.width * d.axis();
+    for (const Vec2& end : {Vec2(d.center - half), Vec2(d.center + half)}) {
+      if (distanceToWalls(s, end) > kDoorInWallTolerance) {
+        out.push_back({dw.loc, "door '" + d.name + "' does not sit in a wall: its end at (" + fmtNum(end.x()) +
+                       ", " + fmtNum(end.y()) + ") touches no wall", dw.path});
+        ok = false;
+        break;
+      }
+    }
+    if (distanceToWalls(s, d.center) < 1e-9) {
+      out.push_back({dw.loc, "door '" + d.name + "' is inside a wall; leave a gap in the wall for the doorway", dw.path});
+      ok = false;
+    }
+    if (!ok) continue;
+    for (const auto& [name, pw] : p.door_approach[i]) {
+      if (s.regionIndex(name) < 0 || d.sideOf(s.regionIndex(name)) < 0)
+        out.push_back({pw.second.loc, "approach pose for '" + name + "', which door '" + d.name + "' does not join",
+                       pw.second.path});
+    }
+    for (int k = 0; k < 2; ++k) {
+      const std::string& rname = s.regions[d.regions[k]].name;
+      const auto it = p.door_approach[i].find(rname);
+      Where where = dw;
+      if (it != p.door_approach[i].end()) {
+        d.approach[k] = it->second.first;
+        where = it->second.second;
+      } else {
+        // Derive: in front of the doorway on this region's side, facing the door.
+        bool placed = false;
+        for (double sgn : {1.0, -1.0}) {
+          const Vec2 c = d.center + sgn * approach_distance * d.normal();
+          if (pointInPolygon(c, s.regions[d.regions[k]].polygon)) {
+            const Vec2 face = d.center - c;
+            d.approach[k] = Pose2{c, std::atan2(face.y(), face.x())};
+            placed = true;
+            break;
+          }
+        }
+        if (!placed) {
+          out.push_back({dw.loc, "cannot place an approach pose for door '" + d.name + "' in region '" + rname +
+                         "': neither side of the doorway is in it; give approach: {" + rname + ": [x, y, yaw]}", dw.path});
+          continue;
+        }
+      }
+      if (!pointInPolygon(d.approach[k].position, s.regions[d.regions[k]].polygon))
+        out.push_back({where.loc, "approach pose of door '" + d.name + "' for region '" + rname + "' is not inside that region", where.path});
+      else
+        checkStandable(out, s, d.approach[k].position, where, "approach pose of door '" + d.name + "' for '" + rname + "'");
+    }
+  }
+}
+
+void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
+  WorldSpec& s = p.spec;
+  if (s.regions.empty()) return;
+  const double res = 0.05;
+  // Region ownership of each cell, to find overlaps.
+  GridMap grid = rasterize(s, Doorways::Closed, res, 0.75 * res);
+  std::vector<int> owner(grid.blocked.size(), -1);
+  std::map<std::pair<int, int>, int> overlap_cells;
+  std::vector<std::vector<int>> cells_of(s.regions.size());
+  for (std::size_t r = 0; r < s.regions.size(); ++r) {
+    auto [lo, hi] = bounds(s.regions[r].polygon);
+    const int x0 = std::max(0, static_cast<int>((lo.x() - grid.origin.x()) / res) - 1);
+    const int y0 = std::max(0, static_cast<int>((lo.y() - grid.origin.y()) / res) - 1);
+    const int x1 = std::min(grid.width - 1, static_cast<int>((hi.x() - grid.origin.x()) / res) + 1);
+    const int y1 = std::min(grid.height - 1, static_cast<int>((hi.y() - grid.origin.y()) / res) + 1);
+    for (int iy = y0; iy <= y1; ++iy)
+      for (int ix = x0; ix <= x1; ++ix) {
+        if (!pointInPolygon(grid.cellCenter(ix, iy), s.regions[r].polygon)) continue;
+        const int c = grid.index(ix, iy);
+        if (owner[c] >= 0) ++overlap_cells[{owner[c], static_cast<int>(r)}];
+        else owner[c] = static_cast<int>(r);
+        cells_of[r].push_back(c);
+      }
+  }
+  const int kMinOverlapCells = 4;  // 0.01 m^2; below that, shared edges on cell centres
+  for (const auto& [pair, count] : overlap_cells)
+    if (count >= kMinOverlapCells)
+      out.push_back({p.region_where[pair.second].loc, "region '" + s.regions[pair.second].name + "' overlaps region '" +
+                     s.regions[pair.first].name + "' (" + fmtNum(count * res * res) + " m^2)", p.region_where[pair.second].path});
+
+  // Doors closed: which regions connect without a door. A region must be one piece.
+  std::vector<int> closed;
+  labelComponents(grid, closed);
+  s.region_component.assign(s.regions.size(), -1);
+  for (std::size_t r = 0; r < s.regions.size(); ++r) {
+    std::map<int, int> votes;
+    int free_cells = 0;
+    for (int c : cells_of[r])
+      if (closed[c] >= 0) {
+        ++votes[closed[c]];
+        ++free_cells;
+      }
+    if (free_cells == 0) {
+      out.push_back({p.region_where[r].loc, "region '" + s.regions[r].name + "' has no free space", p.region_where[r].path});
+      continue;
+    }
+    auto best = std::max_element(votes.begin(), votes.end(),
+                                 [](const auto& a, const auto& b) { return a.second < b.second; });
+    s.region_component[r] = best->first;
+    // Pieces smaller than the robot's footprint are slivers by a wall, not separate rooms.
+    const double min_piece = kPi * s.robot.footprint_radius * s.robot.footprint_radius / (res * res);
+    for (const auto& [comp, n] : votes)
+      if (comp != best->first && n >= min_piece) {
+        out.push_back({p.region_where[r].loc, "region '" + s.regions[r].name +
+                       "' is split by walls into parts that only a door could join; split it into two regions",
+                       p.region_where[r].path});
+        break;
+      }
+  }
+  // Doors open: every region must be reachable from the start.
+  GridMap open_grid = rasterize(s, Doorways::Open, res, 0.75 * res);
+  std::vector<int> open;
+  labelComponents(open_grid, open);
+  const int sx = static_cast<int>((s.start.position.x() - grid.origin.x()) / res);
+  const int sy = static_cast<int>((s.start.position.y() - grid.origin.y()) / res);
+  if (!open_grid.contains(sx, sy) || open[open_grid.index(sx, sy)] < 0) return;  // start already reported
+  const int start_comp = open[open_grid.index(sx, sy)];
+  for (std::size_t r = 0; r < s.regions.size(); ++r) {
+    if (s.region_component[r] < 0) continue;
+    const bool reached = std::any_of(cells_of[r].begin(), cells_of[r].end(),
+                                     [&](int c) { return open[c] == start_comp; });
+    if (reached) continue;
+    if (r < p.map_regions)
+      s.notes.push_back("map region '" + s.regions[r].name + "' is unreachable from the start, even with every door open");
+    else
+      out.push_back({p.region_where[r].loc, "region '" + s.regions[r].name + "' is unreachable from the start, even with every door open",
+                     p.region_where[r].path});
+  }
+}
+
+}  // namespace
+
+void validate(Parsed& p, std::vector<Diagnostic>& out) {
+  WorldSpec& s = p.spec;
+  // Landmarks and the start.
+  for (std::size_t i = 0; i < s.landmarks.size(); ++i) {
+    auto& l = s.landmarks[i];
+    l.region = s.regionAt(l.pose.position);
+    if (l.region < 0)
+      out.push_back({p.landmark_where[i].loc, "landmark '" + l.name + "' is not inside any region", p.landmark_where[i].path});
+    else
+      checkStandable(out, s, l.pose.position, p.landmark_where[i], "landmark '" + l.name + "'");
+  }
+  if (!p.start_landmark_name.empty()) {
+    // A landmark start stands where the landmark does, which was checked above.
+    s.start_landmark = s.landmarkIndex(p.start_landmark_name);
+    if (s.start_landmark < 0) {
+      out.push_back({p.start_where.loc, "start names unknown landmark '" + p.start_landmark_name + "'",
+                     p.start_where.path});
+    } else {
+      const Pose2& at = s.landmarks[s.start_landmark].pose;
+      s.start = Pose2{at.position, p.start_yaw.value_or(at.yaw)};
+    }
+  } else {
+    if (p.start_yaw) s.start.yaw = *p.start_yaw;
+    if (s.regionAt(s.start.position) < 0)
+      out.push_back({p.start_where.loc, "start pose is not inside any region", p.start_where.path});
+    else
+      checkStandable(out, s, s.start.position, p.start_where, "start pose");
+  }
+  resolveDoors(out, p);
+  checkRegions(out, p);
+  if (p.has_map_connectivity && out.empty())
+    for (auto& line : compareConnectivity(s, p.map_connectivity)) s.notes.push_back(std::move(line));
+}
+
+}  // namespace tmprl::world
