@@ -41,8 +41,8 @@ void occupancyMap(const std::uint8_t* data, std::size_t size) {
                                      "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
     return d;
   }();
-  std::ofstream(dir / "map.pgm", std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                           static_cast<std::streamsize>(size));
+  std::ofstream(dir / "map.pgm", std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
     const world::OccupancyMap map = world::loadOccupancyMap(dir / "map.yaml");
     world::mergeBlockedCells(map);

@@ -19,9 +19,12 @@ planning::RhoDefaults defaultsFor(AgentKind kind, const AgentParams& p) {
 
 const char* toString(AgentKind kind) {
   switch (kind) {
-    case AgentKind::Tmp: return "tmp";
-    case AgentKind::TpRl: return "tp-rl";
-    case AgentKind::TmpRl: return "tmp-rl";
+    case AgentKind::Tmp:
+      return "tmp";
+    case AgentKind::TpRl:
+      return "tp-rl";
+    case AgentKind::TmpRl:
+      return "tmp-rl";
   }
   return "?";
 }
@@ -46,13 +49,16 @@ double planMotionLength(const planning::SymbolicDomain& domain, planning::Motion
   for (const auto& step : plan.steps) {
     const auto next = domain.apply(s, step.action);
     if (!next) break;
-    if (step.action.isNavigation()) total += navigationMotionLength(domain, motion, s.key(), step.action, next->key());
+    if (step.action.isNavigation())
+      total += navigationMotionLength(domain, motion, s.key(), step.action, next->key());
     s = *next;
   }
   return total;
 }
 
-const char* toString(MotionUnits units) { return units == MotionUnits::Metres ? "metres" : "seconds"; }
+const char* toString(MotionUnits units) {
+  return units == MotionUnits::Metres ? "metres" : "seconds";
+}
 
 Agent::Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::TaskPlanner& planner,
              planning::MotionPlanner* motion, AgentParams params, sim::Rng explore)
@@ -63,7 +69,8 @@ Agent::Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::T
       params_(params),
       explore_(explore),
       learner_(domain, defaultsFor(kind, params), params.learning) {
-  if (kind != AgentKind::TpRl && !motion) throw std::invalid_argument("tmp and tmp-rl agents need a motion planner");
+  if (kind != AgentKind::TpRl && !motion)
+    throw std::invalid_argument("tmp and tmp-rl agents need a motion planner");
 }
 
 double Agent::quality(const planning::Plan& plan) const {
@@ -83,7 +90,8 @@ planning::PlanResult Agent::search(const Task& task, double bound, Values values
   if (values == Values::Perturbed) {
     // Every value, learned or default, times a factor from U(low, high), in a fixed order.
     for (const StateKey& k : domain_.allKeys())
-      for (const Action& a : domain_.actions()) perturbed.set(k, a, learner_.fact(k, a) * explore_.uniform(kPerturbLow, kPerturbHigh));
+      for (const Action& a : domain_.actions())
+        perturbed.set(k, a, learner_.fact(k, a) * explore_.uniform(kPerturbLow, kPerturbHigh));
     req.rho = &perturbed;
   } else {
     req.rho = &learner_.facts();
@@ -105,7 +113,8 @@ void Agent::evaluateWithMotion(const planning::Plan& plan, const Task& task) {
     if (step.action.isNavigation() && !learner_.executed(from, step.action)) {
       const double length = navigationMotionLength(domain_, *motion_, from, step.action, to);
       const double reward = std::isfinite(length) ? -length * scale : params_.motion_failure_reward;
-      learner_.update(from, step.action, reward, to, successor(next->in == task.goal_region), RLearner::Source::Motion);
+      learner_.update(from, step.action, reward, to, successor(next->in == task.goal_region),
+                      RLearner::Source::Motion);
     }
     s = *next;
   }
@@ -118,7 +127,8 @@ EpisodePlan Agent::taskMotionPlan(const Task& task, double bound) {
     ++out.tmp_iterations;
     // tmp explores here, in its only loop; the learners explore in the outer loop.
     const bool explore = kind_ == AgentKind::Tmp && explore_.uniform() < params_.epsilon;
-    const planning::PlanResult r = search(task, explore ? kNoBound : b, explore ? Values::Perturbed : Values::Learned);
+    const planning::PlanResult r =
+        search(task, explore ? kNoBound : b, explore ? Values::Perturbed : Values::Learned);
     if (!r.found()) {
       out.status = planning::toString(r.status);
       break;

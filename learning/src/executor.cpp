@@ -9,24 +9,32 @@ namespace {
 
 ActionStatus statusOf(planning::NavOutcome outcome) {
   switch (outcome) {
-    case planning::NavOutcome::Reached: return ActionStatus::Reached;
-    case planning::NavOutcome::Blocked: return ActionStatus::Blocked;
-    case planning::NavOutcome::NoPath: return ActionStatus::NoPath;
-    case planning::NavOutcome::Stuck: return ActionStatus::Stuck;
-    case planning::NavOutcome::Timeout: return ActionStatus::Timeout;
+    case planning::NavOutcome::Reached:
+      return ActionStatus::Reached;
+    case planning::NavOutcome::Blocked:
+      return ActionStatus::Blocked;
+    case planning::NavOutcome::NoPath:
+      return ActionStatus::NoPath;
+    case planning::NavOutcome::Stuck:
+      return ActionStatus::Stuck;
+    case planning::NavOutcome::Timeout:
+      return ActionStatus::Timeout;
   }
   TMPRL_CHECK(false, "a navigation outcome without an action status");
 }
 
 }  // namespace
 
-Executor::Executor(sim::World& world, planning::MotionPlanner& planner, const planning::SymbolicDomain& domain,
-                   ExecutionParams params)
-    : world_(world), domain_(domain), navigator_(world, planner, [] {
-        planning::NavigatorConfig c;
-        c.record_trajectory = true;  // cheap: one pose per control tick
-        return c;
-      }()),
+Executor::Executor(sim::World& world, planning::MotionPlanner& planner,
+                   const planning::SymbolicDomain& domain, ExecutionParams params)
+    : world_(world),
+      domain_(domain),
+      navigator_(world, planner,
+                 [] {
+                   planning::NavigatorConfig c;
+                   c.record_trajectory = true;  // cheap: one pose per control tick
+                   return c;
+                 }()),
       params_(params) {}
 
 ActionOutcome Executor::drive(const world::Pose2& target) {
@@ -45,7 +53,8 @@ ActionOutcome Executor::drive(const world::Pose2& target) {
 }
 
 ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning::Action& a) {
-  TMPRL_CHECK(domain_.apply(s, a).has_value(), domain_.actionName(a) + " does not apply in state " + domain_.keyName(s.key()));
+  TMPRL_CHECK(domain_.apply(s, a).has_value(),
+              domain_.actionName(a) + " does not apply in state " + domain_.keyName(s.key()));
   const auto& door = domain_.world().doors[a.door];
   switch (a.type) {
     case planning::ActionType::Approach: {

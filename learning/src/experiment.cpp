@@ -1,8 +1,8 @@
 #include "tmprl/learning/experiment.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -26,7 +26,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // The jobs of this shard still to run; counts the ones a resumed run finds done.
 std::vector<int> pendingJobs(const ExperimentConfig& c, const RunOptions& options, const fs::path& parts,
@@ -80,7 +82,8 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
   std::mutex assemble_mutex;
   std::exception_ptr failure;
   std::vector<std::pair<std::string, double>> job_seconds(jobs.size());
-  Progress progress(static_cast<int>(jobs.size()) * c.episodesPerRun(), options.progress ? &std::cerr : nullptr,
+  Progress progress(static_cast<int>(jobs.size()) * c.episodesPerRun(),
+                    options.progress ? &std::cerr : nullptr,
                     isatty(2) ? ProgressStyle::Bar : ProgressStyle::Lines);
   const std::uint64_t motion_seed = sim::deriveSeed(c.seed, "motion");
 
@@ -126,9 +129,11 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
   return report;
 }
 
-std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, AgentKind kind, int run, int episode) {
+std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, AgentKind kind, int run,
+                           int episode) {
   const auto it = std::find(c.agents.begin(), c.agents.end(), kind);
-  if (it == c.agents.end()) throw std::invalid_argument(std::string("the experiment has no agent ") + toString(kind));
+  if (it == c.agents.end())
+    throw std::invalid_argument(std::string("the experiment has no agent ") + toString(kind));
   const std::string job = c.jobName(static_cast<int>(it - c.agents.begin()) * c.runs + run);
   return (fs::path(dir) / "trajectories" / fmt::format("{}-ep{:04d}.csv", job, episode)).string();
 }

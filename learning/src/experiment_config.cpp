@@ -26,9 +26,12 @@ void readLearning(world::yaml::Context& ctx, const YAML::Node& node, ExperimentC
   m.readPositive("door_timeout", c.execution.door_timeout);
   if (const YAML::Node u = m.get("motion_units"); u.IsDefined()) {
     const auto s = world::yaml::toString(ctx, u, m.pathOf("motion_units"));
-    if (s && *s == "metres") c.agent.motion_units = MotionUnits::Metres;
-    else if (s && *s == "seconds") c.agent.motion_units = MotionUnits::Seconds;
-    else if (s) ctx.error(u, m.pathOf("motion_units"), "motion_units must be 'metres' or 'seconds', not '" + *s + "'");
+    if (s && *s == "metres")
+      c.agent.motion_units = MotionUnits::Metres;
+    else if (s && *s == "seconds")
+      c.agent.motion_units = MotionUnits::Seconds;
+    else if (s)
+      ctx.error(u, m.pathOf("motion_units"), "motion_units must be 'metres' or 'seconds', not '" + *s + "'");
   }
   if (c.agent.epsilon > 1.0) ctx.error(m.get("epsilon"), m.pathOf("epsilon"), "epsilon must be in [0, 1]");
   if (c.agent.learning.alpha > 1.0) ctx.error(m.get("alpha"), m.pathOf("alpha"), "alpha must be in (0, 1]");
@@ -36,6 +39,89 @@ void readLearning(world::yaml::Context& ctx, const YAML::Node& node, ExperimentC
   m.finish();
 }
 
+using world::yaml::Context;
+
+void readAgents(Context& ctx, const YAML::Node& agents, ExperimentConfig& c) {
+  c.agents.clear();
+  if (!agents.IsSequence())
+    ctx.error(agents, "agents", "agents must be a list such as [tmp, tp-rl, tmp-rl]");
+  else
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const auto name = world::yaml::toString(ctx, agents[i], world::yaml::indexPath("agents", i));
+      if (!name) continue;
+      if (const auto k = parseAgent(*name))
+        c.agents.push_back(*k);
+      else
+        ctx.error(agents[i], world::yaml::indexPath("agents", i),
+                  "unknown agent '" + *name + "' (expected tmp, tp-rl or tmp-rl)");
+    }
+  if (agents.IsSequence() && agents.size() == 0) ctx.error(agents, "agents", "agents is empty");
+}
+
+void readTasks(Context& ctx, const YAML::Node& tasks, ExperimentConfig& c) {
+  if (!tasks.IsSequence() || tasks.size() == 0)
+    ctx.error(tasks, "tasks", "tasks must be a non-empty list of {name, from, to}");
+  else
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      world::yaml::MapReader t(ctx, tasks[i], world::yaml::indexPath("tasks", i));
+      if (!t.valid()) continue;
+      TaskSpec spec;
+      spec.where = t.where();
+      t.read("from", spec.from, world::yaml::Key::Required);
+      t.read("to", spec.to, world::yaml::Key::Required);
+      spec.name = spec.from + "->" + spec.to;
+      t.read("name", spec.name);
+      t.finish();
+      // Task names are a column of episodes.csv, whose fields hold no commas.
+      if (spec.name.find_first_of(",\n\r") != std::string::npos)
+        ctx.error(spec.where, t.path(), "task name '" + spec.name + "' holds a comma or a line break");
+      for (const auto& other : c.tasks)
+        if (other.name == spec.name)
+          ctx.error(spec.where, t.path(), "duplicate task name '" + spec.name + "'");
+      c.tasks.push_back(spec);
+    }
+}
+
+void readSchedule(Context& ctx, const YAML::Node& sched, ExperimentConfig& c) {
+  if (!sched.IsSequence())
+    ctx.error(sched, "schedule", "schedule must be a list of {task, episodes, keep_values}");
+  else
+    for (std::size_t i = 0; i < sched.size(); ++i) {
+      world::yaml::MapReader s(ctx, sched[i], world::yaml::indexPath("schedule", i));
+      if (!s.valid()) continue;
+      ScheduleItem item;
+      item.where = s.where();
+      s.read("task", item.task, world::yaml::Key::Required);
+      s.read("episodes", item.episodes, world::yaml::Key::Required);
+      s.read("keep_values", item.keep_values);
+      s.finish();
+      if (item.episodes < 1) ctx.error(item.where, s.path(), "episodes must be at least 1");
+      const bool known =
+          std::any_of(c.tasks.begin(), c.tasks.end(), [&](const TaskSpec& t) { return t.name == item.task; });
+      if (!known && !item.task.empty())
+        ctx.error(s.get("task"), s.pathOf("task"), "unknown task '" + item.task + "'");
+      c.schedule.push_back(item);
+    }
+}
+
+// The world, resolved beside the config first, and the tasks against it.
+void checkAgainstWorld(Context& ctx, const std::string& file_name, ExperimentConfig& c) {
+  fs::path world_path = c.world;
+  if (world_path.is_relative() && !fs::exists(world_path)) {
+    const fs::path beside = fs::path(file_name).parent_path() / c.world;
+    world_path = fs::exists(beside) ? beside : world::resolveWorldPath(c.world);
+  }
+  c.world = world_path.string();
+  const world::WorldSpec w = world::loadWorld(c.world);
+  for (const auto& t : c.tasks) {
+    if (w.landmarkIndex(t.from) < 0)
+      ctx.error(t.where, "tasks",
+                "task '" + t.name + "': unknown landmark '" + t.from + "' in world '" + w.name + "'");
+    if (w.regionIndex(t.to) < 0)
+      ctx.error(t.where, "tasks",
+                "task '" + t.name + "': unknown region '" + t.to + "' in world '" + w.name + "'");
+  }
+}
 }  // namespace
 
 std::vector<ScheduleItem> ExperimentConfig::effectiveSchedule() const {
@@ -81,76 +167,13 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   if (c.runs < 1) ctx.error(m.get("runs"), "runs", "runs must be at least 1");
   if (c.episodes < 1) ctx.error(m.get("episodes"), "episodes", "episodes must be at least 1");
 
-  if (const YAML::Node agents = m.get("agents"); agents.IsDefined()) {
-    c.agents.clear();
-    if (!agents.IsSequence()) ctx.error(agents, "agents", "agents must be a list such as [tmp, tp-rl, tmp-rl]");
-    else
-      for (std::size_t i = 0; i < agents.size(); ++i) {
-        const auto name = world::yaml::toString(ctx, agents[i], world::yaml::indexPath("agents", i));
-        if (!name) continue;
-        if (const auto k = parseAgent(*name)) c.agents.push_back(*k);
-        else ctx.error(agents[i], world::yaml::indexPath("agents", i), "unknown agent '" + *name + "' (expected tmp, tp-rl or tmp-rl)");
-      }
-    if (agents.IsSequence() && agents.size() == 0) ctx.error(agents, "agents", "agents is empty");
-  }
-  const YAML::Node tasks = m.require("tasks");
-  if (tasks.IsDefined()) {
-    if (!tasks.IsSequence() || tasks.size() == 0) ctx.error(tasks, "tasks", "tasks must be a non-empty list of {name, from, to}");
-    else
-      for (std::size_t i = 0; i < tasks.size(); ++i) {
-        world::yaml::MapReader t(ctx, tasks[i], world::yaml::indexPath("tasks", i));
-        if (!t.valid()) continue;
-        TaskSpec spec;
-        spec.where = t.where();
-        t.read("from", spec.from, world::yaml::Key::Required);
-        t.read("to", spec.to, world::yaml::Key::Required);
-        spec.name = spec.from + "->" + spec.to;
-        t.read("name", spec.name);
-        t.finish();
-        // Task names are a column of episodes.csv, whose fields hold no commas.
-        if (spec.name.find_first_of(",\n\r") != std::string::npos)
-          ctx.error(spec.where, t.path(), "task name '" + spec.name + "' holds a comma or a line break");
-        for (const auto& other : c.tasks)
-          if (other.name == spec.name) ctx.error(spec.where, t.path(), "duplicate task name '" + spec.name + "'");
-        c.tasks.push_back(spec);
-      }
-  }
-  if (const YAML::Node sched = m.get("schedule"); sched.IsDefined()) {
-    if (!sched.IsSequence()) ctx.error(sched, "schedule", "schedule must be a list of {task, episodes, keep_values}");
-    else
-      for (std::size_t i = 0; i < sched.size(); ++i) {
-        world::yaml::MapReader s(ctx, sched[i], world::yaml::indexPath("schedule", i));
-        if (!s.valid()) continue;
-        ScheduleItem item;
-        item.where = s.where();
-        s.read("task", item.task, world::yaml::Key::Required);
-        s.read("episodes", item.episodes, world::yaml::Key::Required);
-        s.read("keep_values", item.keep_values);
-        s.finish();
-        if (item.episodes < 1) ctx.error(item.where, s.path(), "episodes must be at least 1");
-        const bool known = std::any_of(c.tasks.begin(), c.tasks.end(), [&](const TaskSpec& t) { return t.name == item.task; });
-        if (!known && !item.task.empty()) ctx.error(s.get("task"), s.pathOf("task"), "unknown task '" + item.task + "'");
-        c.schedule.push_back(item);
-      }
-  }
+  if (const YAML::Node agents = m.get("agents"); agents.IsDefined()) readAgents(ctx, agents, c);
+  if (const YAML::Node tasks = m.require("tasks"); tasks.IsDefined()) readTasks(ctx, tasks, c);
+  if (const YAML::Node sched = m.get("schedule"); sched.IsDefined()) readSchedule(ctx, sched, c);
   if (const YAML::Node l = m.get("learning"); l.IsDefined()) readLearning(ctx, l, c);
   m.finish();
   ctx.throwIfFailed();
-
-  // The world, and the tasks against it.
-  fs::path world_path = c.world;
-  if (world_path.is_relative() && !fs::exists(world_path)) {
-    const fs::path beside = fs::path(file_name).parent_path() / c.world;
-    world_path = fs::exists(beside) ? beside : world::resolveWorldPath(c.world);
-  }
-  c.world = world_path.string();
-  const world::WorldSpec w = world::loadWorld(c.world);
-  for (const auto& t : c.tasks) {
-    if (w.landmarkIndex(t.from) < 0)
-      ctx.error(t.where, "tasks", "task '" + t.name + "': unknown landmark '" + t.from + "' in world '" + w.name + "'");
-    if (w.regionIndex(t.to) < 0)
-      ctx.error(t.where, "tasks", "task '" + t.name + "': unknown region '" + t.to + "' in world '" + w.name + "'");
-  }
+  checkAgainstWorld(ctx, file_name, c);
   ctx.throwIfFailed();
   return c;
 }

@@ -22,7 +22,8 @@ namespace {
 class PartWriter {
  public:
   PartWriter(const fs::path& dir, const std::string& name)
-      : episodes_(dir / (name + ".episodes.csv"), std::ios::trunc), actions_(dir / (name + ".actions.csv"), std::ios::trunc) {
+      : episodes_(dir / (name + ".episodes.csv"), std::ios::trunc),
+        actions_(dir / (name + ".actions.csv"), std::ios::trunc) {
     episodes_ << episodeCsvHeader() << '\n';
     actions_ << actionCsvHeader() << '\n';
     flush();
@@ -68,13 +69,14 @@ EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
   for (std::size_t k = 0; k < ep.plan.steps.size(); ++k) {
     const planning::Action& a = ep.plan.steps[k].action;
     const auto next = ctx.domain.apply(s, a);
-    TMPRL_CHECK(next.has_value(), "the planner's plan has " + ctx.domain.actionName(a) + " where it does not apply");
+    TMPRL_CHECK(next.has_value(),
+                "the planner's plan has " + ctx.domain.actionName(a) + " where it does not apply");
     const ActionOutcome o = r.executor.execute(s, a);
     const bool terminal = !o.success() || next->in == task.goal_region || k + 1 == ep.plan.steps.size();
     r.agent.observe(s.key(), a, o.reward, next->key(), successor(terminal));
     row.reward += o.reward;
-    r.out.write(ActionRow{r.agent_name, r.run, episode, static_cast<int>(k), ctx.domain.actionName(a), o.status,
-                          o.reward, o.sim_time, o.distance});
+    r.out.write(ActionRow{r.agent_name, r.run, episode, static_cast<int>(k), ctx.domain.actionName(a),
+                          o.status, o.reward, o.sim_time, o.distance});
     if (!o.success()) {
       row.success = false;
       break;
@@ -85,7 +87,8 @@ EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
   row.sim_time = r.world.time();
   row.plan = planning::planText(ctx.domain, ep.plan);
   row.n_actions = static_cast<int>(ep.plan.size());
-  row.motion_length = planMotionLength(ctx.domain, r.motion, ep.plan, ctx.domain.initialState(task.from_landmark));
+  row.motion_length =
+      planMotionLength(ctx.domain, r.motion, ep.plan, ctx.domain.initialState(task.from_landmark));
   row.explored = ep.explored;
   row.quality = ep.plan.quality;
   row.tmp_iterations = ep.tmp_iterations;
@@ -94,7 +97,8 @@ EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
 
 }  // namespace
 
-JobContext::JobContext(const ExperimentConfig& c) : config(c), spec(world::loadWorld(c.world)), domain(spec) {}
+JobContext::JobContext(const ExperimentConfig& c)
+    : config(c), spec(world::loadWorld(c.world)), domain(spec) {}
 
 int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, const fs::path& parts,
            std::atomic<int>& budget, std::atomic<int>& episodes_done) {
@@ -105,7 +109,8 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
   const std::string agent_name = toString(kind);
   PartWriter out(parts, name);
 
-  auto planner = c.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain) : planning::makeNativePlanner(ctx.domain);
+  auto planner = c.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain)
+                                       : planning::makeNativePlanner(ctx.domain);
   sim::World world(ctx.spec, c.seed);
   Executor executor(world, motion, ctx.domain, c.execution);
   Agent agent(kind, ctx.domain, *planner, kind == AgentKind::TpRl ? nullptr : &motion, c.agent,
@@ -123,13 +128,15 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
   const auto schedule = c.effectiveSchedule();
   for (std::size_t si = 0; si < schedule.size(); ++si) {
     const ScheduleItem& item = schedule[si];
-    const auto& ts = *std::find_if(c.tasks.begin(), c.tasks.end(), [&](const TaskSpec& t) { return t.name == item.task; });
+    const auto& ts =
+        *std::find_if(c.tasks.begin(), c.tasks.end(), [&](const TaskSpec& t) { return t.name == item.task; });
     const Task task{ts.name, ctx.spec.landmarkIndex(ts.from), ctx.spec.regionIndex(ts.to)};
     if (si > 0 && !item.keep_values) agent.resetValues();
     for (int e = 0; e < item.episodes; ++e, ++episode) {
-      if (budget.fetch_sub(1) <= 0) return episode;     // killed, for the resume tests
+      if (budget.fetch_sub(1) <= 0) return episode;      // killed, for the resume tests
       if (ctx.stop && ctx.stop->load()) return episode;  // asked to stop: --resume goes on from here
-      const std::uint64_t seed = sim::deriveSeed(episode_base, static_cast<std::uint64_t>(run) * 1000000u + episode);
+      const std::uint64_t seed =
+          sim::deriveSeed(episode_base, static_cast<std::uint64_t>(run) * 1000000u + episode);
       world.reset(seed);
       world.teleportRobot(ctx.spec.landmarks[task.from_landmark].pose);
       samples.clear();
@@ -139,7 +146,8 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
       out.flush();
       // The drive of each plan's first execution in this job, and of the job's last episode.
       if (plans_seen.insert(row.plan).second || episode + 1 == c.episodesPerRun())
-        world::writeTrajectoryCsv((trajectories / fmt::format("{}-ep{:04d}.csv", name, episode)).string(), samples);
+        world::writeTrajectoryCsv((trajectories / fmt::format("{}-ep{:04d}.csv", name, episode)).string(),
+                                  samples);
       ++episodes_done;
     }
   }

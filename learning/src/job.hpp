@@ -30,7 +30,7 @@ struct JobContext {
 /// recording drives into PARTS/../trajectories, and marks it done with PARTS/NAME.done. Each
 /// episode takes one from `budget` (the tests' simulated kill: none left, and the job stops
 /// there without its marker) and adds one to `episodes_done`. Returns the episodes run.
-int runJob(const JobContext& context, int job, planning::MotionPlanner& motion, const std::filesystem::path& parts,
-           std::atomic<int>& budget, std::atomic<int>& episodes_done);
+int runJob(const JobContext& context, int job, planning::MotionPlanner& motion,
+           const std::filesystem::path& parts, std::atomic<int>& budget, std::atomic<int>& episodes_done);
 
 }  // namespace tmprl::learning

@@ -16,7 +16,8 @@ std::string progressBar(int done, int total, int jobs_done, int jobs, double eta
 }
 
 std::string progressLine(int done, int total, int jobs_done, int jobs, double eta_seconds) {
-  return fmt::format("tmprl: {}/{} jobs, {}/{} episodes, ETA {:.0f} s\n", jobs_done, jobs, done, total, eta_seconds);
+  return fmt::format("tmprl: {}/{} jobs, {}/{} episodes, ETA {:.0f} s\n", jobs_done, jobs, done, total,
+                     eta_seconds);
 }
 
 Progress::Progress(int total, std::ostream* out, ProgressStyle style)
@@ -27,8 +28,10 @@ void Progress::update(int done, int jobs_done, int jobs) {
   std::lock_guard<std::mutex> lock(mutex_);
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
   const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
-  if (style_ == ProgressStyle::Bar) *out_ << progressBar(done, total_, jobs_done, jobs, eta) << std::flush;
-  else if (jobs_done != last_jobs_) *out_ << progressLine(done, total_, jobs_done, jobs, eta);
+  if (style_ == ProgressStyle::Bar)
+    *out_ << progressBar(done, total_, jobs_done, jobs, eta) << std::flush;
+  else if (jobs_done != last_jobs_)
+    *out_ << progressLine(done, total_, jobs_done, jobs, eta);
   last_jobs_ = jobs_done;
 }
 

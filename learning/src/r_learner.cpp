@@ -7,21 +7,24 @@
 
 namespace tmprl::learning {
 
-RLearner::RLearner(const planning::SymbolicDomain& domain, planning::RhoDefaults defaults, LearningParams params)
+RLearner::RLearner(const planning::SymbolicDomain& domain, planning::RhoDefaults defaults,
+                   LearningParams params)
     : domain_(&domain), defaults_(defaults), params_(params) {}
 
 // Packed state keys: near + 1 in bits 20-39, in + 1 in bits 0-19; an entry's key adds door + 1
 // in bits 2-23 and the action's type in bits 0-1 below the state's. A value out of its field
 // would alias another entry.
 std::uint64_t RLearner::packKey(const StateKey& s) {
-  TMPRL_CHECK(s.near >= -1 && s.near + 1 < (1 << 20) && s.in >= -1 && s.in + 1 < (1 << 20),
-              "state key (near " + std::to_string(s.near) + ", in " + std::to_string(s.in) + ") does not fit");
+  TMPRL_CHECK(
+      s.near >= -1 && s.near + 1 < (1 << 20) && s.in >= -1 && s.in + 1 < (1 << 20),
+      "state key (near " + std::to_string(s.near) + ", in " + std::to_string(s.in) + ") does not fit");
   return (static_cast<std::uint64_t>(s.near + 1) << 20) | static_cast<std::uint64_t>(s.in + 1);
 }
 
 std::uint64_t RLearner::pack(const StateKey& s, const Action& a) {
   TMPRL_CHECK(a.door >= -1 && a.door + 1 < (1 << 22), "door " + std::to_string(a.door) + " does not fit");
-  return (packKey(s) << 24) | (static_cast<std::uint64_t>(a.door + 1) << 2) | static_cast<std::uint64_t>(a.type);
+  return (packKey(s) << 24) | (static_cast<std::uint64_t>(a.door + 1) << 2) |
+         static_cast<std::uint64_t>(a.type);
 }
 
 double RLearner::R(const StateKey& s, const Action& a) const {
@@ -48,7 +51,9 @@ double RLearner::fact(const StateKey& s, const Action& a) const {
   return e.rho + e.R - (e.terminal ? 0.0 : maxR(e.next));
 }
 
-bool RLearner::learned(const StateKey& s, const Action& a) const { return entries_.count(pack(s, a)) > 0; }
+bool RLearner::learned(const StateKey& s, const Action& a) const {
+  return entries_.count(pack(s, a)) > 0;
+}
 
 bool RLearner::executed(const StateKey& s, const Action& a) const {
   const auto it = entries_.find(pack(s, a));

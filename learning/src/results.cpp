@@ -22,18 +22,26 @@ std::string num(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   return fmt::format("{:.4f}", v);
 }
-std::string flag(bool b) { return b ? "1" : "0"; }
-int toInt(const std::string& s) { return std::stoi(s); }
-double toDouble(const std::string& s) { return std::stod(s); }
+std::string flag(bool b) {
+  return b ? "1" : "0";
+}
+int toInt(const std::string& s) {
+  return std::stoi(s);
+}
+double toDouble(const std::string& s) {
+  return std::stod(s);
+}
 
 // The columns of episodes.csv, in file order. docs/experiments.md explains each.
 const Column<EpisodeRow> kEpisodeColumns[] = {
-    {"agent", [](const EpisodeRow& r) { return r.agent; }, [](EpisodeRow& r, const std::string& v) { r.agent = v; }},
+    {"agent", [](const EpisodeRow& r) { return r.agent; },
+     [](EpisodeRow& r, const std::string& v) { r.agent = v; }},
     {"run", [](const EpisodeRow& r) { return std::to_string(r.run); },
      [](EpisodeRow& r, const std::string& v) { r.run = toInt(v); }},
     {"episode", [](const EpisodeRow& r) { return std::to_string(r.episode); },
      [](EpisodeRow& r, const std::string& v) { r.episode = toInt(v); }},
-    {"task", [](const EpisodeRow& r) { return r.task; }, [](EpisodeRow& r, const std::string& v) { r.task = v; }},
+    {"task", [](const EpisodeRow& r) { return r.task; },
+     [](EpisodeRow& r, const std::string& v) { r.task = v; }},
     {"seed", [](const EpisodeRow& r) { return std::to_string(r.seed); },
      [](EpisodeRow& r, const std::string& v) { r.seed = std::stoull(v); }},
     {"reward", [](const EpisodeRow& r) { return num(r.reward); },
@@ -42,7 +50,8 @@ const Column<EpisodeRow> kEpisodeColumns[] = {
      [](EpisodeRow& r, const std::string& v) { r.sim_time = toDouble(v); }},
     {"success", [](const EpisodeRow& r) { return flag(r.success); },
      [](EpisodeRow& r, const std::string& v) { r.success = v == "1"; }},
-    {"plan", [](const EpisodeRow& r) { return r.plan; }, [](EpisodeRow& r, const std::string& v) { r.plan = v; }},
+    {"plan", [](const EpisodeRow& r) { return r.plan; },
+     [](EpisodeRow& r, const std::string& v) { r.plan = v; }},
     {"n_actions", [](const EpisodeRow& r) { return std::to_string(r.n_actions); },
      [](EpisodeRow& r, const std::string& v) { r.n_actions = toInt(v); }},
     {"motion_length", [](const EpisodeRow& r) { return num(r.motion_length); },
@@ -57,21 +66,24 @@ const Column<EpisodeRow> kEpisodeColumns[] = {
 
 // The columns of actions.csv, in file order. `success` is derived from the outcome.
 const Column<ActionRow> kActionColumns[] = {
-    {"agent", [](const ActionRow& r) { return r.agent; }, [](ActionRow& r, const std::string& v) { r.agent = v; }},
+    {"agent", [](const ActionRow& r) { return r.agent; },
+     [](ActionRow& r, const std::string& v) { r.agent = v; }},
     {"run", [](const ActionRow& r) { return std::to_string(r.run); },
      [](ActionRow& r, const std::string& v) { r.run = toInt(v); }},
     {"episode", [](const ActionRow& r) { return std::to_string(r.episode); },
      [](ActionRow& r, const std::string& v) { r.episode = toInt(v); }},
     {"step", [](const ActionRow& r) { return std::to_string(r.step); },
      [](ActionRow& r, const std::string& v) { r.step = toInt(v); }},
-    {"action", [](const ActionRow& r) { return r.action; }, [](ActionRow& r, const std::string& v) { r.action = v; }},
+    {"action", [](const ActionRow& r) { return r.action; },
+     [](ActionRow& r, const std::string& v) { r.action = v; }},
     {"outcome", [](const ActionRow& r) { return std::string(toString(r.outcome)); },
      [](ActionRow& r, const std::string& v) {
        const auto s = parseActionStatus(v);
        if (!s) throw std::runtime_error("unknown action outcome '" + v + "'");
        r.outcome = *s;
      }},
-    {"success", [](const ActionRow& r) { return flag(succeeded(r.outcome)); }, [](ActionRow&, const std::string&) {}},
+    {"success", [](const ActionRow& r) { return flag(succeeded(r.outcome)); },
+     [](ActionRow&, const std::string&) {}},
     {"reward", [](const ActionRow& r) { return num(r.reward); },
      [](ActionRow& r, const std::string& v) { r.reward = toDouble(v); }},
     {"sim_time", [](const ActionRow& r) { return num(r.sim_time); },
@@ -116,28 +128,44 @@ std::string encode(const Row& row) {
 
 const char* toString(ActionStatus status) {
   switch (status) {
-    case ActionStatus::Reached: return "reached";
-    case ActionStatus::Opened: return "opened";
-    case ActionStatus::Blocked: return "blocked";
-    case ActionStatus::NoPath: return "no_path";
-    case ActionStatus::Stuck: return "stuck";
-    case ActionStatus::Timeout: return "timeout";
-    case ActionStatus::DoorTimeout: return "door_timeout";
+    case ActionStatus::Reached:
+      return "reached";
+    case ActionStatus::Opened:
+      return "opened";
+    case ActionStatus::Blocked:
+      return "blocked";
+    case ActionStatus::NoPath:
+      return "no_path";
+    case ActionStatus::Stuck:
+      return "stuck";
+    case ActionStatus::Timeout:
+      return "timeout";
+    case ActionStatus::DoorTimeout:
+      return "door_timeout";
   }
   return "unknown";
 }
 
 std::optional<ActionStatus> parseActionStatus(std::string_view text) {
-  for (ActionStatus s : {ActionStatus::Reached, ActionStatus::Opened, ActionStatus::Blocked, ActionStatus::NoPath,
-                         ActionStatus::Stuck, ActionStatus::Timeout, ActionStatus::DoorTimeout})
+  for (ActionStatus s :
+       {ActionStatus::Reached, ActionStatus::Opened, ActionStatus::Blocked, ActionStatus::NoPath,
+        ActionStatus::Stuck, ActionStatus::Timeout, ActionStatus::DoorTimeout})
     if (text == toString(s)) return s;
   return std::nullopt;
 }
 
-std::string episodeCsvHeader() { return header<EpisodeRow>(); }
-std::string actionCsvHeader() { return header<ActionRow>(); }
-std::string toCsv(const EpisodeRow& row) { return encode(row); }
-std::string toCsv(const ActionRow& row) { return encode(row); }
+std::string episodeCsvHeader() {
+  return header<EpisodeRow>();
+}
+std::string actionCsvHeader() {
+  return header<ActionRow>();
+}
+std::string toCsv(const EpisodeRow& row) {
+  return encode(row);
+}
+std::string toCsv(const ActionRow& row) {
+  return encode(row);
+}
 
 std::vector<std::string> splitCsvLine(const std::string& line) {
   std::vector<std::string> out;
@@ -156,7 +184,8 @@ CsvDecoder<Row>::CsvDecoder(const std::string& header_line) {
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i] == c.name) found = static_cast<int>(i);
     if (found < 0)
-      throw std::runtime_error(fmt::format("{} has no column '{}' (header: {})", Schema<Row>::file, c.name, header_line));
+      throw std::runtime_error(
+          fmt::format("{} has no column '{}' (header: {})", Schema<Row>::file, c.name, header_line));
     field_of_.push_back(found);
   }
 }
@@ -168,11 +197,13 @@ Row CsvDecoder<Row>::operator()(const std::string& line) const {
   std::size_t k = 0;
   for (const auto& c : Schema<Row>::columns) {
     const auto at = static_cast<std::size_t>(field_of_[k++]);
-    if (at >= fields.size()) throw std::runtime_error(fmt::format("malformed {} row: {}", Schema<Row>::file, line));
+    if (at >= fields.size())
+      throw std::runtime_error(fmt::format("malformed {} row: {}", Schema<Row>::file, line));
     try {
       c.decode(row, fields[at]);
     } catch (const std::logic_error&) {  // std::stoi and friends
-      throw std::runtime_error(fmt::format("bad {} '{}' in {} row: {}", c.name, fields[at], Schema<Row>::file, line));
+      throw std::runtime_error(
+          fmt::format("bad {} '{}' in {} row: {}", c.name, fields[at], Schema<Row>::file, line));
     }
   }
   return row;

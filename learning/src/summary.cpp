@@ -59,7 +59,9 @@ SegmentStats segmentStats(const ScheduleItem& item, int first,
   return seg;
 }
 
-nlohmann::json optionalJson(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
+nlohmann::json optionalJson(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -119,19 +121,19 @@ std::string summaryJson(const ExperimentConfig& c, const ExperimentSummary& summ
                           {"convergence_episode_median", optionalJson(s.convergence_median)}});
     agents[a.agent] = {{"episodes", episodes}, {"segments", segments}};
   }
-  const nlohmann::json j = {
-      {"world", c.world},
-      {"runs", c.runs},
-      {"episodes_per_run", c.episodesPerRun()},
-      {"seed", c.seed},
-      {"motion_units", toString(c.agent.motion_units)},
-      {"alpha", c.agent.learning.alpha},
-      {"beta", c.agent.learning.beta},
-      {"epsilon", c.agent.epsilon},
-      {"convergence",
-       "first episode from which a run's executed plan never changes again within the task segment, provided it "
-       "holds for at least the segment's last min(3, length) episodes"},
-      {"agents", agents}};
+  const nlohmann::json j = {{"world", c.world},
+                            {"runs", c.runs},
+                            {"episodes_per_run", c.episodesPerRun()},
+                            {"seed", c.seed},
+                            {"motion_units", toString(c.agent.motion_units)},
+                            {"alpha", c.agent.learning.alpha},
+                            {"beta", c.agent.learning.beta},
+                            {"epsilon", c.agent.epsilon},
+                            {"convergence",
+                             "first episode from which a run's executed plan never changes again within the "
+                             "task segment, provided it "
+                             "holds for at least the segment's last min(3, length) episodes"},
+                            {"agents", agents}};
   return j.dump(2) + "\n";
 }
 

@@ -37,15 +37,19 @@ Vec2 toVec(const ob::State* s) {
 // motion at a resolution that would have to be finer than a wall.
 class ExactMotionValidator : public ob::MotionValidator {
  public:
-  ExactMotionValidator(const ob::SpaceInformationPtr& si, const ObstacleField& field, double radius, DoorSet open)
+  ExactMotionValidator(const ob::SpaceInformationPtr& si, const ObstacleField& field, double radius,
+                       DoorSet open)
       : ob::MotionValidator(si), field_(field), radius_(radius), open_(std::move(open)) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const bool ok = field_.segmentFree(toVec(s1), toVec(s2), radius_, open_);
-    if (ok) ++valid_;
-    else ++invalid_;
+    if (ok)
+      ++valid_;
+    else
+      ++invalid_;
     return ok;
   }
-  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
     if (checkMotion(s1, s2)) return true;
     // Bisect for the last free fraction of the motion.
     const Vec2 a = toVec(s1), b = toVec(s2);
@@ -138,7 +142,7 @@ struct Roadmap {
   std::vector<Vec2> points;
   std::vector<int> start;  // CSR over edges
   std::vector<RoadEdge> edges;
-  std::vector<int> doors;                 // the doors each edge passes near
+  std::vector<int> doors;                     // the doors each edge passes near
   std::vector<std::vector<int>> point_doors;  // the doors each milestone stands in
 };
 
@@ -154,7 +158,8 @@ struct CacheKey {
 struct CacheKeyHash {
   std::size_t operator()(const CacheKey& k) const {
     std::uint64_t h = k.doors.hash();
-    for (std::int64_t v : {k.x0, k.y0, k.x1, k.y1}) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+    for (std::int64_t v : {k.x0, k.y0, k.x1, k.y1})
+      h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
     return static_cast<std::size_t>(h);
   }
 };
@@ -163,11 +168,16 @@ struct CacheKeyHash {
 
 std::string toString(PathStatus status) {
   switch (status) {
-    case PathStatus::Exact: return "exact";
-    case PathStatus::Approximate: return "approximate";
-    case PathStatus::NoPath: return "no_path";
-    case PathStatus::InvalidStart: return "invalid_start";
-    case PathStatus::InvalidGoal: return "invalid_goal";
+    case PathStatus::Exact:
+      return "exact";
+    case PathStatus::Approximate:
+      return "approximate";
+    case PathStatus::NoPath:
+      return "no_path";
+    case PathStatus::InvalidStart:
+      return "invalid_start";
+    case PathStatus::InvalidGoal:
+      return "invalid_goal";
   }
   return "unknown";
 }
@@ -218,8 +228,8 @@ struct MotionPlanner::Impl {
   }
 
   void build(const world::WorldSpec& spec, std::uint64_t seed);
-  std::shared_ptr<ob::SpaceInformation> space(const world::WorldSpec& spec, std::uint64_t seed, const Vec2& lo,
-                                              const Vec2& hi) const;
+  std::shared_ptr<ob::SpaceInformation> space(const world::WorldSpec& spec, std::uint64_t seed,
+                                              const Vec2& lo, const Vec2& hi) const;
   unsigned long milestoneTarget(const Vec2& lo, const Vec2& hi) const;
   void readRoadmap(const og::PRM::Graph& graph);
 
@@ -227,8 +237,9 @@ struct MotionPlanner::Impl {
 };
 
 // The plane with the field's exact checks (every door open) and the seeded sampler.
-std::shared_ptr<ob::SpaceInformation> MotionPlanner::Impl::space(const world::WorldSpec& spec, std::uint64_t seed,
-                                                                 const Vec2& lo, const Vec2& hi) const {
+std::shared_ptr<ob::SpaceInformation> MotionPlanner::Impl::space(const world::WorldSpec& spec,
+                                                                 std::uint64_t seed, const Vec2& lo,
+                                                                 const Vec2& hi) const {
   auto plane = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, lo.x());
@@ -268,8 +279,9 @@ unsigned long MotionPlanner::Impl::milestoneTarget(const Vec2& lo, const Vec2& h
       if (field.pointFree({x, y}, radius, all_open)) ++free_probes;
     }
   const double free_area = (hi - lo).prod() * free_probes / std::max(1, probes);
-  return static_cast<unsigned long>(std::clamp(free_area / (config.milestone_spacing * config.milestone_spacing),
-                                               kMinMilestones, static_cast<double>(config.max_milestones)));
+  return static_cast<unsigned long>(
+      std::clamp(free_area / (config.milestone_spacing * config.milestone_spacing), kMinMilestones,
+                 static_cast<double>(config.max_milestones)));
 }
 
 // The roadmap straight from PRM's graph (vertex descriptors are indices), each edge tagged
@@ -284,7 +296,8 @@ void MotionPlanner::Impl::readRoadmap(const og::PRM::Graph& graph) {
   std::vector<unsigned> out;
   for (unsigned i = 0; i < n; ++i) {
     out.clear();
-    for (auto [it, end] = boost::adjacent_vertices(i, graph); it != end; ++it) out.push_back(static_cast<unsigned>(*it));
+    for (auto [it, end] = boost::adjacent_vertices(i, graph); it != end; ++it)
+      out.push_back(static_cast<unsigned>(*it));
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     for (unsigned j : out) {
@@ -292,12 +305,14 @@ void MotionPlanner::Impl::readRoadmap(const og::PRM::Graph& graph) {
       field.doorsNear(a, b, radius, near);
       const int begin = static_cast<int>(roadmap.doors.size());
       roadmap.doors.insert(roadmap.doors.end(), near.begin(), near.end());
-      roadmap.edges.push_back({static_cast<int>(j), (b - a).norm(), begin, static_cast<int>(roadmap.doors.size())});
+      roadmap.edges.push_back(
+          {static_cast<int>(j), (b - a).norm(), begin, static_cast<int>(roadmap.doors.size())});
     }
     roadmap.start[i + 1] = static_cast<int>(roadmap.edges.size());
   }
   roadmap.point_doors.resize(n);
-  for (unsigned i = 0; i < n; ++i) field.doorsNear(roadmap.points[i], roadmap.points[i], radius, roadmap.point_doors[i]);
+  for (unsigned i = 0; i < n; ++i)
+    field.doorsNear(roadmap.points[i], roadmap.points[i], radius, roadmap.point_doors[i]);
 }
 
 void MotionPlanner::Impl::build(const world::WorldSpec& spec, std::uint64_t seed) {
@@ -328,7 +343,8 @@ namespace {
 // obstacles as a field of their own, grown like the world's.
 class QueryField {
  public:
-  QueryField(const ObstacleField& field, const DoorSet& open, const PlanOptions& options) : field_(field), open_(open) {
+  QueryField(const ObstacleField& field, const DoorSet& open, const PlanOptions& options)
+      : field_(field), open_(open) {
     if (!options.extra || options.extra->points.empty()) return;
     std::vector<Core> discs;
     for (const Vec2& p : options.extra->points) {
@@ -350,7 +366,9 @@ class QueryField {
   bool free(const Vec2& a, const Vec2& b, double r) const {
     return field_.segmentFree(a, b, r, open_) && (!extra_ || extra_->segmentFree(a, b, r, none_));
   }
-  bool extraFree(const Vec2& a, const Vec2& b, double r) const { return !extra_ || extra_->segmentFree(a, b, r, none_); }
+  bool extraFree(const Vec2& a, const Vec2& b, double r) const {
+    return !extra_ || extra_->segmentFree(a, b, r, none_);
+  }
   std::pair<double, double> closestApproach(const Vec2& a, const Vec2& b, double cap) const {
     auto best = field_.closestApproach(a, b, open_, cap);
     if (extra_) {
@@ -378,8 +396,9 @@ struct Search {
 };
 
 // The milestones visible from a query point, nearest first: (milestone, distance).
-std::vector<std::pair<int, double>> joinMilestones(const Roadmap& roadmap, const QueryField& q, const DoorSet& open,
-                                                   const Vec2& p, double r, double radius, int candidates) {
+std::vector<std::pair<int, double>> joinMilestones(const Roadmap& roadmap, const QueryField& q,
+                                                   const DoorSet& open, const Vec2& p, double r,
+                                                   double radius, int candidates) {
   std::vector<std::pair<int, double>> joined;
   const int n = static_cast<int>(roadmap.points.size());
   std::vector<std::pair<double, int>> by_distance(n);
@@ -405,8 +424,8 @@ std::vector<std::pair<int, double>> joinMilestones(const Roadmap& roadmap, const
 
 // A* from the start's links to the goal over the milestones; node n is the goal itself.
 Search astar(const Roadmap& roadmap, const QueryField& q, const DoorSet& open, double radius,
-             const std::vector<std::pair<int, double>>& from_links, const std::vector<std::pair<int, double>>& to_links,
-             const Vec2& to) {
+             const std::vector<std::pair<int, double>>& from_links,
+             const std::vector<std::pair<int, double>>& to_links, const Vec2& to) {
   const int n = static_cast<int>(roadmap.points.size());
   Search s{std::vector<double>(n + 1, kInf), std::vector<int>(n + 1, -1)};
   std::vector<double> to_goal(n, kInf);
@@ -449,8 +468,8 @@ Search astar(const Roadmap& roadmap, const QueryField& q, const DoorSet& open, d
 
 MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const DoorSet& open,
                                      const PlanOptions& options) const {
-  TMPRL_CHECK(open.size() == door_count,
-              "a DoorSet of " + std::to_string(open.size()) + " doors for a world of " + std::to_string(door_count));
+  TMPRL_CHECK(open.size() == door_count, "a DoorSet of " + std::to_string(open.size()) +
+                                             " doors for a world of " + std::to_string(door_count));
   MotionPath out;
   const QueryField q(field, open, options);
   // The start and goal may stand within the margin; segments touching them keep only the
@@ -467,16 +486,18 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
   const double r_start = std::min(radius, start_clear), r_goal = std::min(radius, goal_clear);
 
   auto finish = [&](std::vector<Vec2> pts, std::vector<double> radii, PathStatus status) {
-    PathTightener tightener([&](const Vec2& a, const Vec2& b, double r) { return q.free(a, b, r); },
-                            [&](const Vec2& a, const Vec2& b, double cap) { return q.closestApproach(a, b, cap); },
-                            [&](const Vec2& p, double r) { return q.pushOut(p, r); }, config.refine_tolerance);
+    PathTightener tightener(
+        [&](const Vec2& a, const Vec2& b, double r) { return q.free(a, b, r); },
+        [&](const Vec2& a, const Vec2& b, double cap) { return q.closestApproach(a, b, cap); },
+        [&](const Vec2& p, double r) { return q.pushOut(p, r); }, config.refine_tolerance);
     tightener.tighten(pts, radii);
     out.points = std::move(pts);
     out.length = pathLength(out.points);
     out.status = status;
     return out;
   };
-  if (q.free(from, to, std::min(r_start, r_goal))) return finish({from, to}, {r_start, r_goal}, PathStatus::Exact);
+  if (q.free(from, to, std::min(r_start, r_goal)))
+    return finish({from, to}, {r_start, r_goal}, PathStatus::Exact);
 
   const auto from_links = joinMilestones(roadmap, q, open, from, r_start, radius, config.connect_candidates);
   const auto to_links = joinMilestones(roadmap, q, open, to, r_goal, radius, config.connect_candidates);
@@ -520,8 +541,10 @@ MotionPlanner::MotionPlanner(const world::WorldSpec& spec, std::uint64_t seed, M
     : impl_(std::make_unique<Impl>(spec, seed, config)) {}
 MotionPlanner::~MotionPlanner() = default;
 
-MotionPath MotionPlanner::plan(const Vec2& from, const Vec2& to, const DoorSet& open, const PlanOptions& options) {
-  const bool cacheable = impl_->config.cache && options.use_cache && !options.extra && !options.allow_approximate;
+MotionPath MotionPlanner::plan(const Vec2& from, const Vec2& to, const DoorSet& open,
+                               const PlanOptions& options) {
+  const bool cacheable =
+      impl_->config.cache && options.use_cache && !options.extra && !options.allow_approximate;
   if (!cacheable) return impl_->plan(from, to, open, options);
   // Exact keys: a rounded key would hand a query the path of a nearby earlier one, and make
   // results depend on the order of queries.
@@ -542,12 +565,26 @@ double MotionPlanner::cost(const Vec2& from, const Vec2& to, const DoorSet& open
   return p.ok() ? p.length : kInf;
 }
 
-double MotionPlanner::radius() const { return impl_->radius; }
-double MotionPlanner::footprintRadius() const { return impl_->footprint; }
-const ObstacleField& MotionPlanner::field() const { return impl_->field; }
-std::size_t MotionPlanner::milestones() const { return impl_->roadmap.points.size(); }
-std::size_t MotionPlanner::roadmapEdges() const { return impl_->roadmap.edges.size() / 2; }
-std::size_t MotionPlanner::cacheSize() const { return impl_->cache.size(); }
-void MotionPlanner::clearCache() { impl_->cache.clear(); }
+double MotionPlanner::radius() const {
+  return impl_->radius;
+}
+double MotionPlanner::footprintRadius() const {
+  return impl_->footprint;
+}
+const ObstacleField& MotionPlanner::field() const {
+  return impl_->field;
+}
+std::size_t MotionPlanner::milestones() const {
+  return impl_->roadmap.points.size();
+}
+std::size_t MotionPlanner::roadmapEdges() const {
+  return impl_->roadmap.edges.size() / 2;
+}
+std::size_t MotionPlanner::cacheSize() const {
+  return impl_->cache.size();
+}
+void MotionPlanner::clearCache() {
+  impl_->cache.clear();
+}
 
 }  // namespace tmprl::planning

@@ -7,26 +7,31 @@
 namespace tmprl::planning {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kExtraObstacleRadius = 0.03;  // m: each unknown scan return, as a disc
-constexpr double kKnownReturn = 0.06;          // m: returns this close to the map are the map
-constexpr double kUnknownHorizon = 4.0;        // m: unknown returns farther away are ignored
-constexpr double kMaxBrakeTime = 2.0;          // s: a goal ends once at rest, or after this long braking
-constexpr double kSettleTurnRate = 0.05;       // rad/s: turning slower than this is at rest
-constexpr double kWheelsAtRest = 1e-3;         // m/s the wheels still drive when at rest
-constexpr double kMaxFacingTime = 5.0;         // s: the longest turn to face a closed door
-constexpr double kHeadingProgressWeight = 0.3; // m per rad: how heading left counts toward the goal
-constexpr double kTimeoutBase = 30.0;          // s: the default time budget, plus ...
-constexpr double kTimeoutPathFactor = 3.0;     // ... three times the plan's length at speed
-constexpr double kTimeoutMinSpeed = 0.1;       // m/s: the slowest speed that budget assumes
+constexpr double kExtraObstacleRadius = 0.03;   // m: each unknown scan return, as a disc
+constexpr double kKnownReturn = 0.06;           // m: returns this close to the map are the map
+constexpr double kUnknownHorizon = 4.0;         // m: unknown returns farther away are ignored
+constexpr double kMaxBrakeTime = 2.0;           // s: a goal ends once at rest, or after this long braking
+constexpr double kSettleTurnRate = 0.05;        // rad/s: turning slower than this is at rest
+constexpr double kWheelsAtRest = 1e-3;          // m/s the wheels still drive when at rest
+constexpr double kMaxFacingTime = 5.0;          // s: the longest turn to face a closed door
+constexpr double kHeadingProgressWeight = 0.3;  // m per rad: how heading left counts toward the goal
+constexpr double kTimeoutBase = 30.0;           // s: the default time budget, plus ...
+constexpr double kTimeoutPathFactor = 3.0;      // ... three times the plan's length at speed
+constexpr double kTimeoutMinSpeed = 0.1;        // m/s: the slowest speed that budget assumes
 }  // namespace
 
 const char* toString(NavOutcome outcome) {
   switch (outcome) {
-    case NavOutcome::Reached: return "reached";
-    case NavOutcome::Blocked: return "blocked";
-    case NavOutcome::NoPath: return "no_path";
-    case NavOutcome::Stuck: return "stuck";
-    case NavOutcome::Timeout: return "timeout";
+    case NavOutcome::Reached:
+      return "reached";
+    case NavOutcome::Blocked:
+      return "blocked";
+    case NavOutcome::NoPath:
+      return "no_path";
+    case NavOutcome::Stuck:
+      return "stuck";
+    case NavOutcome::Timeout:
+      return "timeout";
   }
   return "unknown";
 }
@@ -34,7 +39,8 @@ const char* toString(NavOutcome outcome) {
 Navigator::Navigator(sim::World& world, MotionPlanner& planner, NavigatorConfig config)
     : world_(world), planner_(planner), config_(config) {
   config_.pursuit.footprint_radius = world.spec().robot.footprint_radius;
-  config_.pursuit.desired_speed = std::min(config_.pursuit.desired_speed, world.spec().robot.maxLinearSpeed());
+  config_.pursuit.desired_speed =
+      std::min(config_.pursuit.desired_speed, world.spec().robot.maxLinearSpeed());
 }
 
 DoorSet Navigator::currentDoors() const {
@@ -91,7 +97,7 @@ class NavigationRun {
   PlanOptions one_off_;
   NavResult result_;
   Vec2 last_position_;
-  std::vector<Vec2> returns_;   // the latest scan's returns as world points
+  std::vector<Vec2> returns_;  // the latest scan's returns as world points
   std::int64_t scans_read_ = -1;
   std::shared_ptr<LocalController> controller_;
   double best_remaining_ = kInf, last_progress_ = 0.0, last_replan_ = -kInf;
@@ -196,7 +202,8 @@ std::optional<NavResult> NavigationRun::whenBlocked(const PursuitOutput& out, do
   // predate a door's opening.
   if (blocked_at_scan_ < 0) blocked_at_scan_ = world_.scanCount();
   if (world_.scanCount() <= blocked_at_scan_) return std::nullopt;
-  const Vec2 at = controller_->path().at(out.progress + (std::isfinite(out.free_distance) ? out.free_distance : 0.0));
+  const Vec2 at =
+      controller_->path().at(out.progress + (std::isfinite(out.free_distance) ? out.free_distance : 0.0));
   const double reach = config_.pursuit.footprint_radius + config_.pursuit.safety_margin + config_.door_match;
   for (const Core& c : field_.cores())
     if (c.door >= 0 && open_.size() > 0 && open_.open(c.door) && c.distance(at) <= reach) {
@@ -214,9 +221,10 @@ NavResult NavigationRun::run() {
   if (!plan.ok()) return finish(NavOutcome::NoPath);
   result_.path_length = plan.length;
   result_.path = plan.points;
-  const double timeout = config_.timeout > 0.0 ? config_.timeout
-                                               : kTimeoutBase + kTimeoutPathFactor * plan.length /
-                                                                    std::max(kTimeoutMinSpeed, config_.pursuit.desired_speed);
+  const double timeout = config_.timeout > 0.0
+                             ? config_.timeout
+                             : kTimeoutBase + kTimeoutPathFactor * plan.length /
+                                                  std::max(kTimeoutMinSpeed, config_.pursuit.desired_speed);
   controller_ = config_.controller ? config_.controller : std::make_shared<PurePursuit>(config_.pursuit);
   controller_->setPath(plan.points, goal_yaw_);
   last_progress_ = world_.time();
@@ -243,7 +251,8 @@ NavResult NavigationRun::run() {
       default:
         blocked_at_scan_ = -1;
         world_.command(out.command.v, out.command.omega);
-        if (out.lateral_error > config_.replan_deviation && now - last_replan_ >= config_.replan_wait) replan();
+        if (out.lateral_error > config_.replan_deviation && now - last_replan_ >= config_.replan_wait)
+          replan();
         break;
     }
     advance(steps_per_tick_);

@@ -24,8 +24,10 @@ bool clipToBox(const Vec2& a, const Vec2& b, double hx, double hy, double& t0, d
       continue;
     }
     const double t = q[i] / p[i];
-    if (p[i] < 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (p[i] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 > t1) return false;
   }
   return true;
@@ -120,7 +122,8 @@ std::vector<Vec2> Core::corners() const {
 
 std::vector<Core> worldCores(const world::WorldSpec& spec) {
   std::vector<Core> cores;
-  for (const auto& w : spec.walls) cores.push_back(rectCore(w.center(), w.axis(), w.halfLength(), w.halfWidth()));
+  for (const auto& w : spec.walls)
+    cores.push_back(rectCore(w.center(), w.axis(), w.halfLength(), w.halfWidth()));
   for (const auto& o : spec.obstacles) {
     if (o.shape == world::ObstacleSpec::Shape::Box) {
       cores.push_back(rectCore(o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y()));
@@ -169,9 +172,11 @@ ObstacleField::ObstacleField(std::vector<Core> cores, double max_radius, double 
     const Core& c = cores_[k];
     const double reach = extent(c) + max_radius_;
     const int x0 = std::max(0, static_cast<int>(std::floor((c.centre.x() - reach - origin_.x()) / bucket_)));
-    const int x1 = std::min(nx_ - 1, static_cast<int>(std::floor((c.centre.x() + reach - origin_.x()) / bucket_)));
+    const int x1 =
+        std::min(nx_ - 1, static_cast<int>(std::floor((c.centre.x() + reach - origin_.x()) / bucket_)));
     const int y0 = std::max(0, static_cast<int>(std::floor((c.centre.y() - reach - origin_.y()) / bucket_)));
-    const int y1 = std::min(ny_ - 1, static_cast<int>(std::floor((c.centre.y() + reach - origin_.y()) / bucket_)));
+    const int y1 =
+        std::min(ny_ - 1, static_cast<int>(std::floor((c.centre.y() + reach - origin_.y()) / bucket_)));
     for (int iy = y0; iy <= y1; ++iy)
       for (int ix = x0; ix <= x1; ++ix) {
         const Vec2 mid = origin_ + Vec2((ix + 0.5) * bucket_, (iy + 0.5) * bucket_);
@@ -179,14 +184,16 @@ ObstacleField::ObstacleField(std::vector<Core> cores, double max_radius, double 
       }
   }
   start_.assign(lists.size() + 1, 0);
-  for (std::size_t i = 0; i < lists.size(); ++i) start_[i + 1] = start_[i] + static_cast<std::uint32_t>(lists[i].size());
+  for (std::size_t i = 0; i < lists.size(); ++i)
+    start_[i + 1] = start_[i] + static_cast<std::uint32_t>(lists[i].size());
   items_.reserve(start_.back());
   for (const auto& l : lists) items_.insert(items_.end(), l.begin(), l.end());
 }
 
 void ObstacleField::checkDoors(const DoorSet& open) const {
-  TMPRL_CHECK(open.size() == 0 || open.size() == doors_,
-              "a DoorSet of " + std::to_string(open.size()) + " doors for a field of " + std::to_string(doors_));
+  TMPRL_CHECK(
+      open.size() == 0 || open.size() == doors_,
+      "a DoorSet of " + std::to_string(open.size()) + " doors for a field of " + std::to_string(doors_));
 }
 
 double ObstacleField::clearance(const Vec2& p, const DoorSet& open, double cap) const {

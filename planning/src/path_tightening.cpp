@@ -12,7 +12,8 @@ using world::Vec2;
 
 constexpr int kBisections = 12;
 constexpr int kMaxSweeps = 200;
-constexpr double kStopGainFraction = 0.1;  // relaxation stops when a sweep gains less than this of the tolerance
+constexpr double kStopGainFraction =
+    0.1;                             // relaxation stops when a sweep gains less than this of the tolerance
 constexpr double kTouch = 2e-3;      // metres: a segment this close to its clearance grazes
 constexpr double kMinPinGap = 0.01;  // metres: no pin closer than this to a segment's end
 // Vertices are pushed out this much beyond their clearance, so that the chord between two

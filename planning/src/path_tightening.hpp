@@ -30,15 +30,19 @@ class PathTightener {
   using SegmentFree = std::function<bool(const world::Vec2& a, const world::Vec2& b, double radius)>;
   /// The clearance at the segment's closest approach to the obstacles (capped at `cap`) and
   /// the parameter t in [0, 1] where it happens.
-  using ClosestApproach = std::function<std::pair<double, double>(const world::Vec2& a, const world::Vec2& b, double cap)>;
+  using ClosestApproach =
+      std::function<std::pair<double, double>(const world::Vec2& a, const world::Vec2& b, double cap)>;
 
   /// Moves a point straight out of the obstacles until it is `radius` clear.
   using PushOut = std::function<world::Vec2(const world::Vec2& p, double radius)>;
 
   PathTightener(SegmentFree free, ClosestApproach approach, PushOut push, double tolerance = 1e-4,
                 int max_rounds = 12)
-      : free_(std::move(free)), approach_(std::move(approach)), push_(std::move(push)),
-        tolerance_(tolerance), max_rounds_(max_rounds) {}
+      : free_(std::move(free)),
+        approach_(std::move(approach)),
+        push_(std::move(push)),
+        tolerance_(tolerance),
+        max_rounds_(max_rounds) {}
 
   /// Tightens in place; the first and last points stay. `radii` has one entry per point.
   void tighten(std::vector<world::Vec2>& points, std::vector<double>& radii) const;

@@ -7,11 +7,11 @@
 namespace tmprl::planning {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kGoalSpeedFloor = 0.02;     // m/s above the braking curve, so the goal is reached
-constexpr double kStartHeadingError = 0.15;  // rad: at the start, turn in place until this well aimed
-constexpr double kLookAheadBeyondStop = 1.0; // m of path watched beyond the stopping distance
-constexpr double kBlockedSpeed = 1e-3;       // m/s: a regulated speed below this is blocked
-constexpr double kMinProjectionWindow = 1.0; // m of path searched ahead for the robot's projection
+constexpr double kGoalSpeedFloor = 0.02;      // m/s above the braking curve, so the goal is reached
+constexpr double kStartHeadingError = 0.15;   // rad: at the start, turn in place until this well aimed
+constexpr double kLookAheadBeyondStop = 1.0;  // m of path watched beyond the stopping distance
+constexpr double kBlockedSpeed = 1e-3;        // m/s: a regulated speed below this is blocked
+constexpr double kMinProjectionWindow = 1.0;  // m of path searched ahead for the robot's projection
 }  // namespace
 
 double lookaheadDistance(double speed, const PursuitParams& p) {
@@ -30,7 +30,8 @@ double stoppingDistance(double speed, const PursuitParams& p) {
   return speed * speed / (2.0 * p.max_linear_accel);
 }
 
-double regulatedSpeed(double curvature, double distance_to_goal, double free_distance, const PursuitParams& p) {
+double regulatedSpeed(double curvature, double distance_to_goal, double free_distance,
+                      const PursuitParams& p) {
   double v = p.desired_speed;
   const double k = std::abs(curvature);
   if (k > 1e-9 && 1.0 / k < p.min_turn_radius)
@@ -53,8 +54,8 @@ double turnSpeedCap(double turning, const PursuitParams& p) {
 
 double rotateInPlaceSpeed(double heading_error, const PursuitParams& p) {
   const double e = world::wrapAngle(heading_error);
-  const double w = std::min({p.rotate_gain * std::abs(e), p.max_rotate_speed,
-                             std::sqrt(2.0 * p.max_angular_accel * std::abs(e))});
+  const double w = std::min(
+      {p.rotate_gain * std::abs(e), p.max_rotate_speed, std::sqrt(2.0 * p.max_angular_accel * std::abs(e))});
   return std::copysign(w, e);
 }
 
@@ -198,11 +199,16 @@ double PathTrack::freeDistance(double s_robot, const std::vector<Vec2>& obstacle
 
 const char* toString(PursuitState state) {
   switch (state) {
-    case PursuitState::RotatingToPath: return "rotating_to_path";
-    case PursuitState::Following: return "following";
-    case PursuitState::RotatingToGoal: return "rotating_to_goal";
-    case PursuitState::Reached: return "reached";
-    case PursuitState::Blocked: return "blocked";
+    case PursuitState::RotatingToPath:
+      return "rotating_to_path";
+    case PursuitState::Following:
+      return "following";
+    case PursuitState::RotatingToGoal:
+      return "rotating_to_goal";
+    case PursuitState::Reached:
+      return "reached";
+    case PursuitState::Blocked:
+      return "blocked";
   }
   return "unknown";
 }
@@ -215,7 +221,8 @@ void PurePursuit::setPath(std::vector<Vec2> points, std::optional<double> goal_y
   at_goal_ = false;
 }
 
-PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const std::vector<Vec2>& obstacles) {
+PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist,
+                                   const std::vector<Vec2>& obstacles) {
   PursuitOutput out;
   const PursuitParams& p = params_;
   if (track_.empty()) {
@@ -224,7 +231,8 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
   }
   double lateral = 0.0;
   // The robot is searched for on the path no further ahead than it can have got since last time.
-  progress_ = track_.project(pose.position, progress_, std::max(kMinProjectionWindow, 2.0 * p.max_lookahead), &lateral);
+  progress_ = track_.project(pose.position, progress_, std::max(kMinProjectionWindow, 2.0 * p.max_lookahead),
+                             &lateral);
   out.progress = progress_;
   out.lateral_error = lateral;
   const Vec2 goal = track_.points().back();
@@ -247,7 +255,8 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
 
   // What the lidar leaves free along the path ahead.
   const double clearance = p.footprint_radius + p.safety_margin;
-  const double horizon = stoppingDistance(std::max(p.desired_speed, twist.v), p) + p.stop_buffer + kLookAheadBeyondStop;
+  const double horizon =
+      stoppingDistance(std::max(p.desired_speed, twist.v), p) + p.stop_buffer + kLookAheadBeyondStop;
   out.free_distance = track_.freeDistance(progress_, obstacles, clearance, horizon);
 
   const double speed = std::max(0.0, twist.v);
@@ -256,7 +265,8 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
   const double heading_error = world::wrapAngle(std::atan2(to_target.y(), to_target.x()) - pose.yaw);
 
   // Turn toward the path first (at the start, or whenever it has swung far off).
-  if (std::abs(heading_error) > p.rotate_to_heading_angle || (!started_ && std::abs(heading_error) > kStartHeadingError)) {
+  if (std::abs(heading_error) > p.rotate_to_heading_angle ||
+      (!started_ && std::abs(heading_error) > kStartHeadingError)) {
     out.state = PursuitState::RotatingToPath;
     out.command = {0.0, rotateInPlaceSpeed(heading_error, p)};
     return out;
@@ -272,8 +282,9 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist, const 
   double nearest = kInf;
   for (const Vec2& q : obstacles) nearest = std::min(nearest, (q - pose.position).squaredNorm());
   const double gap = std::sqrt(nearest) - p.footprint_radius;
-  const double v = std::min(regulatedSpeed(k, out.distance_to_goal, out.free_distance, p) * proximityScale(gap, p),
-                            std::max(p.min_regulated_speed, turnSpeedCap(track_.turningAhead(progress_, p.turn_horizon), p)));
+  const double v = std::min(
+      regulatedSpeed(k, out.distance_to_goal, out.free_distance, p) * proximityScale(gap, p),
+      std::max(p.min_regulated_speed, turnSpeedCap(track_.turningAhead(progress_, p.turn_horizon), p)));
   out.state = PursuitState::Following;
   out.command = {v, v * k};
   if (v < kBlockedSpeed) out.state = PursuitState::Blocked;

@@ -6,9 +6,12 @@ namespace tmprl::planning {
 
 const char* toString(ActionType t) {
   switch (t) {
-    case ActionType::Approach: return "approach";
-    case ActionType::OpenDoor: return "open_door";
-    case ActionType::GoThrough: return "go_through";
+    case ActionType::Approach:
+      return "approach";
+    case ActionType::OpenDoor:
+      return "open_door";
+    case ActionType::GoThrough:
+      return "go_through";
   }
   return "?";
 }
@@ -16,7 +19,8 @@ const char* toString(ActionType t) {
 SymbolicDomain::SymbolicDomain(const world::WorldSpec& world) : world_(&world) {
   if (world.doors.size() > 64) throw std::invalid_argument("the symbolic domain supports at most 64 doors");
   for (int d = 0; d < numDoors(); ++d)
-    for (ActionType t : {ActionType::Approach, ActionType::OpenDoor, ActionType::GoThrough}) actions_.push_back({t, d});
+    for (ActionType t : {ActionType::Approach, ActionType::OpenDoor, ActionType::GoThrough})
+      actions_.push_back({t, d});
 }
 
 const std::string& SymbolicDomain::objectName(int object) const {

@@ -13,17 +13,22 @@ namespace tmprl::planning {
 
 const char* toString(PlanStatus s) {
   switch (s) {
-    case PlanStatus::Found: return "found";
-    case PlanStatus::NoBetterPlan: return "no plan beats the bound";
-    case PlanStatus::Unreachable: return "goal unreachable";
-    case PlanStatus::Timeout: return "timeout";
-    case PlanStatus::Error: return "error";
+    case PlanStatus::Found:
+      return "found";
+    case PlanStatus::NoBetterPlan:
+      return "no plan beats the bound";
+    case PlanStatus::Unreachable:
+      return "goal unreachable";
+    case PlanStatus::Timeout:
+      return "timeout";
+    case PlanStatus::Error:
+      return "error";
   }
   return "?";
 }
 
-double rho(const SymbolicDomain& domain, const RhoTable* table, const RhoDefaults& defaults, const StateKey& s,
-           const Action& a) {
+double rho(const SymbolicDomain& domain, const RhoTable* table, const RhoDefaults& defaults,
+           const StateKey& s, const Action& a) {
   if (table)
     if (const double* v = table->find(s, a)) return *v;
   if (!defaults.motion_distance) return defaults.other;
@@ -34,8 +39,10 @@ double rho(const SymbolicDomain& domain, const RhoTable* table, const RhoDefault
       const world::Vec2 target = door.approach[std::max(0, door.sideOf(side))].position;
       return -defaults.distance_scale * (target - domain.poseOf(s).position).norm();
     }
-    case ActionType::OpenDoor: return defaults.open_door;
-    case ActionType::GoThrough: return defaults.other;
+    case ActionType::OpenDoor:
+      return defaults.open_door;
+    case ActionType::GoThrough:
+      return defaults.other;
   }
   return defaults.other;
 }
@@ -57,11 +64,16 @@ RhoTable RhoTable::load(const std::string& path, const SymbolicDomain& domain) {
     const auto a = domain.parseAction(action);
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
-    if (!k) errors.push_back({{path, n, 1}, "unknown state key '" + key + "' (expected near(X),in(R))", ""});
-    else if (!a) errors.push_back({{path, n, static_cast<int>(key.size()) + 2}, "unknown action '" + action + "'", ""});
+    if (!k)
+      errors.push_back({{path, n, 1}, "unknown state key '" + key + "' (expected near(X),in(R))", ""});
+    else if (!a)
+      errors.push_back({{path, n, static_cast<int>(key.size()) + 2}, "unknown action '" + action + "'", ""});
     else if (value.empty() || *end != '\0' || !std::isfinite(v))
-      errors.push_back({{path, n, static_cast<int>(key.size() + action.size()) + 3}, "expected a finite number, got '" + value + "'", ""});
-    else table.set(*k, *a, v);
+      errors.push_back({{path, n, static_cast<int>(key.size() + action.size()) + 3},
+                        "expected a finite number, got '" + value + "'",
+                        ""});
+    else
+      table.set(*k, *a, v);
   }
   if (!errors.empty()) throw world::LoadError(errors);
   return table;
@@ -92,11 +104,13 @@ std::string validatePlan(const SymbolicDomain& domain, const PlanRequest& reques
   double quality = 0.0;
   if (static_cast<int>(plan.size()) > request.horizon) return "plan is longer than the horizon";
   for (std::size_t i = 0; i < plan.size(); ++i) {
-    if (s.in == request.goal_region) return "plan goes on after reaching the goal at step " + std::to_string(i);
+    if (s.in == request.goal_region)
+      return "plan goes on after reaching the goal at step " + std::to_string(i);
     const PlanStep& st = plan.steps[i];
     if (!(st.key == s.key())) return "step " + std::to_string(i) + " has the wrong state key";
     const auto next = domain.apply(s, st.action);
-    if (!next) return "step " + std::to_string(i) + " (" + domain.actionName(st.action) + ") is not executable";
+    if (!next)
+      return "step " + std::to_string(i) + " (" + domain.actionName(st.action) + ") is not executable";
     const double r = rho(domain, request.rho, request.defaults, s.key(), st.action);
     if (std::abs(r - st.rho) > 1e-9) return "step " + std::to_string(i) + " has the wrong rho";
     quality += r;
@@ -219,8 +233,7 @@ class NativePlanner final : public TaskPlanner {
       positive = true;
       return {};
     }
-    if (std::isinf(heuristic(req.initial)))
-      return {PlanStatus::Unreachable, {}, "no plan reaches the goal"};
+    if (std::isinf(heuristic(req.initial))) return {PlanStatus::Unreachable, {}, "no plan reaches the goal"};
     // A*: entries are ordered by f = cost + h, then depth, then order.
     using Entry = std::tuple<double, int, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
@@ -262,7 +275,8 @@ class NativePlanner final : public TaskPlanner {
             break;
           }
         if (dominated) continue;
-        ls.erase(std::remove_if(ls.begin(), ls.end(), [&](const auto& l) { return c2 <= l.first && d2 <= l.second; }),
+        ls.erase(std::remove_if(ls.begin(), ls.end(),
+                                [&](const auto& l) { return c2 <= l.first && d2 <= l.second; }),
                  ls.end());
         ls.push_back({c2, d2});
         const double h = heuristic(*next);
@@ -272,7 +286,9 @@ class NativePlanner final : public TaskPlanner {
       }
     }
     if (stopped_at_bound) return {PlanStatus::NoBetterPlan, {}, ""};
-    return {PlanStatus::Unreachable, {}, "no plan reaches the goal within " + std::to_string(req.horizon) + " actions"};
+    return {PlanStatus::Unreachable,
+            {},
+            "no plan reaches the goal within " + std::to_string(req.horizon) + " actions"};
   }
 
   // Exact for any ρ: the best quality per state at each depth, depth by depth. In first-found
@@ -281,7 +297,8 @@ class NativePlanner final : public TaskPlanner {
     nodes_.clear();
     nodes_.push_back({req.initial, 0.0, 0, -1, {}, 0.0});
     if (req.initial.in == req.goal_region)
-      return req.bound < 0.0 ? PlanResult{PlanStatus::Found, Plan{}, ""} : PlanResult{PlanStatus::NoBetterPlan, {}, ""};
+      return req.bound < 0.0 ? PlanResult{PlanStatus::Found, Plan{}, ""}
+                             : PlanResult{PlanStatus::NoBetterPlan, {}, ""};
     std::vector<int> frontier{0};
     std::unordered_map<SymbolicState, int, SymbolicStateHash> next_index;
     int best_goal = -1;
@@ -311,8 +328,10 @@ class NativePlanner final : public TaskPlanner {
           if (inserted || q2 > nodes_[next_frontier[it->second]].quality) {
             nodes_.push_back({*next, q2, depth + 1, idx, a, r});
             const int id = static_cast<int>(nodes_.size()) - 1;
-            if (inserted) next_frontier.push_back(id);
-            else next_frontier[it->second] = id;
+            if (inserted)
+              next_frontier.push_back(id);
+            else
+              next_frontier[it->second] = id;
           }
         }
       }
@@ -323,7 +342,9 @@ class NativePlanner final : public TaskPlanner {
     if (best_goal >= 0 && nodes_[best_goal].quality > req.bound)
       return {PlanStatus::Found, reconstruct(nodes_, best_goal), ""};
     if (any_goal) return {PlanStatus::NoBetterPlan, {}, ""};
-    return {PlanStatus::Unreachable, {}, "no plan reaches the goal within " + std::to_string(req.horizon) + " actions"};
+    return {PlanStatus::Unreachable,
+            {},
+            "no plan reaches the goal within " + std::to_string(req.horizon) + " actions"};
   }
 
   const SymbolicDomain& domain_;

@@ -21,9 +21,13 @@
 namespace tmprl::planning {
 namespace {
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(const std::string& s) {
+  return "\"" + s + "\"";
+}
 
-long milli(double v) { return std::lround(v * 1000.0); }
+long milli(double v) {
+  return std::lround(v * 1000.0);
+}
 
 std::string actionTerm(const SymbolicDomain& d, const Action& a) {
   return std::string(toString(a.type)) + "(" + quoted(d.world().doors[a.door].name) + ")";
@@ -35,18 +39,23 @@ std::string objectTerm(const SymbolicDomain& d, int object) {
 
 class ClingoPlanner final : public TaskPlanner {
  public:
-  ClingoPlanner(const SymbolicDomain& domain, ClingoOptions options) : domain_(domain), options_(std::move(options)) {
+  ClingoPlanner(const SymbolicDomain& domain, ClingoOptions options)
+      : domain_(domain), options_(std::move(options)) {
     if (options_.encoding_dir.empty()) options_.encoding_dir = TMPRL_ASP_DIR;
   }
   std::string name() const override { return "clingo"; }
 
   PlanResult plan(const PlanRequest& req) override {
     if (access(options_.executable.c_str(), X_OK) != 0)
-      return {PlanStatus::Error, {}, "clingo not found at " + options_.executable + " (install Debian's gringo package)"};
+      return {PlanStatus::Error,
+              {},
+              "clingo not found at " + options_.executable + " (install Debian's gringo package)"};
     const std::string encoding = options_.encoding_dir + "/navigation.lp";
-    if (!std::filesystem::exists(encoding)) return {PlanStatus::Error, {}, "ASP encoding not found: " + encoding};
+    if (!std::filesystem::exists(encoding))
+      return {PlanStatus::Error, {}, "ASP encoding not found: " + encoding};
     if (req.initial.in == req.goal_region)
-      return req.bound < 0.0 ? PlanResult{PlanStatus::Found, Plan{}, ""} : PlanResult{PlanStatus::NoBetterPlan, {}, ""};
+      return req.bound < 0.0 ? PlanResult{PlanStatus::Found, Plan{}, ""}
+                             : PlanResult{PlanStatus::NoBetterPlan, {}, ""};
 
     char path[] = "/tmp/tmprl-plan-XXXXXX.lp";
     const int fd = mkstemps(path, 3);
@@ -69,7 +78,8 @@ class ClingoPlanner final : public TaskPlanner {
     const bool bounded = std::isfinite(req.bound);
     // quality > bound in milli-units: the integer sum must exceed floor(bound * 1000).
     const long bound = bounded ? static_cast<long>(std::floor(req.bound * 1000.0 + 1e-9)) : 0;
-    cmd << options_.executable << " --outf=2 --time-limit=" << std::max(1L, std::lround(std::ceil(options_.timeout_s)))
+    cmd << options_.executable
+        << " --outf=2 --time-limit=" << std::max(1L, std::lround(std::ceil(options_.timeout_s)))
         << " -c horizon=" << req.horizon << " -c use_bound=" << (bounded ? 1 : 0) << " -c bound=" << bound;
     if (req.first_found) cmd << " --opt-mode=ignore --models=1";
     cmd << " " << path << " " << encoding << " 2>&1";
@@ -109,7 +119,8 @@ class ClingoPlanner final : public TaskPlanner {
     for (const StateKey& k : domain_.allKeys()) {
       const std::string prefix = objectTerm(domain_, k.near) + "," + quoted(w.regions[k.in].name) + ",";
       for (const Action& a : domain_.actions()) {
-        if (a.type == ActionType::Approach ? domain_.approachSide(k.in, a.door) < 0 : domain_.objectDoor(k.near) != a.door)
+        if (a.type == ActionType::Approach ? domain_.approachSide(k.in, a.door) < 0
+                                           : domain_.objectDoor(k.near) != a.door)
           continue;
         const double v = rho(domain_, nullptr, req.defaults, k, a);
         o << "rho_default(" << prefix << actionTerm(domain_, a) << "," << milli(v) << ").\n";
@@ -128,7 +139,9 @@ class ClingoPlanner final : public TaskPlanner {
     try {
       j = nlohmann::json::parse(output.substr(std::min(output.find('{'), output.size())));
     } catch (const std::exception&) {
-      return {PlanStatus::Error, {}, "clingo failed (exit " + std::to_string(exit_code) + "): " + output.substr(0, 500)};
+      return {PlanStatus::Error,
+              {},
+              "clingo failed (exit " + std::to_string(exit_code) + "): " + output.substr(0, 500)};
     }
     const std::string result = j.value("Result", "");
     const bool interrupted = j.value("/Time/Total"_json_pointer, 0.0) >= options_.timeout_s - 0.05 ||
@@ -157,7 +170,8 @@ class ClingoPlanner final : public TaskPlanner {
     SymbolicState s = req.initial;
     for (const auto& [t, a] : steps) {
       const auto next = domain_.apply(s, a);
-      if (!next) return {PlanStatus::Error, {}, "clingo's plan is not executable at step " + std::to_string(t)};
+      if (!next)
+        return {PlanStatus::Error, {}, "clingo's plan is not executable at step " + std::to_string(t)};
       const double r = rho(domain_, req.rho, req.defaults, s.key(), a);
       p.steps.push_back({s.key(), a, r});
       p.quality += r;

@@ -28,6 +28,12 @@ int replay(const std::string& target, const std::function<void(const std::uint8_
 
 }  // namespace
 
-TEST(FuzzRegressions, WorldInputs) { EXPECT_GT(replay("world", tmprl::fuzz::world), 20); }
-TEST(FuzzRegressions, ConfigInputs) { EXPECT_GT(replay("config", tmprl::fuzz::config), 3); }
-TEST(FuzzRegressions, OccupancyMapInputs) { EXPECT_GE(replay("occupancy_map", tmprl::fuzz::occupancyMap), 3); }
+TEST(FuzzRegressions, WorldInputs) {
+  EXPECT_GT(replay("world", tmprl::fuzz::world), 20);
+}
+TEST(FuzzRegressions, ConfigInputs) {
+  EXPECT_GT(replay("config", tmprl::fuzz::config), 3);
+}
+TEST(FuzzRegressions, OccupancyMapInputs) {
+  EXPECT_GE(replay("occupancy_map", tmprl::fuzz::occupancyMap), 3);
+}

@@ -17,7 +17,8 @@ namespace tmprl::test {
 namespace fs = std::filesystem;
 
 inline const char* kRoomA =
-    "approach(door_a) open_door(door_a) go_through(door_a) approach(door_ab) open_door(door_ab) go_through(door_ab)";
+    "approach(door_a) open_door(door_a) go_through(door_a) approach(door_ab) open_door(door_ab) "
+    "go_through(door_ab)";
 inline const char* kDoorB = "approach(door_b) open_door(door_b) go_through(door_b)";
 
 inline std::string readFile(const fs::path& p) {
@@ -31,7 +32,10 @@ inline std::string readFile(const fs::path& p) {
 inline fs::path scratch(const std::string& name) {
   static const fs::path root = [] {
     const fs::path r = fs::temp_directory_path() / ("tmprl-test-learning-" + std::to_string(::getpid()));
-    std::atexit([] { std::error_code ec; fs::remove_all(fs::temp_directory_path() / ("tmprl-test-learning-" + std::to_string(::getpid())), ec); });
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(fs::temp_directory_path() / ("tmprl-test-learning-" + std::to_string(::getpid())), ec);
+    });
     return r;
   }();
   const fs::path p = root / name;
@@ -41,10 +45,12 @@ inline fs::path scratch(const std::string& name) {
 }
 
 inline std::string configText(const std::string& world, int runs, int episodes, std::uint64_t seed,
-                       const std::string& agents = "[tmp, tp-rl, tmp-rl]", const std::string& extra = "") {
+                              const std::string& agents = "[tmp, tp-rl, tmp-rl]",
+                              const std::string& extra = "") {
   std::ostringstream s;
   s << "world: " << world << "\nagents: " << agents << "\nruns: " << runs << "\nepisodes: " << episodes
-    << "\nseed: " << seed << "\ntasks:\n  - {name: into_room_b, from: west_end, to: room_b}\n" << extra;
+    << "\nseed: " << seed << "\ntasks:\n  - {name: into_room_b, from: west_end, to: room_b}\n"
+    << extra;
   return s.str();
 }
 

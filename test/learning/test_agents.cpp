@@ -7,8 +7,8 @@
 #include <regex>
 
 #include "learning/helpers.hpp"
-#include "tmprl/learning/experiment.hpp"
 #include "tmprl/learning/evaluation.hpp"
+#include "tmprl/learning/experiment.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 using namespace tmprl;
@@ -19,12 +19,15 @@ namespace fs = std::filesystem;
 namespace {
 
 // The first episode from which a run executes `plan` every time to the end, or -1.
-int settledOn(const std::vector<EpisodeRow>& rows, const std::string& agent, int run, const std::string& plan) {
+int settledOn(const std::vector<EpisodeRow>& rows, const std::string& agent, int run,
+              const std::string& plan) {
   int from = -1;
   for (const EpisodeRow& r : rows)
     if (r.agent == agent && r.run == run) {
-      if (r.plan != plan) from = -1;
-      else if (from < 0) from = r.episode;
+      if (r.plan != plan)
+        from = -1;
+      else if (from < 0)
+        from = r.episode;
     }
   return from;
 }
@@ -63,15 +66,16 @@ TEST(Agents, ADoorThatNeverOpensFailsAndIsAvoided) {
   // slow_door with door_b never opening, written next to the model it names.
   const fs::path dir = scratch("never");
   std::string text = readFile(std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/slow_door.yaml");
-  text = std::regex_replace(text, std::regex("center: \\[7, 2\\], yaw: 0, width: 1.0, open_time: \\{mean: 60, stddev: 5\\}"),
-                            "center: [7, 2], yaw: 0, width: 1.0, open_time: never");
+  text = std::regex_replace(
+      text, std::regex("center: \\[7, 2\\], yaw: 0, width: 1.0, open_time: \\{mean: 60, stddev: 5\\}"),
+      "center: [7, 2], yaw: 0, width: 1.0, open_time: never");
   text = std::regex_replace(text, std::regex("robot: \\.\\./models/segbot.yaml"),
                             "robot: " + std::string(TMPRL_SOURCE_DATA_DIR) + "/models/segbot.yaml");
   ASSERT_NE(text.find("open_time: never"), std::string::npos);
   std::ofstream(dir / "never.yaml") << text;
   const std::string extra = "learning: {door_timeout: 20, failure_reward: -300}\n";
-  const auto config = parseExperimentConfig(configText((dir / "never.yaml").string(), 2, 8, 5, "[tmp, tp-rl, tmp-rl]", extra),
-                                            "never.yaml");
+  const auto config = parseExperimentConfig(
+      configText((dir / "never.yaml").string(), 2, 8, 5, "[tmp, tp-rl, tmp-rl]", extra), "never.yaml");
   runExperiment(config, quiet(dir / "out"));
   const auto rows = readEpisodes(dir / "out");
   std::ifstream actions(dir / "out" / "actions.csv");
@@ -105,11 +109,14 @@ TEST(PaperOffice, HasTheLayoutAndTheMotionLengthsOfTable2) {
   auto through = [](std::vector<std::string> doors) {
     std::vector<std::string> a;
     for (const auto& d : doors)
-      for (const char* verb : {"approach", "open_door", "go_through"}) a.push_back(std::string(verb) + "(" + d + ")");
+      for (const char* verb : {"approach", "open_door", "go_through"})
+        a.push_back(std::string(verb) + "(" + d + ")");
     return a;
   };
   const std::vector<std::pair<std::vector<std::string>, double>> plans = {
-      {through({"door_top"}), 60.8}, {through({"door_1", "door_2", "door_3"}), 45.5}, {through({"door_bottom"}), 53.1}};
+      {through({"door_top"}), 60.8},
+      {through({"door_1", "door_2", "door_3"}), 45.5},
+      {through({"door_bottom"}), 53.1}};
   for (const auto& [actions, paper] : plans) {
     const PlanMeasurement m = measurePlan(w, actions, "start_area", 1, 3);
     EXPECT_NEAR(m.motion_length, paper, 0.05 * paper) << m.plan;

@@ -24,19 +24,23 @@ TEST(Experiment, BadConfigsGetFileLineColumnErrors) {
     }
   };
   expectError(configText("slow_door", 1, 1, 1, "[tmp, dqn]"), "bad.yaml:2:15: error: unknown agent 'dqn'");
-  expectError("world: slow_door\ntasks:\n  - {from: nowhere, to: room_b}\n", "bad.yaml:3:5: error: task 'nowhere->room_b': unknown landmark 'nowhere'");
+  expectError("world: slow_door\ntasks:\n  - {from: nowhere, to: room_b}\n",
+              "bad.yaml:3:5: error: task 'nowhere->room_b': unknown landmark 'nowhere'");
   expectError("world: slow_door\ntasks:\n  - {from: west_end, to: attic}\n", "unknown region 'attic'");
   expectError(configText("slow_door", 1, 1, 1) + "learning: {epsilon: 2}\n", "epsilon must be in [0, 1]");
-  expectError(configText("slow_door", 1, 1, 1) + "colour: blue\n", "bad.yaml:8:1: error: unknown key 'colour'");
+  expectError(configText("slow_door", 1, 1, 1) + "colour: blue\n",
+              "bad.yaml:8:1: error: unknown key 'colour'");
   expectError(configText("slow_door", 0, 1, 1), "runs must be at least 1");
-  expectError("world: slow_door\ntasks: [{from: west_end, to: room_b}]\nschedule:\n  - {task: other, episodes: 2}\n",
-              "unknown task 'other'");
+  expectError(
+      "world: slow_door\ntasks: [{from: west_end, to: room_b}]\nschedule:\n  - {task: other, episodes: 2}\n",
+      "unknown task 'other'");
   expectError("world: slow_door\ntasks:\n  - {name: \"a,b\", from: west_end, to: room_b}\n",
               "bad.yaml:3:5: error: task name 'a,b' holds a comma or a line break");
 }
 
 TEST(ExperimentConfig, DefaultsAndTheScheduleItRuns) {
-  const auto c = parseExperimentConfig("world: slow_door\ntasks: [{from: west_end, to: room_b}]\n", "min.yaml");
+  const auto c =
+      parseExperimentConfig("world: slow_door\ntasks: [{from: west_end, to: room_b}]\n", "min.yaml");
   ASSERT_EQ(c.agents.size(), 3u);
   EXPECT_EQ(c.runs, 1);
   EXPECT_EQ(c.seed, 1u);

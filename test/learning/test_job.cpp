@@ -18,7 +18,8 @@ using namespace tmprl::test;
 namespace {
 
 struct OneJob {
-  ExperimentConfig config = parseExperimentConfig(configText("slow_door", 2, 3, 7, "[tp-rl, tmp-rl]"), "job.yaml");
+  ExperimentConfig config =
+      parseExperimentConfig(configText("slow_door", 2, 3, 7, "[tp-rl, tmp-rl]"), "job.yaml");
   JobContext context{config};
   planning::MotionPlanner motion{context.spec, sim::deriveSeed(config.seed, "motion")};
   fs::path parts;
@@ -85,6 +86,8 @@ TEST(Job, TheSameJobGivesTheSameRowsWhateverRanBeforeIt) {
   runJob(b.context, 0, b.motion, b.parts, budget, done);
   runJob(a.context, 3, a.motion, a.parts, budget, done);
   runJob(b.context, 3, b.motion, b.parts, budget, done);
-  EXPECT_EQ(readFile(a.parts / "job0003-tmp-rl-run001.episodes.csv"), readFile(b.parts / "job0003-tmp-rl-run001.episodes.csv"));
-  EXPECT_EQ(readFile(a.parts / "job0003-tmp-rl-run001.actions.csv"), readFile(b.parts / "job0003-tmp-rl-run001.actions.csv"));
+  EXPECT_EQ(readFile(a.parts / "job0003-tmp-rl-run001.episodes.csv"),
+            readFile(b.parts / "job0003-tmp-rl-run001.episodes.csv"));
+  EXPECT_EQ(readFile(a.parts / "job0003-tmp-rl-run001.actions.csv"),
+            readFile(b.parts / "job0003-tmp-rl-run001.actions.csv"));
 }

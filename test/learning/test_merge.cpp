@@ -37,7 +37,9 @@ TEST(Merge, RefusesAnIncompleteSetAndNamesTheMissingJobs) {
   const fs::path s0 = scratch("m-s0"), out = scratch("m-out");
   runShard(c, s0, 0, 2);
   const std::string why = refusal({s0.string()}, out);
-  EXPECT_NE(why.find("1 of 2 jobs are finished in none of the folders (job0001-tmp-run001)"), std::string::npos) << why;
+  EXPECT_NE(why.find("1 of 2 jobs are finished in none of the folders (job0001-tmp-run001)"),
+            std::string::npos)
+      << why;
   EXPECT_TRUE(fs::is_empty(out)) << "nothing is written";
 }
 

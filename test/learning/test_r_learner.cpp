@@ -89,7 +89,8 @@ TEST(RLearner, LearnedQualityApproachesAPlansMeanReturn) {
   // The three steps of corridor -> room_a through door_a, each with a noisy reward.
   const StateKey k0 = f.key("near(west_end),in(corridor)"), k1 = f.key("near(door_a),in(corridor)"),
                  k2 = f.key("near(door_a),in(room_a)");
-  const Action a0 = f.act("approach(door_a)"), a1 = f.act("open_door(door_a)"), a2 = f.act("go_through(door_a)");
+  const Action a0 = f.act("approach(door_a)"), a1 = f.act("open_door(door_a)"),
+               a2 = f.act("go_through(door_a)");
   const double means[3] = {-6.0, -20.0, -3.0};
   for (const bool motion_defaults : {true, false}) {
     planning::RhoDefaults d;
@@ -99,7 +100,8 @@ TEST(RLearner, LearnedQualityApproachesAPlansMeanReturn) {
     double sum = 0.0;
     const int n = 4000;
     for (int i = 0; i < n; ++i) {
-      const double r0 = rng.normal(means[0], 1.0), r1 = rng.normal(means[1], 5.0), r2 = rng.normal(means[2], 0.5);
+      const double r0 = rng.normal(means[0], 1.0), r1 = rng.normal(means[1], 5.0),
+                   r2 = rng.normal(means[2], 0.5);
       l.update(k0, a0, r0, k1, Successor::Continues, RLearner::Source::Execution);
       l.update(k1, a1, r1, k1, Successor::Continues, RLearner::Source::Execution);
       l.update(k1, a2, r2, k2, Successor::Terminal, RLearner::Source::Execution);
@@ -134,7 +136,8 @@ TEST(RLearner, AKeyOutsideItsPackedFieldsIsOurBugAndSaysSo) {
   const planning::SymbolicDomain d(w);
   RLearner l(d, planning::RhoDefaults{});
   const Action a{planning::ActionType::Approach, 0};
-  EXPECT_THROW(l.update({1 << 20, 0}, a, -1.0, {0, 0}, Successor::Terminal, RLearner::Source::Execution), InternalError);
+  EXPECT_THROW(l.update({1 << 20, 0}, a, -1.0, {0, 0}, Successor::Terminal, RLearner::Source::Execution),
+               InternalError);
   EXPECT_THROW(l.R({0, 0}, Action{planning::ActionType::Approach, 1 << 22}), InternalError);
   EXPECT_EQ(l.R({0, 0}, a), 0.0);
 }

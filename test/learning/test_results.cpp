@@ -34,9 +34,10 @@ EpisodeRow sampleEpisode() {
 }  // namespace
 
 TEST(Results, EpisodeRowsHaveTheDocumentedColumnsInOrder) {
-  EXPECT_EQ(episodeCsvHeader(),
-            "agent,run,episode,task,seed,reward,sim_time,success,plan,n_actions,motion_length,explored,quality,"
-            "tmp_iterations");
+  EXPECT_EQ(
+      episodeCsvHeader(),
+      "agent,run,episode,task,seed,reward,sim_time,success,plan,n_actions,motion_length,explored,quality,"
+      "tmp_iterations");
   EXPECT_EQ(actionCsvHeader(), "agent,run,episode,step,action,outcome,success,reward,sim_time,distance");
   EXPECT_EQ(toCsv(sampleEpisode()),
             "tmp-rl,3,17,west_end->room_b,18446744073709551615,-123.4568,123.4568,1,approach(door_b) "
@@ -67,7 +68,8 @@ TEST(Results, EpisodeRowsReadBackAsWritten) {
 TEST(Results, ColumnsAreFoundByNameNotPosition) {
   // Columns moved and one added: still the same row.
   const std::string header =
-      "extra,tmp_iterations,quality,explored,motion_length,n_actions,plan,success,sim_time,reward,seed,task,episode,run,"
+      "extra,tmp_iterations,quality,explored,motion_length,n_actions,plan,success,sim_time,reward,seed,task,"
+      "episode,run,"
       "agent";
   const std::string line = "x,2,-5.0000,0,3.5000,1,go_through(d),0,7.2500,-7.2500,9,t,4,1,tp-rl";
   const EpisodeRow r = CsvDecoder<EpisodeRow>(header)(line);
@@ -98,8 +100,9 @@ TEST(Results, AMissingColumnOrABadValueIsNamed) {
 }
 
 TEST(Results, ActionOutcomesAreAnEnumWithTheirNames) {
-  for (ActionStatus s : {ActionStatus::Reached, ActionStatus::Opened, ActionStatus::Blocked, ActionStatus::NoPath,
-                         ActionStatus::Stuck, ActionStatus::Timeout, ActionStatus::DoorTimeout}) {
+  for (ActionStatus s :
+       {ActionStatus::Reached, ActionStatus::Opened, ActionStatus::Blocked, ActionStatus::NoPath,
+        ActionStatus::Stuck, ActionStatus::Timeout, ActionStatus::DoorTimeout}) {
     ASSERT_TRUE(parseActionStatus(toString(s)).has_value()) << toString(s);
     EXPECT_EQ(*parseActionStatus(toString(s)), s);
   }

@@ -6,8 +6,8 @@
 #include <regex>
 
 #include "learning/helpers.hpp"
-#include "tmprl/learning/experiment.hpp"
 #include "progress.hpp"
+#include "tmprl/learning/experiment.hpp"
 #include "tmprl/learning/merge.hpp"
 
 using namespace tmprl;
@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 
 TEST(Experiment, SameFilesForOneThreadTwoThreadsAndMergedShards) {
   const auto config = parseExperimentConfig(configText("slow_door", 2, 4, 11), "threads.yaml");
-  const fs::path one = scratch("t1"), two = scratch("t2"), s0 = scratch("s0"), s1 = scratch("s1"), merged = scratch("merged");
+  const fs::path one = scratch("t1"), two = scratch("t2"), s0 = scratch("s0"), s1 = scratch("s1"),
+                 merged = scratch("merged");
   runExperiment(config, quiet(one));
   RunOptions o2 = quiet(two);
   o2.threads = 2;
@@ -66,7 +67,8 @@ TEST(Experiment, ScheduleSwitchesTasksAndCanForget) {
   const std::string extra =
       "schedule:\n  - {task: into_room_b, episodes: 3}\n  - {task: back, episodes: 2, keep_values: false}\n";
   std::string text = configText("slow_door", 1, 1, 2, "[tmp-rl]", extra);
-  text = std::regex_replace(text, std::regex("tasks:\n"), "tasks:\n  - {name: back, from: desk_a, to: corridor}\n");
+  text = std::regex_replace(text, std::regex("tasks:\n"),
+                            "tasks:\n  - {name: back, from: desk_a, to: corridor}\n");
   const auto config = parseExperimentConfig(text, "schedule.yaml");
   EXPECT_EQ(config.episodesPerRun(), 5);
   const fs::path out = scratch("schedule");
@@ -79,8 +81,10 @@ TEST(Experiment, ScheduleSwitchesTasksAndCanForget) {
 }
 
 TEST(Progress, TheBarAndTheLineSayWhatIsDone) {
-  EXPECT_EQ(progressBar(10, 40, 1, 4, 3.2), "\r[#######.......................] 10/40 episodes, 1/4 jobs, ETA 3 s ");
-  EXPECT_EQ(progressBar(40, 40, 4, 4, 0.0), "\r[##############################] 40/40 episodes, 4/4 jobs, ETA 0 s ");
+  EXPECT_EQ(progressBar(10, 40, 1, 4, 3.2),
+            "\r[#######.......................] 10/40 episodes, 1/4 jobs, ETA 3 s ");
+  EXPECT_EQ(progressBar(40, 40, 4, 4, 0.0),
+            "\r[##############################] 40/40 episodes, 4/4 jobs, ETA 0 s ");
   EXPECT_EQ(progressLine(10, 40, 1, 4, 3.2), "tmprl: 1/4 jobs, 10/40 episodes, ETA 3 s\n");
   // A report with nothing to do is still a full bar, not a division by zero.
   EXPECT_EQ(progressBar(0, 0, 0, 0, 0.0).substr(0, 33), "\r[##############################]");

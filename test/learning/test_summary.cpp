@@ -12,8 +12,8 @@ using namespace tmprl::learning;
 
 namespace {
 
-EpisodeRow row(const std::string& agent, int run, int episode, double reward, bool success, const std::string& plan,
-               const std::string& task = "a") {
+EpisodeRow row(const std::string& agent, int run, int episode, double reward, bool success,
+               const std::string& plan, const std::string& task = "a") {
   EpisodeRow r;
   r.agent = agent;
   r.run = run;
@@ -42,7 +42,7 @@ TEST(Convergence, IsTheFirstEpisodeOfTheFinalUnchangedStretch) {
   EXPECT_EQ(convergence({"x", "x", "x"}, 0), 0);
   EXPECT_EQ(convergence({"x", "y", "y", "y"}, 0), 1);
   EXPECT_EQ(convergence({"x", "y", "y", "y", "y"}, 10), 11);  // counted from the segment's start
-  EXPECT_EQ(convergence({"y", "x", "y", "y", "y"}, 0), 2);     // an earlier visit does not count
+  EXPECT_EQ(convergence({"y", "x", "y", "y", "y"}, 0), 2);    // an earlier visit does not count
 }
 
 TEST(Convergence, NeedsTheLastThreeEpisodesOrTheWholeShortSegment) {
@@ -88,7 +88,8 @@ TEST(Summary, SegmentsFollowTheScheduleAndCountConvergedRuns) {
   const std::vector<std::vector<std::string>> plans = {{"q", "p", "p", "p", "r", "r", "r"},
                                                        {"p", "p", "p", "p", "r", "r", "s"}};
   for (int run = 0; run < 2; ++run)
-    for (int e = 0; e < 7; ++e) rows.push_back(row("tmp", run, e, -1, true, plans[run][e], e < 4 ? "a" : "b"));
+    for (int e = 0; e < 7; ++e)
+      rows.push_back(row("tmp", run, e, -1, true, plans[run][e], e < 4 ? "a" : "b"));
   const ExperimentSummary s = summarize(c, rows);
   const auto& seg = s.agents[0].segments;
   ASSERT_EQ(seg.size(), 2u);

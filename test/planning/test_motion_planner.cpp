@@ -5,18 +5,18 @@
 
 #include <cmath>
 
-#include "support/test_helpers.hpp"
+#include "path_tightening.hpp"
 #include "reference/exact_paths.hpp"
+#include "support/test_helpers.hpp"
 #include "tmprl/check.hpp"
 #include "tmprl/planning/motion_planner.hpp"
-#include "path_tightening.hpp"
 #include "tmprl/sim/rng.hpp"
 
 using namespace tmprl;
 using namespace tmprl::planning;
-using world::Vec2;
 using reference::ExactPath;
 using reference::TangentGraph;
+using world::Vec2;
 
 namespace {
 
@@ -45,13 +45,16 @@ double sampledDistance(const Core& c, const Vec2& a, const Vec2& b) {
 }
 
 // Every segment of the path keeps `radius` (less a tolerance) from every present core.
-void expectClear(const ObstacleField& field, const std::vector<Vec2>& path, double radius, const DoorSet& open) {
+void expectClear(const ObstacleField& field, const std::vector<Vec2>& path, double radius,
+                 const DoorSet& open) {
   for (std::size_t i = 1; i < path.size(); ++i)
     EXPECT_TRUE(field.segmentFree(path[i - 1], path[i], radius - 1e-6, open))
         << "segment " << i << " (" << path[i - 1].transpose() << ") -> (" << path[i].transpose() << ")";
 }
 
-world::WorldSpec smallWorld() { return world::loadWorld(tmprl::test::worldPath("small")); }
+world::WorldSpec smallWorld() {
+  return world::loadWorld(tmprl::test::worldPath("small"));
+}
 
 std::vector<Vec2> queryPoints(const world::WorldSpec& w) {
   std::vector<Vec2> pts;
@@ -65,7 +68,8 @@ std::vector<Vec2> queryPoints(const world::WorldSpec& w) {
 
 TEST(Core, SegmentDistanceMatchesSampling) {
   sim::Rng rng(3);
-  const std::vector<Core> cores = {rect({0, 0}, 0.3, 1.0, 0.2), rect({1, 2}, -1.1, 0.05, 2.0), disc({-1, 1}, 0.4)};
+  const std::vector<Core> cores = {rect({0, 0}, 0.3, 1.0, 0.2), rect({1, 2}, -1.1, 0.05, 2.0),
+                                   disc({-1, 1}, 0.4)};
   for (int trial = 0; trial < 300; ++trial) {
     const Vec2 a(rng.uniform(-3, 3), rng.uniform(-3, 3)), b(rng.uniform(-3, 3), rng.uniform(-3, 3));
     for (const Core& c : cores) {
@@ -137,11 +141,15 @@ TEST(TangentGraph, AroundADiscIsAnalytic) {
 
 TEST(PathTightener, PullsAZigZagTautAroundACorner) {
   const ObstacleField field({rect({0, 0}, 0.0, 1.0, 1.0)}, 1.0);
-  const auto free = [&](const Vec2& a, const Vec2& b, double r) { return field.segmentFree(a, b, r, DoorSet()); };
+  const auto free = [&](const Vec2& a, const Vec2& b, double r) {
+    return field.segmentFree(a, b, r, DoorSet());
+  };
   std::vector<Vec2> path = {{-3, 0}, {-3, 2.5}, {-1, 3}, {0, 2.2}, {1, 3}, {3, 2.5}, {3, 0}};
   std::vector<double> radii(path.size(), 0.5);
   for (std::size_t i = 1; i < path.size(); ++i) ASSERT_TRUE(free(path[i - 1], path[i], 0.5));
-  const auto approach = [&](const Vec2& a, const Vec2& b, double cap) { return field.closestApproach(a, b, DoorSet(), cap); };
+  const auto approach = [&](const Vec2& a, const Vec2& b, double cap) {
+    return field.closestApproach(a, b, DoorSet(), cap);
+  };
   const auto push = [&](const Vec2& p, double r) { return field.pushOut(p, r, DoorSet()); };
   PathTightener(free, approach, push).tighten(path, radii);
   expectClear(field, path, 0.5, DoorSet());

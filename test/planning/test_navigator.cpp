@@ -15,9 +15,13 @@ namespace {
 
 struct Rig {
   explicit Rig(std::uint64_t seed = 1)
-      : spec(world::loadWorld(tmprl::test::worldPath("small"))), world(spec, seed), planner(spec, seed),
+      : spec(world::loadWorld(tmprl::test::worldPath("small"))),
+        world(spec, seed),
+        planner(spec, seed),
         navigator(world, planner) {}
-  world::Pose2 landmark(const std::string& name) const { return spec.landmarks[spec.landmarkIndex(name)].pose; }
+  world::Pose2 landmark(const std::string& name) const {
+    return spec.landmarks[spec.landmarkIndex(name)].pose;
+  }
   NavGoal goal(const std::string& name, std::optional<DoorSet> open = std::nullopt) const {
     NavGoal g;
     g.pose = landmark(name);
@@ -34,7 +38,9 @@ struct Rig {
   Navigator navigator;
 };
 
-double headingError(const world::Pose2& pose, double yaw) { return std::abs(world::wrapAngle(pose.yaw - yaw)); }
+double headingError(const world::Pose2& pose, double yaw) {
+  return std::abs(world::wrapAngle(pose.yaw - yaw));
+}
 
 }  // namespace
 

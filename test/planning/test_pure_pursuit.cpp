@@ -11,7 +11,8 @@ using tmprl::world::kPi;
 TEST(PursuitLaws, LookaheadGrowsWithSpeedWithinItsBounds) {
   const PursuitParams p;
   EXPECT_DOUBLE_EQ(lookaheadDistance(0.0, p), p.min_lookahead);
-  EXPECT_DOUBLE_EQ(lookaheadDistance(1.0, p), std::clamp(1.0 * p.lookahead_time, p.min_lookahead, p.max_lookahead));
+  EXPECT_DOUBLE_EQ(lookaheadDistance(1.0, p),
+                   std::clamp(1.0 * p.lookahead_time, p.min_lookahead, p.max_lookahead));
   EXPECT_DOUBLE_EQ(lookaheadDistance(10.0, p), p.max_lookahead);
   EXPECT_LE(lookaheadDistance(0.5, p), lookaheadDistance(0.8, p));
 }
@@ -73,7 +74,7 @@ TEST(PathTrack, ArcLengthProjectionAndLookahead) {
   const Vec2 p(1, 0);
   const Vec2 look = t.lookaheadPoint(p, 1.0, 1.5);
   EXPECT_NEAR((look - p).norm(), 1.5, 1e-9);
-  EXPECT_NEAR(look.x(), 2.0, 1e-9);  // on the second leg
+  EXPECT_NEAR(look.x(), 2.0, 1e-9);                                  // on the second leg
   EXPECT_TRUE(t.lookaheadPoint(p, 1.0, 50.0).isApprox(Vec2(2, 2)));  // past the end: the end
 }
 

@@ -47,7 +47,9 @@ RhoTable randomTable(const SymbolicDomain& d, std::uint64_t seed, double density
   return t;
 }
 
-bool clingoAvailable() { return std::filesystem::exists("/usr/bin/clingo"); }
+bool clingoAvailable() {
+  return std::filesystem::exists("/usr/bin/clingo");
+}
 
 }  // namespace
 
@@ -127,13 +129,14 @@ TEST(TaskPlanner, LongerPlansWhenRhoFavoursThem) {
   PlanRequest req = f.request("west_end", "room_b");
   // Learned: door_b is very slow to open. The way through room_a (6 actions) becomes best.
   RhoTable t;
-  t.set({f.domain.doorObject(f.world.doorIndex("door_b")), f.world.regionIndex("corridor")}, f.act("open_door(door_b)"), -60.0);
+  t.set({f.domain.doorObject(f.world.doorIndex("door_b")), f.world.regionIndex("corridor")},
+        f.act("open_door(door_b)"), -60.0);
   req.rho = &t;
   const PlanResult r = planner->plan(req);
   ASSERT_TRUE(r.found());
   EXPECT_EQ(names(f.domain, r.plan),
-            (std::vector<std::string>{"approach(door_a)", "open_door(door_a)", "go_through(door_a)", "approach(door_ab)",
-                                      "open_door(door_ab)", "go_through(door_ab)"}));
+            (std::vector<std::string>{"approach(door_a)", "open_door(door_a)", "go_through(door_a)",
+                                      "approach(door_ab)", "open_door(door_ab)", "go_through(door_ab)"}));
   EXPECT_EQ(validatePlan(f.domain, req, r.plan), "");
   // With a horizon of 5 the long plan is out of reach, and the short one is best again.
   req.horizon = 5;
@@ -159,8 +162,8 @@ TEST(TaskPlanner, PlansThroughSeveralDoors) {
   ASSERT_TRUE(r.found());
   EXPECT_EQ(validatePlan(f.domain, req, r.plan), "");
   EXPECT_EQ(names(f.domain, r.plan),
-            (std::vector<std::string>{"approach(door_1)", "open_door(door_1)", "go_through(door_1)", "approach(door_2)",
-                                      "open_door(door_2)", "go_through(door_2)"}));
+            (std::vector<std::string>{"approach(door_1)", "open_door(door_1)", "go_through(door_1)",
+                                      "approach(door_2)", "open_door(door_2)", "go_through(door_2)"}));
   req.horizon = 5;
   EXPECT_EQ(planner->plan(req).status, PlanStatus::Unreachable);
 }
@@ -180,8 +183,8 @@ TEST(TaskPlanner, PositiveRhoUsesTheExactLayeredSearch) {
   ASSERT_TRUE(r.found());
   EXPECT_EQ(validatePlan(f.domain, req, r.plan), "");
   EXPECT_EQ(names(f.domain, r.plan),
-            (std::vector<std::string>{"approach(door_a)", "open_door(door_a)", "go_through(door_a)", "approach(door_ab)",
-                                      "open_door(door_ab)", "go_through(door_ab)"}));
+            (std::vector<std::string>{"approach(door_a)", "open_door(door_a)", "go_through(door_a)",
+                                      "approach(door_ab)", "open_door(door_ab)", "go_through(door_ab)"}));
   const world::DoorSpec& door_a = f.world.doors[f.world.doorIndex("door_a")];
   const world::DoorSpec& door_ab = f.world.doors[f.world.doorIndex("door_ab")];
   const double to_door_a = (door_a.approach[0].position - world::Vec2(1, 1)).norm();
@@ -242,8 +245,11 @@ TEST(ClingoPlanner, AgreesWithNativeOnRandomTables) {
     sim::Rng rng(77);
     const std::vector<std::pair<std::string, std::string>> tasks =
         std::string(world) == "small"
-            ? std::vector<std::pair<std::string, std::string>>{{"west_end", "room_b"}, {"desk_a", "room_b"}, {"east_end", "room_a"}}
-            : std::vector<std::pair<std::string, std::string>>{{"start_area", "target"}, {"mail_room", "room_b"}, {"kitchen", "office_n4"}};
+            ? std::vector<std::pair<std::string, std::string>>{{"west_end", "room_b"},
+                                                               {"desk_a", "room_b"},
+                                                               {"east_end", "room_a"}}
+            : std::vector<std::pair<std::string, std::string>>{
+                  {"start_area", "target"}, {"mail_room", "room_b"}, {"kitchen", "office_n4"}};
     const int trials = std::string(world) == "small" ? 8 : 3;
     for (int trial = 0; trial < trials; ++trial) {
       const auto& [from, to] = tasks[trial % tasks.size()];

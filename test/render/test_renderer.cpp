@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "support/test_helpers.hpp"
-#include "tmprl/world/diagnostics.hpp"
 #include "tmprl/render/mesh.hpp"
 #include "tmprl/render/renderer.hpp"
+#include "tmprl/world/diagnostics.hpp"
 #include "tmprl/world/robot_model.hpp"
 
 using namespace tmprl::render;
@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int distance(Rgba a, Rgba b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); }
+int distance(Rgba a, Rgba b) {
+  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+}
 
 Rgba pixelAt(const Renderer& r, const Image& img, const Vec2& p) {
   const Eigen::Vector2d q = r.toPixel(p);
@@ -40,9 +42,9 @@ TEST(Renderer, TopDownPixelsShowWallsFloorTrajectoryAndDoorStates) {
   const Image closed = r.topDown(scene);
   EXPECT_EQ(closed.width(), 500);
   EXPECT_EQ(closed.height(), 400);
-  EXPECT_LT(distance(pixelAt(r, closed, {5.0, 1.0}), Palette::wall), 10);   // on the inner wall
-  EXPECT_LT(distance(pixelAt(r, closed, {7.5, 4.5}), Palette::floor), 10);  // an empty room
-  EXPECT_LT(distance(pixelAt(r, closed, {2.5, 1.0}), {0, 0, 255, 255}), 60);  // along the path
+  EXPECT_LT(distance(pixelAt(r, closed, {5.0, 1.0}), Palette::wall), 10);      // on the inner wall
+  EXPECT_LT(distance(pixelAt(r, closed, {7.5, 4.5}), Palette::floor), 10);     // an empty room
+  EXPECT_LT(distance(pixelAt(r, closed, {2.5, 1.0}), {0, 0, 255, 255}), 60);   // along the path
   EXPECT_GT(distance(pixelAt(r, closed, {2.5, 2.0}), {0, 0, 255, 255}), 200);  // off it
   EXPECT_LT(distance(pixelAt(r, closed, {5.0, 3.0}), Palette::door_closed), 10);
   // The same door open looks different, and green.
@@ -106,7 +108,8 @@ TEST(Mesh, HostileMeshesGetAClearErrorAndNoCrash) {
   std::vector<std::pair<std::string, std::string>> files = {
       {"empty.obj", ""},
       {"garbage.ply", std::string("ply\nformat binary_little_endian 1.0\nelement vertex 4294967295\n"
-                                  "property float x\nend_header\n") + std::string(64, '\xff')},
+                                  "property float x\nend_header\n") +
+                          std::string(64, '\xff')},
       {"faces-only.obj", "f 1 2 3\nf 4 5 6\n"},
       {"nan.obj", "v nan nan nan\nv inf 0 0\nv 0 -inf 0\nf 1 2 3\n"},
       {"noise.dae", std::string(512, '\x01')},
@@ -126,7 +129,8 @@ TEST(Mesh, HostileMeshesGetAClearErrorAndNoCrash) {
       for (unsigned i : m.indices) ASSERT_LT(i, m.vertices.size()) << name;
       for (const auto& v : m.vertices) ASSERT_TRUE(v.allFinite()) << name;
     } catch (const LoadError& e) {
-      EXPECT_NE(std::string(e.what()).find("cannot load mesh"), std::string::npos) << name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("cannot load mesh"), std::string::npos)
+          << name << ": " << e.what();
     }
     fs::remove(f);
   }
@@ -142,8 +146,9 @@ TEST(Mesh, HostileMeshesGetAClearErrorAndNoCrash) {
       loadMesh(f.string());
       ADD_FAILURE() << "no error for " << name;
     } catch (const LoadError& e) {
-      EXPECT_NE(std::string(e.what()).find(name == std::string("garbage.ply") ? "declares 4294967295 vertex elements"
-                                                                                : "declaring 1000000000 triangles"),
+      EXPECT_NE(std::string(e.what()).find(name == std::string("garbage.ply")
+                                               ? "declares 4294967295 vertex elements"
+                                               : "declaring 1000000000 triangles"),
                 std::string::npos)
           << e.what();
     }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "support/test_helpers.hpp"
 #include "planar_caster.hpp"
+#include "support/test_helpers.hpp"
 #include "tmprl/sim/world.hpp"
 
 using namespace tmprl::sim;
@@ -58,7 +58,8 @@ void expectSameHit(const std::vector<PlanarScene::Segment>& edges, const Vec2& o
     return;
   }
   const double sin_incidence = std::abs(cross(d, (hit->b - hit->a).normalized()));
-  ASSERT_LT(std::abs(got - best) * sin_incidence, 1e-5) << what << ": range " << got << ", reference " << best;
+  ASSERT_LT(std::abs(got - best) * sin_incidence, 1e-5)
+      << what << ": range " << got << ", reference " << best;
 }
 
 double clearance(const WorldSpec& w, const Vec2& p) {
@@ -142,10 +143,12 @@ TEST(Lidar, AgreesWithBulletRayTest) {
   for (const Pose2& p : randomFreePoses(w, 40, 13, w.robot.footprint_radius)) {
     const LidarScan scan = world.scanFrom(p);
     for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
-      diffs.push_back(std::abs(world.bulletRayRange(p.position, p.yaw + scan.angleOf(i), scan.range_max) - scan.ranges[i]));
+      diffs.push_back(std::abs(world.bulletRayRange(p.position, p.yaw + scan.angleOf(i), scan.range_max) -
+                               scan.ranges[i]));
   }
   std::sort(diffs.begin(), diffs.end());
-  const double within_1cm = static_cast<double>(std::lower_bound(diffs.begin(), diffs.end(), 0.01) - diffs.begin()) / diffs.size();
+  const double within_1cm =
+      static_cast<double>(std::lower_bound(diffs.begin(), diffs.end(), 0.01) - diffs.begin()) / diffs.size();
   EXPECT_GT(within_1cm, 0.97);
   EXPECT_LT(diffs[diffs.size() / 2], 0.005);
 }

@@ -217,10 +217,12 @@ std::uint64_t mathFingerprint() {
     x ^= x << 13, x ^= x >> 7, x ^= x << 17;
     const double a = static_cast<double>(x % 2000003) / 2000003.0 * 40.0 - 20.0;
     const float af = static_cast<float>(a);
-    for (double v : {std::sin(a), std::cos(a), std::atan2(a, 1.7), std::exp(a * 0.1), std::log(std::abs(a) + 1e-3),
-                     std::hypot(a, 0.3), std::sqrt(std::abs(a)), std::pow(std::abs(a), 0.7)})
+    for (double v :
+         {std::sin(a), std::cos(a), std::atan2(a, 1.7), std::exp(a * 0.1), std::log(std::abs(a) + 1e-3),
+          std::hypot(a, 0.3), std::sqrt(std::abs(a)), std::pow(std::abs(a), 0.7)})
       f.add(static_cast<std::int64_t>(bitsOf<std::uint64_t>(v)));
-    for (float v : {std::sin(af), std::cos(af), std::atan2(af, 1.7f), std::sqrt(std::abs(af)), std::exp(af * 0.1f)})
+    for (float v :
+         {std::sin(af), std::cos(af), std::atan2(af, 1.7f), std::sqrt(std::abs(af)), std::exp(af * 0.1f)})
       f.add(static_cast<std::int64_t>(bitsOf<std::uint32_t>(v)));
   }
   return f.h;
@@ -259,6 +261,6 @@ TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
   if (fingerprint != kMathFingerprint)
     GTEST_SKIP() << "this machine's libm differs from the one kGolden was recorded with; the physics hash is "
                  << std::hex << f.h;
-  EXPECT_EQ(f.h, kGolden) << std::hex << "the physics changed behaviour: hash 0x" << f.h << " against 0x" << kGolden
-                          << "; update kGolden only on purpose";
+  EXPECT_EQ(f.h, kGolden) << std::hex << "the physics changed behaviour: hash 0x" << f.h << " against 0x"
+                          << kGolden << "; update kGolden only on purpose";
 }

@@ -20,8 +20,9 @@ std::string slowDoorWith(const std::string& door_b_open_time) {
   std::ifstream in(std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/slow_door.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
-  std::string text = std::regex_replace(ss.str(), std::regex("center: \\[7, 2\\], yaw: 0, width: 1.0, open_time: \\{mean: 60, stddev: 5\\}"),
-                                        "center: [7, 2], yaw: 0, width: 1.0, open_time: " + door_b_open_time);
+  std::string text = std::regex_replace(
+      ss.str(), std::regex("center: \\[7, 2\\], yaw: 0, width: 1.0, open_time: \\{mean: 60, stddev: 5\\}"),
+      "center: [7, 2], yaw: 0, width: 1.0, open_time: " + door_b_open_time);
   text = std::regex_replace(text, std::regex("robot: \\.\\./models/segbot.yaml"),
                             "robot: " + std::string(TMPRL_SOURCE_DATA_DIR) + "/models/segbot.yaml");
   const fs::path file = fs::temp_directory_path() / "tmprl-faults-slow-door.yaml";
@@ -45,7 +46,8 @@ TEST_F(Faults, ADoorThatOpensOnlyAfterAVeryLongTimeTimesOutAndTheNextEpisodeGoes
   load(slowDoorWith("{mean: 100000, stddev: 10}"), 5);
   learning::ExecutionParams params;
   params.door_timeout = 30.0;
-  const double through_b = executePlan({"approach(door_b)", "open_door(door_b)", "go_through(door_b)"}, "west_end", params);
+  const double through_b =
+      executePlan({"approach(door_b)", "open_door(door_b)", "go_through(door_b)"}, "west_end", params);
   // The approach's own seconds, then the failure reward of the open_door that timed out.
   EXPECT_LT(through_b, params.failure_reward);
   EXPECT_GT(through_b, params.failure_reward - 20.0);
@@ -53,8 +55,8 @@ TEST_F(Faults, ADoorThatOpensOnlyAfterAVeryLongTimeTimesOutAndTheNextEpisodeGoes
   EXPECT_LT(world().time(), 30.0 + 60.0);
   world().reset(6);
   clearRecording();
-  const double via_a = executePlan({"approach(door_a)", "open_door(door_a)", "go_through(door_a)", "approach(door_ab)",
-                                    "open_door(door_ab)", "go_through(door_ab)"},
+  const double via_a = executePlan({"approach(door_a)", "open_door(door_a)", "go_through(door_a)",
+                                    "approach(door_ab)", "open_door(door_ab)", "go_through(door_ab)"},
                                    "west_end", params);
   EXPECT_GT(via_a, -120.0);
   EXPECT_TRUE(kit::ReachesRegionWithin(*this, "room_b", 120.0));

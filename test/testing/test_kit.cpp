@@ -27,7 +27,8 @@ TEST_F(Kit, StopsBeforeAClosedDoorAndExecutesPlans) {
   through.open = planning::DoorSet::allOpen(spec().doors.size());  // plan as if door_a were open
   EXPECT_TRUE(kit::StopsBeforeClosedDoor(*this, navigate(through), "door_a"));
   load("small", 3);
-  const double reward = executePlan({"approach(door_a)", "open_door(door_a)", "go_through(door_a)"}, "west_end");
+  const double reward =
+      executePlan({"approach(door_a)", "open_door(door_a)", "go_through(door_a)"}, "west_end");
   EXPECT_TRUE(kit::RewardAbove(*this, reward, -60.0));
   EXPECT_TRUE(kit::ReachesRegionWithin(*this, "room_a", 60.0));
 }

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 
 #include "reference/grid_ray.hpp"
 #include "support/test_helpers.hpp"
@@ -16,7 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path mapDir() { return fs::path(TMPRL_SOURCE_DATA_DIR) / "worlds" / "maps" / "bwi-3ne"; }
+fs::path mapDir() {
+  return fs::path(TMPRL_SOURCE_DATA_DIR) / "worlds" / "maps" / "bwi-3ne";
+}
 
 // A scratch folder per test, removed afterwards.
 struct Scratch {
@@ -44,8 +46,9 @@ std::string boxPgm() {
   return "P5\n# a comment\n20 10\n255\n" + px;
 }
 
-const char* kBoxYaml = "image: box.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
-                       "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+const char* kBoxYaml =
+    "image: box.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
+    "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
 
 std::string messageOf(const std::function<void()>& f) {
   try {
@@ -132,7 +135,8 @@ TEST(RealMap, Bwi3neLoadsWithItsRegionsDoorsAndLandmarks) {
     // Every approach point stands in free space, clear of the map by the robot's radius.
     for (const auto& a : d.approach) {
       for (double ang = 0; ang < 2 * kPi; ang += kPi / 16)
-        EXPECT_GE(tmprl::reference::marchRay(m, a.position, ang, 1.0), w.robot.footprint_radius) << "approach " << a.position.transpose();
+        EXPECT_GE(tmprl::reference::marchRay(m, a.position, ang, 1.0), w.robot.footprint_radius)
+            << "approach " << a.position.transpose();
     }
   }
   // l3_414b has three doors, and l3_414b is reached from the corridors only through doors.
@@ -167,64 +171,82 @@ TEST(RealMap, BadInputGetsItsMessage) {
   Scratch s;
   s.write("box.pgm", boxPgm());
   // A malformed map YAML.
-  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("a.yaml", "image: box.pgm\nresolution: [0.1\n")); })
-                .find("a.yaml:"),
+  EXPECT_NE(messageOf([&] {
+              loadOccupancyMap(s.write("a.yaml", "image: box.pgm\nresolution: [0.1\n"));
+            }).find("a.yaml:"),
             std::string::npos);
-  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("b.yaml", "image: box.pgm\norigin: [0, 0, 0]\n"
-                                                               "occupied_thresh: 0.65\nfree_thresh: 0.2\n")); })
-                .find("b.yaml:1:1: error: missing required key 'resolution'"),
+  EXPECT_NE(messageOf([&] {
+              loadOccupancyMap(s.write("b.yaml",
+                                       "image: box.pgm\norigin: [0, 0, 0]\n"
+                                       "occupied_thresh: 0.65\nfree_thresh: 0.2\n"));
+            }).find("b.yaml:1:1: error: missing required key 'resolution'"),
             std::string::npos);
   // A missing image.
   std::string missing = kBoxYaml;
   missing.replace(0, 14, "image: no.pgm");
-  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("c.yaml", missing)); }).find("c.yaml:1:8: error: cannot open image"),
+  EXPECT_NE(messageOf([&] {
+              loadOccupancyMap(s.write("c.yaml", missing));
+            }).find("c.yaml:1:8: error: cannot open image"),
             std::string::npos);
   // A truncated image.
   s.write("cut.pgm", boxPgm().substr(0, 60));
   std::string cut = kBoxYaml;
   cut.replace(0, 14, "image: cut.pgm");
-  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("d.yaml", cut)); }).find("is truncated"), std::string::npos);
+  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("d.yaml", cut)); }).find("is truncated"),
+            std::string::npos);
   // Found by fuzzing: a header claiming 8181 x 16251 pixels over a few bytes was allocated
   // (a gigabyte) before the data was checked; and "16255ey" was read as a number.
   s.write("cut.pgm", std::string("P5\n8181 16251\n2\n") + std::string(2, '\0'));
-  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("d.yaml", cut)); })
-                .find("is truncated: its header says 8181 x 16251 pixels, but only 3 bytes follow it"),
+  EXPECT_NE(messageOf([&] {
+              loadOccupancyMap(s.write("d.yaml", cut));
+            }).find("is truncated: its header says 8181 x 16251 pixels, but only 3 bytes follow it"),
             std::string::npos);
   s.write("cut.pgm", "P5\n\n8181\n16255ey\n2\0\0");
-  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("d.yaml", cut)); }).find("malformed PGM header"), std::string::npos);
+  EXPECT_NE(messageOf([&] { loadOccupancyMap(s.write("d.yaml", cut)); }).find("malformed PGM header"),
+            std::string::npos);
   // A door outside any wall, a region off the image, an approach point inside an obstacle.
   s.write("box.yaml", kBoxYaml);
   s.write("loc.yaml", "locations: [inside]\npolygons:\n  - [1, 1, 19, 1, 19, 9, 1, 9, 1, 1]\n");
   s.write("far.yaml", "locations: [inside]\npolygons:\n  - [1, 1, 25, 1, 19, 9, 1, 9]\n");
-  s.write("doors.yaml", "- name: d\n  approach:\n    - {from: inside, point: [1.5, 2.5, 0]}\n"
-                        "    - {from: inside2, point: [2.5, 2.5, 0]}\n"
-                        "  door_corner_pt_1: [1.8, 2.5]\n  door_corner_pt_2: [1.9, 2.5]\n");
-  const std::string world = "robot: " + (fs::path(TMPRL_SOURCE_DATA_DIR) / "models" / "segbot.yaml").string() +
-                            "\nmap: {file: box.yaml, locations: LOC, doors: doors.yaml}\nstart: {pose: [2, 2.5]}\n";
+  s.write("doors.yaml",
+          "- name: d\n  approach:\n    - {from: inside, point: [1.5, 2.5, 0]}\n"
+          "    - {from: inside2, point: [2.5, 2.5, 0]}\n"
+          "  door_corner_pt_1: [1.8, 2.5]\n  door_corner_pt_2: [1.9, 2.5]\n");
+  const std::string world =
+      "robot: " + (fs::path(TMPRL_SOURCE_DATA_DIR) / "models" / "segbot.yaml").string() +
+      "\nmap: {file: box.yaml, locations: LOC, doors: doors.yaml}\nstart: {pose: [2, 2.5]}\n";
   auto load = [&](const std::string& loc) {
     std::string text = world;
     text.replace(text.find("LOC"), 3, loc);
     return messageOf([&] { loadWorld(s.write("w.yaml", text)); });
   };
-  EXPECT_NE(load("far.yaml").find("far.yaml:3:5: error: region 'inside' has the point (25, 1) outside the 20 x 10 map image"),
-            std::string::npos);
+  EXPECT_NE(
+      load("far.yaml")
+          .find("far.yaml:3:5: error: region 'inside' has the point (25, 1) outside the 20 x 10 map image"),
+      std::string::npos);
   const std::string door_error = load("loc.yaml");
-  EXPECT_NE(door_error.find("doors.yaml:1:3: error: door 'd' does not sit in a wall: its end at (1.8, 2.5) touches no wall"),
-            std::string::npos)
+  EXPECT_NE(
+      door_error.find(
+          "doors.yaml:1:3: error: door 'd' does not sit in a wall: its end at (1.8, 2.5) touches no wall"),
+      std::string::npos)
       << door_error;
-  EXPECT_NE(door_error.find("doors.yaml:4:30: error: door 'd' names unknown region 'inside2'"), std::string::npos)
+  EXPECT_NE(door_error.find("doors.yaml:4:30: error: door 'd' names unknown region 'inside2'"),
+            std::string::npos)
       << door_error;
   // A door across the box's middle (its ends snap to the walls), approached from too close
   // to the west wall.
-  s.write("doors.yaml", "- name: d\n  approach:\n    - {from: inside, point: [1.2, 2.5, 0]}\n"
-                        "    - {from: other, point: [2.5, 2.5, 0]}\n"
-                        "  door_corner_pt_1: [2.0, 2.2]\n  door_corner_pt_2: [2.0, 2.8]\n");
-  s.write("loc2.yaml", "locations: [inside, other]\npolygons:\n  - [1, 1, 10, 1, 10, 9, 1, 9]\n"
-                       "  - [10, 1, 19, 1, 19, 9, 10, 9]\n");
+  s.write("doors.yaml",
+          "- name: d\n  approach:\n    - {from: inside, point: [1.2, 2.5, 0]}\n"
+          "    - {from: other, point: [2.5, 2.5, 0]}\n"
+          "  door_corner_pt_1: [2.0, 2.2]\n  door_corner_pt_2: [2.0, 2.8]\n");
+  s.write("loc2.yaml",
+          "locations: [inside, other]\npolygons:\n  - [1, 1, 10, 1, 10, 9, 1, 9]\n"
+          "  - [10, 1, 19, 1, 19, 9, 10, 9]\n");
   const std::string e2 = load("loc2.yaml");
-  EXPECT_NE(e2.find("doors.yaml:3:29: error: approach pose of door 'd' for 'inside' is 0.1 m from an obstacle, "
-                    "closer than the robot's radius 0.25 m"),
-            std::string::npos)
+  EXPECT_NE(
+      e2.find("doors.yaml:3:29: error: approach pose of door 'd' for 'inside' is 0.1 m from an obstacle, "
+              "closer than the robot's radius 0.25 m"),
+      std::string::npos)
       << e2;
   EXPECT_EQ(e2.find("does not sit in a wall"), std::string::npos) << e2;
 }

@@ -11,7 +11,9 @@ using namespace tmprl::world;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path tempFile(const std::string& name) { return fs::temp_directory_path() / ("tmprl-world-" + name); }
+fs::path tempFile(const std::string& name) {
+  return fs::temp_directory_path() / ("tmprl-world-" + name);
+}
 }  // namespace
 
 TEST(Trajectory, FilesReadBackAndBadLinesAreReported) {

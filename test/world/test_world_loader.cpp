@@ -55,7 +55,8 @@ TEST(WorldLoader, ConnectivityComesFromTheGeometry) {
   EXPECT_FALSE(open.connected(0, 1));
   std::string text = tmprl::test::kTwoRooms;
   const std::string upper = "  - [5, 3.5, 5, 6]\n";
-  text.replace(text.find(upper), upper.size(), "  - [5, 3.5, 5, 4.5]\n  - [5, 5.5, 5, 6]\n");  // an open gap above the door
+  text.replace(text.find(upper), upper.size(),
+               "  - [5, 3.5, 5, 4.5]\n  - [5, 5.5, 5, 6]\n");  // an open gap above the door
   const WorldSpec gap = parseWorld(text, "gap.yaml", ".");
   EXPECT_TRUE(gap.connected(0, 1));
 }

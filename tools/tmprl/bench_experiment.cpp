@@ -15,8 +15,8 @@ namespace tmprl::cli {
 std::string slowDoorExperimentText(const BenchOptions& options, int runs, int episodes) {
   std::ostringstream text;
   text << "world: " << (options.world.empty() ? "slow_door" : options.world)
-       << "\nagents: [tmp, tp-rl, tmp-rl]\nruns: " << runs << "\nepisodes: " << episodes << "\nseed: " << options.seed
-       << "\ntasks:\n  - {from: west_end, to: room_b}\n";
+       << "\nagents: [tmp, tp-rl, tmp-rl]\nruns: " << runs << "\nepisodes: " << episodes
+       << "\nseed: " << options.seed << "\ntasks:\n  - {from: west_end, to: room_b}\n";
   return text.str();
 }
 
@@ -25,7 +25,8 @@ nlohmann::json benchExperiment(const BenchOptions& options) {
   const int runs = std::max(1, static_cast<int>(std::lround(10 * options.scale)));
   const int episodes = std::max(2, static_cast<int>(std::lround(40 * options.scale)));
   const std::string world = options.world.empty() ? "slow_door" : options.world;
-  const auto config = learning::parseExperimentConfig(slowDoorExperimentText(options, runs, episodes), "bench-experiment.yaml");
+  const auto config = learning::parseExperimentConfig(slowDoorExperimentText(options, runs, episodes),
+                                                      "bench-experiment.yaml");
 
   const fs::path root = fs::temp_directory_path() / ("tmprl-bench-experiment-" + std::to_string(::getpid()));
   nlohmann::json f;

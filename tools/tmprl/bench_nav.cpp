@@ -16,8 +16,8 @@
 #include "reference/exact_paths.hpp"
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/navigator.hpp"
-#include "tmprl/world/occupancy.hpp"
 #include "tmprl/sim/world.hpp"
+#include "tmprl/world/occupancy.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
@@ -46,7 +46,8 @@ world::WorldSpec largestWorld() {
 }
 
 // Shortest 8-connected path length on the grid of cells free for a disc of radius `radius`.
-double gridDijkstra(const world::WorldSpec& spec, const world::Vec2& from, const world::Vec2& to, double radius) {
+double gridDijkstra(const world::WorldSpec& spec, const world::Vec2& from, const world::Vec2& to,
+                    double radius) {
   const world::GridMap g = world::rasterize(spec, world::Doorways::Open, 0.05, radius);
   auto cell = [&](const world::Vec2& p) {
     const int ix = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
@@ -91,7 +92,8 @@ std::vector<QueryPoint> queryPoints(const world::WorldSpec& world) {
   std::vector<QueryPoint> points;
   for (const auto& l : world.landmarks) points.push_back({l.name, l.pose});
   for (const auto& d : world.doors)
-    for (int k = 0; k < 2; ++k) points.push_back({d.name + "@" + world.regions[d.regions[k]].name, d.approach[k]});
+    for (int k = 0; k < 2; ++k)
+      points.push_back({d.name + "@" + world.regions[d.regions[k]].name, d.approach[k]});
   return points;
 }
 
@@ -104,7 +106,8 @@ struct PairStats {
 };
 
 PairStats measurePairs(planning::MotionPlanner& planner, const reference::TangentGraph& exact,
-                       const std::vector<QueryPoint>& points, const planning::DoorSet& open, std::size_t max_pairs) {
+                       const std::vector<QueryPoint>& points, const planning::DoorSet& open,
+                       std::size_t max_pairs) {
   PairStats st;
   for (std::size_t i = 0; i < points.size() && st.ratios.size() < max_pairs; ++i) {
     std::vector<world::Vec2> targets;
@@ -143,8 +146,9 @@ struct NavRuns {
   double wall_s = 0.0;
 };
 
-NavRuns timeNavigation(const world::WorldSpec& world, planning::MotionPlanner& planner, const world::Pose2& from,
-                       const world::Pose2& to, const planning::DoorSet& open, std::uint64_t seed) {
+NavRuns timeNavigation(const world::WorldSpec& world, planning::MotionPlanner& planner,
+                       const world::Pose2& from, const world::Pose2& to, const planning::DoorSet& open,
+                       std::uint64_t seed) {
   NavRuns out;
   for (int run = 0; run < 3; ++run) {
     sim::World sim_world(world, seed);
@@ -153,7 +157,8 @@ NavRuns timeNavigation(const world::WorldSpec& world, planning::MotionPlanner& p
     planning::NavGoal goal;
     goal.pose = to;
     goal.open = open;
-    sim_world.stepFor(sim_world.requestAllOpen() - sim_world.time() + sim_world.dt());  // every door open first
+    sim_world.stepFor(sim_world.requestAllOpen() - sim_world.time() +
+                      sim_world.dt());  // every door open first
     const auto t0 = Clock::now();
     out.nav = navigator.navigate(goal);
     out.wall_s = msSince(t0) / 1e3;
@@ -165,7 +170,8 @@ NavRuns timeNavigation(const world::WorldSpec& world, planning::MotionPlanner& p
 }  // namespace
 
 nlohmann::json benchNav(const BenchOptions& options) {
-  const world::WorldSpec world = options.world.empty() ? largestWorld() : world::loadWorld(world::resolveWorldPath(options.world));
+  const world::WorldSpec world =
+      options.world.empty() ? largestWorld() : world::loadWorld(world::resolveWorldPath(options.world));
   const planning::DoorSet open = planning::DoorSet::allOpen(world.doors.size());
   const std::vector<QueryPoint> points = queryPoints(world);
 
@@ -179,7 +185,8 @@ nlohmann::json benchNav(const BenchOptions& options) {
   const double exact_build_ms = msSince(t0);
 
   // Pairs up to the scale: all of them at scale 1.
-  const std::size_t max_pairs = static_cast<std::size_t>(std::max(4.0, options.scale * points.size() * points.size()));
+  const std::size_t max_pairs =
+      static_cast<std::size_t>(std::max(4.0, options.scale * points.size() * points.size()));
   const PairStats st = measurePairs(planner, exact, points, open, max_pairs);
 
   // The grid baseline on the longest pair.

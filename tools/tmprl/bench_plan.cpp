@@ -13,7 +13,8 @@ namespace tmprl::cli {
 
 nlohmann::json benchPlan(const BenchOptions& options) {
   using Clock = std::chrono::steady_clock;
-  const world::WorldSpec world = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
+  const world::WorldSpec world =
+      world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
   const planning::SymbolicDomain domain(world);
   auto native = planning::makeNativePlanner(domain);
   auto clingo = planning::makeClingoPlanner(domain);
@@ -55,7 +56,8 @@ nlohmann::json benchPlan(const BenchOptions& options) {
       native_q[i] = r.plan.quality;
       native_status[i] = r.status;
     }
-  const double native_us = 1e6 * std::chrono::duration<double>(Clock::now() - t0).count() / (native_repeats * n);
+  const double native_us =
+      1e6 * std::chrono::duration<double>(Clock::now() - t0).count() / (native_repeats * n);
 
   int failures = 0;
   t0 = Clock::now();
@@ -69,9 +71,15 @@ nlohmann::json benchPlan(const BenchOptions& options) {
   int mismatches = 0;
   for (int i = 0; i < n; ++i)
     if (std::abs(native_q[i] - clingo_q[i]) > 0.02) ++mismatches;
-  return {{"world", world.name},      {"problems", n},           {"horizon", 12},
-          {"native_us", native_us},   {"clingo_us", clingo_us},  {"speedup", clingo_us / native_us},
-          {"speedup_target", 1000.0}, {"quality_mismatches", mismatches}, {"clingo_failures", failures}};
+  return {{"world", world.name},
+          {"problems", n},
+          {"horizon", 12},
+          {"native_us", native_us},
+          {"clingo_us", clingo_us},
+          {"speedup", clingo_us / native_us},
+          {"speedup_target", 1000.0},
+          {"quality_mismatches", mismatches},
+          {"clingo_failures", failures}};
 }
 
 }  // namespace tmprl::cli

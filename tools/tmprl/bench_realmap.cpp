@@ -8,8 +8,8 @@
 #include "bench.hpp"
 #include "commands.hpp"
 #include "tmprl/planning/navigator.hpp"
-#include "tmprl/world/ros_map.hpp"
 #include "tmprl/sim/world.hpp"
+#include "tmprl/world/ros_map.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
@@ -43,7 +43,8 @@ nlohmann::json benchRealmap(const BenchOptions& options) {
   std::string goal_name;
   for (const auto& d : spec.doors)
     for (int k = 0; k < 2; ++k)
-      if ((d.approach[k].position - spec.start.position).norm() > (goal_pose.position - spec.start.position).norm()) {
+      if ((d.approach[k].position - spec.start.position).norm() >
+          (goal_pose.position - spec.start.position).norm()) {
         goal_pose = d.approach[k];
         goal_name = d.name + "@" + spec.regions[d.regions[k]].name;
       }
@@ -76,7 +77,8 @@ nlohmann::json benchRealmap(const BenchOptions& options) {
   const int bullet_scans = std::max(1, scans / 10);
   for (int i = 0; i < bullet_scans; ++i) {
     const world::LidarScan s = world.scanFrom(spec.start);
-    for (int r = 0; r < lidar.rays; ++r) world.bulletRayRange(spec.start.position, spec.start.yaw + s.angleOf(r), lidar.range_max);
+    for (int r = 0; r < lidar.rays; ++r)
+      world.bulletRayRange(spec.start.position, spec.start.yaw + s.angleOf(r), lidar.range_max);
   }
   const double bullet_scan_us = 1e3 * msSince(t0) / bullet_scans - scan_us;
 
@@ -93,14 +95,10 @@ nlohmann::json benchRealmap(const BenchOptions& options) {
   f["scan_us"] = scan_us;
   f["bullet_scan_us"] = bullet_scan_us;
   f["scan_speedup_vs_bullet"] = bullet_scan_us / std::max(scan_us, 1e-9);
-  f["navigation"] = {{"goal", goal_name},
-                     {"outcome", planning::toString(nav.outcome)},
-                     {"sim_s", nav.sim_time},
-                     {"wall_s", wall_s},
-                     {"path_m", nav.path_length},
-                     {"contact_s", nav.contact_time},
-                     {"lidar_hz", lidar.rate_hz},
-                     {"lidar_rays", lidar.rays}};
+  f["navigation"] = {{"goal", goal_name},         {"outcome", planning::toString(nav.outcome)},
+                     {"sim_s", nav.sim_time},     {"wall_s", wall_s},
+                     {"path_m", nav.path_length}, {"contact_s", nav.contact_time},
+                     {"lidar_hz", lidar.rate_hz}, {"lidar_rays", lidar.rays}};
   f["rtf"] = median(rtfs);
   f["rtf_runs"] = rtfs;
   f["rtf_over_target"] = median(rtfs) / 1000.0;

@@ -14,8 +14,11 @@ namespace tmprl::cli {
 
 nlohmann::json benchRender(const BenchOptions& options) {
   using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::time_point t0) { return 1e3 * std::chrono::duration<double>(Clock::now() - t0).count(); };
-  const world::WorldSpec world = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
+  auto ms = [](Clock::time_point t0) {
+    return 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const world::WorldSpec world =
+      world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
   // A drive that visits every landmark and door approach pose in turn.
   render::LabelledPath drive;
   drive.label = "a drive";
@@ -27,7 +30,8 @@ nlohmann::json benchRender(const BenchOptions& options) {
   scene.title = world.name;
   render::Renderer renderer(1024, 768);
   const std::string file =
-      (std::filesystem::temp_directory_path() / ("tmprl-bench-render-" + std::to_string(::getpid()) + ".png")).string();
+      (std::filesystem::temp_directory_path() / ("tmprl-bench-render-" + std::to_string(::getpid()) + ".png"))
+          .string();
   const int n = std::max(3, static_cast<int>(std::lround(20 * options.scale)));
   renderer.topDown(scene);  // warm up (first use builds llvmpipe's shaders)
   double render = 0.0, encode = 0.0, encode_default = 0.0;

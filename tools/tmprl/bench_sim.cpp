@@ -31,13 +31,18 @@ void wanderStep(sim::World& world) {
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double a = world::wrapAngle(scan.angleOf(static_cast<int>(i)));
     const double r = scan.ranges[i];
-    if (std::abs(a) < 0.5) front = std::min(front, r);
-    else if (a > 0 && a < 1.6) left += r;
-    else if (a < 0 && a > -1.6) right += r;
+    if (std::abs(a) < 0.5)
+      front = std::min(front, r);
+    else if (a > 0 && a < 1.6)
+      left += r;
+    else if (a < 0 && a > -1.6)
+      right += r;
   }
   const double clearance = world.spec().robot.footprint_radius + 0.6;
-  if (front < clearance) world.command(0.0, left > right ? 1.5 : -1.5);
-  else world.command(vmax, 0.3 * std::sin(0.2 * world.time()));
+  if (front < clearance)
+    world.command(0.0, left > right ? 1.5 : -1.5);
+  else
+    world.command(vmax, 0.3 * std::sin(0.2 * world.time()));
 }
 
 struct DriveResult {
@@ -47,7 +52,8 @@ struct DriveResult {
   int contacts;  // steps that ended in contact
 };
 
-DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBackend backend, double sim_seconds) {
+DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBackend backend,
+                  double sim_seconds) {
   sim::WorldConfig cfg;
   cfg.lidar_backend = backend;
   sim::World world(spec, seed, cfg);
@@ -71,7 +77,8 @@ DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBa
 }  // namespace
 
 nlohmann::json benchSim(const BenchOptions& options) {
-  const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
+  const world::WorldSpec spec =
+      world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
   const double scale = options.scale;
 
   // 1. Real-time factor, robot driving, lidar on: ours and the naive rayTest lidar.
@@ -124,7 +131,8 @@ nlohmann::json benchSim(const BenchOptions& options) {
   // a centimetre across the surface, which grows along grazing rays; so report how close the
   // two are, not the worst grazing ray.
   std::sort(diffs.begin(), diffs.end());
-  const double within_1cm = static_cast<double>(std::lower_bound(diffs.begin(), diffs.end(), 0.01) - diffs.begin()) / diffs.size();
+  const double within_1cm =
+      static_cast<double>(std::lower_bound(diffs.begin(), diffs.end(), 0.01) - diffs.begin()) / diffs.size();
 
   return {
       {"world", spec.name},

@@ -33,7 +33,8 @@ nlohmann::json benchSoak(const BenchOptions& options) {
   const int runs = std::max(2, static_cast<int>(std::lround(85 * options.scale)));
   const int episodes = 40;
   const std::string world = options.world.empty() ? "slow_door" : options.world;
-  const auto config = learning::parseExperimentConfig(slowDoorExperimentText(options, runs, episodes), "bench-soak.yaml");
+  const auto config =
+      learning::parseExperimentConfig(slowDoorExperimentText(options, runs, episodes), "bench-soak.yaml");
   const fs::path out = fs::temp_directory_path() / ("tmprl-bench-soak-" + std::to_string(::getpid()));
 
   std::vector<std::pair<double, double>> samples;  // (wall s, RSS MiB)
@@ -60,7 +61,8 @@ nlohmann::json benchSoak(const BenchOptions& options) {
   const double warm_t = 0.1 * samples.back().first;
   double at_warm = samples.front().second, max_after = 0.0, min_after = 1e300;
   for (const auto& [t, rss] : samples) {
-    if (t <= warm_t) at_warm = rss;
+    if (t <= warm_t)
+      at_warm = rss;
     else {
       max_after = std::max(max_after, rss);
       min_after = std::min(min_after, rss);
@@ -68,7 +70,8 @@ nlohmann::json benchSoak(const BenchOptions& options) {
   }
   nlohmann::json curve = nlohmann::json::array();
   const std::size_t stride = std::max<std::size_t>(1, samples.size() / 20);
-  for (std::size_t i = 0; i < samples.size(); i += stride) curve.push_back({samples[i].first, samples[i].second});
+  for (std::size_t i = 0; i < samples.size(); i += stride)
+    curve.push_back({samples[i].first, samples[i].second});
   nlohmann::json f;
   f["world"] = world;
   f["episodes"] = r.episodes;

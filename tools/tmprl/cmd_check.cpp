@@ -22,7 +22,8 @@ void printSummary(const world::WorldSpec& w) {
   std::cout << fmt::format("walls: {}, obstacles: {}\n", w.walls.size(), w.obstacles.size());
   std::cout << fmt::format("regions: {}\n", w.regions.size());
   for (const auto& r : w.regions)
-    std::cout << fmt::format("  {:<16} {:<9} {:7.1f} m^2\n", r.name, r.kind, std::abs(world::signedArea(r.polygon)));
+    std::cout << fmt::format("  {:<16} {:<9} {:7.1f} m^2\n", r.name, r.kind,
+                             std::abs(world::signedArea(r.polygon)));
   std::cout << fmt::format("doors: {}\n", w.doors.size());
   for (const auto& d : w.doors)
     std::cout << fmt::format("  {:<16} {} <-> {}, {:g} m wide, {}\n", d.name, w.regions[d.regions[0]].name,
@@ -31,14 +32,16 @@ void printSummary(const world::WorldSpec& w) {
   for (const auto& l : w.landmarks)
     std::cout << fmt::format("  {:<16} in {} at ({:.2f}, {:.2f})\n", l.name, w.regions[l.region].name,
                              l.pose.position.x(), l.pose.position.y());
-  std::cout << fmt::format("start: ({:.2f}, {:.2f}, {:.0f} deg){}\n", w.start.position.x(), w.start.position.y(),
-                           world::radToDeg(w.start.yaw),
+  std::cout << fmt::format("start: ({:.2f}, {:.2f}, {:.0f} deg){}\n", w.start.position.x(),
+                           w.start.position.y(), world::radToDeg(w.start.yaw),
                            w.start_landmark >= 0 ? " at landmark " + w.landmarks[w.start_landmark].name : "");
   // Connectivity: groups of regions joined without crossing a door.
   std::map<int, std::vector<std::string>> groups;
-  for (std::size_t r = 0; r < w.regions.size(); ++r) groups[w.region_component[r]].push_back(w.regions[r].name);
+  for (std::size_t r = 0; r < w.regions.size(); ++r)
+    groups[w.region_component[r]].push_back(w.regions[r].name);
   std::cout << fmt::format("connected without a door: {} groups\n", groups.size());
-  for (const auto& [id, names] : groups) std::cout << "  {" << fmt::format("{}", fmt::join(names, ", ")) << "}\n";
+  for (const auto& [id, names] : groups)
+    std::cout << "  {" << fmt::format("{}", fmt::join(names, ", ")) << "}\n";
   if (!w.map_file.empty()) std::cout << fmt::format("static geometry from the map {}\n", w.map_file);
   if (!w.notes.empty()) {
     std::cout << fmt::format("notes: {}\n", w.notes.size());
@@ -49,7 +52,8 @@ void printSummary(const world::WorldSpec& w) {
 }  // namespace
 
 void addCheckCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("check", "Validate a world file and print its regions, doors, landmarks and connectivity");
+  auto* cmd = app.add_subcommand(
+      "check", "Validate a world file and print its regions, doors, landmarks and connectivity");
   auto world = std::make_shared<std::string>();
   cmd->add_option("world", *world, "World file, or the name of one in worlds/")->required();
   cmd->callback([world] {

@@ -78,7 +78,9 @@ void addExperimentCommands(CLI::App& app) {
       const auto r = learning::runExperiment(config, options);
       report(r, a->out);
       if (g_stop.load())
-        throw ExitError(130, fmt::format("interrupted: the finished jobs are in {}/; rerun with --resume to finish", a->out));
+        throw ExitError(
+            130,
+            fmt::format("interrupted: the finished jobs are in {}/; rerun with --resume to finish", a->out));
       if (!r.interrupted && options.shards == 1) experimentPictures(config, a->out);
     });
   }
@@ -103,7 +105,8 @@ void addExperimentCommands(CLI::App& app) {
     auto a = std::make_shared<Args>();
     auto* cmd = app.add_subcommand("episode", "A quick look at one learner: one run of K episodes");
     cmd->add_option("world", a->world, "World name or file")->required();
-    cmd->add_option("--agent", a->agent, "tmp, tp-rl or tmp-rl")->check(CLI::IsMember({"tmp", "tp-rl", "tmp-rl"}));
+    cmd->add_option("--agent", a->agent, "tmp, tp-rl or tmp-rl")
+        ->check(CLI::IsMember({"tmp", "tp-rl", "tmp-rl"}));
     cmd->add_option("--from", a->from, "Start landmark")->required();
     cmd->add_option("--to", a->to, "Goal region")->required();
     cmd->add_option("--seed", a->seed, "Seed of the run");

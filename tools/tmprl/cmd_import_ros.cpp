@@ -25,18 +25,25 @@ struct ImportOptions {
   double open_mean = 20.0, open_stddev = 10.0;
 };
 
-std::string quoted(const std::string& s) { return nlohmann::json(s).dump(); }
-std::string absolute(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
+std::string quoted(const std::string& s) {
+  return nlohmann::json(s).dump();
+}
+std::string absolute(const std::string& p) {
+  return fs::absolute(p).lexically_normal().string();
+}
 
 void importRos(const ImportOptions& o) {
   world::loadOccupancyMap(o.map);  // a broken map is reported first, with its own file:line:col
-  const std::string robot = o.robot.empty() ? (fs::path(dataDirectory()) / "models" / "segbot.yaml").string() : o.robot;
+  const std::string robot =
+      o.robot.empty() ? (fs::path(dataDirectory()) / "models" / "segbot.yaml").string() : o.robot;
   std::ostringstream text;
   text << "name: " << quoted(o.name.empty() ? fs::path(o.out).stem().string() : o.name) << '\n';
   text << "robot: " << quoted(absolute(robot)) << '\n';
   text << "map:\n  file: " << quoted(absolute(o.map)) << '\n';
   text << "  open_time: {mean: " << o.open_mean << ", stddev: " << o.open_stddev << "}\n";
-  for (const auto& [key, value] : {std::pair{"doors", o.doors}, {"locations", o.locations}, {"objects", o.objects},
+  for (const auto& [key, value] : {std::pair{"doors", o.doors},
+                                   {"locations", o.locations},
+                                   {"objects", o.objects},
                                    {"connectivity", o.connectivity}})
     if (!value.empty()) text << "  " << key << ": " << quoted(absolute(value)) << '\n';
   if (!o.start.empty()) {
@@ -57,7 +64,8 @@ void importRos(const ImportOptions& o) {
         start = fmt::format("{{pose: [{}, {}]}}", p.x(), p.y());
       }
     }
-    if (start.empty()) throw ExitError(2, "import-ros: give --start or --start-pose (no objects or doors to start at)");
+    if (start.empty())
+      throw ExitError(2, "import-ros: give --start or --start-pose (no objects or doors to start at)");
     text << "start: " << start << '\n';
   }
   const world::WorldSpec world = world::parseWorld(text.str(), o.map + " (import)", fs::current_path());
@@ -82,27 +90,34 @@ void importRos(const ImportOptions& o) {
   }
   fs::rename(tmp, out);
   for (const auto& n : world.notes) std::cerr << "tmprl: note: " << n << '\n';
-  std::cout << fmt::format("{}: {} walls, {} regions, {} doors, {} landmarks\n", out.string(), world.walls.size(),
-                           world.regions.size(), world.doors.size(), world.landmarks.size());
+  std::cout << fmt::format("{}: {} walls, {} regions, {} doors, {} landmarks\n", out.string(),
+                           world.walls.size(), world.regions.size(), world.doors.size(),
+                           world.landmarks.size());
 }
 
 }  // namespace
 
 void addImportRosCommand(CLI::App& app) {
   auto o = std::make_shared<ImportOptions>();
-  auto* cmd = app.add_subcommand("import-ros", "Write an editable world file from a ROS map_server map and BWI door and region files");
-  cmd->add_option("map", o->map, "map_server YAML (image, resolution, origin, thresholds)")->required()->check(CLI::ExistingFile);
+  auto* cmd = app.add_subcommand(
+      "import-ros", "Write an editable world file from a ROS map_server map and BWI door and region files");
+  cmd->add_option("map", o->map, "map_server YAML (image, resolution, origin, thresholds)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--doors", o->doors, "BWI doors.yaml")->check(CLI::ExistingFile);
-  cmd->add_option("--locations", o->locations, "BWI locations.yaml (region polygons in pixels)")->check(CLI::ExistingFile);
+  cmd->add_option("--locations", o->locations, "BWI locations.yaml (region polygons in pixels)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--objects", o->objects, "BWI objects.yaml (landmarks)")->check(CLI::ExistingFile);
-  cmd->add_option("--connectivity", o->connectivity, "BWI connectivity.yaml, compared with the geometry")->check(CLI::ExistingFile);
+  cmd->add_option("--connectivity", o->connectivity, "BWI connectivity.yaml, compared with the geometry")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "World file to write")->required();
   cmd->add_option("--name", o->name, "World name (default: the output file's stem)");
   cmd->add_option("--start", o->start, "Start landmark (default: the first object)");
   cmd->add_option("--start-pose", o->start_pose, "Start position X Y instead")->expected(2);
   cmd->add_option("--robot", o->robot, "Robot model file (default: models/segbot.yaml)");
   cmd->add_option("--open-mean", o->open_mean, "Mean door open time, seconds")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--open-stddev", o->open_stddev, "Door open time sd, seconds")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--open-stddev", o->open_stddev, "Door open time sd, seconds")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([o] { importRos(*o); });
 }
 

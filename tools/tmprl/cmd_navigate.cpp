@@ -34,7 +34,9 @@ world::Pose2 place(const world::WorldSpec& w, const std::string& name) {
     if (d < 0) throw ExitError(2, "unknown door '" + name.substr(0, at) + "'");
     const int r = w.regionIndex(name.substr(at + 1));
     const int side = r < 0 ? -1 : w.doors[d].sideOf(r);
-    if (side < 0) throw ExitError(2, "door '" + name.substr(0, at) + "' does not open onto '" + name.substr(at + 1) + "'");
+    if (side < 0)
+      throw ExitError(2,
+                      "door '" + name.substr(0, at) + "' does not open onto '" + name.substr(at + 1) + "'");
     return w.doors[d].approach[side];
   }
   const int l = w.landmarkIndex(name);
@@ -73,8 +75,10 @@ void run(const NavigateArgs& a) {
   planning::Navigator navigator(world, planner, config);
   planning::NavGoal goal;
   goal.pose = to;
-  if (a.doors == "open") goal.open = planning::DoorSet::allOpen(spec.doors.size());
-  else if (a.doors == "closed") goal.open = planning::DoorSet::allClosed(spec.doors.size());
+  if (a.doors == "open")
+    goal.open = planning::DoorSet::allOpen(spec.doors.size());
+  else if (a.doors == "closed")
+    goal.open = planning::DoorSet::allClosed(spec.doors.size());
   // "open" also opens them in the world, waiting for the last; "assume-open" plans through
   // doors that stay shut.
   if (a.doors == "assume-open") goal.open = planning::DoorSet::allOpen(spec.doors.size());
@@ -85,20 +89,29 @@ void run(const NavigateArgs& a) {
   if (!a.trajectory.empty()) world::writeTrajectoryCsv(a.trajectory, r.trajectory);
   const std::string blocked = r.blocked_door >= 0 ? spec.doors[r.blocked_door].name : "";
   if (a.json) {
-    nlohmann::json j = {{"world", spec.name},          {"from", a.from.empty() ? "start" : a.from},
-                        {"to", a.to},                  {"seed", a.seed},
-                        {"outcome", toString(r.outcome)}, {"plan_status", planning::toString(r.plan_status)},
-                        {"sim_time_s", r.sim_time},    {"start_time_s", t_start},
-                        {"path_length_m", r.path_length}, {"distance_driven_m", r.distance_driven},
-                        {"replans", r.replans},        {"blocked_door", blocked},
-                        {"contact_time_s", r.contact_time},
-                        {"final_pose", {r.final_pose.position.x(), r.final_pose.position.y(), r.final_pose.yaw}}};
+    nlohmann::json j = {
+        {"world", spec.name},
+        {"from", a.from.empty() ? "start" : a.from},
+        {"to", a.to},
+        {"seed", a.seed},
+        {"outcome", toString(r.outcome)},
+        {"plan_status", planning::toString(r.plan_status)},
+        {"sim_time_s", r.sim_time},
+        {"start_time_s", t_start},
+        {"path_length_m", r.path_length},
+        {"distance_driven_m", r.distance_driven},
+        {"replans", r.replans},
+        {"blocked_door", blocked},
+        {"contact_time_s", r.contact_time},
+        {"final_pose", {r.final_pose.position.x(), r.final_pose.position.y(), r.final_pose.yaw}}};
     std::cout << j.dump(2) << '\n';
   } else {
     std::cout << fmt::format("outcome: {}\n", toString(r.outcome));
     if (!blocked.empty()) std::cout << fmt::format("blocked by: {}\n", blocked);
-    std::cout << fmt::format("sim time: {:.2f} s\npath length: {:.3f} m\ndistance driven: {:.3f} m\nreplans: {}\ncontact: {:.2f} s\n",
-                             r.sim_time, r.path_length, r.distance_driven, r.replans, r.contact_time);
+    std::cout << fmt::format(
+        "sim time: {:.2f} s\npath length: {:.3f} m\ndistance driven: {:.3f} m\nreplans: {}\ncontact: {:.2f} "
+        "s\n",
+        r.sim_time, r.path_length, r.distance_driven, r.replans, r.contact_time);
   }
   if (r.outcome != planning::NavOutcome::Reached) throw ExitError(1, "");
 }
@@ -119,7 +132,8 @@ void addNavigateCommand(CLI::App& app) {
   cmd->add_flag("--json", args->json, "Print the result as JSON");
   cmd->add_option("--trajectory", args->trajectory, "Write the trajectory (t,x,y,yaw) to this CSV file");
   cmd->add_option("--scans", args->scans, "Write lidar scans to this CSV file (see --scan-period)");
-  cmd->add_option("--scan-period", args->scan_period, "Simulated seconds between recorded scans")->check(CLI::PositiveNumber);
+  cmd->add_option("--scan-period", args->scan_period, "Simulated seconds between recorded scans")
+      ->check(CLI::PositiveNumber);
   cmd->callback([args] { run(*args); });
 }
 

@@ -27,14 +27,16 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--bound", o->bound, "Plan quality must exceed this");
   cmd->add_option("--horizon", o->horizon, "Most actions in a plan")->check(CLI::Range(1, 200));
   cmd->add_flag("--first", o->first, "The first plan found (fewest actions) instead of the best");
-  cmd->add_flag("--unit-defaults", o->unit_defaults, "Default rho -1 for every action (no motion planner, as TP-RL)");
+  cmd->add_flag("--unit-defaults", o->unit_defaults,
+                "Default rho -1 for every action (no motion planner, as TP-RL)");
   cmd->add_option("--clingo", o->clingo, "Path of the clingo program");
   cmd->add_option("--timeout", o->timeout, "clingo time limit, seconds")->check(CLI::PositiveNumber);
   cmd->callback([o] {
     const world::WorldSpec world = world::loadWorld(world::resolveWorldPath(o->world));
     const planning::SymbolicDomain domain(world);
     const int landmark = world.landmarkIndex(o->from);
-    if (landmark < 0) throw ExitError(2, "error: unknown landmark '" + o->from + "' in world '" + world.name + "'");
+    if (landmark < 0)
+      throw ExitError(2, "error: unknown landmark '" + o->from + "' in world '" + world.name + "'");
     const int goal = world.regionIndex(o->to);
     if (goal < 0) throw ExitError(2, "error: unknown region '" + o->to + "' in world '" + world.name + "'");
     planning::RhoTable table;
@@ -48,23 +50,28 @@ void addPlanCommand(CLI::App& app) {
     req.horizon = o->horizon;
     req.first_found = o->first;
     std::unique_ptr<planning::TaskPlanner> planner;
-    if (o->backend == "native") planner = planning::makeNativePlanner(domain);
-    else planner = planning::makeClingoPlanner(domain, {o->clingo, o->timeout, "", ""});
+    if (o->backend == "native")
+      planner = planning::makeNativePlanner(domain);
+    else
+      planner = planning::makeClingoPlanner(domain, {o->clingo, o->timeout, "", ""});
     const planning::PlanResult r = planner->plan(req);
     switch (r.status) {
-      case planning::PlanStatus::Found: break;
+      case planning::PlanStatus::Found:
+        break;
       case planning::PlanStatus::NoBetterPlan:
         std::cout << fmt::format("no plan beats the bound {:g}\n", o->bound);
         throw ExitError(1, "no plan beats the bound");
       case planning::PlanStatus::Unreachable:
-        throw ExitError(2, fmt::format("error: region '{}' is unreachable from '{}': {}", o->to, o->from, r.message));
+        throw ExitError(
+            2, fmt::format("error: region '{}' is unreachable from '{}': {}", o->to, o->from, r.message));
       default:
-        throw ExitError(3, fmt::format("error: {} planner: {}: {}", planner->name(), toString(r.status), r.message));
+        throw ExitError(
+            3, fmt::format("error: {} planner: {}: {}", planner->name(), toString(r.status), r.message));
     }
     for (std::size_t i = 0; i < r.plan.size(); ++i) {
       const auto& st = r.plan.steps[i];
-      std::cout << fmt::format("{:2}  {:<28} rho {:9.3f}   at {}\n", i + 1, domain.actionName(st.action), st.rho,
-                               domain.keyName(st.key));
+      std::cout << fmt::format("{:2}  {:<28} rho {:9.3f}   at {}\n", i + 1, domain.actionName(st.action),
+                               st.rho, domain.keyName(st.key));
     }
     std::cout << fmt::format("quality {:.3f}, {} actions ({} backend){}\n", r.plan.quality, r.plan.size(),
                              planner->name(), r.message.empty() ? "" : "; " + r.message);

@@ -34,21 +34,27 @@ void run(const RenderArgs& a) {
     const auto eq = arg.find('=');
     const std::string file = arg.substr(0, eq);
     timed.push_back(world::readTrajectoryCsv(file));
-    drives.push_back({world::positions(timed.back()), eq == std::string::npos ? std::filesystem::path(file).stem().string() : arg.substr(eq + 1), std::nullopt});
+    drives.push_back(
+        {world::positions(timed.back()),
+         eq == std::string::npos ? std::filesystem::path(file).stem().string() : arg.substr(eq + 1),
+         std::nullopt});
   }
   std::string title = a.title;
   if (!a.experiment.empty()) {
     const auto kind = learning::parseAgent(a.agent);
     if (!kind) throw ExitError(2, "unknown agent '" + a.agent + "'");
-    const auto config = learning::loadExperimentConfig((std::filesystem::path(a.experiment) / "config.yaml").string());
+    const auto config =
+        learning::loadExperimentConfig((std::filesystem::path(a.experiment) / "config.yaml").string());
     if (a.episode >= 0) {
       const std::string f = learning::trajectoryFile(config, a.experiment, *kind, a.run, a.episode);
       if (!std::filesystem::exists(f))
-        throw ExitError(2, fmt::format("episode {} of {} run {} was not recorded (an experiment records the first "
-                                       "episode of each plan and the last one; see {}/trajectories/)",
-                                       a.episode, a.agent, a.run, a.experiment));
+        throw ExitError(
+            2, fmt::format("episode {} of {} run {} was not recorded (an experiment records the first "
+                           "episode of each plan and the last one; see {}/trajectories/)",
+                           a.episode, a.agent, a.run, a.experiment));
       timed.push_back(world::readTrajectoryCsv(f));
-      drives.push_back({world::positions(timed.back()), fmt::format("{}, run {}, episode {}", a.agent, a.run, a.episode), std::nullopt});
+      drives.push_back({world::positions(timed.back()),
+                        fmt::format("{}, run {}, episode {}", a.agent, a.run, a.episode), std::nullopt});
     } else {
       for (auto& t : planTrajectories(config, a.experiment, *kind, a.run)) drives.push_back(std::move(t));
       if (title.empty()) title = fmt::format("{}: the distinct plans of run {}", a.agent, a.run);
@@ -58,7 +64,8 @@ void run(const RenderArgs& a) {
   render::Renderer renderer(a.width, a.height);
   render::Image image;
   if (a.perspective) {
-    if (timed.empty()) throw ExitError(2, "--perspective needs a drive: --trajectory FILE or --experiment with --episode");
+    if (timed.empty())
+      throw ExitError(2, "--perspective needs a drive: --trajectory FILE or --experiment with --episode");
     std::unique_ptr<render::Mesh> mesh;
     if (!spec.robot.mesh.empty()) mesh = std::make_unique<render::Mesh>(render::loadMesh(spec.robot.mesh));
     render::PerspectiveScene scene;
@@ -80,8 +87,10 @@ void run(const RenderArgs& a) {
       scans = world::readScansCsv(a.scans);
       const world::LidarScan* pick = nullptr;
       for (const auto& s : scans)
-        if (!pick || s.time <= a.at + 1e-9) pick = &s;
-        else break;
+        if (!pick || s.time <= a.at + 1e-9)
+          pick = &s;
+        else
+          break;
       if (pick) {
         scene.scan = pick;
         scene.robot = pick->pose;
@@ -106,11 +115,14 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_option("--experiment", a->experiment, "An experiment's output folder");
   cmd->add_option("--agent", a->agent, "The experiment's agent to draw");
   cmd->add_option("--run", a->run, "The experiment's run")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--episode", a->episode, "One recorded episode instead of the distinct plans")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--scans", a->scans, "Draw the scan of this file (from tmprl navigate --scans) taken at --at");
+  cmd->add_option("--episode", a->episode, "One recorded episode instead of the distinct plans")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--scans", a->scans,
+                  "Draw the scan of this file (from tmprl navigate --scans) taken at --at");
   cmd->add_flag("--perspective", a->perspective, "A lit perspective snapshot instead of the top-down map");
   cmd->add_option("--at", a->at, "Simulated time of the snapshot, seconds into the drive");
-  cmd->add_option("--doors", a->doors, "Draw the doors open or closed")->check(CLI::IsMember({"open", "closed"}));
+  cmd->add_option("--doors", a->doors, "Draw the doors open or closed")
+      ->check(CLI::IsMember({"open", "closed"}));
   cmd->add_option("--width", a->width, "Pixels")->check(CLI::Range(64, 8192));
   cmd->add_option("--height", a->height, "Pixels")->check(CLI::Range(64, 8192));
   cmd->add_option("--title", a->title, "Title drawn at the top");

@@ -35,7 +35,8 @@ std::string readText(const fs::path& p) {
 }
 
 std::string setKey(std::string text, const std::string& key, int value) {
-  return std::regex_replace(text, std::regex("(^|\n)" + key + ": [0-9]+"), "$1" + key + ": " + std::to_string(value));
+  return std::regex_replace(text, std::regex("(^|\n)" + key + ": [0-9]+"),
+                            "$1" + key + ": " + std::to_string(value));
 }
 
 // The paper's three competitive plans, by the doors they use.
@@ -66,17 +67,23 @@ struct Scenario {
 
 Scenario scenarioOf(const std::string& world) {
   if (world == "office")
-    return {"office", "start_area", "target",
+    return {"office",
+            "start_area",
+            "target",
             {{"plan 1 (top door)", {"door_top"}, 3, 60.8, 80.6},
              {"plan 2 (three doors)", {"door_1", "door_2", "door_3"}, 9, 45.5, 126.9},
              {"plan 3 (bottom door)", {"door_bottom"}, 3, 53.1, 116.6}},
-            "paper.yaml", "paper-transfer.yaml"};
+            "paper.yaml",
+            "paper-transfer.yaml"};
   if (world == "bwi-3ne")
-    return {"bwi-3ne", "open_area", "l3_414b",
+    return {"bwi-3ne",
+            "open_area",
+            "l3_414b",
             {{"plan 1 (top door)", {"d3_414b2"}, 3, 60.8, 80.6},
              {"plan 2 (three doors)", {"d3_414a1", "d3_414a3", "d3_414b3"}, 9, 45.5, 126.9},
              {"plan 3 (bottom door)", {"d3_414b1"}, 3, 53.1, 116.6}},
-            "bwi-3ne.yaml", ""};
+            "bwi-3ne.yaml",
+            ""};
   throw ExitError(2, "no paper scenario for world '" + world + "' (office or bwi-3ne)");
 }
 
@@ -102,8 +109,11 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   fs::create_directories(out / "images");
   nlohmann::json timing;
   {
-    nlohmann::json s = {{"world", sc.world}, {"start", sc.start}, {"target", sc.target},
-                        {"main_config", sc.main_config}, {"transfer", !sc.transfer_config.empty()}};
+    nlohmann::json s = {{"world", sc.world},
+                        {"start", sc.start},
+                        {"target", sc.target},
+                        {"main_config", sc.main_config},
+                        {"transfer", !sc.transfer_config.empty()}};
     for (const auto& p : sc.plans) s["plans"][p.name.substr(0, p.name.find(" ("))] = p.doors;
     std::ofstream(out / "scenario.json") << s.dump(2) << '\n';
   }
@@ -118,16 +128,23 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   const auto t_table = std::chrono::steady_clock::now();
   for (const auto& p : sc.plans) {
     const auto m = learning::measurePlan(world, p.actions(), sc.start, executions, 2019);
-    table.push_back({{"plan", p.name}, {"actions", m.plan}, {"n_actions", m.actions}, {"motion_m", m.motion_length},
-                     {"executions", m.executions}, {"successes", m.successes}, {"time_mean_s", m.time_mean},
-                     {"time_sd_s", m.time_sd}, {"paper_n_actions", p.paper_actions}, {"paper_motion_m", p.paper_motion_m},
+    table.push_back({{"plan", p.name},
+                     {"actions", m.plan},
+                     {"n_actions", m.actions},
+                     {"motion_m", m.motion_length},
+                     {"executions", m.executions},
+                     {"successes", m.successes},
+                     {"time_mean_s", m.time_mean},
+                     {"time_sd_s", m.time_sd},
+                     {"paper_n_actions", p.paper_actions},
+                     {"paper_motion_m", p.paper_motion_m},
                      {"paper_time_s", p.paper_time_s}});
     render::LabelledPath t;
     t.label = fmt::format("{}: {:.1f} m, {:.1f} s", p.name, m.motion_length, m.time_mean);
     t.points = world::positions(m.first_drive);
     map.trajectories.push_back(t);
-    std::cerr << fmt::format("tmprl: {}: {:.1f} m, {:.1f} +- {:.1f} s over {} executions\n", p.name, m.motion_length,
-                             m.time_mean, m.time_sd, m.successes);
+    std::cerr << fmt::format("tmprl: {}: {:.1f} m, {:.1f} +- {:.1f} s over {} executions\n", p.name,
+                             m.motion_length, m.time_mean, m.time_sd, m.successes);
   }
   timing["table2_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_table).count();
   std::ofstream(out / "table2.json") << table.dump(2) << '\n';
@@ -147,7 +164,8 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
       transfer = setKey(transfer, "runs", 4);
       transfer = std::regex_replace(transfer, std::regex("episodes: 15"), "episodes: 8");
     }
-    const std::string scratch = std::regex_replace(transfer, std::regex("keep_values: true"), "keep_values: false");
+    const std::string scratch =
+        std::regex_replace(transfer, std::regex("keep_values: true"), "keep_values: false");
     timing["transfer_kept_s"] = runConfig(transfer, "transfer_kept", out, threads);
     timing["transfer_scratch_s"] = runConfig(scratch, "transfer_scratch", out, threads);
   }
@@ -157,7 +175,8 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   std::ofstream(out / "timing.json") << timing.dump(2) << '\n';
 
   // The report, with its plots.
-  const std::string cmd = fmt::format("/usr/bin/python3 '{}/tools/paper_report.py' '{}'", dataDirectory(), out.string());
+  const std::string cmd =
+      fmt::format("/usr/bin/python3 '{}/tools/paper_report.py' '{}'", dataDirectory(), out.string());
   if (std::system(cmd.c_str()) != 0) throw ExitError(1, "the report script failed: " + cmd);
   std::cout << (out / "report.md").string() << '\n';
 }
@@ -170,7 +189,8 @@ void addReproduceCommand(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto threads = std::make_shared<int>(2);
   auto* cmd = app.add_subcommand("reproduce", "Run the paper's experiments in physics and write report.md");
-  cmd->add_option("--world", *world, "The paper's scenario on: office (our layout) or bwi-3ne (the paper's real floor)")
+  cmd->add_option("--world", *world,
+                  "The paper's scenario on: office (our layout) or bwi-3ne (the paper's real floor)")
       ->check(CLI::IsMember({"office", "bwi-3ne"}));
   cmd->add_flag("--quick", *quick, "A reduced version that finishes in about a minute");
   cmd->add_option("--out", *out, "Output folder")->required();

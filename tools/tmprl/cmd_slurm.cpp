@@ -81,19 +81,24 @@ void slurm(const SlurmOptions& o) {
   if (!o.time.empty()) head += "#SBATCH --time=" + o.time + "\n";
 
   std::string array = head;
-  array += fmt::format("#SBATCH --job-name={}\n#SBATCH --array=0-{}\n#SBATCH --output={}/logs/task-%a.out\n", name,
-                       o.shards - 1, dir.string());
-  array += "# Written by `tmprl slurm`: one shard of the experiment per array task. --resume lets a\n"
-           "# resubmitted task finish the jobs a killed one left, and skip the ones it finished.\n";
+  array += fmt::format("#SBATCH --job-name={}\n#SBATCH --array=0-{}\n#SBATCH --output={}/logs/task-%a.out\n",
+                       name, o.shards - 1, dir.string());
+  array +=
+      "# Written by `tmprl slurm`: one shard of the experiment per array task. --resume lets a\n"
+      "# resubmitted task finish the jobs a killed one left, and skip the ones it finished.\n";
   array += "set -euo pipefail\ni=${SLURM_ARRAY_TASK_ID:?run this script with sbatch}\n";
-  array += fmt::format("exec {} experiment {} --out {}/\"$i\" --shard \"$i\"/{} --threads \"${{SLURM_CPUS_PER_TASK:-1}}\" --resume\n",
-                       sh(program), sh(cfg), sh((out / "shards").string()), o.shards);
+  array += fmt::format(
+      "exec {} experiment {} --out {}/\"$i\" --shard \"$i\"/{} --threads \"${{SLURM_CPUS_PER_TASK:-1}}\" "
+      "--resume\n",
+      sh(program), sh(cfg), sh((out / "shards").string()), o.shards);
   writeScript(dir / "array.sbatch", array);
 
   std::string merge = head;
-  merge += fmt::format("#SBATCH --job-name={}-merge\n#SBATCH --output={}/logs/merge.out\n", name, dir.string());
-  merge += "# Written by `tmprl slurm`: joins the shards into what one unsharded run writes. It refuses\n"
-           "# an incomplete or mismatched set of shards.\nset -euo pipefail\n";
+  merge +=
+      fmt::format("#SBATCH --job-name={}-merge\n#SBATCH --output={}/logs/merge.out\n", name, dir.string());
+  merge +=
+      "# Written by `tmprl slurm`: joins the shards into what one unsharded run writes. It refuses\n"
+      "# an incomplete or mismatched set of shards.\nset -euo pipefail\n";
   merge += "exec " + sh(program) + " merge";
   for (int i = 0; i < o.shards; ++i) merge += " " + sh((out / "shards" / std::to_string(i)).string());
   merge += " --out " + sh(out.string()) + "\n";
@@ -101,7 +106,8 @@ void slurm(const SlurmOptions& o) {
 
   std::cout << fmt::format("{}\n{}\n", (dir / "array.sbatch").string(), (dir / "merge.sbatch").string());
   if (!o.submit) {
-    std::cout << fmt::format("submit with: tmprl slurm {} --out {} --shards {} --submit\n", o.config, o.out, o.shards);
+    std::cout << fmt::format("submit with: tmprl slurm {} --out {} --shards {} --submit\n", o.config, o.out,
+                             o.shards);
     return;
   }
   std::string args = o.hold ? "--hold " : "";
@@ -109,8 +115,8 @@ void slurm(const SlurmOptions& o) {
   const std::string array_id = sbatch(args + sh((dir / "array.sbatch").string()));
   // afterok: the merge runs once every task of this submission succeeded; if one fails, Slurm
   // cancels the merge rather than leaving it pending, and the task is resubmitted with --tasks.
-  const std::string merge_id =
-      sbatch("--dependency=afterok:" + array_id + " --kill-on-invalid-dep=yes " + sh((dir / "merge.sbatch").string()));
+  const std::string merge_id = sbatch("--dependency=afterok:" + array_id + " --kill-on-invalid-dep=yes " +
+                                      sh((dir / "merge.sbatch").string()));
   std::ofstream(dir / "jobs.txt", std::ios::app)
       << fmt::format("array {} tasks {} merge {}\n", array_id, o.tasks.empty() ? "all" : o.tasks, merge_id);
   std::cout << fmt::format("array job {} (tasks {}), merge job {}\n", array_id,
@@ -121,15 +127,20 @@ void slurm(const SlurmOptions& o) {
 
 void addSlurmCommand(CLI::App& app) {
   auto o = std::make_shared<SlurmOptions>();
-  auto* cmd = app.add_subcommand("slurm", "Write (and submit) an experiment as a Slurm job array with a merge job");
+  auto* cmd =
+      app.add_subcommand("slurm", "Write (and submit) an experiment as a Slurm job array with a merge job");
   cmd->add_option("config", o->config, "Experiment config")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "Output folder: shards in OUT/shards/, the merged result in OUT")->required();
-  cmd->add_option("--shards", o->shards, "Array tasks, one shard each")->required()->check(CLI::Range(1, 100000));
+  cmd->add_option("--out", o->out, "Output folder: shards in OUT/shards/, the merged result in OUT")
+      ->required();
+  cmd->add_option("--shards", o->shards, "Array tasks, one shard each")
+      ->required()
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--partition", o->partition, "Slurm partition");
   cmd->add_option("--time", o->time, "Slurm time limit per task, e.g. 02:00:00");
   cmd->add_option("--cpus", o->cpus, "CPUs per task (threads of each shard)")->check(CLI::Range(1, 256));
   cmd->add_flag("--submit", o->submit, "Submit the array and the merge job, and print their ids");
-  cmd->add_option("--tasks", o->tasks, "With --submit: only these array tasks, e.g. 2 or 1,4-5 (resubmitting failed ones)");
+  cmd->add_option("--tasks", o->tasks,
+                  "With --submit: only these array tasks, e.g. 2 or 1,4-5 (resubmitting failed ones)");
   cmd->add_flag("--hold", o->hold, "With --submit: submit the array held (release with scontrol release)");
   cmd->add_option("--program", o->program, "tmprl program the tasks run (default: this one)");
   cmd->callback([o] { slurm(*o); });

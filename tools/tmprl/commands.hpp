@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace tmprl::cli {
 
 /// Raised by a subcommand to end the program with a message and an exit code.

@@ -12,7 +12,8 @@ void tmprl::cli::ensureParentFolder(const std::string& file) {
   if (parent.empty()) return;
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
-  if (ec) throw ExitError(1, "cannot create the folder " + parent.string() + " for " + file + ": " + ec.message());
+  if (ec)
+    throw ExitError(1, "cannot create the folder " + parent.string() + " for " + file + ": " + ec.message());
 }
 
 std::string tmprl::cli::dataDirectory() {

@@ -65,12 +65,13 @@ void drawSnapshot(render::Renderer& renderer, const world::WorldSpec& spec, cons
 
 }  // namespace
 
-std::vector<render::LabelledPath> planTrajectories(const ExperimentConfig& c, const std::string& dir, AgentKind kind,
-                                                   int run) {
+std::vector<render::LabelledPath> planTrajectories(const ExperimentConfig& c, const std::string& dir,
+                                                   AgentKind kind, int run) {
   const std::string agent = toString(kind);
   if (std::find(c.agents.begin(), c.agents.end(), kind) == c.agents.end())
     throw std::invalid_argument("the experiment has no agent " + agent);
-  if (run < 0 || run >= c.runs) throw std::invalid_argument(fmt::format("the experiment has runs 0 to {}", c.runs - 1));
+  if (run < 0 || run >= c.runs)
+    throw std::invalid_argument(fmt::format("the experiment has runs 0 to {}", c.runs - 1));
   std::map<std::string, std::pair<int, int>> plans;  // plan -> (first episode, count)
   std::vector<std::string> order;
   for (const EpisodeRow& r : learning::readEpisodeRows(fs::path(dir) / "episodes.csv")) {

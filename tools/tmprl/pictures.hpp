@@ -13,13 +13,15 @@ namespace tmprl::cli {
 
 /// The first recorded drive of each distinct plan an agent's run executed, labelled with how
 /// the plan goes and how many episodes used it.
-std::vector<render::LabelledPath> planTrajectories(const learning::ExperimentConfig& config, const std::string& dir,
-                                                   learning::AgentKind agent, int run);
+std::vector<render::LabelledPath> planTrajectories(const learning::ExperimentConfig& config,
+                                                   const std::string& dir, learning::AgentKind agent,
+                                                   int run);
 
 /// Draws the experiment's maps into DIR/images/: per agent, the distinct plans its first run
 /// executed (the first drive of each) and its first run's last episode; and a perspective
 /// snapshot of the last agent's last episode. Returns the files written.
-std::vector<std::string> renderExperimentImages(const learning::ExperimentConfig& config, const std::string& dir);
+std::vector<std::string> renderExperimentImages(const learning::ExperimentConfig& config,
+                                                const std::string& dir);
 
 /// The maps above and the plots (tools/plot_learning.py, python3-matplotlib) into `out`. A
 /// missing Python is a warning, not a failed experiment.

@@ -4,9 +4,12 @@ namespace tmprl::sim {
 
 const char* toString(DoorState s) {
   switch (s) {
-    case DoorState::Closed: return "closed";
-    case DoorState::Opening: return "opening";
-    case DoorState::Open: return "open";
+    case DoorState::Closed:
+      return "closed";
+    case DoorState::Opening:
+      return "opening";
+    case DoorState::Open:
+      return "open";
   }
   return "?";
 }

@@ -64,8 +64,7 @@ IndexRanges raysInInterval(double lo, double hi, double angle0, double increment
 }  // namespace
 
 PlanarCaster::PlanarCaster(double angle_min, double increment, int n)
-    : angle_min_(angle_min), increment_(increment), n_(n),
-      full_(std::abs(increment * n - 2.0 * kPi) < 1e-9) {
+    : angle_min_(angle_min), increment_(increment), n_(n), full_(std::abs(increment * n - 2.0 * kPi) < 1e-9) {
   for (int i = 0; i < n; ++i) {
     const double a = angle_min + increment * i;
     relative_.emplace_back(std::cos(a), std::sin(a));

@@ -97,10 +97,7 @@ struct World::Physics {
 };
 
 World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
-    : spec_(std::move(spec)),
-      config_(config),
-      base_(spec_.robot),
-      doors_({}, Rng(0)) {
+    : spec_(std::move(spec)), config_(config), base_(spec_.robot), doors_({}, Rng(0)) {
   if (!(config_.dt > 0.0)) throw std::invalid_argument("WorldConfig::dt must be > 0");
   std::vector<OpenTimeSpec> open_times;
   for (const auto& d : spec_.doors) open_times.push_back(d.open_time);
@@ -128,8 +125,7 @@ void World::buildPhysics() {
     const auto& w = spec_.walls[i];
     const Vec2 u = w.axis();
     ph.addStatic(Physics::box(w.halfLength(), w.halfWidth(), 0.5 * h),
-                 planarTransform(w.center(), std::atan2(u.y(), u.x()), 0.5 * h), kWall,
-                 static_cast<int>(i));
+                 planarTransform(w.center(), std::atan2(u.y(), u.x()), 0.5 * h), kWall, static_cast<int>(i));
   }
   for (std::size_t i = 0; i < spec_.obstacles.size(); ++i) {
     const auto& o = spec_.obstacles[i];
@@ -145,11 +141,13 @@ void World::buildPhysics() {
 
   // The robot: an upright cylinder, moving in the plane only.
   const RobotModel& m = spec_.robot;
-  auto shape = std::make_unique<btCylinderShapeZ>(btVector3(m.footprint_radius, m.footprint_radius, 0.5 * m.height));
+  auto shape =
+      std::make_unique<btCylinderShapeZ>(btVector3(m.footprint_radius, m.footprint_radius, 0.5 * m.height));
   shape->setMargin(0.01);
   btVector3 inertia(0, 0, 0);
   shape->calculateLocalInertia(m.mass, inertia);
-  ph.robot_state = std::make_unique<btDefaultMotionState>(planarTransform(spec_.start.position, spec_.start.yaw, 0.5 * m.height));
+  ph.robot_state = std::make_unique<btDefaultMotionState>(
+      planarTransform(spec_.start.position, spec_.start.yaw, 0.5 * m.height));
   btRigidBody::btRigidBodyConstructionInfo info(m.mass, ph.robot_state.get(), shape.get(), inertia);
   info.m_friction = 0.3;
   info.m_restitution = 0.0;
@@ -212,7 +210,8 @@ Pose2 World::robotPose() const {
 Twist World::robotTwist() const {
   const btVector3 v = physics_->robot->getLinearVelocity();
   const Pose2 pose = robotPose();
-  return Twist{v.x() * std::cos(pose.yaw) + v.y() * std::sin(pose.yaw), physics_->robot->getAngularVelocity().z()};
+  return Twist{v.x() * std::cos(pose.yaw) + v.y() * std::sin(pose.yaw),
+               physics_->robot->getAngularVelocity().z()};
 }
 
 void World::teleportRobot(const Pose2& pose) {
@@ -235,8 +234,10 @@ std::vector<Contact> World::robotContacts(double threshold) const {
   for (int m = 0; m < disp.getNumManifolds(); ++m) {
     const btPersistentManifold* man = disp.getManifoldByIndexInternal(m);
     const btCollisionObject* other = nullptr;
-    if (man->getBody0() == robot) other = man->getBody1();
-    else if (man->getBody1() == robot) other = man->getBody0();
+    if (man->getBody0() == robot)
+      other = man->getBody1();
+    else if (man->getBody1() == robot)
+      other = man->getBody0();
     if (!other) continue;
     double closest = std::numeric_limits<double>::infinity();
     for (int p = 0; p < man->getNumContacts(); ++p)
@@ -246,11 +247,21 @@ std::vector<Contact> World::robotContacts(double threshold) const {
     c.distance = closest;
     const int idx = other->getUserIndex2();
     switch (other->getUserIndex()) {
-      case kWall: c.with = "wall"; break;
-      case kDoor: c.with = "door:" + spec_.doors[idx].name; break;
-      case kObstacle: c.with = "obstacle:" + spec_.obstacles[idx].name; break;
-      case kRuntimeObstacle: c.with = "obstacle:" + runtime_obstacles_[idx].name; break;
-      default: c.with = "body"; break;
+      case kWall:
+        c.with = "wall";
+        break;
+      case kDoor:
+        c.with = "door:" + spec_.doors[idx].name;
+        break;
+      case kObstacle:
+        c.with = "obstacle:" + spec_.obstacles[idx].name;
+        break;
+      case kRuntimeObstacle:
+        c.with = "obstacle:" + runtime_obstacles_[idx].name;
+        break;
+      default:
+        c.with = "body";
+        break;
     }
     out.push_back(c);
   }
@@ -305,7 +316,8 @@ void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise) {
   } else {
     out.ranges.resize(lidar.rays);
     for (int i = 0; i < lidar.rays; ++i)
-      out.ranges[i] = static_cast<float>(bulletRayRange(sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
+      out.ranges[i] =
+          static_cast<float>(bulletRayRange(sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
   }
   if (noise == Noise::On) addRangeNoise(lidar, lidar_rng_, out.ranges);
 }

@@ -32,7 +32,8 @@ struct Font::Impl {
         out.width = static_cast<int>(g->bitmap.width);
         out.rows = static_cast<int>(g->bitmap.rows);
         for (int r = 0; r < out.rows; ++r)
-          for (int c = 0; c < out.width; ++c) out.coverage.push_back(g->bitmap.buffer[r * g->bitmap.pitch + c]);
+          for (int c = 0; c < out.width; ++c)
+            out.coverage.push_back(g->bitmap.buffer[r * g->bitmap.pitch + c]);
       }
     }
     return it->second;
@@ -40,7 +41,8 @@ struct Font::Impl {
 };
 
 std::string Font::defaultFile() {
-  for (const char* p : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf"})
+  for (const char* p :
+       {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf"})
     if (std::filesystem::exists(p)) return p;
   return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 }

@@ -17,7 +17,8 @@ std::array<Vec2, 4> rectCorners(const Vec2& c, const Vec2& u, double hl, double 
 
 std::vector<std::array<Vec2, 4>> wallBoxes(const world::WorldSpec& w) {
   std::vector<std::array<Vec2, 4>> out;
-  for (const auto& wall : w.walls) out.push_back(rectCorners(wall.center(), wall.axis(), wall.halfLength(), wall.halfWidth()));
+  for (const auto& wall : w.walls)
+    out.push_back(rectCorners(wall.center(), wall.axis(), wall.halfLength(), wall.halfWidth()));
   return out;
 }
 
@@ -55,8 +56,8 @@ void MapPainter::fill(const Polygon& poly, const Rgba& c, float alpha) const {
   auto [plo, phi] = world::bounds(poly);
   const Eigen::Vector2d a = t_.toPixel({plo.x(), phi.y()}), b = t_.toPixel({phi.x(), plo.y()});
   glEnable(GL_SCISSOR_TEST);
-  glScissor(static_cast<int>(a.x()) - 2, height_ - static_cast<int>(b.y()) - 2, static_cast<int>(b.x() - a.x()) + 4,
-            static_cast<int>(b.y() - a.y()) + 4);
+  glScissor(static_cast<int>(a.x()) - 2, height_ - static_cast<int>(b.y()) - 2,
+            static_cast<int>(b.x() - a.x()) + 4, static_cast<int>(b.y() - a.y()) + 4);
   glEnable(GL_STENCIL_TEST);
   glClear(GL_STENCIL_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
@@ -102,7 +103,8 @@ void MapPainter::polyline(const std::vector<Vec2>& points, const Rgba& c, float 
 void lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& at, const Eigen::Vector3d& up) {
   // Column-major, as GL takes it.
   const Eigen::Vector3d f = (at - eye).normalized(), s = f.cross(up).normalized(), u = s.cross(f);
-  const double m[16] = {s.x(), u.x(), -f.x(), 0, s.y(), u.y(), -f.y(), 0, s.z(), u.z(), -f.z(), 0, 0, 0, 0, 1};
+  const double m[16] = {s.x(), u.x(), -f.x(), 0, s.y(), u.y(), -f.y(), 0,
+                        s.z(), u.z(), -f.z(), 0, 0,     0,     0,      1};
   glMultMatrixd(m);
   glTranslated(-eye.x(), -eye.y(), -eye.z());
 }

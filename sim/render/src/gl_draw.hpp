@@ -38,7 +38,9 @@ struct MapTransform {
   double scale = 1.0;  ///< pixels per metre
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
-  Eigen::Vector2d toPixel(const Vec2& p) const { return origin + scale * Eigen::Vector2d(p.x() - lo.x(), hi.y() - p.y()); }
+  Eigen::Vector2d toPixel(const Vec2& p) const {
+    return origin + scale * Eigen::Vector2d(p.x() - lo.x(), hi.y() - p.y());
+  }
   /// Metres that `n` pixels span.
   double metres(double n) const { return n / scale; }
 };

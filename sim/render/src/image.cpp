@@ -10,7 +10,8 @@
 
 namespace tmprl::render {
 
-Image::Image(int width, int height, Rgba fill) : width_(width), height_(height), pixels_(4u * width * height) {
+Image::Image(int width, int height, Rgba fill)
+    : width_(width), height_(height), pixels_(4u * width * height) {
   for (std::size_t i = 0; i < pixels_.size(); i += 4) {
     pixels_[i] = fill.r;
     pixels_[i + 1] = fill.g;
@@ -65,7 +66,8 @@ void writePng(const std::string& path, const Image& image, int compression) {
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < image.height(); ++y)
-    png_write_row(png, const_cast<png_bytep>(image.data() + 4u * static_cast<std::size_t>(y) * image.width()));
+    png_write_row(png,
+                  const_cast<png_bytep>(image.data() + 4u * static_cast<std::size_t>(y) * image.width()));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + path);

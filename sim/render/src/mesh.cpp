@@ -1,18 +1,18 @@
 #include "tmprl/render/mesh.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <sstream>
 
 #include "tmprl/world/diagnostics.hpp"
 
@@ -46,8 +46,8 @@ std::string implausibleCounts(const std::string& file) {
     std::uint32_t n = 0;
     std::memcpy(&n, head + 80, 4);
     if (84 + 50ull * n > size)
-      return "a binary STL declaring " + std::to_string(n) + " triangles needs " + std::to_string(84 + 50ull * n) +
-             " bytes, and the file has " + std::to_string(size);
+      return "a binary STL declaring " + std::to_string(n) + " triangles needs " +
+             std::to_string(84 + 50ull * n) + " bytes, and the file has " + std::to_string(size);
   } else if (ext == ".ply") {
     std::string line;
     for (int i = 0; i < 1000 && std::getline(in, line) && line.rfind("end_header", 0) != 0; ++i) {
@@ -65,7 +65,9 @@ std::string implausibleCounts(const std::string& file) {
 }  // namespace
 
 Mesh loadMesh(const std::string& file) {
-  auto fail = [&](const std::string& why) { throw LoadError({Diagnostic{{file, 0, 0}, "cannot load mesh: " + why, ""}}); };
+  auto fail = [&](const std::string& why) {
+    throw LoadError({Diagnostic{{file, 0, 0}, "cannot load mesh: " + why, ""}});
+  };
   if (!std::filesystem::exists(file)) fail("no such file");
   if (!std::filesystem::is_regular_file(file)) fail("not a regular file");
   if (const std::string why = implausibleCounts(file); !why.empty()) fail(why);
@@ -73,7 +75,8 @@ Mesh loadMesh(const std::string& file) {
   const aiScene* scene = importer.ReadFile(
       file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
                 aiProcess_PreTransformVertices | aiProcess_ValidateDataStructure);
-  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) fail(importer.GetErrorString());
+  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
+    fail(importer.GetErrorString());
   Mesh out;
   out.source_file = file;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

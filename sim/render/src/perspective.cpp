@@ -13,74 +13,20 @@ namespace {
 
 using world::kPi;
 using world::ObstacleSpec;
+using world::WorldSpec;
 
-constexpr double kNearClip = 0.05;               // m
-constexpr double kFarClip = 200.0;               // m
+constexpr double kNearClip = 0.05;                   // m
+constexpr double kFarClip = 200.0;                   // m
 constexpr double kFieldOfView = 60.0 * kPi / 180.0;  // rad, vertical
-constexpr double kCameraTargetHeight = 0.4;      // m: the camera looks at this point above the robot
-constexpr double kObstacleHeight = 1.0;          // m
-constexpr double kMaxDoorHeight = 2.0;           // m
-constexpr double kTrailHeight = 0.01;            // m above the floor
+constexpr double kCameraTargetHeight = 0.4;          // m: the camera looks at this point above the robot
+constexpr double kObstacleHeight = 1.0;              // m
+constexpr double kMaxDoorHeight = 2.0;               // m
+constexpr double kTrailHeight = 0.01;                // m above the floor
 constexpr int kCylinderSides = 32;
 
-}  // namespace
-
-Image Renderer::perspective(const PerspectiveScene& scene) {
-  if (!scene.world) throw std::invalid_argument("Renderer: no world");
+// The robot: its mesh at its pose, or a cylinder of its footprint.
+void drawRobot(const PerspectiveScene& scene) {
   const WorldSpec& w = *scene.world;
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
-    throw std::runtime_error("OSMesa could not make its context current");
-  glViewport(0, 0, width_, height_);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  const double near = kNearClip, far = kFarClip, fov = kFieldOfView;
-  const double top = near * std::tan(fov / 2), right = top * width_ / height_;
-  glFrustum(-right, right, -top, top, near, far);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  const Vec2 h = scene.robot.heading();
-  const Eigen::Vector3d target(scene.robot.position.x(), scene.robot.position.y(), kCameraTargetHeight);
-  const Eigen::Vector3d eye = target + Eigen::Vector3d(-scene.camera_distance * h.x(), -scene.camera_distance * h.y(), scene.camera_height);
-  lookAt(eye, target, {0, 0, 1});
-
-  glEnable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
-  glClearColor(0.80f, 0.86f, 0.93f, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_NORMALIZE);
-  const GLfloat sun[4] = {0.4f, 0.3f, 1.0f, 0.0f}, ambient[4] = {0.35f, 0.35f, 0.38f, 1}, diffuse[4] = {0.75f, 0.75f, 0.72f, 1};
-  glLightfv(GL_LIGHT0, GL_POSITION, sun);
-  glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
-  glEnable(GL_COLOR_MATERIAL);
-  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-
-  auto [lo, hi] = w.bounds();
-  colour(Palette::floor);
-  glBegin(GL_QUADS);
-  glNormal3d(0, 0, 1);
-  glVertex3d(lo.x(), lo.y(), 0);
-  glVertex3d(hi.x(), lo.y(), 0);
-  glVertex3d(hi.x(), hi.y(), 0);
-  glVertex3d(lo.x(), hi.y(), 0);
-  glEnd();
-  colour({200, 200, 205, 255});
-  for (const auto& b : wallBoxes(w)) extrude(b, 0.0, w.wall_height);
-  colour(Palette::obstacle);
-  for (const auto& o : w.obstacles)
-    if (o.shape == ObstacleSpec::Shape::Box) extrude(rectCorners(o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y()), 0.0,
-                                                   kObstacleHeight);
-  for (std::size_t d = 0; d < w.doors.size(); ++d) {
-    const auto& door = w.doors[d];
-    const bool open = d < scene.door_open.size() && scene.door_open[d];
-    if (open) continue;  // an open door is out of the way
-    colour(Palette::door_closed);
-    extrude(rectCorners(door.center, door.axis(), 0.5 * door.width, 0.5 * door.thickness), 0.0, std::min(kMaxDoorHeight, w.wall_height));
-  }
-
-  // The robot: its mesh at its pose, or a cylinder of its footprint.
   glPushMatrix();
   glTranslated(scene.robot.position.x(), scene.robot.position.y(), 0.0);
   glRotated(scene.robot.yaw * 180.0 / kPi, 0, 0, 1);
@@ -106,6 +52,70 @@ Image Renderer::perspective(const PerspectiveScene& scene) {
     glEnd();
   }
   glPopMatrix();
+}
+
+}  // namespace
+
+Image Renderer::perspective(const PerspectiveScene& scene) {
+  if (!scene.world) throw std::invalid_argument("Renderer: no world");
+  const WorldSpec& w = *scene.world;
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw std::runtime_error("OSMesa could not make its context current");
+  glViewport(0, 0, width_, height_);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  const double near = kNearClip, far = kFarClip, fov = kFieldOfView;
+  const double top = near * std::tan(fov / 2), right = top * width_ / height_;
+  glFrustum(-right, right, -top, top, near, far);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const Vec2 h = scene.robot.heading();
+  const Eigen::Vector3d target(scene.robot.position.x(), scene.robot.position.y(), kCameraTargetHeight);
+  const Eigen::Vector3d eye = target + Eigen::Vector3d(-scene.camera_distance * h.x(),
+                                                       -scene.camera_distance * h.y(), scene.camera_height);
+  lookAt(eye, target, {0, 0, 1});
+
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glClearColor(0.80f, 0.86f, 0.93f, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_NORMALIZE);
+  const GLfloat sun[4] = {0.4f, 0.3f, 1.0f, 0.0f}, ambient[4] = {0.35f, 0.35f, 0.38f, 1},
+                diffuse[4] = {0.75f, 0.75f, 0.72f, 1};
+  glLightfv(GL_LIGHT0, GL_POSITION, sun);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+
+  auto [lo, hi] = w.bounds();
+  colour(Palette::floor);
+  glBegin(GL_QUADS);
+  glNormal3d(0, 0, 1);
+  glVertex3d(lo.x(), lo.y(), 0);
+  glVertex3d(hi.x(), lo.y(), 0);
+  glVertex3d(hi.x(), hi.y(), 0);
+  glVertex3d(lo.x(), hi.y(), 0);
+  glEnd();
+  colour({200, 200, 205, 255});
+  for (const auto& b : wallBoxes(w)) extrude(b, 0.0, w.wall_height);
+  colour(Palette::obstacle);
+  for (const auto& o : w.obstacles)
+    if (o.shape == ObstacleSpec::Shape::Box)
+      extrude(rectCorners(o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y()), 0.0,
+              kObstacleHeight);
+  for (std::size_t d = 0; d < w.doors.size(); ++d) {
+    const auto& door = w.doors[d];
+    const bool open = d < scene.door_open.size() && scene.door_open[d];
+    if (open) continue;  // an open door is out of the way
+    colour(Palette::door_closed);
+    extrude(rectCorners(door.center, door.axis(), 0.5 * door.width, 0.5 * door.thickness), 0.0,
+            std::min(kMaxDoorHeight, w.wall_height));
+  }
+
+  drawRobot(scene);
 
   if (scene.trail && !scene.trail->points.empty()) {
     glDisable(GL_LIGHTING);

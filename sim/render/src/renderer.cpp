@@ -7,8 +7,9 @@
 namespace tmprl::render {
 
 Rgba Palette::trajectory(std::size_t i) {
-  static const Rgba colours[] = {{31, 119, 180, 255}, {255, 127, 14, 255}, {148, 103, 189, 255}, {23, 190, 207, 255},
-                                 {140, 86, 75, 255},  {227, 119, 194, 255}, {188, 189, 34, 255}, {127, 127, 127, 255}};
+  static const Rgba colours[] = {{31, 119, 180, 255}, {255, 127, 14, 255}, {148, 103, 189, 255},
+                                 {23, 190, 207, 255}, {140, 86, 75, 255},  {227, 119, 194, 255},
+                                 {188, 189, 34, 255}, {127, 127, 127, 255}};
   return colours[i % (sizeof(colours) / sizeof(colours[0]))];
 }
 
@@ -23,6 +24,8 @@ Renderer::~Renderer() {
   if (impl_->context) OSMesaDestroyContext(impl_->context);
 }
 
-Eigen::Vector2d Renderer::toPixel(const Vec2& p) const { return impl_->map.toPixel(p); }
+Eigen::Vector2d Renderer::toPixel(const Vec2& p) const {
+  return impl_->map.toPixel(p);
+}
 
 }  // namespace tmprl::render

@@ -13,7 +13,7 @@ namespace {
 using world::ObstacleSpec;
 using world::WorldSpec;
 
-constexpr double kMapMargin = 0.3;  // m around the world's bounds
+constexpr double kMapMargin = 0.3;   // m around the world's bounds
 constexpr double kMarkRadius = 5.0;  // pixels: start and end marks, landmarks
 constexpr Rgba kRegionOutline{190, 190, 196, 255};
 constexpr Rgba kRegionName{130, 130, 140, 255};
@@ -25,7 +25,8 @@ MapTransform fit(const WorldSpec& w, int width, int height) {
   lo -= Vec2(kMapMargin, kMapMargin);
   hi += Vec2(kMapMargin, kMapMargin);
   MapTransform t;
-  const double sx = (width - 2.0 * kPad) / (hi.x() - lo.x()), sy = (height - 2.0 * kPad - kTitle) / (hi.y() - lo.y());
+  const double sx = (width - 2.0 * kPad) / (hi.x() - lo.x()),
+               sy = (height - 2.0 * kPad - kTitle) / (hi.y() - lo.y());
   t.scale = std::min(sx, sy);
   t.lo = lo;
   t.hi = hi;
@@ -52,19 +53,23 @@ void beginFlat(int width, int height) {
 }
 
 void drawStructure(const MapPainter& paint, const WorldSpec& w, const std::vector<bool>& door_open) {
-  for (const auto& r : w.regions) paint.fill(r.polygon, r.kind == "corridor" ? Palette::corridor : Palette::floor);
+  for (const auto& r : w.regions)
+    paint.fill(r.polygon, r.kind == "corridor" ? Palette::corridor : Palette::floor);
   for (const auto& r : w.regions) paint.outline(r.polygon, kRegionOutline, 1.0f);
   for (const auto& b : wallBoxes(w)) paint.quad(b, Palette::wall);
   for (const auto& o : w.obstacles) {
     if (o.shape == ObstacleSpec::Shape::Box)
-      paint.quad(rectCorners(o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y()), Palette::obstacle);
-    else paint.fill(circle(o.pose.position, o.radius), Palette::obstacle);
+      paint.quad(rectCorners(o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y()),
+                 Palette::obstacle);
+    else
+      paint.fill(circle(o.pose.position, o.radius), Palette::obstacle);
   }
   const double min_half_thickness = paint.transform().metres(1.5);  // a door stays visible
   for (std::size_t d = 0; d < w.doors.size(); ++d) {
     const auto& door = w.doors[d];
     const bool open = d < door_open.size() && door_open[d];
-    const auto c = rectCorners(door.center, door.axis(), 0.5 * door.width, std::max(0.5 * door.thickness, min_half_thickness));
+    const auto c = rectCorners(door.center, door.axis(), 0.5 * door.width,
+                               std::max(0.5 * door.thickness, min_half_thickness));
     if (open) {
       // An open door: its doorway outlined, with a pale fill, so the way through shows.
       paint.fill(Polygon(c.begin(), c.end()), Palette::door_open, 0.35f);
@@ -126,12 +131,14 @@ void drawText(Image& img, Font& font, const MapTransform& t, const TopDownScene&
     for (const auto& r : w.regions) {
       const Eigen::Vector2d c = t.toPixel(world::centroid(r.polygon));
       const int tw = font.measure(r.name, small);
-      font.draw(img, static_cast<int>(c.x()) - tw / 2, static_cast<int>(c.y()) + small / 2, r.name, small, kRegionName);
+      font.draw(img, static_cast<int>(c.x()) - tw / 2, static_cast<int>(c.y()) + small / 2, r.name, small,
+                kRegionName);
     }
   if (scene.landmark_names)
     for (const auto& l : w.landmarks) {
       const Eigen::Vector2d c = t.toPixel(l.pose.position);
-      font.draw(img, static_cast<int>(c.x()) + 7, static_cast<int>(c.y()) - 5, l.name, small, Palette::landmark);
+      font.draw(img, static_cast<int>(c.x()) + 7, static_cast<int>(c.y()) - 5, l.name, small,
+                Palette::landmark);
     }
   if (!scene.title.empty()) font.draw(img, kPad, kTitle - 8, scene.title, 18, kText);
   int ly = kTitle + 10;

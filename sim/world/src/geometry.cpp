@@ -60,8 +60,7 @@ bool pointInPolygon(const Vec2& p, const Polygon& poly) {
 
 double signedArea(const Polygon& poly) {
   double area = 0.0;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-    area += cross(poly[j], poly[i]);
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) area += cross(poly[j], poly[i]);
   return 0.5 * area;
 }
 

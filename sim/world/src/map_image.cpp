@@ -58,18 +58,21 @@ GrayImage readPgm(const std::filesystem::path& file, std::string& why) {
   }
   const long kMaxSide = 1 << 15;
   if (w <= 0 || h <= 0 || w > kMaxSide || h > kMaxSide || maxval <= 0 || maxval > 65535) {
-    why = "image '" + file.string() + "' has a PGM header out of range (" + tw + " x " + th + ", maxval " + tm + ")";
+    why = "image '" + file.string() + "' has a PGM header out of range (" + tw + " x " + th + ", maxval " +
+          tm + ")";
     return {};
   }
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   // The pixels must be there before anything is allocated for them: a header can claim a
   // billion pixels in a file of twenty bytes (found by fuzzing).
-  const std::size_t rest = bytes.size() - std::min<std::size_t>(bytes.size(), static_cast<std::size_t>(in.tellg()));
+  const std::size_t rest =
+      bytes.size() - std::min<std::size_t>(bytes.size(), static_cast<std::size_t>(in.tellg()));
   const int bytes_per_pixel = maxval < 256 ? 1 : 2;
-  const std::size_t least = magic == "P5" ? n * bytes_per_pixel + 1 : 2 * n - 1;  // P2: a digit and a space each
+  const std::size_t least =
+      magic == "P5" ? n * bytes_per_pixel + 1 : 2 * n - 1;  // P2: a digit and a space each
   if (rest < least) {
-    why = "image '" + file.string() + "' is truncated: its header says " + tw + " x " + th + " pixels, but only " +
-          std::to_string(rest) + " bytes follow it";
+    why = "image '" + file.string() + "' is truncated: its header says " + tw + " x " + th +
+          " pixels, but only " + std::to_string(rest) + " bytes follow it";
     return {};
   }
   GrayImage img;
@@ -95,7 +98,8 @@ GrayImage readPgm(const std::filesystem::path& file, std::string& why) {
     std::string tok;
     for (std::size_t i = 0; i < n; ++i) {
       if (!pnmToken(in, tok)) {
-        why = "image '" + file.string() + "' is truncated: " + std::to_string(i) + " of " + std::to_string(n) + " pixels";
+        why = "image '" + file.string() + "' is truncated: " + std::to_string(i) + " of " +
+              std::to_string(n) + " pixels";
         return {};
       }
       char* end = nullptr;

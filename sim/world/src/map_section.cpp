@@ -49,7 +49,8 @@ MapKey readMapKey(Context& ctx, MapReader& r) {
   r.read("locations", k.locations);
   r.read("objects", k.objects);
   r.read("connectivity", k.connectivity);
-  if (const YAML::Node o = r.get("open_time"); o.IsDefined()) readOpenTime(ctx, o, "map.open_time", k.default_open);
+  if (const YAML::Node o = r.get("open_time"); o.IsDefined())
+    readOpenTime(ctx, o, "map.open_time", k.default_open);
   if (const YAML::Node o = r.get("open_times"); o.IsDefined()) {
     MapReader orr(ctx, o, "map.open_times");
     if (orr.valid())
@@ -61,7 +62,8 @@ MapKey readMapKey(Context& ctx, MapReader& r) {
       }
   }
   if (const YAML::Node c = r.get("corridors"); c.IsDefined()) {
-    if (!c.IsSequence()) ctx.error(c, "map.corridors", "expected a list of region names");
+    if (!c.IsSequence())
+      ctx.error(c, "map.corridors", "expected a list of region names");
     else
       for (std::size_t i = 0; i < c.size(); ++i)
         if (auto s = yaml::toString(ctx, c[i], indexPath("map.corridors", i)))
@@ -77,7 +79,8 @@ void addRegions(const std::vector<MapRegion>& regions, const std::string& file, 
     reg.polygon = mr.polygon;
     reg.where = mr.where;
     if (mr.repaired)
-      p.spec.notes.push_back("region '" + mr.name + "': its polygon in " + file + " crosses itself; its convex hull is used");
+      p.spec.notes.push_back("region '" + mr.name + "': its polygon in " + file +
+                             " crosses itself; its convex hull is used");
     p.spec.regions.push_back(reg);
     p.region_where.push_back({mr.where, "region '" + mr.name + "'"});
   }
@@ -93,8 +96,10 @@ void addDoors(const std::vector<MapDoor>& doors, const OccupancyMap& map, const 
     d.center = 0.5 * (end1 + end2);
     d.yaw = std::atan2(span.y(), span.x());
     d.width = span.norm();
-    if (auto it = k.open_times.find(d.name); it != k.open_times.end()) d.open_time = it->second.first;
-    else d.open_time = k.default_open;
+    if (auto it = k.open_times.find(d.name); it != k.open_times.end())
+      d.open_time = it->second.first;
+    else
+      d.open_time = k.default_open;
     std::array<std::pair<std::string, Where>, 2> between;
     std::map<std::string, std::pair<Pose2, Where>> approach;
     for (int i = 0; i < 2; ++i) {
@@ -157,8 +162,10 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
   p.map_regions = s.regions.size();
   for (const auto& [name, where] : k.corridors) {
     const int i = s.regionIndex(name);
-    if (i < 0) ctx.error(where.loc, where.path, "corridor names unknown region '" + name + "'");
-    else s.regions[i].kind = "corridor";
+    if (i < 0)
+      ctx.error(where.loc, where.path, "corridor names unknown region '" + name + "'");
+    else
+      s.regions[i].kind = "corridor";
   }
   try {
     if (!k.doors.empty()) addDoors(loadMapDoors(base_dir / k.doors), map, k, p);
@@ -166,7 +173,8 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
     collect(e);
   }
   for (const auto& [name, ow] : k.open_times)
-    if (s.doorIndex(name) < 0) ctx.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
+    if (s.doorIndex(name) < 0)
+      ctx.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
   try {
     if (!k.objects.empty()) addLandmarks(loadMapLandmarks(base_dir / k.objects), p);
   } catch (const LoadError& e) {

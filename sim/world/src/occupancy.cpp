@@ -7,8 +7,8 @@ namespace tmprl::world {
 namespace {
 
 // Marks every cell whose centre lies within `grow` of the oriented rectangle.
-void stampRect(GridMap& g, const Vec2& centre, const Vec2& u, double half_length,
-               double half_width, double grow) {
+void stampRect(GridMap& g, const Vec2& centre, const Vec2& u, double half_length, double half_width,
+               double grow) {
   const Vec2 n(-u.y(), u.x());
   const double hl = half_length + grow, hw = half_width + grow;
   Vec2 lo = centre, hi = centre;

@@ -9,7 +9,8 @@ namespace tmprl::world {
 RgbaPixels readPngFile(const std::string& path) {
   png_image img{};
   img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&img, path.c_str())) throw std::runtime_error("cannot read PNG " + path);
+  if (!png_image_begin_read_from_file(&img, path.c_str()))
+    throw std::runtime_error("cannot read PNG " + path);
   img.format = PNG_FORMAT_RGBA;
   RgbaPixels out;
   out.width = static_cast<int>(img.width);

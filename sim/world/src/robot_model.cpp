@@ -26,7 +26,8 @@ void readRobotModel(yaml::Context& ctx, const YAML::Node& root, RobotModel& m, c
     if (auto v = yaml::toString(ctx, mesh, r.pathOf("mesh"))) {
       std::filesystem::path p = *v;
       if (p.is_relative()) p = std::filesystem::path(ctx.file()).parent_path() / p;
-      if (!std::filesystem::exists(p)) ctx.error(mesh, r.pathOf("mesh"), "mesh file '" + p.string() + "' not found");
+      if (!std::filesystem::exists(p))
+        ctx.error(mesh, r.pathOf("mesh"), "mesh file '" + p.string() + "' not found");
       m.mesh = p.lexically_normal().string();
     }
   }
@@ -35,15 +36,19 @@ void readRobotModel(yaml::Context& ctx, const YAML::Node& root, RobotModel& m, c
     if (l.valid()) {
       if (YAML::Node rays = l.get("rays"); rays.IsDefined()) {
         if (auto v = yaml::toInt(ctx, rays, lp + ".rays")) {
-          if (*v < 1 || *v > 100000) ctx.error(rays, lp + ".rays", "must be between 1 and 100000");
-          else m.lidar.rays = *v;
+          if (*v < 1 || *v > 100000)
+            ctx.error(rays, lp + ".rays", "must be between 1 and 100000");
+          else
+            m.lidar.rays = *v;
         }
       }
       double fov_deg = radToDeg(m.lidar.fov);
       if (YAML::Node f = l.get("fov"); f.IsDefined()) {
         if (auto v = yaml::toDouble(ctx, f, lp + ".fov")) {
-          if (*v <= 0.0 || *v > 360.0) ctx.error(f, lp + ".fov", "must be in (0, 360] degrees");
-          else fov_deg = *v;
+          if (*v <= 0.0 || *v > 360.0)
+            ctx.error(f, lp + ".fov", "must be in (0, 360] degrees");
+          else
+            fov_deg = *v;
         }
       }
       m.lidar.fov = degToRad(fov_deg);
@@ -53,9 +58,9 @@ void readRobotModel(yaml::Context& ctx, const YAML::Node& root, RobotModel& m, c
       l.readPositive("rate_hz", m.lidar.rate_hz);
       l.readPositive("height", m.lidar.height);
       l.finish();
-      if (m.lidar.range_min >= m.lidar.range_max)
-        ctx.error(ln, lp, "range_min must be below range_max");
-      if (m.lidar.height >= m.height) ctx.error(ln, lp + ".height", "the lidar must sit below the robot's top");
+      if (m.lidar.range_min >= m.lidar.range_max) ctx.error(ln, lp, "range_min must be below range_max");
+      if (m.lidar.height >= m.height)
+        ctx.error(ln, lp + ".height", "the lidar must sit below the robot's top");
     }
   }
   r.finish();

@@ -7,4 +7,4 @@
 namespace tmprl::world {
 /// `prefix` is the key path of `root` in diagnostics ("robot" inside a world file).
 void readRobotModel(yaml::Context& ctx, const YAML::Node& root, RobotModel& model, const std::string& prefix);
-}
+}  // namespace tmprl::world

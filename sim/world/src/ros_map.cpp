@@ -31,9 +31,8 @@ YAML::Node readYaml(Context& ctx, const std::filesystem::path& file) {
 
 // Andrew's monotone chain; counter-clockwise, without collinear points.
 Polygon convexHull(Polygon pts) {
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+  std::sort(pts.begin(), pts.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   if (pts.size() < 3) return pts;
   Polygon hull(2 * pts.size());
   std::size_t k = 0;
@@ -49,7 +48,9 @@ Polygon convexHull(Polygon pts) {
   return hull;
 }
 
-std::string fmtNum(double v) { return shortNumber(v, 4); }
+std::string fmtNum(double v) {
+  return shortNumber(v, 4);
+}
 
 }  // namespace
 
@@ -77,7 +78,8 @@ OccupancyMap loadOccupancyMap(const std::filesystem::path& yaml_file) {
   if (const YAML::Node o = r.require("origin"); o.IsDefined())
     if (auto v = yaml::toNumbers(ctx, o, "origin", 3)) {
       origin = *v;
-      if (std::abs(origin[2]) > 1e-9) ctx.error(o, "origin", "a rotated map origin (yaw != 0) is not supported");
+      if (std::abs(origin[2]) > 1e-9)
+        ctx.error(o, "origin", "a rotated map origin (yaw != 0) is not supported");
     }
   map.origin = Vec2(origin[0], origin[1]);
   int negate = 0;
@@ -87,8 +89,9 @@ OccupancyMap loadOccupancyMap(const std::filesystem::path& yaml_file) {
   r.read("occupied_thresh", occupied, yaml::Key::Required);
   r.read("free_thresh", free, yaml::Key::Required);
   if (!(free >= 0.0 && free <= occupied && occupied <= 1.0))
-    ctx.error(r.node(), "free_thresh", "thresholds need 0 <= free_thresh <= occupied_thresh <= 1 (got " +
-                                           fmtNum(free) + " and " + fmtNum(occupied) + ")");
+    ctx.error(r.node(), "free_thresh",
+              "thresholds need 0 <= free_thresh <= occupied_thresh <= 1 (got " + fmtNum(free) + " and " +
+                  fmtNum(occupied) + ")");
   std::string mode = "trinary";
   r.read("mode", mode);
   if (mode != "trinary" && mode != "scale")
@@ -110,7 +113,9 @@ OccupancyMap loadOccupancyMap(const std::filesystem::path& yaml_file) {
   map.cells.resize(img.value.size());
   for (std::size_t i = 0; i < img.value.size(); ++i) {
     const double p = negate ? img.value[i] / 255.0 : (255.0 - img.value[i]) / 255.0;
-    map.cells[i] = p > occupied ? OccupancyMap::Occupied : p < free ? OccupancyMap::Free : OccupancyMap::Unknown;
+    map.cells[i] = p > occupied ? OccupancyMap::Occupied
+                   : p < free   ? OccupancyMap::Free
+                                : OccupancyMap::Unknown;
   }
   return map;
 }
@@ -187,8 +192,10 @@ std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file) {
     for (const char* key : {"door_corner_pt_1", "door_corner_pt_2"}) {
       const YAML::Node c = r.require(key);
       auto v = c.IsDefined() ? yaml::toVec2(ctx, c, r.pathOf(key)) : std::nullopt;
-      if (!v) ok = false;
-      else (std::string(key).back() == '1' ? d.corner1 : d.corner2) = *v;
+      if (!v)
+        ok = false;
+      else
+        (std::string(key).back() == '1' ? d.corner1 : d.corner2) = *v;
     }
     if (ok && (d.corner1 - d.corner2).norm() < 1e-6) {
       ctx.error(r.node(), path, "door '" + d.name + "' has both corners at the same point");
@@ -201,18 +208,25 @@ std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file) {
       } else {
         for (std::size_t k = 0; k < 2; ++k) {
           MapReader ar(ctx, a[k], indexPath(r.pathOf("approach"), k));
-          if (!ar.valid()) { ok = false; continue; }
+          if (!ar.valid()) {
+            ok = false;
+            continue;
+          }
           std::string from;
           ar.read("from", from, yaml::Key::Required);
           const YAML::Node pt = ar.require("point");
           auto v = pt.IsDefined() ? yaml::toNumbers(ctx, pt, ar.pathOf("point"), 3) : std::nullopt;
           ar.finish();
-          if (from.empty() || !v) { ok = false; continue; }
+          if (from.empty() || !v) {
+            ok = false;
+            continue;
+          }
           d.approach.push_back({from, Pose2{Vec2((*v)[0], (*v)[1]), wrapAngle((*v)[2])}});
           d.approach_where.push_back(ctx.at(pt));
         }
         if (ok && d.approach[0].first == d.approach[1].first) {
-          ctx.error(a, r.pathOf("approach"), "door '" + d.name + "' is approached twice from '" + d.approach[0].first + "'");
+          ctx.error(a, r.pathOf("approach"),
+                    "door '" + d.name + "' is approached twice from '" + d.approach[0].first + "'");
           ok = false;
         }
       }
@@ -243,8 +257,9 @@ std::vector<MapRegion> loadMapRegions(const std::filesystem::path& file, const O
   if (!polys.IsSequence()) ctx.error(polys, "polygons", "expected a list of pixel polygons");
   ctx.throwIfFailed();
   if (names.size() != polys.size())
-    ctx.error(polys, "polygons", std::to_string(polys.size()) + " polygons for " + std::to_string(names.size()) +
-                                     " locations; they pair up by position");
+    ctx.error(polys, "polygons",
+              std::to_string(polys.size()) + " polygons for " + std::to_string(names.size()) +
+                  " locations; they pair up by position");
   std::vector<MapRegion> out;
   std::set<std::string> seen;
   for (std::size_t i = 0; i < std::min(names.size(), polys.size()); ++i) {
@@ -263,9 +278,10 @@ std::vector<MapRegion> loadMapRegions(const std::filesystem::path& file, const O
     for (std::size_t k = 0; k < v->size(); k += 2) {
       const double px = (*v)[k], py = (*v)[k + 1];
       if (px < 0 || py < 0 || px > map.width || py > map.height) {
-        ctx.error(pn, ppath, "region '" + reg.name + "' has the point (" + fmtNum(px) + ", " + fmtNum(py) +
-                                 ") outside the " + std::to_string(map.width) + " x " + std::to_string(map.height) +
-                                 " map image");
+        ctx.error(pn, ppath,
+                  "region '" + reg.name + "' has the point (" + fmtNum(px) + ", " + fmtNum(py) +
+                      ") outside the " + std::to_string(map.width) + " x " + std::to_string(map.height) +
+                      " map image");
         inside = false;
         break;
       }
@@ -273,7 +289,8 @@ std::vector<MapRegion> loadMapRegions(const std::filesystem::path& file, const O
       if (reg.polygon.empty() || (reg.polygon.back() - p).norm() > 1e-9) reg.polygon.push_back(p);
     }
     if (!inside) continue;
-    if (reg.polygon.size() > 1 && (reg.polygon.front() - reg.polygon.back()).norm() < 1e-9) reg.polygon.pop_back();
+    if (reg.polygon.size() > 1 && (reg.polygon.front() - reg.polygon.back()).norm() < 1e-9)
+      reg.polygon.pop_back();
     if (reg.polygon.size() < 3 || std::abs(signedArea(reg.polygon)) < 1e-9) {
       ctx.error(pn, ppath, "region '" + reg.name + "' has zero area");
       continue;
@@ -366,15 +383,16 @@ std::vector<std::string> compareConnectivity(const WorldSpec& world,
     }
   }
   for (const auto& [a, b] : said) {
-    const bool open = world.region_component[a] >= 0 && world.region_component[a] == world.region_component[b];
+    const bool open =
+        world.region_component[a] >= 0 && world.region_component[a] == world.region_component[b];
     if (!open && !by_door.count({a, b}))
       out.push_back("connectivity says " + world.regions[a].name + " and " + world.regions[b].name +
                     " connect, but no door joins them and walls separate them");
   }
   for (const auto& pair : by_door)
     if (!said.count(pair))
-      out.push_back("door joins " + world.regions[pair.first].name + " and " + world.regions[pair.second].name +
-                    ", which connectivity does not list");
+      out.push_back("door joins " + world.regions[pair.first].name + " and " +
+                    world.regions[pair.second].name + ", which connectivity does not list");
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

@@ -15,7 +15,9 @@ Vec2 LidarScan::point(int i) const {
   return pose.position + static_cast<double>(ranges[i]) * Vec2(std::cos(a), std::sin(a));
 }
 
-std::string scanCsvHeader() { return "t,x,y,yaw,angle_min,angle_increment,range_max,ranges"; }
+std::string scanCsvHeader() {
+  return "t,x,y,yaw,angle_min,angle_increment,range_max,ranges";
+}
 
 std::string scanCsvLine(const LidarScan& s) {
   std::ostringstream out;
@@ -42,8 +44,8 @@ std::vector<LidarScan> readScansCsv(const std::string& path) {
     double x = 0, y = 0;
     char c[7] = {};
     std::istringstream f(line);
-    f >> s.time >> c[0] >> x >> c[1] >> y >> c[2] >> s.pose.yaw >> c[3] >> s.angle_min >> c[4] >> s.angle_increment >> c[5] >>
-        s.range_max >> c[6];
+    f >> s.time >> c[0] >> x >> c[1] >> y >> c[2] >> s.pose.yaw >> c[3] >> s.angle_min >> c[4] >>
+        s.angle_increment >> c[5] >> s.range_max >> c[6];
     bool ok = static_cast<bool>(f);
     for (char k : c) ok = ok && k == ',';
     for (std::string r; ok && std::getline(f, r, ';');) {
@@ -53,7 +55,8 @@ std::vector<LidarScan> readScansCsv(const std::string& path) {
       s.ranges.push_back(v);
     }
     if (!ok) {
-      errors.push_back({{path, n, 1}, "expected t,x,y,yaw,angle_min,angle_increment,range_max,r0;r1;...", ""});
+      errors.push_back(
+          {{path, n, 1}, "expected t,x,y,yaw,angle_min,angle_increment,range_max,r0;r1;...", ""});
       continue;
     }
     s.pose.position = Vec2(x, y);

@@ -55,7 +55,8 @@ std::vector<Vec2> positions(const Trajectory& trajectory) {
 
 Pose2 poseAt(const Trajectory& trajectory, double t) {
   if (trajectory.empty()) return {};
-  auto it = std::upper_bound(trajectory.begin(), trajectory.end(), t, [](double v, const TrajectorySample& p) { return v < p.t; });
+  auto it = std::upper_bound(trajectory.begin(), trajectory.end(), t,
+                             [](double v, const TrajectorySample& p) { return v < p.t; });
   return it == trajectory.begin() ? trajectory.front().pose : std::prev(it)->pose;
 }
 

@@ -14,8 +14,8 @@ namespace tmprl::world {
 namespace {
 
 using yaml::Context;
-using yaml::MapReader;
 using yaml::indexPath;
+using yaml::MapReader;
 
 Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& base_dir,
              const std::string& file_name) {

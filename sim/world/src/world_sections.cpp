@@ -7,8 +7,8 @@
 namespace tmprl::world {
 
 using yaml::Context;
-using yaml::MapReader;
 using yaml::indexPath;
+using yaml::MapReader;
 
 void readWalls(Context& ctx, const YAML::Node& list, double default_thickness, Parsed& p) {
   if (!list.IsSequence()) {
@@ -82,8 +82,10 @@ void readObstacles(Context& ctx, const YAML::Node& list, Parsed& p) {
         const YAML::Node sz = s.require("size");
         if (sz.IsDefined())
           if (auto v = yaml::toVec2(ctx, sz, s.pathOf("size"))) {
-            if (v->minCoeff() <= 0.0) ctx.error(sz, s.pathOf("size"), "sizes must be > 0");
-            else o.size = *v;
+            if (v->minCoeff() <= 0.0)
+              ctx.error(sz, s.pathOf("size"), "sizes must be > 0");
+            else
+              o.size = *v;
           }
         double yaw_deg = 0.0;
         s.read("yaw", yaw_deg);
@@ -124,16 +126,20 @@ void readRegions(Context& ctx, const YAML::Node& list, Parsed& p) {
       if (auto v = yaml::toNumbers(ctx, rn, r.pathOf("rect"), 4)) {
         const double x0 = (*v)[0], y0 = (*v)[1], x1 = (*v)[2], y1 = (*v)[3];
         if (x1 <= x0 || y1 <= y0)
-          ctx.error(rn, r.pathOf("rect"), "rect is [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin");
+          ctx.error(rn, r.pathOf("rect"),
+                    "rect is [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin");
         else
           reg.polygon = {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
       }
     } else {
       const YAML::Node pn = r.get("polygon");
       if (auto poly = yaml::toPolygon(ctx, pn, r.pathOf("polygon"))) {
-        if (poly->size() < 3) ctx.error(pn, r.pathOf("polygon"), "a polygon needs at least 3 points");
-        else if (std::abs(signedArea(*poly)) < 1e-6) ctx.error(pn, r.pathOf("polygon"), "polygon has zero area");
-        else if (selfIntersects(*poly)) ctx.error(pn, r.pathOf("polygon"), "polygon crosses itself");
+        if (poly->size() < 3)
+          ctx.error(pn, r.pathOf("polygon"), "a polygon needs at least 3 points");
+        else if (std::abs(signedArea(*poly)) < 1e-6)
+          ctx.error(pn, r.pathOf("polygon"), "polygon has zero area");
+        else if (selfIntersects(*poly))
+          ctx.error(pn, r.pathOf("polygon"), "polygon crosses itself");
         else {
           reg.polygon = *poly;
           if (signedArea(reg.polygon) < 0) std::reverse(reg.polygon.begin(), reg.polygon.end());

@@ -13,9 +13,15 @@ int indexByName(const std::vector<T>& items, const std::string& name) {
 }
 }  // namespace
 
-int WorldSpec::regionIndex(const std::string& n) const { return indexByName(regions, n); }
-int WorldSpec::doorIndex(const std::string& n) const { return indexByName(doors, n); }
-int WorldSpec::landmarkIndex(const std::string& n) const { return indexByName(landmarks, n); }
+int WorldSpec::regionIndex(const std::string& n) const {
+  return indexByName(regions, n);
+}
+int WorldSpec::doorIndex(const std::string& n) const {
+  return indexByName(doors, n);
+}
+int WorldSpec::landmarkIndex(const std::string& n) const {
+  return indexByName(landmarks, n);
+}
 
 int WorldSpec::regionAt(const Vec2& p) const {
   for (std::size_t i = 0; i < regions.size(); ++i)

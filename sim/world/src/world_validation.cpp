@@ -28,15 +28,18 @@ double distanceToWalls(const WorldSpec& spec, const Vec2& p, int* which = nullpt
 double distanceToObstacles(const WorldSpec& spec, const Vec2& p) {
   double best = 1e300;
   for (const auto& o : spec.obstacles) {
-    const double d = o.shape == ObstacleSpec::Shape::Box
-                         ? distanceToRect(p, o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y())
-                         : std::max(0.0, (p - o.pose.position).norm() - o.radius);
+    const double d =
+        o.shape == ObstacleSpec::Shape::Box
+            ? distanceToRect(p, o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y())
+            : std::max(0.0, (p - o.pose.position).norm() - o.radius);
     best = std::min(best, d);
   }
   return best;
 }
 
-std::string fmtNum(double v) { return shortNumber(v, 3); }
+std::string fmtNum(double v) {
+  return shortNumber(v, 3);
+}
 
 // A pose the robot must be able to stand at: inside a region and clear of walls and obstacles.
 void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const Vec2& p, const Where& w,
@@ -44,7 +47,10 @@ void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const V
   const double r = spec.robot.footprint_radius;
   const double dw = distanceToWalls(spec, p), dob = distanceToObstacles(spec, p);
   if (std::min(dw, dob) < r)
-    out.push_back({w.loc, what + " is " + fmtNum(std::min(dw, dob)) + " m from an obstacle, closer than the robot's radius " + fmtNum(r) + " m", w.path});
+    out.push_back({w.loc,
+                   what + " is " + fmtNum(std::min(dw, dob)) +
+                       " m from an obstacle, closer than the robot's radius " + fmtNum(r) + " m",
+                   w.path});
 }
 
 const double kDoorInWallTolerance = 0.05;  // metres between a door's end and its wall
@@ -58,7 +64,10 @@ void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
     bool ok = true;
     for (int k = 0; k < 2; ++k) {
       const auto& [name, where] = p.door_between[i][k];
-      if (name.empty()) { ok = false; continue; }
+      if (name.empty()) {
+        ok = false;
+        continue;
+      }
       d.regions[k] = s.regionIndex(name);
       if (d.regions[k] < 0) {
         out.push_back({where.loc, "door '" + d.name + "' names unknown region '" + name + "'", where.path});
@@ -66,28 +75,34 @@ void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
       }
     }
     if (ok && d.regions[0] == d.regions[1]) {
-      out.push_back({p.door_between[i][1].second.loc, "door '" + d.name + "' joins region '" +
-                     s.regions[d.regions[0]].name + "' to itself", p.door_between[i][1].second.path});
+      out.push_back({p.door_between[i][1].second.loc,
+                     "door '" + d.name + "' joins region '" + s.regions[d.regions[0]].name + "' to itself",
+                     p.door_between[i][1].second.path});
       ok = false;
     }
     // A door sits in a wall: both of its ends touch a wall, and its middle is a gap.
     const Vec2 half = 0.5 * d.width * d.axis();
     for (const Vec2& end : {Vec2(d.center - half), Vec2(d.center + half)}) {
       if (distanceToWalls(s, end) > kDoorInWallTolerance) {
-        out.push_back({dw.loc, "door '" + d.name + "' does not sit in a wall: its end at (" + fmtNum(end.x()) +
-                       ", " + fmtNum(end.y()) + ") touches no wall", dw.path});
+        out.push_back({dw.loc,
+                       "door '" + d.name + "' does not sit in a wall: its end at (" + fmtNum(end.x()) + ", " +
+                           fmtNum(end.y()) + ") touches no wall",
+                       dw.path});
         ok = false;
         break;
       }
     }
     if (distanceToWalls(s, d.center) < 1e-9) {
-      out.push_back({dw.loc, "door '" + d.name + "' is inside a wall; leave a gap in the wall for the doorway", dw.path});
+      out.push_back({dw.loc,
+                     "door '" + d.name + "' is inside a wall; leave a gap in the wall for the doorway",
+                     dw.path});
       ok = false;
     }
     if (!ok) continue;
     for (const auto& [name, pw] : p.door_approach[i]) {
       if (s.regionIndex(name) < 0 || d.sideOf(s.regionIndex(name)) < 0)
-        out.push_back({pw.second.loc, "approach pose for '" + name + "', which door '" + d.name + "' does not join",
+        out.push_back({pw.second.loc,
+                       "approach pose for '" + name + "', which door '" + d.name + "' does not join",
                        pw.second.path});
     }
     for (int k = 0; k < 2; ++k) {
@@ -110,15 +125,22 @@ void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
           }
         }
         if (!placed) {
-          out.push_back({dw.loc, "cannot place an approach pose for door '" + d.name + "' in region '" + rname +
-                         "': neither side of the doorway is in it; give approach: {" + rname + ": [x, y, yaw]}", dw.path});
+          out.push_back({dw.loc,
+                         "cannot place an approach pose for door '" + d.name + "' in region '" + rname +
+                             "': neither side of the doorway is in it; give approach: {" + rname +
+                             ": [x, y, yaw]}",
+                         dw.path});
           continue;
         }
       }
       if (!pointInPolygon(d.approach[k].position, s.regions[d.regions[k]].polygon))
-        out.push_back({where.loc, "approach pose of door '" + d.name + "' for region '" + rname + "' is not inside that region", where.path});
+        out.push_back(
+            {where.loc,
+             "approach pose of door '" + d.name + "' for region '" + rname + "' is not inside that region",
+             where.path});
       else
-        checkStandable(out, s, d.approach[k].position, where, "approach pose of door '" + d.name + "' for '" + rname + "'");
+        checkStandable(out, s, d.approach[k].position, where,
+                       "approach pose of door '" + d.name + "' for '" + rname + "'");
     }
   }
 }
@@ -142,16 +164,20 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
       for (int ix = x0; ix <= x1; ++ix) {
         if (!pointInPolygon(grid.cellCenter(ix, iy), s.regions[r].polygon)) continue;
         const int c = grid.index(ix, iy);
-        if (owner[c] >= 0) ++overlap_cells[{owner[c], static_cast<int>(r)}];
-        else owner[c] = static_cast<int>(r);
+        if (owner[c] >= 0)
+          ++overlap_cells[{owner[c], static_cast<int>(r)}];
+        else
+          owner[c] = static_cast<int>(r);
         cells_of[r].push_back(c);
       }
   }
   const int kMinOverlapCells = 4;  // 0.01 m^2; below that, shared edges on cell centres
   for (const auto& [pair, count] : overlap_cells)
     if (count >= kMinOverlapCells)
-      out.push_back({p.region_where[pair.second].loc, "region '" + s.regions[pair.second].name + "' overlaps region '" +
-                     s.regions[pair.first].name + "' (" + fmtNum(count * res * res) + " m^2)", p.region_where[pair.second].path});
+      out.push_back({p.region_where[pair.second].loc,
+                     "region '" + s.regions[pair.second].name + "' overlaps region '" +
+                         s.regions[pair.first].name + "' (" + fmtNum(count * res * res) + " m^2)",
+                     p.region_where[pair.second].path});
 
   // Doors closed: which regions connect without a door. A region must be one piece.
   std::vector<int> closed;
@@ -166,7 +192,8 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
         ++free_cells;
       }
     if (free_cells == 0) {
-      out.push_back({p.region_where[r].loc, "region '" + s.regions[r].name + "' has no free space", p.region_where[r].path});
+      out.push_back({p.region_where[r].loc, "region '" + s.regions[r].name + "' has no free space",
+                     p.region_where[r].path});
       continue;
     }
     auto best = std::max_element(votes.begin(), votes.end(),
@@ -176,9 +203,11 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
     const double min_piece = kPi * s.robot.footprint_radius * s.robot.footprint_radius / (res * res);
     for (const auto& [comp, n] : votes)
       if (comp != best->first && n >= min_piece) {
-        out.push_back({p.region_where[r].loc, "region '" + s.regions[r].name +
-                       "' is split by walls into parts that only a door could join; split it into two regions",
-                       p.region_where[r].path});
+        out.push_back(
+            {p.region_where[r].loc,
+             "region '" + s.regions[r].name +
+                 "' is split by walls into parts that only a door could join; split it into two regions",
+             p.region_where[r].path});
         break;
       }
   }
@@ -192,14 +221,17 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
   const int start_comp = open[open_grid.index(sx, sy)];
   for (std::size_t r = 0; r < s.regions.size(); ++r) {
     if (s.region_component[r] < 0) continue;
-    const bool reached = std::any_of(cells_of[r].begin(), cells_of[r].end(),
-                                     [&](int c) { return open[c] == start_comp; });
+    const bool reached =
+        std::any_of(cells_of[r].begin(), cells_of[r].end(), [&](int c) { return open[c] == start_comp; });
     if (reached) continue;
     if (r < p.map_regions)
-      s.notes.push_back("map region '" + s.regions[r].name + "' is unreachable from the start, even with every door open");
+      s.notes.push_back("map region '" + s.regions[r].name +
+                        "' is unreachable from the start, even with every door open");
     else
-      out.push_back({p.region_where[r].loc, "region '" + s.regions[r].name + "' is unreachable from the start, even with every door open",
-                     p.region_where[r].path});
+      out.push_back(
+          {p.region_where[r].loc,
+           "region '" + s.regions[r].name + "' is unreachable from the start, even with every door open",
+           p.region_where[r].path});
   }
 }
 
@@ -212,7 +244,8 @@ void validate(Parsed& p, std::vector<Diagnostic>& out) {
     auto& l = s.landmarks[i];
     l.region = s.regionAt(l.pose.position);
     if (l.region < 0)
-      out.push_back({p.landmark_where[i].loc, "landmark '" + l.name + "' is not inside any region", p.landmark_where[i].path});
+      out.push_back({p.landmark_where[i].loc, "landmark '" + l.name + "' is not inside any region",
+                     p.landmark_where[i].path});
     else
       checkStandable(out, s, l.pose.position, p.landmark_where[i], "landmark '" + l.name + "'");
   }

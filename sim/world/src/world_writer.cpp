@@ -8,8 +8,12 @@ namespace tmprl::world {
 
 namespace {
 
-std::string num(double v) { return fmt::format("{}", v); }
-std::string point(const Vec2& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
+std::string num(double v) {
+  return fmt::format("{}", v);
+}
+std::string point(const Vec2& p) {
+  return "[" + num(p.x()) + ", " + num(p.y()) + "]";
+}
 std::string pose(const Pose2& p) {
   return "[" + num(p.position.x()) + ", " + num(p.position.y()) + ", " + num(radToDeg(p.yaw)) + "]";
 }
@@ -28,8 +32,8 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
   o << "wall_height: " << num(w.wall_height) << '\n';
   o << "walls:\n";
   for (const auto& wall : w.walls)
-    o << "  - {from: " << point(wall.from) << ", to: " << point(wall.to) << ", thickness: " << num(wall.thickness)
-      << "}\n";
+    o << "  - {from: " << point(wall.from) << ", to: " << point(wall.to)
+      << ", thickness: " << num(wall.thickness) << "}\n";
   if (!w.obstacles.empty()) {
     o << "obstacles:\n";
     for (const auto& ob : w.obstacles) {
@@ -52,18 +56,21 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
     for (const auto& d : w.doors) {
       const std::string& a = w.regions[d.regions[0]].name;
       const std::string& b = w.regions[d.regions[1]].name;
-      o << "  - name: " << d.name << "\n    between: [" << a << ", " << b << "]\n    center: " << point(d.center)
-        << "\n    yaw: " << num(radToDeg(d.yaw)) << "\n    width: " << num(d.width) << "\n    thickness: "
-        << num(d.thickness) << "\n    approach: {" << a << ": " << pose(d.approach[0]) << ", " << b << ": "
-        << pose(d.approach[1]) << "}\n    open_time: " << openTime(d.open_time) << '\n';
+      o << "  - name: " << d.name << "\n    between: [" << a << ", " << b
+        << "]\n    center: " << point(d.center) << "\n    yaw: " << num(radToDeg(d.yaw))
+        << "\n    width: " << num(d.width) << "\n    thickness: " << num(d.thickness) << "\n    approach: {"
+        << a << ": " << pose(d.approach[0]) << ", " << b << ": " << pose(d.approach[1])
+        << "}\n    open_time: " << openTime(d.open_time) << '\n';
     }
   }
   if (!w.landmarks.empty()) {
     o << "landmarks:\n";
     for (const auto& l : w.landmarks) o << "  - {name: " << l.name << ", pose: " << pose(l.pose) << "}\n";
   }
-  if (w.start_landmark >= 0) o << "start: {landmark: " << w.landmarks[w.start_landmark].name << "}\n";
-  else o << "start: {pose: " << pose(w.start) << "}\n";
+  if (w.start_landmark >= 0)
+    o << "start: {landmark: " << w.landmarks[w.start_landmark].name << "}\n";
+  else
+    o << "start: {pose: " << pose(w.start) << "}\n";
   return o.str();
 }
 

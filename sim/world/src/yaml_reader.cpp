@@ -73,8 +73,8 @@ std::optional<std::string> toString(Context& ctx, const YAML::Node& n, const std
   return std::nullopt;
 }
 
-std::optional<std::vector<double>> toNumbers(Context& ctx, const YAML::Node& n,
-                                             const std::string& path, std::size_t count) {
+std::optional<std::vector<double>> toNumbers(Context& ctx, const YAML::Node& n, const std::string& path,
+                                             std::size_t count) {
   if (!n.IsSequence() || n.size() != count) {
     ctx.error(n, path, "expected a list of " + std::to_string(count) + " numbers");
     return std::nullopt;
@@ -102,8 +102,8 @@ std::optional<Pose2> toPose(Context& ctx, const YAML::Node& n, const std::string
     return Pose2{*v, 0.0};
   }
   if (!n.IsSequence() || n.size() != 3) {
-    ctx.error(n, path, yaw_optional ? "expected [x, y] or [x, y, yaw_degrees]"
-                                    : "expected [x, y, yaw_degrees]");
+    ctx.error(n, path,
+              yaw_optional ? "expected [x, y] or [x, y, yaw_degrees]" : "expected [x, y, yaw_degrees]");
     return std::nullopt;
   }
   auto v = toNumbers(ctx, n, path, 3);

@@ -13,8 +13,8 @@ using planning::ObstacleField;
 using world::Vec2;
 namespace {
 
-constexpr double kTol = 1e-6;        // metres of slack for contacts that are exact in theory
-constexpr double kArcStep = 0.01;    // metres between checked points along an arc
+constexpr double kTol = 1e-6;      // metres of slack for contacts that are exact in theory
+constexpr double kArcStep = 0.01;  // metres between checked points along an arc
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Tangent {
@@ -42,7 +42,9 @@ void tangents(const Vec2& c1, double r1, const Vec2& c2, double r2, std::vector<
   }
 }
 
-double angleOn(const Vec2& centre, const Vec2& p) { return std::atan2(p.y() - centre.y(), p.x() - centre.x()); }
+double angleOn(const Vec2& centre, const Vec2& p) {
+  return std::atan2(p.y() - centre.y(), p.x() - centre.x());
+}
 
 }  // namespace
 
@@ -173,7 +175,8 @@ TangentGraph::Query TangentGraph::augment(const std::vector<Vec2>& points) const
   }
   for (int i = 0; i < static_cast<int>(points.size()); ++i)
     for (int j = i + 1; j < static_cast<int>(points.size()); ++j)
-      if (segmentFree(points[i], points[j])) link(q.first_point + i, q.first_point + j, (points[j] - points[i]).norm());
+      if (segmentFree(points[i], points[j]))
+        link(q.first_point + i, q.first_point + j, (points[j] - points[i]).norm());
   return q;
 }
 
@@ -182,7 +185,8 @@ Vec2 TangentGraph::position(const Query& q, int id) const {
   return id < n_static ? nodes_[id].p : q.positions[id - n_static];
 }
 
-void TangentGraph::dijkstra(const Query& q, int source, std::vector<double>& dist, std::vector<int>& parent) const {
+void TangentGraph::dijkstra(const Query& q, int source, std::vector<double>& dist,
+                            std::vector<int>& parent) const {
   const int n = static_cast<int>(q.extra.size());
   const int n_static = static_cast<int>(nodes_.size());
   dist.assign(n, kInf);

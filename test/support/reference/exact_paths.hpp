@@ -52,8 +52,8 @@ class TangentGraph {
   };
   struct Node {
     Vec2 p;
-    int circle;     // -1 for a query point
-    double angle;   // on its circle
+    int circle;    // -1 for a query point
+    double angle;  // on its circle
   };
   struct Edge {
     int to;
@@ -61,9 +61,9 @@ class TangentGraph {
   };
   /// The static graph plus, for one query, its points and their tangents.
   struct Query {
-    std::vector<Vec2> positions;                  // of nodes past the static ones
-    std::vector<std::vector<Edge>> extra;         // extra edges of every node, static or not
-    int first_point = 0;                          // id of the first query point
+    std::vector<Vec2> positions;           // of nodes past the static ones
+    std::vector<std::vector<Edge>> extra;  // extra edges of every node, static or not
+    int first_point = 0;                   // id of the first query point
   };
   bool segmentFree(const Vec2& a, const Vec2& b) const;
   bool arcFree(int circle, double from_angle, double to_angle) const;

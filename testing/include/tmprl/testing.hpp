@@ -82,9 +82,7 @@ class WorldTest : public ::testing::Test {
   }
 
   /// Opens every door and waits, in simulated time, until all are open.
-  void openAllDoors() {
-    stepFor(world_->requestAllOpen() - world_->time() + world_->dt());
-  }
+  void openAllDoors() { stepFor(world_->requestAllOpen() - world_->time() + world_->dt()); }
 
   /// Steps `seconds` of simulated time with the current command, recording.
   void stepFor(double seconds) {
@@ -137,7 +135,8 @@ class WorldTest : public ::testing::Test {
     render::Renderer r(1024, 768);
     render::TopDownScene scene;
     scene.world = spec_.get();
-    for (int d = 0; d < static_cast<int>(spec_->doors.size()); ++d) scene.door_open.push_back(world_->doorOpen(d));
+    for (int d = 0; d < static_cast<int>(spec_->doors.size()); ++d)
+      scene.door_open.push_back(world_->doorOpen(d));
     scene.trajectories.push_back({world::positions(recording_.poses), "recorded drive", std::nullopt});
     if (!recording_.poses.empty()) scene.robot = recording_.poses.back().pose;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -171,7 +170,8 @@ inline std::string failurePicture(const WorldTest& t, const std::string& what) {
 }  // namespace detail
 
 /// The recorded drive enters `region` no later than `seconds` after the recording began.
-inline ::testing::AssertionResult ReachesRegionWithin(const WorldTest& t, const std::string& region, double seconds) {
+inline ::testing::AssertionResult ReachesRegionWithin(const WorldTest& t, const std::string& region,
+                                                      double seconds) {
   const int r = t.spec().regionIndex(region);
   if (r < 0) return ::testing::AssertionFailure() << "no region '" << region << "'";
   const auto& poses = t.recording().poses;
@@ -179,19 +179,22 @@ inline ::testing::AssertionResult ReachesRegionWithin(const WorldTest& t, const 
   for (const auto& p : poses)
     if (t.spec().regionAt(p.pose.position) == r) {
       if (p.t - poses.front().t <= seconds) return ::testing::AssertionSuccess();
-      return ::testing::AssertionFailure() << "entered " << region << " after " << p.t - poses.front().t << " s, not within "
-                                           << seconds << " s; drive drawn in " << detail::failurePicture(t, "late-" + region);
+      return ::testing::AssertionFailure()
+             << "entered " << region << " after " << p.t - poses.front().t << " s, not within " << seconds
+             << " s; drive drawn in " << detail::failurePicture(t, "late-" + region);
     }
-  return ::testing::AssertionFailure() << "never entered " << region << " in " << poses.back().t - poses.front().t
-                                       << " s; drive drawn in " << detail::failurePicture(t, "missed-" + region);
+  return ::testing::AssertionFailure()
+         << "never entered " << region << " in " << poses.back().t - poses.front().t << " s; drive drawn in "
+         << detail::failurePicture(t, "missed-" + region);
 }
 
 /// The robot touched nothing at all during the recording.
 inline ::testing::AssertionResult NeverInContact(const WorldTest& t) {
   const auto& c = t.recording().contacts;
   if (c.empty()) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << c.size() << " contacts, the first with " << c.front().second << " at t = "
-                                       << c.front().first << " s; drive drawn in " << detail::failurePicture(t, "contact");
+  return ::testing::AssertionFailure()
+         << c.size() << " contacts, the first with " << c.front().second << " at t = " << c.front().first
+         << " s; drive drawn in " << detail::failurePicture(t, "contact");
 }
 
 /// The robot never touched a wall (doors and obstacles aside).
@@ -209,20 +212,21 @@ inline ::testing::AssertionResult StopsBeforeClosedDoor(const WorldTest& t, cons
   const int d = t.spec().doorIndex(door);
   if (d < 0) return ::testing::AssertionFailure() << "no door '" << door << "'";
   if (r.outcome != planning::NavOutcome::Blocked || r.blocked_door != d)
-    return ::testing::AssertionFailure() << "ended " << planning::toString(r.outcome) << " (blocked door " << r.blocked_door
-                                         << "), not blocked by " << door << "; drive drawn in "
-                                         << detail::failurePicture(t, "not-blocked-" + door);
+    return ::testing::AssertionFailure()
+           << "ended " << planning::toString(r.outcome) << " (blocked door " << r.blocked_door
+           << "), not blocked by " << door << "; drive drawn in "
+           << detail::failurePicture(t, "not-blocked-" + door);
   if (t.world().robotInContact(0.01))
-    return ::testing::AssertionFailure() << "stopped touching something; drive drawn in "
-                                         << detail::failurePicture(t, "touching-" + door);
+    return ::testing::AssertionFailure()
+           << "stopped touching something; drive drawn in " << detail::failurePicture(t, "touching-" + door);
   return ::testing::AssertionSuccess();
 }
 
 /// An episode's reward is above a threshold (rewards are minus simulated seconds).
 inline ::testing::AssertionResult RewardAbove(const WorldTest& t, double reward, double threshold) {
   if (reward > threshold) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "reward " << reward << " is not above " << threshold << "; drive drawn in "
-                                       << detail::failurePicture(t, "reward");
+  return ::testing::AssertionFailure() << "reward " << reward << " is not above " << threshold
+                                       << "; drive drawn in " << detail::failurePicture(t, "reward");
 }
 
 }  // namespace tmprl::testing

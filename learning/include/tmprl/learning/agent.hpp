@@ -65,10 +65,10 @@ struct Task {
 };
 
 struct EpisodePlan {
-  planning::Plan plan;          ///< empty when no plan reaches the goal
-  bool explored = false;        ///< an exploration plan
-  int tmp_iterations = 0;       ///< Algorithm 1 iterations this episode
-  std::string status;           ///< what planning ended with
+  planning::Plan plan;     ///< empty when no plan reaches the goal
+  bool explored = false;   ///< an exploration plan
+  int tmp_iterations = 0;  ///< Algorithm 1 iterations this episode
+  std::string status;      ///< what planning ended with
 };
 
 class Agent {

@@ -11,12 +11,12 @@
 namespace tmprl::learning {
 
 struct PlanMeasurement {
-  std::string plan;                  ///< the action list, space-separated
+  std::string plan;  ///< the action list, space-separated
   int actions = 0;
-  double motion_length = 0.0;        ///< metres, sum over its navigation actions
+  double motion_length = 0.0;  ///< metres, sum over its navigation actions
   int executions = 0, successes = 0;
   double time_mean = 0.0, time_sd = 0.0;  ///< simulated seconds of the successful executions
-  world::Trajectory first_drive;  ///< the first execution's poses
+  world::Trajectory first_drive;          ///< the first execution's poses
 };
 
 /// Executes `actions` (e.g. {"approach(door_top)", "open_door(door_top)", ...}) `executions`

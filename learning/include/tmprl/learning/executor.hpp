@@ -19,8 +19,8 @@
 namespace tmprl::learning {
 
 struct ExecutionParams {
-  double door_timeout = 120.0;    ///< s to wait for a door before open_door fails
-  double failure_reward = -300.0; ///< reward of a failed action
+  double door_timeout = 120.0;     ///< s to wait for a door before open_door fails
+  double failure_reward = -300.0;  ///< reward of a failed action
 };
 
 struct ActionOutcome {

@@ -34,7 +34,7 @@ struct ExperimentConfig {
   std::string world;        ///< name or path (relative paths resolve against the config's folder)
   std::vector<AgentKind> agents{AgentKind::Tmp, AgentKind::TpRl, AgentKind::TmpRl};
   int runs = 1;
-  int episodes = 10;        ///< per run, when there is no schedule
+  int episodes = 10;  ///< per run, when there is no schedule
   std::uint64_t seed = 1;
   std::vector<TaskSpec> tasks;
   std::vector<ScheduleItem> schedule;  ///< empty: the first task for `episodes` episodes

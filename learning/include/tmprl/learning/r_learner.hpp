@@ -41,15 +41,19 @@ struct LearningParams {
 /// Whether s' of a transition ends the plan (the goal, a failure, the plan's last action); then
 /// M(s') counts as 0.
 enum class Successor { Continues, Terminal };
-inline Successor successor(bool terminal) { return terminal ? Successor::Terminal : Successor::Continues; }
+inline Successor successor(bool terminal) {
+  return terminal ? Successor::Terminal : Successor::Continues;
+}
 
 class RLearner {
  public:
-  RLearner(const planning::SymbolicDomain& domain, planning::RhoDefaults defaults, LearningParams params = {});
+  RLearner(const planning::SymbolicDomain& domain, planning::RhoDefaults defaults,
+           LearningParams params = {});
 
   enum class Source { Motion, Execution };
   /// One transition (s, a, reward, s').
-  void update(const StateKey& s, const Action& a, double reward, const StateKey& next, Successor kind, Source source);
+  void update(const StateKey& s, const Action& a, double reward, const StateKey& next, Successor kind,
+              Source source);
 
   double R(const StateKey& s, const Action& a) const;
   /// ρ^a(s): the learned gain, or the default before any update.

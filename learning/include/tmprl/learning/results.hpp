@@ -25,13 +25,15 @@ enum class ActionStatus { Reached, Opened, Blocked, NoPath, Stuck, Timeout, Door
 /// "reached", "opened", "blocked", "no_path", "stuck", "timeout", "door_timeout".
 const char* toString(ActionStatus status);
 std::optional<ActionStatus> parseActionStatus(std::string_view text);
-inline bool succeeded(ActionStatus s) { return s == ActionStatus::Reached || s == ActionStatus::Opened; }
+inline bool succeeded(ActionStatus s) {
+  return s == ActionStatus::Reached || s == ActionStatus::Opened;
+}
 
 /// One episode of one agent's run (a row of episodes.csv).
 struct EpisodeRow {
   std::string agent;
   int run = 0;
-  int episode = 0;             ///< within the run, from 0, across all task segments
+  int episode = 0;  ///< within the run, from 0, across all task segments
   std::string task;
   std::uint64_t seed = 0;      ///< the world's seed for this episode
   double reward = 0.0;         ///< minus simulated seconds, or with the failure reward
@@ -50,12 +52,12 @@ struct ActionRow {
   std::string agent;
   int run = 0;
   int episode = 0;
-  int step = 0;                ///< index in the plan
-  std::string action;          ///< e.g. "approach(door_a)"
+  int step = 0;        ///< index in the plan
+  std::string action;  ///< e.g. "approach(door_a)"
   ActionStatus outcome = ActionStatus::Reached;
   double reward = 0.0;
-  double sim_time = 0.0;       ///< simulated seconds the action took
-  double distance = 0.0;       ///< metres driven
+  double sim_time = 0.0;  ///< simulated seconds the action took
+  double distance = 0.0;  ///< metres driven
 };
 
 std::string episodeCsvHeader();

@@ -24,7 +24,7 @@ struct EpisodeStats {
   std::string task;
   std::size_t runs = 0;
   double reward_mean = 0.0;
-  double reward_sd = 0.0;      ///< sample standard deviation; 0 for one run
+  double reward_sd = 0.0;  ///< sample standard deviation; 0 for one run
   double sim_time_mean = 0.0;
   double success_rate = 0.0;
   std::map<std::string, int> plans;  ///< runs per executed plan
@@ -37,7 +37,7 @@ struct SegmentStats {
   int episodes = 0;
   int runs = 0;
   int runs_converged = 0;
-  std::optional<double> convergence_mean;    ///< over the converged runs
+  std::optional<double> convergence_mean;  ///< over the converged runs
   std::optional<double> convergence_median;
 };
 

@@ -16,7 +16,8 @@
 //     where the path bends around a corner. The result is within a fraction of a percent of
 //     the shortest path of the same homotopy class.
 // Paths and costs are cached per exact (from, to, doors); the TMP inner loop asks for the same
-// pairs again and again, and a cached answer is bit for bit what planning again would give. A planner is not thread-safe; give each thread its own.
+// pairs again and again, and a cached answer is bit for bit what planning again would give. A planner is not
+// thread-safe; give each thread its own.
 //
 //   MotionPlanner planner(spec, seed);
 //   MotionPath p = planner.plan(from, to, DoorSet::allOpen(spec.doors.size()));
@@ -48,8 +49,8 @@ struct MotionPath {
 };
 
 struct MotionPlannerConfig {
-  double margin = 0.08;            ///< metres added to the footprint radius
-  double milestone_spacing = 0.45; ///< metres; the roadmap has about free area / spacing^2 milestones
+  double margin = 0.08;             ///< metres added to the footprint radius
+  double milestone_spacing = 0.45;  ///< metres; the roadmap has about free area / spacing^2 milestones
   int max_milestones = 20000;
   int connect_candidates = 24;     ///< nearest milestones tried when joining a query point
   double refine_tolerance = 1e-4;  ///< metres; tightening stops when a round gains less

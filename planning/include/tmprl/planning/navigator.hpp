@@ -29,8 +29,8 @@
 
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/pure_pursuit.hpp"
-#include "tmprl/world/trajectory.hpp"
 #include "tmprl/sim/world.hpp"
+#include "tmprl/world/trajectory.hpp"
 
 namespace tmprl::planning {
 
@@ -45,15 +45,15 @@ struct NavGoal {
 };
 
 struct NavigatorConfig {
-  PursuitParams pursuit;         ///< footprint_radius is taken from the robot model
+  PursuitParams pursuit;  ///< footprint_radius is taken from the robot model
   double control_rate_hz = 20.0;
-  double timeout = 0.0;          ///< s; 0 = 30 s + 3x the planned path at the desired speed
-  double stuck_timeout = 8.0;    ///< s without progress
-  double progress_step = 0.1;    ///< m: less than this toward the goal is no progress
-  double replan_deviation = 0.5; ///< m off the path triggers a replan
-  double replan_wait = 1.0;      ///< s between replans while blocked by an unknown obstacle
-  double door_match = 0.15;      ///< m: scan returns this close to a door's panel are the door
-  double settle_speed = 0.02;    ///< m/s: at rest below this
+  double timeout = 0.0;           ///< s; 0 = 30 s + 3x the planned path at the desired speed
+  double stuck_timeout = 8.0;     ///< s without progress
+  double progress_step = 0.1;     ///< m: less than this toward the goal is no progress
+  double replan_deviation = 0.5;  ///< m off the path triggers a replan
+  double replan_wait = 1.0;       ///< s between replans while blocked by an unknown obstacle
+  double door_match = 0.15;       ///< m: scan returns this close to a door's panel are the door
+  double settle_speed = 0.02;     ///< m/s: at rest below this
   bool record_trajectory = false;
   /// Called at every control tick before the command is sent, with the time since the goal
   /// began: for disturbances in tests and scenarios (push the robot, drop an obstacle).
@@ -65,15 +65,15 @@ struct NavigatorConfig {
 struct NavResult {
   NavOutcome outcome = NavOutcome::NoPath;
   PathStatus plan_status = PathStatus::NoPath;  ///< of the first plan
-  double sim_time = 0.0;          ///< simulated seconds from start to outcome
-  double path_length = 0.0;       ///< m, of the first plan
-  double distance_driven = 0.0;   ///< m, integrated from the robot's motion
+  double sim_time = 0.0;                        ///< simulated seconds from start to outcome
+  double path_length = 0.0;                     ///< m, of the first plan
+  double distance_driven = 0.0;                 ///< m, integrated from the robot's motion
   int replans = 0;
-  double contact_time = 0.0;      ///< simulated seconds the robot touched anything
-  int blocked_door = -1;          ///< the door in the way, when Blocked
+  double contact_time = 0.0;  ///< simulated seconds the robot touched anything
+  int blocked_door = -1;      ///< the door in the way, when Blocked
   Pose2 final_pose;
-  std::vector<Vec2> path;         ///< the first plan's points
-  world::Trajectory trajectory;   ///< at the control rate, when recorded
+  std::vector<Vec2> path;        ///< the first plan's points
+  world::Trajectory trajectory;  ///< at the control rate, when recorded
 };
 
 class Navigator {

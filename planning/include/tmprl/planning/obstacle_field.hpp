@@ -47,11 +47,11 @@ struct Core {
   enum class Kind { Rect, Disc };
   Kind kind = Kind::Rect;
   Vec2 centre = Vec2::Zero();
-  Vec2 axis = Vec2(1, 0);   ///< rect: unit direction of the half length
-  double half_length = 0.0; ///< rect
-  double half_width = 0.0;  ///< rect
-  double radius = 0.0;      ///< disc
-  int door = -1;            ///< the door this core is, or -1
+  Vec2 axis = Vec2(1, 0);    ///< rect: unit direction of the half length
+  double half_length = 0.0;  ///< rect
+  double half_width = 0.0;   ///< rect
+  double radius = 0.0;       ///< disc
+  int door = -1;             ///< the door this core is, or -1
 
   /// Distance from p to the shape (zero inside).
   double distance(const Vec2& p) const;
@@ -95,7 +95,8 @@ class ObstacleField {
   Vec2 pushOut(const Vec2& p, double radius, const DoorSet& open) const;
   /// The segment's closest approach to any present core within `cap` (<= max_radius): the
   /// clearance there (or `cap`) and the segment parameter t in [0, 1] where it happens.
-  std::pair<double, double> closestApproach(const Vec2& a, const Vec2& b, const DoorSet& open, double cap) const;
+  std::pair<double, double> closestApproach(const Vec2& a, const Vec2& b, const DoorSet& open,
+                                            double cap) const;
   /// The doors whose cores come within `radius` of the segment, whatever their state.
   void doorsNear(const Vec2& a, const Vec2& b, double radius, std::vector<int>& out) const;
 

@@ -33,33 +33,33 @@
 
 namespace tmprl::planning {
 
-using world::Pose2;
 using sim::Twist;
+using world::Pose2;
 using world::Vec2;
 
 struct PursuitParams {
-  double desired_speed = 1.0;        ///< m/s on straight, open path
-  double lookahead_time = 0.6;       ///< s: lookahead distance grows with speed
-  double min_lookahead = 0.3;        ///< m
-  double max_lookahead = 0.9;        ///< m
-  double min_turn_radius = 0.9;      ///< m: below this the speed is scaled down
-  double min_regulated_speed = 0.2;  ///< m/s: the curvature slow-down stops here
-  double approach_distance = 0.8;    ///< m: slow down this close to the goal
-  double min_approach_speed = 0.08;  ///< m/s
-  double max_linear_accel = 1.2;     ///< m/s^2 the controller assumes when braking
+  double desired_speed = 1.0;            ///< m/s on straight, open path
+  double lookahead_time = 0.6;           ///< s: lookahead distance grows with speed
+  double min_lookahead = 0.3;            ///< m
+  double max_lookahead = 0.9;            ///< m
+  double min_turn_radius = 0.9;          ///< m: below this the speed is scaled down
+  double min_regulated_speed = 0.2;      ///< m/s: the curvature slow-down stops here
+  double approach_distance = 0.8;        ///< m: slow down this close to the goal
+  double min_approach_speed = 0.08;      ///< m/s
+  double max_linear_accel = 1.2;         ///< m/s^2 the controller assumes when braking
   double rotate_to_heading_angle = 0.6;  ///< rad: turn in place if the path is further off
-  double rotate_gain = 2.5;          ///< 1/s
-  double max_rotate_speed = 1.8;     ///< rad/s
-  double max_angular_accel = 3.0;    ///< rad/s^2 the controller assumes when stopping a turn
-  double goal_tolerance_xy = 0.08;   ///< m
-  double goal_tolerance_yaw = 0.08;  ///< rad
-  double proximity_distance = 0.06;  ///< m of free space around the footprint below which it slows
-  double turn_horizon = 1.5;         ///< m of path ahead whose turning slows the robot
-  double turn_slowdown = 0.65;       ///< the speed lost for a quarter turn within the horizon
-  double proximity_min_scale = 0.35; ///< the slowest it goes near obstacles, as a fraction
-  double safety_margin = 0.03;       ///< m beyond the footprint that scan returns must keep
-  double stop_buffer = 0.2;          ///< m: stop when the free distance ahead falls to this
-  double footprint_radius = 0.25;    ///< m; set from the robot model
+  double rotate_gain = 2.5;              ///< 1/s
+  double max_rotate_speed = 1.8;         ///< rad/s
+  double max_angular_accel = 3.0;        ///< rad/s^2 the controller assumes when stopping a turn
+  double goal_tolerance_xy = 0.08;       ///< m
+  double goal_tolerance_yaw = 0.08;      ///< rad
+  double proximity_distance = 0.06;      ///< m of free space around the footprint below which it slows
+  double turn_horizon = 1.5;             ///< m of path ahead whose turning slows the robot
+  double turn_slowdown = 0.65;           ///< the speed lost for a quarter turn within the horizon
+  double proximity_min_scale = 0.35;     ///< the slowest it goes near obstacles, as a fraction
+  double safety_margin = 0.03;           ///< m beyond the footprint that scan returns must keep
+  double stop_buffer = 0.2;              ///< m: stop when the free distance ahead falls to this
+  double footprint_radius = 0.25;        ///< m; set from the robot model
 };
 
 // --- the control laws ------------------------------------------------------------------------
@@ -70,7 +70,8 @@ double lookaheadDistance(double speed, const PursuitParams& p);
 double pursuitCurvature(const Pose2& pose, const Vec2& target);
 /// The regulated forward speed for a curvature, a distance left to the goal along the path,
 /// and a free distance ahead (+inf if nothing is seen).
-double regulatedSpeed(double curvature, double distance_to_goal, double free_distance, const PursuitParams& p);
+double regulatedSpeed(double curvature, double distance_to_goal, double free_distance,
+                      const PursuitParams& p);
 /// The slow-down factor near obstacles, for a gap (m) between the footprint and the nearest
 /// scan return.
 double proximityScale(double gap, const PursuitParams& p);
@@ -106,7 +107,8 @@ class PathTrack {
   /// How far along the path from s_robot the centre of a disc of radius `clearance` can go
   /// before it meets one of `obstacles`, looking at most `horizon` ahead (+inf if it never
   /// does). Returns that distance.
-  double freeDistance(double s_robot, const std::vector<Vec2>& obstacles, double clearance, double horizon) const;
+  double freeDistance(double s_robot, const std::vector<Vec2>& obstacles, double clearance,
+                      double horizon) const;
 
  private:
   std::vector<Vec2> points_;
@@ -121,9 +123,9 @@ const char* toString(PursuitState state);
 struct PursuitOutput {
   Twist command;
   PursuitState state = PursuitState::Following;
-  double progress = 0.0;       ///< arc length of the robot's projection on the path
-  double lateral_error = 0.0;  ///< m from the path
-  double free_distance = 0.0;  ///< m ahead along the path before an obstacle (+inf if none)
+  double progress = 0.0;          ///< arc length of the robot's projection on the path
+  double lateral_error = 0.0;     ///< m from the path
+  double free_distance = 0.0;     ///< m ahead along the path before an obstacle (+inf if none)
   double distance_to_goal = 0.0;  ///< m along the path
 };
 
@@ -140,7 +142,8 @@ class LocalController {
   virtual const PathTrack& path() const = 0;
   /// One control step from the robot's pose and actual speed (m/s, rad/s), with the latest
   /// scan's returns as world points.
-  virtual PursuitOutput compute(const Pose2& pose, const Twist& twist, const std::vector<Vec2>& obstacles) = 0;
+  virtual PursuitOutput compute(const Pose2& pose, const Twist& twist,
+                                const std::vector<Vec2>& obstacles) = 0;
 };
 
 class PurePursuit : public LocalController {
@@ -157,8 +160,8 @@ class PurePursuit : public LocalController {
   PathTrack track_;
   std::optional<double> goal_yaw_;
   double progress_ = 0.0;
-  bool started_ = false;    // has left the initial turn in place
-  bool at_goal_ = false;    // within the position tolerance; only the heading is left
+  bool started_ = false;  // has left the initial turn in place
+  bool at_goal_ = false;  // within the position tolerance; only the heading is left
 };
 
 }  // namespace tmprl::planning

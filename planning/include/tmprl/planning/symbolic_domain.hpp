@@ -46,10 +46,10 @@ struct StateKey {
 };
 
 struct SymbolicState {
-  int in = -1;               ///< region index
-  int near = -1;             ///< object index, -1 for none
-  int facing = -1;           ///< door index, -1 for none
-  std::uint64_t open = 0;    ///< bit d set when door d is open
+  int in = -1;             ///< region index
+  int near = -1;           ///< object index, -1 for none
+  int facing = -1;         ///< door index, -1 for none
+  std::uint64_t open = 0;  ///< bit d set when door d is open
   bool operator==(const SymbolicState& o) const {
     return in == o.in && near == o.near && facing == o.facing && open == o.open;
   }
@@ -98,7 +98,7 @@ class SymbolicDomain {
 
   std::string actionName(const Action& a) const;  ///< e.g. "approach(door_a)"
   std::optional<Action> parseAction(const std::string& name) const;
-  std::string keyName(const StateKey& k) const;   ///< e.g. "near(door_a),in(corridor)"
+  std::string keyName(const StateKey& k) const;  ///< e.g. "near(door_a),in(corridor)"
   std::optional<StateKey> parseKey(const std::string& name) const;
 
   /// All state keys the robot can be in: each landmark in its region, each door on each side,

@@ -55,8 +55,8 @@ class RhoTable {
   // Packed keys: near + 1 in bits 40-63, in + 1 in bits 20-39, door + 1 in bits 2-19, the
   // action's type in bits 0-1. A value out of its field would alias another key.
   static std::uint64_t pack(const StateKey& s, const Action& a) {
-    TMPRL_CHECK(s.near >= -1 && s.near + 1 < (1 << 24) && s.in >= -1 && s.in + 1 < (1 << 20) && a.door >= -1 &&
-                    a.door + 1 < (1 << 18),
+    TMPRL_CHECK(s.near >= -1 && s.near + 1 < (1 << 24) && s.in >= -1 && s.in + 1 < (1 << 20) &&
+                    a.door >= -1 && a.door + 1 < (1 << 18),
                 "state key (near " + std::to_string(s.near) + ", in " + std::to_string(s.in) + ") and door " +
                     std::to_string(a.door) + " do not fit a packed rho key");
     return (static_cast<std::uint64_t>(s.near + 1) << 40) | (static_cast<std::uint64_t>(s.in + 1) << 20) |
@@ -81,12 +81,12 @@ struct PlanRequest {
   const RhoTable* rho = nullptr;  ///< may be null: defaults only
   RhoDefaults defaults;
   double bound = -std::numeric_limits<double>::infinity();  ///< quality must be > bound
-  int horizon = 15;               ///< most actions in a plan
-  bool first_found = false;       ///< the first plan found instead of the best
+  int horizon = 15;                                         ///< most actions in a plan
+  bool first_found = false;                                 ///< the first plan found instead of the best
 };
 
 struct PlanStep {
-  StateKey key;       ///< near/in before the action
+  StateKey key;  ///< near/in before the action
   Action action;
   double rho = 0.0;
 };
@@ -99,11 +99,11 @@ struct Plan {
 };
 
 enum class PlanStatus {
-  Found,        ///< a plan with quality > bound
-  NoBetterPlan, ///< plans exist, none beats the bound
-  Unreachable,  ///< no plan reaches the goal within the horizon
-  Timeout,      ///< the solver ran out of time
-  Error,        ///< the solver failed (see message)
+  Found,         ///< a plan with quality > bound
+  NoBetterPlan,  ///< plans exist, none beats the bound
+  Unreachable,   ///< no plan reaches the goal within the horizon
+  Timeout,       ///< the solver ran out of time
+  Error,         ///< the solver failed (see message)
 };
 
 const char* toString(PlanStatus s);

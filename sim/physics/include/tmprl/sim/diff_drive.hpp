@@ -44,7 +44,10 @@ class DiffDriveBase {
   Twist twist() const { return bodyTwist(wheels_, model_); }
   const WheelSpeeds& wheels() const { return wheels_; }
   /// Stops the wheels at once and clears the command (used on reset).
-  void reset() { wheels_ = {}; command_ = {}; }
+  void reset() {
+    wheels_ = {};
+    command_ = {};
+  }
 
  private:
   RobotModel model_;

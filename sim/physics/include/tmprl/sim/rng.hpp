@@ -22,11 +22,11 @@ class Rng {
   /// A stream derived from `seed` and `name`: Rng::stream(seed, "doors").
   static Rng stream(std::uint64_t seed, std::string_view name) { return Rng(deriveSeed(seed, name)); }
 
-  std::uint64_t next();           ///< 64 uniform bits
-  double uniform();               ///< in [0, 1)
+  std::uint64_t next();  ///< 64 uniform bits
+  double uniform();      ///< in [0, 1)
   double uniform(double lo, double hi);
   std::uint64_t below(std::uint64_t n);  ///< uniform integer in [0, n), n > 0
-  double normal();                ///< standard normal
+  double normal();                       ///< standard normal
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
 
  private:

@@ -33,17 +33,17 @@ using world::WorldSpec;
 enum class LidarBackend { PlanarCaster, BulletRayTest };
 
 struct WorldConfig {
-  double dt = 0.01;          ///< physics step, seconds (100 Hz)
+  double dt = 0.01;  ///< physics step, seconds (100 Hz)
   LidarBackend lidar_backend = LidarBackend::PlanarCaster;
-  bool lidar_enabled = true; ///< take scans at the lidar's rate while stepping
-  bool lidar_noise = true;   ///< add the model's Gaussian range noise
+  bool lidar_enabled = true;  ///< take scans at the lidar's rate while stepping
+  bool lidar_noise = true;    ///< add the model's Gaussian range noise
   int solver_iterations = 10;
 };
 
 /// What the robot touches at one moment.
 struct Contact {
-  std::string with;        ///< "wall", "door:<name>", "obstacle:<name>" or "body"
-  double distance = 0.0;   ///< negative when penetrating, metres
+  std::string with;       ///< "wall", "door:<name>", "obstacle:<name>" or "body"
+  double distance = 0.0;  ///< negative when penetrating, metres
 };
 
 class World {
@@ -131,7 +131,7 @@ class World {
   std::int64_t scan_count_ = 0;
   LidarScan scan_;
   std::unique_ptr<Caster> caster_;
-  std::vector<int> opened_;      // scratch
+  std::vector<int> opened_;  // scratch
   std::vector<ObstacleSpec> runtime_obstacles_;
 };
 

@@ -53,8 +53,8 @@ struct PerspectiveScene {
   const WorldSpec* world = nullptr;
   std::vector<bool> door_open;
   Pose2 robot;
-  const Mesh* robot_mesh = nullptr;  ///< null: a cylinder of the footprint
-  std::optional<LabelledPath> trail;   ///< drawn on the floor
+  const Mesh* robot_mesh = nullptr;   ///< null: a cylinder of the footprint
+  std::optional<LabelledPath> trail;  ///< drawn on the floor
   /// Camera: behind and above the robot by default, looking at it.
   double camera_distance = 3.0, camera_height = 5.0;  ///< high enough to see over 2 m walls
   std::string title;

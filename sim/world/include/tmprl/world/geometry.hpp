@@ -12,8 +12,12 @@ using Polygon = std::vector<Vec2>;
 
 constexpr double kPi = 3.14159265358979323846;
 
-inline double degToRad(double deg) { return deg * kPi / 180.0; }
-inline double radToDeg(double rad) { return rad * 180.0 / kPi; }
+inline double degToRad(double deg) {
+  return deg * kPi / 180.0;
+}
+inline double radToDeg(double rad) {
+  return rad * 180.0 / kPi;
+}
 /// Wraps an angle to (-pi, pi].
 double wrapAngle(double a);
 
@@ -24,7 +28,9 @@ struct Pose2 {
   Vec2 heading() const { return {std::cos(yaw), std::sin(yaw)}; }
 };
 
-inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 /// Distance from p to the segment [a, b].
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b);

@@ -11,17 +11,17 @@ namespace tmprl::world {
 
 struct LidarSpec {
   int rays = 360;
-  double fov = 2.0 * kPi;   ///< radians; 2*pi is a full circle
-  double range_min = 0.05;  ///< metres
-  double range_max = 20.0;  ///< metres; a ray that hits nothing returns range_max
+  double fov = 2.0 * kPi;      ///< radians; 2*pi is a full circle
+  double range_min = 0.05;     ///< metres
+  double range_max = 20.0;     ///< metres; a ray that hits nothing returns range_max
   double noise_stddev = 0.01;  ///< metres, Gaussian on each range
   double rate_hz = 10.0;
-  double height = 0.3;      ///< height of the scan plane above the floor, metres
+  double height = 0.3;  ///< height of the scan plane above the floor, metres
 };
 
 struct RobotModel {
   std::string name = "robot";
-  std::string source_file;      ///< where it was loaded from, if anywhere
+  std::string source_file;         ///< where it was loaded from, if anywhere
   double footprint_radius = 0.25;  ///< metres; the base is a disc of this radius
   double height = 0.6;             ///< metres
   double wheel_base = 0.46;        ///< metres between the wheels

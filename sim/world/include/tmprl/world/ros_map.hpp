@@ -28,11 +28,13 @@ struct OccupancyMap {
   std::string source_file;  ///< the map YAML
   std::string image_file;   ///< the image, resolved against the YAML's folder
   int width = 0, height = 0;
-  double resolution = 0.05;            ///< metres per cell
-  Vec2 origin = Vec2::Zero();          ///< world position of the lower-left corner of the image
-  std::vector<std::uint8_t> cells;     ///< row-major, row 0 at the top
+  double resolution = 0.05;         ///< metres per cell
+  Vec2 origin = Vec2::Zero();       ///< world position of the lower-left corner of the image
+  std::vector<std::uint8_t> cells;  ///< row-major, row 0 at the top
 
-  Cell at(int col, int row) const { return static_cast<Cell>(cells[static_cast<std::size_t>(row) * width + col]); }
+  Cell at(int col, int row) const {
+    return static_cast<Cell>(cells[static_cast<std::size_t>(row) * width + col]);
+  }
   bool blocked(int col, int row) const { return at(col, row) != Free; }
   /// World point of an image-frame pixel coordinate (cell-corner convention).
   /// Rounded to the nanometre, so that 7.8 is written 7.8 and not 7.8000000000000025.

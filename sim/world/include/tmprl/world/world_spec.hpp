@@ -63,9 +63,9 @@ struct OpenTimeSpec {
 struct DoorSpec {
   std::string name;
   Vec2 center = Vec2::Zero();
-  double yaw = 0.0;        ///< direction of the door's width, along its wall
-  double width = 1.0;      ///< metres
-  double thickness = 0.05; ///< metres
+  double yaw = 0.0;                    ///< direction of the door's width, along its wall
+  double width = 1.0;                  ///< metres
+  double thickness = 0.05;             ///< metres
   std::array<int, 2> regions{-1, -1};  ///< indices into WorldSpec::regions
   std::array<Pose2, 2> approach;       ///< approach pose in regions[i], facing the door
   OpenTimeSpec open_time;

@@ -56,8 +56,8 @@ std::optional<Pose2> toPose(Context& ctx, const YAML::Node& n, const std::string
 /// A sequence of `[x, y]`.
 std::optional<Polygon> toPolygon(Context& ctx, const YAML::Node& n, const std::string& path);
 /// `[a, b, c, d]` of numbers.
-std::optional<std::vector<double>> toNumbers(Context& ctx, const YAML::Node& n,
-                                             const std::string& path, std::size_t count);
+std::optional<std::vector<double>> toNumbers(Context& ctx, const YAML::Node& n, const std::string& path,
+                                             std::size_t count);
 
 /// Reads one YAML mapping. Keys read through it are marked as known; finish() reports the rest
 /// as unknown keys.
