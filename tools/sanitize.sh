@@ -4,9 +4,9 @@
 #   tools/sanitize.sh        everything, and the whole suite but the downstream-package test
 #                            (which would build a second project against this build); about 13
 #                            minutes to build and 9 to test on 2 cores
-#   tools/sanitize.sh sim    only the simulator library and its unit tests (test_sim: worlds,
-#                            real maps, physics, the golden hash, lidar, meshes, rendering);
-#                            about 5 minutes; CI runs this subset after the suite
+#   tools/sanitize.sh sim    only the libraries under sim/ and their unit tests (test_world:
+#                            worlds, real maps, files; test_sim: physics, the golden hash, lidar;
+#                            test_render: meshes, rendering); CI runs this subset after the suite
 # Leaks inside Mesa (OSMesa contexts) are suppressed (tools/sanitizers/lsan.supp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,8 +19,10 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export ASAN_OPTIONS="allocator_may_return_null=1"
 case "$subset" in
   sim)
-    cmake --build build-asan -j2 --target test_sim
+    cmake --build build-asan -j2 --target test_world test_sim test_render
+    build-asan/bin/test_world
     build-asan/bin/test_sim
+    build-asan/bin/test_render
     ;;
   all)
     cmake --build build-asan -j2

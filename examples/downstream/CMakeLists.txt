@@ -18,6 +18,12 @@ target_link_libraries(test_carrot PRIVATE carrot tmprl::testing GTest::gtest GTe
 # Worlds are looked up by name in the installed data folder.
 target_compile_definitions(test_carrot PRIVATE TMPRL_INSTALLED_DATA="${TMPRL_DATA_DIR}")
 
+# Only the planner and the physics: no rendering library is linked or loaded.
+add_executable(plan_only plan_only.cpp)
+target_link_libraries(plan_only PRIVATE tmprl::planning)
+
 enable_testing()
+add_test(NAME plan_only COMMAND plan_only)
+set_tests_properties(plan_only PROPERTIES ENVIRONMENT "TMPRL_DATA_DIR=${TMPRL_DATA_DIR}")
 include(GoogleTest)
 gtest_discover_tests(test_carrot DISCOVERY_TIMEOUT 60)
