@@ -18,6 +18,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Episode e of run r draws its world from index r * kRunSeedStride + e (docs/experiments.md).
+constexpr std::uint64_t kRunSeedStride = 1000000u;
+
 // The two part files of one job, with their headers, flushed after every episode.
 class PartWriter {
  public:
@@ -136,7 +139,7 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
       if (budget.fetch_sub(1) <= 0) return episode;      // killed, for the resume tests
       if (ctx.stop && ctx.stop->load()) return episode;  // asked to stop: --resume goes on from here
       const std::uint64_t seed =
-          sim::deriveSeed(episode_base, static_cast<std::uint64_t>(run) * 1000000u + episode);
+          sim::deriveSeed(episode_base, static_cast<std::uint64_t>(run) * kRunSeedStride + episode);
       world.reset(seed);
       world.teleportRobot(ctx.spec.landmarks[task.from_landmark].pose);
       samples.clear();
