@@ -78,6 +78,15 @@ add_library(tmprl_bullet INTERFACE)
 target_include_directories(tmprl_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(tmprl_bullet INTERFACE ${BULLET_LIBRARIES})
 
+# The version and git revision compiled into tmprl::world (tmprl/version.hpp): written at
+# configure time and refreshed before every build, rewritten only when the revision changes.
+set(TMPRL_REVISION_SOURCE ${CMAKE_BINARY_DIR}/generated/revision.cpp)
+set(TMPRL_REVISION_ARGS -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${TMPRL_REVISION_SOURCE} -DVERSION=${PROJECT_VERSION}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/revision.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${TMPRL_REVISION_ARGS})
+add_custom_target(tmprl_revision COMMAND ${CMAKE_COMMAND} ${TMPRL_REVISION_ARGS} BYPRODUCTS ${TMPRL_REVISION_SOURCE}
+  COMMENT "Checking the git revision")
+
 add_subdirectory(sim)
 add_subdirectory(planning)
 add_subdirectory(learning)

@@ -15,6 +15,8 @@ add_library(tmprl_learning
   src/assemble.cpp
   src/experiment.cpp
   src/merge.cpp
+  src/results_folder.cpp
+  src/build_info.cpp
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning

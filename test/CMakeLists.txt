@@ -2,14 +2,14 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test program per target, mirroring the source tree. support/ holds the shared helpers and
-# the exact references (tmprl_reference).
+# the exact references (tmprl_reference_grid, tmprl_reference_paths).
 add_executable(test_world
   world/test_geometry.cpp
   world/test_world_loader.cpp
   world/test_ros_map.cpp
   world/test_trajectory.cpp
 )
-target_link_libraries(test_world PRIVATE tmprl::world tmprl_reference GTest::gtest GTest::gtest_main)
+target_link_libraries(test_world PRIVATE tmprl::world tmprl_reference_grid GTest::gtest GTest::gtest_main)
 target_include_directories(test_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/world/src)
 target_compile_definitions(test_world PRIVATE
   TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -24,7 +24,7 @@ add_executable(test_sim
   sim/test_world_physics.cpp
   sim/test_real_map_lidar.cpp
 )
-target_link_libraries(test_sim PRIVATE tmprl::sim tmprl_reference GTest::gtest GTest::gtest_main)
+target_link_libraries(test_sim PRIVATE tmprl::sim tmprl_reference_grid GTest::gtest GTest::gtest_main)
 target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/physics/src)
 target_compile_definitions(test_sim PRIVATE
   TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -46,7 +46,7 @@ add_executable(test_planning
   planning/test_task_planner.cpp
   planning/test_real_map_navigation.cpp
 )
-target_link_libraries(test_planning PRIVATE tmprl::planning tmprl_reference GTest::gtest GTest::gtest_main)
+target_link_libraries(test_planning PRIVATE tmprl::planning tmprl_reference_paths GTest::gtest GTest::gtest_main)
 target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/planning/src)
 target_compile_definitions(test_planning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_planning DISCOVERY_TIMEOUT 60)
@@ -54,6 +54,7 @@ gtest_discover_tests(test_planning DISCOVERY_TIMEOUT 60)
 # The command line itself: exit codes and messages of `tmprl check`, and a smoke run of the benchmark.
 add_test(NAME cli.check_ok COMMAND tmprl check ${TMPRL_SOURCE_DATA_DIR}/worlds/office.yaml)
 set(EXPECT_EXIT sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_exit.sh)
+set(FRESH sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/fresh.sh)
 set(BROKEN ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_worlds)
 add_test(NAME cli.check_broken_exits_2 COMMAND ${EXPECT_EXIT} 2
   "06_door_not_in_wall.yaml:13:5: error: door 'door' does not sit in a wall"
@@ -76,9 +77,9 @@ set_tests_properties(cli.bench_plan_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"
 # tmprl navigate: one goal through the physics, its exit codes and its report.
 add_test(NAME cli.navigate_reached COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
   $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_b --seed 3)
-add_test(NAME cli.navigate_blocked_by_closed_door COMMAND ${EXPECT_EXIT} 1 "blocked by: door_a"
+add_test(NAME cli.navigate_blocked_by_closed_door COMMAND ${EXPECT_EXIT} 3 "blocked by: door_a"
   $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_a --doors assume-open)
-add_test(NAME cli.navigate_no_path_with_doors_closed COMMAND ${EXPECT_EXIT} 1 "outcome: no_path"
+add_test(NAME cli.navigate_no_path_with_doors_closed COMMAND ${EXPECT_EXIT} 3 "outcome: no_path"
   $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_a --doors closed)
 add_test(NAME cli.navigate_unknown_landmark_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown landmark 'nowhere'"
   $<TARGET_FILE:tmprl> navigate small --from west_end --to nowhere)
@@ -104,6 +105,7 @@ add_executable(test_learning
   learning/test_job.cpp
   learning/test_runner.cpp
   learning/test_merge.cpp
+  learning/test_results_folder.cpp
   learning/test_agents.cpp
 )
 target_link_libraries(test_learning PRIVATE tmprl::learning GTest::gtest GTest::gtest_main)
@@ -112,7 +114,7 @@ target_compile_definitions(test_learning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_
 gtest_discover_tests(test_learning DISCOVERY_TIMEOUT 60)
 
 # tmprl experiment / merge / episode from the command line.
-add_test(NAME cli.experiment_smoke COMMAND ${EXPECT_EXIT} 0 "30 episodes"
+add_test(NAME cli.experiment_smoke COMMAND ${FRESH} ${CMAKE_BINARY_DIR}/test-out/smoke ${EXPECT_EXIT} 0 "30 episodes"
   $<TARGET_FILE:tmprl> experiment ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml --out ${CMAKE_BINARY_DIR}/test-out/smoke)
 set_tests_properties(cli.experiment_smoke PROPERTIES FIXTURES_SETUP smoke_results)
 add_test(NAME cli.plot_learning_curves COMMAND /usr/bin/python3 ${TMPRL_SOURCE_DATA_DIR}/tools/plot_learning.py
@@ -125,7 +127,7 @@ add_test(NAME cli.experiment_bad_shard_exits_2 COMMAND ${EXPECT_EXIT} 2 "--shard
   $<TARGET_FILE:tmprl> experiment ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml --out ${CMAKE_BINARY_DIR}/test-out/bad --shard 2/2)
 add_test(NAME cli.experiment_shards_merge_to_the_whole COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/shards_match.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml ${CMAKE_BINARY_DIR}/test-out/shards)
-add_test(NAME cli.episode_quick_look COMMAND ${EXPECT_EXIT} 0 "approach(door_b) open_door(door_b) go_through(door_b)"
+add_test(NAME cli.episode_quick_look COMMAND ${FRESH} ${CMAKE_BINARY_DIR}/test-out/episode ${EXPECT_EXIT} 0 "approach(door_b) open_door(door_b) go_through(door_b)"
   $<TARGET_FILE:tmprl> episode slow_door --agent tmp --from west_end --to room_b --episodes 2 --out ${CMAKE_BINARY_DIR}/test-out/episode)
 add_test(NAME cli.bench_experiment_smoke COMMAND tmprl bench experiment --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/experiment_smoke.json)
 set_tests_properties(cli.bench_experiment_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical\": true")
@@ -184,6 +186,11 @@ add_test(NAME cli.killed_at_random_and_resumed_equals_uninterrupted COMMAND bash
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/kill_resume)
 set_tests_properties(cli.killed_at_random_and_resumed_equals_uninterrupted PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 
+# Results are never silently replaced; --version; every documented exit code.
+add_test(NAME cli.results_never_silently_replaced_and_exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_habits.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/cli_habits)
+set_tests_properties(cli.results_never_silently_replaced_and_exit_codes PROPERTIES TIMEOUT 300)
+
 # Scale-out on a real one-node Slurm cluster (started and stopped by the test itself): a job
 # array merged equals one unsharded run, also after a task is killed and resubmitted alone;
 # mismatched and incomplete shard sets are refused.
@@ -193,7 +200,7 @@ set_tests_properties(slurm.array_merges_to_the_single_machine_result PROPERTIES 
 
 # The paper, quick: Table 2, the three agents, transfer and report.md; the claims that follow
 # from the mechanism must hold in the report.
-add_test(NAME cli.reproduce_quick COMMAND ${EXPECT_EXIT} 0 "report.md"
+add_test(NAME cli.reproduce_quick COMMAND ${FRESH} ${CMAKE_BINARY_DIR}/test-out/paper ${EXPECT_EXIT} 0 "report.md"
   $<TARGET_FILE:tmprl> reproduce --quick --out ${CMAKE_BINARY_DIR}/test-out/paper --threads 2)
 set_tests_properties(cli.reproduce_quick PROPERTIES FIXTURES_SETUP paper_report TIMEOUT 600)
 add_test(NAME cli.reproduce_must_hold_claims_hold COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_report.py

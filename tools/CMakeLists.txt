@@ -20,6 +20,6 @@ add_executable(tmprl
   tmprl/bench_soak.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
-target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl::render tmprl::world tmprl_reference
+target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl::render tmprl::world tmprl_reference_grid tmprl_reference_paths
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(tmprl PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")

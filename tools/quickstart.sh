@@ -22,12 +22,13 @@ mkdir -p "$out"
 build/bin/tmprl check office | tee "$out/office-check.txt"
 build/bin/tmprl navigate office --from start_area --to mail_room --seed 1 --json \
   --trajectory "$out/navigate-office.csv" | tee "$out/navigate-office.json"
+# Each run replaces the results of the previous one (--force: once the new ones are complete).
 # The paper, reduced to about a minute: Table 2, the three agents, transfer, report.md.
-build/bin/tmprl reproduce --quick --out "$out/paper" --threads 2
+build/bin/tmprl reproduce --quick --out "$out/paper" --force
 # The same on the paper's real floor, BWI 3NE (a ROS map with BWI's doors and regions).
-build/bin/tmprl reproduce --world bwi-3ne --quick --out "$out/paper-bwi-3ne" --threads 2
+build/bin/tmprl reproduce --world bwi-3ne --quick --out "$out/paper-bwi-3ne" --force
 # The slow-door world, where learning pays off quickly; it draws its own maps and plots.
-build/bin/tmprl experiment experiments/smoke.yaml --out "$out/slow_door" --threads 2
+build/bin/tmprl experiment experiments/smoke.yaml --out "$out/slow_door" --force
 build/bin/tmprl render office --trajectory "$out/navigate-office.csv=start_area to mail_room" --doors open \
   --out "$out/navigate-office.png"
 build/bin/tmprl bench sim --out "$out/bench/sim.json"

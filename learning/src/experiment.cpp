@@ -18,6 +18,7 @@
 #include "files.hpp"
 #include "job.hpp"
 #include "progress.hpp"
+#include "tmprl/learning/build_info.hpp"
 
 namespace tmprl::learning {
 namespace fs = std::filesystem;
@@ -51,7 +52,9 @@ void writeTiming(const fs::path& out, const RunOptions& options, const Experimen
                            {"shard", fmt::format("{}/{}", options.shard, options.shards)},
                            {"episodes", report.episodes},
                            {"episodes_per_second", report.episodes / std::max(report.wall_seconds, 1e-9)},
-                           {"jobs", nlohmann::json::object()}};
+                           {"jobs", nlohmann::json::object()},
+                           {"build", nlohmann::json::object()}};
+  for (const auto& [name, value] : buildInfo()) timing["build"][name] = value;
   for (const auto& [name, secs] : job_seconds)
     if (!name.empty()) timing["jobs"][name] = secs;
   writeAtomically(out / "timing.json", timing.dump(2) + "\n");

@@ -1,5 +1,7 @@
 #include "tmprl/learning/summary.hpp"
 
+#include "tmprl/learning/build_info.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -57,6 +59,12 @@ SegmentStats segmentStats(const ScheduleItem& item, int first,
   const std::size_t n = conv.size();
   seg.convergence_median = n % 2 ? conv[n / 2] : 0.5 * (conv[n / 2 - 1] + conv[n / 2]);
   return seg;
+}
+
+nlohmann::json buildJson() {
+  nlohmann::json b = nlohmann::json::object();
+  for (const auto& [name, value] : buildInfo()) b[name] = value;
+  return b;
 }
 
 nlohmann::json optionalJson(const std::optional<double>& v) {
@@ -133,7 +141,8 @@ std::string summaryJson(const ExperimentConfig& c, const ExperimentSummary& summ
                              "first episode from which a run's executed plan never changes again within the "
                              "task segment, provided it "
                              "holds for at least the segment's last min(3, length) episodes"},
-                            {"agents", agents}};
+                            {"agents", agents},
+                            {"build", buildJson()}};
   return j.dump(2) + "\n";
 }
 

@@ -5,6 +5,7 @@
 #include <ompl/base/ValidStateSampler.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/config.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/util/Console.h>
 
@@ -180,6 +181,11 @@ std::string toString(PathStatus status) {
       return "invalid_goal";
   }
   return "unknown";
+}
+
+std::string omplVersion() {
+  return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION);
 }
 
 double pathLength(const std::vector<Vec2>& points) {

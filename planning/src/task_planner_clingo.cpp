@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -188,6 +190,30 @@ class ClingoPlanner final : public TaskPlanner {
 };
 
 }  // namespace
+
+std::string clingoVersion(const std::string& executable) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string> known;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = known.find(executable); it != known.end()) return it->second;
+  std::string version = "not found";
+  if (access(executable.c_str(), X_OK) == 0)
+    if (FILE* pipe = popen(("'" + executable + "' --version 2>/dev/null").c_str(), "r")) {
+      char line[256] = {};
+      // "clingo version 5.4.1"
+      if (fgets(line, sizeof line, pipe)) {
+        std::string first(line);
+        const auto at = first.find("version ");
+        if (at != std::string::npos) {
+          version = first.substr(at + 8);
+          version.erase(version.find_last_not_of(" \r\n") + 1);
+        }
+      }
+      pclose(pipe);
+    }
+  known[executable] = version;
+  return version;
+}
 
 std::unique_ptr<TaskPlanner> makeClingoPlanner(const SymbolicDomain& domain, ClingoOptions options) {
   return std::make_unique<ClingoPlanner>(domain, std::move(options));

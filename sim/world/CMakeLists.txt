@@ -19,7 +19,9 @@ add_library(tmprl_world
   src/world_writer.cpp
   src/trajectory.cpp
   src/scan.cpp
+  ${TMPRL_REVISION_SOURCE}
 )
+add_dependencies(tmprl_world tmprl_revision)
 add_library(tmprl::world ALIAS tmprl_world)
 target_include_directories(tmprl_world
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -1,6 +1,8 @@
-// tmprl experiment CONFIG --out DIR [--threads N] [--shard I/N] [--resume]
-// tmprl merge DIR... --out DIR
+// tmprl experiment CONFIG --out DIR [--threads N] [--shard I/N] [--resume | --force]
+// tmprl merge DIR... --out DIR [--force]
 // tmprl episode WORLD --agent A --from LANDMARK --to REGION --seed N --episodes K [--out DIR]
+//               [--resume | --force]
+// A folder that already holds results is never silently replaced (results_folder.hpp).
 #include <fmt/format.h>
 
 #include <atomic>
@@ -10,11 +12,13 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "commands.hpp"
 #include "pictures.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/learning/merge.hpp"
+#include "tmprl/learning/results_folder.hpp"
 
 namespace tmprl::cli {
 namespace {
@@ -49,51 +53,91 @@ void printEpisodes(const std::string& dir) {
                              r.success ? "yes" : "no", r.plan);
 }
 
+// Runs `config` into `folder` as `tmprl experiment` and `tmprl episode` do: stops cleanly on
+// SIGINT and SIGTERM (exit 130), draws the pictures of a whole run, then commits the folder.
+learning::ExperimentReport runInto(const learning::ExperimentConfig& config, learning::ResultsFolder& folder,
+                                   learning::RunOptions options, const std::string& out) {
+  options.out_dir = folder.writeTo().string();
+  options.stop = &g_stop;
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  const auto r = learning::runExperiment(config, options);
+  report(r, out);
+  if (g_stop.load()) {
+    if (folder.writeTo() != out)
+      throw ExitError(130,
+                      fmt::format("interrupted before the new results were complete; {}/ still holds the old "
+                                  "ones; rerun with --force to replace them",
+                                  out));
+    throw ExitError(
+        130, fmt::format("interrupted: the finished jobs are in {}/; rerun with --resume to finish", out));
+  }
+  if (!r.interrupted && options.shards == 1) experimentPictures(config, options.out_dir);
+  folder.commit();
+  return r;
+}
+
 }  // namespace
+
+learning::Existing existingResults(bool resume, bool force) {
+  if (resume && force) throw ExitError(2, "--resume and --force exclude each other");
+  return resume  ? learning::Existing::Resume
+         : force ? learning::Existing::Replace
+                 : learning::Existing::Refuse;
+}
+
+int defaultThreads() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 void addExperimentCommands(CLI::App& app) {
   {
     struct Args {
       std::string config, out, shard = "0/1";
-      int threads = 1;
-      bool resume = false;
+      int threads = defaultThreads();
+      bool resume = false, force = false;
     };
     auto a = std::make_shared<Args>();
     auto* cmd = app.add_subcommand("experiment", "Run agents x runs x episodes from a config, in physics");
     cmd->add_option("config", a->config, "Experiment config (YAML)")->required();
     cmd->add_option("--out", a->out, "Output folder")->required();
-    cmd->add_option("--threads", a->threads, "Runs in parallel")->check(CLI::Range(1, 256));
+    cmd->add_option("--threads", a->threads, "Runs in parallel (default: the machine's cores)")
+        ->check(CLI::Range(1, 256));
     cmd->add_option("--shard", a->shard, "Run only shard I of N (jobs I, I+N, ...)");
     cmd->add_flag("--resume", a->resume, "Keep finished jobs in --out and run the rest");
+    cmd->add_flag("--force", a->force, "Replace the results in --out, once the new ones are complete");
     cmd->callback([a] {
       const auto config = learning::loadExperimentConfig(a->config);
       learning::RunOptions options;
-      options.out_dir = a->out;
       options.threads = a->threads;
       std::tie(options.shard, options.shards) = parseShard(a->shard);
       options.resume = a->resume;
-      options.stop = &g_stop;
-      std::signal(SIGINT, onStopSignal);
-      std::signal(SIGTERM, onStopSignal);
-      const auto r = learning::runExperiment(config, options);
-      report(r, a->out);
-      if (g_stop.load())
-        throw ExitError(
-            130,
-            fmt::format("interrupted: the finished jobs are in {}/; rerun with --resume to finish", a->out));
-      if (!r.interrupted && options.shards == 1) experimentPictures(config, a->out);
+      learning::ResultsFolder folder(a->out, "config.yaml", config.source_text,
+                                     existingResults(a->resume, a->force));
+      runInto(config, folder, options, a->out);
     });
   }
   {
-    auto dirs = std::make_shared<std::vector<std::string>>();
-    auto out = std::make_shared<std::string>();
+    struct Args {
+      std::vector<std::string> dirs;
+      std::string out;
+      bool force = false;
+    };
+    auto a = std::make_shared<Args>();
     auto* cmd = app.add_subcommand("merge", "Join shard folders into what one unsharded run writes");
-    cmd->add_option("dirs", *dirs, "Shard folders")->required();
-    cmd->add_option("--out", *out, "Output folder")->required();
-    cmd->callback([dirs, out] {
-      learning::mergeShards(*dirs, *out);
-      std::cerr << fmt::format("tmprl: merged {} folders into {}/\n", dirs->size(), *out);
-      experimentPictures(learning::loadExperimentConfig(*out + "/config.yaml"), *out);
+    cmd->add_option("dirs", a->dirs, "Shard folders")->required();
+    cmd->add_option("--out", a->out, "Output folder")->required();
+    cmd->add_flag("--force", a->force, "Replace the results in --out, once the merged ones are complete");
+    cmd->callback([a] {
+      std::ifstream in(std::filesystem::path(a->dirs.front()) / "config.yaml", std::ios::binary);
+      const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      learning::ResultsFolder folder(a->out, "config.yaml", text, existingResults(false, a->force),
+                                     learning::Resumable::No);
+      const std::string into = folder.writeTo().string();
+      learning::mergeShards(a->dirs, into);
+      std::cerr << fmt::format("tmprl: merged {} folders into {}/\n", a->dirs.size(), a->out);
+      experimentPictures(learning::loadExperimentConfig(into + "/config.yaml"), into);
+      folder.commit();
     });
   }
   {
@@ -101,6 +145,7 @@ void addExperimentCommands(CLI::App& app) {
       std::string world, agent = "tmp-rl", from, to, out;
       std::uint64_t seed = 1;
       int episodes = 10;
+      bool resume = false, force = false;
     };
     auto a = std::make_shared<Args>();
     auto* cmd = app.add_subcommand("episode", "A quick look at one learner: one run of K episodes");
@@ -112,6 +157,8 @@ void addExperimentCommands(CLI::App& app) {
     cmd->add_option("--seed", a->seed, "Seed of the run");
     cmd->add_option("--episodes", a->episodes, "Episodes")->check(CLI::Range(1, 100000));
     cmd->add_option("--out", a->out, "Output folder (default: results/episode-AGENT)");
+    cmd->add_flag("--resume", a->resume, "Finish an interrupted look in --out");
+    cmd->add_flag("--force", a->force, "Replace the results in --out, once the new ones are complete");
     cmd->callback([a] {
       if (a->out.empty()) a->out = "results/episode-" + a->agent;
       // The same runner and files as `tmprl experiment`, from a config written here.
@@ -121,10 +168,11 @@ void addExperimentCommands(CLI::App& app) {
           a->world, a->agent, a->episodes, a->seed, a->from, a->to);
       const auto config = learning::parseExperimentConfig(text, "tmprl-episode.yaml");
       learning::RunOptions options;
-      options.out_dir = a->out;
       options.progress = false;
-      report(learning::runExperiment(config, options), a->out);
-      experimentPictures(config, a->out);
+      options.resume = a->resume;
+      learning::ResultsFolder folder(a->out, "config.yaml", config.source_text,
+                                     existingResults(a->resume, a->force));
+      runInto(config, folder, options, a->out);
       printEpisodes(a->out);
     });
   }

@@ -113,7 +113,7 @@ void run(const NavigateArgs& a) {
         "s\n",
         r.sim_time, r.path_length, r.distance_driven, r.replans, r.contact_time);
   }
-  if (r.outcome != planning::NavOutcome::Reached) throw ExitError(1, "");
+  if (r.outcome != planning::NavOutcome::Reached) throw ExitError(3, "");  // ran, did not reach the goal
 }
 
 }  // namespace

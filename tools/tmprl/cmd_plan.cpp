@@ -60,7 +60,7 @@ void addPlanCommand(CLI::App& app) {
         break;
       case planning::PlanStatus::NoBetterPlan:
         std::cout << fmt::format("no plan beats the bound {:g}\n", o->bound);
-        throw ExitError(1, "no plan beats the bound");
+        throw ExitError(3, "no plan beats the bound");
       case planning::PlanStatus::Unreachable:
         throw ExitError(
             2, fmt::format("error: region '{}' is unreachable from '{}': {}", o->to, o->from, r.message));

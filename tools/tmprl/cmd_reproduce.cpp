@@ -16,6 +16,7 @@
 
 #include "commands.hpp"
 #include "pictures.hpp"
+#include "tmprl/learning/build_info.hpp"
 #include "tmprl/learning/evaluation.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/render/renderer.hpp"
@@ -87,7 +88,8 @@ Scenario scenarioOf(const std::string& world) {
   throw ExitError(2, "no paper scenario for world '" + world + "' (office or bwi-3ne)");
 }
 
-double runConfig(const std::string& text, const std::string& name, const fs::path& out, int threads) {
+double runConfig(const std::string& text, const std::string& name, const fs::path& out, int threads,
+                 bool resume) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(out);
   const fs::path cfg = out / (name + ".yaml");
@@ -96,17 +98,36 @@ double runConfig(const std::string& text, const std::string& name, const fs::pat
   learning::RunOptions o;
   o.out_dir = (out / name).string();
   o.threads = threads;
+  o.resume = resume;
   const auto r = learning::runExperiment(config, o);
   experimentPictures(config, o.out_dir);
   std::cerr << fmt::format("tmprl: {}: {} episodes in {:.1f} s\n", name, r.episodes, r.wall_seconds);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void reproduce(const std::string& world_name, bool quick, const std::string& out_dir, int threads) {
+struct ReproduceArgs {
+  std::string world = "office", out;
+  bool quick = false, resume = false, force = false;
+  int threads = defaultThreads();
+};
+
+// What a reproduction is, as its folder records it (reproduce.yaml): the same world and mode
+// give the same results, whatever the threads.
+std::string recordOf(const ReproduceArgs& a) {
+  return fmt::format("# tmprl reproduce\nworld: {}\nquick: {}\n", a.world, a.quick ? "true" : "false");
+}
+
+void reproduce(const ReproduceArgs& args, const fs::path& out) {
+  const std::string world_name = args.world;
+  const bool quick = args.quick;
+  const int threads = args.threads;
+  const bool resume = args.resume;
   const auto t0 = std::chrono::steady_clock::now();
   const Scenario sc = scenarioOf(world_name);
-  const fs::path out = out_dir;
   fs::create_directories(out / "images");
+  std::ofstream(out / "reproduce.yaml") << recordOf(args);
+  std::cerr << fmt::format("tmprl: reproducing the paper on {} ({}) with {} threads\n", world_name,
+                           quick ? "quick" : "full", threads);
   nlohmann::json timing;
   {
     nlohmann::json s = {{"world", sc.world},
@@ -157,7 +178,7 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   // The main experiment, and the transfer experiment kept and from scratch.
   std::string main = readText(fs::path(dataDirectory()) / "experiments" / sc.main_config);
   if (quick) main = setKey(setKey(main, "runs", 6), "episodes", 25);
-  timing["main_s"] = runConfig(main, "main", out, threads);
+  timing["main_s"] = runConfig(main, "main", out, threads, resume);
   if (!sc.transfer_config.empty()) {
     std::string transfer = readText(fs::path(dataDirectory()) / "experiments" / sc.transfer_config);
     if (quick) {
@@ -166,11 +187,12 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
     }
     const std::string scratch =
         std::regex_replace(transfer, std::regex("keep_values: true"), "keep_values: false");
-    timing["transfer_kept_s"] = runConfig(transfer, "transfer_kept", out, threads);
-    timing["transfer_scratch_s"] = runConfig(scratch, "transfer_scratch", out, threads);
+    timing["transfer_kept_s"] = runConfig(transfer, "transfer_kept", out, threads, resume);
+    timing["transfer_scratch_s"] = runConfig(scratch, "transfer_scratch", out, threads, resume);
   }
   timing["quick"] = quick;
   timing["threads"] = threads;
+  for (const auto& [name, value] : learning::buildInfo()) timing["build"][name] = value;
   timing["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream(out / "timing.json") << timing.dump(2) << '\n';
 
@@ -178,24 +200,30 @@ void reproduce(const std::string& world_name, bool quick, const std::string& out
   const std::string cmd =
       fmt::format("/usr/bin/python3 '{}/tools/paper_report.py' '{}'", dataDirectory(), out.string());
   if (std::system(cmd.c_str()) != 0) throw ExitError(1, "the report script failed: " + cmd);
-  std::cout << (out / "report.md").string() << '\n';
 }
 
 }  // namespace
 
 void addReproduceCommand(CLI::App& app) {
-  auto quick = std::make_shared<bool>(false);
-  auto world = std::make_shared<std::string>("office");
-  auto out = std::make_shared<std::string>();
-  auto threads = std::make_shared<int>(2);
+  auto a = std::make_shared<ReproduceArgs>();
   auto* cmd = app.add_subcommand("reproduce", "Run the paper's experiments in physics and write report.md");
-  cmd->add_option("--world", *world,
+  cmd->add_option("--world", a->world,
                   "The paper's scenario on: office (our layout) or bwi-3ne (the paper's real floor)")
       ->check(CLI::IsMember({"office", "bwi-3ne"}));
-  cmd->add_flag("--quick", *quick, "A reduced version that finishes in about a minute");
-  cmd->add_option("--out", *out, "Output folder")->required();
-  cmd->add_option("--threads", *threads, "Runs in parallel")->check(CLI::Range(1, 256));
-  cmd->callback([world, quick, out, threads] { reproduce(*world, *quick, *out, *threads); });
+  cmd->add_flag("--quick", a->quick, "A reduced version that finishes in about a minute");
+  cmd->add_option("--out", a->out, "Output folder")->required();
+  cmd->add_option("--threads", a->threads, "Runs in parallel (default: the machine's cores)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_flag("--resume", a->resume,
+                "Keep the finished runs of an interrupted reproduction and run the rest");
+  cmd->add_flag("--force", a->force, "Replace the results in --out, once the new ones are complete");
+  cmd->callback([a] {
+    learning::ResultsFolder folder(a->out, "reproduce.yaml", recordOf(*a),
+                                   existingResults(a->resume, a->force));
+    reproduce(*a, folder.writeTo());
+    folder.commit();
+    std::cout << (fs::path(a->out) / "report.md").string() << '\n';
+  });
 }
 
 }  // namespace tmprl::cli

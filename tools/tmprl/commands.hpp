@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tmprl/learning/results_folder.hpp"
+
 namespace tmprl::cli {
 
 /// Raised by a subcommand to end the program with a message and an exit code.
@@ -28,6 +30,12 @@ void addSlurmCommand(CLI::App& app);
 /// Creates the folder an output file goes into, so that `--out a/b/c.png` works in a fresh
 /// tree; throws ExitError when it cannot.
 void ensureParentFolder(const std::string& file);
+
+/// What --resume and --force ask of a folder that holds results; both at once is bad usage.
+learning::Existing existingResults(bool resume, bool force);
+
+/// --threads by default: the machine's cores (results never depend on the thread count).
+int defaultThreads();
 
 /// The folder with worlds/, models/, experiments/ and tools/: TMPRL_DATA_DIR, else the source tree.
 std::string dataDirectory();

@@ -5,6 +5,8 @@
 
 #include "commands.hpp"
 #include "tmprl/check.hpp"
+#include "tmprl/learning/build_info.hpp"
+#include "tmprl/learning/results_folder.hpp"
 #include "tmprl/world/diagnostics.hpp"
 
 void tmprl::cli::ensureParentFolder(const std::string& file) {
@@ -21,9 +23,35 @@ std::string tmprl::cli::dataDirectory() {
   return env ? env : TMPRL_SOURCE_DATA_DIR;
 }
 
+namespace {
+
+// `tmprl --version`: this build and the libraries it runs with.
+std::string versionText() {
+  std::string text;
+  for (const auto& [name, value] : tmprl::learning::buildInfo()) text += name + " " + value + "\n";
+  text.pop_back();
+  return text;
+}
+
+constexpr const char* kExitCodes = R"(Exit codes:
+  0    success
+  1    internal error (a bug of tmprl's), or the environment failed: an output that cannot be
+       written, a helper program (python3, sbatch) that fails
+  2    bad input or usage: a broken world or config, an unknown name, a bad option, a results
+       folder that holds other results
+  3    the command ran but found no success: navigate did not reach its goal; plan found no
+       plan that beats the bound, or its solver failed
+  130  interrupted (SIGINT or SIGTERM): what is finished is kept; rerun with --resume
+)";
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"tmprl: task-motion planning with reinforcement learning, physics in the loop"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", versionText,
+                       "Print the version, the git revision and the libraries' versions");
+  app.footer(kExitCodes);
   tmprl::cli::addCheckCommand(app);
   tmprl::cli::addPlanCommand(app);
   tmprl::cli::addNavigateCommand(app);
@@ -36,9 +64,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; any other parse error is bad usage.
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const tmprl::world::LoadError& e) {
     std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const tmprl::learning::ResultsExist& e) {
+    std::cerr << "tmprl: " << e.what() << '\n';
     return 2;
   } catch (const tmprl::cli::ExitError& e) {
     if (*e.what()) std::cerr << "tmprl: " << e.what() << '\n';

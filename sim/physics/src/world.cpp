@@ -96,6 +96,10 @@ struct World::Physics {
   }
 };
 
+std::string bulletVersion() {
+  return std::to_string(BT_BULLET_VERSION / 100) + "." + std::to_string(BT_BULLET_VERSION % 100);
+}
+
 World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
     : spec_(std::move(spec)), config_(config), base_(spec_.robot), doors_({}, Rng(0)) {
   if (!(config_.dt > 0.0)) throw std::invalid_argument("WorldConfig::dt must be > 0");

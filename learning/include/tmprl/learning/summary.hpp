@@ -57,7 +57,8 @@ std::optional<int> convergence(const std::vector<std::string>& plans, int first_
 
 ExperimentSummary summarize(const ExperimentConfig& config, const std::vector<EpisodeRow>& rows);
 
-/// summary.json: the summary with the config's world, runs, seed and learning parameters.
+/// summary.json: the summary with the config's world, runs, seed and learning parameters, and
+/// the build that wrote it (build_info.hpp).
 std::string summaryJson(const ExperimentConfig& config, const ExperimentSummary& summary);
 
 }  // namespace tmprl::learning

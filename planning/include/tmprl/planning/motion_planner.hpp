@@ -100,6 +100,9 @@ class MotionPlanner {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The OMPL version the motion planner was built with, e.g. "1.5.2".
+std::string omplVersion();
+
 /// Total length of a polyline.
 double pathLength(const std::vector<Vec2>& points);
 

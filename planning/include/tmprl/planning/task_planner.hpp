@@ -133,6 +133,10 @@ struct ClingoOptions {
   std::string keep_program_as;  ///< if set, the full program is also written there
 };
 
+/// The version of the clingo program at `executable` ("5.4.1"), asked once per program and
+/// executable; "not found" when it does not run.
+std::string clingoVersion(const std::string& executable = ClingoOptions().executable);
+
 /// The answer-set route: the domain compiled to facts plus planning/asp/navigation.lp, solved
 /// by the clingo program. ρ values are scaled to integer milli-units for the solver.
 std::unique_ptr<TaskPlanner> makeClingoPlanner(const SymbolicDomain& domain, ClingoOptions options = {});

@@ -28,6 +28,9 @@ namespace tmprl::sim {
 using world::ObstacleSpec;
 using world::WorldSpec;
 
+/// The Bullet version the simulator was built with, e.g. "3.24".
+std::string bulletVersion();
+
 /// How the lidar finds its ranges: the exact planar caster (default), or one Bullet rayTest
 /// per ray, which is the slow reference it is checked and benchmarked against.
 enum class LidarBackend { PlanarCaster, BulletRayTest };
