@@ -15,12 +15,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kManifest = ".tmprl-files";    // the entries of the folder that tmprl wrote
-constexpr const char* kStaging = ".tmprl-staging";   // where a replacing run writes first
+constexpr const char* kManifest = ".tmprl-files";   // the entries of the folder that tmprl wrote
+constexpr const char* kStaging = ".tmprl-staging";  // where a replacing run writes first
 constexpr std::size_t kMaxDifferencesShown = 12;
 
 // path -> scalar text for every leaf of a YAML document, in document order.
-void flatten(const YAML::Node& n, const std::string& path, std::vector<std::pair<std::string, std::string>>& out) {
+void flatten(const YAML::Node& n, const std::string& path,
+             std::vector<std::pair<std::string, std::string>>& out) {
   if (n.IsMap()) {
     for (const auto& kv : n) {
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
@@ -51,7 +52,8 @@ std::vector<std::string> lineDifferences(const std::string& before, const std::s
   std::vector<std::string> out;
   for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
     const std::string x = i < a.size() ? a[i] : "", y = i < b.size() ? b[i] : "";
-    if (x != y) out.push_back("line " + std::to_string(i + 1) + ": '" + x + "' in the folder, '" + y + "' now");
+    if (x != y)
+      out.push_back("line " + std::to_string(i + 1) + ": '" + x + "' in the folder, '" + y + "' now");
   }
   return out;
 }
@@ -71,7 +73,8 @@ std::vector<std::string> readManifest(const fs::path& dir) {
   std::vector<std::string> out;
   std::ifstream in(dir / kManifest);
   for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line.find('/') == std::string::npos && line != "." && line != "..") out.push_back(line);
+    if (!line.empty() && line.find('/') == std::string::npos && line != "." && line != "..")
+      out.push_back(line);
   return out;
 }
 
@@ -88,7 +91,8 @@ std::string refusal(const fs::path& dir, const std::string& before, const std::s
     << (mode == Existing::Resume ? ", so --resume cannot go on with it" : "") << "; the configs differ in:";
   const auto diff = configDifferences(before, after);
   for (std::size_t i = 0; i < diff.size() && i < kMaxDifferencesShown; ++i) m << "\n  " << diff[i];
-  if (diff.size() > kMaxDifferencesShown) m << "\n  ... and " << diff.size() - kMaxDifferencesShown << " more";
+  if (diff.size() > kMaxDifferencesShown)
+    m << "\n  ... and " << diff.size() - kMaxDifferencesShown << " more";
   m << "\nrerun with --force to replace them (your own files in it are kept), or choose another --out";
   return m.str();
 }
@@ -107,8 +111,10 @@ std::vector<std::string> configDifferences(const std::string& before, const std:
   std::vector<std::string> out;
   for (const auto& [path, value] : a) {
     const auto it = bm.find(path);
-    if (it == bm.end()) out.push_back(path + ": " + value + " in the folder, absent now");
-    else if (it->second != value) out.push_back(path + ": " + value + " in the folder, " + it->second + " now");
+    if (it == bm.end())
+      out.push_back(path + ": " + value + " in the folder, absent now");
+    else if (it->second != value)
+      out.push_back(path + ": " + value + " in the folder, " + it->second + " now");
   }
   for (const auto& [path, value] : b)
     if (!am.count(path)) out.push_back(path + ": absent in the folder, " + value + " now");

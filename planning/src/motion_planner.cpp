@@ -495,7 +495,8 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
     PathTightener tightener(
         [&](const Vec2& a, const Vec2& b, double r) { return q.free(a, b, r); },
         [&](const Vec2& a, const Vec2& b, double cap) { return q.closestApproach(a, b, cap); },
-        [&](const Vec2& p, double r) { return q.pushOut(p, r); }, config.refine_tolerance);
+        [&](const Vec2& p, double r) { return q.pushOut(p, r); },
+        options.refine_tolerance > 0.0 ? options.refine_tolerance : config.refine_tolerance);
     tightener.tighten(pts, radii);
     out.points = std::move(pts);
     out.length = pathLength(out.points);

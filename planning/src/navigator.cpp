@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 namespace tmprl::planning {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kExtraObstacleRadius = 0.03;   // m: each unknown scan return, as a disc
-constexpr double kKnownReturn = 0.06;           // m: returns this close to the map are the map
-constexpr double kUnknownHorizon = 4.0;         // m: unknown returns farther away are ignored
+constexpr double kExtraObstacleRadius = 0.03;  // m: each unknown scan return, as a disc
+constexpr double kKnownReturn = 0.06;          // m: returns this close to the map are the map
+constexpr double kUnknownHorizon = 4.0;        // m: unknown returns farther away are ignored
+constexpr double kReturnCell = 0.05;
+constexpr double kDetourTolerance = 0.01;  // m: how taut a replan around unknown returns is pulled // m:
+                                           // unknown returns are thinned to one per square
 constexpr double kMaxBrakeTime = 2.0;           // s: a goal ends once at rest, or after this long braking
 constexpr double kSettleTurnRate = 0.05;        // rad/s: turning slower than this is at rest
 constexpr double kWheelsAtRest = 1e-3;          // m/s the wheels still drive when at rest
@@ -67,6 +71,7 @@ class NavigationRun {
         steps_per_tick_(std::max(1, static_cast<int>(std::lround(1.0 / (config.control_rate_hz * dt_))))),
         goal_yaw_(goal.use_heading ? std::optional<double>(goal.pose.yaw) : std::nullopt),
         t0_(world.time()),
+        contacts0_(world.personContacts()),
         last_position_(world.robotPose().position) {
     one_off_.use_cache = false;  // from wherever the robot stands: never asked again
   }
@@ -94,6 +99,7 @@ class NavigationRun {
   const int steps_per_tick_;
   const std::optional<double> goal_yaw_;
   const double t0_;
+  const sim::PersonContacts contacts0_;
   PlanOptions one_off_;
   NavResult result_;
   Vec2 last_position_;
@@ -101,6 +107,7 @@ class NavigationRun {
   std::int64_t scans_read_ = -1;
   std::shared_ptr<LocalController> controller_;
   double best_remaining_ = kInf, last_progress_ = 0.0, last_replan_ = -kInf;
+  double waiting_since_ = -1.0;        // when the robot last stopped for unknown obstacles, or -1
   std::int64_t blocked_at_scan_ = -1;  // the scan count when the robot last stopped for an obstacle
 };
 
@@ -132,6 +139,8 @@ NavResult NavigationRun::finish(NavOutcome outcome) {
   record();
   result_.outcome = outcome;
   result_.sim_time = world_.time() - t0_;
+  result_.person_contacts.robot_moving = world_.personContacts().robot_moving - contacts0_.robot_moving;
+  result_.person_contacts.robot_stopped = world_.personContacts().robot_stopped - contacts0_.robot_stopped;
   result_.final_pose = world_.robotPose();
   return result_;
 }
@@ -147,13 +156,19 @@ void NavigationRun::readScan() {
     if (scan.ranges[i] < scan.range_max) returns_.push_back(scan.point(i));
 }
 
-// The returns the map does not explain, nearby: what to replan around.
+// The returns the map does not explain, nearby: what to replan around. One per kReturnCell
+// square (in ray order) is enough to plan around: a person close by gives dozens of returns.
 std::vector<Vec2> NavigationRun::unknownReturns() const {
   std::vector<Vec2> unknown;
+  std::unordered_set<std::int64_t> cells;
   const Vec2 here = world_.robotPose().position;
-  for (const Vec2& q : returns_)
-    if ((q - here).norm() < kUnknownHorizon && field_.clearance(q, open_, kKnownReturn) >= kKnownReturn)
-      unknown.push_back(q);
+  for (const Vec2& q : returns_) {
+    if ((q - here).norm() >= kUnknownHorizon || field_.clearance(q, open_, kKnownReturn) < kKnownReturn)
+      continue;
+    const auto cx = static_cast<std::int64_t>(std::floor(q.x() / kReturnCell));
+    const auto cy = static_cast<std::int64_t>(std::floor(q.y() / kReturnCell));
+    if (cells.insert(cx * 1000003 + cy).second) unknown.push_back(q);
+  }
   return unknown;
 }
 
@@ -175,6 +190,7 @@ bool NavigationRun::replan() {
   ExtraObstacles extra{unknownReturns(), kExtraObstacleRadius};
   PlanOptions options = one_off_;
   options.extra = &extra;
+  if (!extra.points.empty()) options.refine_tolerance = kDetourTolerance;
   const MotionPath p = planner_.plan(world_.robotPose().position, goal_.pose.position, open_, options);
   if (!p.ok()) return false;
   controller_->setPath(p.points, goal_yaw_);
@@ -211,6 +227,11 @@ std::optional<NavResult> NavigationRun::whenBlocked(const PursuitOutput& out, do
       faceTowards(c.centre);
       return finish(NavOutcome::Blocked);
     }
+  // Something the map does not know: go round it if there is a way, else wait for it to clear;
+  // waiting is not lack of progress, but a jam that lasts ends the goal.
+  if (waiting_since_ < 0.0) waiting_since_ = now;
+  last_progress_ = now;
+  if (now - waiting_since_ > config_.jam_timeout) return finish(NavOutcome::Blocked);
   if (now - last_replan_ >= config_.replan_wait) replan();
   return std::nullopt;
 }
@@ -250,6 +271,7 @@ NavResult NavigationRun::run() {
         break;
       default:
         blocked_at_scan_ = -1;
+        waiting_since_ = -1.0;
         world_.command(out.command.v, out.command.omega);
         if (out.lateral_error > config_.replan_deviation && now - last_replan_ >= config_.replan_wait)
           replan();

@@ -6,6 +6,8 @@ add_library(tmprl_sim
   src/diff_drive.cpp
   src/door_controller.cpp
   src/planar_caster.cpp
+  src/social_force.cpp
+  src/people.cpp
   src/world.cpp
 )
 add_library(tmprl::sim ALIAS tmprl_sim)

@@ -3,6 +3,7 @@
 # recorded-drive and scan file formats. No Bullet, no rendering; libpng only to read map images.
 add_library(tmprl_world
   src/check.cpp
+  src/clock.cpp
   src/diagnostics.cpp
   src/yaml_reader.cpp
   src/geometry.cpp
@@ -11,6 +12,8 @@ add_library(tmprl_world
   src/world_sections.cpp
   src/map_section.cpp
   src/world_validation.cpp
+  src/people_sections.cpp
+  src/people_validation.cpp
   src/world_loader.cpp
   src/occupancy.cpp
   src/png_file.cpp

@@ -127,7 +127,8 @@ TEST(ResultsFolder, AFailedReplacementLeavesTheOldResults) {
 }
 
 TEST(ConfigDifferences, ComparesYamlByValueAndNamesEachKey) {
-  EXPECT_TRUE(configDifferences("a: 1\nb: [x, y]\n", "b: [x, y]   # same\na: 1\n").size() == 1);  // layout only
+  EXPECT_TRUE(configDifferences("a: 1\nb: [x, y]\n", "b: [x, y]   # same\na: 1\n").size() ==
+              1);  // layout only
   const auto d = configDifferences("a: 1\nb: {c: 2}\nl: [x]\n", "a: 1\nb: {c: 3}\nl: [x, y]\nn: z\n");
   ASSERT_EQ(d.size(), 3u);
   EXPECT_EQ(d[0], "b.c: 2 in the folder, 3 now");

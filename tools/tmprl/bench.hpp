@@ -44,5 +44,6 @@ nlohmann::json benchExperiment(const BenchOptions& options);
 nlohmann::json benchRender(const BenchOptions& options);
 nlohmann::json benchRealmap(const BenchOptions& options);
 nlohmann::json benchSoak(const BenchOptions& options);
+nlohmann::json benchCrowd(const BenchOptions& options);
 
 }  // namespace tmprl::cli

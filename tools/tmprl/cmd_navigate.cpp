@@ -1,6 +1,7 @@
-// tmprl navigate WORLD --from LANDMARK --to LANDMARK --seed N: one navigation goal, headless.
-// Prints the outcome, the simulated time, the path length and the distance driven (or JSON).
-// Exit code 0 when the goal is reached, 1 for any other outcome, 2 for bad input.
+// tmprl navigate WORLD --from PLACE --to PLACE --seed N [--at HH:MM]: one navigation goal,
+// headless. Prints the outcome, the simulated time, the path length, the distance driven and
+// touches with people (or JSON). Exit code 0 when the goal is reached, 3 for any other outcome,
+// 2 for bad input.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -25,7 +26,15 @@ struct NavigateArgs {
   std::string trajectory;
   std::string scans;
   double scan_period = 1.0;
+  std::string at = "09:00";
+  std::string people;
 };
+
+// People files: a `t,name,x,y` header, then every walker present at each recorded time.
+void writePeople(std::ofstream& out, const sim::World& w, double t) {
+  for (const auto& p : w.people())
+    if (p.present) out << fmt::format("{:.3f},{},{:.4f},{:.4f}\n", t, p.name, p.position.x(), p.position.y());
+}
 
 // A place: a landmark, or DOOR@REGION for a door's approach pose on that side.
 world::Pose2 place(const world::WorldSpec& w, const std::string& name) {
@@ -49,7 +58,11 @@ void run(const NavigateArgs& a) {
   const world::Pose2 from = a.from.empty() ? spec.start : place(spec, a.from);
   const world::Pose2 to = place(spec, a.to);
 
-  sim::World world(spec, a.seed);
+  const auto start_of_day = world::parseTimeOfDay(a.at);
+  if (!start_of_day) throw ExitError(2, "--at takes a time of day HH:MM or HH:MM:SS, not '" + a.at + "'");
+  sim::WorldConfig world_config;
+  world_config.start_of_day = *start_of_day;
+  sim::World world(spec, a.seed, world_config);
   world.teleportRobot(from);
   planning::MotionPlanner planner(spec, a.seed);
   planning::NavigatorConfig config;
@@ -57,6 +70,13 @@ void run(const NavigateArgs& a) {
   std::ofstream scans;
   double last_scan = -1e9;
   if (!a.trajectory.empty()) ensureParentFolder(a.trajectory);
+  std::ofstream people;
+  if (!a.people.empty()) {
+    ensureParentFolder(a.people);
+    people.open(a.people);
+    if (!people) throw ExitError(1, "cannot write " + a.people);
+    people << "t,name,x,y\n";
+  }
   if (!a.scans.empty()) {
     ensureParentFolder(a.scans);
     scans.open(a.scans);
@@ -64,14 +84,17 @@ void run(const NavigateArgs& a) {
     scans << world::scanCsvHeader() << '\n';
     // Every scan_period seconds of simulated time, the latest scan, at the controller's ticks.
     // Times are from the start of the goal, as in the trajectory file.
+  }
+  if (scans.is_open() || people.is_open())
     config.on_tick = [&](sim::World& w, double elapsed) {
+      if (people.is_open()) writePeople(people, w, elapsed);
+      if (!scans.is_open()) return;
       world::LidarScan s = w.scan();
       s.time -= w.time() - elapsed;
       if (w.scan().ranges.empty() || s.time < last_scan + a.scan_period - 1e-9) return;
       last_scan = s.time;
       scans << world::scanCsvLine(s) << '\n';
     };
-  }
   planning::Navigator navigator(world, planner, config);
   planning::NavGoal goal;
   goal.pose = to;
@@ -84,6 +107,7 @@ void run(const NavigateArgs& a) {
   if (a.doors == "assume-open") goal.open = planning::DoorSet::allOpen(spec.doors.size());
   if (a.doors == "open") world.stepFor(world.requestAllOpen() - world.time() + world.dt());
   const double t_start = world.time();
+  const std::string time_of_day = world::formatTimeOfDay(world.timeOfDay());
   const planning::NavResult r = navigator.navigate(goal);
 
   if (!a.trajectory.empty()) world::writeTrajectoryCsv(a.trajectory, r.trajectory);
@@ -98,6 +122,11 @@ void run(const NavigateArgs& a) {
         {"plan_status", planning::toString(r.plan_status)},
         {"sim_time_s", r.sim_time},
         {"start_time_s", t_start},
+        {"time_of_day", time_of_day},
+        {"person_contacts",
+         {{"total", r.person_contacts.total()},
+          {"robot_moving", r.person_contacts.robot_moving},
+          {"robot_stopped", r.person_contacts.robot_stopped}}},
         {"path_length_m", r.path_length},
         {"distance_driven_m", r.distance_driven},
         {"replans", r.replans},
@@ -109,9 +138,13 @@ void run(const NavigateArgs& a) {
     std::cout << fmt::format("outcome: {}\n", toString(r.outcome));
     if (!blocked.empty()) std::cout << fmt::format("blocked by: {}\n", blocked);
     std::cout << fmt::format(
-        "sim time: {:.2f} s\npath length: {:.3f} m\ndistance driven: {:.3f} m\nreplans: {}\ncontact: {:.2f} "
-        "s\n",
-        r.sim_time, r.path_length, r.distance_driven, r.replans, r.contact_time);
+        "time of day: {}\nsim time: {:.2f} s\npath length: {:.3f} m\ndistance driven: {:.3f} m\nreplans: {}\n"
+        "contact: {:.2f} s\n",
+        time_of_day, r.sim_time, r.path_length, r.distance_driven, r.replans, r.contact_time);
+    if (spec.hasPeople())
+      std::cout << fmt::format("person contacts: {} (robot moving {}, robot stopped {})\n",
+                               r.person_contacts.total(), r.person_contacts.robot_moving,
+                               r.person_contacts.robot_stopped);
   }
   if (r.outcome != planning::NavOutcome::Reached) throw ExitError(3, "");  // ran, did not reach the goal
 }
@@ -134,6 +167,9 @@ void addNavigateCommand(CLI::App& app) {
   cmd->add_option("--scans", args->scans, "Write lidar scans to this CSV file (see --scan-period)");
   cmd->add_option("--scan-period", args->scan_period, "Simulated seconds between recorded scans")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--at", args->at, "Time of day the simulation starts, HH:MM[:SS] (default 09:00)");
+  cmd->add_option("--people", args->people,
+                  "Write the people's positions (t,name,x,y) at every control step");
   cmd->callback([args] { run(*args); });
 }
 

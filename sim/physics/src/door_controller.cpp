@@ -15,7 +15,11 @@ const char* toString(DoorState s) {
 }
 
 DoorController::DoorController(std::vector<OpenTimeSpec> open_times, Rng rng) : rng_(rng) {
-  for (const auto& spec : open_times) doors_.push_back(Door{spec});
+  for (const auto& spec : open_times) doors_.push_back(Door{spec, {}});
+}
+
+DoorController::DoorController(const std::vector<DoorSpec>& doors, Rng rng) : rng_(rng) {
+  for (const auto& d : doors) doors_.push_back(Door{d.open_time, d.open_windows});
 }
 
 double DoorController::drawOpenDelay(const OpenTimeSpec& spec, Rng& rng) {
@@ -29,11 +33,14 @@ double DoorController::drawOpenDelay(const OpenTimeSpec& spec, Rng& rng) {
   }
 }
 
-double DoorController::request(int d, double now) {
+double DoorController::request(int d, double now, double time_of_day) {
   Door& door = doors_.at(d);
   if (door.state == DoorState::Closed) {
+    const OpenTimeSpec* spec = &door.spec;
+    for (const auto& w : door.windows)
+      if (w.window.contains(time_of_day)) spec = &w.open_time;
     door.state = DoorState::Opening;
-    door.open_at = now + drawOpenDelay(door.spec, rng_);
+    door.open_at = now + drawOpenDelay(*spec, rng_);
   }
   return door.open_at;
 }

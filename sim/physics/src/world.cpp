@@ -1,5 +1,6 @@
 #include "tmprl/sim/world.hpp"
 
+#include "people.hpp"
 #include "planar_caster.hpp"
 
 #include <btBulletDynamicsCommon.h>
@@ -16,7 +17,16 @@ using world::cross;
 namespace {
 
 // What a collision object is, kept in its user index; its number in user index 2.
-enum ObjectKind : int { kWall = 1, kDoor = 2, kObstacle = 3, kRobot = 4, kRuntimeObstacle = 5 };
+enum ObjectKind : int { kWall = 1, kDoor = 2, kObstacle = 3, kRobot = 4, kRuntimeObstacle = 5, kPerson = 6 };
+
+// How often walkers steer (the social force); they move every physics step.
+constexpr double kSteeringRateHz = 10.0;
+// m beyond touching within which a walker is a body in Bullet: more than robot and walker can
+// close in a step.
+constexpr double kContactZone = 1.0;
+
+// A robot-person touch is a contact point this close (metres; negative is penetration).
+constexpr double kTouchDistance = 0.005;
 
 // How far an open door is moved: out of the scan plane and of every contact.
 constexpr double kOpenDoorDrop = 50.0;
@@ -56,7 +66,9 @@ struct World::Physics {
   std::vector<btRigidBody*> doors;  // by door index
   std::unique_ptr<btDefaultMotionState> robot_state;
   std::unique_ptr<btRigidBody> robot;
-  std::map<int, std::unique_ptr<btRigidBody>> runtime;  // added at run time, by handle
+  std::map<int, std::unique_ptr<btRigidBody>> runtime;     // added at run time, by handle
+  std::vector<std::unique_ptr<btCollisionObject>> people;  // by walker; in the world while present
+  std::vector<char> person_in_world;
 
   ~Physics() {
     for (int i = world.getNumCollisionObjects() - 1; i >= 0; --i)
@@ -101,12 +113,20 @@ std::string bulletVersion() {
 }
 
 World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
-    : spec_(std::move(spec)), config_(config), base_(spec_.robot), doors_({}, Rng(0)) {
+    : spec_(std::move(spec)),
+      config_(config),
+      base_(spec_.robot),
+      doors_(std::vector<OpenTimeSpec>{}, Rng(0)) {
   if (!(config_.dt > 0.0)) throw std::invalid_argument("WorldConfig::dt must be > 0");
-  std::vector<OpenTimeSpec> open_times;
-  for (const auto& d : spec_.doors) open_times.push_back(d.open_time);
-  doors_ = DoorController(open_times, Rng::stream(seed, "doors"));
+  doors_ = DoorController(spec_.doors, Rng::stream(seed, "doors"));
   lidar_rng_ = Rng::stream(seed, "lidar");
+  start_of_day_ = config_.start_of_day;
+  steer_period_steps_ = std::max<std::int64_t>(1, std::llround(1.0 / (kSteeringRateHz * config_.dt)));
+  if (spec_.hasPeople()) {
+    people_ = std::make_unique<People>(spec_, config_.pedestrians);
+    people_rng_ = Rng::stream(seed, "people");
+    touching_.assign(people_->walkers().size(), 0);
+  }
   const LidarSpec& lidar = spec_.robot.lidar;
   scan_period_steps_ = std::max<std::int64_t>(1, std::llround(1.0 / (lidar.rate_hz * config_.dt)));
   double angle_min, increment;
@@ -169,6 +189,27 @@ void World::buildPhysics() {
   ph.shapes.push_back(std::move(shape));
 
   for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) applyDoorState(d);
+
+  // People: a collision object per walker, in the world while present. The pedestrian model
+  // moves them (people.hpp); the robot's contacts and the lidar see them where they are. The
+  // robot cannot push them: they yield to it by themselves, and it stops against them.
+  if (!people_) return;
+  const auto& walkers = people_->walkers();
+  for (std::size_t i = 0; i < walkers.size(); ++i) {
+    const world::PedestrianBody& b = walkers[i].body;
+    auto person = std::make_unique<btCylinderShapeZ>(btVector3(b.radius, b.radius, 0.5 * b.height));
+    person->setMargin(0.01);
+    auto body = std::make_unique<btCollisionObject>();
+    body->setCollisionShape(person.get());
+    body->setWorldTransform(planarTransform(Vec2::Zero(), 0.0, 0.5 * b.height));
+    body->setFriction(0.0);
+    body->setRestitution(0.0);
+    body->setUserIndex(kPerson);
+    body->setUserIndex2(static_cast<int>(i));
+    ph.people.push_back(std::move(body));
+    ph.shapes.push_back(std::move(person));
+  }
+  ph.person_in_world.assign(walkers.size(), 0);
 }
 
 void World::applyDoorState(int door) {
@@ -186,8 +227,10 @@ void World::step() {
   const Pose2 pose = robotPose();
   ph.robot->setLinearVelocity(btVector3(t.v * std::cos(pose.yaw), t.v * std::sin(pose.yaw), 0));
   ph.robot->setAngularVelocity(btVector3(0, 0, t.omega));
+  if (people_) stepPeopleBefore();
   ph.world.stepSimulation(config_.dt, 1, config_.dt);
   ++steps_;
+  if (people_) stepPeopleAfter();
 
   opened_.clear();
   doors_.update(time(), opened_);
@@ -280,7 +323,7 @@ void World::buildScene(const Vec2& origin) {
   const btCollisionObject* robot = physics_->robot.get();
   for (int i = 0; i < objects.size(); ++i) {
     const btCollisionObject* obj = objects[i];
-    if (obj == robot) continue;
+    if (obj == robot || obj->getUserIndex() == kPerson) continue;  // walkers: below
     const btTransform& t = obj->getWorldTransform();
     const btCollisionShape* shape = obj->getCollisionShape();
     const btVector3& c = t.getOrigin();
@@ -306,6 +349,10 @@ void World::buildScene(const Vec2& origin) {
     }
     // World builds only boxes and upright cylinders; other shapes are not seen by the lidar.
   }
+  // Walkers, where the pedestrian model has them (near the robot, their bodies are there too).
+  if (!people_) return;
+  for (const auto& w : people_->walkers())
+    if (w.present() && plane <= w.body.height) scene.circles.push_back({w.position, w.body.radius});
 }
 
 void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise) {
@@ -393,6 +440,11 @@ void World::removeObstacle(int handle) {
 
 void World::reset() {
   runtime_obstacles_.clear();
+  person_contacts_ = {};
+  if (people_) {
+    people_rng_ = people_->rng();  // the stream goes on
+    std::fill(touching_.begin(), touching_.end(), 0);
+  }
   doors_.reset();
   base_.reset();
   steps_ = 0;
@@ -405,9 +457,105 @@ void World::reset() {
 }
 
 void World::reset(std::uint64_t seed) {
+  reset(seed, start_of_day_);
+}
+
+void World::reset(std::uint64_t seed, double start_of_day) {
   doors_.reseed(Rng::stream(seed, "doors"));
   lidar_rng_ = Rng::stream(seed, "lidar");
+  start_of_day_ = start_of_day;
   reset();
+  if (people_) people_rng_ = Rng::stream(seed, "people");
+}
+
+// --- people -----------------------------------------------------------------------------------
+
+void World::stepPeopleBefore() {
+  Physics& ph = *physics_;
+  if (steps_ == 0) people_->reset(people_rng_, timeOfDay(), robotPose().position);
+  door_closed_.resize(spec_.doors.size());
+  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) door_closed_[d] = !doors_.isOpen(d);
+  const double radius = spec_.robot.footprint_radius;
+  if (steps_ % steer_period_steps_ == 0) {
+    entered_.clear();
+    left_.clear();
+    people_->steer(timeOfDay(), steer_period_steps_ * config_.dt, robotPose(), radius, door_closed_, entered_,
+                   left_);
+    for (int i : left_) touching_[i] = 0;
+  }
+  const Pose2 robot = robotPose();
+  people_->move(config_.dt, robot, radius, door_closed_);
+  // A walker near the robot is a body in Bullet, where the robot's contacts are found; farther,
+  // only the lidar sees it (buildScene), from the pedestrian model.
+  const auto& walkers = people_->walkers();
+  for (std::size_t i = 0; i < walkers.size(); ++i) {
+    const auto& w = walkers[i];
+    const bool wanted =
+        w.present() && people_->near(static_cast<int>(i), robot.position, radius, kContactZone);
+    btCollisionObject* body = ph.people[i].get();
+    if (!wanted) {
+      if (ph.person_in_world[i]) {
+        ph.world.removeCollisionObject(body);
+        ph.person_in_world[i] = 0;
+      }
+      continue;
+    }
+    btTransform& at = body->getWorldTransform();
+    if (ph.person_in_world[i]) {
+      const btVector3& o = at.getOrigin();
+      if (o.x() == w.position.x() && o.y() == w.position.y()) continue;  // standing: nothing to update
+      at.setOrigin(btVector3(w.position.x(), w.position.y(), o.z()));
+      ph.world.updateSingleAabb(body);
+      continue;
+    }
+    at = planarTransform(w.position, 0.0, 0.5 * w.body.height);
+    // Walkers meet only the robot in Bullet: walls, doors and each other are the pedestrian
+    // model's, which keeps them out of walls and apart.
+    ph.world.addCollisionObject(body, btBroadphaseProxy::CharacterFilter, btBroadphaseProxy::DefaultFilter);
+    ph.person_in_world[i] = 1;
+  }
+}
+
+void World::stepPeopleAfter() {
+  Physics& ph = *physics_;
+  const auto& walkers = people_->walkers();
+  // Robot-person touches: a new one is an event, the robot's when it was moving into the person.
+  std::vector<char> now(touching_.size(), 0);
+  btCollisionDispatcher& disp = ph.dispatcher;
+  const btCollisionObject* robot = ph.robot.get();
+  for (int m = 0; m < disp.getNumManifolds(); ++m) {
+    const btPersistentManifold* man = disp.getManifoldByIndexInternal(m);
+    const btCollisionObject* other = man->getBody0() == robot   ? man->getBody1()
+                                     : man->getBody1() == robot ? man->getBody0()
+                                                                : nullptr;
+    if (!other || other->getUserIndex() != kPerson) continue;
+    for (int c = 0; c < man->getNumContacts(); ++c)
+      if (man->getContactPoint(c).getDistance() <= kTouchDistance) now[other->getUserIndex2()] = 1;
+  }
+  const Vec2 here = robotPose().position;
+  const btVector3 rv = ph.robot->getLinearVelocity();
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    if (now[i] && !touching_[i]) {
+      const Vec2 toward = (walkers[i].position - here).normalized();
+      if (Vec2(rv.x(), rv.y()).dot(toward) > kRobotMovingInto)
+        ++person_contacts_.robot_moving;
+      else
+        ++person_contacts_.robot_stopped;
+    }
+    touching_[i] = now[i];
+  }
+}
+
+std::vector<PersonState> World::people() const {
+  std::vector<PersonState> out;
+  if (!people_) return out;
+  for (const auto& w : people_->walkers())
+    out.push_back({w.name, w.position, w.velocity, w.body.radius, w.present()});
+  return out;
+}
+
+int World::peoplePresent() const {
+  return people_ ? people_->presentCount() : 0;
 }
 
 }  // namespace tmprl::sim

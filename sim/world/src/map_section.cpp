@@ -37,8 +37,8 @@ std::pair<Vec2, Vec2> spanDoorway(const OccupancyMap& map, const Vec2& a, const 
 // What the `map:` key says: the files, the open times and which regions are corridors.
 struct MapKey {
   std::string file, doors, locations, objects, connectivity;
-  OpenTimeSpec default_open;
-  std::map<std::string, std::pair<OpenTimeSpec, Where>> open_times;  // by door name
+  DoorOpenTimes default_open;
+  std::map<std::string, std::pair<DoorOpenTimes, Where>> open_times;  // by door name
   std::vector<std::pair<std::string, Where>> corridors;
 };
 
@@ -56,7 +56,8 @@ MapKey readMapKey(Context& ctx, MapReader& r) {
     if (orr.valid())
       for (const auto& kv : o) {
         const std::string key = kv.first.Scalar();
-        OpenTimeSpec spec = k.default_open;
+        DoorOpenTimes spec = k.default_open;
+        spec.windows.clear();  // a door's own windows replace the default's
         readOpenTime(ctx, orr.get(key), orr.pathOf(key), spec);
         k.open_times[key] = {spec, {ctx.at(kv.first), orr.pathOf(key)}};
       }
@@ -97,9 +98,9 @@ void addDoors(const std::vector<MapDoor>& doors, const OccupancyMap& map, const 
     d.yaw = std::atan2(span.y(), span.x());
     d.width = span.norm();
     if (auto it = k.open_times.find(d.name); it != k.open_times.end())
-      d.open_time = it->second.first;
+      it->second.first.applyTo(d);
     else
-      d.open_time = k.default_open;
+      k.default_open.applyTo(d);
     std::array<std::pair<std::string, Where>, 2> between;
     std::map<std::string, std::pair<Pose2, Where>> approach;
     for (int i = 0; i < 2; ++i) {

@@ -50,6 +50,8 @@ Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& 
     readRegions(ctx, g, p);
   if (const YAML::Node d = r.get("doors"); d.IsDefined()) readDoors(ctx, d, p);
   if (const YAML::Node l = r.get("landmarks"); l.IsDefined()) readLandmarks(ctx, l, p);
+  if (const YAML::Node pp = r.get("people"); pp.IsDefined()) readPeople(ctx, pp, p);
+  if (const YAML::Node c = r.get("crowds"); c.IsDefined()) readCrowds(ctx, c, p);
   if (const YAML::Node st = r.require("start"); st.IsDefined()) readStart(ctx, st, p);
   r.finish();
   return p;
@@ -94,6 +96,14 @@ void validateWorld(WorldSpec& spec) {
     p.door_approach.push_back(approach);
   }
   if (p.spec.start_landmark >= 0) p.start_landmark_name = p.spec.landmarks[p.spec.start_landmark].name;
+  p.person_where.assign(p.spec.people.size(), none);
+  p.waypoint_where.assign(p.spec.people.size(), {});
+  p.crowd_where.assign(p.spec.crowds.size(), none);
+  for (const auto& c : p.spec.crowds) {
+    std::vector<std::pair<std::string, Where>> names;
+    for (int r : c.regions) names.push_back({p.spec.regions.at(r).name, none});
+    p.crowd_regions.push_back(names);
+  }
   std::vector<Diagnostic> out;
   validate(p, out);
   if (!out.empty()) throw LoadError(out);

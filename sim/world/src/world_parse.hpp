@@ -38,20 +38,50 @@ struct Parsed {
   std::size_t map_regions = 0;
   std::map<std::string, std::vector<std::string>> map_connectivity;
   bool has_map_connectivity = false;
+  // People and crowds: where each was written, and each crowd's region names as written.
+  std::vector<Where> person_where, crowd_where;
+  std::vector<std::vector<Where>> waypoint_where;
+  std::vector<std::vector<std::pair<std::string, Where>>> crowd_regions;
+};
+
+/// A door's open times as written: one distribution, or windows of the day each with its own
+/// (and at most one without a window, for the rest of the day).
+struct DoorOpenTimes {
+  OpenTimeSpec base;
+  std::vector<OpenTimeWindow> windows;
+  void applyTo(DoorSpec& d) const {
+    d.open_time = base;
+    d.open_windows = windows;
+  }
 };
 
 // The sections of a world file; each reports its own problems into `ctx`.
 void readWalls(yaml::Context& ctx, const YAML::Node& list, double default_thickness, Parsed& p);
 void readObstacles(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readRegions(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
-void readOpenTime(yaml::Context& ctx, const YAML::Node& n, const std::string& path, OpenTimeSpec& out);
+/// `open_time:` — {mean, stddev}, `never`, or a list of {from, to, mean, stddev | never: true}
+/// windows with at most one entry without from/to for the rest of the day.
+void readOpenTime(yaml::Context& ctx, const YAML::Node& n, const std::string& path, DoorOpenTimes& out);
+/// `active:` — a list of {from: "HH:MM", to: "HH:MM"} windows: each ends after it starts, and
+/// none overlaps another. Each problem is reported at its entry.
+std::vector<TimeWindow> readWindows(yaml::Context& ctx, const YAML::Node& list, const std::string& path);
+void readPeople(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
+void readCrowds(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readDoors(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readLandmarks(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readStart(yaml::Context& ctx, const YAML::Node& n, Parsed& p);
 /// `map:`: static geometry, regions, doors and landmarks from a ROS map and BWI's files.
 void readMap(yaml::Context& ctx, const YAML::Node& n, const std::filesystem::path& base_dir, Parsed& p);
 
+/// Distance from p to the nearest wall box (0 inside); `which`, if given, gets its index.
+double distanceToWalls(const WorldSpec& spec, const Vec2& p, int* which = nullptr);
+/// Distance from p to the nearest obstacle (0 inside).
+double distanceToObstacles(const WorldSpec& spec, const Vec2& p);
+
 /// The geometric checks (docs/world-format.md); fills region_component and the notes.
 void validate(Parsed& p, std::vector<Diagnostic>& out);
+/// People and crowds against the geometry: waypoints stand free inside regions, crowds name
+/// known regions, fit them, and have exits (which it fills in).
+void validatePeople(Parsed& p, std::vector<Diagnostic>& out);
 
 }  // namespace tmprl::world

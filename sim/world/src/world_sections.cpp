@@ -157,22 +157,6 @@ void readRegions(Context& ctx, const YAML::Node& list, Parsed& p) {
   }
 }
 
-void readOpenTime(Context& ctx, const YAML::Node& n, const std::string& path, OpenTimeSpec& out) {
-  if (n.IsScalar()) {
-    if (n.Scalar() == "never") {
-      out.never = true;
-      return;
-    }
-    ctx.error(n, path, "expected 'never' or {mean: seconds, stddev: seconds}");
-    return;
-  }
-  MapReader r(ctx, n, path);
-  if (!r.valid()) return;
-  r.readNonNegative("mean", out.mean, yaml::Key::Required);
-  r.readNonNegative("stddev", out.stddev, yaml::Key::Required);
-  r.finish();
-}
-
 void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
   if (!list.IsSequence()) {
     ctx.error(list, "doors", "expected a list of doors");
@@ -214,8 +198,11 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
             approach[key] = {*pose, {ctx.at(kv.second), ar.pathOf(key)}};
         }
     }
-    if (const YAML::Node o = r.require("open_time"); o.IsDefined())
-      readOpenTime(ctx, o, r.pathOf("open_time"), d.open_time);
+    if (const YAML::Node o = r.require("open_time"); o.IsDefined()) {
+      DoorOpenTimes times;
+      readOpenTime(ctx, o, r.pathOf("open_time"), times);
+      times.applyTo(d);
+    }
     r.finish();
     if (d.name.empty()) continue;
     if (p.spec.doorIndex(d.name) >= 0) {

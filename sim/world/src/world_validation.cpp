@@ -9,10 +9,9 @@
 #include "world_parse.hpp"
 
 namespace tmprl::world {
-namespace {
 
 // Distance from p to the nearest wall box (0 inside).
-double distanceToWalls(const WorldSpec& spec, const Vec2& p, int* which = nullptr) {
+double distanceToWalls(const WorldSpec& spec, const Vec2& p, int* which) {
   double best = 1e300;
   for (std::size_t i = 0; i < spec.walls.size(); ++i) {
     const auto& w = spec.walls[i];
@@ -36,6 +35,8 @@ double distanceToObstacles(const WorldSpec& spec, const Vec2& p) {
   }
   return best;
 }
+
+namespace {
 
 std::string fmtNum(double v) {
   return shortNumber(v, 3);
@@ -268,6 +269,7 @@ void validate(Parsed& p, std::vector<Diagnostic>& out) {
   }
   resolveDoors(out, p);
   checkRegions(out, p);
+  if (p.spec.hasPeople()) validatePeople(p, out);
   if (p.has_map_connectivity && out.empty())
     for (auto& line : compareConnectivity(s, p.map_connectivity)) s.notes.push_back(std::move(line));
 }

@@ -17,8 +17,27 @@ std::string point(const Vec2& p) {
 std::string pose(const Pose2& p) {
   return "[" + num(p.position.x()) + ", " + num(p.position.y()) + ", " + num(radToDeg(p.yaw)) + "]";
 }
-std::string openTime(const OpenTimeSpec& t) {
-  return t.never ? "never" : "{mean: " + num(t.mean) + ", stddev: " + num(t.stddev) + "}";
+std::string distribution(const OpenTimeSpec& t) {
+  return t.never ? "never: true" : "mean: " + num(t.mean) + ", stddev: " + num(t.stddev);
+}
+std::string openTime(const DoorSpec& d) {
+  const OpenTimeSpec& t = d.open_time;
+  if (d.open_windows.empty()) return t.never ? "never" : "{" + distribution(t) + "}";
+  std::string out = "[";
+  for (const auto& w : d.open_windows)
+    out += "{from: \"" + formatClock(w.window.from) + "\", to: \"" + formatClock(w.window.to) + "\", " +
+           distribution(w.open_time) + "}, ";
+  return out + "{" + distribution(t) + "}]";
+}
+std::string windows(const std::vector<TimeWindow>& active) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < active.size(); ++i)
+    out += std::string(i ? ", " : "") + "{from: \"" + formatClock(active[i].from) + "\", to: \"" +
+           formatClock(active[i].to) + "\"}";
+  return out + "]";
+}
+std::string body(const PedestrianBody& b) {
+  return "radius: " + num(b.radius) + ", mass: " + num(b.mass) + ", height: " + num(b.height);
 }
 
 }  // namespace
@@ -60,12 +79,33 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
         << "]\n    center: " << point(d.center) << "\n    yaw: " << num(radToDeg(d.yaw))
         << "\n    width: " << num(d.width) << "\n    thickness: " << num(d.thickness) << "\n    approach: {"
         << a << ": " << pose(d.approach[0]) << ", " << b << ": " << pose(d.approach[1])
-        << "}\n    open_time: " << openTime(d.open_time) << '\n';
+        << "}\n    open_time: " << openTime(d) << '\n';
     }
   }
   if (!w.landmarks.empty()) {
     o << "landmarks:\n";
     for (const auto& l : w.landmarks) o << "  - {name: " << l.name << ", pose: " << pose(l.pose) << "}\n";
+  }
+  if (!w.people.empty()) {
+    o << "people:\n";
+    for (const auto& person : w.people) {
+      o << "  - {name: " << person.name << ", route: [";
+      for (std::size_t i = 0; i < person.route.size(); ++i) o << (i ? ", " : "") << point(person.route[i]);
+      o << "], speed: " << num(person.speed) << ", loop: " << (person.loop ? "true" : "false") << ", "
+        << body(person.body);
+      if (!person.active.empty()) o << ", active: " << windows(person.active);
+      o << "}\n";
+    }
+  }
+  if (!w.crowds.empty()) {
+    o << "crowds:\n";
+    for (const auto& c : w.crowds) {
+      o << "  - {name: " << c.name << ", count: " << c.count << ", regions: [";
+      for (std::size_t i = 0; i < c.regions.size(); ++i) o << (i ? ", " : "") << w.regions[c.regions[i]].name;
+      o << "], speed: [" << num(c.speed_min) << ", " << num(c.speed_max) << "], " << body(c.body);
+      if (!c.active.empty()) o << ", active: " << windows(c.active);
+      o << "}\n";
+    }
   }
   if (w.start_landmark >= 0)
     o << "start: {landmark: " << w.landmarks[w.start_landmark].name << "}\n";

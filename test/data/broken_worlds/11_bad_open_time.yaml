@@ -1,4 +1,4 @@
-# expect: 18:16: error: expected 'never' or {mean: seconds, stddev: seconds} (doors[0].open_time)
+# expect: 18:16: error: expected 'never', {mean: seconds, stddev: seconds} or a list of windows (doors[0].open_time)
 walls:
   - [0, 0, 10, 0]
   - [10, 0, 10, 6]

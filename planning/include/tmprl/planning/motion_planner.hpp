@@ -70,6 +70,9 @@ struct PlanOptions {
   /// Look up and store the answer in the cache (off for one-off queries, such as the
   /// Navigator's from wherever the robot stands).
   bool use_cache = true;
+  /// Metres: tightening stops when a round gains less; 0 for MotionPlannerConfig's. A detour
+  /// around obstacles seen on the way needs centimetres, not tenths of a millimetre.
+  double refine_tolerance = 0.0;
 };
 
 class MotionPlanner {

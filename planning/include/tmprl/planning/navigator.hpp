@@ -6,7 +6,9 @@
 //
 //   Reached  within the goal tolerance (and heading, if the goal has one), at rest
 //   Blocked  a closed door stands on the path: the robot stopped in front of it, facing it,
-//            without touching it
+//            without touching it (blocked_door says which); or the way stayed blocked by
+//            obstacles the map does not know (people, a jammed corridor) for jam_timeout
+//            seconds while the robot waited (blocked_door is -1)
 //   NoPath   the planner finds no way to the goal (or the goal is in collision)
 //   Stuck    no progress for stuck_timeout seconds: an unknown obstacle with no way around
 //            it, or the robot boxed in
@@ -14,8 +16,8 @@
 //
 // Obstacles the lidar sees on the path that are not a known closed door are avoided: the
 // Navigator replans with the scan's returns as extra obstacles, and waits (replanning every
-// second) while none leaves a way through. It also replans when the robot strays from the
-// path. Everything runs on the world's clock; nothing reads the wall clock.
+// second) while none leaves a way through; waiting does not count as lack of progress. It also replans when
+// the robot strays from the path. Everything runs on the world's clock; nothing reads the wall clock.
 //
 //   Navigator nav(world, planner);
 //   NavResult r = nav.navigate({goal_pose});
@@ -49,6 +51,7 @@ struct NavigatorConfig {
   double control_rate_hz = 20.0;
   double timeout = 0.0;           ///< s; 0 = 30 s + 3x the planned path at the desired speed
   double stuck_timeout = 8.0;     ///< s without progress
+  double jam_timeout = 60.0;      ///< s stopped for unknown obstacles (a crowd) before the goal ends Blocked
   double progress_step = 0.1;     ///< m: less than this toward the goal is no progress
   double replan_deviation = 0.5;  ///< m off the path triggers a replan
   double replan_wait = 1.0;       ///< s between replans while blocked by an unknown obstacle
@@ -69,8 +72,9 @@ struct NavResult {
   double path_length = 0.0;                     ///< m, of the first plan
   double distance_driven = 0.0;                 ///< m, integrated from the robot's motion
   int replans = 0;
-  double contact_time = 0.0;  ///< simulated seconds the robot touched anything
-  int blocked_door = -1;      ///< the door in the way, when Blocked
+  double contact_time = 0.0;            ///< simulated seconds the robot touched anything
+  sim::PersonContacts person_contacts;  ///< touches between the robot and people during the goal
+  int blocked_door = -1;                ///< the door in the way, when Blocked
   Pose2 final_pose;
   std::vector<Vec2> path;        ///< the first plan's points
   world::Trajectory trajectory;  ///< at the control rate, when recorded

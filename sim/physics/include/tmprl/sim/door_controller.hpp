@@ -1,7 +1,8 @@
 #pragma once
 // The timed door controller. open_door asks for a door; the controller draws how long it will
-// take from the door's open-time distribution (a normal truncated at zero, by rejection), and
-// the door opens once that much simulated time has passed. A `never` door stays shut.
+// take from the door's open-time distribution for the time of day of the request (its window's,
+// else its own; a normal truncated at zero, by rejection), and the door opens once that much
+// simulated time has passed. A `never` door stays shut.
 // All draws come from the stream handed in; reset() closes every door.
 
 #include <limits>
@@ -12,7 +13,9 @@
 
 namespace tmprl::sim {
 
+using world::DoorSpec;
 using world::OpenTimeSpec;
+using world::OpenTimeWindow;
 
 enum class DoorState { Closed, Opening, Open };
 
@@ -20,12 +23,18 @@ const char* toString(DoorState s);
 
 class DoorController {
  public:
+  /// Doors with one distribution each, whatever the time of day.
   DoorController(std::vector<OpenTimeSpec> open_times, Rng rng);
+  /// A world's doors, with their windows of the day.
+  DoorController(const std::vector<DoorSpec>& doors, Rng rng);
 
   /// Asks door `d` to open at simulated time `now`. Returns the time at which it will open
   /// (+inf for a door that never opens). Asking again while it opens, or once open, changes
   /// nothing and returns the same time.
-  double request(int d, double now);
+  double request(int d, double now) { return request(d, now, now); }
+  /// As request(d, now), the distribution chosen by `time_of_day` (seconds since midnight, taken
+  /// modulo a day).
+  double request(int d, double now, double time_of_day);
   /// Opens every door whose time has come; appends the doors that opened now to `opened`.
   void update(double now, std::vector<int>& opened);
 
@@ -45,6 +54,7 @@ class DoorController {
  private:
   struct Door {
     OpenTimeSpec spec;
+    std::vector<OpenTimeWindow> windows;
     DoorState state = DoorState::Closed;
     double open_at = std::numeric_limits<double>::infinity();
   };

@@ -21,6 +21,7 @@
 #include "tmprl/sim/diff_drive.hpp"
 #include "tmprl/sim/door_controller.hpp"
 #include "tmprl/sim/lidar.hpp"
+#include "tmprl/sim/social_force.hpp"
 #include "tmprl/world/world_spec.hpp"
 
 namespace tmprl::sim {
@@ -41,13 +42,38 @@ struct WorldConfig {
   bool lidar_enabled = true;  ///< take scans at the lidar's rate while stepping
   bool lidar_noise = true;    ///< add the model's Gaussian range noise
   int solver_iterations = 10;
+  /// The time of day at time zero, seconds since midnight (09:00); the clock runs on from it.
+  double start_of_day = world::kDefaultStartOfDay;
+  SocialForceParams pedestrians;  ///< how people walk (docs/people.md)
 };
+
+/// One walker of the world: a person of `people:` or a member of a crowd ("NAME.K").
+struct PersonState {
+  std::string name;
+  Vec2 position = Vec2::Zero();  ///< metres
+  Vec2 velocity = Vec2::Zero();  ///< m/s
+  double radius = 0.25;
+  bool present = false;  ///< in the world now (a crowd outside its window is not)
+};
+
+/// Contact events between the robot and people since construction or reset: one per person per
+/// touch. A touch is the robot's when, as it began, the robot was moving toward the person
+/// faster than kRobotMovingInto; else it is the person's (walking into a stopped robot, or one
+/// moving away).
+struct PersonContacts {
+  int robot_moving = 0;
+  int robot_stopped = 0;
+  int total() const { return robot_moving + robot_stopped; }
+};
+constexpr double kRobotMovingInto = 0.05;  ///< m/s
 
 /// What the robot touches at one moment.
 struct Contact {
   std::string with;       ///< "wall", "door:<name>", "obstacle:<name>" or "body"
   double distance = 0.0;  ///< negative when penetrating, metres
 };
+
+class People;  // the walkers' runtime (src/people.hpp)
 
 class World {
  public:
@@ -67,6 +93,10 @@ class World {
   double time() const { return static_cast<double>(steps_) * config_.dt; }
   std::int64_t steps() const { return steps_; }
   double dt() const { return config_.dt; }
+  /// The time of day now: start_of_day + time(), in seconds since the first midnight (it runs
+  /// past 86400 into the next day; world::formatTimeOfDay shows it).
+  double timeOfDay() const { return start_of_day_ + time(); }
+  double startOfDay() const { return start_of_day_; }
 
   // --- the robot ----------------------------------------------------------------------------
   void command(double v, double omega) { base_.command(v, omega); }
@@ -82,12 +112,19 @@ class World {
 
   // --- doors --------------------------------------------------------------------------------
   /// open_door: asks the door controller; returns when the door will open (+inf for never).
-  double requestOpen(int door) { return doors_.request(door, time()); }
+  double requestOpen(int door) { return doors_.request(door, time(), timeOfDay()); }
   /// Asks every door to open; returns when the last of them will (doors that never open aside;
   /// now, if none will).
   double requestAllOpen();
   bool doorOpen(int door) const { return doors_.isOpen(door); }
   const DoorController& doors() const { return doors_; }
+
+  // --- people ---------------------------------------------------------------------------------
+  /// Every walker of the world, present or not. People take their places at the first step after
+  /// construction or reset (so that a robot teleported to its start is not stood on).
+  std::vector<PersonState> people() const;
+  int peoplePresent() const;
+  const PersonContacts& personContacts() const { return person_contacts_; }
 
   // --- lidar --------------------------------------------------------------------------------
   /// The latest scan taken at the lidar's rate (empty before the first).
@@ -108,16 +145,21 @@ class World {
   void removeObstacle(int handle);
 
   // --- episodes -----------------------------------------------------------------------------
-  /// Rebuilds the world pristine: robot at the start, at rest; doors closed; time zero;
-  /// obstacles added at run time removed. The random streams go on.
+  /// Rebuilds the world pristine: robot at the start, at rest; doors closed; time zero (the
+  /// clock at start_of_day); people away until the first step; obstacles added at run time
+  /// removed. The random streams go on.
   void reset();
   /// As reset(), with every random stream re-derived from `seed`.
   void reset(std::uint64_t seed);
+  /// As reset(seed), with the clock starting at `start_of_day` (seconds since midnight).
+  void reset(std::uint64_t seed, double start_of_day);
 
  private:
   struct Physics;  // every Bullet object, in build order
   struct Caster;   // the lidar's planar caster and its scratch scene
   void buildPhysics();
+  void stepPeopleBefore();
+  void stepPeopleAfter();
   enum class Noise { Off, On };
   void takeScan(LidarScan& out, const Pose2& sensor, Noise noise);
   void buildScene(const Vec2& origin);
@@ -134,6 +176,14 @@ class World {
   std::int64_t scan_count_ = 0;
   LidarScan scan_;
   std::unique_ptr<Caster> caster_;
+  std::unique_ptr<People> people_;  // null in a world without people
+  Rng people_rng_;
+  double start_of_day_ = world::kDefaultStartOfDay;
+  PersonContacts person_contacts_;
+  std::vector<char> touching_;       // per walker: touching the robot after the last step
+  std::vector<int> entered_, left_;  // scratch
+  std::vector<char> door_closed_;    // scratch
+  std::int64_t steer_period_steps_ = 10;
   std::vector<int> opened_;  // scratch
   std::vector<ObstacleSpec> runtime_obstacles_;
 };

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tmprl/world/clock.hpp"
 #include "tmprl/world/diagnostics.hpp"
 #include "tmprl/world/geometry.hpp"
 #include "tmprl/world/robot_model.hpp"
@@ -60,21 +61,74 @@ struct OpenTimeSpec {
   double stddev = 10.0;  ///< seconds
 };
 
+/// An open-time distribution that holds over a window of the day (a door's occupant answers
+/// quickly in the morning, slowly over lunch, never in the evening).
+struct OpenTimeWindow {
+  TimeWindow window;
+  OpenTimeSpec open_time;
+  SourceLocation where;
+};
+
 struct DoorSpec {
   std::string name;
   Vec2 center = Vec2::Zero();
-  double yaw = 0.0;                    ///< direction of the door's width, along its wall
-  double width = 1.0;                  ///< metres
-  double thickness = 0.05;             ///< metres
-  std::array<int, 2> regions{-1, -1};  ///< indices into WorldSpec::regions
-  std::array<Pose2, 2> approach;       ///< approach pose in regions[i], facing the door
-  OpenTimeSpec open_time;
+  double yaw = 0.0;                          ///< direction of the door's width, along its wall
+  double width = 1.0;                        ///< metres
+  double thickness = 0.05;                   ///< metres
+  std::array<int, 2> regions{-1, -1};        ///< indices into WorldSpec::regions
+  std::array<Pose2, 2> approach;             ///< approach pose in regions[i], facing the door
+  OpenTimeSpec open_time;                    ///< outside every window (always, without windows)
+  std::vector<OpenTimeWindow> open_windows;  ///< by time of day: sorted, never overlapping
   SourceLocation where;
 
+  /// The open-time distribution for a request at time of day `t`: the window that holds t,
+  /// else open_time.
+  const OpenTimeSpec& openTimeAt(double t) const {
+    for (const auto& w : open_windows)
+      if (w.window.contains(t)) return w.open_time;
+    return open_time;
+  }
   Vec2 axis() const { return {std::cos(yaw), std::sin(yaw)}; }
   Vec2 normal() const { return {-std::sin(yaw), std::cos(yaw)}; }
   /// Which side (0 or 1) region `r` is on, or -1 if the door does not join it.
   int sideOf(int region) const { return regions[0] == region ? 0 : regions[1] == region ? 1 : -1; }
+};
+
+/// Pedestrians are upright cylinders in the physics, walking by the social force model
+/// (docs/people.md).
+struct PedestrianBody {
+  double radius = 0.25;  ///< metres
+  double mass = 70.0;    ///< kg
+  double height = 1.7;   ///< metres
+};
+
+/// One person with a route: from its first waypoint, along the others in order (back to the
+/// first and round again when it loops), while one of its windows is open. A person enters and
+/// leaves the world at its first waypoint.
+struct PersonSpec {
+  std::string name;
+  std::vector<Vec2> route;  ///< at least two waypoints
+  double speed = 1.2;       ///< preferred walking speed, m/s
+  bool loop = true;         ///< round the route again; else back along it and leave
+  PedestrianBody body;
+  std::vector<TimeWindow> active;  ///< when the person is in the world; all day when empty
+  SourceLocation where;
+};
+
+/// A group that wanders its regions (random waypoints inside them) while a window is open.
+/// It walks in through the regions' exits as the window opens, and out through them as it
+/// closes.
+struct CrowdSpec {
+  std::string name;
+  int count = 10;
+  std::vector<int> regions;                 ///< indices into WorldSpec::regions
+  double speed_min = 0.8, speed_max = 1.4;  ///< each member's preferred speed, uniform, m/s
+  PedestrianBody body;
+  std::vector<TimeWindow> active;  ///< when the crowd is there; all day when empty
+  SourceLocation where;
+  /// Derived by validation: where the regions open onto free space outside them (the middle of
+  /// each such opening, inside the regions). Members come and go there.
+  std::vector<Vec2> exits;
 };
 
 struct LandmarkSpec {
@@ -94,6 +148,8 @@ struct WorldSpec {
   std::vector<RegionSpec> regions;
   std::vector<DoorSpec> doors;
   std::vector<LandmarkSpec> landmarks;
+  std::vector<PersonSpec> people;
+  std::vector<CrowdSpec> crowds;
   Pose2 start;
   int start_landmark = -1;  ///< the landmark the robot starts at, or -1 for a bare pose
 
@@ -111,6 +167,8 @@ struct WorldSpec {
   int regionIndex(const std::string& name) const;
   int doorIndex(const std::string& name) const;
   int landmarkIndex(const std::string& name) const;
+  /// Whether anyone ever walks in this world.
+  bool hasPeople() const { return !people.empty() || !crowds.empty(); }
   /// The region containing p, or -1.
   int regionAt(const Vec2& p) const;
   bool connected(int region_a, int region_b) const {

@@ -1,0 +1,35 @@
+#pragma once
+// Times of day. A simulation starts at a time of day and its simulated seconds advance it;
+// windows of the day say when a crowd walks or which open-time distribution a door follows.
+// Written `HH:MM` or `HH:MM:SS` (24-hour; "24:00" is the end of the day).
+
+#include <optional>
+#include <string>
+
+namespace tmprl::world {
+
+constexpr double kSecondsPerDay = 86400.0;
+constexpr double kDefaultStartOfDay = 9.0 * 3600.0;  ///< 09:00
+
+/// Seconds since midnight for "HH:MM" or "HH:MM:SS" (00:00 to 24:00); nullopt when malformed.
+std::optional<double> parseTimeOfDay(const std::string& text);
+/// "HH:MM:SS" of a time, taken modulo a day (seconds are rounded down).
+std::string formatTimeOfDay(double seconds);
+/// A window's end point as written: "HH:MM" (or "HH:MM:SS" when it has seconds), "24:00" at
+/// the end of the day; parseTimeOfDay reads it back exactly.
+std::string formatClock(double seconds_of_day);
+/// The time of day of an absolute time (seconds since the first midnight): [0, 86400).
+double timeOfDay(double seconds);
+
+/// A span of the day, [from, to), in seconds since midnight (0 <= from < to <= 86400).
+struct TimeWindow {
+  double from = 0.0;
+  double to = kSecondsPerDay;
+  /// Whether the window holds time of day `t` (taken modulo a day).
+  bool contains(double t) const;
+  bool overlaps(const TimeWindow& o) const { return from < o.to && o.from < to; }
+  /// "10:50-11:10".
+  std::string text() const;
+};
+
+}  // namespace tmprl::world

@@ -1,0 +1,23 @@
+# expect: 23:5: error: crowd 'meeting' cannot walk in or out: walls and closed doors enclose its regions; add a region it can come from (crowds[0])
+walls:
+  - [0, 0, 10, 0]
+  - [10, 0, 10, 6]
+  - [10, 6, 0, 6]
+  - [0, 6, 0, 0]
+  - [5, 0, 5, 2.5]
+  - [5, 3.5, 5, 6]
+regions:
+  - {name: west, rect: [0, 0, 5, 6]}
+  - {name: east, rect: [5, 0, 10, 6]}
+doors:
+  - name: door
+    between: [west, east]
+    center: [5, 3]
+    yaw: 90
+    width: 1.0
+    open_time: {mean: 20, stddev: 10}
+landmarks:
+  - {name: home, pose: [1, 1, 0]}
+start: {landmark: home}
+crowds:
+  - {name: meeting, count: 3, regions: [west]}

@@ -1,0 +1,137 @@
+# The office of worlds/office.yaml with a working day (docs/people.md): the same walls, rooms
+# and doors, with people, class breaks and doors whose answers depend on the time of day, so
+# that the best plan into the target room changes over the day.
+#
+#   all day        a courier walks the south corridor from end to end and back;
+#                  door_1, door_2, door_3 open in N(20 s, 10 s)
+#   08:30-12:00    a visitor walks a loop around the lobby
+#   10:50-11:10    class break: 30 people fill the north corridor (from its west end) and wander
+#   12:00-13:00    lunch: door_top's helpers are away, it opens in N(90 s, 30 s) (else N(20, 10))
+#   12:50-13:10    class break
+#   14:50-15:10    class break
+#   17:30-24:00    nobody answers door_bottom (else it opens in N(60 s, 10 s))
+#
+# The three competitive plans into the target are those of the office: plan 1 through the top
+# door along the north corridor (slow or jammed at class breaks, slow at lunch), plan 2 through
+# door_1, door_2 and door_3, and plan 3 through the bottom door (impossible after 17:30).
+# Units are metres; angles are degrees; times of day are HH:MM.
+name: office-day
+robot: ../models/segbot.yaml
+wall_thickness: 0.1
+walls:
+  # the outer walls
+  - [0, 0, 56, 0]
+  - [56, 0, 56, 34]
+  - [56, 34, 0, 34]
+  - [0, 34, 0, 0]
+  # the middle band's south side (a gap for door_bottom) and north side (a gap for door_top)
+  - [14, 4, 51.5, 4]
+  - [52.5, 4, 56, 4]
+  - [14, 24, 54.3, 24]
+  - [55.3, 24, 56, 24]
+  # the west side of room_a onto the lobby (door_1), and the walls between the rooms (door_2, door_3)
+  - [14, 4, 14, 13.5]
+  - [14, 14.5, 14, 24]
+  - [30, 4, 30, 13.5]
+  - [30, 14.5, 30, 24]
+  - [46, 4, 46, 13.5]
+  - [46, 14.5, 46, 24]
+  # the north corridor's north side, with a gap for each office door, and the offices' walls
+  - [14, 28, 16.5, 28]
+  - [17.5, 28, 22.5, 28]
+  - [23.5, 28, 28.5, 28]
+  - [29.5, 28, 34.5, 28]
+  - [35.5, 28, 40.5, 28]
+  - [41.5, 28, 46.5, 28]
+  - [47.5, 28, 52.5, 28]
+  - [53.5, 28, 56, 28]
+  - [14, 28, 14, 34]
+  - [20, 28, 20, 34]
+  - [26, 28, 26, 34]
+  - [32, 28, 32, 34]
+  - [38, 28, 38, 34]
+  - [44, 28, 44, 34]
+  - [50, 28, 50, 34]
+  # the lobby's east side beside the corridors is open; beside the offices it is walled (above)
+regions:
+  - {name: lobby_1, kind: corridor, rect: [0, 0, 14, 8.5]}
+  - {name: lobby_2, kind: corridor, rect: [0, 8.5, 14, 17]}
+  - {name: lobby_3, kind: corridor, rect: [0, 17, 14, 25.5]}
+  - {name: lobby_4, kind: corridor, rect: [0, 25.5, 14, 34]}
+  - {name: corridor_s1, kind: corridor, rect: [14.0, 0, 19.25, 4]}
+  - {name: corridor_s2, kind: corridor, rect: [19.25, 0, 24.5, 4]}
+  - {name: corridor_s3, kind: corridor, rect: [24.5, 0, 29.75, 4]}
+  - {name: corridor_s4, kind: corridor, rect: [29.75, 0, 35.0, 4]}
+  - {name: corridor_s5, kind: corridor, rect: [35.0, 0, 40.25, 4]}
+  - {name: corridor_s6, kind: corridor, rect: [40.25, 0, 45.5, 4]}
+  - {name: corridor_s7, kind: corridor, rect: [45.5, 0, 50.75, 4]}
+  - {name: corridor_s8, kind: corridor, rect: [50.75, 0, 56.0, 4]}
+  - {name: corridor_n1, kind: corridor, rect: [14.0, 24, 19.25, 28]}
+  - {name: corridor_n2, kind: corridor, rect: [19.25, 24, 24.5, 28]}
+  - {name: corridor_n3, kind: corridor, rect: [24.5, 24, 29.75, 28]}
+  - {name: corridor_n4, kind: corridor, rect: [29.75, 24, 35.0, 28]}
+  - {name: corridor_n5, kind: corridor, rect: [35.0, 24, 40.25, 28]}
+  - {name: corridor_n6, kind: corridor, rect: [40.25, 24, 45.5, 28]}
+  - {name: corridor_n7, kind: corridor, rect: [45.5, 24, 50.75, 28]}
+  - {name: corridor_n8, kind: corridor, rect: [50.75, 24, 56.0, 28]}
+  - {name: room_a, rect: [14, 4, 30, 24]}
+  - {name: room_b, rect: [30, 4, 46, 24]}
+  - {name: target, rect: [46, 4, 56, 24]}
+  - {name: office_n1, rect: [14, 28, 20, 34]}
+  - {name: office_n2, rect: [20, 28, 26, 34]}
+  - {name: office_n3, rect: [26, 28, 32, 34]}
+  - {name: office_n4, rect: [32, 28, 38, 34]}
+  - {name: office_n5, rect: [38, 28, 44, 34]}
+  - {name: office_n6, rect: [44, 28, 50, 34]}
+  - {name: office_n7, rect: [50, 28, 56, 34]}
+doors:
+  - {name: door_1, between: [lobby_2, room_a], center: [14, 14.0], yaw: 90, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - {name: door_2, between: [room_a, room_b], center: [30, 14.0], yaw: 90, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - {name: door_3, between: [room_b, target], center: [46, 14.0], yaw: 90, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - name: door_top
+    between: [corridor_n8, target]
+    center: [54.8, 24]
+    yaw: 0
+    width: 1.0
+    open_time:                # its helpers are away at lunch
+      - {from: "12:00", to: "13:00", mean: 90, stddev: 30}
+      - {mean: 20, stddev: 10}
+  - name: door_bottom
+    between: [corridor_s8, target]
+    center: [52.0, 4]
+    yaw: 0
+    width: 1.0
+    open_time:                # nobody answers after 17:30
+      - {from: "17:30", to: "24:00", never: true}
+      - {mean: 60, stddev: 10}
+  - {name: door_n1, between: [corridor_n1, office_n1], center: [17, 28], yaw: 0, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - {name: door_n2, between: [corridor_n2, office_n2], center: [23, 28], yaw: 0, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - {name: door_n3, between: [corridor_n3, office_n3], center: [29, 28], yaw: 0, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - {name: door_n4, between: [corridor_n5, office_n4], center: [35, 28], yaw: 0, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - {name: door_n5, between: [corridor_n6, office_n5], center: [41, 28], yaw: 0, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - {name: door_n6, between: [corridor_n7, office_n6], center: [47, 28], yaw: 0, width: 1.0, open_time: {mean: 20, stddev: 10}}
+  - {name: door_n7, between: [corridor_n8, office_n7], center: [53, 28], yaw: 0, width: 1.0, open_time: {mean: 20, stddev: 10}}
+landmarks:
+  - {name: start_area, pose: [2, 10.1, 0]}       # the paper's start, in the open space
+  - {name: printer, pose: [3, 31, 0]}            # a second start, for the transfer experiment
+  - {name: mail_room, pose: [23, 31.5, 270]}     # a third, in office_n2
+  - {name: kitchen, pose: [7, 2, 0]}
+people:
+  # someone who walks the south corridor and back all day
+  - {name: courier, route: [[15, 2], [55, 2]], speed: 1.1, loop: false}
+  # someone who crosses the lobby now and then, in the morning
+  - name: visitor
+    route: [[1, 30], [12, 30], [12, 1], [1, 1]]
+    speed: 1.0
+    active: [{from: "08:30", to: "12:00"}]
+crowds:
+  # class breaks: the north corridor fills from its west end, then empties the same way
+  - name: class_break
+    count: 30
+    regions: [corridor_n1, corridor_n2, corridor_n3, corridor_n4, corridor_n5, corridor_n6, corridor_n7, corridor_n8]
+    speed: [0.8, 1.3]
+    active:
+      - {from: "10:50", to: "11:10"}
+      - {from: "12:50", to: "13:10"}
+      - {from: "14:50", to: "15:10"}
+start: {landmark: start_area}
