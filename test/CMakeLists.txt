@@ -8,6 +8,8 @@ add_executable(test_world
   world/test_world_loader.cpp
   world/test_ros_map.cpp
   world/test_trajectory.cpp
+  world/test_clock.cpp
+  world/test_people_spec.cpp
 )
 target_link_libraries(test_world PRIVATE tmprl::world tmprl_reference_grid GTest::gtest GTest::gtest_main)
 target_include_directories(test_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/world/src)
@@ -23,6 +25,8 @@ add_executable(test_sim
   sim/test_lidar.cpp
   sim/test_world_physics.cpp
   sim/test_real_map_lidar.cpp
+  sim/test_social_force.cpp
+  sim/test_people.cpp
 )
 target_link_libraries(test_sim PRIVATE tmprl::sim tmprl_reference_grid GTest::gtest GTest::gtest_main)
 target_include_directories(test_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/physics/src)
@@ -45,10 +49,12 @@ add_executable(test_planning
   planning/test_navigator.cpp
   planning/test_task_planner.cpp
   planning/test_real_map_navigation.cpp
+  planning/test_crowds.cpp
 )
 target_link_libraries(test_planning PRIVATE tmprl::planning tmprl_reference_paths GTest::gtest GTest::gtest_main)
 target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/planning/src)
-target_compile_definitions(test_planning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
+target_compile_definitions(test_planning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}"
+  TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_planning DISCOVERY_TIMEOUT 60)
 
 # The command line itself: exit codes and messages of `tmprl check`, and a smoke run of the benchmark.

@@ -12,8 +12,10 @@ constexpr double kExtraObstacleRadius = 0.03;  // m: each unknown scan return, a
 constexpr double kKnownReturn = 0.06;          // m: returns this close to the map are the map
 constexpr double kUnknownHorizon = 4.0;        // m: unknown returns farther away are ignored
 constexpr double kReturnCell = 0.05;
-constexpr double kDetourTolerance = 0.01;  // m: how taut a replan around unknown returns is pulled // m:
-                                           // unknown returns are thinned to one per square
+constexpr double kMovedDistance = 0.15;         // m a return must move to count as moving
+constexpr int kMovedReturns = 5;                // returns that moved: the obstacles in the way move
+constexpr double kDetourTolerance = 0.01;       // m: how taut a replan around unknown returns is pulled // m:
+                                                // unknown returns are thinned to one per square
 constexpr double kMaxBrakeTime = 2.0;           // s: a goal ends once at rest, or after this long braking
 constexpr double kSettleTurnRate = 0.05;        // rad/s: turning slower than this is at rest
 constexpr double kWheelsAtRest = 1e-3;          // m/s the wheels still drive when at rest
@@ -83,6 +85,7 @@ class NavigationRun {
   void record();
   NavResult finish(NavOutcome outcome);
   void readScan();
+  double cautionCap() const;
   std::vector<Vec2> unknownReturns() const;
   void faceTowards(const Vec2& target);
   bool replan();
@@ -103,11 +106,14 @@ class NavigationRun {
   PlanOptions one_off_;
   NavResult result_;
   Vec2 last_position_;
-  std::vector<Vec2> returns_;  // the latest scan's returns as world points
+  std::vector<Vec2> returns_;      // the latest scan's returns as world points
+  double nearest_unknown_ = kInf;  // m to the nearest return ahead that the map does not explain
   std::int64_t scans_read_ = -1;
   std::shared_ptr<LocalController> controller_;
   double best_remaining_ = kInf, last_progress_ = 0.0, last_replan_ = -kInf;
-  double waiting_since_ = -1.0;        // when the robot last stopped for unknown obstacles, or -1
+  double waiting_since_ = -1.0;  // when the robot last stopped for unknown obstacles, or -1
+  std::vector<Vec2> waited_on_;  // the unknown returns when they last moved
+  std::int64_t waited_scan_ = -1;
   std::int64_t blocked_at_scan_ = -1;  // the scan count when the robot last stopped for an obstacle
 };
 
@@ -154,6 +160,27 @@ void NavigationRun::readScan() {
   const sim::LidarScan& scan = world_.scan();
   for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
     if (scan.ranges[i] < scan.range_max) returns_.push_back(scan.point(i));
+  // The nearest unknown return ahead (people, mostly): the robot slows near them. A scan from
+  // before the goal began may show a door that has opened since: it is not looked at.
+  nearest_unknown_ = kInf;
+  if (scan.time < t0_) return;
+  const Pose2 pose = world_.robotPose();
+  const Vec2 heading = pose.heading();
+  for (const Vec2& q : returns_) {
+    const Vec2 d = q - pose.position;
+    const double dist = d.norm();
+    if (dist >= nearest_unknown_ || dist > config_.caution_distance + config_.pursuit.footprint_radius ||
+        d.dot(heading) <= 0.0)
+      continue;
+    if (field_.clearance(q, open_, kKnownReturn) >= kKnownReturn) nearest_unknown_ = dist;
+  }
+}
+
+double NavigationRun::cautionCap() const {
+  if (!std::isfinite(nearest_unknown_)) return kInf;
+  const double gap = nearest_unknown_ - config_.pursuit.footprint_radius;
+  const double scale = std::clamp(gap / config_.caution_distance, config_.caution_min_scale, 1.0);
+  return scale * config_.pursuit.desired_speed;
 }
 
 // The returns the map does not explain, nearby: what to replan around. One per kReturnCell
@@ -199,6 +226,17 @@ bool NavigationRun::replan() {
   return true;
 }
 
+// How many of `now` lie farther than kMovedDistance from every return of `before`: the unknown
+// obstacles moved (noise moves a return by centimetres).
+int movedReturns(const std::vector<Vec2>& before, const std::vector<Vec2>& now) {
+  int moved = 0;
+  const double d2 = kMovedDistance * kMovedDistance;
+  for (const Vec2& q : now)
+    if (std::none_of(before.begin(), before.end(), [&](const Vec2& b) { return (b - q).squaredNorm() < d2; }))
+      ++moved;
+  return moved;
+}
+
 // Progress is the distance (and heading) left falling by progress_step; turning counts too.
 void NavigationRun::noteProgress(const PursuitOutput& out, const Pose2& pose, double now) {
   const double heading_left = goal_yaw_ ? std::abs(world::wrapAngle(*goal_yaw_ - pose.yaw)) : 0.0;
@@ -227,10 +265,20 @@ std::optional<NavResult> NavigationRun::whenBlocked(const PursuitOutput& out, do
       faceTowards(c.centre);
       return finish(NavOutcome::Blocked);
     }
-  // Something the map does not know: go round it if there is a way, else wait for it to clear;
-  // waiting is not lack of progress, but a jam that lasts ends the goal.
-  if (waiting_since_ < 0.0) waiting_since_ = now;
-  last_progress_ = now;
+  // Something the map does not know: go round it if there is a way, else wait for it to clear.
+  // Waiting for obstacles that move (people) is progress; for a still one, it is not (Stuck, as
+  // anywhere). A jam that lasts jam_timeout ends the goal Blocked.
+  if (waiting_since_ < 0.0) {
+    waiting_since_ = now;
+    waited_on_ = unknownReturns();
+  } else if (world_.scanCount() != waited_scan_) {
+    std::vector<Vec2> seen = unknownReturns();
+    if (movedReturns(waited_on_, seen) >= kMovedReturns) {
+      last_progress_ = now;
+      waited_on_ = std::move(seen);
+    }
+  }
+  waited_scan_ = world_.scanCount();
   if (now - waiting_since_ > config_.jam_timeout) return finish(NavOutcome::Blocked);
   if (now - last_replan_ >= config_.replan_wait) replan();
   return std::nullopt;
@@ -272,7 +320,12 @@ NavResult NavigationRun::run() {
       default:
         blocked_at_scan_ = -1;
         waiting_since_ = -1.0;
-        world_.command(out.command.v, out.command.omega);
+        if (const double cap = cautionCap(); out.command.v > cap) {
+          // Slow near people, on the same arc.
+          world_.command(cap, out.command.omega * cap / out.command.v);
+        } else {
+          world_.command(out.command.v, out.command.omega);
+        }
         if (out.lateral_error > config_.replan_deviation && now - last_replan_ >= config_.replan_wait)
           replan();
         break;

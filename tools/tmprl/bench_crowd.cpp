@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kClassBreak = 10.0 * 3600 + 52.0 * 60;  // 10:52, two minutes into the break
 constexpr double kDriveSeconds = 600.0;
-constexpr int kParkedSteps = 3000;                        // per run of the per-step comparison
+constexpr int kParkedSteps = 3000;  // per run of the per-step comparison
 
 struct DriveFigures {
   double sim_s = 0.0, wall_s = 0.0;
@@ -28,8 +28,9 @@ struct DriveFigures {
 };
 
 // Navigations back and forth between west and east until `budget` simulated seconds have passed.
-DriveFigures driveThrough(const world::WorldSpec& spec, planning::MotionPlanner& planner, const world::Pose2& west,
-                          const world::Pose2& east, double budget, std::uint64_t seed) {
+DriveFigures driveThrough(const world::WorldSpec& spec, planning::MotionPlanner& planner,
+                          const world::Pose2& west, const world::Pose2& east, double budget,
+                          std::uint64_t seed) {
   sim::WorldConfig cfg;
   cfg.start_of_day = kClassBreak;
   sim::World world(spec, seed, cfg);
@@ -67,7 +68,8 @@ double parkedStepUs(const world::WorldSpec& spec, std::uint64_t seed, int steps)
 }  // namespace
 
 nlohmann::json benchCrowd(const BenchOptions& options) {
-  const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office-day" : options.world));
+  const world::WorldSpec spec =
+      world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office-day" : options.world));
   if (!spec.hasPeople()) throw std::runtime_error("bench crowd: world '" + spec.name + "' has no people");
   const int a = spec.landmarkIndex("start_area"), top = spec.doorIndex("door_top");
   const world::Pose2 west = a >= 0 ? spec.landmarks[a].pose : spec.start;
@@ -87,7 +89,8 @@ nlohmann::json benchCrowd(const BenchOptions& options) {
   empty.people.clear();
   empty.crowds.clear();
   const int steps = std::max(100, static_cast<int>(kParkedSteps * options.scale));
-  const double with_us = parkedStepUs(spec, options.seed, steps), without_us = parkedStepUs(empty, options.seed, steps);
+  const double with_us = parkedStepUs(spec, options.seed, steps),
+               without_us = parkedStepUs(empty, options.seed, steps);
 
   nlohmann::json f;
   f["world"] = spec.name;

@@ -11,19 +11,19 @@ using world::Vec2;
 
 namespace {
 
-constexpr double kLatticeSpacing = 0.6;      // m between a crowd's roadmap points
-constexpr int kMaxNodes = 1500;              // a bigger roadmap gets a wider lattice
-constexpr double kNodeMargin = 0.05;         // m of clearance beyond a member's radius at a roadmap point
-constexpr double kEdgeCheckStep = 0.1;       // m between checks along a roadmap edge
-constexpr double kEntryGap = 1.5;            // s between members walking in through one crowd's exits
-constexpr double kEnterRobotGap = 1.5;       // m: nobody steps into the world closer to the robot
-constexpr double kStartRobotGap = 2.0;       // m: nor stands closer to it when a simulation starts
-constexpr double kSpotMargin = 0.05;         // m between a newcomer and anyone present
-constexpr double kMaxPause = 8.0;            // s a member may stand where it arrived
-constexpr double kResnapDistance = 2.5;      // m off its roadmap point: a pushed member finds its way again
-constexpr double kNearZone = 1.5;            // m beyond touching the robot: a walker moves every physics step
-constexpr double kRobotGap = 0.002;          // m a walker keeps from the robot's body: they never push it
-constexpr double kWallReach = 1.0;           // m beyond a walker's radius: farther walls push nothing
+constexpr double kLatticeSpacing = 0.6;  // m between a crowd's roadmap points
+constexpr int kMaxNodes = 1500;          // a bigger roadmap gets a wider lattice
+constexpr double kNodeMargin = 0.05;     // m of clearance beyond a member's radius at a roadmap point
+constexpr double kEdgeCheckStep = 0.1;   // m between checks along a roadmap edge
+constexpr double kEntryGap = 1.5;        // s between members walking in through one crowd's exits
+constexpr double kEnterRobotGap = 1.5;   // m: nobody steps into the world closer to the robot
+constexpr double kStartRobotGap = 2.0;   // m: nor stands closer to it when a simulation starts
+constexpr double kSpotMargin = 0.05;     // m between a newcomer and anyone present
+constexpr double kMaxPause = 8.0;        // s a member may stand where it arrived
+constexpr double kResnapDistance = 2.5;  // m off its roadmap point: a pushed member finds its way again
+constexpr double kNearZone = 1.5;        // m beyond touching the robot: a walker moves every physics step
+constexpr double kRobotGap = 0.002;      // m a walker keeps from the robot's body: they never push it
+constexpr double kWallReach = 1.0;       // m beyond a walker's radius: farther walls push nothing
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
@@ -40,7 +40,8 @@ Vec2 BoxIndex::Box::nearest(const Vec2& p) const {
 
 BoxIndex::BoxIndex(const world::WorldSpec& spec, Parts parts, double bucket) : bucket_(bucket) {
   if (parts != Parts::Doors) {
-    for (const auto& w : spec.walls) boxes_.push_back({w.center(), w.axis(), w.halfLength(), w.halfWidth(), -1});
+    for (const auto& w : spec.walls)
+      boxes_.push_back({w.center(), w.axis(), w.halfLength(), w.halfWidth(), -1});
     for (const auto& o : spec.obstacles) {
       if (o.shape == world::ObstacleSpec::Shape::Box)
         boxes_.push_back({o.pose.position, o.pose.heading(), 0.5 * o.size.x(), 0.5 * o.size.y(), -1});
@@ -51,7 +52,8 @@ BoxIndex::BoxIndex(const world::WorldSpec& spec, Parts parts, double bucket) : b
   if (parts != Parts::Statics)
     for (std::size_t d = 0; d < spec.doors.size(); ++d) {
       const auto& door = spec.doors[d];
-      boxes_.push_back({door.center, door.axis(), 0.5 * door.width, 0.5 * door.thickness, static_cast<int>(d)});
+      boxes_.push_back(
+          {door.center, door.axis(), 0.5 * door.width, 0.5 * door.thickness, static_cast<int>(d)});
     }
   const auto [lo, hi] = spec.bounds();
   origin_ = lo - Vec2::Constant(bucket_);
@@ -99,39 +101,44 @@ double BoxIndex::clearance(const Vec2& p, const std::vector<char>& door_closed, 
 
 // --- WallField --------------------------------------------------------------------------------
 
-WallField::WallField(const world::WorldSpec& spec, const BoxIndex& statics, const BoxIndex& doors, double reach,
-                     double cell)
-    : cell_(cell) {
+WallField::WallField(const world::WorldSpec& spec, const BoxIndex& statics, const BoxIndex& doors,
+                     double reach, double cell)
+    : boxes_(statics.boxes()), cell_(cell) {
   const auto [lo, hi] = spec.bounds();
   origin_ = lo - Vec2::Constant(cell_);
   nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - origin_.x()) / cell_)) + 2);
   ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - origin_.y()) / cell_)) + 2);
-  px_.assign(static_cast<std::size_t>(nx_) * ny_, std::numeric_limits<float>::quiet_NaN());
-  py_ = px_;
-  door_.assign(px_.size(), -1);
+  first_.assign(static_cast<std::size_t>(nx_) * ny_, -1);
+  second_ = first_;
+  door_.assign(first_.size(), -1);
+  // A cell's boxes are those nearest its centre within reach plus half its diagonal, so that
+  // they are the nearest for every point of the cell that has one within reach.
+  const double margin = cell_ * std::sqrt(0.5);
   for (int iy = 0; iy < ny_; ++iy)
     for (int ix = 0; ix < nx_; ++ix) {
       const Vec2 c = origin_ + Vec2((ix + 0.5) * cell_, (iy + 0.5) * cell_);
-      double best = reach;
-      Vec2 at;
-      statics.near(c, reach, [&](const BoxIndex::Box& b) {
-        const Vec2 q = b.nearest(c);
-        if (const double d = (q - c).norm(); d < best) {
-          best = d;
-          at = q;
+      const std::size_t k = static_cast<std::size_t>(iy) * nx_ + ix;
+      double d1 = reach + margin, d2 = reach + margin;
+      statics.near(c, reach + margin, [&](const BoxIndex::Box& b) {
+        const double d = (b.nearest(c) - c).norm();
+        const auto index = static_cast<std::int32_t>(&b - statics.boxes().data());
+        if (d < d1) {
+          d2 = d1;
+          second_[k] = first_[k];
+          d1 = d;
+          first_[k] = index;
+        } else if (d < d2) {
+          d2 = d;
+          second_[k] = index;
         }
       });
-      const std::size_t k = static_cast<std::size_t>(iy) * nx_ + ix;
-      double best_door = reach + cell_;  // a cell's door counts for all of the cell
+      double best_door = reach + margin;
       doors.near(c, best_door, [&](const BoxIndex::Box& b) {
         if (const double d = (b.nearest(c) - c).norm(); d < best_door) {
           best_door = d;
           door_[k] = static_cast<std::int16_t>(b.door);
         }
       });
-      if (best >= reach) continue;
-      px_[k] = static_cast<float>(at.x());
-      py_[k] = static_cast<float>(at.y());
     }
 }
 
@@ -142,16 +149,18 @@ int WallField::cellOf(const Vec2& p) const {
   return iy * nx_ + ix;
 }
 
+int WallField::boxesNear(const Vec2& p, const BoxIndex::Box* out[2]) const {
+  const int k = cellOf(p);
+  if (k < 0) return 0;
+  int n = 0;
+  if (first_[k] >= 0) out[n++] = &boxes_[first_[k]];
+  if (second_[k] >= 0) out[n++] = &boxes_[second_[k]];
+  return n;
+}
+
 int WallField::door(const Vec2& p) const {
   const int k = cellOf(p);
   return k < 0 ? -1 : door_[k];
-}
-
-bool WallField::nearest(const Vec2& p, Vec2& out) const {
-  const int k = cellOf(p);
-  if (k < 0 || std::isnan(px_[k])) return false;
-  out = Vec2(px_[k], py_[k]);
-  return true;
 }
 
 // --- crowd roadmaps ---------------------------------------------------------------------------
@@ -320,13 +329,14 @@ Vec2 People::acceleration(int i, const Vec2& goal, const world::Pose2& robot, do
       for (int j : buckets_[static_cast<std::size_t>(y) * bnx_ + x]) {
         const Walker& o = walkers_[j];
         if (j == i || !o.present()) continue;
-        a += discRepulsion(w.position, w.velocity, w.body.radius, o.position, o.body.radius, params_.person_strength,
-                           params_.person_range, params_);
+        a += discRepulsion(w.position, w.velocity, w.body.radius, o.position, o.body.radius,
+                           params_.person_strength, params_.person_range, params_);
       }
-  a += discRepulsion(w.position, w.velocity, w.body.radius, robot.position, robot_radius, params_.robot_strength,
-                     params_.robot_range, params_);
-  Vec2 wall;
-  if (walls_.nearest(w.position, wall)) a += wallRepulsion(w.position, w.body.radius, wall, params_);
+  a += discRepulsion(w.position, w.velocity, w.body.radius, robot.position, robot_radius,
+                     params_.robot_strength, params_.robot_range, params_);
+  const BoxIndex::Box* near_walls[2];
+  for (int k = walls_.boxesNear(w.position, near_walls); k-- > 0;)
+    a += wallRepulsion(w.position, w.body.radius, near_walls[k]->nearest(w.position), params_);
   if (const int d = walls_.door(w.position); d >= 0 && door_closed[d])
     a += wallRepulsion(w.position, w.body.radius, doorBox(d).nearest(w.position), params_);
   return a;
@@ -335,7 +345,8 @@ Vec2 People::acceleration(int i, const Vec2& goal, const world::Pose2& robot, do
 namespace {
 bool activeAt(const std::vector<world::TimeWindow>& active, double day_time) {
   if (active.empty()) return true;
-  return std::any_of(active.begin(), active.end(), [&](const world::TimeWindow& a) { return a.contains(day_time); });
+  return std::any_of(active.begin(), active.end(),
+                     [&](const world::TimeWindow& a) { return a.contains(day_time); });
 }
 }  // namespace
 
@@ -344,7 +355,8 @@ bool People::shouldBeHere(const Walker& w, double day_time) const {
 }
 
 int People::presentCount() const {
-  return static_cast<int>(std::count_if(walkers_.begin(), walkers_.end(), [](const Walker& w) { return w.present(); }));
+  return static_cast<int>(
+      std::count_if(walkers_.begin(), walkers_.end(), [](const Walker& w) { return w.present(); }));
 }
 
 bool People::spotFree(const Vec2& p, double radius, const Vec2& robot, double robot_gap) const {
@@ -517,10 +529,11 @@ void People::steer(double day_time, double period, const world::Pose2& robot, do
     if (!w.present()) continue;
     const Vec2 goal = target(w, day_time);
     // Out through its door: a crowd member at its exit, a person back at its first waypoint.
-    const bool out = w.state == Walker::State::Leaving &&
-                     (w.crowd >= 0 ? w.at == w.goal && (maps_[w.crowd].nodes[w.at] - w.position).norm() <
-                                                            params_.arrival_distance
-                                   : w.waypoint == 0 && (goal - w.position).norm() < params_.arrival_distance);
+    const bool out =
+        w.state == Walker::State::Leaving &&
+        (w.crowd >= 0
+             ? w.at == w.goal && (maps_[w.crowd].nodes[w.at] - w.position).norm() < params_.arrival_distance
+             : w.waypoint == 0 && (goal - w.position).norm() < params_.arrival_distance);
     if (out) {
       w.state = Walker::State::Away;
       w.velocity = Vec2::Zero();
@@ -559,16 +572,22 @@ void People::moveOne(Walker& w, double dt, const world::Pose2& robot, double rob
   Vec2 p = from + dt * w.velocity;
   // Walls and obstacles (again after a push, for corners), closed doors, then the robot: a
   // walker yields.
-  Vec2 wall;
-  if (walls_.nearest(p, wall) && pushOutOf(p, wall, w.body.radius) && walls_.nearest(p, wall))
-    pushOutOf(p, wall, w.body.radius);
-  if (const int d = walls_.door(p); d >= 0 && door_closed[d]) pushOutOf(p, doorBox(d).nearest(p), w.body.radius);
+  const BoxIndex::Box* near_walls[2];
+  const int n = walls_.boxesNear(p, near_walls);
+  for (int pass = 0; pass < 2; ++pass) {
+    bool pushed = false;
+    for (int k = 0; k < n; ++k) pushed |= pushOutOf(p, near_walls[k]->nearest(p), w.body.radius);
+    if (!pushed) break;
+  }
+  if (const int d = walls_.door(p); d >= 0 && door_closed[d])
+    pushOutOf(p, doorBox(d).nearest(p), w.body.radius);
   pushOutOf(p, robot.position, w.body.radius + robot_radius + kRobotGap);
   w.position = p;
   w.velocity = (p - from) / dt;
 }
 
-void People::move(double dt, const world::Pose2& robot, double robot_radius, const std::vector<char>& door_closed) {
+void People::move(double dt, const world::Pose2& robot, double robot_radius,
+                  const std::vector<char>& door_closed) {
   for (std::size_t i = 0; i < walkers_.size(); ++i)
     if (walkers_[i].present() && near_[i]) moveOne(walkers_[i], dt, robot, robot_radius, door_closed);
 }

@@ -33,6 +33,7 @@ class BoxIndex {
   /// Which boxes to index.
   enum class Parts { All, Statics, Doors };
   explicit BoxIndex(const world::WorldSpec& spec, Parts parts = Parts::All, double bucket = 1.0);
+  const std::vector<Box>& boxes() const { return boxes_; }
   /// Calls f(box) once for every box that may come within `reach` of p.
   template <class F>
   void near(const world::Vec2& p, double reach, F&& f) const;
@@ -50,24 +51,26 @@ class BoxIndex {
   mutable unsigned query_ = 0;
 };
 
-/// The nearest point of the static geometry (walls and obstacles) for every cell of a grid over
-/// the world, within `reach` of the cell; so that a walker reads its nearest wall in O(1).
+/// For every cell of a grid over the world, the two static boxes (walls, obstacles) and the
+/// door nearest the cell within reach: a walker finds its walls in O(1), and measures them
+/// exactly.
 class WallField {
  public:
   WallField(const world::WorldSpec& spec, const BoxIndex& statics, const BoxIndex& doors, double reach,
             double cell = 0.1);
-  /// The nearest static point to p (as the nearest of p's cell), or false when none is within reach.
-  bool nearest(const world::Vec2& p, world::Vec2& out) const;
+  /// The boxes near p's cell (up to two; fewer where nothing is within reach).
+  int boxesNear(const world::Vec2& p, const BoxIndex::Box* out[2]) const;
   /// The door nearest p's cell within reach, or -1.
   int door(const world::Vec2& p) const;
 
  private:
   int cellOf(const world::Vec2& p) const;
 
+  std::vector<BoxIndex::Box> boxes_;
   world::Vec2 origin_ = world::Vec2::Zero();
   double cell_;
   int nx_ = 0, ny_ = 0;
-  std::vector<float> px_, py_;  // NaN: nothing within reach
+  std::vector<std::int32_t> first_, second_;  // indices into boxes_, -1 for none
   std::vector<std::int16_t> door_;
 };
 
@@ -141,9 +144,9 @@ class People {
 
   const world::WorldSpec* spec_;
   SocialForceParams params_;
-  BoxIndex boxes_;        // everything: for roadmaps
-  BoxIndex door_boxes_;   // the doors, which open and close
-  WallField walls_;       // the static rest, precomputed
+  BoxIndex boxes_;       // everything: for roadmaps
+  BoxIndex door_boxes_;  // the doors, which open and close
+  WallField walls_;      // the static rest, precomputed
   // Neighbour buckets of the present walkers, rebuilt every step.
   double bucket_ = 2.5;
   world::Vec2 bucket_origin_ = world::Vec2::Zero();

@@ -6,8 +6,8 @@ namespace tmprl::sim {
 
 using world::Vec2;
 
-Vec2 drivingAcceleration(const Vec2& position, const Vec2& velocity, const Vec2& target, double preferred_speed,
-                         const SocialForceParams& p) {
+Vec2 drivingAcceleration(const Vec2& position, const Vec2& velocity, const Vec2& target,
+                         double preferred_speed, const SocialForceParams& p) {
   const Vec2 to = target - position;
   const double d = to.norm();
   const Vec2 desired = d > 1e-9 ? Vec2(preferred_speed * to / d) : Vec2::Zero();
@@ -21,13 +21,14 @@ double anisotropy(const Vec2& velocity, const Vec2& to_other, double lambda) {
   return lambda + (1.0 - lambda) * 0.5 * (1.0 + cos_phi);
 }
 
-Vec2 discRepulsion(const Vec2& position, const Vec2& velocity, double radius, const Vec2& other, double other_radius,
-                   double strength, double range, const SocialForceParams& p) {
+Vec2 discRepulsion(const Vec2& position, const Vec2& velocity, double radius, const Vec2& other,
+                   double other_radius, double strength, double range, const SocialForceParams& p) {
   const Vec2 away = position - other;
   const double d = away.norm();
   if (d < 1e-9 || d - radius - other_radius > p.cutoff) return Vec2::Zero();
   const Vec2 n = away / d;
-  return strength * std::exp((radius + other_radius - d) / range) * anisotropy(velocity, -away, p.anisotropy) * n;
+  return strength * std::exp((radius + other_radius - d) / range) *
+         anisotropy(velocity, -away, p.anisotropy) * n;
 }
 
 Vec2 wallRepulsion(const Vec2& position, double radius, const Vec2& nearest, const SocialForceParams& p) {

@@ -43,6 +43,8 @@ std::string formatClock(double s) {
   return full.substr(6) == "00" ? full.substr(0, 5) : full;
 }
 
-std::string TimeWindow::text() const { return formatClock(from) + "-" + formatClock(to); }
+std::string TimeWindow::text() const {
+  return formatClock(from) + "-" + formatClock(to);
+}
 
 }  // namespace tmprl::world

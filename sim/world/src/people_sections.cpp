@@ -19,7 +19,9 @@ std::optional<double> readTime(Context& ctx, MapReader& r, const std::string& ke
   const auto text = yaml::toString(ctx, n, r.pathOf(key));
   if (!text) return std::nullopt;
   const auto t = parseTimeOfDay(*text);
-  if (!t) ctx.error(n, r.pathOf(key), "expected a time of day HH:MM or HH:MM:SS (00:00 to 24:00), not '" + *text + "'");
+  if (!t)
+    ctx.error(n, r.pathOf(key),
+              "expected a time of day HH:MM or HH:MM:SS (00:00 to 24:00), not '" + *text + "'");
   return t;
 }
 
@@ -186,11 +188,13 @@ void readPeople(Context& ctx, const YAML::Node& list, Parsed& p) {
     r.readPositive("speed", person.speed);
     r.read("loop", person.loop);
     readBody(r, person.body);
-    if (const YAML::Node a = r.get("active"); a.IsDefined()) person.active = readWindows(ctx, a, r.pathOf("active"));
+    if (const YAML::Node a = r.get("active"); a.IsDefined())
+      person.active = readWindows(ctx, a, r.pathOf("active"));
     r.finish();
     if (person.name.empty()) continue;
     for (const auto& other : p.spec.people)
-      if (other.name == person.name) ctx.error(r.get("name"), r.pathOf("name"), "duplicate person '" + person.name + "'");
+      if (other.name == person.name)
+        ctx.error(r.get("name"), r.pathOf("name"), "duplicate person '" + person.name + "'");
     p.spec.people.push_back(person);
     p.person_where.push_back({person.where, path});
     p.waypoint_where.push_back(waypoints);
@@ -213,7 +217,8 @@ void readCrowds(Context& ctx, const YAML::Node& list, Parsed& p) {
     if (crowd.count < 1) ctx.error(r.get("count"), r.pathOf("count"), "a crowd has at least one person");
     std::vector<std::pair<std::string, Where>> regions;
     if (const YAML::Node g = r.require("regions"); g.IsDefined()) {
-      if (!g.IsSequence() || g.size() == 0) ctx.error(g, r.pathOf("regions"), "expected a list of region names");
+      if (!g.IsSequence() || g.size() == 0)
+        ctx.error(g, r.pathOf("regions"), "expected a list of region names");
       else
         for (std::size_t k = 0; k < g.size(); ++k)
           if (auto name = yaml::toString(ctx, g[k], indexPath(r.pathOf("regions"), k)))
@@ -230,11 +235,13 @@ void readCrowds(Context& ctx, const YAML::Node& list, Parsed& p) {
       }
     }
     readBody(r, crowd.body);
-    if (const YAML::Node a = r.get("active"); a.IsDefined()) crowd.active = readWindows(ctx, a, r.pathOf("active"));
+    if (const YAML::Node a = r.get("active"); a.IsDefined())
+      crowd.active = readWindows(ctx, a, r.pathOf("active"));
     r.finish();
     if (crowd.name.empty()) continue;
     for (const auto& other : p.spec.crowds)
-      if (other.name == crowd.name) ctx.error(r.get("name"), r.pathOf("name"), "duplicate crowd '" + crowd.name + "'");
+      if (other.name == crowd.name)
+        ctx.error(r.get("name"), r.pathOf("name"), "duplicate crowd '" + crowd.name + "'");
     p.spec.crowds.push_back(crowd);
     p.crowd_where.push_back({crowd.where, path});
     p.crowd_regions.push_back(regions);

@@ -11,10 +11,12 @@
 namespace tmprl::world {
 namespace {
 
-constexpr double kCrowdGrid = 0.1;       // metres per cell of the crowd raster
-constexpr double kAreaPerPerson = 1.0;   // m^2 a member of a crowd needs (a dense, still walkable crowd)
+constexpr double kCrowdGrid = 0.1;      // metres per cell of the crowd raster
+constexpr double kAreaPerPerson = 1.0;  // m^2 a member of a crowd needs (a dense, still walkable crowd)
 
-std::string num(double v) { return shortNumber(v, 3); }
+std::string num(double v) {
+  return shortNumber(v, 3);
+}
 
 void checkWaypoints(std::vector<Diagnostic>& out, const Parsed& p) {
   const WorldSpec& s = p.spec;
@@ -23,8 +25,8 @@ void checkWaypoints(std::vector<Diagnostic>& out, const Parsed& p) {
     for (std::size_t k = 0; k < person.route.size(); ++k) {
       const Vec2& w = person.route[k];
       const Where& at = k < p.waypoint_where[i].size() ? p.waypoint_where[i][k] : p.person_where[i];
-      const std::string what = "waypoint " + std::to_string(k) + " of person '" + person.name + "' at (" + num(w.x()) +
-                               ", " + num(w.y()) + ")";
+      const std::string what = "waypoint " + std::to_string(k) + " of person '" + person.name + "' at (" +
+                               num(w.x()) + ", " + num(w.y()) + ")";
       if (s.regionAt(w) < 0) {
         out.push_back({at.loc, what + " is outside every region", at.path});
         continue;
@@ -33,8 +35,10 @@ void checkWaypoints(std::vector<Diagnostic>& out, const Parsed& p) {
       if (gap <= 0.0)
         out.push_back({at.loc, what + " is inside a wall or an obstacle", at.path});
       else if (gap < person.body.radius)
-        out.push_back({at.loc, what + " is " + num(gap) + " m from a wall or obstacle, closer than the person's radius " +
-                                   num(person.body.radius) + " m",
+        out.push_back({at.loc,
+                       what + " is " + num(gap) +
+                           " m from a wall or obstacle, closer than the person's radius " +
+                           num(person.body.radius) + " m",
                        at.path});
     }
   }
@@ -95,8 +99,11 @@ void checkCrowds(std::vector<Diagnostic>& out, Parsed& p) {
     crowd.regions.clear();
     for (const auto& [name, where] : p.crowd_regions[i]) {
       const int r = s.regionIndex(name);
-      if (r < 0) out.push_back({where.loc, "crowd '" + crowd.name + "' names unknown region '" + name + "'", where.path});
-      else crowd.regions.push_back(r);
+      if (r < 0)
+        out.push_back(
+            {where.loc, "crowd '" + crowd.name + "' names unknown region '" + name + "'", where.path});
+      else
+        crowd.regions.push_back(r);
     }
     if (crowd.regions.empty()) continue;
     // Free space for the members' centres: walls, obstacles and closed doors grown by their radius.
@@ -115,15 +122,17 @@ void checkCrowds(std::vector<Diagnostic>& out, Parsed& p) {
     const int capacity = static_cast<int>(area / kAreaPerPerson);
     if (crowd.count > capacity)
       out.push_back({at.loc,
-                     "crowd '" + crowd.name + "' of " + std::to_string(crowd.count) + " people does not fit its regions: " +
-                         num(area) + " m^2 of free space hold at most " + std::to_string(capacity) + " (" +
+                     "crowd '" + crowd.name + "' of " + std::to_string(crowd.count) +
+                         " people does not fit its regions: " + num(area) +
+                         " m^2 of free space hold at most " + std::to_string(capacity) + " (" +
                          num(kAreaPerPerson) + " m^2 each)",
                      at.path});
     crowd.exits = crowdExits(grid, inside);
     if (crowd.exits.empty())
       out.push_back({at.loc,
-                     "crowd '" + crowd.name + "' cannot walk in or out: walls and closed doors enclose its regions; "
-                     "add a region it can come from",
+                     "crowd '" + crowd.name +
+                         "' cannot walk in or out: walls and closed doors enclose its regions; "
+                         "add a region it can come from",
                      at.path});
   }
 }

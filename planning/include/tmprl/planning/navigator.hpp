@@ -49,8 +49,13 @@ struct NavGoal {
 struct NavigatorConfig {
   PursuitParams pursuit;  ///< footprint_radius is taken from the robot model
   double control_rate_hz = 20.0;
-  double timeout = 0.0;           ///< s; 0 = 30 s + 3x the planned path at the desired speed
-  double stuck_timeout = 8.0;     ///< s without progress
+  double timeout = 0.0;        ///< s; 0 = 30 s + 3x the planned path at the desired speed
+  double stuck_timeout = 8.0;  ///< s without progress
+  /// Near an obstacle the map does not know (people, mostly), the speed is capped at
+  /// desired_speed * clamp(gap / caution_distance, caution_min_scale, 1), gap being the distance
+  /// from the footprint to the nearest such return ahead.
+  double caution_distance = 2.0;  ///< m
+  double caution_min_scale = 0.25;
   double jam_timeout = 60.0;      ///< s stopped for unknown obstacles (a crowd) before the goal ends Blocked
   double progress_step = 0.1;     ///< m: less than this toward the goal is no progress
   double replan_deviation = 0.5;  ///< m off the path triggers a replan

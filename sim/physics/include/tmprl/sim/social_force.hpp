@@ -34,8 +34,9 @@ struct SocialForceParams {
 };
 
 /// (v0 e - v) / tau, e the unit vector toward `target` (zero at the target).
-world::Vec2 drivingAcceleration(const world::Vec2& position, const world::Vec2& velocity, const world::Vec2& target,
-                                double preferred_speed, const SocialForceParams& p);
+world::Vec2 drivingAcceleration(const world::Vec2& position, const world::Vec2& velocity,
+                                const world::Vec2& target, double preferred_speed,
+                                const SocialForceParams& p);
 /// The anisotropy factor w for a neighbour in direction `to_other` of a body moving with `velocity`.
 double anisotropy(const world::Vec2& velocity, const world::Vec2& to_other, double lambda);
 /// The repulsion of a disc (another person, or the robot) of radius `other_radius` at `other`.
@@ -46,7 +47,7 @@ world::Vec2 discRepulsion(const world::Vec2& position, const world::Vec2& veloci
 world::Vec2 wallRepulsion(const world::Vec2& position, double radius, const world::Vec2& nearest,
                           const SocialForceParams& p);
 /// The velocity after one step of `dt` under acceleration `a`, capped at max_speed_factor * v0.
-world::Vec2 integrateVelocity(const world::Vec2& velocity, const world::Vec2& a, double dt, double preferred_speed,
-                              const SocialForceParams& p);
+world::Vec2 integrateVelocity(const world::Vec2& velocity, const world::Vec2& a, double dt,
+                              double preferred_speed, const SocialForceParams& p);
 
 }  // namespace tmprl::sim
