@@ -14,10 +14,13 @@ using namespace tmprl::planning;
 
 namespace {
 
-std::string dataWorld(const std::string& name) { return std::string(TMPRL_TEST_DATA_DIR) + "/worlds/" + name + ".yaml"; }
+std::string dataWorld(const std::string& name) {
+  return std::string(TMPRL_TEST_DATA_DIR) + "/worlds/" + name + ".yaml";
+}
 
-NavResult drive(const world::WorldSpec& spec, MotionPlanner& planner, const world::Pose2& from, const world::Pose2& to,
-                std::uint64_t seed, double start_of_day, NavigatorConfig config = {}) {
+NavResult drive(const world::WorldSpec& spec, MotionPlanner& planner, const world::Pose2& from,
+                const world::Pose2& to, std::uint64_t seed, double start_of_day,
+                NavigatorConfig config = {}) {
   sim::WorldConfig wc;
   wc.start_of_day = start_of_day;
   sim::World world(spec, seed, wc);
@@ -40,7 +43,8 @@ TEST(Crowds, AClassBreakCostsTimeWithoutTouchingAnyone) {
   const NavResult brk = drive(spec, planner, from, to, 1, *world::parseTimeOfDay("10:55"));
   ASSERT_EQ(morning.outcome, NavOutcome::Reached);
   ASSERT_EQ(brk.outcome, NavOutcome::Reached);
-  EXPECT_GE(brk.sim_time, 1.3 * morning.sim_time) << morning.sim_time << " s at 09:00, " << brk.sim_time << " s at 10:55";
+  EXPECT_GE(brk.sim_time, 1.3 * morning.sim_time)
+      << morning.sim_time << " s at 09:00, " << brk.sim_time << " s at 10:55";
   EXPECT_EQ(morning.person_contacts.total(), 0);
   EXPECT_EQ(brk.person_contacts.total(), 0);
   RecordProperty("sim_s_0900", std::to_string(morning.sim_time));
@@ -76,10 +80,10 @@ TEST(Crowds, AThrongIsCrossedSlowlyWithoutTouchingAnyone) {
   empty.crowds.clear();
   MotionPlanner planner(spec, 1), bare(empty, 1);
   for (std::uint64_t seed : {3, 4}) {
-    const NavResult through = drive(spec, planner, spec.landmarks[0].pose, spec.landmarks[1].pose, seed,
-                                    world::kDefaultStartOfDay);
-    const NavResult clear = drive(empty, bare, spec.landmarks[0].pose, spec.landmarks[1].pose, seed,
-                                  world::kDefaultStartOfDay);
+    const NavResult through =
+        drive(spec, planner, spec.landmarks[0].pose, spec.landmarks[1].pose, seed, world::kDefaultStartOfDay);
+    const NavResult clear =
+        drive(empty, bare, spec.landmarks[0].pose, spec.landmarks[1].pose, seed, world::kDefaultStartOfDay);
     EXPECT_EQ(through.outcome, NavOutcome::Reached) << toString(through.outcome);
     EXPECT_GT(through.sim_time, 1.5 * clear.sim_time) << "the robot slows among people";
     EXPECT_EQ(through.person_contacts.total(), 0);

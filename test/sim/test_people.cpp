@@ -16,7 +16,9 @@ using namespace tmprl::world;
 
 namespace {
 
-double at(const char* hhmm) { return *parseTimeOfDay(hhmm); }
+double at(const char* hhmm) {
+  return *parseTimeOfDay(hhmm);
+}
 
 // Distance from p to the nearest wall box.
 double wallGap(const WorldSpec& w, const Vec2& p) {
@@ -168,9 +170,11 @@ people:
     world.step();
     const Vec2 p = world.people()[0].position;
     for (int i = 0; i < 3; ++i)
-      if ((p - spec.people[0].route[i]).norm() < 0.45 && (order.empty() || order.back() != i)) order.push_back(i);
+      if ((p - spec.people[0].route[i]).norm() < 0.45 && (order.empty() || order.back() != i))
+        order.push_back(i);
   }
-  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 1, 0, 1, 2})) << "a route without a loop goes back the way it came";
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 1, 0, 1, 2}))
+      << "a route without a loop goes back the way it came";
 }
 
 TEST(People, TheLidarSeesThemAsCircles) {
@@ -192,7 +196,8 @@ TEST(People, TheLidarSeesThemAsCircles) {
 
 TEST(People, TheSameSeedAndStartGiveTheSameWalk) {
   const WorldSpec spec = loadWorld(tmprl::test::worldPath("office-day"));
-  World a(spec, 9, startingAt(at("10:55"))), b(spec, 9, startingAt(at("10:55"))), c(spec, 10, startingAt(at("10:55")));
+  World a(spec, 9, startingAt(at("10:55"))), b(spec, 9, startingAt(at("10:55"))),
+      c(spec, 10, startingAt(at("10:55")));
   for (int k = 0; k < 3000; ++k) {
     a.step();
     b.step();

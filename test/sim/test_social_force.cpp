@@ -22,7 +22,7 @@ TEST(SocialForce, DrivingRelaxesTowardThePreferredVelocity) {
 }
 
 TEST(SocialForce, AnisotropyWeighsWhatIsAheadMore) {
-  EXPECT_DOUBLE_EQ(anisotropy({1, 0}, {1, 0}, 0.35), 1.0);   // straight ahead: (1 + cos 0) / 2 = 1
+  EXPECT_DOUBLE_EQ(anisotropy({1, 0}, {1, 0}, 0.35), 1.0);    // straight ahead: (1 + cos 0) / 2 = 1
   EXPECT_DOUBLE_EQ(anisotropy({1, 0}, {-1, 0}, 0.35), 0.35);  // behind: lambda
   EXPECT_DOUBLE_EQ(anisotropy({1, 0}, {0, 2}, 0.35), 0.35 + 0.65 * 0.5);
   EXPECT_DOUBLE_EQ(anisotropy({0, 0}, {0, 1}, 0.35), 1.0);  // standing still: all around alike

@@ -2,9 +2,9 @@
 // their exits, and the world writer's round trip of them.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "support/test_helpers.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -14,7 +14,9 @@ using namespace tmprl::world;
 namespace fs = std::filesystem;
 
 namespace {
-double at(const char* hhmm) { return *parseTimeOfDay(hhmm); }
+double at(const char* hhmm) {
+  return *parseTimeOfDay(hhmm);
+}
 }  // namespace
 
 TEST(DayWorld, DoorsFollowTheWindowThatHoldsTheRequest) {

@@ -19,7 +19,6 @@ constexpr double kEntryGap = 1.5;        // s between members walking in through
 constexpr double kEnterRobotGap = 1.5;   // m: nobody steps into the world closer to the robot
 constexpr double kStartRobotGap = 2.0;   // m: nor stands closer to it when a simulation starts
 constexpr double kSpotMargin = 0.05;     // m between a newcomer and anyone present
-constexpr double kMaxPause = 8.0;        // s a member may stand where it arrived
 constexpr double kResnapDistance = 2.5;  // m off its roadmap point: a pushed member finds its way again
 constexpr double kNearZone = 1.5;        // m beyond touching the robot: a walker moves every physics step
 constexpr double kRobotGap = 0.002;      // m a walker keeps from the robot's body: they never push it
@@ -513,7 +512,7 @@ Vec2 People::target(Walker& w, double day_time) {
     w.at = hop;
     if (w.at == w.goal && w.state == Walker::State::Walking) {
       w.state = Walker::State::Pausing;
-      w.until = day_time + rng_.uniform(0.0, kMaxPause);
+      w.until = day_time + rng_.uniform(0.0, spec_->crowds[w.crowd].max_pause);
       return w.position;
     }
   }

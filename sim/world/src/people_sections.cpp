@@ -234,6 +234,7 @@ void readCrowds(Context& ctx, const YAML::Node& list, Parsed& p) {
         }
       }
     }
+    r.readNonNegative("pause", crowd.max_pause);
     readBody(r, crowd.body);
     if (const YAML::Node a = r.get("active"); a.IsDefined())
       crowd.active = readWindows(ctx, a, r.pathOf("active"));

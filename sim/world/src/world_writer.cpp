@@ -102,7 +102,8 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
     for (const auto& c : w.crowds) {
       o << "  - {name: " << c.name << ", count: " << c.count << ", regions: [";
       for (std::size_t i = 0; i < c.regions.size(); ++i) o << (i ? ", " : "") << w.regions[c.regions[i]].name;
-      o << "], speed: [" << num(c.speed_min) << ", " << num(c.speed_max) << "], " << body(c.body);
+      o << "], speed: [" << num(c.speed_min) << ", " << num(c.speed_max) << "], pause: " << num(c.max_pause)
+        << ", " << body(c.body);
       if (!c.active.empty()) o << ", active: " << windows(c.active);
       o << "}\n";
     }

@@ -123,6 +123,7 @@ struct CrowdSpec {
   int count = 10;
   std::vector<int> regions;                 ///< indices into WorldSpec::regions
   double speed_min = 0.8, speed_max = 1.4;  ///< each member's preferred speed, uniform, m/s
+  double max_pause = 25.0;  ///< s a member stands where it arrived, uniform from 0 (groups that talk)
   PedestrianBody body;
   std::vector<TimeWindow> active;  ///< when the crowd is there; all day when empty
   SourceLocation where;
