@@ -30,12 +30,19 @@ Executor::Executor(sim::World& world, planning::MotionPlanner& planner,
     : world_(world),
       domain_(domain),
       navigator_(world, planner,
-                 [] {
+                 [this] {
                    planning::NavigatorConfig c;
                    c.record_trajectory = true;  // cheap: one pose per control tick
+                   c.on_tick = [this](sim::World&, double) { samplePeople(); };
                    return c;
                  }()),
       params_(params) {}
+
+void Executor::samplePeople() {
+  if (!people_ || world_.time() < last_people_ + kPeopleRecordPeriod - 1e-9) return;
+  last_people_ = world_.time();
+  world_.recordPeople(world_.time(), *people_);
+}
 
 ActionOutcome Executor::drive(const world::Pose2& target) {
   planning::NavGoal goal;
@@ -71,7 +78,10 @@ ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning
       world_.requestOpen(a.door);
       const double give_up = t0 + params_.door_timeout;
       if (record_) record_->push_back({world_.time(), world_.robotPose()});
-      while (!world_.doorOpen(a.door) && world_.time() < give_up) world_.step();
+      while (!world_.doorOpen(a.door) && world_.time() < give_up) {
+        world_.step();
+        samplePeople();
+      }
       if (record_) record_->push_back({world_.time(), world_.robotPose()});
       ActionOutcome out;
       out.sim_time = world_.time() - t0;

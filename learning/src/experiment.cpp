@@ -141,4 +141,9 @@ std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, Ag
   return (fs::path(dir) / "trajectories" / fmt::format("{}-ep{:04d}.csv", job, episode)).string();
 }
 
+std::string peopleFile(const std::string& trajectory_file) {
+  fs::path p(trajectory_file);
+  return (p.parent_path() / (p.stem().string() + "-people.csv")).string();
+}
+
 }  // namespace tmprl::learning

@@ -164,6 +164,8 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   m.read("planner", c.planner);
   if (c.planner != "native" && c.planner != "clingo")
     ctx.error(m.get("planner"), "planner", "planner must be 'native' or 'clingo', not '" + c.planner + "'");
+  if (const YAML::Node t = m.get("time_of_day"); t.IsDefined())
+    if (auto v = world::yaml::toTimeOfDay(ctx, t, "time_of_day")) c.start_of_day = *v;
   if (c.runs < 1) ctx.error(m.get("runs"), "runs", "runs must be at least 1");
   if (c.episodes < 1) ctx.error(m.get("episodes"), "episodes", "episodes must be at least 1");
 

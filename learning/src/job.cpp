@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "tmprl/check.hpp"
+#include "tmprl/learning/experiment.hpp"
 #include "tmprl/learning/results.hpp"
 #include "tmprl/sim/world.hpp"
 #include "tmprl/world/trajectory.hpp"
@@ -125,6 +126,10 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
   fs::create_directories(trajectories);
   world::Trajectory samples;
   executor.record(&samples);
+  // Worlds with people record them beside the drives, for pictures at a moment.
+  world::PeopleRecord people;
+  const bool has_people = !ctx.spec.people.empty() || !ctx.spec.crowds.empty();
+  if (has_people) executor.recordPeople(&people);
   std::set<std::string> plans_seen;
 
   int episode = 0;
@@ -140,17 +145,21 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
       if (ctx.stop && ctx.stop->load()) return episode;  // asked to stop: --resume goes on from here
       const std::uint64_t seed =
           sim::deriveSeed(episode_base, static_cast<std::uint64_t>(run) * kRunSeedStride + episode);
-      world.reset(seed);
+      world.reset(seed, c.start_of_day);
       world.teleportRobot(ctx.spec.landmarks[task.from_landmark].pose);
       samples.clear();
       samples.push_back({world.time(), world.robotPose()});
+      people.clear();
+      if (has_people) executor.recordPeople(&people);  // from the episode's start
       const EpisodeRow row = runEpisode(r, task, episode, seed);
       out.write(row);
       out.flush();
       // The drive of each plan's first execution in this job, and of the job's last episode.
-      if (plans_seen.insert(row.plan).second || episode + 1 == c.episodesPerRun())
-        world::writeTrajectoryCsv((trajectories / fmt::format("{}-ep{:04d}.csv", name, episode)).string(),
-                                  samples);
+      if (plans_seen.insert(row.plan).second || episode + 1 == c.episodesPerRun()) {
+        const fs::path file = trajectories / fmt::format("{}-ep{:04d}.csv", name, episode);
+        world::writeTrajectoryCsv(file.string(), samples);
+        if (has_people) world::writePeopleCsv(peopleFile(file.string()), people);
+      }
       ++episodes_done;
     }
   }

@@ -14,6 +14,43 @@ std::string openTimeText(const world::OpenTimeSpec& t) {
   return t.never ? "never opens" : fmt::format("opens after N({:g} s, {:g} s)", t.mean, t.stddev);
 }
 
+// "all day", or "10:50-11:10, 12:50-13:10".
+std::string windowsText(const std::vector<world::TimeWindow>& windows) {
+  if (windows.empty()) return "all day";
+  std::vector<std::string> parts;
+  for (const auto& w : windows) parts.push_back(w.text());
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
+void printDoors(const world::WorldSpec& w) {
+  std::cout << fmt::format("doors: {}\n", w.doors.size());
+  for (const auto& d : w.doors) {
+    std::cout << fmt::format("  {:<16} {} <-> {}, {:g} m wide, {}{}\n", d.name, w.regions[d.regions[0]].name,
+                             w.regions[d.regions[1]].name, d.width, openTimeText(d.open_time),
+                             d.open_windows.empty() ? "" : " otherwise");
+    for (const auto& ow : d.open_windows)
+      std::cout << fmt::format("  {:<16}   {:<11} {}\n", "", ow.window.text(), openTimeText(ow.open_time));
+  }
+}
+
+// People and crowds, with when they are there: nothing for a world without them.
+void printPeople(const world::WorldSpec& w) {
+  if (!w.people.empty()) std::cout << fmt::format("people: {}\n", w.people.size());
+  for (const auto& p : w.people)
+    std::cout << fmt::format("  {:<16} {} waypoints{}, {:.2f} m/s, radius {:g} m, {}\n", p.name,
+                             p.route.size(), p.loop ? " round and round" : " there and back", p.speed,
+                             p.body.radius, windowsText(p.active));
+  if (!w.crowds.empty()) std::cout << fmt::format("crowds: {}\n", w.crowds.size());
+  for (const auto& c : w.crowds) {
+    std::vector<std::string> regions;
+    for (int r : c.regions) regions.push_back(w.regions[r].name);
+    std::cout << fmt::format("  {:<16} {} people in {} regions ({} exit{}), {:.2f}-{:.2f} m/s, {}\n", c.name,
+                             c.count, c.regions.size(), c.exits.size(), c.exits.size() == 1 ? "" : "s",
+                             c.speed_min, c.speed_max, windowsText(c.active));
+    std::cout << fmt::format("  {:<16}   {}\n", "", fmt::join(regions, ", "));
+  }
+}
+
 void printSummary(const world::WorldSpec& w) {
   std::cout << fmt::format("world '{}' ({}): ok\n", w.name, w.source_file);
   std::cout << fmt::format("robot '{}': radius {:g} m, top speed {:.2f} m/s, lidar {} rays at {:g} Hz\n",
@@ -24,10 +61,7 @@ void printSummary(const world::WorldSpec& w) {
   for (const auto& r : w.regions)
     std::cout << fmt::format("  {:<16} {:<9} {:7.1f} m^2\n", r.name, r.kind,
                              std::abs(world::signedArea(r.polygon)));
-  std::cout << fmt::format("doors: {}\n", w.doors.size());
-  for (const auto& d : w.doors)
-    std::cout << fmt::format("  {:<16} {} <-> {}, {:g} m wide, {}\n", d.name, w.regions[d.regions[0]].name,
-                             w.regions[d.regions[1]].name, d.width, openTimeText(d.open_time));
+  printDoors(w);
   std::cout << fmt::format("landmarks: {}\n", w.landmarks.size());
   for (const auto& l : w.landmarks)
     std::cout << fmt::format("  {:<16} in {} at ({:.2f}, {:.2f})\n", l.name, w.regions[l.region].name,
@@ -35,6 +69,7 @@ void printSummary(const world::WorldSpec& w) {
   std::cout << fmt::format("start: ({:.2f}, {:.2f}, {:.0f} deg){}\n", w.start.position.x(),
                            w.start.position.y(), world::radToDeg(w.start.yaw),
                            w.start_landmark >= 0 ? " at landmark " + w.landmarks[w.start_landmark].name : "");
+  printPeople(w);
   // Connectivity: groups of regions joined without crossing a door.
   std::map<int, std::vector<std::string>> groups;
   for (std::size_t r = 0; r < w.regions.size(); ++r)

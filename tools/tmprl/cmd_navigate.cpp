@@ -30,10 +30,11 @@ struct NavigateArgs {
   std::string people;
 };
 
-// People files: a `t,name,x,y` header, then every walker present at each recorded time.
+// People files (world/trajectory.hpp): every walker present at each control tick.
 void writePeople(std::ofstream& out, const sim::World& w, double t) {
-  for (const auto& p : w.people())
-    if (p.present) out << fmt::format("{:.3f},{},{:.4f},{:.4f}\n", t, p.name, p.position.x(), p.position.y());
+  world::PeopleRecord now;
+  w.recordPeople(t, now);
+  for (const auto& p : now) out << world::peopleCsvLine(p) << '\n';
 }
 
 // A place: a landmark, or DOOR@REGION for a door's approach pose on that side.
@@ -75,7 +76,7 @@ void run(const NavigateArgs& a) {
     ensureParentFolder(a.people);
     people.open(a.people);
     if (!people) throw ExitError(1, "cannot write " + a.people);
-    people << "t,name,x,y\n";
+    people << world::peopleCsvHeader() << '\n';
   }
   if (!a.scans.empty()) {
     ensureParentFolder(a.scans);
@@ -169,7 +170,7 @@ void addNavigateCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--at", args->at, "Time of day the simulation starts, HH:MM[:SS] (default 09:00)");
   cmd->add_option("--people", args->people,
-                  "Write the people's positions (t,name,x,y) at every control step");
+                  "Write the people's positions (t,name,x,y,radius) at every control step");
   cmd->callback([args] { run(*args); });
 }
 

@@ -3,6 +3,8 @@
 //   --experiment DIR --agent A [--run R]      a map of the distinct plans that run executed
 //   --experiment DIR --agent A --episode E    one recorded episode
 //   --perspective --at T                      a perspective snapshot at time T of the (first) drive
+//   --people FILE --at T                      the people at time T (from tmprl navigate --people;
+//                                             an experiment's recorded episode brings its own)
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -20,7 +22,7 @@ namespace {
 struct RenderArgs {
   std::string world, out, experiment, agent = "tmp-rl", doors = "closed", title;
   std::vector<std::string> trajectories;
-  std::string scans;
+  std::string scans, people;
   int run = 0, episode = -1, width = 1024, height = 768;
   bool perspective = false;
   double at = 0.0;
@@ -39,6 +41,8 @@ void run(const RenderArgs& a) {
          eq == std::string::npos ? std::filesystem::path(file).stem().string() : arg.substr(eq + 1),
          std::nullopt});
   }
+  std::vector<render::PersonFigure> people;
+  if (!a.people.empty()) people = peopleFigures(spec, world::readPeopleCsv(a.people), a.at);
   std::string title = a.title;
   if (!a.experiment.empty()) {
     const auto kind = learning::parseAgent(a.agent);
@@ -55,6 +59,7 @@ void run(const RenderArgs& a) {
       timed.push_back(world::readTrajectoryCsv(f));
       drives.push_back({world::positions(timed.back()),
                         fmt::format("{}, run {}, episode {}", a.agent, a.run, a.episode), std::nullopt});
+      if (a.people.empty()) people = peopleFiguresBeside(spec, f, a.at);
     } else {
       for (auto& t : planTrajectories(config, a.experiment, *kind, a.run)) drives.push_back(std::move(t));
       if (title.empty()) title = fmt::format("{}: the distinct plans of run {}", a.agent, a.run);
@@ -74,6 +79,7 @@ void run(const RenderArgs& a) {
     scene.robot = world::poseAt(timed.front(), a.at);
     scene.robot_mesh = mesh.get();
     scene.trail = drives.front();
+    scene.people = people;
     scene.title = title.empty() ? fmt::format("t = {:.1f} s", a.at) : title;
     image = renderer.perspective(scene);
   } else {
@@ -81,6 +87,9 @@ void run(const RenderArgs& a) {
     scene.world = &spec;
     scene.door_open = doors;
     scene.trajectories = drives;
+    scene.people = people;
+    // With people, a moment is shown: the robot where it was then.
+    if (!people.empty() && !timed.empty()) scene.robot = world::poseAt(timed.front(), a.at);
     std::vector<world::LidarScan> scans;
     if (!a.scans.empty()) {
       // The last scan taken at or before --at, and the robot where it was taken.
@@ -119,8 +128,11 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--scans", a->scans,
                   "Draw the scan of this file (from tmprl navigate --scans) taken at --at");
+  cmd->add_option("--people", a->people,
+                  "Draw the people of this file (from tmprl navigate --people) at --at");
   cmd->add_flag("--perspective", a->perspective, "A lit perspective snapshot instead of the top-down map");
-  cmd->add_option("--at", a->at, "Simulated time of the snapshot, seconds into the drive");
+  cmd->add_option("--at", a->at,
+                  "Simulated time of the snapshot, the scan and the people, seconds into the drive");
   cmd->add_option("--doors", a->doors, "Draw the doors open or closed")
       ->check(CLI::IsMember({"open", "closed"}));
   cmd->add_option("--width", a->width, "Pixels")->check(CLI::Range(64, 8192));

@@ -37,11 +37,23 @@ std::string planLabel(const std::string& plan) {
   return (doors.empty() ? std::string("no door") : "through " + doors) + fmt::format(" ({} actions)", n);
 }
 
-// The top-down map of one recorded episode, with the robot where it ended.
-void drawEpisode(render::Renderer& renderer, const world::WorldSpec& spec, const world::Trajectory& t,
+// The height of the person so named: a person's, a crowd member's (CROWD.K), or the default.
+double heightOf(const world::WorldSpec& spec, const std::string& name) {
+  for (const auto& p : spec.people)
+    if (p.name == name) return p.body.height;
+  const std::string crowd = name.substr(0, name.rfind('.'));
+  for (const auto& c : spec.crowds)
+    if (c.name == crowd) return c.body.height;
+  return world::PedestrianBody{}.height;
+}
+
+// The top-down map of one recorded episode, with the robot and the people where it ended.
+void drawEpisode(render::Renderer& renderer, const world::WorldSpec& spec, const std::string& file,
                  const EpisodeRow& row, const std::string& png) {
+  const world::Trajectory t = world::readTrajectoryCsv(file);
   render::TopDownScene one;
   one.world = &spec;
+  if (!t.empty()) one.people = peopleFiguresBeside(spec, file, t.back().t);
   one.title = fmt::format("{}, run 0, episode {}: reward {:.1f}", row.agent, row.episode, row.reward);
   one.trajectories.push_back({world::positions(t), planLabel(row.plan), std::nullopt});
   if (!t.empty()) one.robot = t.back().pose;
@@ -49,8 +61,9 @@ void drawEpisode(render::Renderer& renderer, const world::WorldSpec& spec, const
 }
 
 // A perspective snapshot halfway through a recorded episode.
-void drawSnapshot(render::Renderer& renderer, const world::WorldSpec& spec, const world::Trajectory& t,
+void drawSnapshot(render::Renderer& renderer, const world::WorldSpec& spec, const std::string& file,
                   const std::string& png) {
+  const world::Trajectory t = world::readTrajectoryCsv(file);
   const double at = t.empty() ? 0.0 : 0.5 * t.back().t;
   std::unique_ptr<render::Mesh> mesh;
   if (!spec.robot.mesh.empty()) mesh = std::make_unique<render::Mesh>(render::loadMesh(spec.robot.mesh));
@@ -59,11 +72,27 @@ void drawSnapshot(render::Renderer& renderer, const world::WorldSpec& spec, cons
   snap.robot = world::poseAt(t, at);
   snap.robot_mesh = mesh.get();
   snap.trail = render::LabelledPath{world::positions(t), "", std::nullopt};
+  snap.people = peopleFiguresBeside(spec, file, at);
   snap.title = fmt::format("t = {:.1f} s", at);
   render::writePng(png, renderer.perspective(snap));
 }
 
 }  // namespace
+
+std::vector<render::PersonFigure> peopleFigures(const world::WorldSpec& spec,
+                                                const world::PeopleRecord& people, double t) {
+  std::vector<render::PersonFigure> out;
+  for (const auto& p : world::peopleAt(people, t))
+    out.push_back({p.position, p.radius, heightOf(spec, p.name)});
+  return out;
+}
+
+std::vector<render::PersonFigure> peopleFiguresBeside(const world::WorldSpec& spec,
+                                                      const std::string& trajectory_file, double t) {
+  const std::string file = learning::peopleFile(trajectory_file);
+  if (!fs::exists(file)) return {};
+  return peopleFigures(spec, world::readPeopleCsv(file), t);
+}
 
 std::vector<render::LabelledPath> planTrajectories(const ExperimentConfig& c, const std::string& dir,
                                                    AgentKind kind, int run) {
@@ -115,12 +144,12 @@ std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const
     const std::string last_traj = learning::trajectoryFile(c, dir, kind, 0, last->episode);
     if (!fs::exists(last_traj)) continue;
     written.push_back((images / (agent + "-last-episode.png")).string());
-    drawEpisode(renderer, spec, world::readTrajectoryCsv(last_traj), *last, written.back());
+    drawEpisode(renderer, spec, last_traj, *last, written.back());
     last_file = last_traj;
   }
   if (!last_file.empty()) {
     written.push_back((images / "snapshot.png").string());
-    drawSnapshot(renderer, spec, world::readTrajectoryCsv(last_file), written.back());
+    drawSnapshot(renderer, spec, last_file, written.back());
   }
   return written;
 }

@@ -8,6 +8,7 @@
 
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/render/renderer.hpp"
+#include "tmprl/world/trajectory.hpp"
 
 namespace tmprl::cli {
 
@@ -16,6 +17,15 @@ namespace tmprl::cli {
 std::vector<render::LabelledPath> planTrajectories(const learning::ExperimentConfig& config,
                                                    const std::string& dir, learning::AgentKind agent,
                                                    int run);
+
+/// The people of a people file at time t, drawn with their bodies from the world (a crowd's
+/// members are named CROWD.K).
+std::vector<render::PersonFigure> peopleFigures(const world::WorldSpec& spec,
+                                                const world::PeopleRecord& people, double t);
+/// As above, from the people file recorded beside a trajectory file; none when there is none
+/// (a world without people).
+std::vector<render::PersonFigure> peopleFiguresBeside(const world::WorldSpec& spec,
+                                                      const std::string& trajectory_file, double t);
 
 /// Draws the experiment's maps into DIR/images/: per agent, the distinct plans its first run
 /// executed (the first drive of each) and its first run's last episode; and a perspective

@@ -554,6 +554,12 @@ std::vector<PersonState> World::people() const {
   return out;
 }
 
+void World::recordPeople(double t, world::PeopleRecord& out) const {
+  if (!people_) return;
+  for (const auto& w : people_->walkers())
+    if (w.present()) out.push_back({t, w.name, w.position, w.body.radius});
+}
+
 int World::peoplePresent() const {
   return people_ ? people_->presentCount() : 0;
 }

@@ -1,5 +1,5 @@
 // A lit perspective snapshot: the floor, walls, obstacles and closed doors extruded to their
-// heights, the robot by its mesh (or a cylinder), its trail on the floor, from behind and above.
+// heights, the people, the robot by its mesh (or a cylinder), its trail on the floor, from behind and above.
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -24,6 +24,29 @@ constexpr double kMaxDoorHeight = 2.0;               // m
 constexpr double kTrailHeight = 0.01;                // m above the floor
 constexpr int kCylinderSides = 32;
 
+enum class Lid { No, Yes };
+
+// An upright cylinder from the floor to `height`.
+void drawCylinder(const Vec2& c, double r, double height, Lid lid) {
+  glBegin(GL_QUAD_STRIP);
+  for (int i = 0; i <= kCylinderSides; ++i) {
+    const double a = 2 * kPi * i / kCylinderSides;
+    glNormal3d(std::cos(a), std::sin(a), 0);
+    glVertex3d(c.x() + r * std::cos(a), c.y() + r * std::sin(a), 0);
+    glVertex3d(c.x() + r * std::cos(a), c.y() + r * std::sin(a), height);
+  }
+  glEnd();
+  if (lid == Lid::No) return;
+  glBegin(GL_TRIANGLE_FAN);
+  glNormal3d(0, 0, 1);
+  glVertex3d(c.x(), c.y(), height);
+  for (int i = 0; i <= kCylinderSides; ++i) {
+    const double a = 2 * kPi * i / kCylinderSides;
+    glVertex3d(c.x() + r * std::cos(a), c.y() + r * std::sin(a), height);
+  }
+  glEnd();
+}
+
 // The robot: its mesh at its pose, or a cylinder of its footprint.
 void drawRobot(const PerspectiveScene& scene) {
   const WorldSpec& w = *scene.world;
@@ -41,15 +64,7 @@ void drawRobot(const PerspectiveScene& scene) {
     glEnd();
   } else {
     colour(Palette::robot);
-    const double r = w.robot.footprint_radius, z = w.robot.height;
-    glBegin(GL_QUAD_STRIP);
-    for (int i = 0; i <= kCylinderSides; ++i) {
-      const double a = 2 * kPi * i / kCylinderSides;
-      glNormal3d(std::cos(a), std::sin(a), 0);
-      glVertex3d(r * std::cos(a), r * std::sin(a), 0);
-      glVertex3d(r * std::cos(a), r * std::sin(a), z);
-    }
-    glEnd();
+    drawCylinder(Vec2::Zero(), w.robot.footprint_radius, w.robot.height, Lid::No);
   }
   glPopMatrix();
 }
@@ -116,6 +131,8 @@ Image Renderer::perspective(const PerspectiveScene& scene) {
   }
 
   drawRobot(scene);
+  colour(Palette::person);
+  for (const auto& p : scene.people) drawCylinder(p.position, p.radius, p.height, Lid::Yes);
 
   if (scene.trail && !scene.trail->points.empty()) {
     glDisable(GL_LIGHTING);

@@ -1,5 +1,5 @@
 // The top-down map: regions, walls, obstacles and doors by state, drives with start and end
-// marks, landmarks, a scan's hits, the robot; then names, the title and the legend as text.
+// marks, landmarks, a scan's hits, the people, the robot; then names, the title and the legend as text.
 #include <GL/osmesa.h>
 
 #include <algorithm>
@@ -109,6 +109,10 @@ void drawMarks(const MapPainter& paint, const TopDownScene& scene) {
     for (int i = 0; i < static_cast<int>(scene.scan->ranges.size()); ++i)
       if (scene.scan->ranges[i] < scene.scan->range_max) paint.vertex(scene.scan->point(i));
     glEnd();
+  }
+  for (const auto& p : scene.people) {
+    paint.fill(circle(p.position, p.radius, 20), Palette::person, 0.85f);
+    paint.outline(circle(p.position, p.radius, 20), Palette::background, 1.0f);
   }
   if (scene.robot) {
     const double fr = w.robot.footprint_radius;

@@ -16,13 +16,7 @@ namespace {
 std::optional<double> readTime(Context& ctx, MapReader& r, const std::string& key) {
   const YAML::Node n = r.require(key);
   if (!n.IsDefined()) return std::nullopt;
-  const auto text = yaml::toString(ctx, n, r.pathOf(key));
-  if (!text) return std::nullopt;
-  const auto t = parseTimeOfDay(*text);
-  if (!t)
-    ctx.error(n, r.pathOf(key),
-              "expected a time of day HH:MM or HH:MM:SS (00:00 to 24:00), not '" + *text + "'");
-  return t;
+  return yaml::toTimeOfDay(ctx, n, r.pathOf(key));
 }
 
 // {from, to} of a window entry; reports a window that ends before it starts.

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "tmprl/world/clock.hpp"
+
 namespace tmprl::world::yaml {
 
 SourceLocation Context::at(const YAML::Mark& mark) const {
@@ -71,6 +73,15 @@ std::optional<std::string> toString(Context& ctx, const YAML::Node& n, const std
   if (n.IsScalar() && !n.Scalar().empty()) return n.Scalar();
   ctx.error(n, path, "expected a non-empty string");
   return std::nullopt;
+}
+
+std::optional<double> toTimeOfDay(Context& ctx, const YAML::Node& n, const std::string& path) {
+  const auto text = toString(ctx, n, path);
+  if (!text) return std::nullopt;
+  const auto t = parseTimeOfDay(*text);
+  if (!t)
+    ctx.error(n, path, "expected a time of day HH:MM or HH:MM:SS (00:00 to 24:00), not '" + *text + "'");
+  return t;
 }
 
 std::optional<std::vector<double>> toNumbers(Context& ctx, const YAML::Node& n, const std::string& path,

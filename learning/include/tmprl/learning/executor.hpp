@@ -35,6 +35,8 @@ class Executor {
  public:
   Executor(sim::World& world, planning::MotionPlanner& planner, const planning::SymbolicDomain& domain,
            ExecutionParams params = {});
+  Executor(const Executor&) = delete;  // its navigator calls back into it
+  Executor& operator=(const Executor&) = delete;
   const ExecutionParams& params() const { return params_; }
 
   /// Executes `a` from symbolic state `s`. That `a` applies in `s` is the caller's promise, checked
@@ -44,15 +46,25 @@ class Executor {
   /// While set, every action appends the robot's poses (world time, at the controller's rate)
   /// to `samples`.
   void record(world::Trajectory* samples) { record_ = samples; }
+  /// While set, every action appends the people present (world time), every
+  /// kPeopleRecordPeriod seconds of simulated time, to `people`.
+  void recordPeople(world::PeopleRecord* people) {
+    people_ = people;
+    last_people_ = -1e9;
+  }
+  static constexpr double kPeopleRecordPeriod = 0.5;  ///< s
 
  private:
   ActionOutcome drive(const world::Pose2& target);
+  void samplePeople();
 
   sim::World& world_;
   const planning::SymbolicDomain& domain_;
   planning::Navigator navigator_;
   ExecutionParams params_;
   world::Trajectory* record_ = nullptr;
+  world::PeopleRecord* people_ = nullptr;
+  double last_people_ = -1e9;  ///< world time of the latest people sample
 };
 
 }  // namespace tmprl::learning

@@ -59,5 +59,8 @@ ExperimentReport runExperiment(const ExperimentConfig& config, const RunOptions&
 /// Where the trajectory of one episode is (or would be, had it been recorded).
 std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run,
                            int episode);
+/// The people file recorded beside a trajectory file (worlds with people only):
+/// "…-ep0003.csv" -> "…-ep0003-people.csv".
+std::string peopleFile(const std::string& trajectory_file);
 
 }  // namespace tmprl::learning

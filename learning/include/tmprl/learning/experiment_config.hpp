@@ -10,6 +10,7 @@
 
 #include "tmprl/learning/agent.hpp"
 #include "tmprl/learning/executor.hpp"
+#include "tmprl/world/clock.hpp"
 #include "tmprl/world/diagnostics.hpp"
 
 namespace tmprl::learning {
@@ -41,6 +42,8 @@ struct ExperimentConfig {
   AgentParams agent;
   ExecutionParams execution;
   std::string planner = "native";  ///< task planner backend: native or clingo
+  /// When every episode starts, seconds since midnight (`time_of_day: "HH:MM"`, default 09:00).
+  double start_of_day = world::kDefaultStartOfDay;
 
   /// The schedule actually run (the explicit one, or the single-task default).
   std::vector<ScheduleItem> effectiveSchedule() const;

@@ -22,6 +22,7 @@
 #include "tmprl/sim/door_controller.hpp"
 #include "tmprl/sim/lidar.hpp"
 #include "tmprl/sim/social_force.hpp"
+#include "tmprl/world/trajectory.hpp"
 #include "tmprl/world/world_spec.hpp"
 
 namespace tmprl::sim {
@@ -124,6 +125,8 @@ class World {
   /// construction or reset (so that a robot teleported to its start is not stood on).
   std::vector<PersonState> people() const;
   int peoplePresent() const;
+  /// Appends those present now to `out`, stamped `t` (the caller's clock: a drive's time).
+  void recordPeople(double t, world::PeopleRecord& out) const;
   const PersonContacts& personContacts() const { return person_contacts_; }
 
   // --- lidar --------------------------------------------------------------------------------

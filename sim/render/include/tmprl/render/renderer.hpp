@@ -10,9 +10,10 @@
 //
 // A top-down map draws region fills, outlines and names, walls and obstacles, doors coloured
 // by state (closed red, open green), landmarks with their names, any number of trajectories
-// in distinct colours with a legend, the robot's footprint and heading, and a scan's hits.
-// A perspective snapshot draws the floor, walls and doors extruded to their heights, lit, and
-// the robot by its mesh (or a cylinder when the model has none).
+// in distinct colours with a legend, the robot's footprint and heading, a scan's hits, and
+// the people at the moment shown. A perspective snapshot draws the floor, walls and doors
+// extruded to their heights, lit, the people as upright cylinders, and the robot by its mesh
+// (or a cylinder when the model has none).
 
 #include <memory>
 #include <optional>
@@ -38,11 +39,19 @@ struct LabelledPath {
   std::optional<Rgba> colour;  ///< default: the palette, in order
 };
 
+/// A person at the moment shown: a disc on the map, an upright cylinder in perspective.
+struct PersonFigure {
+  Vec2 position = Vec2::Zero();
+  double radius = 0.25;  ///< metres
+  double height = 1.7;   ///< metres
+};
+
 struct TopDownScene {
   const WorldSpec* world = nullptr;
   std::vector<bool> door_open;  ///< per door; empty: all closed
   std::vector<LabelledPath> trajectories;
   std::optional<Pose2> robot;
+  std::vector<PersonFigure> people;
   const LidarScan* scan = nullptr;
   std::string title;
   bool region_names = true;
@@ -53,7 +62,8 @@ struct PerspectiveScene {
   const WorldSpec* world = nullptr;
   std::vector<bool> door_open;
   Pose2 robot;
-  const Mesh* robot_mesh = nullptr;   ///< null: a cylinder of the footprint
+  const Mesh* robot_mesh = nullptr;  ///< null: a cylinder of the footprint
+  std::vector<PersonFigure> people;
   std::optional<LabelledPath> trail;  ///< drawn on the floor
   /// Camera: behind and above the robot by default, looking at it.
   double camera_distance = 3.0, camera_height = 5.0;  ///< high enough to see over 2 m walls
@@ -72,6 +82,7 @@ struct Palette {
   static constexpr Rgba landmark{20, 20, 20, 255};
   static constexpr Rgba robot{255, 127, 14, 255};
   static constexpr Rgba scan{255, 140, 0, 255};
+  static constexpr Rgba person{40, 40, 160, 255};
   /// The i-th trajectory colour.
   static Rgba trajectory(std::size_t i);
 };

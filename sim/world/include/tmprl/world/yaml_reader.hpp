@@ -49,6 +49,8 @@ std::optional<double> toDouble(Context& ctx, const YAML::Node& n, const std::str
 std::optional<int> toInt(Context& ctx, const YAML::Node& n, const std::string& path);
 std::optional<bool> toBool(Context& ctx, const YAML::Node& n, const std::string& path);
 std::optional<std::string> toString(Context& ctx, const YAML::Node& n, const std::string& path);
+/// A time of day, "HH:MM" or "HH:MM:SS" (00:00 to 24:00), in seconds since midnight.
+std::optional<double> toTimeOfDay(Context& ctx, const YAML::Node& n, const std::string& path);
 /// `[x, y]`
 std::optional<Vec2> toVec2(Context& ctx, const YAML::Node& n, const std::string& path);
 /// `[x, y, yaw_degrees]`, or also `[x, y]` (yaw 0) when the yaw is optional.
