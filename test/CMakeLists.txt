@@ -197,6 +197,13 @@ add_test(NAME cli.results_never_silently_replaced_and_exit_codes COMMAND bash ${
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/cli_habits)
 set_tests_properties(cli.results_never_silently_replaced_and_exit_codes PROPERTIES TIMEOUT 300)
 
+# The day world from the command line: check lists its people and windows, navigate --json its
+# clock and contacts, experiments byte-identical on 1 and 2 threads with people files, render
+# draws people at a moment, bench crowd prints its keys.
+add_test(NAME cli.a_day_world_from_the_command_line COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/day_world.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/day_world)
+set_tests_properties(cli.a_day_world_from_the_command_line PROPERTIES TIMEOUT 300)
+
 # Scale-out on a real one-node Slurm cluster (started and stopped by the test itself): a job
 # array merged equals one unsharded run, also after a task is killed and resubmitted alone;
 # mismatched and incomplete shard sets are refused.

@@ -128,7 +128,7 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
   executor.record(&samples);
   // Worlds with people record them beside the drives, for pictures at a moment.
   world::PeopleRecord people;
-  const bool has_people = !ctx.spec.people.empty() || !ctx.spec.crowds.empty();
+  const bool has_people = ctx.spec.hasPeople();
   if (has_people) executor.recordPeople(&people);
   std::set<std::string> plans_seen;
 

@@ -36,6 +36,16 @@ TEST(Experiment, BadConfigsGetFileLineColumnErrors) {
       "unknown task 'other'");
   expectError("world: slow_door\ntasks:\n  - {name: \"a,b\", from: west_end, to: room_b}\n",
               "bad.yaml:3:5: error: task name 'a,b' holds a comma or a line break");
+  expectError("world: slow_door\ntime_of_day: \"10:75\"\ntasks: [{from: west_end, to: room_b}]\n",
+              "bad.yaml:2:14: error: expected a time of day HH:MM or HH:MM:SS (00:00 to 24:00), not '10:75'");
+}
+
+TEST(ExperimentConfig, EpisodesStartAtTheConfiguredTimeOfDay) {
+  const std::string tasks = "tasks: [{from: west_end, to: room_b}]\n";
+  EXPECT_DOUBLE_EQ(parseExperimentConfig("world: slow_door\n" + tasks, "a.yaml").start_of_day, 9 * 3600.0);
+  EXPECT_DOUBLE_EQ(
+      parseExperimentConfig("world: slow_door\ntime_of_day: \"10:52:30\"\n" + tasks, "b.yaml").start_of_day,
+      10 * 3600.0 + 52 * 60 + 30);
 }
 
 TEST(ExperimentConfig, DefaultsAndTheScheduleItRuns) {

@@ -57,6 +57,37 @@ TEST(Renderer, TopDownPixelsShowWallsFloorTrajectoryAndDoorStates) {
   EXPECT_EQ(open.at(2, open.height() - 3), Palette::background);
 }
 
+TEST(Renderer, PeopleAreDrawnWhereTheyStand) {
+  const WorldSpec w = tmprl::test::twoRooms();
+  Renderer r(500, 400);
+  TopDownScene scene;
+  scene.world = &w;
+  scene.region_names = scene.landmark_names = false;
+  scene.people = {{{7.5, 4.5}, 0.3, 1.7}};
+  const Image map = r.topDown(scene);
+  // On the person: its colour, a little lightened by the floor beneath (drawn at 85 % opacity).
+  EXPECT_LT(distance(pixelAt(r, map, {7.5, 4.5}), Palette::person), 90);
+  EXPECT_GT(distance(pixelAt(r, map, {7.5, 4.5}), Palette::floor), 300);
+  EXPECT_LT(distance(pixelAt(r, map, {7.5, 3.5}), Palette::floor), 10);   // a metre off
+
+  // In perspective, a person in front of the robot stands up into the view.
+  PerspectiveScene p;
+  p.world = &w;
+  p.robot = {{1.5, 3}, 0.0};
+  auto indigo = [](const Image& img) {
+    int n = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) {
+        const Rgba c = img.at(x, y);
+        n += c.b > 90 && c.b > c.r + 50 && c.b > c.g + 50;
+      }
+    return n;
+  };
+  const int without = indigo(r.perspective(p));
+  p.people = {{{3.0, 3.0}, 0.25, 1.7}};
+  EXPECT_GT(indigo(r.perspective(p)), without + 500);
+}
+
 TEST(Renderer, PngRoundTripsAndPerspectiveDrawsTheRobot) {
   const WorldSpec w = tmprl::test::twoRooms();
   Renderer r(320, 240);
