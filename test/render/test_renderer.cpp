@@ -68,7 +68,7 @@ TEST(Renderer, PeopleAreDrawnWhereTheyStand) {
   // On the person: its colour, a little lightened by the floor beneath (drawn at 85 % opacity).
   EXPECT_LT(distance(pixelAt(r, map, {7.5, 4.5}), Palette::person), 90);
   EXPECT_GT(distance(pixelAt(r, map, {7.5, 4.5}), Palette::floor), 300);
-  EXPECT_LT(distance(pixelAt(r, map, {7.5, 3.5}), Palette::floor), 10);   // a metre off
+  EXPECT_LT(distance(pixelAt(r, map, {7.5, 3.5}), Palette::floor), 10);  // a metre off
 
   // In perspective, a person in front of the robot stands up into the view.
   PerspectiveScene p;
