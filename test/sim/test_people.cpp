@@ -244,3 +244,31 @@ TEST(People, AWorldWithoutPeopleHasNone) {
   EXPECT_EQ(world.peoplePresent(), 0);
   EXPECT_EQ(world.timeOfDay(), kDefaultStartOfDay + world.dt());
 }
+
+TEST(People, CrowdMembersWalkRoundARobotInTheirWayInsteadOfLeaningOnIt) {
+  // The robot parked in the real floor's main corridor through a class break: members whose
+  // way runs through its spot choose another; nobody stands pressed against it for long.
+  const WorldSpec spec = loadWorld(tmprl::test::worldPath("bwi-3ne-day"));
+  World world(spec, 4, startingAt(at("10:53")));
+  world.teleportRobot({{9.17, 15.23}, 0.0});
+  const double touching = spec.robot.footprint_radius + 0.01;
+  std::vector<double> since(world.people().size(), -1.0);
+  double longest = 0.0;
+  for (int k = 0; k < 12000; ++k) {  // two minutes
+    world.step();
+    const auto people = world.people();
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      const bool at_robot =
+          people[i].present &&
+          (people[i].position - world.robotPose().position).norm() - people[i].radius < touching;
+      if (!at_robot) {
+        since[i] = -1.0;
+        continue;
+      }
+      if (since[i] < 0) since[i] = world.time();
+      longest = std::max(longest, world.time() - since[i]);
+    }
+  }
+  EXPECT_LT(longest, 10.0) << "a member leaned on the robot for " << longest << " s";
+  EXPECT_EQ(world.personContacts().robot_moving, 0);
+}

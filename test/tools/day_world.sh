@@ -17,6 +17,12 @@ for want in "crowds: 1" "class_break      30 people in 8 regions" "10:50-11:10, 
   grep -qF -- "$want" check.txt || fail "check lacks '$want'"
 done
 
+# The real floor's day: class breaks in its main corridor, l3_414b's doors by the time of day.
+"$tmprl" check "$src/worlds/bwi-3ne-day.yaml" > check3ne.txt || fail "check bwi-3ne-day"
+for want in "class_break      15 people in 1 regions" "l3_400" "17:30-24:00 never opens" "walker"; do
+  grep -qF -- "$want" check3ne.txt || fail "check of bwi-3ne-day lacks '$want'"
+done
+
 # navigate --json: the start's time of day and the contacts, counted by who moved.
 "$tmprl" navigate "$src/worlds/office-day.yaml" --from start_area --to door_top@corridor_n8 --doors closed \
   --at 10:55 --seed 3 --json > nav.json || fail "navigate at 10:55 did not reach"

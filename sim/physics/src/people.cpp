@@ -481,7 +481,7 @@ void People::enterOrLeave(double day_time, const Vec2& robot, std::vector<int>& 
   }
 }
 
-Vec2 People::target(Walker& w, double day_time) {
+Vec2 People::target(Walker& w, double day_time, const Vec2& robot, double robot_radius) {
   if (w.crowd < 0) {
     const auto& person = spec_->people[w.person];
     const int n = static_cast<int>(person.route.size());
@@ -504,7 +504,17 @@ Vec2 People::target(Walker& w, double day_time) {
     w.state = Walker::State::Walking;
     pickGoal(w);
   }
-  const int hop = w.at == w.goal ? w.at : map.next[static_cast<std::size_t>(w.at) * n + w.goal];
+  auto nextHop = [&] {
+    return w.at == w.goal ? w.at : map.next[static_cast<std::size_t>(w.at) * n + w.goal];
+  };
+  int hop = nextHop();
+  // A member whose next point is where the robot stands goes elsewhere: people walk round a
+  // robot in their way, they do not lean on it until it leaves.
+  const double robot_clear = w.body.radius + robot_radius + params_.arrival_distance;
+  if (w.state == Walker::State::Walking && hop >= 0 && (map.nodes[hop] - robot).norm() < robot_clear) {
+    pickGoal(w);
+    hop = nextHop();
+  }
   if (hop < 0) {  // no way from here: head for the goal itself
     return map.nodes[w.goal];
   }
@@ -526,7 +536,7 @@ void People::steer(double day_time, double period, const world::Pose2& robot, do
   for (int i = 0; i < static_cast<int>(walkers_.size()); ++i) {
     Walker& w = walkers_[i];
     if (!w.present()) continue;
-    const Vec2 goal = target(w, day_time);
+    const Vec2 goal = target(w, day_time, robot.position, robot_radius);
     // Out through its door: a crowd member at its exit, a person back at its first waypoint.
     const bool out =
         w.state == Walker::State::Leaving &&

@@ -131,7 +131,7 @@ class People {
 
  private:
   bool shouldBeHere(const Walker& w, double day_time) const;
-  world::Vec2 target(Walker& w, double day_time);
+  world::Vec2 target(Walker& w, double day_time, const world::Vec2& robot, double robot_radius);
   void enterOrLeave(double day_time, const world::Vec2& robot, std::vector<int>& entered);
   bool spotFree(const world::Vec2& p, double radius, const world::Vec2& robot, double robot_gap) const;
   void pickGoal(Walker& w);
