@@ -93,6 +93,12 @@ add_subdirectory(learning)
 # Exact references for tests and benchmarks (not installed).
 add_subdirectory(test/support)
 add_subdirectory(tools)
+# The Python module (docs/python.md), when pybind11 and Python's headers are there; not under
+# the sanitizers, whose runtime a Python interpreter does not load.
+option(TMPRL_PYTHON "Build the Python module tmprl" ON)
+if(TMPRL_PYTHON AND NOT TMPRL_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 add_subdirectory(testing)
 add_subdirectory(fuzz)

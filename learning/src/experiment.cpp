@@ -88,7 +88,7 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
   Progress progress(static_cast<int>(jobs.size()) * c.episodesPerRun(),
                     options.progress ? &std::cerr : nullptr,
                     isatty(2) ? ProgressStyle::Bar : ProgressStyle::Lines);
-  const std::uint64_t motion_seed = sim::deriveSeed(c.seed, "motion");
+  const std::uint64_t motion_seed = motionSeed(c.seed);
 
   auto worker = [&] {
     // One motion planner per thread: its roadmap depends on the seed only, and its cost cache

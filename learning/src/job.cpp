@@ -101,6 +101,15 @@ EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
 
 }  // namespace
 
+std::uint64_t episodeSeed(std::uint64_t seed, int run, int episode) {
+  return sim::deriveSeed(sim::deriveSeed(seed, "episode"), static_cast<std::uint64_t>(run) * kRunSeedStride +
+                                                               static_cast<std::uint64_t>(episode));
+}
+
+std::uint64_t motionSeed(std::uint64_t seed) {
+  return sim::deriveSeed(seed, "motion");
+}
+
 JobContext::JobContext(const ExperimentConfig& c)
     : config(c), spec(world::loadWorld(c.world)), domain(spec) {}
 
@@ -119,7 +128,6 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
   Executor executor(world, motion, ctx.domain, c.execution);
   Agent agent(kind, ctx.domain, *planner, kind == AgentKind::TpRl ? nullptr : &motion, c.agent,
               sim::Rng(sim::deriveSeed(c.seed, fmt::format("explore/{}/{}", agent_name, run))));
-  const std::uint64_t episode_base = sim::deriveSeed(c.seed, "episode");
   Run r{ctx, agent, executor, world, motion, out, agent_name, run};
 
   const fs::path trajectories = parts.parent_path() / "trajectories";
@@ -143,8 +151,7 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
     for (int e = 0; e < item.episodes; ++e, ++episode) {
       if (budget.fetch_sub(1) <= 0) return episode;      // killed, for the resume tests
       if (ctx.stop && ctx.stop->load()) return episode;  // asked to stop: --resume goes on from here
-      const std::uint64_t seed =
-          sim::deriveSeed(episode_base, static_cast<std::uint64_t>(run) * kRunSeedStride + episode);
+      const std::uint64_t seed = episodeSeed(c.seed, run, episode);
       world.reset(seed, c.start_of_day);
       world.teleportRobot(ctx.spec.landmarks[task.from_landmark].pose);
       samples.clear();

@@ -21,7 +21,7 @@ struct OneJob {
   ExperimentConfig config =
       parseExperimentConfig(configText("slow_door", 2, 3, 7, "[tp-rl, tmp-rl]"), "job.yaml");
   JobContext context{config};
-  planning::MotionPlanner motion{context.spec, sim::deriveSeed(config.seed, "motion")};
+  planning::MotionPlanner motion{context.spec, motionSeed(config.seed)};
   fs::path parts;
   explicit OneJob(const std::string& name) : parts(scratch(name) / "parts") { fs::create_directories(parts); }
 };

@@ -39,19 +39,9 @@ void writePeople(std::ofstream& out, const sim::World& w, double t) {
 
 // A place: a landmark, or DOOR@REGION for a door's approach pose on that side.
 world::Pose2 place(const world::WorldSpec& w, const std::string& name) {
-  if (const auto at = name.find('@'); at != std::string::npos) {
-    const int d = w.doorIndex(name.substr(0, at));
-    if (d < 0) throw ExitError(2, "unknown door '" + name.substr(0, at) + "'");
-    const int r = w.regionIndex(name.substr(at + 1));
-    const int side = r < 0 ? -1 : w.doors[d].sideOf(r);
-    if (side < 0)
-      throw ExitError(2,
-                      "door '" + name.substr(0, at) + "' does not open onto '" + name.substr(at + 1) + "'");
-    return w.doors[d].approach[side];
-  }
-  const int l = w.landmarkIndex(name);
-  if (l < 0) throw ExitError(2, "unknown landmark '" + name + "'");
-  return w.landmarks[l].pose;
+  std::string error;
+  if (const auto pose = w.placePose(name, &error)) return *pose;
+  throw ExitError(2, error);
 }
 
 void run(const NavigateArgs& a) {

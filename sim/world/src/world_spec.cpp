@@ -23,6 +23,25 @@ int WorldSpec::landmarkIndex(const std::string& n) const {
   return indexByName(landmarks, n);
 }
 
+std::optional<Pose2> WorldSpec::placePose(const std::string& name, std::string* error) const {
+  auto fail = [&](const std::string& why) -> std::optional<Pose2> {
+    if (error) *error = why;
+    return std::nullopt;
+  };
+  if (const auto at = name.find('@'); at != std::string::npos) {
+    const std::string door = name.substr(0, at), region = name.substr(at + 1);
+    const int d = doorIndex(door);
+    if (d < 0) return fail("unknown door '" + door + "'");
+    const int r = regionIndex(region);
+    const int side = r < 0 ? -1 : doors[d].sideOf(r);
+    if (side < 0) return fail("door '" + door + "' does not open onto '" + region + "'");
+    return doors[d].approach[side];
+  }
+  const int l = landmarkIndex(name);
+  if (l < 0) return fail("unknown landmark '" + name + "'");
+  return landmarks[l].pose;
+}
+
 int WorldSpec::regionAt(const Vec2& p) const {
   for (std::size_t i = 0; i < regions.size(); ++i)
     if (pointInPolygon(p, regions[i].polygon)) return static_cast<int>(i);

@@ -25,6 +25,7 @@
 //   runExperiment(config, options);
 
 #include <atomic>
+#include <cstdint>
 #include <string>
 
 #include "tmprl/learning/experiment_config.hpp"
@@ -55,6 +56,12 @@ struct ExperimentReport {
 };
 
 ExperimentReport runExperiment(const ExperimentConfig& config, const RunOptions& options);
+
+/// The world seed of episode `episode` of run `run` in an experiment seeded `seed`
+/// (docs/experiments.md): every job draws its episodes' worlds from these.
+std::uint64_t episodeSeed(std::uint64_t seed, int run, int episode);
+/// The seed of an experiment's motion planner (its roadmap), shared by all of its jobs.
+std::uint64_t motionSeed(std::uint64_t seed);
 
 /// Where the trajectory of one episode is (or would be, had it been recorded).
 std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run,

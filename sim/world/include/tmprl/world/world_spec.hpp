@@ -168,6 +168,9 @@ struct WorldSpec {
   int regionIndex(const std::string& name) const;
   int doorIndex(const std::string& name) const;
   int landmarkIndex(const std::string& name) const;
+  /// A place by name: a landmark's pose, or "DOOR@REGION" for that door's approach pose on the
+  /// side in REGION. nullopt when there is none, with the reason in `error` if given.
+  std::optional<Pose2> placePose(const std::string& name, std::string* error = nullptr) const;
   /// Whether anyone ever walks in this world.
   bool hasPeople() const { return !people.empty() || !crowds.empty(); }
   /// The region containing p, or -1.

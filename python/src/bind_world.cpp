@@ -1,0 +1,214 @@
+// Worlds and the physics from Python: LoadError, WorldSpec, load_world and World.
+//
+// Poses cross as (x, y, yaw) tuples, yaw in radians; doors are named or indexed; scans are
+// numpy float32 arrays. World.step and World.step_for release the GIL.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+
+#include "bindings.hpp"
+#include "python_types.hpp"
+#include "tmprl/sim/world.hpp"
+#include "tmprl/world/clock.hpp"
+#include "tmprl/world/world_loader.hpp"
+
+namespace py = pybind11;
+
+namespace tmprl::python {
+
+py::tuple toTuple(const world::Pose2& p) {
+  return py::make_tuple(p.position.x(), p.position.y(), p.yaw);
+}
+
+world::Pose2 toPose(const py::sequence& s) {
+  if (py::len(s) != 3) throw py::value_error("a pose is (x, y, yaw), yaw in radians");
+  return {{s[0].cast<double>(), s[1].cast<double>()}, s[2].cast<double>()};
+}
+
+world::Pose2 placeOrPose(const world::WorldSpec& spec, const py::object& where) {
+  if (py::isinstance<py::str>(where)) {
+    std::string error;
+    if (const auto pose = spec.placePose(where.cast<std::string>(), &error)) return *pose;
+    throw py::value_error(error);
+  }
+  return toPose(where.cast<py::sequence>());
+}
+
+int doorOf(const world::WorldSpec& spec, const py::object& door) {
+  int d = -1;
+  if (py::isinstance<py::str>(door)) {
+    d = spec.doorIndex(door.cast<std::string>());
+    if (d < 0) throw py::value_error("unknown door '" + door.cast<std::string>() + "'");
+    return d;
+  }
+  d = door.cast<int>();
+  if (d < 0 || d >= static_cast<int>(spec.doors.size()))
+    throw py::index_error("door index " + std::to_string(d) + " out of range");
+  return d;
+}
+
+double timeOfDayArg(const std::string& text) {
+  const auto t = world::parseTimeOfDay(text);
+  if (!t) throw py::value_error("expected a time of day HH:MM or HH:MM:SS, not '" + text + "'");
+  return *t;
+}
+
+namespace {
+
+world::WorldSpec loadByName(const std::string& name_or_path) {
+  return world::loadWorld(world::resolveWorldPath(name_or_path));
+}
+
+py::dict contactsDict(const sim::PersonContacts& c) {
+  py::dict d;
+  d["robot_moving"] = c.robot_moving;
+  d["robot_stopped"] = c.robot_stopped;
+  d["total"] = c.total();
+  return d;
+}
+
+void bindSpec(py::module_& m) {
+  py::class_<world::WorldSpec>(m, "WorldSpec", "A loaded, validated world file")
+      .def_readonly("name", &world::WorldSpec::name)
+      .def_property_readonly("regions",
+                             [](const world::WorldSpec& w) {
+                               std::vector<std::string> out;
+                               for (const auto& r : w.regions) out.push_back(r.name);
+                               return out;
+                             })
+      .def_property_readonly("doors",
+                             [](const world::WorldSpec& w) {
+                               std::vector<std::string> out;
+                               for (const auto& d : w.doors) out.push_back(d.name);
+                               return out;
+                             })
+      .def_property_readonly("landmarks",
+                             [](const world::WorldSpec& w) {
+                               std::vector<std::string> out;
+                               for (const auto& l : w.landmarks) out.push_back(l.name);
+                               return out;
+                             })
+      .def_property_readonly("start", [](const world::WorldSpec& w) { return toTuple(w.start); })
+      .def_property_readonly("has_people", &world::WorldSpec::hasPeople)
+      .def(
+          "region_kind",
+          [](const world::WorldSpec& w, const std::string& region) {
+            const int r = w.regionIndex(region);
+            if (r < 0) throw py::value_error("unknown region '" + region + "'");
+            return w.regions[r].kind;
+          },
+          py::arg("region"), "\"room\" or \"corridor\"")
+      .def(
+          "door_regions",
+          [](const world::WorldSpec& w, const py::object& door) {
+            const auto& d = w.doors[doorOf(w, door)];
+            return py::make_tuple(w.regions[d.regions[0]].name, w.regions[d.regions[1]].name);
+          },
+          py::arg("door"), "The two regions a door joins")
+      .def(
+          "place", [](const world::WorldSpec& w, const std::string& name) { return toTuple(placeOrPose(w, py::str(name))); },
+          py::arg("name"), "A landmark's pose, or DOOR@REGION's approach pose, as (x, y, yaw)")
+      .def("__repr__", [](const world::WorldSpec& w) {
+        return "<tmprl.WorldSpec '" + w.name + "': " + std::to_string(w.regions.size()) + " regions, " +
+               std::to_string(w.doors.size()) + " doors, " + std::to_string(w.landmarks.size()) + " landmarks>";
+      });
+  m.def("load_world", &loadByName, py::arg("name_or_path"),
+        "Loads a world file: a path, or the name of a file in tmprl's worlds/ (\"office\"). "
+        "A broken file raises LoadError with its file:line:col: error: messages.");
+}
+
+void bindPhysics(py::module_& m) {
+  py::class_<sim::World>(m, "World", "The Bullet world: the robot, its lidar, the doors, and people")
+      .def(py::init([](const world::WorldSpec& spec, std::uint64_t seed, const std::string& at) {
+             sim::WorldConfig c;
+             c.start_of_day = timeOfDayArg(at);
+             return std::make_unique<sim::World>(spec, seed, c);
+           }),
+           py::arg("spec"), py::arg("seed") = 1, py::arg("at") = "09:00")
+      .def_property_readonly("spec", &sim::World::spec, py::return_value_policy::reference_internal)
+      .def(
+          "step",
+          [](sim::World& w, std::int64_t n) {
+            for (std::int64_t i = 0; i < n; ++i) w.step();
+          },
+          py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(), "n physics steps of dt")
+      .def("step_for", &sim::World::stepFor, py::arg("seconds"), py::call_guard<py::gil_scoped_release>(),
+           "Steps until at least `seconds` more simulated time has passed; returns the steps")
+      .def("command", &sim::World::command, py::arg("v"), py::arg("w"),
+           "The base's linear (m/s) and angular (rad/s) velocity command")
+      .def("pose", [](const sim::World& w) { return toTuple(w.robotPose()); }, "(x, y, yaw)")
+      .def("time", &sim::World::time, "Simulated seconds since construction or reset")
+      .def_property_readonly("dt", &sim::World::dt)
+      .def("time_of_day", [](const sim::World& w) { return world::formatTimeOfDay(w.timeOfDay()); }, "HH:MM:SS")
+      .def(
+          "scan",
+          [](const sim::World& w) {
+            const auto& r = w.scan().ranges;
+            py::array_t<float> out(static_cast<py::ssize_t>(r.size()));
+            std::copy(r.begin(), r.end(), out.mutable_data());
+            return out;
+          },
+          "The latest lidar scan's ranges in metres (float32; empty before the first)")
+      .def(
+          "scan_angles",
+          [](const sim::World& w) {
+            const auto& s = w.scan();
+            py::array_t<float> out(static_cast<py::ssize_t>(s.ranges.size()));
+            for (std::size_t i = 0; i < s.ranges.size(); ++i)
+              out.mutable_data()[i] = static_cast<float>(s.angleOf(static_cast<int>(i)));
+            return out;
+          },
+          "The scan's ray angles, radians relative to the heading")
+      .def(
+          "request_open",
+          [](sim::World& w, const py::object& door) {
+            const double t = w.requestOpen(doorOf(w.spec(), door));
+            return std::isfinite(t) ? t : std::numeric_limits<double>::infinity();
+          },
+          py::arg("door"), "Asks the door to open; returns the simulated time it will (inf: never)")
+      .def(
+          "door_open", [](const sim::World& w, const py::object& door) { return w.doorOpen(doorOf(w.spec(), door)); },
+          py::arg("door"))
+      .def(
+          "teleport", [](sim::World& w, const py::object& where) { w.teleportRobot(placeOrPose(w.spec(), where)); },
+          py::arg("pose"), "Puts the robot, at rest, at (x, y, yaw) or at a named place")
+      .def(
+          "reset",
+          [](sim::World& w, std::uint64_t seed, const std::optional<std::string>& at) {
+            w.reset(seed, at ? timeOfDayArg(*at) : w.startOfDay());
+          },
+          py::arg("seed"), py::arg("at") = py::none(),
+          "Pristine again: robot at the start, doors closed, time zero, streams from `seed`")
+      .def("in_contact", [](const sim::World& w) { return w.robotInContact(); })
+      .def("person_contacts", [](const sim::World& w) { return contactsDict(w.personContacts()); })
+      .def("people", [](const sim::World& w) {
+        py::list out;
+        for (const auto& p : w.people())
+          if (p.present) out.append(py::make_tuple(p.name, p.position.x(), p.position.y(), p.radius));
+        return out;
+      },
+           "Those present: (name, x, y, radius)");
+}
+
+}  // namespace
+
+py::dict personContacts(const sim::PersonContacts& c) {
+  return contactsDict(c);
+}
+
+void bindWorld(py::module_& m) {
+  static py::exception<world::LoadError> load_error(m, "LoadError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const world::LoadError& e) {
+      load_error(e.what());
+    }
+  });
+  bindSpec(m);
+  bindPhysics(m);
+}
+
+}  // namespace tmprl::python
