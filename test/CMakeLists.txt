@@ -232,3 +232,15 @@ add_executable(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp)
 target_link_libraries(test_fuzz_regressions PRIVATE tmprl_fuzz_targets GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_fuzz_regressions PRIVATE TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_fuzz_regressions DISCOVERY_TIMEOUT 60)
+
+# The Python module (docs/python.md), with pytest: the API, TaskEnv against the C++ agents, the
+# Q-learning example, run_experiment and python3 -m tmprl.bench. Nothing is written into the
+# source tree (no bytecode, no pytest cache).
+if(TMPRL_PYTHON_BUILT)
+  foreach(file test_api test_env test_example_and_bench)
+    add_test(NAME python.${file} COMMAND ${TMPRL_PYTHON_EXECUTABLE} -B -m pytest -q -p no:cacheprovider
+      ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py)
+    set_tests_properties(python.${file} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TMPRL_PROGRAM=$<TARGET_FILE:tmprl>;TMPRL_SOURCE_DIR=${TMPRL_SOURCE_DATA_DIR}")
+  endforeach()
+endif()

@@ -145,26 +145,32 @@ py::dict runExperiment(const std::string& config_path, const std::string& out, i
 
 void bindPlanning(py::module_& m) {
   py::class_<PyNavigator>(m, "Navigator", "Drives navigation goals through the physics (docs/navigation.md)")
-      .def(py::init<sim::World&, std::uint64_t>(), py::arg("world"), py::arg("seed") = 1, py::keep_alive<1, 2>())
+      .def(py::init<sim::World&, std::uint64_t>(), py::arg("world"), py::arg("seed") = 1,
+           py::keep_alive<1, 2>())
       .def("navigate", &PyNavigator::navigate, py::arg("goal"), py::arg("doors") = "current",
            py::arg("use_heading") = true,
            "Drives to a place name (landmark or DOOR@REGION) or an (x, y, yaw) pose. doors: "
            "'current' plans through the doors open now, 'open' through all, 'closed' through none. "
            "Returns a dict: outcome, sim_time, distance, path_length, replans, blocked_door, "
            "final_pose, person_contacts.");
-  py::class_<PyTaskPlanner>(m, "TaskPlanner", "The symbolic task planner of section 5.1 (docs/task-planning.md)")
-      .def(py::init<const world::WorldSpec&, const std::string&>(), py::arg("spec"), py::arg("backend") = "native")
+  py::class_<PyTaskPlanner>(m, "TaskPlanner",
+                            "The symbolic task planner of section 5.1 (docs/task-planning.md)")
+      .def(py::init<const world::WorldSpec&, const std::string&>(), py::arg("spec"),
+           py::arg("backend") = "native")
       .def(
           "plan",
           [](PyTaskPlanner& p, const std::string& start, const std::string& goal, const py::object& rho,
-             const py::object& bound, int horizon) { return p.planFull(start, goal, rho, bound, horizon)["actions"]; },
+             const py::object& bound, int horizon) -> py::object {
+            const py::dict full = p.planFull(start, goal, rho, bound, horizon);
+            return full["actions"];
+          },
           py::arg("start"), py::arg("goal"), py::arg("rho") = py::none(), py::arg("bound") = py::none(),
           py::arg("horizon") = 15,
           "The best plan from landmark `start` into region `goal` whose quality beats `bound` (None: any "
           "plan), as a list of action names; [] when there is none. `rho` maps (state key, action) pairs to "
           "values, e.g. {('near(door_a),in(corridor)', 'open_door(door_a)'): -20}.")
-      .def("plan_full", &PyTaskPlanner::planFull, py::arg("start"), py::arg("goal"), py::arg("rho") = py::none(),
-           py::arg("bound") = py::none(), py::arg("horizon") = 15,
+      .def("plan_full", &PyTaskPlanner::planFull, py::arg("start"), py::arg("goal"),
+           py::arg("rho") = py::none(), py::arg("bound") = py::none(), py::arg("horizon") = 15,
            "The best plan whose quality beats `bound`: a dict of status, actions, quality, message");
   static py::exception<learning::ResultsExist> results_exist(m, "ResultsExist", PyExc_FileExistsError);
   py::register_exception_translator([](std::exception_ptr p) {

@@ -108,11 +108,15 @@ void bindSpec(py::module_& m) {
           },
           py::arg("door"), "The two regions a door joins")
       .def(
-          "place", [](const world::WorldSpec& w, const std::string& name) { return toTuple(placeOrPose(w, py::str(name))); },
+          "place",
+          [](const world::WorldSpec& w, const std::string& name) {
+            return toTuple(placeOrPose(w, py::str(name)));
+          },
           py::arg("name"), "A landmark's pose, or DOOR@REGION's approach pose, as (x, y, yaw)")
       .def("__repr__", [](const world::WorldSpec& w) {
         return "<tmprl.WorldSpec '" + w.name + "': " + std::to_string(w.regions.size()) + " regions, " +
-               std::to_string(w.doors.size()) + " doors, " + std::to_string(w.landmarks.size()) + " landmarks>";
+               std::to_string(w.doors.size()) + " doors, " + std::to_string(w.landmarks.size()) +
+               " landmarks>";
       });
   m.def("load_world", &loadByName, py::arg("name_or_path"),
         "Loads a world file: a path, or the name of a file in tmprl's worlds/ (\"office\"). "
@@ -138,10 +142,13 @@ void bindPhysics(py::module_& m) {
            "Steps until at least `seconds` more simulated time has passed; returns the steps")
       .def("command", &sim::World::command, py::arg("v"), py::arg("w"),
            "The base's linear (m/s) and angular (rad/s) velocity command")
-      .def("pose", [](const sim::World& w) { return toTuple(w.robotPose()); }, "(x, y, yaw)")
+      .def(
+          "pose", [](const sim::World& w) { return toTuple(w.robotPose()); }, "(x, y, yaw)")
       .def("time", &sim::World::time, "Simulated seconds since construction or reset")
       .def_property_readonly("dt", &sim::World::dt)
-      .def("time_of_day", [](const sim::World& w) { return world::formatTimeOfDay(w.timeOfDay()); }, "HH:MM:SS")
+      .def(
+          "time_of_day", [](const sim::World& w) { return world::formatTimeOfDay(w.timeOfDay()); },
+          "HH:MM:SS")
       .def(
           "scan",
           [](const sim::World& w) {
@@ -169,10 +176,12 @@ void bindPhysics(py::module_& m) {
           },
           py::arg("door"), "Asks the door to open; returns the simulated time it will (inf: never)")
       .def(
-          "door_open", [](const sim::World& w, const py::object& door) { return w.doorOpen(doorOf(w.spec(), door)); },
+          "door_open",
+          [](const sim::World& w, const py::object& door) { return w.doorOpen(doorOf(w.spec(), door)); },
           py::arg("door"))
       .def(
-          "teleport", [](sim::World& w, const py::object& where) { w.teleportRobot(placeOrPose(w.spec(), where)); },
+          "teleport",
+          [](sim::World& w, const py::object& where) { w.teleportRobot(placeOrPose(w.spec(), where)); },
           py::arg("pose"), "Puts the robot, at rest, at (x, y, yaw) or at a named place")
       .def(
           "reset",
@@ -183,13 +192,15 @@ void bindPhysics(py::module_& m) {
           "Pristine again: robot at the start, doors closed, time zero, streams from `seed`")
       .def("in_contact", [](const sim::World& w) { return w.robotInContact(); })
       .def("person_contacts", [](const sim::World& w) { return contactsDict(w.personContacts()); })
-      .def("people", [](const sim::World& w) {
-        py::list out;
-        for (const auto& p : w.people())
-          if (p.present) out.append(py::make_tuple(p.name, p.position.x(), p.position.y(), p.radius));
-        return out;
-      },
-           "Those present: (name, x, y, radius)");
+      .def(
+          "people",
+          [](const sim::World& w) {
+            py::list out;
+            for (const auto& p : w.people())
+              if (p.present) out.append(py::make_tuple(p.name, p.position.x(), p.position.y(), p.radius));
+            return out;
+          },
+          "Those present: (name, x, y, radius)");
 }
 
 }  // namespace

@@ -35,8 +35,8 @@ struct StepResult {
 
 class TaskSession {
  public:
-  TaskSession(const world::WorldSpec& spec, const std::string& start, const std::string& goal, std::uint64_t seed,
-              const std::string& at, double door_timeout, double failure_reward)
+  TaskSession(const world::WorldSpec& spec, const std::string& start, const std::string& goal,
+              std::uint64_t seed, const std::string& at, double door_timeout, double failure_reward)
       : spec_(std::make_unique<world::WorldSpec>(spec)),
         domain_(*spec_),
         keys_(domain_.allKeys()),

@@ -1,0 +1,158 @@
+"""The native API from Python: worlds, the physics, navigation, task planning, errors, and the
+GIL released during long calls."""
+
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import tmprl
+
+
+def test_a_world_loads_by_name_with_its_regions_doors_and_landmarks():
+    spec = tmprl.load_world("small")
+    assert spec.name == "small"
+    assert spec.regions == ["corridor", "room_a", "room_b"]
+    assert spec.doors == ["door_a", "door_b", "door_ab"]
+    assert "west_end" in spec.landmarks
+    assert spec.door_regions("door_ab") == ("room_a", "room_b")
+    assert spec.place("west_end") == pytest.approx((1.0, 1.0, 0.0))
+    assert spec.region_kind("corridor") == "corridor"
+
+
+def test_a_broken_world_raises_load_error_with_file_line_column(source):
+    bad = source / "test/data/broken_worlds/06_door_not_in_wall.yaml"
+    with pytest.raises(tmprl.LoadError) as e:
+        tmprl.load_world(str(bad))
+    assert f"{bad}:13:5: error: door 'door' does not sit in a wall" in str(e.value)
+    assert isinstance(e.value, ValueError)
+    with pytest.raises(tmprl.LoadError, match="cannot open"):
+        tmprl.load_world("no_such_world_anywhere")
+
+
+def test_the_robot_drives_and_the_lidar_scans_as_float32():
+    w = tmprl.World(tmprl.load_world("office"), seed=1)
+    w.command(0.5, 0.0)
+    w.step(100)
+    x, y, yaw = w.pose()
+    assert w.time() == pytest.approx(1.0)
+    assert 2.2 < x < 2.6 and y == pytest.approx(10.1, abs=1e-3)  # 1 s at up to 0.5 m/s from (2, 10.1)
+    scan = w.scan()
+    assert scan.dtype == np.float32 and scan.shape == (360,)
+    assert 0.05 < scan.min() < scan.max() <= 20.0
+    assert w.scan_angles().shape == (360,)
+
+
+def test_reset_with_a_seed_gives_the_same_run_again():
+    w = tmprl.World(tmprl.load_world("small"), seed=3)
+
+    def drive():
+        w.reset(5)
+        w.command(0.8, 0.3)
+        w.step(300)
+        return w.pose(), w.scan().copy()
+
+    (p1, s1), (p2, s2) = drive(), drive()
+    assert p1 == p2
+    assert np.array_equal(s1, s2)
+    w.reset(6)
+    w.command(0.8, 0.3)
+    w.step(300)
+    assert not np.array_equal(w.scan(), s1)  # another seed, other lidar noise
+
+
+def test_doors_open_when_their_delay_has_passed():
+    w = tmprl.World(tmprl.load_world("small"), seed=2)
+    assert not w.door_open("door_ab")
+    when = w.request_open("door_ab")  # N(5 s, 1 s)
+    assert 0.0 < when < 12.0
+    w.step_for(when - 0.05)
+    assert not w.door_open("door_ab")
+    w.step_for(0.1)
+    assert w.door_open(2)
+    with pytest.raises(ValueError, match="unknown door 'nope'"):
+        w.door_open("nope")
+    with pytest.raises(IndexError):
+        w.request_open(7)
+
+
+def test_a_time_of_day_is_checked_and_kept():
+    spec = tmprl.load_world("small")
+    assert tmprl.World(spec, seed=1, at="10:52").time_of_day() == "10:52:00"
+    with pytest.raises(ValueError, match="HH:MM"):
+        tmprl.World(spec, seed=1, at="25:00")
+
+
+def test_the_navigator_reaches_a_landmark_through_the_physics():
+    w = tmprl.World(tmprl.load_world("small"), seed=1)
+    r = tmprl.Navigator(w).navigate("east_end")
+    assert r["outcome"] == "reached"
+    assert r["distance"] == pytest.approx(10.0, rel=0.1)
+    assert r["sim_time"] == pytest.approx(w.time())
+    x, y, _ = w.pose()
+    assert abs(x - 11.0) < 0.3 and abs(y - 1.0) < 0.3
+    # A closed door in the way: blocked in front of it.
+    r = tmprl.Navigator(w).navigate("desk_b", doors="open")
+    assert r["outcome"] == "blocked" and r["blocked_door"] == "door_b"
+    with pytest.raises(ValueError, match="unknown landmark"):
+        tmprl.Navigator(w).navigate("nowhere")
+
+
+def test_the_task_planner_plans_and_honours_rho_and_the_bound():
+    planner = tmprl.TaskPlanner(tmprl.load_world("small"))
+    plan = planner.plan("west_end", "room_b")
+    assert plan == ["approach(door_b)", "open_door(door_b)", "go_through(door_b)"]
+    full = planner.plan_full("west_end", "room_b")
+    assert full["status"] == "found"
+    # No plan beats a quality above the best one's.
+    assert planner.plan("west_end", "room_b", bound=full["quality"]) == []
+    # door_b's opening made expensive: through room_a instead.
+    rho = {("near(door_b),in(corridor)", "open_door(door_b)"): -1000.0}
+    assert planner.plan("west_end", "room_b", rho=rho)[-1] == "go_through(door_ab)"
+    with pytest.raises(ValueError, match="not a state key"):
+        planner.plan("west_end", "room_b", rho={("nowhere", "open_door(door_b)"): -1.0})
+
+
+def standstill_beside(call):
+    """Runs `call` in another thread while this one keeps stamping the clock; returns how long
+    this thread stood still (pauses over 1 ms) within the call, and how long the call took. A
+    call that holds the GIL stops this thread for all of its duration; one that releases it,
+    hardly at all (the operating system may still pause it now and then)."""
+    go = threading.Event()
+    span = []
+
+    def worker():
+        go.wait()
+        t0 = time.perf_counter()
+        call()
+        span.extend([t0, time.perf_counter()])
+
+    previous = sys.getswitchinterval()
+    sys.setswitchinterval(1e-4)  # the interpreter hands the GIL over often: pauses are the call's
+    try:
+        stamps = []
+        t = threading.Thread(target=worker)
+        t.start()
+        go.set()
+        while t.is_alive():
+            stamps.append(time.perf_counter())
+        t.join()
+    finally:
+        sys.setswitchinterval(previous)
+    t0, t1 = span
+    inside = [t0] + [s for s in stamps if t0 < s < t1] + [t1]
+    gaps = [b - a for a, b in zip(inside, inside[1:])]
+    return sum(g for g in gaps if g > 0.001), t1 - t0
+
+
+def test_long_calls_release_the_gil():
+    w = tmprl.World(tmprl.load_world("office"), seed=1)
+    w.command(0.3, 0.1)
+    pause, took = standstill_beside(lambda: w.step_for(200.0))
+    assert pause < 0.5 * took, f"this thread stood still {pause:.3f} s of the call's {took:.3f} s"
+    nav = tmprl.Navigator(w)
+    w.reset(1)
+    pause, took = standstill_beside(lambda: nav.navigate("door_top@corridor_n8", doors="closed"))
+    assert pause < 0.5 * took, f"this thread stood still {pause:.3f} s of the call's {took:.3f} s"
