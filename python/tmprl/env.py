@@ -60,6 +60,8 @@ class TaskEnv(_Base):
     def reset(self, seed=None, options=None):
         """Starts an episode at the start landmark. `seed` restarts the episode sequence from
         that seed; options={"episode_seed": S} runs the world of seed S itself."""
+        if _Base is not object:
+            super().reset(seed=seed)  # gymnasium's own np_random
         if seed is not None:
             self._seed = int(seed)
             self._episode = 0
@@ -73,7 +75,7 @@ class TaskEnv(_Base):
         obs = self._session.reset(world_seed)
         self._actions = 0
         self._done = False
-        return obs, self._info(world_seed=world_seed)
+        return int(obs), self._info(world_seed=world_seed)
 
     def step(self, action):
         """Executes one symbolic action. An action that does not apply in the state moves
@@ -87,10 +89,11 @@ class TaskEnv(_Base):
             info = self._info(status="not_applicable", action_time=0.0, distance=0.0)
             return self._session.observation(), float(self.failure_reward), True, False, info
         r = self._session.step(action)
+        reward = float(r.reward)
         truncated = not r.terminated and self._actions >= self.max_actions
         self._done = r.terminated or truncated
         info = self._info(status=r.status, action_time=r.sim_time, distance=r.distance)
-        return r.observation, r.reward, r.terminated, truncated, info
+        return int(r.observation), reward, bool(r.terminated), bool(truncated), info
 
     def close(self):
         pass
