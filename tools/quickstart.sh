@@ -36,4 +36,14 @@ build/bin/tmprl bench nav --out "$out/bench/nav.json"
 build/bin/tmprl bench experiment --out "$out/bench/experiment.json"
 build/bin/tmprl bench render --out "$out/bench/render.json"
 build/bin/tmprl bench realmap --out "$out/bench/realmap.json"
+build/bin/tmprl bench crowd --out "$out/bench/crowd.json"
+# The day: a class break in the office's north corridor, drawn with its people.
+build/bin/tmprl navigate office-day --from start_area --to door_top@corridor_n8 --doors closed --at 10:52 \
+  --seed 1 --json --trajectory "$out/class-break.csv" --people "$out/class-break-people.csv" | tee "$out/class-break.json"
+build/bin/tmprl render office-day --trajectory "$out/class-break.csv=class break" --people "$out/class-break-people.csv" \
+  --at 60 --out "$out/class-break.png"
+# From Python, when the module was built: Python's episode rate against C++'s.
+if [ -f build/python/tmprl/__init__.py ]; then
+  PYTHONPATH=build/python /usr/bin/python3 -m tmprl.bench --out "$out/bench/python.json"
+fi
 echo "results written to $out/"
