@@ -115,11 +115,12 @@ def test_the_task_planner_plans_and_honours_rho_and_the_bound():
         planner.plan("west_end", "room_b", rho={("nowhere", "open_door(door_b)"): -1.0})
 
 
-def standstill_beside(call):
-    """Runs `call` in another thread while this one keeps stamping the clock; returns how long
-    this thread stood still (pauses over 1 ms) within the call, and how long the call took. A
-    call that holds the GIL stops this thread for all of its duration; one that releases it,
-    hardly at all (the operating system may still pause it now and then)."""
+def spins_beside(call):
+    """Runs `call` (one native call) in another thread while this one spins; returns how often
+    it spun strictly within the call. While the call holds the GIL this thread runs only when
+    the interpreter hands the GIL over between two of the worker's Python steps, for 0.1 ms
+    each time (a few hundred spins); while it releases the GIL, this thread spins throughout
+    (tens of thousands and more, even on a loaded machine)."""
     go = threading.Event()
     span = []
 
@@ -130,7 +131,7 @@ def standstill_beside(call):
         span.extend([t0, time.perf_counter()])
 
     previous = sys.getswitchinterval()
-    sys.setswitchinterval(1e-4)  # the interpreter hands the GIL over often: pauses are the call's
+    sys.setswitchinterval(1e-4)
     try:
         stamps = []
         t = threading.Thread(target=worker)
@@ -142,17 +143,13 @@ def standstill_beside(call):
     finally:
         sys.setswitchinterval(previous)
     t0, t1 = span
-    inside = [t0] + [s for s in stamps if t0 < s < t1] + [t1]
-    gaps = [b - a for a, b in zip(inside, inside[1:])]
-    return sum(g for g in gaps if g > 0.001), t1 - t0
+    return sum(t0 < s < t1 for s in stamps)
 
 
 def test_long_calls_release_the_gil():
     w = tmprl.World(tmprl.load_world("office"), seed=1)
     w.command(0.3, 0.1)
-    pause, took = standstill_beside(lambda: w.step_for(200.0))
-    assert pause < 0.5 * took, f"this thread stood still {pause:.3f} s of the call's {took:.3f} s"
+    assert spins_beside(lambda: w.step_for(300.0)) > 5000
     nav = tmprl.Navigator(w)
     w.reset(1)
-    pause, took = standstill_beside(lambda: nav.navigate("door_top@corridor_n8", doors="closed"))
-    assert pause < 0.5 * took, f"this thread stood still {pause:.3f} s of the call's {took:.3f} s"
+    assert spins_beside(lambda: nav.navigate("door_top@corridor_n8", doors="closed")) > 5000
