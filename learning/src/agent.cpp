@@ -1,7 +1,11 @@
 #include "tmprl/learning/agent.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <limits>
+
+#include "tmprl/check.hpp"
 
 namespace tmprl::learning {
 namespace {
@@ -68,14 +72,22 @@ Agent::Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::T
       motion_(motion),
       params_(params),
       explore_(explore),
-      learner_(domain, defaultsFor(kind, params), params.learning) {
+      learners_(static_cast<std::size_t>(std::max(1, params.time_buckets)),
+                RLearner(domain, defaultsFor(kind, params), params.learning)) {
   if (kind != AgentKind::TpRl && !motion)
     throw std::invalid_argument("tmp and tmp-rl agents need a motion planner");
+  if (params.time_buckets < 1) throw std::invalid_argument("an agent needs at least one time bucket");
+}
+
+void Agent::setBucket(int bucket) {
+  TMPRL_CHECK(bucket >= 0 && bucket < static_cast<int>(learners_.size()),
+              "time bucket " + std::to_string(bucket) + " of " + std::to_string(learners_.size()));
+  bucket_ = bucket;
 }
 
 double Agent::quality(const planning::Plan& plan) const {
   double q = 0.0;
-  for (const auto& step : plan.steps) q += learner_.fact(step.key, step.action);
+  for (const auto& step : plan.steps) q += current().fact(step.key, step.action);
   return q;
 }
 
@@ -83,7 +95,7 @@ planning::PlanResult Agent::search(const Task& task, double bound, Values values
   planning::PlanRequest req;
   req.initial = domain_.initialState(task.from_landmark);
   req.goal_region = task.goal_region;
-  req.defaults = learner_.defaults();
+  req.defaults = current().defaults();
   req.bound = bound;
   req.horizon = params_.horizon;
   planning::RhoTable perturbed;
@@ -91,14 +103,14 @@ planning::PlanResult Agent::search(const Task& task, double bound, Values values
     // Every value, learned or default, times a factor from U(low, high), in a fixed order.
     for (const StateKey& k : domain_.allKeys())
       for (const Action& a : domain_.actions())
-        perturbed.set(k, a, learner_.fact(k, a) * explore_.uniform(kPerturbLow, kPerturbHigh));
+        perturbed.set(k, a, current().fact(k, a) * explore_.uniform(kPerturbLow, kPerturbHigh));
     req.rho = &perturbed;
   } else {
-    req.rho = &learner_.facts();
+    req.rho = &current().facts();
   }
   planning::PlanResult r = planner_.plan(req);
   // The plan's step values are the planner's view; report them under the real values.
-  for (auto& step : r.plan.steps) step.rho = learner_.fact(step.key, step.action);
+  for (auto& step : r.plan.steps) step.rho = current().fact(step.key, step.action);
   r.plan.quality = quality(r.plan);
   return r;
 }
@@ -110,10 +122,10 @@ void Agent::evaluateWithMotion(const planning::Plan& plan, const Task& task) {
     const auto next = domain_.apply(s, step.action);
     if (!next) break;
     const StateKey from = s.key(), to = next->key();
-    if (step.action.isNavigation() && !learner_.executed(from, step.action)) {
+    if (step.action.isNavigation() && !current().executed(from, step.action)) {
       const double length = navigationMotionLength(domain_, *motion_, from, step.action, to);
       const double reward = std::isfinite(length) ? -length * scale : params_.motion_failure_reward;
-      learner_.update(from, step.action, reward, to, successor(next->in == task.goal_region),
+      current().update(from, step.action, reward, to, successor(next->in == task.goal_region),
                       RLearner::Source::Motion);
     }
     s = *next;
@@ -139,16 +151,17 @@ EpisodePlan Agent::taskMotionPlan(const Task& task, double bound) {
     b = quality(out.plan);
   }
   out.plan.quality = quality(out.plan);
-  for (auto& step : out.plan.steps) step.rho = learner_.fact(step.key, step.action);
+  for (auto& step : out.plan.steps) step.rho = current().fact(step.key, step.action);
   return out;
 }
 
 EpisodePlan Agent::plan(const Task& task) {
-  const auto inc = incumbent_.find(task.name);
+  const auto slot = std::make_pair(task.name, bucket_);
+  const auto inc = incumbent_.find(slot);
   if (kind_ == AgentKind::Tmp) {
     if (inc != incumbent_.end()) return {inc->second, false, 0, "fixed"};
     EpisodePlan ep = taskMotionPlan(task, kNoBound);
-    incumbent_[task.name] = ep.plan;
+    incumbent_[slot] = ep.plan;
     return ep;
   }
   const bool have_incumbent = inc != incumbent_.end() && !inc->second.empty();
@@ -172,17 +185,17 @@ EpisodePlan Agent::plan(const Task& task) {
     ep.status = "incumbent";
   }
   ep.plan.quality = quality(ep.plan);
-  incumbent_[task.name] = ep.plan;
+  incumbent_[slot] = ep.plan;
   return ep;
 }
 
 void Agent::observe(const StateKey& s, const Action& a, double reward, const StateKey& next, Successor kind) {
   if (kind_ == AgentKind::Tmp) return;
-  learner_.update(s, a, reward, next, kind, RLearner::Source::Execution);
+  current().update(s, a, reward, next, kind, RLearner::Source::Execution);
 }
 
 void Agent::resetValues() {
-  learner_.clear();
+  for (RLearner& l : learners_) l.clear();
   incumbent_.clear();
 }
 

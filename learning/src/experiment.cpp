@@ -85,7 +85,7 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
   std::mutex assemble_mutex;
   std::exception_ptr failure;
   std::vector<std::pair<std::string, double>> job_seconds(jobs.size());
-  Progress progress(static_cast<int>(jobs.size()) * c.episodesPerRun(),
+  Progress progress(static_cast<int>(jobs.size()) * std::max(0, c.episodesPerRun()),
                     options.progress ? &std::cerr : nullptr,
                     isatty(2) ? ProgressStyle::Bar : ProgressStyle::Lines);
   const std::uint64_t motion_seed = motionSeed(c.seed);
@@ -100,9 +100,9 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
       try {
         if (!motion) motion = std::make_unique<planning::MotionPlanner>(context.spec, motion_seed);
         const auto j0 = Clock::now();
-        const int done = runJob(context, jobs[i], *motion, parts, budget, episodes_done);
+        const JobEnd end = runJob(context, jobs[i], *motion, parts, budget, episodes_done);
         job_seconds[i] = {c.jobName(jobs[i]), secondsSince(j0)};
-        if (done < c.episodesPerRun()) return;  // interrupted
+        if (!end.finished) return;  // interrupted
         ++jobs_done;
         std::lock_guard<std::mutex> lock(assemble_mutex);
         assembleResults(c, parts, out);  // what is finished is on disk, in order, at every step
@@ -132,12 +132,13 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
   return report;
 }
 
-std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, AgentKind kind, int run,
-                           int episode) {
-  const auto it = std::find(c.agents.begin(), c.agents.end(), kind);
-  if (it == c.agents.end())
-    throw std::invalid_argument(std::string("the experiment has no agent ") + toString(kind));
-  const std::string job = c.jobName(static_cast<int>(it - c.agents.begin()) * c.runs + run);
+std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, const std::string& agent,
+                           int run, int episode) {
+  int index = -1;
+  for (int i = 0; i < static_cast<int>(c.agents.size()); ++i)
+    if (c.agentName(i) == agent) index = i;
+  if (index < 0) throw std::invalid_argument("the experiment has no agent " + agent);
+  const std::string job = c.jobName(index * c.runs + run);
   return (fs::path(dir) / "trajectories" / fmt::format("{}-ep{:04d}.csv", job, episode)).string();
 }
 

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "tmprl/world/world_loader.hpp"
 #include "tmprl/world/yaml_reader.hpp"
@@ -41,21 +43,41 @@ void readLearning(world::yaml::Context& ctx, const YAML::Node& node, ExperimentC
 
 using world::yaml::Context;
 
+// "tmp-rl-tK": tmp-rl whose values are kept per bucket of the day, K >= 1.
+std::optional<int> timeBucketsOf(const std::string& name) {
+  const std::string prefix = "tmp-rl-t";
+  if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size()) return std::nullopt;
+  const std::string digits = name.substr(prefix.size());
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 4) return std::nullopt;
+  return std::stoi(digits);
+}
+
 void readAgents(Context& ctx, const YAML::Node& agents, ExperimentConfig& c) {
   c.agents.clear();
+  c.time_buckets.clear();
   if (!agents.IsSequence())
     ctx.error(agents, "agents", "agents must be a list such as [tmp, tp-rl, tmp-rl]");
   else
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      const auto name = world::yaml::toString(ctx, agents[i], world::yaml::indexPath("agents", i));
+      const std::string path = world::yaml::indexPath("agents", i);
+      const auto name = world::yaml::toString(ctx, agents[i], path);
       if (!name) continue;
-      if (const auto k = parseAgent(*name))
+      if (const auto k = parseAgent(*name)) {
         c.agents.push_back(*k);
-      else
-        ctx.error(agents[i], world::yaml::indexPath("agents", i),
-                  "unknown agent '" + *name + "' (expected tmp, tp-rl or tmp-rl)");
+        c.time_buckets.push_back(1);
+      } else if (const auto buckets = timeBucketsOf(*name)) {
+        if (*buckets < 1) ctx.error(agents[i], path, "tmp-rl-tK needs K >= 1 time buckets, not " + *name);
+        c.agents.push_back(AgentKind::TmpRl);
+        c.time_buckets.push_back(*buckets);
+      } else {
+        ctx.error(agents[i], path, "unknown agent '" + *name + "' (expected tmp, tp-rl, tmp-rl or tmp-rl-tK)");
+      }
     }
   if (agents.IsSequence() && agents.size() == 0) ctx.error(agents, "agents", "agents is empty");
+  for (std::size_t i = 0; i < c.agents.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.agentName(static_cast<int>(i)) == c.agentName(static_cast<int>(j)))
+        ctx.error(agents, "agents", "agent '" + c.agentName(static_cast<int>(i)) + "' is listed twice");
 }
 
 void readTasks(Context& ctx, const YAML::Node& tasks, ExperimentConfig& c) {
@@ -105,6 +127,85 @@ void readSchedule(Context& ctx, const YAML::Node& sched, ExperimentConfig& c) {
 }
 
 // The world, resolved beside the config first, and the tasks against it.
+void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
+  world::yaml::MapReader m(ctx, node, "deployment");
+  if (!m.valid()) return;
+  Deployment& d = c.deployment;
+  d.enabled = true;
+  m.read("days", d.days);
+  if (d.days < 1) ctx.error(m.get("days"), m.pathOf("days"), "days must be at least 1");
+  if (const YAML::Node day = m.get("day"); day.IsDefined()) {
+    world::yaml::MapReader w(ctx, day, m.pathOf("day"));
+    if (w.valid()) {
+      if (const YAML::Node f = w.require("from"); f.IsDefined())
+        if (auto v = world::yaml::toTimeOfDay(ctx, f, w.pathOf("from"))) d.day_start = *v;
+      if (const YAML::Node t = w.require("to"); t.IsDefined())
+        if (auto v = world::yaml::toTimeOfDay(ctx, t, w.pathOf("to"))) d.day_end = *v;
+      if (d.day_end <= d.day_start)
+        ctx.error(day, m.pathOf("day"),
+                  "the working day ends (" + world::formatClock(d.day_end) + ") before it starts (" +
+                      world::formatClock(d.day_start) + ")");
+      w.finish();
+    }
+  }
+  if (const YAML::Node g = m.get("gap"); g.IsDefined()) {
+    if (g.IsSequence()) {
+      if (auto v = world::yaml::toNumbers(ctx, g, m.pathOf("gap"), 2)) {
+        d.gap_min = (*v)[0];
+        d.gap_max = (*v)[1];
+      }
+    } else if (auto v = world::yaml::toNumbers(ctx, g, m.pathOf("gap"), 1)) {
+      d.gap_min = d.gap_max = (*v)[0];
+    }
+    if (d.gap_min < 0 || d.gap_max < d.gap_min)
+      ctx.error(g, m.pathOf("gap"), "gap is seconds, or [min, max] seconds with 0 <= min <= max");
+  }
+  m.read("oracle_executions", d.oracle_executions);
+  if (d.oracle_executions < 1)
+    ctx.error(m.get("oracle_executions"), m.pathOf("oracle_executions"), "oracle_executions must be at least 1");
+  const YAML::Node tasks = m.require("tasks");
+  if (tasks.IsDefined() && (!tasks.IsSequence() || tasks.size() == 0))
+    ctx.error(tasks, m.pathOf("tasks"), "deployment.tasks must be a non-empty list of {from, to, weight}");
+  else if (tasks.IsDefined())
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      world::yaml::MapReader t(ctx, tasks[i], world::yaml::indexPath(m.pathOf("tasks"), i));
+      if (!t.valid()) continue;
+      TaskSpec spec;
+      DeploymentTask dt;
+      spec.where = dt.where = t.where();
+      t.read("from", spec.from, world::yaml::Key::Required);
+      t.read("to", spec.to, world::yaml::Key::Required);
+      spec.name = spec.from + "->" + spec.to;
+      t.read("name", spec.name);
+      t.readPositive("weight", dt.weight);
+      if (const YAML::Node plans = t.get("plans"); plans.IsDefined()) {
+        if (!plans.IsSequence())
+          ctx.error(plans, t.pathOf("plans"), "plans is a list of plans, each a list of door names");
+        else
+          for (std::size_t k = 0; k < plans.size(); ++k) {
+            std::vector<std::string> doors;
+            const std::string path = world::yaml::indexPath(t.pathOf("plans"), k);
+            if (!plans[k].IsSequence() || plans[k].size() == 0)
+              ctx.error(plans[k], path, "a plan is a non-empty list of door names");
+            else
+              for (std::size_t j = 0; j < plans[k].size(); ++j)
+                if (auto door = world::yaml::toString(ctx, plans[k][j], world::yaml::indexPath(path, j)))
+                  doors.push_back(*door);
+            dt.plans.push_back(doors);
+          }
+      }
+      t.finish();
+      if (spec.name.find_first_of(",\n\r") != std::string::npos)
+        ctx.error(spec.where, t.path(), "task name '" + spec.name + "' holds a comma or a line break");
+      const auto same = std::find_if(c.tasks.begin(), c.tasks.end(),
+                                     [&](const TaskSpec& o) { return o.name == spec.name; });
+      dt.task = static_cast<int>(same - c.tasks.begin());
+      if (same == c.tasks.end()) c.tasks.push_back(spec);
+      d.tasks.push_back(dt);
+    }
+  m.finish();
+}
+
 void checkAgainstWorld(Context& ctx, const std::string& file_name, ExperimentConfig& c) {
   fs::path world_path = c.world;
   if (world_path.is_relative() && !fs::exists(world_path)) {
@@ -121,6 +222,12 @@ void checkAgainstWorld(Context& ctx, const std::string& file_name, ExperimentCon
       ctx.error(t.where, "tasks",
                 "task '" + t.name + "': unknown region '" + t.to + "' in world '" + w.name + "'");
   }
+  for (const auto& dt : c.deployment.tasks)
+    for (const auto& plan : dt.plans)
+      for (const auto& door : plan)
+        if (w.doorIndex(door) < 0)
+          ctx.error(dt.where, "deployment.tasks",
+                    "a plan of task '" + c.tasks[dt.task].name + "' names unknown door '" + door + "'");
 }
 }  // namespace
 
@@ -133,10 +240,21 @@ std::vector<ScheduleItem> ExperimentConfig::effectiveSchedule() const {
 }
 
 std::string ExperimentConfig::jobName(int job) const {
-  return fmt::format("job{:04d}-{}-run{:03d}", job, toString(agents[job / runs]), job % runs);
+  return fmt::format("job{:04d}-{}-run{:03d}", job, agentName(job / runs), job % runs);
+}
+
+std::string ExperimentConfig::agentName(int agent) const {
+  const int k = agent < static_cast<int>(time_buckets.size()) ? time_buckets[agent] : 1;
+  return k > 1 ? fmt::format("tmp-rl-t{}", k) : toString(agents[agent]);
+}
+
+int Deployment::bucketOf(double time_of_day, int buckets) const {
+  const double f = (world::timeOfDay(time_of_day) - day_start) / (day_end - day_start);
+  return std::clamp(static_cast<int>(std::floor(f * buckets)), 0, buckets - 1);
 }
 
 int ExperimentConfig::episodesPerRun() const {
+  if (deployment.enabled) return -1;
   int n = 0;
   for (const auto& s : effectiveSchedule()) n += s.episodes;
   return n;
@@ -170,7 +288,12 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   if (c.episodes < 1) ctx.error(m.get("episodes"), "episodes", "episodes must be at least 1");
 
   if (const YAML::Node agents = m.get("agents"); agents.IsDefined()) readAgents(ctx, agents, c);
-  if (const YAML::Node tasks = m.require("tasks"); tasks.IsDefined()) readTasks(ctx, tasks, c);
+  const bool deployed = m.has("deployment");
+  if (const YAML::Node tasks = deployed ? m.get("tasks") : m.require("tasks"); tasks.IsDefined())
+    readTasks(ctx, tasks, c);
+  if (const YAML::Node d = m.get("deployment"); d.IsDefined()) readDeployment(ctx, d, c);
+  if (deployed && m.has("schedule"))
+    ctx.error(m.get("schedule"), "schedule", "a deployment draws its tasks; it has no schedule");
   if (const YAML::Node sched = m.get("schedule"); sched.IsDefined()) readSchedule(ctx, sched, c);
   if (const YAML::Node l = m.get("learning"); l.IsDefined()) readLearning(ctx, l, c);
   m.finish();

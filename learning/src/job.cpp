@@ -113,20 +113,23 @@ std::uint64_t motionSeed(std::uint64_t seed) {
 JobContext::JobContext(const ExperimentConfig& c)
     : config(c), spec(world::loadWorld(c.world)), domain(spec) {}
 
-int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, const fs::path& parts,
-           std::atomic<int>& budget, std::atomic<int>& episodes_done) {
+JobEnd runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, const fs::path& parts,
+              std::atomic<int>& budget, std::atomic<int>& episodes_done) {
   const ExperimentConfig& c = ctx.config;
-  const AgentKind kind = c.agents[job / c.runs];
+  const int agent_index = job / c.runs;
+  const AgentKind kind = c.agents[agent_index];
   const int run = job % c.runs;
   const std::string name = c.jobName(job);
-  const std::string agent_name = toString(kind);
+  const std::string agent_name = c.agentName(agent_index);
   PartWriter out(parts, name);
 
   auto planner = c.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain)
                                        : planning::makeNativePlanner(ctx.domain);
   sim::World world(ctx.spec, c.seed);
   Executor executor(world, motion, ctx.domain, c.execution);
-  Agent agent(kind, ctx.domain, *planner, kind == AgentKind::TpRl ? nullptr : &motion, c.agent,
+  AgentParams params = c.agent;
+  params.time_buckets = c.time_buckets.at(agent_index);
+  Agent agent(kind, ctx.domain, *planner, kind == AgentKind::TpRl ? nullptr : &motion, params,
               sim::Rng(sim::deriveSeed(c.seed, fmt::format("explore/{}/{}", agent_name, run))));
   Run r{ctx, agent, executor, world, motion, out, agent_name, run};
 
@@ -141,37 +144,74 @@ int runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, cons
   std::set<std::string> plans_seen;
 
   int episode = 0;
-  const auto schedule = c.effectiveSchedule();
-  for (std::size_t si = 0; si < schedule.size(); ++si) {
-    const ScheduleItem& item = schedule[si];
-    const auto& ts =
-        *std::find_if(c.tasks.begin(), c.tasks.end(), [&](const TaskSpec& t) { return t.name == item.task; });
-    const Task task{ts.name, ctx.spec.landmarkIndex(ts.from), ctx.spec.regionIndex(ts.to)};
-    if (si > 0 && !item.keep_values) agent.resetValues();
-    for (int e = 0; e < item.episodes; ++e, ++episode) {
-      if (budget.fetch_sub(1) <= 0) return episode;      // killed, for the resume tests
-      if (ctx.stop && ctx.stop->load()) return episode;  // asked to stop: --resume goes on from here
-      const std::uint64_t seed = episodeSeed(c.seed, run, episode);
-      world.reset(seed, c.start_of_day);
-      world.teleportRobot(ctx.spec.landmarks[task.from_landmark].pose);
-      samples.clear();
-      samples.push_back({world.time(), world.robotPose()});
-      people.clear();
-      if (has_people) executor.recordPeople(&people);  // from the episode's start
-      const EpisodeRow row = runEpisode(r, task, episode, seed);
-      out.write(row);
-      out.flush();
-      // The drive of each plan's first execution in this job, and of the job's last episode.
-      if (plans_seen.insert(row.plan).second || episode + 1 == c.episodesPerRun()) {
-        const fs::path file = trajectories / fmt::format("{}-ep{:04d}.csv", name, episode);
-        world::writeTrajectoryCsv(file.string(), samples);
-        if (has_people) world::writePeopleCsv(peopleFile(file.string()), people);
+  // One episode of `task` starting at `time_of_day` on `day`; `last` when it is the job's last.
+  auto runOne = [&](const Task& task, double time_of_day, int day, auto is_last) {
+    const std::uint64_t seed = episodeSeed(c.seed, run, episode);
+    world.reset(seed, time_of_day);
+    world.teleportRobot(ctx.spec.landmarks[task.from_landmark].pose);
+    samples.clear();
+    samples.push_back({world.time(), world.robotPose()});
+    people.clear();
+    if (has_people) executor.recordPeople(&people);  // from the episode's start
+    EpisodeRow row = runEpisode(r, task, episode, seed);
+    row.day = day;
+    row.time_of_day = time_of_day;
+    out.write(row);
+    out.flush();
+    // The drive of each plan's first execution in this job, and of the job's last episode.
+    if (plans_seen.insert(row.plan).second || is_last(row)) {
+      const fs::path file = trajectories / fmt::format("{}-ep{:04d}.csv", name, episode);
+      world::writeTrajectoryCsv(file.string(), samples);
+      if (has_people) world::writePeopleCsv(peopleFile(file.string()), people);
+    }
+    ++episodes_done;
+    ++episode;
+    return row;
+  };
+  auto stopNow = [&] {
+    if (budget.fetch_sub(1) <= 0) return true;  // killed, for the resume tests
+    return ctx.stop && ctx.stop->load();        // asked to stop: --resume goes on from here
+  };
+  auto taskOf = [&](const TaskSpec& ts) {
+    return Task{ts.name, ctx.spec.landmarkIndex(ts.from), ctx.spec.regionIndex(ts.to)};
+  };
+
+  if (c.deployment.enabled) {
+    // Working days: tasks drawn by weight one after another, each starting when the last ended
+    // plus the gap; the same draws for every agent of a run (docs/deployment.md).
+    const Deployment& d = c.deployment;
+    sim::Rng draws(sim::deriveSeed(c.seed, fmt::format("deployment/{}", run)));
+    double total_weight = 0.0;
+    for (const auto& dt : d.tasks) total_weight += dt.weight;
+    for (int day = 1; day <= d.days; ++day)
+      for (double t = d.day_start; t < d.day_end;) {
+        if (stopNow()) return {episode, false};
+        double u = draws.uniform() * total_weight;
+        std::size_t pick = 0;
+        while (pick + 1 < d.tasks.size() && u >= d.tasks[pick].weight) u -= d.tasks[pick++].weight;
+        const double gap = d.gap_max > d.gap_min ? draws.uniform(d.gap_min, d.gap_max) : d.gap_min;
+        agent.setBucket(d.bucketOf(t, params.time_buckets));
+        const EpisodeRow row = runOne(taskOf(c.tasks[d.tasks[pick].task]), t, day, [&](const EpisodeRow& e) {
+          return day == d.days && t + e.sim_time + gap >= d.day_end;
+        });
+        t += row.sim_time + gap;
       }
-      ++episodes_done;
+  } else {
+    const auto schedule = c.effectiveSchedule();
+    const int total = c.episodesPerRun();
+    for (std::size_t si = 0; si < schedule.size(); ++si) {
+      const ScheduleItem& item = schedule[si];
+      const auto& ts =
+          *std::find_if(c.tasks.begin(), c.tasks.end(), [&](const TaskSpec& t) { return t.name == item.task; });
+      if (si > 0 && !item.keep_values) agent.resetValues();
+      for (int e = 0; e < item.episodes; ++e) {
+        if (stopNow()) return {episode, false};
+        runOne(taskOf(ts), c.start_of_day, 1, [&](const EpisodeRow&) { return episode + 1 == total; });
+      }
     }
   }
   std::ofstream(parts / (name + ".done")) << episode << '\n';
-  return episode;
+  return {episode, true};
 }
 
 }  // namespace tmprl::learning

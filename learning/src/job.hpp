@@ -29,8 +29,12 @@ struct JobContext {
 /// Runs job `job` into PARTS/NAME.episodes.csv and .actions.csv (flushed after every episode),
 /// recording drives into PARTS/../trajectories, and marks it done with PARTS/NAME.done. Each
 /// episode takes one from `budget` (the tests' simulated kill: none left, and the job stops
-/// there without its marker) and adds one to `episodes_done`. Returns the episodes run.
-int runJob(const JobContext& context, int job, planning::MotionPlanner& motion,
+/// there without its marker) and adds one to `episodes_done`.
+struct JobEnd {
+  int episodes = 0;       ///< run by this call
+  bool finished = false;  ///< all of them: the job is done (else stopped or killed)
+};
+JobEnd runJob(const JobContext& context, int job, planning::MotionPlanner& motion,
            const std::filesystem::path& parts, std::atomic<int>& budget, std::atomic<int>& episodes_done);
 
 }  // namespace tmprl::learning

@@ -27,7 +27,9 @@ void Progress::update(int done, int jobs_done, int jobs) {
   if (!out_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-  const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
+  // Without a known number of episodes (a deployment's end with its days), by the jobs.
+  const double eta = total_ > 0 ? (done > 0 ? elapsed * (total_ - done) / done : 0.0)
+                                : (jobs_done > 0 ? elapsed * (jobs - jobs_done) / jobs_done : 0.0);
   if (style_ == ProgressStyle::Bar)
     *out_ << progressBar(done, total_, jobs_done, jobs, eta) << std::flush;
   else if (jobs_done != last_jobs_)

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tmprl/world/clock.hpp"
+
 namespace tmprl::learning {
 namespace {
 
@@ -62,6 +64,14 @@ const Column<EpisodeRow> kEpisodeColumns[] = {
      [](EpisodeRow& r, const std::string& v) { r.quality = toDouble(v); }},
     {"tmp_iterations", [](const EpisodeRow& r) { return std::to_string(r.tmp_iterations); },
      [](EpisodeRow& r, const std::string& v) { r.tmp_iterations = toInt(v); }},
+    {"day", [](const EpisodeRow& r) { return std::to_string(r.day); },
+     [](EpisodeRow& r, const std::string& v) { r.day = toInt(v); }},
+    {"time_of_day", [](const EpisodeRow& r) { return world::formatTimeOfDay(r.time_of_day); },
+     [](EpisodeRow& r, const std::string& v) {
+       const auto t = world::parseTimeOfDay(v);
+       if (!t) throw std::invalid_argument("not a time of day: '" + v + "'");
+       r.time_of_day = *t;
+     }},
 };
 
 // The columns of actions.csv, in file order. `success` is derived from the outcome.

@@ -85,9 +85,9 @@ std::optional<int> convergence(const std::vector<std::string>& plans, int first_
 ExperimentSummary summarize(const ExperimentConfig& c, const std::vector<EpisodeRow>& rows) {
   ExperimentSummary out;
   const auto schedule = c.effectiveSchedule();
-  for (AgentKind kind : c.agents) {
+  for (int i = 0; i < static_cast<int>(c.agents.size()); ++i) {
     AgentSummary agent;
-    agent.agent = toString(kind);
+    agent.agent = c.agentName(i);
     std::map<int, std::vector<const EpisodeRow*>> by_episode, by_run;
     for (const auto& r : rows)
       if (r.agent == agent.agent) {
@@ -96,7 +96,7 @@ ExperimentSummary summarize(const ExperimentConfig& c, const std::vector<Episode
       }
     for (const auto& [e, list] : by_episode) agent.episodes.push_back(episodeStats(e, list));
     int first = 0;
-    for (const auto& item : schedule) {
+    for (const auto& item : c.deployment.enabled ? std::vector<ScheduleItem>{} : schedule) {
       agent.segments.push_back(segmentStats(item, first, by_run));
       first += item.episodes;
     }

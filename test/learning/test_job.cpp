@@ -33,7 +33,7 @@ TEST(Job, WritesItsEpisodesActionsDrivesAndDoneMarker) {
   std::atomic<int> budget{std::numeric_limits<int>::max()}, done{0};
   const int job = 3;  // tmp-rl, run 1
   EXPECT_EQ(j.config.jobName(job), "job0003-tmp-rl-run001");
-  EXPECT_EQ(runJob(j.context, job, j.motion, j.parts, budget, done), 3);
+  EXPECT_EQ(runJob(j.context, job, j.motion, j.parts, budget, done).episodes, 3);
   EXPECT_EQ(done.load(), 3);
   EXPECT_TRUE(fs::exists(j.parts / "job0003-tmp-rl-run001.done"));
   const auto rows = readEpisodeRows(j.parts / "job0003-tmp-rl-run001.episodes.csv");
@@ -69,14 +69,14 @@ TEST(Job, WritesItsEpisodesActionsDrivesAndDoneMarker) {
 TEST(Job, CutShortItKeepsWhatItRanAndLeavesNoMarker) {
   OneJob j("job-cut");
   std::atomic<int> budget{2}, done{0};
-  EXPECT_EQ(runJob(j.context, 0, j.motion, j.parts, budget, done), 2);
+  EXPECT_EQ(runJob(j.context, 0, j.motion, j.parts, budget, done).episodes, 2);
   EXPECT_FALSE(fs::exists(j.parts / "job0000-tp-rl-run000.done"));
   EXPECT_EQ(readEpisodeRows(j.parts / "job0000-tp-rl-run000.episodes.csv").size(), 2u);
   // A stop request ends it before its first episode.
   std::atomic<bool> stop{true};
   j.context.stop = &stop;
   std::atomic<int> more{100};
-  EXPECT_EQ(runJob(j.context, 1, j.motion, j.parts, more, done), 0);
+  EXPECT_EQ(runJob(j.context, 1, j.motion, j.parts, more, done).episodes, 0);
 }
 
 TEST(Job, TheSameJobGivesTheSameRowsWhateverRanBeforeIt) {

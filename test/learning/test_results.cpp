@@ -28,6 +28,8 @@ EpisodeRow sampleEpisode() {
   r.explored = true;
   r.quality = -std::numeric_limits<double>::infinity();
   r.tmp_iterations = 4;
+  r.day = 3;
+  r.time_of_day = 10 * 3600 + 52 * 60 + 7.6;  // written to the second
   return r;
 }
 
@@ -37,11 +39,11 @@ TEST(Results, EpisodeRowsHaveTheDocumentedColumnsInOrder) {
   EXPECT_EQ(
       episodeCsvHeader(),
       "agent,run,episode,task,seed,reward,sim_time,success,plan,n_actions,motion_length,explored,quality,"
-      "tmp_iterations");
+      "tmp_iterations,day,time_of_day");
   EXPECT_EQ(actionCsvHeader(), "agent,run,episode,step,action,outcome,success,reward,sim_time,distance");
   EXPECT_EQ(toCsv(sampleEpisode()),
             "tmp-rl,3,17,west_end->room_b,18446744073709551615,-123.4568,123.4568,1,approach(door_b) "
-            "open_door(door_b) go_through(door_b),3,14.2500,1,-inf,4");
+            "open_door(door_b) go_through(door_b),3,14.2500,1,-inf,4,3,10:52:07");
 }
 
 TEST(Results, EpisodeRowsReadBackAsWritten) {
@@ -61,6 +63,8 @@ TEST(Results, EpisodeRowsReadBackAsWritten) {
   EXPECT_TRUE(back.explored);
   EXPECT_EQ(back.quality, r.quality);
   EXPECT_EQ(back.tmp_iterations, 4);
+  EXPECT_EQ(back.day, 3);
+  EXPECT_DOUBLE_EQ(back.time_of_day, 10 * 3600 + 52 * 60 + 7);
   // And the text is a fixed point.
   EXPECT_EQ(toCsv(back), toCsv(r));
 }
@@ -69,9 +73,9 @@ TEST(Results, ColumnsAreFoundByNameNotPosition) {
   // Columns moved and one added: still the same row.
   const std::string header =
       "extra,tmp_iterations,quality,explored,motion_length,n_actions,plan,success,sim_time,reward,seed,task,"
-      "episode,run,"
+      "episode,time_of_day,run,day,"
       "agent";
-  const std::string line = "x,2,-5.0000,0,3.5000,1,go_through(d),0,7.2500,-7.2500,9,t,4,1,tp-rl";
+  const std::string line = "x,2,-5.0000,0,3.5000,1,go_through(d),0,7.2500,-7.2500,9,t,4,17:30:00,1,2,tp-rl";
   const EpisodeRow r = CsvDecoder<EpisodeRow>(header)(line);
   EXPECT_EQ(r.agent, "tp-rl");
   EXPECT_EQ(r.run, 1);
@@ -80,6 +84,8 @@ TEST(Results, ColumnsAreFoundByNameNotPosition) {
   EXPECT_DOUBLE_EQ(r.reward, -7.25);
   EXPECT_EQ(r.plan, "go_through(d)");
   EXPECT_EQ(r.tmp_iterations, 2);
+  EXPECT_EQ(r.day, 2);
+  EXPECT_DOUBLE_EQ(r.time_of_day, 17.5 * 3600);
 }
 
 TEST(Results, AMissingColumnOrABadValueIsNamed) {

@@ -45,12 +45,13 @@ void run(const RenderArgs& a) {
   if (!a.people.empty()) people = peopleFigures(spec, world::readPeopleCsv(a.people), a.at);
   std::string title = a.title;
   if (!a.experiment.empty()) {
-    const auto kind = learning::parseAgent(a.agent);
-    if (!kind) throw ExitError(2, "unknown agent '" + a.agent + "'");
     const auto config =
         learning::loadExperimentConfig((std::filesystem::path(a.experiment) / "config.yaml").string());
+    bool known = false;
+    for (int i = 0; i < static_cast<int>(config.agents.size()); ++i) known = known || config.agentName(i) == a.agent;
+    if (!known) throw ExitError(2, "unknown agent '" + a.agent + "': the experiment has no such agent");
     if (a.episode >= 0) {
-      const std::string f = learning::trajectoryFile(config, a.experiment, *kind, a.run, a.episode);
+      const std::string f = learning::trajectoryFile(config, a.experiment, a.agent, a.run, a.episode);
       if (!std::filesystem::exists(f))
         throw ExitError(
             2, fmt::format("episode {} of {} run {} was not recorded (an experiment records the first "
@@ -61,7 +62,7 @@ void run(const RenderArgs& a) {
                         fmt::format("{}, run {}, episode {}", a.agent, a.run, a.episode), std::nullopt});
       if (a.people.empty()) people = peopleFiguresBeside(spec, f, a.at);
     } else {
-      for (auto& t : planTrajectories(config, a.experiment, *kind, a.run)) drives.push_back(std::move(t));
+      for (auto& t : planTrajectories(config, a.experiment, a.agent, a.run)) drives.push_back(std::move(t));
       if (title.empty()) title = fmt::format("{}: the distinct plans of run {}", a.agent, a.run);
     }
   }

@@ -95,10 +95,7 @@ std::vector<render::PersonFigure> peopleFiguresBeside(const world::WorldSpec& sp
 }
 
 std::vector<render::LabelledPath> planTrajectories(const ExperimentConfig& c, const std::string& dir,
-                                                   AgentKind kind, int run) {
-  const std::string agent = toString(kind);
-  if (std::find(c.agents.begin(), c.agents.end(), kind) == c.agents.end())
-    throw std::invalid_argument("the experiment has no agent " + agent);
+                                                   const std::string& agent, int run) {
   if (run < 0 || run >= c.runs)
     throw std::invalid_argument(fmt::format("the experiment has runs 0 to {}", c.runs - 1));
   std::map<std::string, std::pair<int, int>> plans;  // plan -> (first episode, count)
@@ -111,7 +108,7 @@ std::vector<render::LabelledPath> planTrajectories(const ExperimentConfig& c, co
   }
   std::vector<render::LabelledPath> out;
   for (const auto& plan : order) {
-    const std::string f = learning::trajectoryFile(c, dir, kind, run, plans[plan].first);
+    const std::string f = learning::trajectoryFile(c, dir, agent, run, plans[plan].first);
     if (!fs::exists(f)) continue;
     const int n = plans[plan].second;
     out.push_back({world::positions(world::readTrajectoryCsv(f)),
@@ -128,20 +125,20 @@ std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const
   render::Renderer renderer(kMapWidth, kMapHeight);
   std::vector<std::string> written;
   std::string last_file;
-  for (AgentKind kind : c.agents) {
-    const std::string agent = toString(kind);
+  for (int i = 0; i < static_cast<int>(c.agents.size()); ++i) {
+    const std::string agent = c.agentName(i);
     const EpisodeRow* last = nullptr;
     for (const auto& r : rows)
       if (r.agent == agent && r.run == 0) last = &r;
     if (!last) continue;
     render::TopDownScene map;
     map.world = &spec;
-    map.trajectories = planTrajectories(c, dir, kind, 0);
+    map.trajectories = planTrajectories(c, dir, agent, 0);
     map.title = fmt::format("{}: the {} distinct plans of run 0", agent, map.trajectories.size());
     written.push_back((images / (agent + "-plans.png")).string());
     render::writePng(written.back(), renderer.topDown(map));
 
-    const std::string last_traj = learning::trajectoryFile(c, dir, kind, 0, last->episode);
+    const std::string last_traj = learning::trajectoryFile(c, dir, agent, 0, last->episode);
     if (!fs::exists(last_traj)) continue;
     written.push_back((images / (agent + "-last-episode.png")).string());
     drawEpisode(renderer, spec, last_traj, *last, written.back());

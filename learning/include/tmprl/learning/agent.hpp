@@ -20,6 +20,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tmprl/learning/r_learner.hpp"
 #include "tmprl/planning/motion_planner.hpp"
@@ -45,6 +46,10 @@ struct AgentParams {
   double nominal_speed = 1.0;             ///< m/s, for MotionUnits::Seconds
   double motion_failure_reward = -1.0e4;  ///< stands in for the paper's -inf of a failed motion plan
   int max_tmp_iterations = 100;
+  /// Slices of the day the values are kept by (docs/deployment.md): each bucket has its own
+  /// learner and incumbents, and an episode plans and learns in the bucket it starts in. 1 is
+  /// the paper's agent.
+  int time_buckets = 1;
 };
 
 /// The motion length of one navigation action as Algorithm 1 evaluates it: approach(D) with
@@ -85,7 +90,11 @@ class Agent {
   /// A task switch without keeping values: everything learned is forgotten.
   void resetValues();
 
-  const RLearner& learner() const { return learner_; }
+  /// The bucket of the day that the next episodes plan and learn in (0 <= b < time_buckets).
+  void setBucket(int bucket);
+  int bucket() const { return bucket_; }
+  /// The values of the current bucket.
+  const RLearner& learner() const { return learners_[bucket_]; }
   /// The quality of a plan under the current values.
   double quality(const planning::Plan& plan) const;
 
@@ -102,8 +111,11 @@ class Agent {
   planning::MotionPlanner* motion_;
   AgentParams params_;
   sim::Rng explore_;
-  RLearner learner_;
-  std::map<std::string, planning::Plan> incumbent_;  // per task
+  RLearner& current() { return learners_[bucket_]; }
+  const RLearner& current() const { return learners_[bucket_]; }
+  std::vector<RLearner> learners_;  // per bucket
+  int bucket_ = 0;
+  std::map<std::pair<std::string, int>, planning::Plan> incumbent_;  // per task and bucket
 };
 
 }  // namespace tmprl::learning

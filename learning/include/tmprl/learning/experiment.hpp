@@ -64,8 +64,9 @@ std::uint64_t episodeSeed(std::uint64_t seed, int run, int episode);
 std::uint64_t motionSeed(std::uint64_t seed);
 
 /// Where the trajectory of one episode is (or would be, had it been recorded).
-std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, AgentKind agent, int run,
-                           int episode);
+/// `agent` is its name in the results ("tmp-rl", "tmp-rl-t4").
+std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, const std::string& agent,
+                           int run, int episode);
 /// The people file recorded beside a trajectory file (worlds with people only):
 /// "…-ep0003.csv" -> "…-ep0003-people.csv".
 std::string peopleFile(const std::string& trajectory_file);

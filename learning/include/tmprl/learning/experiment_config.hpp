@@ -29,11 +29,36 @@ struct ScheduleItem {
   world::SourceLocation where;
 };
 
+/// A task of a working day: drawn by weight, with the competitive plans the oracle measures.
+struct DeploymentTask {
+  int task = -1;        ///< index into ExperimentConfig::tasks
+  double weight = 1.0;  ///< relative chance of being drawn next
+  /// Each competitive plan by the doors it passes, in order (approach, open_door, go_through of
+  /// each); empty: the oracle does not measure this task.
+  std::vector<std::vector<std::string>> plans;
+  world::SourceLocation where;
+};
+
+/// Working days (docs/deployment.md): one robot per run lives through `days` days, doing one
+/// drawn task after another from the day's start until its end.
+struct Deployment {
+  bool enabled = false;
+  int days = 1;
+  double day_start = 8 * 3600.0, day_end = 18 * 3600.0;  ///< seconds since midnight
+  std::vector<DeploymentTask> tasks;
+  double gap_min = 600.0, gap_max = 600.0;  ///< s between a task's end and the next's start
+  int oracle_executions = 10;               ///< seeded executions per plan and window
+  /// The bucket of the working day that a moment falls in, of `buckets` equal slices.
+  int bucketOf(double time_of_day, int buckets) const;
+};
+
 struct ExperimentConfig {
   std::string source_file;
   std::string source_text;  ///< copied to config.yaml
   std::string world;        ///< name or path (relative paths resolve against the config's folder)
   std::vector<AgentKind> agents{AgentKind::Tmp, AgentKind::TpRl, AgentKind::TmpRl};
+  /// Per agent, the slices of the day its values are kept by (tmp-rl-tK: K; else 1).
+  std::vector<int> time_buckets{1, 1, 1};
   int runs = 1;
   int episodes = 10;  ///< per run, when there is no schedule
   std::uint64_t seed = 1;
@@ -44,10 +69,14 @@ struct ExperimentConfig {
   std::string planner = "native";  ///< task planner backend: native or clingo
   /// When every episode starts, seconds since midnight (`time_of_day: "HH:MM"`, default 09:00).
   double start_of_day = world::kDefaultStartOfDay;
+  Deployment deployment;
 
   /// The schedule actually run (the explicit one, or the single-task default).
   std::vector<ScheduleItem> effectiveSchedule() const;
+  /// Episodes per run; for a deployment, which ends with its days, -1.
   int episodesPerRun() const;
+  /// "tmp", "tp-rl", "tmp-rl", or "tmp-rl-tK" for a time-aware tmp-rl with K buckets.
+  std::string agentName(int agent) const;
   /// Jobs are agent x run, numbered agent-major in config order: the unit of threads and shards.
   int jobs() const { return static_cast<int>(agents.size()) * runs; }
   /// "job0003-tmp-rl-run001": the name of a job's part files and trajectories.

@@ -45,6 +45,8 @@ struct EpisodeRow {
   bool explored = false;       ///< an exploration plan
   double quality = 0.0;        ///< the plan's quality when it was chosen
   int tmp_iterations = 0;      ///< Algorithm 1 iterations in this episode's planning
+  int day = 1;                 ///< the working day, from 1 (a deployment's; else 1)
+  double time_of_day = 0.0;    ///< when the episode started, seconds since midnight
 };
 
 /// One executed action (a row of actions.csv).
