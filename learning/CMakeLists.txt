@@ -6,6 +6,7 @@ add_library(tmprl_learning
   src/agent.cpp
   src/executor.cpp
   src/evaluation.cpp
+  src/deployment.cpp
   src/results.cpp
   src/summary.cpp
   src/experiment_config.cpp

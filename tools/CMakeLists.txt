@@ -10,6 +10,7 @@ add_executable(tmprl
   tmprl/cmd_reproduce.cpp
   tmprl/cmd_import_ros.cpp
   tmprl/cmd_slurm.cpp
+  tmprl/cmd_deploy.cpp
   tmprl/cmd_bench.cpp
   tmprl/bench_sim.cpp
   tmprl/bench_plan.cpp

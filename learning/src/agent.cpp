@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <limits>
+#include <string>
 
 #include "tmprl/check.hpp"
 
@@ -126,7 +126,7 @@ void Agent::evaluateWithMotion(const planning::Plan& plan, const Task& task) {
       const double length = navigationMotionLength(domain_, *motion_, from, step.action, to);
       const double reward = std::isfinite(length) ? -length * scale : params_.motion_failure_reward;
       current().update(from, step.action, reward, to, successor(next->in == task.goal_region),
-                      RLearner::Source::Motion);
+                       RLearner::Source::Motion);
     }
     s = *next;
   }

@@ -10,7 +10,7 @@ namespace tmprl::learning {
 
 PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& names,
                             const std::string& from_landmark, int executions, std::uint64_t seed,
-                            const ExecutionParams& params) {
+                            const ExecutionParams& params, double start_of_day) {
   const planning::SymbolicDomain domain(world);
   const int landmark = world.landmarkIndex(from_landmark);
   if (landmark < 0) throw std::invalid_argument("unknown landmark '" + from_landmark + "'");
@@ -37,14 +37,16 @@ PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std
   Executor executor(w, motion, domain, params);
   std::vector<double> times;
   for (int e = 0; e < executions; ++e) {
-    w.reset(sim::deriveSeed(sim::deriveSeed(seed, "table2"), static_cast<std::uint64_t>(e)));
+    w.reset(sim::deriveSeed(sim::deriveSeed(seed, "table2"), static_cast<std::uint64_t>(e)), start_of_day);
     w.teleportRobot(world.landmarks[landmark].pose);
     world::Trajectory drive{{0.0, w.robotPose()}};
     executor.record(&drive);
     planning::SymbolicState st = domain.initialState(landmark);
     bool ok = true;
     for (const auto& step : plan.steps) {
-      ok = executor.execute(st, step.action).success();
+      const ActionOutcome o = executor.execute(st, step.action);
+      m.cost_mean -= o.reward / executions;
+      ok = o.success();
       if (!ok) break;
       st = *domain.apply(st, step.action);
     }

@@ -70,7 +70,8 @@ void readAgents(Context& ctx, const YAML::Node& agents, ExperimentConfig& c) {
         c.agents.push_back(AgentKind::TmpRl);
         c.time_buckets.push_back(*buckets);
       } else {
-        ctx.error(agents[i], path, "unknown agent '" + *name + "' (expected tmp, tp-rl, tmp-rl or tmp-rl-tK)");
+        ctx.error(agents[i], path,
+                  "unknown agent '" + *name + "' (expected tmp, tp-rl, tmp-rl or tmp-rl-tK)");
       }
     }
   if (agents.IsSequence() && agents.size() == 0) ctx.error(agents, "agents", "agents is empty");
@@ -154,15 +155,16 @@ void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
         d.gap_min = (*v)[0];
         d.gap_max = (*v)[1];
       }
-    } else if (auto v = world::yaml::toNumbers(ctx, g, m.pathOf("gap"), 1)) {
-      d.gap_min = d.gap_max = (*v)[0];
+    } else if (auto v = world::yaml::toDouble(ctx, g, m.pathOf("gap"))) {
+      d.gap_min = d.gap_max = *v;
     }
     if (d.gap_min < 0 || d.gap_max < d.gap_min)
       ctx.error(g, m.pathOf("gap"), "gap is seconds, or [min, max] seconds with 0 <= min <= max");
   }
   m.read("oracle_executions", d.oracle_executions);
   if (d.oracle_executions < 1)
-    ctx.error(m.get("oracle_executions"), m.pathOf("oracle_executions"), "oracle_executions must be at least 1");
+    ctx.error(m.get("oracle_executions"), m.pathOf("oracle_executions"),
+              "oracle_executions must be at least 1");
   const YAML::Node tasks = m.require("tasks");
   if (tasks.IsDefined() && (!tasks.IsSequence() || tasks.size() == 0))
     ctx.error(tasks, m.pathOf("tasks"), "deployment.tasks must be a non-empty list of {from, to, weight}");

@@ -201,8 +201,8 @@ JobEnd runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, c
     const int total = c.episodesPerRun();
     for (std::size_t si = 0; si < schedule.size(); ++si) {
       const ScheduleItem& item = schedule[si];
-      const auto& ts =
-          *std::find_if(c.tasks.begin(), c.tasks.end(), [&](const TaskSpec& t) { return t.name == item.task; });
+      const auto& ts = *std::find_if(c.tasks.begin(), c.tasks.end(),
+                                     [&](const TaskSpec& t) { return t.name == item.task; });
       if (si > 0 && !item.keep_values) agent.resetValues();
       for (int e = 0; e < item.episodes; ++e) {
         if (stopNow()) return {episode, false};

@@ -35,6 +35,6 @@ struct JobEnd {
   bool finished = false;  ///< all of them: the job is done (else stopped or killed)
 };
 JobEnd runJob(const JobContext& context, int job, planning::MotionPlanner& motion,
-           const std::filesystem::path& parts, std::atomic<int>& budget, std::atomic<int>& episodes_done);
+              const std::filesystem::path& parts, std::atomic<int>& budget, std::atomic<int>& episodes_done);
 
 }  // namespace tmprl::learning

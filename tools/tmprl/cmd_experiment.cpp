@@ -54,10 +54,13 @@ void printEpisodes(const std::string& dir) {
                              r.success ? "yes" : "no", r.plan);
 }
 
+}  // namespace
+
 // Runs `config` into `folder` as `tmprl experiment` and `tmprl episode` do: stops cleanly on
 // SIGINT and SIGTERM (exit 130), draws the pictures of a whole run, then commits the folder.
 learning::ExperimentReport runInto(const learning::ExperimentConfig& config, learning::ResultsFolder& folder,
-                                   learning::RunOptions options, const std::string& out) {
+                                   learning::RunOptions options, const std::string& out,
+                                   const std::function<void(const std::string& dir)>& before_commit) {
   options.out_dir = folder.writeTo().string();
   options.stop = &g_stop;
   std::signal(SIGINT, onStopSignal);
@@ -74,11 +77,10 @@ learning::ExperimentReport runInto(const learning::ExperimentConfig& config, lea
         130, fmt::format("interrupted: the finished jobs are in {}/; rerun with --resume to finish", out));
   }
   if (!r.interrupted && options.shards == 1) experimentPictures(config, options.out_dir);
+  if (!r.interrupted && before_commit) before_commit(options.out_dir);
   folder.commit();
   return r;
 }
-
-}  // namespace
 
 learning::Existing existingResults(bool resume, bool force) {
   if (resume && force) throw ExitError(2, "--resume and --force exclude each other");

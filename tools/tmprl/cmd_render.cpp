@@ -48,7 +48,8 @@ void run(const RenderArgs& a) {
     const auto config =
         learning::loadExperimentConfig((std::filesystem::path(a.experiment) / "config.yaml").string());
     bool known = false;
-    for (int i = 0; i < static_cast<int>(config.agents.size()); ++i) known = known || config.agentName(i) == a.agent;
+    for (int i = 0; i < static_cast<int>(config.agents.size()); ++i)
+      known = known || config.agentName(i) == a.agent;
     if (!known) throw ExitError(2, "unknown agent '" + a.agent + "': the experiment has no such agent");
     if (a.episode >= 0) {
       const std::string f = learning::trajectoryFile(config, a.experiment, a.agent, a.run, a.episode);

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   tmprl::cli::addReproduceCommand(app);
   tmprl::cli::addImportRosCommand(app);
   tmprl::cli::addSlurmCommand(app);
+  tmprl::cli::addDeployCommand(app);
   tmprl::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);

@@ -15,8 +15,7 @@ namespace tmprl::cli {
 /// The first recorded drive of each distinct plan an agent's run executed, labelled with how
 /// the plan goes and how many episodes used it.
 std::vector<render::LabelledPath> planTrajectories(const learning::ExperimentConfig& config,
-                                                   const std::string& dir, const std::string& agent,
-                                                   int run);
+                                                   const std::string& dir, const std::string& agent, int run);
 
 /// The people of a people file at time t, drawn with their bodies from the world (a crowd's
 /// members are named CROWD.K).

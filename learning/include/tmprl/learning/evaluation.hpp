@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tmprl/learning/executor.hpp"
+#include "tmprl/world/clock.hpp"
 
 namespace tmprl::learning {
 
@@ -16,7 +17,10 @@ struct PlanMeasurement {
   double motion_length = 0.0;  ///< metres, sum over its navigation actions
   int executions = 0, successes = 0;
   double time_mean = 0.0, time_sd = 0.0;  ///< simulated seconds of the successful executions
-  world::Trajectory first_drive;          ///< the first execution's poses
+  /// Mean over every execution of minus its reward, as an agent is rewarded: the simulated
+  /// seconds, with a failed action's failure reward in place of its time.
+  double cost_mean = 0.0;
+  world::Trajectory first_drive;  ///< the first execution's poses
 };
 
 /// Executes `actions` (e.g. {"approach(door_top)", "open_door(door_top)", ...}) `executions`
@@ -24,6 +28,7 @@ struct PlanMeasurement {
 /// Throws std::invalid_argument for an unknown or inapplicable action.
 PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& actions,
                             const std::string& from_landmark, int executions, std::uint64_t seed,
-                            const ExecutionParams& params = {});
+                            const ExecutionParams& params = {},
+                            double start_of_day = world::kDefaultStartOfDay);
 
 }  // namespace tmprl::learning

@@ -1,0 +1,44 @@
+#pragma once
+// The oracle of a deployment (docs/deployment.md): the world's schedule cut into change
+// windows, and in each window each competitive plan of each task measured by seeded executions
+// in physics starting at the window's middle, as Table 2 measures plans. The oracle plan of a
+// window is the one of least mean cost; an agent's regret for an episode is its cost minus the
+// oracle plan's mean cost in the window that holds the episode's start.
+//
+//   const auto windows = changeWindows(spec, d.day_start, d.day_end);
+//   const auto table = measureOracle(config, spec, 2);
+//   writeOracleCsv("DIR/oracle.csv", table);
+
+#include <string>
+#include <vector>
+
+#include "tmprl/learning/experiment_config.hpp"
+#include "tmprl/world/world_spec.hpp"
+
+namespace tmprl::learning {
+
+/// The working day [from, to) cut at every moment the world changes: the start or end of a
+/// door's open-time window, of a crowd's or a person's active window.
+std::vector<world::TimeWindow> changeWindows(const world::WorldSpec& spec, double from, double to);
+
+/// The actions of a plan given by its doors: approach, open_door and go_through of each.
+std::vector<std::string> planThroughDoors(const std::vector<std::string>& doors);
+
+struct OracleRow {
+  std::string task;
+  world::TimeWindow window;
+  std::string plan;  ///< the action list, space-separated
+  int executions = 0, successes = 0;
+  double cost_mean = 0.0;  ///< minus the mean reward: seconds, failures at the failure reward
+  double time_mean = 0.0;  ///< of the successful executions
+  bool best = false;       ///< the window's oracle plan for this task
+};
+
+/// Every task with plans x window x plan, in that order; `threads` measure side by side and the
+/// table does not depend on them.
+std::vector<OracleRow> measureOracle(const ExperimentConfig& config, const world::WorldSpec& spec, int threads);
+
+std::string oracleCsvHeader();
+void writeOracleCsv(const std::string& file, const std::vector<OracleRow>& rows);
+
+}  // namespace tmprl::learning

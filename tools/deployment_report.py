@@ -1,0 +1,226 @@
+#!/usr/bin/env python3
+"""deployment_report.py DIR: the report of a deployment (docs/deployment.md).
+
+Reads DIR/episodes.csv (with day and time_of_day), DIR/oracle.csv and DIR/deployment-timing.json,
+and writes DIR/report.md, its pictures in DIR/deployment/ and DIR/claims.json: per agent the plan
+it executed against the time of day (one strip per day, run 0) and its reward against the time
+of day; cumulative regret over the days; the adaptation lag after each change of the oracle
+plan; the mean task time per day; the wall time; and the four claims, each marked holds, does
+not hold or not applicable, with its numbers.
+"""
+
+import csv
+import json
+import os
+import statistics
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def seconds(hhmm):
+    parts = [int(p) for p in hhmm.split(":")]
+    return parts[0] * 3600 + parts[1] * 60 + (parts[2] if len(parts) > 2 else 0)
+
+
+def plan_label(plan):
+    """A plan by the doors it goes through: "door_top", "door_1+door_2+door_3"."""
+    doors = [a[len("go_through("):-1] for a in plan.split() if a.startswith("go_through(")]
+    return "+".join(doors) if doors else "(none)"
+
+
+def mean(xs):
+    return statistics.fmean(xs) if xs else float("nan")
+
+
+class Oracle:
+    def __init__(self, rows):
+        self.windows = defaultdict(list)  # task -> [(from, to, {plan: cost}, best plan)]
+        grouped = defaultdict(dict)
+        for r in rows:
+            key = (r["task"], seconds(r["from"]), seconds(r["to"]) if r["to"] != "24:00" else 86400)
+            grouped[key][r["plan"]] = float(r["cost_mean"])
+            if r["best"] == "1":
+                grouped[key]["__best__"] = r["plan"]
+        for (task, lo, hi), costs in sorted(grouped.items()):
+            best = costs.pop("__best__")
+            self.windows[task].append((lo, hi, costs, best))
+
+    def window(self, task, t):
+        for i, w in enumerate(self.windows.get(task, [])):
+            if w[0] <= t < w[1]:
+                return i, w
+        return None, None
+
+
+def load(folder):
+    episodes = list(csv.DictReader(open(os.path.join(folder, "episodes.csv"))))
+    oracle_file = os.path.join(folder, "oracle.csv")
+    oracle = Oracle(list(csv.DictReader(open(oracle_file)))) if os.path.exists(oracle_file) else Oracle([])
+    for e in episodes:
+        e["t"] = seconds(e["time_of_day"])
+        e["day"] = int(e["day"])
+        e["run"] = int(e["run"])
+        e["episode"] = int(e["episode"])
+        e["cost"] = -float(e["reward"])
+        i, w = oracle.window(e["task"], e["t"])
+        e["window"] = i
+        e["regret"] = e["cost"] - w[2][w[3]] if w else float("nan")
+        e["matches"] = bool(w) and e["plan"] == w[3]
+    return episodes, oracle
+
+
+def adaptation_lags(rows, oracle):
+    """Per change of the oracle plan (a window whose oracle plan differs from the previous
+    window's, within a day): the episodes from the first one in the window until the first whose
+    plan is the oracle's. Returns (lags of the changes adapted to, changes never adapted to)."""
+    lags, missed = [], 0
+    by_run_day = defaultdict(list)
+    for e in rows:
+        by_run_day[(e["run"], e["day"], e["task"])].append(e)
+    for (run, day, task), eps in by_run_day.items():
+        windows = oracle.windows.get(task, [])
+        for i in range(1, len(windows)):
+            if windows[i][3] == windows[i - 1][3]:
+                continue
+            inside = [e for e in eps if e["window"] == i]
+            if not inside:
+                continue
+            hit = next((k for k, e in enumerate(inside) if e["matches"]), None)
+            if hit is None:
+                missed += 1
+            else:
+                lags.append(hit)
+    return lags, missed
+
+
+def main(folder):
+    episodes, oracle = load(folder)
+    timing = json.load(open(os.path.join(folder, "deployment-timing.json")))
+    pictures = os.path.join(folder, "deployment")
+    os.makedirs(pictures, exist_ok=True)
+    agents = list(dict.fromkeys(e["agent"] for e in episodes))
+    days = max(e["day"] for e in episodes)
+    runs = sorted({e["run"] for e in episodes})
+    by_agent = {a: [e for e in episodes if e["agent"] == a] for a in agents}
+    labels = sorted({plan_label(e["plan"]) for e in episodes})
+    colours = {p: plt.cm.tab10(i % 10) for i, p in enumerate(labels)}
+
+    # Plans and rewards against the time of day.
+    for a in agents:
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 2.0 + 0.5 * days + 3), height_ratios=[days, 3])
+        for e in by_agent[a]:
+            if e["run"] == runs[0]:
+                top.broken_barh([(e["t"] / 3600, float(e["sim_time"]) / 3600)], (e["day"] - 0.4, 0.8),
+                                color=colours[plan_label(e["plan"])])
+            bottom.scatter(e["t"] / 3600, float(e["reward"]), s=6, color=colours[plan_label(e["plan"])])
+        top.set_yticks(range(1, days + 1), [f"day {d}" for d in range(1, days + 1)])
+        top.invert_yaxis()
+        top.set_title(f"{a}: the plan executed, run {runs[0]} (one strip per day)")
+        bottom.set_xlabel("time of day (h)")
+        bottom.set_ylabel("reward (−s)")
+        for p in labels:
+            bottom.scatter([], [], color=colours[p], label=p)
+        bottom.legend(fontsize=7, loc="lower left")
+        fig.tight_layout()
+        fig.savefig(os.path.join(pictures, f"{a}-day.png"), dpi=90)
+        plt.close(fig)
+
+    # Cumulative regret over the days: the mean over runs at the end of each day.
+    fig, ax = plt.subplots(figsize=(7, 4))
+    cumulative = {}
+    for a in agents:
+        ys = []
+        for d in range(1, days + 1):
+            per_run = [sum(e["regret"] for e in by_agent[a] if e["run"] == r and e["day"] <= d) for r in runs]
+            ys.append(mean(per_run))
+        cumulative[a] = ys
+        ax.plot(range(1, days + 1), ys, marker="o", label=a)
+    ax.set_xlabel("day")
+    ax.set_ylabel("cumulative regret (s), mean over runs")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(pictures, "cumulative-regret.png"), dpi=90)
+    plt.close(fig)
+
+    lag = {a: adaptation_lags(by_agent[a], oracle) for a in agents}
+    per_day_time = {a: [mean([float(e["sim_time"]) for e in by_agent[a] if e["day"] == d]) for d in range(1, days + 1)]
+                    for a in agents}
+    per_day_regret = {a: [mean([e["regret"] for e in by_agent[a] if e["day"] == d]) for d in range(1, days + 1)]
+                      for a in agents}
+
+    def lag_mean(a):
+        # A change never adapted to counts as the window's whole length in episodes would; here,
+        # conservatively, as one more than the longest lag seen.
+        lags, missed = lag[a]
+        worst = (max(lags) + 1) if lags else 1
+        return mean(lags + [worst] * missed) if (lags or missed) else float("nan")
+
+    claims = []
+    tmp_plans = {r: {e["plan"] for e in by_agent.get("tmp", []) if e["run"] == r} for r in runs}
+    if "tmp" in by_agent:
+        same = all(len(p) == 1 for p in tmp_plans.values())
+        claims.append({"claim": "tmp executes the same plan all day, whatever the schedule (must hold)",
+                       "holds": same, "numbers": {f"run {r}": sorted(plan_label(x) for x in p) for r, p in tmp_plans.items()}})
+    if "tmp-rl" in by_agent and "tp-rl" in by_agent:
+        a, b = lag_mean("tmp-rl"), lag_mean("tp-rl")
+        claims.append({"claim": "after a change, tmp-rl matches the oracle in fewer episodes than tp-rl",
+                       "holds": a < b, "numbers": {"tmp-rl": a, "tp-rl": b}})
+    aware = [a for a in agents if a.startswith("tmp-rl-t")]
+    if aware:
+        last = {a: per_day_regret[a][-1] for a in agents}
+        best = min(last, key=last.get)
+        claims.append({"claim": "by the last day, time-aware tmp-rl has the lowest regret per task of all agents",
+                       "holds": best in aware, "numbers": last})
+    if "tmp-rl" in by_agent:
+        first, final = per_day_regret["tmp-rl"][0], per_day_regret["tmp-rl"][-1]
+        claims.append({"claim": f"tmp-rl's regret on its last day (day {days}) is lower than on day 1",
+                       "holds": (final < first) if days > 1 else None,
+                       "numbers": {"day 1": first, f"day {days}": final}})
+    json.dump(claims, open(os.path.join(folder, "claims.json"), "w"), indent=2, default=float)
+
+    def mark(h):
+        return "**holds**" if h is True else ("**does not hold**" if h is False else "not applicable (one day)")
+
+    out = [f"# Deployment report", "",
+           f"{len(agents)} agents × {len(runs)} runs × {days} day{'s' if days > 1 else ''}; "
+           f"{len(episodes)} episodes. Wall time: experiment {timing['experiment_s']:.1f} s, oracle "
+           f"{timing['oracle_s']:.1f} s, on {timing['threads']} threads{' (quick)' if timing['quick'] else ''}.",
+           "", "Definitions are in docs/deployment.md. Cost is minus the reward (simulated seconds, a failed "
+           "action at the failure reward); regret is an episode's cost minus the oracle plan's mean cost in "
+           "the window of the episode's start.", "", "## Claims", ""]
+    for c in claims:
+        nums = ", ".join(f"{k}: {v:.1f}" if isinstance(v, float) else f"{k}: {v}" for k, v in c["numbers"].items())
+        out.append(f"- {c['claim']}: {mark(c['holds'])} ({nums})")
+    out += ["", "## The oracle", "", "| task | window | oracle plan | mean cost (s) of each plan |", "|---|---|---|---|"]
+    for task, ws in oracle.windows.items():
+        for lo, hi, costs, best in ws:
+            cells = "; ".join(f"{plan_label(p)} {c:.1f}" for p, c in costs.items())
+            out.append(f"| {task} | {lo // 3600:02d}:{lo % 3600 // 60:02d}–{hi // 3600:02d}:{hi % 3600 // 60:02d} "
+                       f"| {plan_label(best)} | {cells} |")
+    out += ["", "## Regret and task time per day", "",
+            "| agent | " + " | ".join(f"day {d} regret / time (s)" for d in range(1, days + 1)) + " | cumulative regret (s) |",
+            "|---|" + "---|" * (days + 1)]
+    for a in agents:
+        out.append(f"| {a} | " + " | ".join(f"{per_day_regret[a][d]:.1f} / {per_day_time[a][d]:.1f}" for d in range(days))
+                   + f" | {cumulative[a][-1]:.0f} |")
+    out += ["", "![cumulative regret](deployment/cumulative-regret.png)", "", "## Adaptation lag", "",
+            "After each change of the oracle plan within a day: the episodes until an agent's plan is the "
+            "oracle's (0: at once), over runs and days.", "",
+            "| agent | changes adapted to | mean lag (episodes) | changes never adapted to in their window |",
+            "|---|---|---|---|"]
+    for a in agents:
+        lags, missed = lag[a]
+        out.append(f"| {a} | {len(lags)} | {mean(lags):.2f} | {missed} |")
+    out += ["", "## The plans through the day", ""]
+    for a in agents:
+        out += [f"![{a}](deployment/{a}-day.png)", ""]
+    open(os.path.join(folder, "report.md"), "w").write("\n".join(out) + "\n")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
