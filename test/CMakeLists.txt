@@ -110,6 +110,7 @@ add_executable(test_learning
   learning/test_experiment_config.cpp
   learning/test_job.cpp
   learning/test_runner.cpp
+  learning/test_deployment.cpp
   learning/test_merge.cpp
   learning/test_results_folder.cpp
   learning/test_agents.cpp
@@ -203,6 +204,12 @@ set_tests_properties(cli.results_never_silently_replaced_and_exit_codes PROPERTI
 add_test(NAME cli.a_day_world_from_the_command_line COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/day_world.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/day_world)
 set_tests_properties(cli.a_day_world_from_the_command_line PROPERTIES TIMEOUT 300)
+
+# tmprl deploy --quick on office-day: the report's sections, the oracle, the must-hold claim, and
+# broken deployment sections refused without writing anything.
+add_test(NAME cli.deploy_quick_report_and_its_must_hold_claim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/deploy.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/deploy)
+set_tests_properties(cli.deploy_quick_report_and_its_must_hold_claim PROPERTIES TIMEOUT 300)
 
 # Scale-out on a real one-node Slurm cluster (started and stopped by the test itself): a job
 # array merged equals one unsharded run, also after a task is killed and resubmitted alone;

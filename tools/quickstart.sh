@@ -42,6 +42,8 @@ build/bin/tmprl navigate office-day --from start_area --to door_top@corridor_n8 
   --seed 1 --json --trajectory "$out/class-break.csv" --people "$out/class-break-people.csv" | tee "$out/class-break.json"
 build/bin/tmprl render office-day --trajectory "$out/class-break.csv=class break" --people "$out/class-break-people.csv" \
   --at 60 --out "$out/class-break.png"
+# A working day in the office's day: the four agents against the oracle (docs/deployment.md).
+build/bin/tmprl deploy experiments/office-day.yaml --quick --out "$out/deployment" --force
 # From Python, when the module was built: Python's episode rate against C++'s.
 if [ -f build/python/tmprl/__init__.py ]; then
   PYTHONPATH=build/python /usr/bin/python3 -m tmprl.bench --out "$out/bench/python.json"

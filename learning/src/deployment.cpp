@@ -33,7 +33,8 @@ std::vector<world::TimeWindow> changeWindows(const world::WorldSpec& spec, doubl
 std::vector<std::string> planThroughDoors(const std::vector<std::string>& doors) {
   std::vector<std::string> actions;
   for (const auto& d : doors)
-    for (const char* a : {"approach", "open_door", "go_through"}) actions.push_back(fmt::format("{}({})", a, d));
+    for (const char* a : {"approach", "open_door", "go_through"})
+      actions.push_back(fmt::format("{}({})", a, d));
   return actions;
 }
 
@@ -69,7 +70,8 @@ std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::Wor
   // The oracle plan of each task and window: the least mean cost (the first listed on a tie).
   for (std::size_t i = 0; i < rows.size();) {
     std::size_t end = i, best = i;
-    while (end < rows.size() && rows[end].task == rows[i].task && rows[end].window.from == rows[i].window.from) {
+    while (end < rows.size() && rows[end].task == rows[i].task &&
+           rows[end].window.from == rows[i].window.from) {
       if (rows[end].cost_mean < rows[best].cost_mean) best = end;
       ++end;
     }

@@ -34,9 +34,10 @@ learning::ExperimentConfig quickConfig(const learning::ExperimentConfig& full) {
   root["deployment"]["oracle_executions"] = std::min(full.deployment.oracle_executions, 3);
   YAML::Emitter out;
   out << root;
-  return learning::parseExperimentConfig(
-      std::string("# ") + full.source_file + ", quick: 2 runs of 1 day (tmprl deploy --quick)\n" + out.c_str() + "\n",
-      full.source_file);
+  return learning::parseExperimentConfig(std::string("# ") + full.source_file +
+                                             ", quick: 2 runs of 1 day (tmprl deploy --quick)\n" +
+                                             out.c_str() + "\n",
+                                         full.source_file);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -52,10 +53,12 @@ void addDeployCommand(CLI::App& app) {
     bool quick = false, resume = false, force = false;
   };
   auto a = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("deploy", "Working days in a changing building, an oracle and an adaptation report");
+  auto* cmd =
+      app.add_subcommand("deploy", "Working days in a changing building, an oracle and an adaptation report");
   cmd->add_option("config", a->config, "Experiment config with a deployment: section")->required();
   cmd->add_option("--out", a->out, "Output folder")->required();
-  cmd->add_option("--threads", a->threads, "Runs in parallel (default: the machine's cores)")->check(CLI::Range(1, 256));
+  cmd->add_option("--threads", a->threads, "Runs in parallel (default: the machine's cores)")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--quick", a->quick, "2 runs of 1 day, 3 oracle executions per plan and window");
   cmd->add_flag("--resume", a->resume, "Keep finished jobs in --out and run the rest");
   cmd->add_flag("--force", a->force, "Replace the results in --out, once the new ones are complete");
@@ -68,7 +71,8 @@ void addDeployCommand(CLI::App& app) {
     learning::RunOptions options;
     options.threads = a->threads;
     options.resume = a->resume;
-    learning::ResultsFolder folder(a->out, "config.yaml", config.source_text, existingResults(a->resume, a->force));
+    learning::ResultsFolder folder(a->out, "config.yaml", config.source_text,
+                                   existingResults(a->resume, a->force));
     double experiment_s = 0.0;
     runInto(config, folder, options, a->out, [&](const std::string& dir) {
       experiment_s = secondsSince(t0);

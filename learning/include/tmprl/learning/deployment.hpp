@@ -36,7 +36,8 @@ struct OracleRow {
 
 /// Every task with plans x window x plan, in that order; `threads` measure side by side and the
 /// table does not depend on them.
-std::vector<OracleRow> measureOracle(const ExperimentConfig& config, const world::WorldSpec& spec, int threads);
+std::vector<OracleRow> measureOracle(const ExperimentConfig& config, const world::WorldSpec& spec,
+                                     int threads);
 
 std::string oracleCsvHeader();
 void writeOracleCsv(const std::string& file, const std::vector<OracleRow>& rows);

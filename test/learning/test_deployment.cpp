@@ -1,0 +1,166 @@
+// Working days (docs/deployment.md): the clock runs from task to task and day to day, the same
+// files on one or two threads, after a kill and a resume and from merged shards; tmp-rl-t1 is
+// tmp-rl; buckets of the day; the oracle's change windows; bad deployment sections get
+// file:line:col errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "learning/helpers.hpp"
+#include "support/test_helpers.hpp"
+#include "tmprl/learning/deployment.hpp"
+#include "tmprl/learning/experiment.hpp"
+#include "tmprl/learning/merge.hpp"
+#include "tmprl/world/world_loader.hpp"
+
+using namespace tmprl;
+using namespace tmprl::learning;
+using namespace tmprl::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Two short working days on the slow-door world: about five tasks a day.
+std::string deploymentText(const std::string& agents = "[tmp, tp-rl, tmp-rl]", const std::string& gap = "60") {
+  return "world: slow_door\nagents: " + agents +
+         "\nruns: 2\nseed: 5\ndeployment:\n  days: 2\n  day: {from: \"08:00\", to: \"08:06\"}\n  gap: " + gap +
+         "\n  tasks:\n    - {name: into_room_b, from: west_end, to: room_b, weight: 2}\n"
+         "    - {name: back, from: desk_b, to: corridor}\n";
+}
+
+double hhmmss(int h, int m, int s = 0) {
+  return h * 3600.0 + m * 60 + s;
+}
+
+}  // namespace
+
+TEST(Deployment, TasksFollowEachOtherThroughTheDaysAndTheClockCarriesOn) {
+  const auto config = parseExperimentConfig(deploymentText(), "days.yaml");
+  EXPECT_EQ(config.episodesPerRun(), -1);
+  const fs::path out = scratch("days");
+  runExperiment(config, quiet(out));
+  const auto rows = readEpisodes(out);
+  ASSERT_GT(rows.size(), 12u);
+  std::set<std::string> tasks;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const EpisodeRow& r = rows[i];
+    tasks.insert(r.task);
+    EXPECT_GE(r.time_of_day, hhmmss(8, 0));
+    EXPECT_LT(r.time_of_day, hhmmss(8, 6)) << "an episode started after the day's end";
+    if (i + 1 == rows.size() || rows[i + 1].agent != r.agent || rows[i + 1].run != r.run) continue;
+    const EpisodeRow& next = rows[i + 1];
+    if (next.day == r.day) {
+      // The next task starts when this one ended plus the gap (to the second of the file).
+      EXPECT_NEAR(next.time_of_day, r.time_of_day + r.sim_time + 60.0, 1.0) << i;
+    } else {
+      EXPECT_EQ(next.day, r.day + 1);
+      EXPECT_EQ(next.time_of_day, hhmmss(8, 0)) << "a new day starts in the morning";
+      EXPECT_GE(r.time_of_day + r.sim_time + 60.0, hhmmss(8, 6)) << "a day ended early";
+    }
+  }
+  EXPECT_EQ(rows.back().day, 2);
+  EXPECT_EQ(tasks.size(), 2u) << "both tasks are drawn";
+  // Every agent of a run is given the same tasks in the same order (common random numbers).
+  std::vector<std::string> tmp, rl;
+  for (const auto& r : rows) {
+    if (r.run == 1 && r.agent == "tmp") tmp.push_back(r.task);
+    if (r.run == 1 && r.agent == "tmp-rl") rl.push_back(r.task);
+  }
+  const std::size_t n = std::min(tmp.size(), rl.size());
+  EXPECT_TRUE(std::equal(tmp.begin(), tmp.begin() + n, rl.begin()));
+}
+
+TEST(Deployment, SameFilesOnTwoThreadsAfterAKillAndFromMergedShards) {
+  const auto config = parseExperimentConfig(deploymentText(), "same.yaml");
+  const fs::path one = scratch("d1"), two = scratch("d2"), cut = scratch("dcut"), s0 = scratch("ds0"),
+                 s1 = scratch("ds1"), merged = scratch("dmerged");
+  runExperiment(config, quiet(one));
+  RunOptions o2 = quiet(two);
+  o2.threads = 2;
+  runExperiment(config, o2);
+  RunOptions killed = quiet(cut);
+  killed.stop_after_episodes = 15;  // in the middle of the second job
+  EXPECT_TRUE(runExperiment(config, killed).interrupted);
+  RunOptions resume = quiet(cut);
+  resume.resume = true;
+  EXPECT_FALSE(runExperiment(config, resume).interrupted);
+  RunOptions a = quiet(s0), b = quiet(s1);
+  a.shards = b.shards = 2;
+  b.shard = 1;
+  runExperiment(config, a);
+  runExperiment(config, b);
+  mergeShards({s0.string(), s1.string()}, merged.string());
+  const std::string episodes = readFile(one / "episodes.csv");
+  ASSERT_NE(episodes.find(",2,08:0"), std::string::npos) << "day 2 is there";
+  for (const fs::path& d : {two, cut, merged}) {
+    EXPECT_EQ(readFile(d / "episodes.csv"), episodes) << d;
+    EXPECT_EQ(readFile(d / "actions.csv"), readFile(one / "actions.csv")) << d;
+  }
+}
+
+TEST(Deployment, OneTimeBucketIsExactlyTmpRl) {
+  const fs::path plain = scratch("plain"), one = scratch("t1");
+  runExperiment(parseExperimentConfig(deploymentText("[tmp-rl]"), "a.yaml"), quiet(plain));
+  runExperiment(parseExperimentConfig(deploymentText("[tmp-rl-t1]"), "b.yaml"), quiet(one));
+  EXPECT_EQ(readFile(one / "episodes.csv"), readFile(plain / "episodes.csv"));
+  // With two buckets the values are kept apart, and the agent is named for them.
+  const fs::path two = scratch("t2");
+  const auto config = parseExperimentConfig(deploymentText("[tmp-rl-t2, tmp-rl]"), "c.yaml");
+  EXPECT_EQ(config.agentName(0), "tmp-rl-t2");
+  EXPECT_EQ(config.jobName(0), "job0000-tmp-rl-t2-run000");
+  runExperiment(config, quiet(two));
+  const auto rows = readEpisodes(two);
+  EXPECT_EQ(rows.front().agent, "tmp-rl-t2");
+}
+
+TEST(Deployment, BucketsAreEqualSlicesOfTheWorkingDay) {
+  Deployment d;
+  d.day_start = hhmmss(8, 0);
+  d.day_end = hhmmss(18, 0);
+  EXPECT_EQ(d.bucketOf(hhmmss(8, 0), 4), 0);
+  EXPECT_EQ(d.bucketOf(hhmmss(10, 29), 4), 0);
+  EXPECT_EQ(d.bucketOf(hhmmss(10, 30), 4), 1);
+  EXPECT_EQ(d.bucketOf(hhmmss(17, 59), 4), 3);
+  EXPECT_EQ(d.bucketOf(hhmmss(19, 0), 4), 3);  // clamped
+  EXPECT_EQ(d.bucketOf(hhmmss(6, 0), 4), 0);
+  EXPECT_EQ(d.bucketOf(hhmmss(12, 0), 1), 0);
+}
+
+TEST(Deployment, TheSchedulesChangesCutTheDayIntoWindows) {
+  const auto spec = world::loadWorld(tmprl::test::worldPath("office-day"));
+  const auto w = changeWindows(spec, hhmmss(8, 0), hhmmss(18, 0));
+  const std::vector<double> starts{hhmmss(8, 0),   hhmmss(8, 30),  hhmmss(10, 50), hhmmss(11, 10),
+                                   hhmmss(12, 0),  hhmmss(12, 50), hhmmss(13, 0),  hhmmss(13, 10),
+                                   hhmmss(14, 50), hhmmss(15, 10), hhmmss(17, 30)};
+  ASSERT_EQ(w.size(), starts.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    EXPECT_EQ(w[i].from, starts[i]) << i;
+    EXPECT_EQ(w[i].to, i + 1 < w.size() ? starts[i + 1] : hhmmss(18, 0)) << i;
+  }
+  EXPECT_EQ(planThroughDoors({"door_1", "door_2"}),
+            (std::vector<std::string>{"approach(door_1)", "open_door(door_1)", "go_through(door_1)",
+                                      "approach(door_2)", "open_door(door_2)", "go_through(door_2)"}));
+}
+
+TEST(Deployment, BadSectionsGetFileLineColumnErrors) {
+  auto expectError = [](const std::string& text, const std::string& want) {
+    try {
+      parseExperimentConfig(text, "bad.yaml");
+      ADD_FAILURE() << "no error for:\n" << text;
+    } catch (const world::LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  };
+  const std::string head = "world: slow_door\ndeployment:\n";
+  expectError(head + "  day: {from: \"18:00\", to: \"08:00\"}\n  tasks: [{from: west_end, to: room_b}]\n",
+              "bad.yaml:3:8: error: the working day ends (08:00) before it starts (18:00)");
+  expectError(head + "  tasks: [{from: nowhere, to: room_b}]\n", "bad.yaml:3:11: error: task 'nowhere->room_b': unknown landmark 'nowhere'");
+  expectError(head + "  tasks: [{from: west_end, to: attic}]\n", "unknown region 'attic'");
+  expectError("world: slow_door\nagents: [tmp-rl-t0]\ndeployment:\n  tasks: [{from: west_end, to: room_b}]\n",
+              "bad.yaml:2:10: error: tmp-rl-tK needs K >= 1 time buckets");
+  expectError(head + "  days: 0\n  tasks: [{from: west_end, to: room_b}]\n", "days must be at least 1");
+  expectError(head + "  tasks: [{from: west_end, to: room_b, plans: [[door_z]]}]\n", "unknown door 'door_z'");
+  expectError(head + "  gap: [50, 10]\n  tasks: [{from: west_end, to: room_b}]\n", "0 <= min <= max");
+}
