@@ -75,10 +75,10 @@ add_test(NAME cli.plan_unknown_region_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown 
   $<TARGET_FILE:tmprl> plan small --from west_end --to attic)
 add_test(NAME cli.plan_office COMMAND ${EXPECT_EXIT} 0 "quality"
   $<TARGET_FILE:tmprl> plan office --from start_area --to target)
-add_test(NAME cli.bench_sim_smoke COMMAND tmprl bench sim --scale 0.02 --out ${CMAKE_BINARY_DIR}/bench/sim_smoke.json)
-set_tests_properties(cli.bench_sim_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"rtf\"")
-add_test(NAME cli.bench_plan_smoke COMMAND tmprl bench plan --scale 0.25 --out ${CMAKE_BINARY_DIR}/bench/plan_smoke.json)
-set_tests_properties(cli.bench_plan_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"quality_mismatches\": 0")
+add_test(NAME cli.bench_sim_smoke COMMAND bash -c "\"$1\" bench sim --scale 0.02 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" sim \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/sim_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
+add_test(NAME cli.bench_plan_smoke COMMAND bash -c "\"$1\" bench plan --scale 0.25 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" plan \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/plan_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 
 # tmprl navigate: one goal through the physics, its exit codes and its report.
 add_test(NAME cli.navigate_reached COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
@@ -91,8 +91,8 @@ add_test(NAME cli.navigate_unknown_landmark_exits_2 COMMAND ${EXPECT_EXIT} 2 "un
   $<TARGET_FILE:tmprl> navigate small --from west_end --to nowhere)
 add_test(NAME cli.navigate_to_door_approach COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
   $<TARGET_FILE:tmprl> navigate small --from desk_a --to door_ab@room_a --doors closed)
-add_test(NAME cli.bench_nav_smoke COMMAND tmprl bench nav --scale 0.05 --out ${CMAKE_BINARY_DIR}/bench/nav_smoke.json)
-set_tests_properties(cli.bench_nav_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ratio_max\"")
+add_test(NAME cli.bench_nav_smoke COMMAND bash -c "\"$1\" bench nav --scale 0.05 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" nav \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/nav_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 
 # The testing kit's self-tests.
 add_executable(test_kit testing/test_kit.cpp testing/test_faults.cpp)
@@ -136,8 +136,8 @@ add_test(NAME cli.experiment_shards_merge_to_the_whole COMMAND sh ${CMAKE_CURREN
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml ${CMAKE_BINARY_DIR}/test-out/shards)
 add_test(NAME cli.episode_quick_look COMMAND ${FRESH} ${CMAKE_BINARY_DIR}/test-out/episode ${EXPECT_EXIT} 0 "approach(door_b) open_door(door_b) go_through(door_b)"
   $<TARGET_FILE:tmprl> episode slow_door --agent tmp --from west_end --to room_b --episodes 2 --out ${CMAKE_BINARY_DIR}/test-out/episode)
-add_test(NAME cli.bench_experiment_smoke COMMAND tmprl bench experiment --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/experiment_smoke.json)
-set_tests_properties(cli.bench_experiment_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical\": true")
+add_test(NAME cli.bench_experiment_smoke COMMAND bash -c "\"$1\" bench experiment --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" experiment \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/experiment_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 
 # tmprl render: maps and snapshots, off-screen, from a navigation's drive and an experiment.
 add_test(NAME cli.navigate_records_a_drive COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
@@ -165,8 +165,8 @@ set_tests_properties(cli.render_experiment_plans cli.render_unrecorded_episode_e
 add_test(NAME cli.experiment_writes_its_pictures COMMAND sh -c
   "test -s '${CMAKE_BINARY_DIR}/test-out/smoke/images/tmp-rl-plans.png' && test -s '${CMAKE_BINARY_DIR}/test-out/smoke/images/snapshot.png' && test -s '${CMAKE_BINARY_DIR}/test-out/smoke/plan_distribution.png' && echo pictures")
 set_tests_properties(cli.experiment_writes_its_pictures PROPERTIES FIXTURES_REQUIRED smoke_results PASS_REGULAR_EXPRESSION "pictures")
-add_test(NAME cli.bench_render_smoke COMMAND tmprl bench render --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/render_smoke.json)
-set_tests_properties(cli.bench_render_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"ms_per_png\"")
+add_test(NAME cli.bench_render_smoke COMMAND bash -c "\"$1\" bench render --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" render \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/render_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 
 # Real maps: BWI 3NE imported into an editable world file, which then checks clean; a broken map
 # gets its file:line:col; the benchmark runs.
@@ -184,8 +184,8 @@ add_test(NAME cli.import_ros_bad_map_exits_2 COMMAND ${EXPECT_EXIT} 2 "bad_map.y
 add_test(NAME cli.check_bwi_3ne_reports_connectivity COMMAND ${EXPECT_EXIT} 0
   "connectivity says l3_404 and l3_402 connect, but no door joins them and walls separate them"
   $<TARGET_FILE:tmprl> check bwi-3ne)
-add_test(NAME cli.bench_realmap_smoke COMMAND tmprl bench realmap --scale 0.1 --out ${CMAKE_BINARY_DIR}/bench/realmap_smoke.json)
-set_tests_properties(cli.bench_realmap_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"load_ms\"")
+add_test(NAME cli.bench_realmap_smoke COMMAND bash -c "\"$1\" bench realmap --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" realmap \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/realmap_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 
 # A run killed by SIGINT or SIGKILL at seeded random moments, then --resume: byte-identical to
 # the uninterrupted run.
@@ -210,6 +210,9 @@ set_tests_properties(cli.a_day_world_from_the_command_line PROPERTIES TIMEOUT 30
 add_test(NAME cli.deploy_quick_report_and_its_must_hold_claim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/deploy.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/deploy)
 set_tests_properties(cli.deploy_quick_report_and_its_must_hold_claim PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli.bench_crowd_smoke COMMAND bash -c "\"$1\" bench crowd --scale 0.05 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" crowd \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/crowd_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 
 # Scale-out on a real one-node Slurm cluster (started and stopped by the test itself): a job
 # array merged equals one unsharded run, also after a task is killed and resubmitted alone;

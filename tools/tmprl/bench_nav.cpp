@@ -25,12 +25,15 @@ namespace {
 
 using Clock = BenchClock;
 
+// The largest world without people (bench crowd measures those; here a person walking by would
+// make the figures depend on the day).
 world::WorldSpec largestWorld() {
   world::WorldSpec best;
   double best_area = -1.0;
   for (const auto& file : world::worldFiles()) {
     try {
       world::WorldSpec w = world::loadWorld(file);
+      if (w.hasPeople()) continue;
       auto [lo, hi] = w.bounds();
       const double area = (hi - lo).prod();
       if (area > best_area) {

@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""check_bench.py NAME FILE: a benchmark's figures asserted on their meaning, not on their keys:
+navigations reached their goals, comparisons found no mismatch, counts are what the run did.
+Speeds are only required to be positive here (benchmarks report speeds; tests do not time)."""
+
+import json
+import sys
+
+
+def check(name, j):
+    assert j["bench"] == name, j["bench"]
+    if name == "sim":
+        assert j["rtf"] > 0 and j["sim_seconds"] > 0
+        assert j["scans_compared"] > 0 and j["lidar_vs_raytest_within_1cm"] > 0.5, j
+        assert j["lidar_vs_raytest_median_abs_diff_m"] < 0.01, j
+    elif name == "plan":
+        assert j["problems"] > 0 and j["quality_mismatches"] == 0 and j["clingo_failures"] == 0, j
+    elif name == "nav":
+        assert j["failures"] == 0 and j["pairs"] > 0, j
+        assert j["navigation"]["outcome"] == "reached", j["navigation"]
+        assert 1.0 - 1e-9 <= j["ratio_median"] <= j["ratio_max"] < 1.05, j  # against the exact optimum
+        assert j["rtf"] > 0
+    elif name == "experiment":
+        assert j["identical"] is True, j
+        assert j["episodes"] == j["agents"] * j["runs"] * j["episodes_per_run"] > 0, j
+    elif name == "render":
+        assert j["images"] > 0 and j["ms_per_png"] > 0 and j["png_bytes_zlib6"] > 1000, j
+    elif name == "realmap":
+        assert j["navigation"]["outcome"] == "reached", j["navigation"]
+        assert (j["regions"], j["doors"]) == (32, 25), j
+        assert j["rtf"] > 0 and j["load_ms"] > 0
+    elif name == "crowd":
+        assert j["outcomes"] == {"reached": j["goals"]} and j["goals"] > 0, j["outcomes"]
+        assert j["people"] >= 30 and j["person_contacts_robot_moving"] == 0, j
+        assert j["rtf"] > 0 and j["person_step_us"] > 0
+    else:
+        raise SystemExit(f"check_bench: no checks for '{name}'")
+
+
+if __name__ == "__main__":
+    name, file = sys.argv[1], sys.argv[2]
+    check(name, json.load(open(file)))
+    print(f"ok: bench {name}")
