@@ -23,9 +23,11 @@ namespace fs = std::filesystem;
 namespace {
 
 // Two short working days on the slow-door world: about five tasks a day.
-std::string deploymentText(const std::string& agents = "[tmp, tp-rl, tmp-rl]", const std::string& gap = "60") {
+std::string deploymentText(const std::string& agents = "[tmp, tp-rl, tmp-rl]",
+                           const std::string& gap = "60") {
   return "world: slow_door\nagents: " + agents +
-         "\nruns: 2\nseed: 5\ndeployment:\n  days: 2\n  day: {from: \"08:00\", to: \"08:06\"}\n  gap: " + gap +
+         "\nruns: 2\nseed: 5\ndeployment:\n  days: 2\n  day: {from: \"08:00\", to: \"08:06\"}\n  gap: " +
+         gap +
          "\n  tasks:\n    - {name: into_room_b, from: west_end, to: room_b, weight: 2}\n"
          "    - {name: back, from: desk_b, to: corridor}\n";
 }
@@ -156,7 +158,8 @@ TEST(Deployment, BadSectionsGetFileLineColumnErrors) {
   const std::string head = "world: slow_door\ndeployment:\n";
   expectError(head + "  day: {from: \"18:00\", to: \"08:00\"}\n  tasks: [{from: west_end, to: room_b}]\n",
               "bad.yaml:3:8: error: the working day ends (08:00) before it starts (18:00)");
-  expectError(head + "  tasks: [{from: nowhere, to: room_b}]\n", "bad.yaml:3:11: error: task 'nowhere->room_b': unknown landmark 'nowhere'");
+  expectError(head + "  tasks: [{from: nowhere, to: room_b}]\n",
+              "bad.yaml:3:11: error: task 'nowhere->room_b': unknown landmark 'nowhere'");
   expectError(head + "  tasks: [{from: west_end, to: attic}]\n", "unknown region 'attic'");
   expectError("world: slow_door\nagents: [tmp-rl-t0]\ndeployment:\n  tasks: [{from: west_end, to: room_b}]\n",
               "bad.yaml:2:10: error: tmp-rl-tK needs K >= 1 time buckets");

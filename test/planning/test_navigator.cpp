@@ -177,3 +177,23 @@ TEST(Navigator, SameSeedSameTrajectory) {
     EXPECT_EQ(runs[0][i].pose.yaw, runs[1][i].pose.yaw);
   }
 }
+
+TEST(Navigator, AGoalThatOutlastsItsTimeBudgetEndsTimeout) {
+  // east_end is 10 m away: at 1.2 m/s at most, a 4 s budget runs out on the way.
+  Rig rig;
+  NavigatorConfig config;
+  config.timeout = 4.0;
+  Navigator nav(rig.world, rig.planner, config);
+  rig.world.teleportRobot(rig.landmark("west_end"));
+  const NavResult r = nav.navigate(rig.goal("east_end"));
+  EXPECT_EQ(r.outcome, NavOutcome::Timeout);
+  // Ends at the budget, on simulated time, and then brakes to rest (for at most 2 s).
+  EXPECT_GE(r.sim_time, 4.0);
+  EXPECT_LE(r.sim_time, 6.0);
+  EXPECT_LT(rig.world.robotTwist().v, 0.05) << "at rest";
+  EXPECT_GT(r.distance_driven, 1.0) << "it was driving, not stuck";
+  EXPECT_LT(r.distance_driven, 4.0 * 1.2 + 0.1);
+  // The default budget (30 s + 3x the path at the desired speed) lets the same goal finish.
+  rig.world.teleportRobot(rig.landmark("west_end"));
+  EXPECT_EQ(rig.navigator.navigate(rig.goal("east_end")).outcome, NavOutcome::Reached);
+}

@@ -155,7 +155,8 @@ TEST(WorldPhysics, ResetIsExact) {
   // The box stands in front of the start: Bullet's rays and the lidar see it.
   const Vec2 from(1.0, 1.0);
   const double open_range = reused.bulletRayRange(from, 0.0, 10.0);
-  ASSERT_NEAR(open_range, 1.75, 0.02) << "the box's near face, 2 m - 0.25 m from the start (and Bullet's margin)";
+  ASSERT_NEAR(open_range, 1.75, 0.02)
+      << "the box's near face, 2 m - 0.25 m from the start (and Bullet's margin)";
   reused.reset(8);
   // After the reset it is gone for both: the ray runs on to whatever is behind it.
   EXPECT_GT(reused.bulletRayRange(from, 0.0, 10.0), 2.5);
