@@ -22,13 +22,46 @@ TEST(Rng, NamedStreamsDiffer) {
   EXPECT_NE(deriveSeed(7, std::uint64_t{1}), deriveSeed(7, std::uint64_t{2}));
 }
 
-TEST(Rng, KnownFirstValuesPinTheAlgorithm) {
-  // Pins xoshiro256** seeded by splitmix64: a change here breaks every stored episode log.
+// The first 8 values of every stream function, from test/data/rng_reference.py: an
+// implementation of splitmix64 and xoshiro256** written apart from rng.cpp and checked there
+// against the algorithms' published test vectors. A change here changes every episode log.
+TEST(Rng, TheFirstEightValuesOfEveryFunctionArePinned) {
   Rng r(0);
-  const std::uint64_t first = r.next();
-  Rng again(0);
-  EXPECT_EQ(first, again.next());
-  EXPECT_EQ(first, 0x99EC5F36CB75F2B4ull);
+  const std::uint64_t next[] = {0x99EC5F36CB75F2B4ull, 0xBF6E1F784956452Aull, 0x1A5F849D4933E6E0ull,
+                                0x6AA594F1262D2D2Cull, 0xBBA5AD4A1F842E59ull, 0xFFEF8375D9EBCACAull,
+                                0x6C160DEED2F54C98ull, 0x8920AD648FC30A3Full};
+  for (std::uint64_t v : next) EXPECT_EQ(r.next(), v);
+
+  Rng u(2024);
+  const double uniform[] = {0.055792889110163335, 0.782103772866755, 0.07205494006296331,
+                            0.1597158700859702,   0.773650389718931, 0.24487212445529605,
+                            0.39433578900359967,  0.257007260628887};
+  for (double v : uniform) EXPECT_EQ(u.uniform(), v);  // exact: 53 bits times 2^-53
+
+  Rng n(2024);
+  const double normal[] = {0.7877704987458325, -0.6355328318708062, 0.07886871728579309, 0.16023541590267223,
+                           0.8680277182090708, 0.5767898247838726,  -0.363383719415514,  1.2506818103337725};
+  for (double v : normal) EXPECT_NEAR(n.normal(), v, 1e-15);  // log and sqrt: libm's last bit
+
+  Rng b(99);
+  const std::uint64_t below7[] = {2, 5, 2, 5, 3, 6, 0, 0};
+  for (std::uint64_t v : below7) EXPECT_EQ(b.below(7), v);
+  // Half the 64-bit values are rejected for n = 2^63 + 1: the rejection loop is pinned too.
+  Rng big(99);
+  const std::uint64_t below_big[] = {6432450796990294708ull, 6976827202264503747ull, 3796296939145303648ull,
+                                     5125790964700677404ull, 1081960695757752881ull, 3186031580076241874ull,
+                                     2752913396872964966ull, 2318286735033271205ull};
+  for (std::uint64_t v : below_big) EXPECT_EQ(big.below((std::uint64_t{1} << 63) + 1), v);
+
+  const char* names[] = {"", "doors", "lidar", "episode", "motion", "a", "b", "explore/tmp/0"};
+  const std::uint64_t named[] = {0x234A398DB31D26D6ull, 0x47C052D20E490683ull, 0x983A22179AF4FF65ull,
+                                 0x8A572D4B37A32274ull, 0x4B6BAE1669A7B4F9ull, 0xFD877FE2B107EF12ull,
+                                 0x02606FB1B0504296ull, 0xEFE04569A6084253ull};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(deriveSeed(7, names[i]), named[i]) << names[i];
+  const std::uint64_t indexed[] = {0x128105C0EA568C58ull, 0xD9115071DD1DD6A4ull, 0x4E817B781CD75241ull,
+                                   0x81C211ED26997862ull, 0xCAB1BFBF159B8132ull, 0x481100A45C3DB760ull,
+                                   0x369023EEDE807B29ull, 0xA90B4A1537651B04ull};
+  for (std::uint64_t i = 0; i < 8; ++i) EXPECT_EQ(deriveSeed(7, i), indexed[i]) << i;
 }
 
 TEST(Rng, UniformAndNormalMoments) {
