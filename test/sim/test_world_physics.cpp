@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "support/test_helpers.hpp"
@@ -240,12 +241,22 @@ std::uint64_t mathFingerprint() {
 
 // The golden test: a fixed world, seed and number of steps, a drive with turns, a door opening
 // and wall contact, hashed (poses every 10 steps to 1 µm and 1 µrad, the door's open time, the
-// last scan to 0.1 mm). It fails when the physics changes behaviour; update kGolden only on
-// purpose, with the reason in the commit. The hash assumes bit-identical math: on a machine
-// whose libm gives other last bits (another CPU's code paths), it is skipped, saying so.
+// last scan to 0.1 mm). It fails when the physics changes behaviour; update a golden only on
+// purpose, with the reason in the commit. The hash assumes the math library's last bits, so the
+// goldens are kept per math fingerprint:
+//   - a known fingerprint must give its golden;
+//   - an unknown one passes only if the hash is one of the known goldens (a libm whose other
+//     bits the physics never meets: a CPU without FMA, say);
+//   - otherwise the test cannot judge: it skips on a developer's machine, and under CI=1 it
+//     fails, printing the fingerprint and the hash to record once the physics is checked.
 TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
-  constexpr std::uint64_t kMathFingerprint = 0x91e549485aa5b635ull;  // AMD EPYC, glibc 2.36, Debian 12
-  constexpr std::uint64_t kGolden = 0xf920f9aa6394835dull;
+  struct Golden {
+    std::uint64_t fingerprint, hash;
+    const char* platform;
+  };
+  constexpr Golden kGoldens[] = {
+      {0x91e549485aa5b635ull, 0xf920f9aa6394835dull, "AMD EPYC, glibc 2.36, Debian 12"},
+  };
   World world(tmprl::test::twoRooms(), 2026, {});
   Fnv f;
   world.requestOpen(0);
@@ -266,9 +277,19 @@ TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
   std::printf("math fingerprint 0x%016llx, golden hash 0x%016llx, final pose (%.6f, %.6f, %.6f)\n",
               static_cast<unsigned long long>(fingerprint), static_cast<unsigned long long>(f.h),
               world.robotPose().position.x(), world.robotPose().position.y(), world.robotPose().yaw);
-  if (fingerprint != kMathFingerprint)
-    GTEST_SKIP() << "this machine's libm differs from the one kGolden was recorded with; the physics hash is "
-                 << std::hex << f.h;
-  EXPECT_EQ(f.h, kGolden) << std::hex << "the physics changed behaviour: hash 0x" << f.h << " against 0x"
-                          << kGolden << "; update kGolden only on purpose";
+  for (const Golden& g : kGoldens)
+    if (g.fingerprint == fingerprint) {
+      EXPECT_EQ(f.h, g.hash) << std::hex << "the physics changed behaviour on " << g.platform << ": hash 0x" << f.h
+                             << " against 0x" << g.hash << "; update the golden only on purpose";
+      return;
+    }
+  for (const Golden& g : kGoldens)
+    if (g.hash == f.h) return;  // another libm, the same physics
+  const char* ci = std::getenv("CI");
+  if (ci && std::string(ci) == "1")
+    FAIL() << std::hex << "unknown math fingerprint 0x" << fingerprint << " and physics hash 0x" << f.h
+           << ": the golden test cannot judge this machine; check the physics and add {0x" << fingerprint << ", 0x"
+           << f.h << "} to kGoldens";
+  GTEST_SKIP() << std::hex << "unknown math fingerprint 0x" << fingerprint << " with an unknown physics hash 0x"
+               << f.h << " (under CI=1 this fails)";
 }
