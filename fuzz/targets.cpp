@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -37,6 +38,10 @@ void occupancyMap(const std::uint8_t* data, std::size_t size) {
   static const fs::path dir = [] {
     const fs::path d = fs::temp_directory_path() / ("tmprl-fuzz-map-" + std::to_string(::getpid()));
     fs::create_directories(d);
+    std::atexit([] {  // the process's own folder goes with it
+      std::error_code ec;
+      fs::remove_all(fs::temp_directory_path() / ("tmprl-fuzz-map-" + std::to_string(::getpid())), ec);
+    });
     std::ofstream(d / "map.yaml") << "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
                                      "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
     return d;

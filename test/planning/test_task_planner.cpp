@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/test_helpers.hpp"
 #include "tmprl/check.hpp"
 #include "tmprl/planning/task_planner.hpp"
 #include "tmprl/sim/rng.hpp"
@@ -212,7 +213,7 @@ TEST(TaskPlanner, UnreachableGoal) {
 TEST(TaskPlanner, RhoFileRoundTripAndErrors) {
   Fixture f("small");
   RhoTable t = randomTable(f.domain, 3, 0.2);
-  const std::string path = ::testing::TempDir() + "/rho.tsv";
+  const std::string path = tmprl::test::tempPath("rho.tsv").string();
   t.save(path, f.domain);
   const RhoTable back = RhoTable::load(path, f.domain);
   EXPECT_EQ(back.size(), t.size());
@@ -221,7 +222,7 @@ TEST(TaskPlanner, RhoFileRoundTripAndErrors) {
     ASSERT_NE(b, nullptr);
     EXPECT_EQ(*b, v);
   });
-  const std::string bad = ::testing::TempDir() + "/bad_rho.tsv";
+  const std::string bad = tmprl::test::tempPath("bad_rho.tsv").string();
   {
     std::ofstream o(bad);
     o << "near(west_end),in(corridor)\tapproach(door_a)\t-1\n";
@@ -289,7 +290,7 @@ TEST(ClingoPlanner, TimeoutIsReported) {
   if (!clingoAvailable()) GTEST_SKIP() << "/usr/bin/clingo is not installed";
   // A stand-in clingo that never answers within the limit is killed by its own --time-limit;
   // here a script that sleeps past our limit and prints nothing stands for a solver that hangs.
-  const std::string fake = ::testing::TempDir() + "/slow_clingo.sh";
+  const std::string fake = tmprl::test::tempPath("slow_clingo.sh").string();
   {
     std::ofstream o(fake);
     o << "#!/bin/sh\necho '{\"Result\": \"UNKNOWN\", \"Call\": [{}]}'\n";

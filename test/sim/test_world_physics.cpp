@@ -279,8 +279,8 @@ TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
               world.robotPose().position.x(), world.robotPose().position.y(), world.robotPose().yaw);
   for (const Golden& g : kGoldens)
     if (g.fingerprint == fingerprint) {
-      EXPECT_EQ(f.h, g.hash) << std::hex << "the physics changed behaviour on " << g.platform << ": hash 0x" << f.h
-                             << " against 0x" << g.hash << "; update the golden only on purpose";
+      EXPECT_EQ(f.h, g.hash) << std::hex << "the physics changed behaviour on " << g.platform << ": hash 0x"
+                             << f.h << " against 0x" << g.hash << "; update the golden only on purpose";
       return;
     }
   for (const Golden& g : kGoldens)
@@ -288,8 +288,8 @@ TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
   const char* ci = std::getenv("CI");
   if (ci && std::string(ci) == "1")
     FAIL() << std::hex << "unknown math fingerprint 0x" << fingerprint << " and physics hash 0x" << f.h
-           << ": the golden test cannot judge this machine; check the physics and add {0x" << fingerprint << ", 0x"
-           << f.h << "} to kGoldens";
-  GTEST_SKIP() << std::hex << "unknown math fingerprint 0x" << fingerprint << " with an unknown physics hash 0x"
-               << f.h << " (under CI=1 this fails)";
+           << ": the golden test cannot judge this machine; check the physics and add {0x" << fingerprint
+           << ", 0x" << f.h << "} to kGoldens";
+  GTEST_SKIP() << std::hex << "unknown math fingerprint 0x" << fingerprint
+               << " with an unknown physics hash 0x" << f.h << " (under CI=1 this fails)";
 }

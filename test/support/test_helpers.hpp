@@ -1,10 +1,19 @@
 #pragma once
+#include <unistd.h>
+
+#include <filesystem>
 // Shared helpers of the tests: where the worlds are, and small worlds written inline.
 #include <string>
 
 #include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::test {
+
+/// A path of this test process's own under the system's temporary folder ("tmprl-PID-NAME"),
+/// so that two suites running side by side never share a file.
+inline std::filesystem::path tempPath(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("tmprl-" + std::to_string(::getpid()) + "-" + name);
+}
 
 inline std::string worldPath(const std::string& name) {
   return std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/" + name + ".yaml";

@@ -7,6 +7,7 @@
 #include <regex>
 #include <sstream>
 
+#include "support/test_helpers.hpp"
 #include "tmprl/testing.hpp"
 
 using namespace tmprl;
@@ -25,7 +26,7 @@ std::string slowDoorWith(const std::string& door_b_open_time) {
       "center: [7, 2], yaw: 0, width: 1.0, open_time: " + door_b_open_time);
   text = std::regex_replace(text, std::regex("robot: \\.\\./models/segbot.yaml"),
                             "robot: " + std::string(TMPRL_SOURCE_DATA_DIR) + "/models/segbot.yaml");
-  const fs::path file = fs::temp_directory_path() / "tmprl-faults-slow-door.yaml";
+  const fs::path file = tmprl::test::tempPath("faults-slow-door.yaml");
   std::ofstream(file) << text;
   return file.string();
 }

@@ -24,7 +24,7 @@ fs::path mapDir() {
 struct Scratch {
   Scratch() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() / ("tmprl-rosmap-" + std::string(info->name()));
+    dir = tmprl::test::tempPath("rosmap-" + std::string(info->name()));
     fs::remove_all(dir);
     fs::create_directories(dir);
   }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/test_helpers.hpp"
 #include "tmprl/world/diagnostics.hpp"
 #include "tmprl/world/trajectory.hpp"
 
@@ -12,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path tempFile(const std::string& name) {
-  return fs::temp_directory_path() / ("tmprl-world-" + name);
+  return tmprl::test::tempPath("world-" + name);
 }
 }  // namespace
 
