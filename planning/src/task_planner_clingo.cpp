@@ -1,9 +1,14 @@
 // The clingo backend: the domain as facts plus planning/asp/navigation.lp, solved by the clingo
 // program (Debian's gringo package ships no library headers, so we talk to the program). The
 // solver sees ρ in integer milli-units; the plan it returns is replayed here in doubles.
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +27,68 @@
 
 namespace tmprl::planning {
 namespace {
+
+// Extra wall-clock seconds a solver gets beyond its own --time-limit before it is killed: the
+// limit is the solver's to keep, and this is for a solver that does not.
+constexpr double kKillGrace = 2.0;
+
+struct CommandOutput {
+  std::string text;
+  int exit_code = -1;
+  bool killed = false;  ///< it outlived its deadline and was killed
+  bool started = true;
+};
+
+// Runs `command` with /bin/sh, collecting stdout (and whatever the command sends there); kills
+// its whole process group once `deadline_s` seconds have passed.
+CommandOutput runWithDeadline(const std::string& command, double deadline_s) {
+  CommandOutput out;
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) {  // no other thread's child inherits it
+    out.started = false;
+    return out;
+  }
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    out.started = false;
+    return out;
+  }
+  if (pid == 0) {
+    setpgid(0, 0);
+    dup2(fds[1], STDOUT_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  close(fds[1]);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(deadline_s);
+  char buf[4096];
+  for (;;) {
+    const double left = std::chrono::duration<double>(until - std::chrono::steady_clock::now()).count();
+    if (left <= 0.0) {
+      kill(-pid, SIGKILL);
+      out.killed = true;
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = poll(&p, 1, static_cast<int>(std::ceil(std::min(left, 1.0) * 1000.0)));
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) continue;
+    const ssize_t n = read(fds[0], buf, sizeof buf);
+    if (n <= 0) break;  // the command closed its output: it is done
+    out.text.append(buf, static_cast<std::size_t>(n));
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
 
 std::string quoted(const std::string& s) {
   return "\"" + s + "\"";
@@ -85,17 +152,12 @@ class ClingoPlanner final : public TaskPlanner {
         << " -c horizon=" << req.horizon << " -c use_bound=" << (bounded ? 1 : 0) << " -c bound=" << bound;
     if (req.first_found) cmd << " --opt-mode=ignore --models=1";
     cmd << " " << path << " " << encoding << " 2>&1";
-    std::string output;
-    FILE* pipe = popen(cmd.str().c_str(), "r");
-    if (!pipe) {
-      std::remove(path);
-      return {PlanStatus::Error, {}, "cannot run clingo"};
-    }
-    char buf[4096];
-    for (std::size_t n; (n = fread(buf, 1, sizeof buf, pipe)) > 0;) output.append(buf, n);
-    const int status = pclose(pipe);
+    const CommandOutput run = runWithDeadline(cmd.str(), options_.timeout_s + kKillGrace);
     std::remove(path);
-    return parse(req, output, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    if (!run.started) return {PlanStatus::Error, {}, "cannot run clingo"};
+    if (run.killed)
+      return {PlanStatus::Timeout, {}, "clingo did not answer within its time limit and was stopped"};
+    return parse(req, run.text, run.exit_code);
   }
 
  private:

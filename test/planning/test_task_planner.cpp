@@ -286,19 +286,36 @@ TEST(ClingoPlanner, MissingClingoIsAClearError) {
   EXPECT_NE(r.message.find("clingo not found"), std::string::npos);
 }
 
-TEST(ClingoPlanner, TimeoutIsReported) {
-  if (!clingoAvailable()) GTEST_SKIP() << "/usr/bin/clingo is not installed";
-  // A stand-in clingo that never answers within the limit is killed by its own --time-limit;
-  // here a script that sleeps past our limit and prints nothing stands for a solver that hangs.
-  const std::string fake = tmprl::test::tempPath("slow_clingo.sh").string();
-  {
-    std::ofstream o(fake);
-    o << "#!/bin/sh\necho '{\"Result\": \"UNKNOWN\", \"Call\": [{}]}'\n";
-  }
+namespace {
+// A stand-in solver: a shell script at a path of this process's own.
+std::string fakeClingo(const std::string& name, const std::string& body) {
+  const std::string fake = tmprl::test::tempPath(name).string();
+  std::ofstream(fake) << "#!/bin/sh\n" << body;
   std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  return fake;
+}
+}  // namespace
+
+TEST(ClingoPlanner, ASolverThatKeepsItsTimeLimitAndFindsNothingIsATimeout) {
+  // clingo's answer when its --time-limit ran out before a model: UNKNOWN.
+  const std::string fake =
+      fakeClingo("clingo_unknown.sh", "sleep 1\necho '{\"Result\": \"UNKNOWN\", \"Call\": [{}]}'\n");
   Fixture f("small");
   auto clingo = makeClingoPlanner(f.domain, {fake, 1.0, "", ""});
-  EXPECT_EQ(clingo->plan(f.request("west_end", "room_b")).status, PlanStatus::Timeout);
+  const PlanResult r = clingo->plan(f.request("west_end", "room_b"));
+  EXPECT_EQ(r.status, PlanStatus::Timeout) << r.message;
+}
+
+TEST(ClingoPlanner, ASolverThatHangsPastItsTimeLimitIsStoppedAndIsATimeout) {
+  // A solver that ignores --time-limit and would sleep for a minute: stopped after the limit
+  // and a grace of 2 s. Without the deadline the call would return after 60 s with no output,
+  // an Error.
+  const std::string fake = fakeClingo("clingo_hangs.sh", "sleep 60\n");
+  Fixture f("small");
+  auto clingo = makeClingoPlanner(f.domain, {fake, 1.0, "", ""});
+  const PlanResult r = clingo->plan(f.request("west_end", "room_b"));
+  EXPECT_EQ(r.status, PlanStatus::Timeout) << r.message;
+  EXPECT_NE(r.message.find("stopped"), std::string::npos) << r.message;
 }
 
 TEST(RhoTable, AKeyOutsideItsPackedFieldsIsOurBugAndSaysSo) {
