@@ -189,9 +189,9 @@ add_test(NAME cli.bench_realmap_smoke COMMAND bash -c "\"$1\" bench realmap --sc
 
 # A run killed by SIGINT or SIGKILL at seeded random moments, then --resume: byte-identical to
 # the uninterrupted run.
-add_test(NAME cli.killed_at_random_and_resumed_equals_uninterrupted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume.sh
+add_test(NAME cli.killed_mid_run_and_resumed_equals_uninterrupted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/kill_resume)
-set_tests_properties(cli.killed_at_random_and_resumed_equals_uninterrupted PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+set_tests_properties(cli.killed_mid_run_and_resumed_equals_uninterrupted PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 
 # Results are never silently replaced; --version; every documented exit code.
 add_test(NAME cli.results_never_silently_replaced_and_exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_habits.sh
