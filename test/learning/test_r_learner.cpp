@@ -70,6 +70,31 @@ TEST(RLearner, OneUpdateMatchesTheHandComputation) {
   EXPECT_NEAR(l.fact(s, a), -3.52, 1e-12);
 }
 
+TEST(RLearner, AnUpdateIntoAStateWithValueUsesMOfTheSuccessorInAllThreeLines) {
+  // Equation (1) with M(s') != 0: a rewarding action out of s' gives it a positive value first.
+  Fixture f;
+  RLearner l(f.domain, tpDefaults(), {0.1, 0.5});
+  const StateKey s = f.key("near(west_end),in(corridor)"), s2 = f.key("near(door_a),in(corridor)");
+  const Action a = f.act("approach(door_a)"), c = f.act("open_door(door_a)");
+  // (s2, c), r = +10, terminal: R2 = 0.1 (10 + 1) = 1.1, ρ2 = 0.5 (-1) + 0.5 (10) = 4.5.
+  l.update(s2, c, 10.0, s2, Successor::Terminal, RLearner::Source::Execution);
+  ASSERT_DOUBLE_EQ(l.maxR(s2), 1.1);
+  // (s, a), r = -4, into s2 with M(s2) = 1.1:
+  //   R <- 0.9 * 0 + 0.1 * (-4 - (-1) + 1.1)   = -0.19
+  //   ρ <- 0.5 * -1 + 0.5 * (-4 + 1.1 - 0)     = -1.95
+  //   z  = ρ + R - M(s2)                       = -3.24
+  l.update(s, a, -4.0, s2, Successor::Continues, RLearner::Source::Execution);
+  EXPECT_NEAR(l.R(s, a), -0.19, 1e-12);
+  EXPECT_NEAR(l.gain(s, a), -1.95, 1e-12);
+  EXPECT_NEAR(l.fact(s, a), -3.24, 1e-12);
+  // Learning more about s2 moves the fact of what leads into it: (s2, c) again with r = +10:
+  //   R2 <- 0.9 * 1.1 + 0.1 * (10 - 4.5) = 1.54, so z(s, a) = -1.95 - 0.19 - 1.54 = -3.68.
+  l.update(s2, c, 10.0, s2, Successor::Terminal, RLearner::Source::Execution);
+  EXPECT_NEAR(l.maxR(s2), 1.54, 1e-12);
+  EXPECT_NEAR(l.fact(s, a), -3.68, 1e-12);
+  EXPECT_NEAR(*l.facts().find(s, a), -3.68, 1e-12) << "the planner's copy follows";
+}
+
 TEST(RLearner, AFactDependsOnTheSuccessorsRelativeValue) {
   Fixture f;
   RLearner l(f.domain, tpDefaults());
