@@ -84,15 +84,13 @@ class WorldTest : public ::testing::Test {
   /// Opens every door and waits, in simulated time, until all are open.
   void openAllDoors() { stepFor(world_->requestAllOpen() - world_->time() + world_->dt()); }
 
-  /// Steps `seconds` of simulated time with the current command, recording.
+  /// Steps `seconds` of simulated time with the current command, recording every step.
   void stepFor(double seconds) {
     const double end = world_->time() + seconds;
-    int k = 0;
     while (world_->time() < end) {
       world_->step();
-      if (++k % 5 == 0) record();
+      record();
     }
-    record();
   }
 
   /// Drives to `goal` with the Navigator (and `config.controller`, if you set one), recording.
@@ -103,8 +101,14 @@ class WorldTest : public ::testing::Test {
       if (user_tick) user_tick(w, elapsed);
     };
     planning::Navigator nav(*world_, *planner_, config);
+    const std::size_t contacts_before = recording_.contacts.size();
     const planning::NavResult r = nav.navigate(goal);
     record();
+    // The recording samples at the control rate; the Navigator counts contact at every physics
+    // step. A touch that fell between two samples is recorded from its count.
+    if (r.contact_time > 0.0 && recording_.contacts.size() == contacts_before)
+      recording_.contacts.emplace_back(
+          world_->time(), "between control ticks (" + std::to_string(r.contact_time) + " s of contact)");
     return r;
   }
 
