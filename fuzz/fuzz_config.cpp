@@ -2,6 +2,6 @@
 #include "targets.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  tmprl::fuzz::config(data, size);
+  (void)tmprl::fuzz::config(data, size);
   return 0;
 }

@@ -17,23 +17,27 @@
 
 namespace tmprl::fuzz {
 
-void world(const std::uint8_t* data, std::size_t size) {
+Outcome world(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     world::parseWorld(text, "fuzz-world.yaml", std::filesystem::path(TMPRL_SOURCE_DATA_DIR) / "worlds");
   } catch (const world::LoadError&) {
+    return Outcome::Rejected;
   }
+  return Outcome::Accepted;
 }
 
-void config(const std::uint8_t* data, std::size_t size) {
+Outcome config(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     learning::parseExperimentConfig(text, "fuzz-config.yaml");
   } catch (const world::LoadError&) {
+    return Outcome::Rejected;
   }
+  return Outcome::Accepted;
 }
 
-void occupancyMap(const std::uint8_t* data, std::size_t size) {
+Outcome occupancyMap(const std::uint8_t* data, std::size_t size) {
   namespace fs = std::filesystem;
   static const fs::path dir = [] {
     const fs::path d = fs::temp_directory_path() / ("tmprl-fuzz-map-" + std::to_string(::getpid()));
@@ -52,7 +56,9 @@ void occupancyMap(const std::uint8_t* data, std::size_t size) {
     const world::OccupancyMap map = world::loadOccupancyMap(dir / "map.yaml");
     world::mergeBlockedCells(map);
   } catch (const world::LoadError&) {
+    return Outcome::Rejected;
   }
+  return Outcome::Accepted;
 }
 
 }  // namespace tmprl::fuzz

@@ -9,11 +9,14 @@
 
 namespace tmprl::fuzz {
 
+/// How an input ended: loaded, or refused with a clear LoadError.
+enum class Outcome { Accepted, Rejected };
+
 /// The bytes as a world file (relative paths resolve against worlds/).
-void world(const std::uint8_t* data, std::size_t size);
+Outcome world(const std::uint8_t* data, std::size_t size);
 /// The bytes as an experiment config.
-void config(const std::uint8_t* data, std::size_t size);
+Outcome config(const std::uint8_t* data, std::size_t size);
 /// The bytes as a map_server map's image (PGM), with a fixed map YAML.
-void occupancyMap(const std::uint8_t* data, std::size_t size);
+Outcome occupancyMap(const std::uint8_t* data, std::size_t size);
 
 }  // namespace tmprl::fuzz
