@@ -93,7 +93,11 @@ TEST(ObstacleField, AgreesWithBruteForceOnRandomSegments) {
     double nearest = 1e9;
     for (const Core& c : field.cores()) nearest = std::min(nearest, c.distance(a, b));
     EXPECT_EQ(field.segmentFree(a, b, r, closed), nearest >= r) << "trial " << trial;
-    EXPECT_EQ(field.pointFree(a, r, closed), field.clearance(a, closed, 1.0) >= r);
+    // A point is free when every obstacle core is at least r from it (a core's distance to the
+    // zero-length segment a-a, computed apart from the field's own point query).
+    double nearest_point = 1e9;
+    for (const Core& c : field.cores()) nearest_point = std::min(nearest_point, c.distance(a, a));
+    EXPECT_EQ(field.pointFree(a, r, closed), nearest_point >= r) << "trial " << trial;
     free_count += nearest >= r;
   }
   EXPECT_GT(free_count, 200);  // the test saw both answers

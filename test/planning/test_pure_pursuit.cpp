@@ -8,13 +8,29 @@
 using namespace tmprl::planning;
 using tmprl::world::kPi;
 
+// The laws with parameters of the test's own, against numbers worked out by hand.
+PursuitParams handParams() {
+  PursuitParams p;
+  p.desired_speed = 1.0;
+  p.lookahead_time = 1.5;
+  p.min_lookahead = 0.4;
+  p.max_lookahead = 2.0;
+  p.min_turn_radius = 0.9;
+  p.min_regulated_speed = 0.25;
+  p.approach_distance = 1.0;
+  p.min_approach_speed = 0.05;
+  p.max_linear_accel = 1.0;
+  p.stop_buffer = 0.3;
+  return p;
+}
+
 TEST(PursuitLaws, LookaheadGrowsWithSpeedWithinItsBounds) {
-  const PursuitParams p;
-  EXPECT_DOUBLE_EQ(lookaheadDistance(0.0, p), p.min_lookahead);
-  EXPECT_DOUBLE_EQ(lookaheadDistance(1.0, p),
-                   std::clamp(1.0 * p.lookahead_time, p.min_lookahead, p.max_lookahead));
-  EXPECT_DOUBLE_EQ(lookaheadDistance(10.0, p), p.max_lookahead);
-  EXPECT_LE(lookaheadDistance(0.5, p), lookaheadDistance(0.8, p));
+  const PursuitParams p = handParams();
+  EXPECT_DOUBLE_EQ(lookaheadDistance(0.0, p), 0.4);   // the floor
+  EXPECT_DOUBLE_EQ(lookaheadDistance(0.2, p), 0.4);   // 0.3 m, below the floor
+  EXPECT_DOUBLE_EQ(lookaheadDistance(1.0, p), 1.5);   // 1 m/s x 1.5 s
+  EXPECT_DOUBLE_EQ(lookaheadDistance(-1.0, p), 1.5);  // reversing looks as far
+  EXPECT_DOUBLE_EQ(lookaheadDistance(10.0, p), 2.0);  // the ceiling
 }
 
 TEST(PursuitLaws, CurvatureOfTheArcThroughTheTarget) {
@@ -26,24 +42,29 @@ TEST(PursuitLaws, CurvatureOfTheArcThroughTheTarget) {
 }
 
 TEST(PursuitLaws, SpeedIsRegulatedByCurvatureGoalAndObstacles) {
-  const PursuitParams p;
+  const PursuitParams p = handParams();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_DOUBLE_EQ(regulatedSpeed(0.0, 20.0, inf, p), p.desired_speed);
-  // A turn of radius 0.5 < min_turn_radius: scaled by 0.5 / 0.9, but not below the floor.
-  EXPECT_NEAR(regulatedSpeed(2.0, 20.0, inf, p), p.desired_speed * 0.5 / p.min_turn_radius, 1e-12);
-  EXPECT_NEAR(regulatedSpeed(50.0, 20.0, inf, p), p.min_regulated_speed, 1e-12);
-  // Approaching the goal: proportional, with a floor.
-  EXPECT_NEAR(regulatedSpeed(0.0, 0.4, inf, p), p.desired_speed * 0.4 / p.approach_distance, 1e-12);
-  EXPECT_GE(regulatedSpeed(0.0, 0.01, inf, p), std::min(p.min_approach_speed, 0.02));
+  EXPECT_DOUBLE_EQ(regulatedSpeed(0.0, 20.0, inf, p), 1.0);
+  // A turn of radius 0.5 m, tighter than 0.9 m: 1.0 x 0.5 / 0.9 = 5/9 m/s.
+  EXPECT_NEAR(regulatedSpeed(2.0, 20.0, inf, p), 5.0 / 9.0, 1e-12);
+  EXPECT_NEAR(regulatedSpeed(-2.0, 20.0, inf, p), 5.0 / 9.0, 1e-12);  // right turns alike
+  // Radius 0.02 m would give 0.022 m/s: the floor of 0.25 m/s holds.
+  EXPECT_NEAR(regulatedSpeed(50.0, 20.0, inf, p), 0.25, 1e-12);
+  // 0.4 m from the goal: 1.0 x 0.4 / 1.0 = 0.4 m/s (the braking curve allows sqrt(0.8) + 0.02).
+  EXPECT_NEAR(regulatedSpeed(0.0, 0.4, inf, p), 0.4, 1e-12);
+  // 1 cm from it: 0.01 m/s, raised to the approach floor 0.05 m/s.
+  EXPECT_NEAR(regulatedSpeed(0.0, 0.01, inf, p), 0.05, 1e-12);
+  // 0.425 m free ahead: sqrt(2 x 1.0 x (0.425 - 0.3)) = 0.5 m/s.
+  EXPECT_NEAR(regulatedSpeed(0.0, 20.0, 0.425, p), 0.5, 1e-12);
   // An obstacle ahead: zero at the stop buffer, and never more than can be braked.
-  EXPECT_DOUBLE_EQ(regulatedSpeed(0.0, 20.0, p.stop_buffer, p), 0.0);
+  EXPECT_DOUBLE_EQ(regulatedSpeed(0.0, 20.0, 0.3, p), 0.0);
   for (double free = p.stop_buffer; free < 3.0; free += 0.1) {
     const double v = regulatedSpeed(0.0, 20.0, free, p);
     EXPECT_LE(stoppingDistance(v, p), free - p.stop_buffer + 1e-9);
     EXPECT_LE(v, regulatedSpeed(0.0, 20.0, free + 0.1, p));
   }
   EXPECT_DOUBLE_EQ(proximityScale(10.0, p), 1.0);
-  EXPECT_DOUBLE_EQ(proximityScale(0.0, p), p.proximity_min_scale);
+  EXPECT_DOUBLE_EQ(proximityScale(0.0, p), 0.35);  // the default proximity_min_scale
 }
 
 TEST(PursuitLaws, RotationInPlaceSaturatesAndStopsOnTarget) {
