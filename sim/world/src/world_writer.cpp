@@ -108,8 +108,13 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
       o << "}\n";
     }
   }
-  if (w.start_landmark >= 0)
-    o << "start: {landmark: " << w.landmarks[w.start_landmark].name << "}\n";
+  // At a landmark (with the yaw written out when it turns the robot from the landmark's), or at a
+  // pose of its own.
+  const LandmarkSpec* at = w.start_landmark >= 0 ? &w.landmarks[w.start_landmark] : nullptr;
+  if (at && at->pose.position == w.start.position && at->pose.yaw == w.start.yaw)
+    o << "start: {landmark: " << at->name << "}\n";
+  else if (at && at->pose.position == w.start.position)
+    o << "start: {landmark: " << at->name << ", yaw: " << num(radToDeg(w.start.yaw)) << "}\n";
   else
     o << "start: {pose: " << pose(w.start) << "}\n";
   return o.str();
