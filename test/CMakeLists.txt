@@ -206,6 +206,13 @@ add_test(NAME cli.a_day_world_from_the_command_line COMMAND bash ${CMAKE_CURRENT
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/day_world)
 set_tests_properties(cli.a_day_world_from_the_command_line PROPERTIES TIMEOUT 300)
 
+# Behaviours of the program no other test covers: plan's exits and options, navigate --json on a
+# static world, a rendered PNG's content, import-ros --start, reproduce --world bwi-3ne --quick.
+add_test(NAME cli.plan_navigate_render_import_and_the_real_floor_reproduction COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/tools/commands.sh $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR}
+  ${CMAKE_BINARY_DIR}/test-out/commands)
+set_tests_properties(cli.plan_navigate_render_import_and_the_real_floor_reproduction PROPERTIES TIMEOUT 300)
+
 # tmprl deploy --quick on office-day: the report's sections, the oracle, the must-hold claim, and
 # broken deployment sections refused without writing anything.
 add_test(NAME cli.deploy_quick_report_and_its_must_hold_claim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/deploy.sh

@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "learning/helpers.hpp"
+#include "support/test_helpers.hpp"
 #include "tmprl/learning/evaluation.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -124,4 +125,58 @@ TEST(PaperOffice, HasTheLayoutAndTheMotionLengthsOfTable2) {
     EXPECT_FALSE(m.first_drive.empty());
   }
   EXPECT_THROW(measurePlan(w, {"go_through(door_top)"}, "start_area", 1, 3), std::invalid_argument);
+}
+
+namespace {
+
+struct Planning {
+  Planning() : spec(world::loadWorld(tmprl::test::worldPath("small"))), domain(spec), motion(spec, 1) {
+    planner = planning::makeNativePlanner(domain);
+  }
+  Task task() const { return {"into_room_b", spec.landmarkIndex("west_end"), spec.regionIndex("room_b")}; }
+  world::WorldSpec spec;
+  planning::SymbolicDomain domain;
+  planning::MotionPlanner motion;
+  std::unique_ptr<planning::TaskPlanner> planner;
+};
+
+int exploredOf(Planning& p, double epsilon, int calls) {
+  AgentParams params;
+  params.epsilon = epsilon;
+  Agent agent(AgentKind::TpRl, p.domain, *p.planner, nullptr, params, sim::Rng(11));
+  int explored = 0;
+  for (int i = 0; i < calls; ++i) explored += agent.plan(p.task()).explored;
+  return explored;
+}
+
+}  // namespace
+
+TEST(Agents, EpsilonIsTheShareOfExplorationPlans) {
+  Planning p;
+  EXPECT_EQ(exploredOf(p, 0.0, 200), 0);
+  EXPECT_EQ(exploredOf(p, 1.0, 200), 200);
+  const int some = exploredOf(p, 0.25, 200);  // Binomial(200, 0.25): 50 +- 6
+  EXPECT_GT(some, 30);
+  EXPECT_LT(some, 70);
+}
+
+TEST(Agents, MotionCostsInSecondsAreMetresOverTheNominalSpeed) {
+  Planning p;
+  AgentParams metres, seconds;
+  metres.epsilon = seconds.epsilon = 0.0;
+  seconds.motion_units = MotionUnits::Seconds;
+  seconds.nominal_speed = 0.5;
+  Agent a(AgentKind::TmpRl, p.domain, *p.planner, &p.motion, metres, sim::Rng(1));
+  Agent b(AgentKind::TmpRl, p.domain, *p.planner, &p.motion, seconds, sim::Rng(1));
+  const EpisodePlan pa = a.plan(p.task()), pb = b.plan(p.task());
+  ASSERT_FALSE(pa.plan.empty());
+  const planning::PlanStep& step = pa.plan.steps.front();  // approach(...) from west_end
+  ASSERT_TRUE(step.action.isNavigation());
+  const double m = a.learner().fact(step.key, step.action), s = b.learner().fact(step.key, step.action);
+  ASSERT_LT(m, 0.0);
+  EXPECT_NEAR(s, 2.0 * m, 1e-9) << "at 0.5 m/s a metre costs two seconds";
+  // open_door's default is not a motion cost: the same in both units.
+  for (const auto& st : pa.plan.steps)
+    if (!st.action.isNavigation())
+      EXPECT_EQ(a.learner().fact(st.key, st.action), b.learner().fact(st.key, st.action));
 }

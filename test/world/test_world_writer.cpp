@@ -25,7 +25,8 @@ void expectOpenTime(const OpenTimeSpec& a, const OpenTimeSpec& b, const std::str
   }
 }
 
-void expectWindows(const std::vector<TimeWindow>& a, const std::vector<TimeWindow>& b, const std::string& what) {
+void expectWindows(const std::vector<TimeWindow>& a, const std::vector<TimeWindow>& b,
+                   const std::string& what) {
   ASSERT_EQ(a.size(), b.size()) << what;
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].from, b[i].from) << what;
@@ -55,7 +56,8 @@ void expectSameWorld(const WorldSpec& a, const WorldSpec& b) {
     EXPECT_EQ(x.width, y.width) << x.name;
     EXPECT_EQ(x.thickness, y.thickness) << x.name;
     EXPECT_EQ(x.regions, y.regions) << x.name;
-    for (int k = 0; k < 2; ++k) expectPose(x.approach[k], y.approach[k], x.name + " approach " + std::to_string(k));
+    for (int k = 0; k < 2; ++k)
+      expectPose(x.approach[k], y.approach[k], x.name + " approach " + std::to_string(k));
     expectOpenTime(x.open_time, y.open_time, x.name);
     ASSERT_EQ(x.open_windows.size(), y.open_windows.size()) << x.name;
     for (std::size_t w = 0; w < x.open_windows.size(); ++w) {
@@ -111,7 +113,8 @@ WorldSpec roundTrip(const WorldSpec& w) {
 TEST(WorldWriter, TheDayWorldReadsBackTheSame) {
   const WorldSpec w = loadWorld(tmprl::test::worldPath("office-day"));
   ASSERT_FALSE(w.crowds.empty());
-  ASSERT_TRUE(std::any_of(w.doors.begin(), w.doors.end(), [](const DoorSpec& d) { return !d.open_windows.empty(); }));
+  ASSERT_TRUE(
+      std::any_of(w.doors.begin(), w.doors.end(), [](const DoorSpec& d) { return !d.open_windows.empty(); }));
   expectSameWorld(w, roundTrip(w));
 }
 
