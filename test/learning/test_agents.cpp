@@ -130,13 +130,20 @@ TEST(PaperOffice, HasTheLayoutAndTheMotionLengthsOfTable2) {
 namespace {
 
 struct Planning {
-  Planning() : spec(world::loadWorld(tmprl::test::worldPath("small"))), domain(spec), motion(spec, 1) {
+  explicit Planning(const std::string& world = "small", std::string from = "west_end",
+                    std::string to = "room_b")
+      : spec(world::loadWorld(tmprl::test::worldPath(world))),
+        domain(spec),
+        motion(spec, 1),
+        from(from),
+        to(to) {
     planner = planning::makeNativePlanner(domain);
   }
-  Task task() const { return {"into_room_b", spec.landmarkIndex("west_end"), spec.regionIndex("room_b")}; }
+  Task task() const { return {from + "->" + to, spec.landmarkIndex(from), spec.regionIndex(to)}; }
   world::WorldSpec spec;
   planning::SymbolicDomain domain;
   planning::MotionPlanner motion;
+  std::string from, to;
   std::unique_ptr<planning::TaskPlanner> planner;
 };
 
@@ -161,7 +168,9 @@ TEST(Agents, EpsilonIsTheShareOfExplorationPlans) {
 }
 
 TEST(Agents, MotionCostsInSecondsAreMetresOverTheNominalSpeed) {
-  Planning p;
+  // On the office, where some drives bend round walls, so that a motion cost differs from the
+  // straight-line default it corrects (and the correction shows in R and in the gain).
+  Planning p("office", "printer", "target");
   AgentParams metres, seconds;
   metres.epsilon = seconds.epsilon = 0.0;
   seconds.motion_units = MotionUnits::Seconds;
@@ -170,13 +179,22 @@ TEST(Agents, MotionCostsInSecondsAreMetresOverTheNominalSpeed) {
   Agent b(AgentKind::TmpRl, p.domain, *p.planner, &p.motion, seconds, sim::Rng(1));
   const EpisodePlan pa = a.plan(p.task()), pb = b.plan(p.task());
   ASSERT_FALSE(pa.plan.empty());
-  const planning::PlanStep& step = pa.plan.steps.front();  // approach(...) from west_end
-  ASSERT_TRUE(step.action.isNavigation());
-  const double m = a.learner().fact(step.key, step.action), s = b.learner().fact(step.key, step.action);
-  ASSERT_LT(m, 0.0);
-  EXPECT_NEAR(s, 2.0 * m, 1e-9) << "at 0.5 m/s a metre costs two seconds";
-  // open_door's default is not a motion cost: the same in both units.
-  for (const auto& st : pa.plan.steps)
-    if (!st.action.isNavigation())
-      EXPECT_EQ(a.learner().fact(st.key, st.action), b.learner().fact(st.key, st.action));
+  EXPECT_EQ(planning::planText(p.domain, pa.plan), planning::planText(p.domain, pb.plan))
+      << "the same choice";
+  int corrected = 0;
+  for (const auto& st : pa.plan.steps) {
+    const double ra = a.learner().R(st.key, st.action), rb = b.learner().R(st.key, st.action);
+    if (st.action.type == planning::ActionType::OpenDoor) {
+      EXPECT_EQ(a.learner().fact(st.key, st.action), b.learner().fact(st.key, st.action)) << "open_door";
+      continue;
+    }
+    // approach(D): its default (the straight line) and its motion cost are both lengths, so at
+    // 0.5 m/s, where a metre costs two seconds, every value doubles. (go_through's default is a
+    // unit cost, not a length.)
+    if (st.action.type != planning::ActionType::Approach) continue;
+    EXPECT_NEAR(rb, 2.0 * ra, 1e-9);
+    EXPECT_NEAR(b.learner().gain(st.key, st.action), 2.0 * a.learner().gain(st.key, st.action), 1e-9);
+    corrected += std::abs(ra) > 1e-6;
+  }
+  EXPECT_GT(corrected, 0) << "some drive's motion cost differed from its straight-line default";
 }
