@@ -64,6 +64,11 @@ TEST(Results, EpisodeRowsReadBackAsWritten) {
   EXPECT_EQ(back.quality, r.quality);
   EXPECT_EQ(back.tmp_iterations, 4);
   EXPECT_EQ(back.day, 3);
+  // A whole minute is still written with its seconds: the column is always HH:MM:SS.
+  EpisodeRow nine = r;
+  nine.time_of_day = 9 * 3600.0;
+  const std::string line = toCsv(nine);
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "09:00:00");
   EXPECT_DOUBLE_EQ(back.time_of_day, 10 * 3600 + 52 * 60 + 7);
   // And the text is a fixed point.
   EXPECT_EQ(toCsv(back), toCsv(r));
