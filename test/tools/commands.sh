@@ -46,18 +46,24 @@ assert j["path_length_m"] <= j["distance_driven_m"] + 0.5, j
 assert j["person_contacts"] == {"robot_moving": 0, "robot_stopped": 0, "total": 0}
 PY
 
-# A rendered PNG shows the world and the drive: walls dark, floor light, the drive coloured.
+# A rendered PNG shows the world and the drive: walls dark, floor light, and the drive, coloured
+# pixels that the same picture without it lacks.
 "$tmprl" render small --trajectory t.csv=drive --doors open --out drive.png > /dev/null || fail "render"
-$py - drive.png <<'PY' || exit 1
+"$tmprl" render small --doors open --out empty.png > /dev/null || fail "render without a drive"
+$py - drive.png empty.png <<'PY' || exit 1
 import sys
 import matplotlib.image as mpimg
 img = mpimg.imread(sys.argv[1])[:, :, :3]
+bare = mpimg.imread(sys.argv[2])[:, :, :3]
 h, w, _ = img.shape
 assert (w, h) == (1024, 768), (w, h)
 dark = (img.sum(axis=2) < 0.6).mean()
 light = (img.sum(axis=2) > 2.4).mean()
-coloured = ((img.max(axis=2) - img.min(axis=2)) > 0.3).mean()
-assert dark > 0.0003 and light > 0.3 and coloured > 0.001, (dark, light, coloured)
+assert dark > 0.0003 and light > 0.3, (dark, light)
+changed = (abs(img - bare).sum(axis=2) > 0.3)
+saturated = (img.max(axis=2) - img.min(axis=2)) > 0.25
+drive = (changed & saturated).mean()
+assert drive > 0.001, f"the drive covers {drive:.5f} of the picture"
 PY
 
 # import-ros --start: the written world starts at the named landmark.
