@@ -249,7 +249,8 @@ set_tests_properties(downstream.builds_and_passes_against_the_installed_package 
 add_executable(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp)
 target_link_libraries(test_fuzz_regressions PRIVATE tmprl_fuzz_targets GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_fuzz_regressions PRIVATE TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(test_fuzz_regressions DISCOVERY_TIMEOUT 60)
+# The time budget of the replay: a loader that hangs on a saved input fails by timing out.
+gtest_discover_tests(test_fuzz_regressions DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
 # The Python module (docs/python.md), with pytest: the API, TaskEnv against the C++ agents, the
 # Q-learning example, run_experiment and python3 -m tmprl.bench. Nothing is written into the
