@@ -3,7 +3,6 @@ GIL released during long calls."""
 
 import sys
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -117,33 +116,34 @@ def test_the_task_planner_plans_and_honours_rho_and_the_bound():
 
 def spins_beside(call):
     """Runs `call` (one native call) in another thread while this one spins; returns how often
-    it spun strictly within the call. While the call holds the GIL this thread runs only when
-    the interpreter hands the GIL over between two of the worker's Python steps, for 0.1 ms
-    each time (a few hundred spins); while it releases the GIL, this thread spins throughout
-    (tens of thousands and more, even on a loaded machine)."""
+    it spun while the call ran (between the worker's flags just before and just after it). While
+    the call holds the GIL this thread runs only when the interpreter hands the GIL over between
+    two of the worker's Python steps, for 0.1 ms each time (a few hundred spins); while it
+    releases the GIL, this thread spins throughout (tens of thousands and more, even on a loaded
+    machine). No clock is read: the flags order the events."""
     go = threading.Event()
-    span = []
+    inside = [False]
 
     def worker():
         go.wait()
-        t0 = time.perf_counter()
+        inside[0] = True
         call()
-        span.extend([t0, time.perf_counter()])
+        inside[0] = False
 
     previous = sys.getswitchinterval()
     sys.setswitchinterval(1e-4)
+    spins = 0
     try:
-        stamps = []
         t = threading.Thread(target=worker)
         t.start()
         go.set()
         while t.is_alive():
-            stamps.append(time.perf_counter())
+            if inside[0]:
+                spins += 1
         t.join()
     finally:
         sys.setswitchinterval(previous)
-    t0, t1 = span
-    return sum(t0 < s < t1 for s in stamps)
+    return spins
 
 
 def test_long_calls_release_the_gil():
