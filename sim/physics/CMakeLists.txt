@@ -8,6 +8,7 @@ add_library(tmprl_sim
   src/planar_caster.cpp
   src/social_force.cpp
   src/people.cpp
+  src/walker_walls.cpp
   src/world.cpp
 )
 add_library(tmprl::sim ALIAS tmprl_sim)
