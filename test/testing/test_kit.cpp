@@ -34,19 +34,6 @@ TEST_F(Kit, StopsBeforeAClosedDoorAndExecutesPlans) {
   EXPECT_TRUE(kit::ReachesRegionWithin(*this, "room_a", 60.0));
 }
 
-TEST_F(Kit, AFailingAssertionDrawsTheDriveAndNamesThePicture) {
-  load("small", 3);
-  stepFor(1.0);  // standing still in the corridor
-  const ::testing::AssertionResult r = kit::ReachesRegionWithin(*this, "room_b", 5.0);
-  ASSERT_FALSE(r);
-  const std::string message = r.message();
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(message, m, std::regex("drawn in (\\S+\\.png)"))) << message;
-  EXPECT_TRUE(std::filesystem::exists(m[1].str())) << m[1];
-  EXPECT_GT(std::filesystem::file_size(m[1].str()), 1000u);
-  std::filesystem::remove(m[1].str());
-}
-
 namespace {
 // A failed assertion's message names its picture, which exists and shows something.
 void expectPictureNamed(const ::testing::AssertionResult& r) {
@@ -59,6 +46,12 @@ void expectPictureNamed(const ::testing::AssertionResult& r) {
   std::filesystem::remove(m[1].str());
 }
 }  // namespace
+
+TEST_F(Kit, AFailingAssertionDrawsTheDriveAndNamesThePicture) {
+  load("small", 3);
+  stepFor(1.0);  // standing still in the corridor
+  expectPictureNamed(kit::ReachesRegionWithin(*this, "room_b", 5.0));
+}
 
 TEST_F(Kit, EveryAssertionFailsWhenItsBehaviourIsBroken) {
   // Driving straight into the corridor's south wall for two seconds.

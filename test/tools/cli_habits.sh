@@ -3,14 +3,8 @@
 # documented exit code (0, 1, 2, 3, 130) from a real command.
 set -uo pipefail
 tmprl=$(realpath "$1"); src=$(realpath "$2"); work=$3
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
-expect() {  # expect CODE PATTERN COMMAND...
-  local code=$1 pattern=$2; shift 2
-  out=$("$@" 2>&1); rc=$?
-  [ "$rc" -eq "$code" ] || fail "expected exit $code, got $rc from: $* -- $out"
-  grep -qF -- "$pattern" <<< "$out" || fail "no '$pattern' in the output of: $* -- $out"
-}
 smoke="$src/experiments/smoke.yaml"
 
 # A second run into the same folder refuses, naming --resume and --force, and changes nothing.

@@ -5,14 +5,8 @@
 set -u
 tmprl=$1 src=$2 work=$3
 py=/usr/bin/python3
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
-expect() {  # expect CODE PATTERN COMMAND...
-  local code=$1 pattern=$2; shift 2
-  out=$("$@" 2>&1); rc=$?
-  [ "$rc" -eq "$code" ] || fail "expected exit $code, got $rc from: $* -- $out"
-  grep -qF -- "$pattern" <<< "$out" || fail "no '$pattern' in the output of: $* -- $out"
-}
 
 # plan: the best plan, --first (fewest actions), --rho, --bound, --horizon, clingo, and errors.
 expect 0 "quality -12.004, 3 actions (native backend)" "$tmprl" plan small --from west_end --to room_b

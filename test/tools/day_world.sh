@@ -7,8 +7,8 @@
 set -u
 tmprl=$1 src=$2 work=$3
 py=/usr/bin/python3
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
 
 # check: what is in the day.
 "$tmprl" check "$src/worlds/office-day.yaml" > check.txt || fail "check office-day"

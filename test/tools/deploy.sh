@@ -5,8 +5,8 @@
 set -u
 tmprl=$1 src=$2 work=$3
 py=/usr/bin/python3
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
 
 "$tmprl" deploy "$src/experiments/office-day.yaml" --quick --out dep --threads 2 > deploy.log 2>&1 ||
   { cat deploy.log; fail "deploy --quick"; }
