@@ -4,6 +4,7 @@ navigations reached their goals, comparisons found no mismatch, counts are what 
 Speeds are only required to be positive here (benchmarks report speeds; tests do not time)."""
 
 import json
+import math
 import sys
 
 
@@ -32,7 +33,9 @@ def check(name, j):
     elif name == "crowd":
         assert j["outcomes"] == {"reached": j["goals"]} and j["goals"] > 0, j["outcomes"]
         assert j["people"] >= 30 and j["person_contacts_robot_moving"] == 0, j
-        assert j["rtf"] > 0 and j["person_step_us"] > 0
+        # person_step_us is a difference of two timings: on a loaded machine it can come out at
+        # or below zero, so only its presence is checked.
+        assert j["rtf"] > 0 and math.isfinite(j["person_step_us"]), j
     else:
         raise SystemExit(f"check_bench: no checks for '{name}'")
 
