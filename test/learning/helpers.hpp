@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the learning tests: scratch folders, configs on the slow-door world
 // (worlds/slow_door.yaml), and reading results back through the schema.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -52,6 +53,16 @@ inline std::string configText(const std::string& world, int runs, int episodes, 
     << "\nseed: " << seed << "\ntasks:\n  - {name: into_room_b, from: west_end, to: room_b}\n"
     << extra;
   return s.str();
+}
+
+// The config is refused, and the error holds `want` (e.g. "bad.yaml:3:8: error: ...").
+inline void expectConfigError(const std::string& text, const std::string& want) {
+  try {
+    learning::parseExperimentConfig(text, "bad.yaml");
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const world::LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+  }
 }
 
 inline std::vector<learning::EpisodeRow> readEpisodes(const fs::path& dir) {

@@ -147,14 +147,7 @@ TEST(Deployment, TheSchedulesChangesCutTheDayIntoWindows) {
 }
 
 TEST(Deployment, BadSectionsGetFileLineColumnErrors) {
-  auto expectError = [](const std::string& text, const std::string& want) {
-    try {
-      parseExperimentConfig(text, "bad.yaml");
-      ADD_FAILURE() << "no error for:\n" << text;
-    } catch (const world::LoadError& e) {
-      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
-    }
-  };
+  const auto expectError = expectConfigError;
   const std::string head = "world: slow_door\ndeployment:\n";
   expectError(head + "  day: {from: \"18:00\", to: \"08:00\"}\n  tasks: [{from: west_end, to: room_b}]\n",
               "bad.yaml:3:8: error: the working day ends (08:00) before it starts (18:00)");

@@ -15,14 +15,7 @@ using namespace tmprl::test;
 namespace fs = std::filesystem;
 
 TEST(Experiment, BadConfigsGetFileLineColumnErrors) {
-  auto expectError = [](const std::string& text, const std::string& what) {
-    try {
-      parseExperimentConfig(text, "bad.yaml");
-      ADD_FAILURE() << "no error for: " << what;
-    } catch (const world::LoadError& e) {
-      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-    }
-  };
+  const auto expectError = expectConfigError;
   expectError(configText("slow_door", 1, 1, 1, "[tmp, dqn]"), "bad.yaml:2:15: error: unknown agent 'dqn'");
   expectError("world: slow_door\ntasks:\n  - {from: nowhere, to: room_b}\n",
               "bad.yaml:3:5: error: task 'nowhere->room_b': unknown landmark 'nowhere'");
