@@ -6,6 +6,7 @@ add_library(tmprl_planning
   src/path_tightening.cpp
   src/motion_planner.cpp
   src/pure_pursuit.cpp
+  src/scan_points.cpp
   src/navigator.cpp
   src/symbolic_domain.cpp
   src/task_planner.cpp

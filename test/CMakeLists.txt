@@ -47,6 +47,8 @@ gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 add_executable(test_planning
   planning/test_motion_planner.cpp
   planning/test_pure_pursuit.cpp
+  planning/test_open_list.cpp
+  planning/test_scan_points.cpp
   planning/test_navigator.cpp
   planning/test_task_planner.cpp
   planning/test_real_map_navigation.cpp

@@ -13,10 +13,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <queue>
 #include <unordered_map>
 
+#include "open_list.hpp"
 #include "path_tightening.hpp"
+#include "roadmap.hpp"
 #include "tmprl/check.hpp"
 #include "tmprl/sim/rng.hpp"
 
@@ -133,20 +134,6 @@ class SeededSampler : public ob::ValidStateSampler {
   std::uint64_t index_ = 0;
 };
 
-struct RoadEdge {
-  int to;
-  double length;
-  int doors_begin, doors_end;  // into Roadmap::doors
-};
-
-struct Roadmap {
-  std::vector<Vec2> points;
-  std::vector<int> start;  // CSR over edges
-  std::vector<RoadEdge> edges;
-  std::vector<int> doors;                     // the doors each edge passes near
-  std::vector<std::vector<int>> point_doors;  // the doors each milestone stands in
-};
-
 // A cached query: the exact bits of its end points and its exact door set (the hash only picks
 // the bucket).
 struct CacheKey {
@@ -202,18 +189,6 @@ constexpr unsigned long kMaxStalls = 8;      // growth rounds without a new mile
 constexpr int kSortedCandidatesFactor = 16;  // milestones ordered per query: this times connect_candidates
 constexpr int kTriedCandidatesFactor = 8;    // milestones tried at most: this times connect_candidates
 constexpr double kExtraBucket = 0.5;         // m: bucket size of a query's extra-obstacle field
-
-bool doorsOpen(const std::vector<int>& doors, const DoorSet& open) {
-  for (int d : doors)
-    if (!open.open(d)) return false;
-  return true;
-}
-
-bool edgeDoorsOpen(const Roadmap& roadmap, const RoadEdge& e, const DoorSet& open) {
-  for (int k = e.doors_begin; k < e.doors_end; ++k)
-    if (!open.open(roadmap.doors[k])) return false;
-  return true;
-}
 
 struct MotionPlanner::Impl {
   MotionPlannerConfig config;
@@ -309,16 +284,21 @@ void MotionPlanner::Impl::readRoadmap(const og::PRM::Graph& graph) {
     for (unsigned j : out) {
       const Vec2 a = roadmap.points[i], b = roadmap.points[j];
       field.doorsNear(a, b, radius, near);
-      const int begin = static_cast<int>(roadmap.doors.size());
+      roadmap.doors_from.push_back(static_cast<int>(roadmap.doors.size()));
       roadmap.doors.insert(roadmap.doors.end(), near.begin(), near.end());
-      roadmap.edges.push_back(
-          {static_cast<int>(j), (b - a).norm(), begin, static_cast<int>(roadmap.doors.size())});
+      roadmap.to.push_back(static_cast<int>(j));
+      roadmap.length.push_back((b - a).norm());
     }
-    roadmap.start[i + 1] = static_cast<int>(roadmap.edges.size());
+    roadmap.start[i + 1] = static_cast<int>(roadmap.to.size());
   }
+  roadmap.doors_from.push_back(static_cast<int>(roadmap.doors.size()));
   roadmap.point_doors.resize(n);
   for (unsigned i = 0; i < n; ++i)
     field.doorsNear(roadmap.points[i], roadmap.points[i], radius, roadmap.point_doors[i]);
+  roadmap.gated.resize(roadmap.to.size());
+  for (std::size_t k = 0; k < roadmap.to.size(); ++k)
+    roadmap.gated[k] = roadmap.doors_from[k] < roadmap.doors_from[k + 1] ||
+                       !roadmap.point_doors[static_cast<std::size_t>(roadmap.to[k])].empty();
 }
 
 void MotionPlanner::Impl::build(const world::WorldSpec& spec, std::uint64_t seed) {
@@ -436,35 +416,32 @@ Search astar(const Roadmap& roadmap, const QueryField& q, const DoorSet& open, d
   Search s{std::vector<double>(n + 1, kInf), std::vector<int>(n + 1, -1)};
   std::vector<double> to_goal(n, kInf);
   for (const auto& [i, d] : to_links) to_goal[i] = d;
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_list;
+  OpenList open_list(n + 1);
   for (const auto& [i, d] : from_links) {
     s.g[i] = d;
     s.parent[i] = -2;  // joined to the start
-    open_list.push({d + (roadmap.points[i] - to).norm(), i});
+    open_list.push(d + (roadmap.points[i] - to).norm(), i);
   }
   std::vector<char> closed(n + 1, 0);
   while (!open_list.empty()) {
-    const auto [f, u] = open_list.top();
-    open_list.pop();
-    if (closed[u]) continue;
+    const int u = open_list.pop().second;
     closed[u] = 1;
     if (u == n) break;
     if (std::isfinite(to_goal[u]) && s.g[u] + to_goal[u] < s.g[n]) {
       s.g[n] = s.g[u] + to_goal[u];
       s.parent[n] = u;
-      open_list.push({s.g[n], n});
+      open_list.push(s.g[n], n);
     }
     for (int k = roadmap.start[u]; k < roadmap.start[u + 1]; ++k) {
-      const RoadEdge& e = roadmap.edges[k];
-      if (closed[e.to]) continue;
-      const double ng = s.g[u] + e.length;
-      if (ng >= s.g[e.to]) continue;
-      if (!edgeDoorsOpen(roadmap, e, open) || !doorsOpen(roadmap.point_doors[e.to], open)) continue;
-      if (!q.extraFree(roadmap.points[u], roadmap.points[e.to], radius)) continue;
-      s.g[e.to] = ng;
-      s.parent[e.to] = u;
-      open_list.push({ng + (roadmap.points[e.to] - to).norm(), e.to});
+      const int v = roadmap.to[k];
+      const double ng = s.g[u] + roadmap.length[k];
+      // Both tests at once (no short cut): one branch, and one that is seldom taken.
+      if (closed[v] | (ng >= s.g[v])) continue;
+      if (roadmap.gated[k] && !edgeDoorsOpen(roadmap, k, open)) continue;
+      if (!q.extraFree(roadmap.points[u], roadmap.points[v], radius)) continue;
+      s.g[v] = ng;
+      s.parent[v] = u;
+      open_list.push(ng + (roadmap.points[v] - to).norm(), v);
     }
   }
   return s;
@@ -585,7 +562,7 @@ std::size_t MotionPlanner::milestones() const {
   return impl_->roadmap.points.size();
 }
 std::size_t MotionPlanner::roadmapEdges() const {
-  return impl_->roadmap.edges.size() / 2;
+  return impl_->roadmap.to.size() / 2;
 }
 std::size_t MotionPlanner::cacheSize() const {
   return impl_->cache.size();

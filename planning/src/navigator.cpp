@@ -86,7 +86,7 @@ class NavigationRun {
   NavResult finish(NavOutcome outcome);
   void readScan();
   double cautionCap() const;
-  std::vector<Vec2> unknownReturns() const;
+  std::vector<Vec2> unknownReturns();
   void faceTowards(const Vec2& target);
   bool replan();
   void noteProgress(const PursuitOutput& out, const Pose2& pose, double now);
@@ -106,7 +106,7 @@ class NavigationRun {
   PlanOptions one_off_;
   NavResult result_;
   Vec2 last_position_;
-  std::vector<Vec2> returns_;      // the latest scan's returns as world points
+  LazyScanPoints returns_;         // the latest scan's returns, as world points where asked
   double nearest_unknown_ = kInf;  // m to the nearest return ahead that the map does not explain
   std::int64_t scans_read_ = -1;
   std::shared_ptr<LocalController> controller_;
@@ -151,22 +151,21 @@ NavResult NavigationRun::finish(NavOutcome outcome) {
   return result_;
 }
 
-// The scan's returns as world points, for the controller's safety check (read again only when
-// a new scan has come in).
+// The scan's returns, for the controller's safety check (taken afresh only when a new scan has
+// come in; each return's world point is computed when a query first reaches it).
 void NavigationRun::readScan() {
   if (world_.scanCount() == scans_read_) return;
   scans_read_ = world_.scanCount();
-  returns_.clear();
   const sim::LidarScan& scan = world_.scan();
-  for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
-    if (scan.ranges[i] < scan.range_max) returns_.push_back(scan.point(i));
+  returns_.reset(scan);
   // The nearest unknown return ahead (people, mostly): the robot slows near them. A scan from
   // before the goal began may show a door that has opened since: it is not looked at.
   nearest_unknown_ = kInf;
   if (scan.time < t0_) return;
   const Pose2 pose = world_.robotPose();
   const Vec2 heading = pose.heading();
-  for (const Vec2& q : returns_) {
+  for (const Vec2& q :
+       returns_.within(pose.position, config_.caution_distance + config_.pursuit.footprint_radius)) {
     const Vec2 d = q - pose.position;
     const double dist = d.norm();
     if (dist >= nearest_unknown_ || dist > config_.caution_distance + config_.pursuit.footprint_radius ||
@@ -185,11 +184,11 @@ double NavigationRun::cautionCap() const {
 
 // The returns the map does not explain, nearby: what to replan around. One per kReturnCell
 // square (in ray order) is enough to plan around: a person close by gives dozens of returns.
-std::vector<Vec2> NavigationRun::unknownReturns() const {
+std::vector<Vec2> NavigationRun::unknownReturns() {
   std::vector<Vec2> unknown;
   std::unordered_set<std::int64_t> cells;
   const Vec2 here = world_.robotPose().position;
-  for (const Vec2& q : returns_) {
+  for (const Vec2& q : returns_.within(here, kUnknownHorizon)) {
     if ((q - here).norm() >= kUnknownHorizon || field_.clearance(q, open_, kKnownReturn) < kKnownReturn)
       continue;
     const auto cx = static_cast<std::int64_t>(std::floor(q.x() / kReturnCell));
@@ -307,7 +306,7 @@ NavResult NavigationRun::run() {
     }
     readScan();
     const Pose2 pose = world_.robotPose();
-    const PursuitOutput out = controller_->compute(pose, world_.robotTwist(), returns_);
+    const PursuitOutput out = controller_->computeFromScan(pose, world_.robotTwist(), returns_);
     record();
     noteProgress(out, pose, now);
     if (now - last_progress_ > config_.stuck_timeout) return finish(NavOutcome::Stuck);

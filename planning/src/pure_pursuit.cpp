@@ -221,8 +221,21 @@ void PurePursuit::setPath(std::vector<Vec2> points, std::optional<double> goal_y
   at_goal_ = false;
 }
 
+PursuitOutput LocalController::computeFromScan(const Pose2& pose, const Twist& twist, ScanPoints& scan) {
+  return compute(pose, twist, scan.within(pose.position, kInf));
+}
+
 PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist,
                                    const std::vector<Vec2>& obstacles) {
+  PointList all(obstacles);
+  return computeFromScan(pose, twist, all);
+}
+
+// Only two things look at the returns: the free distance along [progress, progress + horizon]
+// (returns within the clearance of that stretch, hence within horizon + clearance of its
+// start, the path being no shorter than its chord) and the gap to the nearest return (which
+// matters only below proximity_distance: above it the scale is 1).
+PursuitOutput PurePursuit::computeFromScan(const Pose2& pose, const Twist& twist, ScanPoints& scan) {
   PursuitOutput out;
   const PursuitParams& p = params_;
   if (track_.empty()) {
@@ -257,7 +270,8 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist,
   const double clearance = p.footprint_radius + p.safety_margin;
   const double horizon =
       stoppingDistance(std::max(p.desired_speed, twist.v), p) + p.stop_buffer + kLookAheadBeyondStop;
-  out.free_distance = track_.freeDistance(progress_, obstacles, clearance, horizon);
+  out.free_distance = track_.freeDistance(progress_, scan.within(track_.at(progress_), horizon + clearance),
+                                          clearance, horizon);
 
   const double speed = std::max(0.0, twist.v);
   const Vec2 target = track_.lookaheadPoint(pose.position, progress_, lookaheadDistance(speed, p));
@@ -280,7 +294,8 @@ PursuitOutput PurePursuit::compute(const Pose2& pose, const Twist& twist,
   }
   const double k = pursuitCurvature(pose, target);
   double nearest = kInf;
-  for (const Vec2& q : obstacles) nearest = std::min(nearest, (q - pose.position).squaredNorm());
+  for (const Vec2& q : scan.within(pose.position, p.footprint_radius + p.proximity_distance))
+    nearest = std::min(nearest, (q - pose.position).squaredNorm());
   const double gap = std::sqrt(nearest) - p.footprint_radius;
   const double v = std::min(
       regulatedSpeed(k, out.distance_to_goal, out.free_distance, p) * proximityScale(gap, p),

@@ -17,3 +17,6 @@ target_include_directories(tmprl_sim
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tmprl_sim PUBLIC tmprl::world PRIVATE tmprl_bullet)
 set_target_properties(tmprl_sim PROPERTIES EXPORT_NAME sim)
+# The normals' square roots need no errno (their arguments are never negative): without it the
+# compiler may vectorize them. IEEE square roots are exact, so the numbers do not change.
+set_source_files_properties(src/rng.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

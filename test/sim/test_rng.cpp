@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
+#include <vector>
 
 #include "tmprl/sim/rng.hpp"
 
@@ -91,4 +93,22 @@ TEST(Rng, BelowCoversRange) {
     seen.insert(v);
   }
   EXPECT_EQ(seen.size(), 7u);
+}
+
+// The lidar draws its noise in batches: the same numbers, bit for bit, as one call at a time,
+// and the stream left in the same place (batch sizes of a scan, and the edge cases).
+TEST(Rng, NormalsInABatchAreTheNormalsOneByOne) {
+  for (std::uint64_t seed : {0ull, 1ull, 42ull, 0xDEADBEEFull}) {
+    Rng one(seed), batch(seed);
+    for (std::size_t n : {0u, 1u, 2u, 7u, 360u, 1000u}) {
+      std::vector<double> got(n);
+      batch.normals(got.data(), n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double want = one.normal();
+        ASSERT_EQ(std::memcmp(&got[i], &want, sizeof want), 0)
+            << "seed " << seed << ", draw " << i << " of " << n;
+      }
+      ASSERT_EQ(one.next(), batch.next()) << "the streams part after a batch of " << n;
+    }
+  }
 }

@@ -136,9 +136,15 @@ void PlanarCaster::cast(const PlanarScene& scene, const Pose2& sensor, double ra
 
 void addRangeNoise(const LidarSpec& spec, Rng& rng, std::vector<float>& ranges) {
   if (spec.noise_stddev <= 0.0) return;
+  // One normal per return, in ray order (drawn in one batch: the same numbers, faster).
+  std::size_t returns = 0;
+  for (float r : ranges) returns += r < spec.range_max ? 1 : 0;
+  std::vector<double> noise(returns);
+  rng.normals(noise.data(), returns);
+  std::size_t k = 0;
   for (auto& r : ranges) {
     if (r >= spec.range_max) continue;
-    const double noisy = r + spec.noise_stddev * rng.normal();
+    const double noisy = r + spec.noise_stddev * noise[k++];
     r = static_cast<float>(std::clamp(noisy, spec.range_min, spec.range_max));
   }
 }

@@ -1,6 +1,7 @@
 #include "tmprl/sim/rng.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace tmprl::sim {
 namespace {
@@ -77,6 +78,26 @@ double Rng::normal() {
     s = u * u + v * v;
   } while (s >= 1.0 || s == 0.0);
   return u * std::sqrt(-2.0 * std::log(s) / s);
+}
+
+void Rng::normals(double* out, std::size_t n) {
+  // normal()'s draws and arithmetic in two passes: first every accepted pair (the rejection
+  // loop's branches are cheap with nothing else in flight), then the logarithms and roots,
+  // which do not depend on one another and so overlap in the pipeline.
+  std::vector<double> ss(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double u, v, s;
+    do {
+      u = 2.0 * uniform() - 1.0;
+      v = 2.0 * uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    out[i] = u;
+    ss[i] = s;
+  }
+  std::vector<double> logs(n);
+  for (std::size_t i = 0; i < n; ++i) logs[i] = std::log(ss[i]);
+  for (std::size_t i = 0; i < n; ++i) out[i] = out[i] * std::sqrt(-2.0 * logs[i] / ss[i]);
 }
 
 }  // namespace tmprl::sim

@@ -28,6 +28,7 @@
 #include <optional>
 #include <vector>
 
+#include "tmprl/planning/scan_points.hpp"
 #include "tmprl/sim/diff_drive.hpp"
 #include "tmprl/world/geometry.hpp"
 
@@ -144,6 +145,10 @@ class LocalController {
   /// scan's returns as world points.
   virtual PursuitOutput compute(const Pose2& pose, const Twist& twist,
                                 const std::vector<Vec2>& obstacles) = 0;
+  /// The same step with the scan's returns asked for by area (what the Navigator calls). A
+  /// controller that looks only near the robot overrides it and asks for less; by default it
+  /// asks for every return.
+  virtual PursuitOutput computeFromScan(const Pose2& pose, const Twist& twist, ScanPoints& scan);
 };
 
 class PurePursuit : public LocalController {
@@ -154,6 +159,8 @@ class PurePursuit : public LocalController {
   void setPath(std::vector<Vec2> points, std::optional<double> goal_yaw) override;
   const PathTrack& path() const override { return track_; }
   PursuitOutput compute(const Pose2& pose, const Twist& twist, const std::vector<Vec2>& obstacles) override;
+  /// Asks for the returns near the stretch of path it checks and near the footprint only.
+  PursuitOutput computeFromScan(const Pose2& pose, const Twist& twist, ScanPoints& scan) override;
 
  private:
   PursuitParams params_;

@@ -6,6 +6,7 @@
 // The generator is xoshiro256** seeded through splitmix64, and the normal variates use our
 // own Marsaglia polar method, so sequences are identical across standard libraries.
 
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -28,6 +29,9 @@ class Rng {
   std::uint64_t below(std::uint64_t n);  ///< uniform integer in [0, n), n > 0
   double normal();                       ///< standard normal
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
+  /// n standard normals into out: to the bit the numbers of n calls of normal(), and the
+  /// stream left where they leave it, in about half the time (the lidar draws one per return).
+  void normals(double* out, std::size_t n);
 
  private:
   std::uint64_t s_[4];
