@@ -101,6 +101,19 @@ double Core::distance(const Vec2& a, const Vec2& b, double* at) const {
   return best;
 }
 
+bool Core::clearlyBeyond(const Vec2& a, const Vec2& b, double r) const {
+  if (kind != Kind::Rect) return false;
+  // The margin dwarfs the rounding of these few operations (1e-15 m), so that distance()
+  // could never have come out below r for a segment that this calls beyond it.
+  constexpr double kMargin = 1e-9;
+  const Vec2 da = a - centre, db = b - centre;
+  const double xa = da.dot(axis), xb = db.dot(axis);
+  const double ya = world::cross(axis, da), yb = world::cross(axis, db);
+  const double gx = half_length + r + kMargin, gy = half_width + r + kMargin;
+  return (xa >= gx && xb >= gx) || (xa <= -gx && xb <= -gx) || (ya >= gy && yb >= gy) ||
+         (ya <= -gy && yb <= -gy);
+}
+
 Vec2 Core::nearestPoint(const Vec2& p) const {
   if (kind == Kind::Disc) {
     const Vec2 d = p - centre;
@@ -205,7 +218,7 @@ double ObstacleField::clearance(const Vec2& p, const DoorSet& open, double cap) 
   double best = cap;
   for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) {
     const Core& c = cores_[items_[i]];
-    if (present(c, open)) best = std::min(best, c.distance(p));
+    if (present(c, open) && !c.clearlyBeyond(p, p, best)) best = std::min(best, c.distance(p));
   }
   return best;
 }
@@ -263,7 +276,7 @@ bool ObstacleField::segmentFree(const Vec2& a, const Vec2& b, double radius, con
   return visitAlong(a, b, [&](int bucket) {
     for (std::uint32_t i = start_[bucket]; i < start_[bucket + 1]; ++i) {
       const Core& c = cores_[items_[i]];
-      if (present(c, open) && c.distance(a, b) < radius) return false;
+      if (present(c, open) && !c.clearlyBeyond(a, b, radius) && c.distance(a, b) < radius) return false;
     }
     return true;
   });
@@ -280,7 +293,7 @@ Vec2 ObstacleField::pushOut(const Vec2& p0, double radius, const DoorSet& open) 
     double best = radius;
     for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) {
       const Core& c = cores_[items_[i]];
-      if (!present(c, open)) continue;
+      if (!present(c, open) || c.clearlyBeyond(p, p, best)) continue;
       const double d = c.distance(p);
       if (d < best) {
         best = d;
@@ -303,7 +316,7 @@ std::pair<double, double> ObstacleField::closestApproach(const Vec2& a, const Ve
   visitAlong(a, b, [&](int bucket) {
     for (std::uint32_t i = start_[bucket]; i < start_[bucket + 1]; ++i) {
       const Core& c = cores_[items_[i]];
-      if (!present(c, open)) continue;
+      if (!present(c, open) || c.clearlyBeyond(a, b, best)) continue;
       double t = 0.0;
       const double d = c.distance(a, b, &t);
       if (d < best) {

@@ -64,6 +64,13 @@ double rotateInPlaceSpeed(double heading_error, const PursuitParams& p) {
 PathTrack::PathTrack(std::vector<Vec2> points) : points_(std::move(points)) {
   s_.resize(points_.size(), 0.0);
   for (std::size_t i = 1; i < points_.size(); ++i) s_[i] = s_[i - 1] + (points_[i] - points_[i - 1]).norm();
+  // The turn at each inner vertex, once: turningAhead sums them every control step.
+  turn_.resize(points_.size(), 0.0);
+  for (std::size_t i = 1; i + 1 < points_.size(); ++i) {
+    const Vec2 a = points_[i] - points_[i - 1], b = points_[i + 1] - points_[i];
+    if (a.squaredNorm() < 1e-18 || b.squaredNorm() < 1e-18) continue;  // a repeated point turns nothing
+    turn_[i] = std::abs(std::atan2(world::cross(a, b), a.dot(b)));
+  }
 }
 
 Vec2 PathTrack::at(double s) const {
@@ -140,9 +147,7 @@ double PathTrack::turningAhead(double s, double distance) const {
   for (std::size_t i = std::max<std::size_t>(1, from); i + 1 < points_.size(); ++i) {
     if (s_[i] <= s) continue;
     if (s_[i] > s + distance) break;
-    const Vec2 a = points_[i] - points_[i - 1], b = points_[i + 1] - points_[i];
-    if (a.squaredNorm() < 1e-18 || b.squaredNorm() < 1e-18) continue;
-    total += std::abs(std::atan2(world::cross(a, b), a.dot(b)));
+    total += turn_[i];
   }
   return total;
 }

@@ -80,6 +80,32 @@ TEST(Core, SegmentDistanceMatchesSampling) {
   }
 }
 
+// The cheap bound the field's queries skip cores with: whenever it says "beyond r", the exact
+// distance is at least r, and it says so for most far cores (or it would save nothing).
+TEST(Core, ClearlyBeyondNeverSkipsACoreWithinReach) {
+  sim::Rng rng(8);
+  const std::vector<Core> cores = {rect({0, 0}, 0.3, 1.0, 0.2), rect({1, 2}, -1.1, 0.05, 2.0),
+                                   rect({-2, 0.5}, 0.0, 0.6, 0.6)};
+  int beyond = 0, far = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const Vec2 a(rng.uniform(-4, 4), rng.uniform(-4, 4));
+    // Segments, points (a = b, as clearance and pushOut ask) and segments grazing at r.
+    const Vec2 b = trial % 3 == 0 ? a : Vec2(a + Vec2(rng.uniform(-2, 2), rng.uniform(-2, 2)));
+    for (const Core& c : cores) {
+      const double exact = c.distance(a, b);
+      // At the distance exactly, and a hair beyond it, too.
+      const double r = trial % 5 == 0 ? exact : trial % 5 == 1 ? exact + 5e-10 : rng.uniform(0.0, 1.5);
+      if (c.clearlyBeyond(a, b, r)) {
+        ++beyond;
+        ASSERT_GE(exact, r) << "trial " << trial;
+      }
+      far += exact > r + 0.5;
+    }
+  }
+  EXPECT_GT(beyond, far / 2);
+  EXPECT_FALSE(disc({0, 0}, 0.1).clearlyBeyond({5, 5}, {6, 6}, 0.1));  // discs: never claimed
+}
+
 TEST(ObstacleField, AgreesWithBruteForceOnRandomSegments) {
   const world::WorldSpec w = smallWorld();
   const ObstacleField field(w, 1.0, 0.7);

@@ -79,7 +79,8 @@ TEST(ScanPoints, PurePursuitAskingByAreaDecidesAsWithEveryReturn) {
       r = static_cast<float>(rng.below(40) == 0 ? rng.uniform(0.2, 3.0) : rng.uniform(2.5, 20.5));
     const std::vector<Vec2> all = allReturns(scan);
     std::vector<Vec2> path{{0, 0}};
-    for (int k = 0; k < 6; ++k) path.push_back(path.back() + Vec2(rng.uniform(0.2, 1.5), rng.uniform(-0.6, 0.6)));
+    for (int k = 0; k < 6; ++k)
+      path.push_back(path.back() + Vec2(rng.uniform(0.2, 1.5), rng.uniform(-0.6, 0.6)));
     const Pose2 pose{{rng.uniform(-0.2, 0.4), rng.uniform(-0.2, 0.2)}, rng.uniform(-0.3, 0.3)};
     const Twist twist{rng.uniform(0.0, 1.0), rng.uniform(-0.5, 0.5)};
     PurePursuit full, by_area, blind;
@@ -95,7 +96,8 @@ TEST(ScanPoints, PurePursuitAskingByAreaDecidesAsWithEveryReturn) {
       ASSERT_EQ(std::memcmp(&a.command, &b.command, sizeof a.command), 0);
       ASSERT_EQ(std::memcmp(&a.free_distance, &b.free_distance, sizeof(double)), 0);
       blocked += a.state == PursuitState::Blocked;
-      changed += a.state == PursuitState::Following && a.command.v != blind.compute(pose, twist, {}).command.v;
+      changed +=
+          a.state == PursuitState::Following && a.command.v != blind.compute(pose, twist, {}).command.v;
     }
   }
   EXPECT_GT(blocked, 20);  // the comparison saw stops

@@ -293,3 +293,22 @@ TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
   GTEST_SKIP() << std::hex << "unknown math fingerprint 0x" << fingerprint
                << " with an unknown physics hash 0x" << f.h << " (under CI=1 this fails)";
 }
+
+// The pose is read once per change of the robot's transform: a teleport, a step and a reset
+// each show at once (a pose kept from before any of them would be wrong).
+TEST(WorldPhysics, ThePoseFollowsEveryTeleportStepAndReset) {
+  World world(tmprl::test::twoRooms(), 1, {});
+  world.teleportRobot({{2.0, 1.5}, 0.5});
+  EXPECT_NEAR(world.robotPose().position.x(), 2.0, 1e-6);
+  EXPECT_NEAR(world.robotPose().yaw, 0.5, 1e-6);
+  world.teleportRobot({{1.0, 1.0}, -1.0});
+  EXPECT_NEAR(world.robotPose().position.x(), 1.0, 1e-6);
+  EXPECT_NEAR(world.robotPose().yaw, -1.0, 1e-6);
+  world.command(1.0, 0.0);
+  const Pose2 before = world.robotPose();
+  world.stepFor(0.5);
+  EXPECT_GT((world.robotPose().position - before.position).norm(), 0.05);
+  world.reset();
+  const World fresh(tmprl::test::twoRooms(), 1, {});
+  EXPECT_EQ(world.robotPose().position, fresh.robotPose().position);  // back at the world's start
+}

@@ -81,23 +81,23 @@ double Rng::normal() {
 }
 
 void Rng::normals(double* out, std::size_t n) {
-  // normal()'s draws and arithmetic in two passes: first every accepted pair (the rejection
-  // loop's branches are cheap with nothing else in flight), then the logarithms and roots,
-  // which do not depend on one another and so overlap in the pipeline.
-  std::vector<double> ss(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    double u, v, s;
-    do {
-      u = 2.0 * uniform() - 1.0;
-      v = 2.0 * uniform() - 1.0;
-      s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-    out[i] = u;
-    ss[i] = s;
+  // normal()'s draws and arithmetic in two passes. First every candidate pair in turn, kept or
+  // not without a branch (a rejected one is overwritten by the next), until n are kept: the
+  // stream ends where n calls of normal() leave it. Then the logarithms and roots, which do
+  // not depend on one another and so overlap in the pipeline.
+  std::vector<double> ss(n + 1), logs(n);
+  std::vector<double> us(n + 1);
+  std::size_t kept = 0;
+  while (kept < n) {
+    const double u = 2.0 * uniform() - 1.0;
+    const double v = 2.0 * uniform() - 1.0;
+    const double s = u * u + v * v;
+    us[kept] = u;
+    ss[kept] = s;
+    kept += static_cast<std::size_t>(s < 1.0 && s != 0.0);
   }
-  std::vector<double> logs(n);
   for (std::size_t i = 0; i < n; ++i) logs[i] = std::log(ss[i]);
-  for (std::size_t i = 0; i < n; ++i) out[i] = out[i] * std::sqrt(-2.0 * logs[i] / ss[i]);
+  for (std::size_t i = 0; i < n; ++i) out[i] = us[i] * std::sqrt(-2.0 * logs[i] / ss[i]);
 }
 
 }  // namespace tmprl::sim

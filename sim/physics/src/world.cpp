@@ -229,6 +229,7 @@ void World::step() {
   ph.robot->setAngularVelocity(btVector3(0, 0, t.omega));
   if (people_) stepPeopleBefore();
   ph.world.stepSimulation(config_.dt, 1, config_.dt);
+  pose_.reset();
   ++steps_;
   if (people_) stepPeopleAfter();
 
@@ -249,9 +250,11 @@ std::int64_t World::stepFor(double seconds) {
 }
 
 Pose2 World::robotPose() const {
+  if (pose_) return *pose_;
   const btTransform& t = physics_->robot->getWorldTransform();
   const btMatrix3x3& b = t.getBasis();
-  return Pose2{Vec2(t.getOrigin().x(), t.getOrigin().y()), std::atan2(b[1][0], b[0][0])};
+  pose_ = Pose2{Vec2(t.getOrigin().x(), t.getOrigin().y()), std::atan2(b[1][0], b[0][0])};
+  return *pose_;
 }
 
 Twist World::robotTwist() const {
@@ -265,6 +268,7 @@ void World::teleportRobot(const Pose2& pose) {
   btRigidBody* robot = physics_->robot.get();
   const btTransform t = planarTransform(pose.position, pose.yaw, 0.5 * spec_.robot.height);
   robot->setWorldTransform(t);
+  pose_.reset();
   robot->getMotionState()->setWorldTransform(t);
   robot->setInterpolationWorldTransform(t);
   robot->setLinearVelocity(btVector3(0, 0, 0));
@@ -453,6 +457,7 @@ void World::reset() {
   // Rebuilding every Bullet object leaves no contact cache or solver state behind, so an
   // episode after reset is exactly an episode in a new world.
   physics_.reset();
+  pose_.reset();
   buildPhysics();
 }
 

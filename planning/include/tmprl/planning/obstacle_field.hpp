@@ -58,6 +58,9 @@ struct Core {
   /// Distance from the segment [a, b] to the shape (zero when they meet). With `at`, also
   /// the parameter t in [0, 1] of the segment's point a + t (b - a) nearest the shape.
   double distance(const Vec2& a, const Vec2& b, double* at = nullptr) const;
+  /// True when a cheap bound shows the segment [a, b] lies farther than `r` (and a nanometre)
+  /// from a rectangle: both ends beyond one of its sides. False says nothing.
+  bool clearlyBeyond(const Vec2& a, const Vec2& b, double r) const;
   /// The point of the shape nearest p (p itself inside).
   Vec2 nearestPoint(const Vec2& p) const;
   /// The rectangle's corners, counter-clockwise (empty for a disc).

@@ -113,7 +113,8 @@ class PathTrack {
 
  private:
   std::vector<Vec2> points_;
-  std::vector<double> s_;  // cumulative arc length at each point
+  std::vector<double> s_;     // cumulative arc length at each point
+  std::vector<double> turn_;  // |turn| at each inner vertex, rad (0 at the ends)
 };
 
 // --- the controller --------------------------------------------------------------------------

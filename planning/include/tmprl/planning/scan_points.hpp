@@ -14,6 +14,7 @@
 // A return whose lower bound exceeds the radius (with a micrometre of slack for rounding) is
 // skipped without its point being computed; the others are computed and kept if within reach.
 
+#include <cstdint>
 #include <vector>
 
 #include "tmprl/world/geometry.hpp"
@@ -53,6 +54,9 @@ class LazyScanPoints final : public ScanPoints {
   world::LidarScan scan_;
   std::vector<Vec2> points_;  // per ray, valid where known_
   std::vector<char> known_;
+  int words_ = 0, bins_ = 0;          // 64-ray words per mask, range bins
+  std::vector<std::uint64_t> masks_;  // per range bin, a bit per ray whose return is in it
+  std::vector<std::uint64_t> candidates_;
   std::vector<Vec2> out_;
 };
 

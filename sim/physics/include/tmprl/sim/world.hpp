@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -189,6 +190,9 @@ class World {
   std::int64_t steer_period_steps_ = 10;
   std::vector<int> opened_;  // scratch
   std::vector<ObstacleSpec> runtime_obstacles_;
+  // robotPose() once per change of the robot's transform (a step, a teleport, a rebuild): the
+  // Navigator and the world ask for it several times a step.
+  mutable std::optional<Pose2> pose_;
 };
 
 }  // namespace tmprl::sim
