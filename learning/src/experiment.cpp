@@ -90,15 +90,22 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
                     isatty(2) ? ProgressStyle::Bar : ProgressStyle::Lines);
   const std::uint64_t motion_seed = motionSeed(c.seed);
 
+  // One roadmap, built once and shared; one motion planner per thread over it. The roadmap
+  // depends on the seed only and a planner's cost cache returns what it would compute, so
+  // results do not depend on which thread runs a job.
+  std::unique_ptr<planning::MotionPlanner> roadmap;
+  std::mutex roadmap_mutex;
   auto worker = [&] {
-    // One motion planner per thread: its roadmap depends on the seed only, and its cost cache
-    // returns what it would compute, so results do not depend on which thread runs a job.
     std::unique_ptr<planning::MotionPlanner> motion;
     for (;;) {
       const int i = next.fetch_add(1);
       if (i >= static_cast<int>(jobs.size())) return;
       try {
-        if (!motion) motion = std::make_unique<planning::MotionPlanner>(context.spec, motion_seed);
+        if (!motion) {
+          std::lock_guard<std::mutex> lock(roadmap_mutex);
+          if (!roadmap) roadmap = std::make_unique<planning::MotionPlanner>(context.spec, motion_seed);
+          motion = roadmap->share();
+        }
         const auto j0 = Clock::now();
         const JobEnd end = runJob(context, jobs[i], *motion, parts, budget, episodes_done);
         job_seconds[i] = {c.jobName(jobs[i]), secondsSince(j0)};

@@ -196,7 +196,7 @@ struct MotionPlanner::Impl {
   double radius;
   std::size_t door_count;
   ObstacleField field;
-  Roadmap roadmap;
+  std::shared_ptr<const Roadmap> roadmap_;  // shared by the planners share() makes
   std::unordered_map<CacheKey, MotionPath, CacheKeyHash> cache;
 
   Impl(const world::WorldSpec& spec, std::uint64_t seed, const MotionPlannerConfig& c)
@@ -207,6 +207,14 @@ struct MotionPlanner::Impl {
         field(spec, std::max(1.0, spec.robot.footprint_radius + c.margin + kFieldReach)) {
     build(spec, seed);
   }
+  // Another planner on the same roadmap (shared) and field (copied), with an empty cache.
+  Impl(const Impl& o)
+      : config(o.config),
+        footprint(o.footprint),
+        radius(o.radius),
+        door_count(o.door_count),
+        field(o.field),
+        roadmap_(o.roadmap_) {}
 
   void build(const world::WorldSpec& spec, std::uint64_t seed);
   std::shared_ptr<ob::SpaceInformation> space(const world::WorldSpec& spec, std::uint64_t seed,
@@ -270,9 +278,18 @@ unsigned long MotionPlanner::Impl::milestoneTarget(const Vec2& lo, const Vec2& h
 void MotionPlanner::Impl::readRoadmap(const og::PRM::Graph& graph) {
   const auto n = static_cast<unsigned>(boost::num_vertices(graph));
   const auto state = boost::get(og::PRM::vertex_state_t(), graph);
+  auto built = std::make_shared<Roadmap>();
+  Roadmap& roadmap = *built;
   roadmap.points.resize(n);
   for (unsigned i = 0; i < n; ++i) roadmap.points[i] = toVec(state[i]);
   roadmap.start.assign(n + 1, 0);
+  // Room for every edge at once (an upper bound: parallel edges are dropped below), so that
+  // the arrays grow without a doubling copy beside PRM's graph at the build's peak.
+  std::size_t degrees = 0;
+  for (unsigned i = 0; i < n; ++i) degrees += boost::out_degree(i, graph);
+  roadmap.to.reserve(degrees);
+  roadmap.length.reserve(degrees);
+  roadmap.doors_from.reserve(degrees + 1);
   std::vector<int> near;
   std::vector<unsigned> out;
   for (unsigned i = 0; i < n; ++i) {
@@ -299,6 +316,7 @@ void MotionPlanner::Impl::readRoadmap(const og::PRM::Graph& graph) {
   for (std::size_t k = 0; k < roadmap.to.size(); ++k)
     roadmap.gated[k] = roadmap.doors_from[k] < roadmap.doors_from[k + 1] ||
                        !roadmap.point_doors[static_cast<std::size_t>(roadmap.to[k])].empty();
+  roadmap_ = std::move(built);
 }
 
 void MotionPlanner::Impl::build(const world::WorldSpec& spec, std::uint64_t seed) {
@@ -454,6 +472,7 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
   TMPRL_CHECK(open.size() == door_count, "a DoorSet of " + std::to_string(open.size()) +
                                              " doors for a world of " + std::to_string(door_count));
   MotionPath out;
+  const Roadmap& roadmap = *roadmap_;
   const QueryField q(field, open, options);
   // The start and goal may stand within the margin; segments touching them keep only the
   // clearance they have.
@@ -523,7 +542,12 @@ MotionPath MotionPlanner::Impl::plan(const Vec2& from, const Vec2& to, const Doo
 
 MotionPlanner::MotionPlanner(const world::WorldSpec& spec, std::uint64_t seed, MotionPlannerConfig config)
     : impl_(std::make_unique<Impl>(spec, seed, config)) {}
+MotionPlanner::MotionPlanner(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 MotionPlanner::~MotionPlanner() = default;
+
+std::unique_ptr<MotionPlanner> MotionPlanner::share() const {
+  return std::unique_ptr<MotionPlanner>(new MotionPlanner(std::make_unique<Impl>(*impl_)));
+}
 
 MotionPath MotionPlanner::plan(const Vec2& from, const Vec2& to, const DoorSet& open,
                                const PlanOptions& options) {
@@ -559,10 +583,10 @@ const ObstacleField& MotionPlanner::field() const {
   return impl_->field;
 }
 std::size_t MotionPlanner::milestones() const {
-  return impl_->roadmap.points.size();
+  return impl_->roadmap_->points.size();
 }
 std::size_t MotionPlanner::roadmapEdges() const {
-  return impl_->roadmap.to.size() / 2;
+  return impl_->roadmap_->to.size() / 2;
 }
 std::size_t MotionPlanner::cacheSize() const {
   return impl_->cache.size();

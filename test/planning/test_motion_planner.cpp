@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "path_tightening.hpp"
 #include "reference/exact_paths.hpp"
@@ -279,6 +280,35 @@ TEST(MotionPlanner, SameSeedSamePathsAndCachedCosts) {
   const MotionPath near = a.plan({1.0001, 1}, {10.5, 5.5}, open);
   EXPECT_EQ(near.points.front(), Vec2(1.0001, 1));
   EXPECT_EQ(a.cacheSize(), 3u);
+}
+
+// A shared planner (one per experiment thread) plans to the bit as its own-roadmap twin does,
+// from another thread too, and keeps its cache apart.
+TEST(MotionPlanner, ASharedRoadmapPlansAsItsOwnAndCachesApart) {
+  const world::WorldSpec w = smallWorld();
+  MotionPlanner own(w, 9);
+  std::unique_ptr<MotionPlanner> shared;
+  {
+    MotionPlanner original(w, 9);
+    shared = original.share();
+    original.cost({1, 1}, {10.5, 5.5}, DoorSet::allOpen(w.doors.size()));
+    EXPECT_EQ(original.cacheSize(), 1u);
+    EXPECT_EQ(shared->cacheSize(), 0u);
+  }  // the roadmap outlives the planner that built it
+  EXPECT_EQ(shared->milestones(), own.milestones());
+  EXPECT_EQ(shared->roadmapEdges(), own.roadmapEdges());
+  const std::vector<std::pair<Vec2, Vec2>> queries = {
+      {{1, 1}, {10.5, 5.5}}, {{10.5, 5.5}, {1.5, 6}}, {{2, 5}, {11, 1}}};
+  for (const DoorSet& doors : {DoorSet::allOpen(w.doors.size()), DoorSet::allClosed(w.doors.size())}) {
+    for (const auto& [from, to] : queries) {
+      MotionPath mine = own.plan(from, to, doors);
+      MotionPath theirs;
+      std::thread([&] { theirs = shared->plan(from, to, doors); }).join();
+      ASSERT_EQ(mine.status, theirs.status);
+      ASSERT_EQ(mine.points, theirs.points);
+      EXPECT_EQ(mine.length, theirs.length);
+    }
+  }
 }
 
 TEST(MotionPlanner, ExtraObstaclesBlockTheCorridor) {

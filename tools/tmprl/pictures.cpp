@@ -1,6 +1,7 @@
 #include "pictures.hpp"
 
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -152,6 +153,9 @@ std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const
 }
 
 void experimentPictures(const ExperimentConfig& config, const std::string& out) {
+  // The runs are over and their planners freed; give that memory back before the renderer
+  // takes its own, so that the two peaks do not stack (docs/performance.md).
+  malloc_trim(0);
   const auto images = renderExperimentImages(config, out);
   const std::string script = dataDirectory() + "/tools/plot_learning.py";
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' > /dev/null";

@@ -81,6 +81,10 @@ class MotionPlanner {
   ~MotionPlanner();
   MotionPlanner(const MotionPlanner&) = delete;
   MotionPlanner& operator=(const MotionPlanner&) = delete;
+  /// Another planner on this one's roadmap, shared and not copied, with a cache of its own: one
+  /// per thread, one roadmap in memory. It plans exactly as this one does (the roadmap is
+  /// never changed after it is built, and a cache returns what it would compute).
+  std::unique_ptr<MotionPlanner> share() const;
 
   /// A path from `from` to `to` with the doors in `open` open. The start and goal may lie
   /// within the margin of an obstacle (the robot often stops there); closer than the
@@ -100,6 +104,7 @@ class MotionPlanner {
 
  private:
   struct Impl;
+  explicit MotionPlanner(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 
