@@ -123,6 +123,9 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
     }
   };
   report.threads = std::max(1, std::min(options.threads, static_cast<int>(jobs.size())));
+  if (options.progress)
+    std::cerr << fmt::format("tmprl: {} jobs to run on {} thread{}\n", jobs.size(), report.threads,
+                             report.threads == 1 ? "" : "s");
   std::vector<std::thread> pool;
   for (int t = 1; t < report.threads; ++t) pool.emplace_back(worker);
   worker();

@@ -232,7 +232,7 @@ nlohmann::json benchNav(const BenchOptions& options) {
                      {"path_m", runs.nav.path_length}};
   f["rtf"] = median(runs.rtfs);
   f["rtf_runs"] = runs.rtfs;
-  f["targets"] = {{"ratio_max", 1.02}, {"ratio_median", 1.01}, {"query_ms_median", 10.0}, {"rtf", 1500.0}};
+  f["targets"] = {{"ratio_max", 1.02}, {"ratio_median", 1.01}, {"query_ms_median", 10.0}, {"rtf", 3000.0}};
   return f;
 }
 
