@@ -85,8 +85,7 @@ void Rng::normals(double* out, std::size_t n) {
   // not without a branch (a rejected one is overwritten by the next), until n are kept: the
   // stream ends where n calls of normal() leave it. Then the logarithms and roots, which do
   // not depend on one another and so overlap in the pipeline.
-  std::vector<double> ss(n + 1), logs(n);
-  std::vector<double> us(n + 1);
+  std::vector<double> us(n), ss(n), logs(n);
   std::size_t kept = 0;
   while (kept < n) {
     const double u = 2.0 * uniform() - 1.0;
