@@ -18,9 +18,11 @@ const char* toString(ActionType t) {
 
 SymbolicDomain::SymbolicDomain(const world::WorldSpec& world) : world_(&world) {
   if (world.doors.size() > 64) throw std::invalid_argument("the symbolic domain supports at most 64 doors");
-  for (int d = 0; d < numDoors(); ++d)
+  for (int d = 0; d < numDoors(); ++d) {
+    if (!world.doors[d].usable()) continue;  // a side the robot cannot reach: never planned through
     for (ActionType t : {ActionType::Approach, ActionType::OpenDoor, ActionType::GoThrough})
       actions_.push_back({t, d});
+  }
 }
 
 const std::string& SymbolicDomain::objectName(int object) const {
@@ -45,6 +47,7 @@ SymbolicState SymbolicDomain::initialStateInRegion(int region) const {
 
 int SymbolicDomain::approachSide(int in, int door) const {
   const auto& d = world_->doors[door];
+  if (!d.usable()) return -1;
   if (d.regions[0] == in || d.regions[1] == in) return in;
   for (int k = 0; k < 2; ++k)
     if (world_->connected(in, d.regions[k])) return d.regions[k];

@@ -170,6 +170,7 @@ class ClingoPlanner final : public TaskPlanner {
         if (w.connected(static_cast<int>(a), static_cast<int>(b)))
           o << "connected(" << quoted(w.regions[a].name) << "," << quoted(w.regions[b].name) << ").\n";
     for (const auto& d : w.doors) {
+      if (!d.usable()) continue;  // never planned through (symbolic_domain.cpp)
       o << "door(" << quoted(d.name) << ").\n";
       for (int k = 0; k < 2; ++k) {
         o << "has(" << quoted(w.regions[d.regions[k]].name) << "," << quoted(d.name) << ").\n";

@@ -1,7 +1,9 @@
 // tmprl import-ros MAP.yaml --doors doors.yaml --locations locations.yaml [--objects F]
-//   [--connectivity F] --out world.yaml [--name N] [--start LANDMARK | --start-pose X,Y]
-// Reads a ROS map_server map and BWI's annotations, validates them as a world, and writes an
-// editable world file with every wall, region, door and landmark explicit.
+//   [--connectivity F] --out world.yaml [--name N] [--start LANDMARK | --start-pose X,Y] [--strict]
+// Reads a ROS map_server map and BWI's annotations, repairs what hand annotation gets wrong
+// (docs/real-maps.md, "Repairs"; each repair a `file:line:col: note:` on stderr and a comment
+// beside the item in the world), validates them as a world, and writes an editable world file
+// with every wall, region, door and landmark explicit. --strict refuses instead of repairing.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -23,6 +25,7 @@ struct ImportOptions {
   std::string map, doors, locations, objects, connectivity, out, name, start, robot;
   std::vector<double> start_pose;
   double open_mean = 20.0, open_stddev = 10.0;
+  bool strict = false;
 };
 
 std::string quoted(const std::string& s) {
@@ -41,6 +44,7 @@ void importRos(const ImportOptions& o) {
   text << "robot: " << quoted(absolute(robot)) << '\n';
   text << "map:\n  file: " << quoted(absolute(o.map)) << '\n';
   text << "  open_time: {mean: " << o.open_mean << ", stddev: " << o.open_stddev << "}\n";
+  if (!o.strict) text << "  repair: true\n";
   for (const auto& [key, value] : {std::pair{"doors", o.doors},
                                    {"locations", o.locations},
                                    {"objects", o.objects},
@@ -81,6 +85,10 @@ void importRos(const ImportOptions& o) {
   if (!o.locations.empty()) header += "\nand regions from " + o.locations;
   header += "\nUnits are metres; angles are degrees. Edit freely: `tmprl check` validates it.";
   for (const auto& n : world.notes) header += "\nnote: " + n;
+  if (!world.repairs.empty())
+    header += "\n" + std::to_string(world.repairs.size()) +
+              " repairs of the annotations, each beside what it changed (docs/real-maps.md):";
+  for (const auto& rep : world.repairs) header += "\n" + rep.format();
   fs::create_directories(out.parent_path());
   const std::string tmp = out.string() + ".tmp";
   {
@@ -89,6 +97,7 @@ void importRos(const ImportOptions& o) {
     if (!f) throw ExitError(1, "cannot write " + tmp);
   }
   fs::rename(tmp, out);
+  for (const auto& rep : world.repairs) std::cerr << rep.format() << '\n';
   for (const auto& n : world.notes) std::cerr << "tmprl: note: " << n << '\n';
   std::cout << fmt::format("{}: {} walls, {} regions, {} doors, {} landmarks\n", out.string(),
                            world.walls.size(), world.regions.size(), world.doors.size(),
@@ -118,6 +127,8 @@ void addImportRosCommand(CLI::App& app) {
   cmd->add_option("--open-mean", o->open_mean, "Mean door open time, seconds")->check(CLI::NonNegativeNumber);
   cmd->add_option("--open-stddev", o->open_stddev, "Door open time sd, seconds")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--strict", o->strict,
+                "Refuse annotations that need repairs (an error each, exit 2) instead of repairing them");
   cmd->callback([o] { importRos(*o); });
 }
 

@@ -1,7 +1,9 @@
 // A world file's `map:` key: a ROS map_server map with BWI's annotations (docs/real-maps.md).
 // Its walls, regions, doors and landmarks come first; the world file's own are added after.
+#include <algorithm>
 #include <cmath>
 
+#include "map_repair.hpp"
 #include "tmprl/world/ros_map.hpp"
 #include "world_parse.hpp"
 
@@ -14,24 +16,24 @@ using yaml::MapReader;
 
 // BWI's corner points mark a doorway's edges only roughly: on 3NE they fall up to a few cells
 // short of the raster wall. Each end moves outwards along the door's line to the first blocked
-// cell, at most kDoorSnap, and then one cell into it, so that the door closes its doorway. An
-// end with no wall within reach stays where it was, and validation reports the door.
-constexpr double kDoorSnap = 0.5;          // metres
-constexpr double kSnapStepInCells = 0.25;  // the search's step, in cells
+// cell, at most repair::kDoorSnap (kDoorSnapRepair with repairs), and then one cell into it, so
+// that the door closes its doorway. An end with no wall within reach stays where it was, and
+// validation reports the door (or, with repairs, the door is dropped).
+struct DoorEnds {
+  Vec2 end[2];
+  double moved[2] = {0.0, 0.0};  // how far each end went to its wall; -1 when it found none
+};
 
-std::pair<Vec2, Vec2> spanDoorway(const OccupancyMap& map, const Vec2& a, const Vec2& b) {
+DoorEnds spanDoorway(const OccupancyMap& map, const Vec2& a, const Vec2& b, double limit) {
   const Vec2 u = (b - a).normalized();
-  auto reach = [&](const Vec2& end, const Vec2& out) {
-    const double step = kSnapStepInCells * map.resolution;
-    for (double t = 0.0; t <= kDoorSnap; t += step) {
-      int col, row;
-      const Vec2 q = end + t * out;
-      if (!map.cellOf(q, col, row)) break;
-      if (map.blocked(col, row)) return Vec2(q + map.resolution * out);
-    }
-    return end;
-  };
-  return {reach(a, -u), reach(b, u)};
+  DoorEnds out;
+  const Vec2 corner[2] = {a, b}, outwards[2] = {-u, u};
+  for (int k = 0; k < 2; ++k) {
+    const auto t = repair::snapDistance(map, corner[k], outwards[k], limit);
+    out.end[k] = t ? Vec2(corner[k] + *t * outwards[k] + map.resolution * outwards[k]) : corner[k];
+    out.moved[k] = t ? *t : -1.0;
+  }
+  return out;
 }
 
 // What the `map:` key says: the files, the open times and which regions are corridors.
@@ -40,6 +42,7 @@ struct MapKey {
   DoorOpenTimes default_open;
   std::map<std::string, std::pair<DoorOpenTimes, Where>> open_times;  // by door name
   std::vector<std::pair<std::string, Where>> corridors;
+  bool repair = false;  // repair the annotations (docs/real-maps.md, "Repairs") instead of refusing them
 };
 
 MapKey readMapKey(Context& ctx, MapReader& r) {
@@ -49,6 +52,7 @@ MapKey readMapKey(Context& ctx, MapReader& r) {
   r.read("locations", k.locations);
   r.read("objects", k.objects);
   r.read("connectivity", k.connectivity);
+  r.read("repair", k.repair);
   if (const YAML::Node o = r.get("open_time"); o.IsDefined())
     readOpenTime(ctx, o, "map.open_time", k.default_open);
   if (const YAML::Node o = r.get("open_times"); o.IsDefined()) {
@@ -87,34 +91,76 @@ void addRegions(const std::vector<MapRegion>& regions, const std::string& file, 
   }
 }
 
-void addDoors(const std::vector<MapDoor>& doors, const OccupancyMap& map, const MapKey& k, Parsed& p) {
+// A map door whose ends found no wall, with repairs on: dropped, and noted once the regions are
+// known.
+struct DroppedDoor {
+  const MapDoor* door;
+  Vec2 end;
+};
+
+// The map's doors in their doorways: geometry and open times, with the regions they join bound
+// later (bindDoors), once the regions' repairs are known.
+void placeDoors(const std::vector<MapDoor>& doors, const OccupancyMap& map, const MapKey& k, Parsed& p,
+                std::vector<const MapDoor*>& placed, std::vector<DroppedDoor>& dropped,
+                std::vector<RepairNote>& notes) {
   for (const auto& md : doors) {
     DoorSpec d;
     d.name = md.name;
     d.where = md.where;
-    const auto [end1, end2] = spanDoorway(map, md.corner1, md.corner2);
-    const Vec2 span = end2 - end1;
-    d.center = 0.5 * (end1 + end2);
+    const DoorEnds ends =
+        spanDoorway(map, md.corner1, md.corner2, k.repair ? repair::kDoorSnapRepair : repair::kDoorSnap);
+    if (k.repair) {
+      const Vec2 corner[2] = {md.corner1, md.corner2};
+      if (ends.moved[0] < 0 || ends.moved[1] < 0) {
+        dropped.push_back({&md, corner[ends.moved[0] < 0 ? 0 : 1]});
+        continue;
+      }
+      std::string short_ends;
+      for (int e = 0; e < 2; ++e)
+        if (ends.moved[e] > repair::kDoorSnap)
+          short_ends += std::string(short_ends.empty() ? "" : " and ") + "its end at (" +
+                        shortNumber(corner[e].x()) + ", " + shortNumber(corner[e].y()) + ") " +
+                        shortNumber(ends.moved[e]) + " m";
+      if (!short_ends.empty())
+        notes.push_back({RepairNote::Subject::Door, md.name, md.where,
+                         "door '" + md.name + "' falls short of its wall, " + short_ends +
+                             "; it is snapped along its line to the wall"});
+    }
+    const Vec2 span = ends.end[1] - ends.end[0];
+    d.center = 0.5 * (ends.end[0] + ends.end[1]);
     d.yaw = std::atan2(span.y(), span.x());
     d.width = span.norm();
     if (auto it = k.open_times.find(d.name); it != k.open_times.end())
       it->second.first.applyTo(d);
     else
       k.default_open.applyTo(d);
+    p.spec.doors.push_back(d);
+    p.door_where.push_back({d.where, "door '" + d.name + "'"});
+    placed.push_back(&md);
+  }
+}
+
+// Which regions each placed door joins: the regions its approach points are annotated in, or
+// the part of a split region that holds the point.
+void bindDoors(const std::vector<const MapDoor*>& placed, std::size_t first, const repair::RegionParts& parts,
+               Parsed& p) {
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const MapDoor& md = *placed[i];
+    const DoorSpec& d = p.spec.doors[first + i];
     std::array<std::pair<std::string, Where>, 2> between;
     std::map<std::string, std::pair<Pose2, Where>> approach;
-    for (int i = 0; i < 2; ++i) {
-      const auto& [from, pose] = md.approach[i];
-      const Where w{md.approach_where[i], "door '" + md.name + "' approach from " + from};
-      between[i] = {from, w};
+    for (int k = 0; k < 2; ++k) {
+      const auto& [annotated, pose] = md.approach[k];
+      const std::string from = parts.partAt(p.spec, annotated, pose.position);
+      const Where w{md.approach_where[k], "door '" + md.name + "' approach from " + from};
+      between[k] = {from, w};
       // Our approach pose faces the door; BWI's yaw is the heading after passing through.
       const Vec2 face = d.center - pose.position;
       approach[from] = {Pose2{pose.position, std::atan2(face.y(), face.x())}, w};
     }
-    p.spec.doors.push_back(d);
     p.door_between.push_back(between);
     p.door_approach.push_back(approach);
-    p.door_where.push_back({d.where, "door '" + d.name + "'"});
+    p.door_unreachable.push_back({});
   }
 }
 
@@ -151,6 +197,17 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
   }
   WorldSpec& s = p.spec;
   s.map_file = map.source_file;
+  // The doors are read first, since a door painted into the map is cut into it before the walls
+  // are made; their problems are reported after the regions', in the files' usual order.
+  std::vector<MapDoor> doors;
+  std::vector<Diagnostic> door_problems;
+  try {
+    if (!k.doors.empty()) doors = loadMapDoors(base_dir / k.doors, k.repair);
+  } catch (const LoadError& e) {
+    door_problems = e.diagnostics();
+  }
+  std::vector<RepairNote> notes;
+  if (k.repair) repair::cutPaintedDoors(map, doors, notes);
   for (auto& w : rectangleWalls(map, mergeBlockedCells(map))) {
     p.wall_where.push_back({w.where, "map.file"});
     s.walls.push_back(std::move(w));
@@ -168,13 +225,33 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
     else
       s.regions[i].kind = "corridor";
   }
-  try {
-    if (!k.doors.empty()) addDoors(loadMapDoors(base_dir / k.doors), map, k, p);
-  } catch (const LoadError& e) {
-    collect(e);
+  ctx.diagnostics().insert(ctx.diagnostics().end(), door_problems.begin(), door_problems.end());
+  // Doors, then (with repairs) the regions that the walls and closed doors split or that overlap,
+  // then the doors bound to the regions their approach points are in, then their approach poses.
+  std::vector<const MapDoor*> placed;
+  std::vector<DroppedDoor> dropped;
+  const std::size_t first_door = s.doors.size();
+  placeDoors(doors, map, k, p, placed, dropped, notes);
+  repair::RegionParts parts;
+  if (k.repair && !ctx.failed()) parts = repair::repairRegions(p, notes);
+  bindDoors(placed, first_door, parts, p);
+  for (const auto& [md, end] : dropped) {
+    const std::string a = parts.partAt(s, md->approach[0].first, md->approach[0].second.position);
+    const std::string b = parts.partAt(s, md->approach[1].first, md->approach[1].second.position);
+    std::string text = "door '" + md->name + "' is dropped: its end at (" + shortNumber(end.x()) + ", " +
+                       shortNumber(end.y()) + ") reaches no wall within " +
+                       shortNumber(repair::kDoorSnapRepair) + " m along the door's line";
+    if (const std::string after = repair::connectionAfterDrop(p, a, b); !after.empty()) text += "; " + after;
+    notes.push_back({RepairNote::Subject::Door, md->name, md->where, text});
   }
+  if (k.repair) repair::repairApproaches(p, first_door, notes);
+  s.repairs = std::move(notes);
+  auto was_dropped = [&](const std::string& name) {
+    return std::any_of(dropped.begin(), dropped.end(),
+                       [&](const DroppedDoor& d) { return d.door->name == name; });
+  };
   for (const auto& [name, ow] : k.open_times)
-    if (s.doorIndex(name) < 0)
+    if (s.doorIndex(name) < 0 && !was_dropped(name))
       ctx.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
   try {
     if (!k.objects.empty()) addLandmarks(loadMapLandmarks(base_dir / k.objects), p);

@@ -54,6 +54,20 @@ GridMap rasterize(const WorldSpec& spec, Doorways doors, double resolution, doub
   return g;
 }
 
+std::vector<int> cellsInPolygon(const GridMap& grid, const Polygon& polygon) {
+  std::vector<int> out;
+  const double res = grid.resolution;
+  auto [lo, hi] = bounds(polygon);
+  const int x0 = std::max(0, static_cast<int>((lo.x() - grid.origin.x()) / res) - 1);
+  const int y0 = std::max(0, static_cast<int>((lo.y() - grid.origin.y()) / res) - 1);
+  const int x1 = std::min(grid.width - 1, static_cast<int>((hi.x() - grid.origin.x()) / res) + 1);
+  const int y1 = std::min(grid.height - 1, static_cast<int>((hi.y() - grid.origin.y()) / res) + 1);
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix)
+      if (pointInPolygon(grid.cellCenter(ix, iy), polygon)) out.push_back(grid.index(ix, iy));
+  return out;
+}
+
 int labelComponents(const GridMap& grid, std::vector<int>& labels) {
   labels.assign(grid.blocked.size(), -1);
   std::vector<int> stack;

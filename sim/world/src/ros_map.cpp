@@ -171,7 +171,7 @@ std::vector<WallSpec> rectangleWalls(const OccupancyMap& map, const std::vector<
 
 // --- BWI annotations --------------------------------------------------------------------------
 
-std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file) {
+std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file, bool same_region_twice) {
   Context ctx(file.string());
   const YAML::Node root = readYaml(ctx, file);
   ctx.throwIfFailed();
@@ -224,7 +224,7 @@ std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file) {
           d.approach.push_back({from, Pose2{Vec2((*v)[0], (*v)[1]), wrapAngle((*v)[2])}});
           d.approach_where.push_back(ctx.at(pt));
         }
-        if (ok && d.approach[0].first == d.approach[1].first) {
+        if (ok && !same_region_twice && d.approach[0].first == d.approach[1].first) {
           ctx.error(a, r.pathOf("approach"),
                     "door '" + d.name + "' is approached twice from '" + d.approach[0].first + "'");
           ok = false;

@@ -94,6 +94,10 @@ void validateWorld(WorldSpec& spec) {
     std::map<std::string, std::pair<Pose2, Where>> approach;
     for (int k = 0; k < 2; ++k) approach[p.spec.regions[d.regions[k]].name] = {d.approach[k], none};
     p.door_approach.push_back(approach);
+    std::vector<std::pair<std::string, Where>> unreachable;
+    for (int k = 0; k < 2; ++k)
+      if (!d.reachable[k]) unreachable.push_back({p.spec.regions[d.regions[k]].name, none});
+    p.door_unreachable.push_back(unreachable);
   }
   if (p.spec.start_landmark >= 0) p.start_landmark_name = p.spec.landmarks[p.spec.start_landmark].name;
   p.person_where.assign(p.spec.people.size(), none);

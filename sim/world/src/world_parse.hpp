@@ -29,6 +29,8 @@ struct Parsed {
   // Region names per door as written, resolved after all regions are read.
   std::vector<std::array<std::pair<std::string, Where>, 2>> door_between;
   std::vector<std::map<std::string, std::pair<Pose2, Where>>> door_approach;
+  /// Per door, the regions from which it cannot be reached (`unreachable_from:`), as written.
+  std::vector<std::vector<std::pair<std::string, Where>>> door_unreachable;
   std::vector<Where> door_where, region_where, landmark_where, wall_where;
   Where start_where;
   std::string start_landmark_name;

@@ -203,6 +203,15 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
       readOpenTime(ctx, o, r.pathOf("open_time"), times);
       times.applyTo(d);
     }
+    std::vector<std::pair<std::string, Where>> unreachable;
+    if (const YAML::Node u = r.get("unreachable_from"); u.IsDefined()) {
+      if (!u.IsSequence())
+        ctx.error(u, r.pathOf("unreachable_from"), "expected a list of regions");
+      else
+        for (std::size_t k = 0; k < u.size(); ++k)
+          if (auto s = yaml::toString(ctx, u[k], indexPath(r.pathOf("unreachable_from"), k)))
+            unreachable.push_back({*s, {ctx.at(u[k]), indexPath(r.pathOf("unreachable_from"), k)}});
+    }
     r.finish();
     if (d.name.empty()) continue;
     if (p.spec.doorIndex(d.name) >= 0) {
@@ -212,6 +221,7 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
     p.spec.doors.push_back(d);
     p.door_between.push_back(between);
     p.door_approach.push_back(approach);
+    p.door_unreachable.push_back(unreachable);
     p.door_where.push_back({d.where, path});
   }
 }

@@ -48,6 +48,11 @@ int WorldSpec::regionAt(const Vec2& p) const {
   return -1;
 }
 
+std::string RepairNote::format() const {
+  return (where.file.empty() ? std::string("<input>") : where.file) + ":" + std::to_string(where.line) + ":" +
+         std::to_string(where.column) + ": note: " + text;
+}
+
 std::pair<Vec2, Vec2> WorldSpec::bounds() const {
   Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
   auto grow = [&](const Vec2& p, double r) {

@@ -100,6 +100,16 @@ void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
       ok = false;
     }
     if (!ok) continue;
+    d.reachable = {true, true};
+    for (const auto& [name, where] : p.door_unreachable[i]) {
+      const int side = s.regionIndex(name) < 0 ? -1 : d.sideOf(s.regionIndex(name));
+      if (side < 0)
+        out.push_back({where.loc,
+                       "unreachable_from names '" + name + "', which door '" + d.name + "' does not join",
+                       where.path});
+      else
+        d.reachable[side] = false;
+    }
     for (const auto& [name, pw] : p.door_approach[i]) {
       if (s.regionIndex(name) < 0 || d.sideOf(s.regionIndex(name)) < 0)
         out.push_back({pw.second.loc,
@@ -139,7 +149,7 @@ void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
             {where.loc,
              "approach pose of door '" + d.name + "' for region '" + rname + "' is not inside that region",
              where.path});
-      else
+      else if (d.reachable[k])  // an unreachable side is where the robot cannot stand
         checkStandable(out, s, d.approach[k].position, where,
                        "approach pose of door '" + d.name + "' for '" + rname + "'");
     }
@@ -156,21 +166,13 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
   std::map<std::pair<int, int>, int> overlap_cells;
   std::vector<std::vector<int>> cells_of(s.regions.size());
   for (std::size_t r = 0; r < s.regions.size(); ++r) {
-    auto [lo, hi] = bounds(s.regions[r].polygon);
-    const int x0 = std::max(0, static_cast<int>((lo.x() - grid.origin.x()) / res) - 1);
-    const int y0 = std::max(0, static_cast<int>((lo.y() - grid.origin.y()) / res) - 1);
-    const int x1 = std::min(grid.width - 1, static_cast<int>((hi.x() - grid.origin.x()) / res) + 1);
-    const int y1 = std::min(grid.height - 1, static_cast<int>((hi.y() - grid.origin.y()) / res) + 1);
-    for (int iy = y0; iy <= y1; ++iy)
-      for (int ix = x0; ix <= x1; ++ix) {
-        if (!pointInPolygon(grid.cellCenter(ix, iy), s.regions[r].polygon)) continue;
-        const int c = grid.index(ix, iy);
-        if (owner[c] >= 0)
-          ++overlap_cells[{owner[c], static_cast<int>(r)}];
-        else
-          owner[c] = static_cast<int>(r);
-        cells_of[r].push_back(c);
-      }
+    cells_of[r] = cellsInPolygon(grid, s.regions[r].polygon);
+    for (int c : cells_of[r]) {
+      if (owner[c] >= 0)
+        ++overlap_cells[{owner[c], static_cast<int>(r)}];
+      else
+        owner[c] = static_cast<int>(r);
+    }
   }
   const int kMinOverlapCells = 4;  // 0.01 m^2; below that, shared edges on cell centres
   for (const auto& [pair, count] : overlap_cells)

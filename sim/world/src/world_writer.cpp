@@ -40,6 +40,13 @@ std::string body(const PedestrianBody& b) {
   return "radius: " + num(b.radius) + ", mass: " + num(b.mass) + ", height: " + num(b.height);
 }
 
+// The repairs of an imported map beside the item they changed, as comments.
+void repairComments(std::ostream& o, const WorldSpec& w, RepairNote::Subject subject,
+                    const std::string& name) {
+  for (const auto& r : w.repairs)
+    if (r.subject == subject && r.name == name) o << "  # repaired: " << r.text << '\n';
+}
+
 }  // namespace
 
 std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const std::string& header) {
@@ -66,13 +73,18 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
   }
   o << "regions:\n";
   for (const auto& r : w.regions) {
+    repairComments(o, w, RepairNote::Subject::Region, r.name);
     o << "  - name: " << r.name << "\n    kind: " << r.kind << "\n    polygon: [";
     for (std::size_t i = 0; i < r.polygon.size(); ++i) o << (i ? ", " : "") << point(r.polygon[i]);
     o << "]\n";
   }
+  for (const auto& r : w.repairs)  // doors the repairs dropped
+    if (r.subject == RepairNote::Subject::Door && w.doorIndex(r.name) < 0)
+      o << "# repaired: " << r.text << '\n';
   if (!w.doors.empty()) {
     o << "doors:\n";
     for (const auto& d : w.doors) {
+      repairComments(o, w, RepairNote::Subject::Door, d.name);
       const std::string& a = w.regions[d.regions[0]].name;
       const std::string& b = w.regions[d.regions[1]].name;
       o << "  - name: " << d.name << "\n    between: [" << a << ", " << b
@@ -80,6 +92,12 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
         << "\n    width: " << num(d.width) << "\n    thickness: " << num(d.thickness) << "\n    approach: {"
         << a << ": " << pose(d.approach[0]) << ", " << b << ": " << pose(d.approach[1])
         << "}\n    open_time: " << openTime(d) << '\n';
+      if (!d.usable()) {
+        o << "    unreachable_from: [";
+        for (int k = 0, n = 0; k < 2; ++k)
+          if (!d.reachable[k]) o << (n++ ? ", " : "") << w.regions[d.regions[k]].name;
+        o << "]\n";
+      }
     }
   }
   if (!w.landmarks.empty()) {

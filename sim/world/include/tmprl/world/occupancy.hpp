@@ -31,6 +31,9 @@ enum class Doorways { Open, Closed };
 /// grown shape.
 GridMap rasterize(const WorldSpec& spec, Doorways doors, double resolution, double inflation);
 
+/// The cells whose centres lie inside the polygon, row by row from the bottom.
+std::vector<int> cellsInPolygon(const GridMap& grid, const Polygon& polygon);
+
 /// Labels 4-connected components of free cells; blocked cells get -1. Returns the count.
 int labelComponents(const GridMap& grid, std::vector<int>& labels);
 

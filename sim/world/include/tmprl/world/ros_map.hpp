@@ -94,8 +94,9 @@ struct MapLandmark {
 };
 
 /// doors.yaml: a list of {name, approach: [{from, point: [x, y, yaw]}], door_corner_pt_1,
-/// door_corner_pt_2}, in metres and radians.
-std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file);
+/// door_corner_pt_2}, in metres and radians. A door approached twice from the same region is
+/// an error, unless `same_region_twice` (repairs: the region may be split between the points).
+std::vector<MapDoor> loadMapDoors(const std::filesystem::path& file, bool same_region_twice = false);
 /// locations.yaml: {locations: [names], polygons: [[px, py, ...]], data: image}. Polygons are
 /// in `map`'s image frame; a vertex off the image is an error.
 std::vector<MapRegion> loadMapRegions(const std::filesystem::path& file, const OccupancyMap& map);

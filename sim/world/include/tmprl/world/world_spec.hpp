@@ -79,6 +79,10 @@ struct DoorSpec {
   std::array<Pose2, 2> approach;             ///< approach pose in regions[i], facing the door
   OpenTimeSpec open_time;                    ///< outside every window (always, without windows)
   std::vector<OpenTimeWindow> open_windows;  ///< by time of day: sorted, never overlapping
+  /// Whether the robot can stand at approach[k]. An imported map's door whose approach on one
+  /// side lies in clutter with no clear pose near it stays in the world (its leaf still closes
+  /// the doorway) but is never planned through: going through ends on the side it cannot reach.
+  std::array<bool, 2> reachable{true, true};
   SourceLocation where;
 
   /// The open-time distribution for a request at time of day `t`: the window that holds t,
@@ -92,6 +96,8 @@ struct DoorSpec {
   Vec2 normal() const { return {-std::sin(yaw), std::cos(yaw)}; }
   /// Which side (0 or 1) region `r` is on, or -1 if the door does not join it.
   int sideOf(int region) const { return regions[0] == region ? 0 : regions[1] == region ? 1 : -1; }
+  /// Whether plans may use the door: the robot can stand on both of its sides.
+  bool usable() const { return reachable[0] && reachable[1]; }
 };
 
 /// Pedestrians are upright cylinders in the physics, walking by the social force model
@@ -139,6 +145,18 @@ struct LandmarkSpec {
   SourceLocation where;
 };
 
+/// What `tmprl import-ros` (a world's `map: {repair: true}`) changed in a map's annotations to
+/// make them a world that runs (docs/real-maps.md, "Repairs"). `where` is the annotation repaired.
+struct RepairNote {
+  enum class Subject { Region, Door };
+  Subject subject = Subject::Region;
+  std::string name;  ///< the region or door in the repaired world ("l3_400.2"), or as annotated
+  SourceLocation where;
+  std::string text;
+  /// `file:line:col: note: text`.
+  std::string format() const;
+};
+
 struct WorldSpec {
   std::string name;
   std::string source_file;
@@ -164,6 +182,8 @@ struct WorldSpec {
   /// What validation noticed and accepted: map regions that no door reaches, and where a map's
   /// connectivity file disagrees with the geometry. `tmprl check` prints them.
   std::vector<std::string> notes;
+  /// What a map's repairs changed, in the order they were made; empty without `repair: true`.
+  std::vector<RepairNote> repairs;
 
   int regionIndex(const std::string& name) const;
   int doorIndex(const std::string& name) const;

@@ -1,0 +1,517 @@
+#include "map_repair.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "tmprl/world/occupancy.hpp"
+
+namespace tmprl::world::repair {
+namespace {
+
+std::string num(double v) {
+  return shortNumber(v, 3);
+}
+std::string at(const Vec2& p) {
+  return "(" + num(p.x()) + ", " + num(p.y()) + ")";
+}
+std::string area(std::size_t cells, double res) {
+  return num(static_cast<double>(cells) * res * res) + " m^2";
+}
+
+// The validation raster (world_validation.cpp's checkRegions): 5 cm cells, walls and closed
+// doors grown by three quarters of a cell.
+constexpr double kRes = 0.05;
+GridMap closedRaster(const WorldSpec& spec) {
+  return rasterize(spec, Doorways::Closed, kRes, 0.75 * kRes);
+}
+
+// --- Cell sets and their outlines -------------------------------------------------------------
+
+// A set of grid cells in a window of the grid, as a mask.
+struct CellSet {
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+  std::vector<std::uint8_t> in;
+
+  bool has(int x, int y) const {
+    return x >= x0 && y >= y0 && x < x0 + w && y < y0 + h && in[(y - y0) * w + (x - x0)];
+  }
+  void set(int x, int y, bool v) { in[(y - y0) * w + (x - x0)] = v; }
+  std::size_t count() const { return static_cast<std::size_t>(std::count(in.begin(), in.end(), 1)); }
+};
+
+CellSet makeSet(const GridMap& g, const std::vector<int>& cells) {
+  CellSet s;
+  int x1 = -1, y1 = -1;
+  s.x0 = g.width;
+  s.y0 = g.height;
+  for (int c : cells) {
+    s.x0 = std::min(s.x0, c % g.width);
+    s.y0 = std::min(s.y0, c / g.width);
+    x1 = std::max(x1, c % g.width);
+    y1 = std::max(y1, c / g.width);
+  }
+  // One empty cell of margin on every side, so that outside is always reachable.
+  s.x0 -= 1;
+  s.y0 -= 1;
+  s.w = x1 - s.x0 + 2;
+  s.h = y1 - s.y0 + 2;
+  s.in.assign(static_cast<std::size_t>(s.w) * s.h, 0);
+  for (int c : cells) s.set(c % g.width, c / g.width, true);
+  return s;
+}
+
+// 4-connected components of the set's cells (label per mask index, -1 outside); returns sizes.
+std::vector<int> setComponents(const CellSet& s, std::vector<int>& label, bool of_complement) {
+  label.assign(s.in.size(), -1);
+  std::vector<int> sizes, stack;
+  for (int start = 0; start < static_cast<int>(s.in.size()); ++start) {
+    if ((s.in[start] != 0) == of_complement || label[start] >= 0) continue;
+    const int id = static_cast<int>(sizes.size());
+    sizes.push_back(0);
+    label[start] = id;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      ++sizes[id];
+      const int cx = c % s.w, cy = c / s.w;
+      const int nx[4] = {cx - 1, cx + 1, cx, cx}, ny[4] = {cy, cy, cy - 1, cy + 1};
+      for (int k = 0; k < 4; ++k) {
+        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= s.w || ny[k] >= s.h) continue;
+        const int n = ny[k] * s.w + nx[k];
+        if ((s.in[n] != 0) == of_complement || label[n] >= 0) continue;
+        label[n] = id;
+        stack.push_back(n);
+      }
+    }
+  }
+  return sizes;
+}
+
+// Makes the set one 4-connected piece without holes and without two cells that touch only at
+// a corner, so that its outline is one simple polygon. It only ever removes cells: a pinch loses
+// one of its two cells, a hole is opened by a one-cell channel straight up to the outside, and
+// pieces cut off are dropped (the largest stays).
+void makeSimple(CellSet& s) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int y = 0; y + 1 < s.h; ++y)
+      for (int x = 0; x + 1 < s.w; ++x) {
+        const bool a = s.in[y * s.w + x], b = s.in[y * s.w + x + 1];
+        const bool c = s.in[(y + 1) * s.w + x], d = s.in[(y + 1) * s.w + x + 1];
+        if (a && d && !b && !c) {
+          s.in[y * s.w + x] = 0;
+          changed = true;
+        } else if (b && c && !a && !d) {
+          s.in[y * s.w + x + 1] = 0;
+          changed = true;
+        }
+      }
+    std::vector<int> label;
+    const std::vector<int> sizes = setComponents(s, label, false);
+    if (sizes.size() > 1) {
+      const int keep = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+      for (std::size_t i = 0; i < s.in.size(); ++i)
+        if (s.in[i] && label[i] != keep) s.in[i] = 0;
+      changed = true;
+    }
+    // Holes: components of the complement that do not reach the margin.
+    std::vector<int> outside;
+    const std::vector<int> holes = setComponents(s, outside, true);
+    std::vector<std::uint8_t> border(holes.size(), 0);
+    for (int x = 0; x < s.w; ++x) border[outside[x]] = border[outside[(s.h - 1) * s.w + x]] = 1;
+    for (int y = 0; y < s.h; ++y) border[outside[y * s.w]] = border[outside[y * s.w + s.w - 1]] = 1;
+    for (int hole = 0; hole < static_cast<int>(holes.size()); ++hole) {
+      if (border[hole]) continue;
+      int top = -1;  // the hole's highest cell, leftmost of them
+      for (int i = 0; i < static_cast<int>(s.in.size()); ++i)
+        if (outside[i] == hole && (top < 0 || i / s.w > top / s.w)) top = i;
+      for (int y = top / s.w + 1, x = top % s.w; y < s.h && s.in[y * s.w + x]; ++y) s.in[y * s.w + x] = 0;
+      changed = true;
+      break;  // the complement changed: look again
+    }
+  }
+}
+
+// The outline of a simple cell set, counter-clockwise, in grid-corner coordinates, without
+// collinear vertices.
+std::vector<std::pair<int, int>> outline(const CellSet& s) {
+  // Each boundary edge, with the set on its left, keyed by its start corner.
+  std::map<std::pair<int, int>, std::pair<int, int>> next;
+  for (int y = 0; y < s.h; ++y)
+    for (int x = 0; x < s.w; ++x) {
+      if (!s.in[y * s.w + x]) continue;
+      const int gx = x + s.x0, gy = y + s.y0;
+      auto empty = [&](int dx, int dy) { return !s.has(gx + dx, gy + dy); };
+      if (empty(0, -1)) next[{gx, gy}] = {gx + 1, gy};
+      if (empty(1, 0)) next[{gx + 1, gy}] = {gx + 1, gy + 1};
+      if (empty(0, 1)) next[{gx + 1, gy + 1}] = {gx, gy + 1};
+      if (empty(-1, 0)) next[{gx, gy + 1}] = {gx, gy};
+    }
+  std::vector<std::pair<int, int>> loop;
+  if (next.empty()) return loop;
+  const auto start = next.begin()->first;  // the lowest-left corner
+  auto v = start;
+  do {
+    loop.push_back(v);
+    v = next.at(v);
+  } while (v != start && loop.size() <= next.size());
+  std::vector<std::pair<int, int>> out;
+  const std::size_t n = loop.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = loop[(i + n - 1) % n];
+    const auto& b = loop[i];
+    const auto& c = loop[(i + 1) % n];
+    const bool straight = (a.first == b.first && b.first == c.first) || (a.second == b.second && b.second == c.second);
+    if (!straight) out.push_back(b);
+  }
+  return out;
+}
+
+Polygon toPolygon(const GridMap& g, const std::vector<std::pair<int, int>>& corners) {
+  auto nm = [](double v) { return std::round(v * 1e9) / 1e9; };
+  Polygon poly;
+  for (const auto& [x, y] : corners)
+    poly.push_back(Vec2(nm(g.origin.x() + x * g.resolution), nm(g.origin.y() + y * g.resolution)));
+  return poly;
+}
+
+// A region's cells, reshaped: the outline of a simple version of the set.
+Polygon reshape(const GridMap& g, const std::vector<int>& cells) {
+  CellSet s = makeSet(g, cells);
+  makeSimple(s);
+  return toPolygon(g, outline(s));
+}
+
+std::string freeName(const WorldSpec& spec, const std::set<std::string>& taken, const std::string& base, int& k) {
+  for (;; ++k) {
+    const std::string name = base + "." + std::to_string(k);
+    if (spec.regionIndex(name) < 0 && !taken.count(name)) return name;
+  }
+}
+
+}  // namespace
+
+std::optional<double> snapDistance(const OccupancyMap& map, const Vec2& end, const Vec2& outwards, double limit) {
+  const double step = 0.25 * map.resolution;
+  for (double t = 0.0; t <= limit; t += step) {
+    int col, row;
+    const Vec2 q = end + t * outwards;
+    if (!map.cellOf(q, col, row)) break;
+    if (map.blocked(col, row)) return t;
+  }
+  return std::nullopt;
+}
+
+void cutPaintedDoors(OccupancyMap& map, const std::vector<MapDoor>& doors, std::vector<RepairNote>& notes) {
+  for (const auto& d : doors) {
+    int col, row;
+    const Vec2 mid = 0.5 * (d.corner1 + d.corner2);
+    if (!map.cellOf(mid, col, row) || !map.blocked(col, row)) continue;
+    const Vec2 u = (d.corner2 - d.corner1).normalized(), n(-u.y(), u.x());
+    const double length = (d.corner2 - d.corner1).norm(), step = 0.25 * map.resolution;
+    std::set<std::pair<int, int>> cut;
+    bool wall = true;
+    for (double t = 0.0; t <= length && wall; t += step)
+      for (double side : {1.0, -1.0}) {
+        double s = 0.0;
+        for (; s <= kPaintedWall; s += step) {
+          const Vec2 q = d.corner1 + t * u + side * s * n;
+          if (!map.cellOf(q, col, row) || !map.blocked(col, row)) break;
+          const double along = (map.cellCenter(col, row) - d.corner1).dot(u);
+          if (along > 0.0 && along < length) cut.insert({col, row});
+        }
+        if (s > kPaintedWall) wall = false;
+      }
+    if (!wall || cut.empty()) continue;
+    for (const auto& [c, r] : cut) map.cells[static_cast<std::size_t>(r) * map.width + c] = OccupancyMap::Free;
+    notes.push_back({RepairNote::Subject::Door, d.name, d.where,
+                     "door '" + d.name + "' is painted into the map as wall: its doorway from " + at(d.corner1) +
+                         " to " + at(d.corner2) + " is cut into the wall (" + std::to_string(cut.size()) +
+                         " cells cleared)"});
+  }
+}
+
+std::string RegionParts::partAt(const WorldSpec& spec, const std::string& name, const Vec2& p) const {
+  for (const auto& [old, parts] : parts_) {
+    if (old != name) continue;
+    for (const auto& part : parts) {
+      const int r = spec.regionIndex(part);
+      if (r >= 0 && pointInPolygon(p, spec.regions[r].polygon)) return part;
+    }
+  }
+  return name;
+}
+
+RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
+  RegionParts result;
+  WorldSpec& s = p.spec;
+  const int n_regions = static_cast<int>(p.map_regions);
+  if (n_regions == 0) return result;
+  const GridMap grid = closedRaster(s);
+  std::vector<std::vector<int>> cells(n_regions);
+  std::vector<std::vector<int>> claims(grid.blocked.size());
+  for (int r = 0; r < n_regions; ++r) {
+    cells[r] = cellsInPolygon(grid, s.regions[r].polygon);
+    for (int c : cells[r]) claims[c].push_back(r);
+  }
+  std::vector<int> label;
+  labelComponents(grid, label);
+  // Free cells of each region in each component (room) of the raster.
+  std::vector<std::map<int, int>> in_room(n_regions);
+  for (int r = 0; r < n_regions; ++r)
+    for (int c : cells[r])
+      if (label[c] >= 0) ++in_room[r][label[c]];
+  std::vector<double> polygon_area(n_regions);
+  for (int r = 0; r < n_regions; ++r) polygon_area[r] = std::abs(signedArea(s.regions[r].polygon));
+
+  // Overlaps: the pairs that validation reports (at least kMinOverlapCells cells in common).
+  constexpr int kMinOverlapCells = 4;
+  std::map<std::pair<int, int>, int> shared;
+  for (const auto& who : claims)
+    for (std::size_t i = 0; i < who.size(); ++i)
+      for (std::size_t j = i + 1; j < who.size(); ++j) ++shared[{who[i], who[j]}];
+  std::set<std::pair<int, int>> reported;
+  for (const auto& [pair, count] : shared)
+    if (count >= kMinOverlapCells) reported.insert(pair);
+  std::vector<std::set<int>> lost(n_regions);
+  std::map<std::pair<int, int>, std::array<int, 2>> went;  // pair -> cells to first, to second
+  auto smaller = [&](int a, int b) {
+    return polygon_area[a] < polygon_area[b] || (polygon_area[a] == polygon_area[b] && a < b);
+  };
+  auto contested = [&](const std::vector<int>& who) {
+    for (std::size_t i = 0; i < who.size(); ++i)
+      for (std::size_t j = i + 1; j < who.size(); ++j)
+        if (reported.count({who[i], who[j]})) return true;
+    return false;
+  };
+  auto award = [&](std::size_t c, int winner) {
+    const auto& who = claims[c];
+    for (int r : who)
+      if (r != winner) lost[r].insert(static_cast<int>(c));
+    for (std::size_t i = 0; i < who.size(); ++i)
+      for (std::size_t j = i + 1; j < who.size(); ++j)
+        if (reported.count({who[i], who[j]})) {
+          if (winner == who[i]) ++went[{who[i], who[j]}][0];
+          if (winner == who[j]) ++went[{who[i], who[j]}][1];
+        }
+  };
+  // Free cells first, each to the claimant with most free cells in the cell's room.
+  std::vector<int> free_won(n_regions, 0);
+  for (std::size_t c = 0; c < claims.size(); ++c) {
+    const auto& who = claims[c];
+    if (who.size() < 2 || label[c] < 0 || !contested(who)) continue;
+    int winner = who[0];
+    for (int r : who) {
+      const int mine = in_room[r][label[c]], best = in_room[winner][label[c]];
+      if (r != winner && (mine > best || (mine == best && smaller(r, winner)))) winner = r;
+    }
+    ++free_won[winner];
+    award(c, winner);
+  }
+  // Then the wall between them, to the claimant that won most of the free space (so that the
+  // region drawn into its neighbour is the one reshaped), else to the smaller one.
+  for (std::size_t c = 0; c < claims.size(); ++c) {
+    const auto& who = claims[c];
+    if (who.size() < 2 || label[c] >= 0 || !contested(who)) continue;
+    int winner = who[0];
+    for (int r : who)
+      if (r != winner && (free_won[r] > free_won[winner] || (free_won[r] == free_won[winner] && smaller(r, winner))))
+        winner = r;
+    award(c, winner);
+  }
+  for (const auto& [pair, count] : went) {
+    // Told of the region that gives up more of the overlap: the one drawn into its neighbour.
+    const bool first_gives = count[0] < count[1];
+    const int giver = first_gives ? pair.first : pair.second, taker = first_gives ? pair.second : pair.first;
+    const std::string& ng = s.regions[giver].name;
+    const std::string& nt = s.regions[taker].name;
+    const int to_giver = first_gives ? count[0] : count[1], to_taker = first_gives ? count[1] : count[0];
+    std::string text = "region '" + ng + "' overlaps region '" + nt + "' by " +
+                       area(static_cast<std::size_t>(shared[pair]), kRes) + "; ";
+    if (to_giver)
+      text += area(to_taker, kRes) + " of it goes to '" + nt + "' and " + area(to_giver, kRes) + " stays with '" + ng + "'";
+    else
+      text += "it goes to '" + nt + "'";
+    text += ", the room each part lies in";
+    notes.push_back({RepairNote::Subject::Region, ng, p.region_where[giver].loc, text});
+  }
+
+  // Splits, with the overlaps gone: pieces of a region in different rooms (doors closed).
+  const double footprint = kPi * s.robot.footprint_radius * s.robot.footprint_radius / (kRes * kRes);
+  struct Reshaped {
+    int region;
+    std::vector<std::vector<int>> parts;  // cells of each part, the largest first
+    std::size_t slivers = 0;              // free cells dropped
+  };
+  std::vector<Reshaped> reshaped;
+  for (int r = 0; r < n_regions; ++r) {
+    std::vector<int> kept;
+    for (int c : cells[r])
+      if (!lost[r].count(c)) kept.push_back(c);
+    std::map<int, int> votes;
+    for (int c : kept)
+      if (label[c] >= 0) ++votes[label[c]];
+    if (votes.empty()) continue;  // no free space: validation says so
+    std::vector<std::pair<int, int>> rooms;  // (cells, component)
+    for (const auto& [comp, count] : votes) rooms.push_back({count, comp});
+    std::stable_sort(rooms.begin(), rooms.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::vector<int> part_rooms{rooms[0].second};
+    for (std::size_t i = 1; i < rooms.size(); ++i)
+      if (rooms[i].first >= footprint) part_rooms.push_back(rooms[i].second);
+    if (part_rooms.size() == 1 && lost[r].empty()) continue;
+    // Each part: its room's free cells, and the region's walls nearest to it (breadth first).
+    std::map<int, int> part_of_room;
+    for (std::size_t k = 0; k < part_rooms.size(); ++k) part_of_room[part_rooms[k]] = static_cast<int>(k);
+    std::map<int, int> part;  // cell -> part
+    std::vector<int> queue;
+    std::size_t slivers = 0;
+    for (int c : kept) {
+      if (label[c] < 0) continue;
+      if (auto it = part_of_room.find(label[c]); it != part_of_room.end()) {
+        part[c] = it->second;
+        queue.push_back(c);
+      } else {
+        ++slivers;
+      }
+    }
+    std::set<int> walls;
+    for (int c : kept)
+      if (label[c] < 0) walls.insert(c);
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const int c = queue[q], cx = c % grid.width, cy = c / grid.width;
+      const int nx[4] = {cx - 1, cx + 1, cx, cx}, ny[4] = {cy, cy, cy - 1, cy + 1};
+      for (int k = 0; k < 4; ++k) {
+        if (!grid.contains(nx[k], ny[k])) continue;
+        const int nb = grid.index(nx[k], ny[k]);
+        if (!walls.count(nb) || part.count(nb)) continue;
+        part[nb] = part[c];
+        queue.push_back(nb);
+      }
+    }
+    Reshaped rs{r, std::vector<std::vector<int>>(part_rooms.size()), slivers};
+    for (const auto& [c, k] : part) rs.parts[k].push_back(c);
+    reshaped.push_back(std::move(rs));
+  }
+
+  // Rewrite, from the last region back, so that inserted parts do not move those still to come.
+  std::set<std::string> taken;
+  std::vector<RepairNote> split_notes;
+  for (auto it = reshaped.rbegin(); it != reshaped.rend(); ++it) {
+    const int r = it->region;
+    const RegionSpec original = s.regions[r];
+    const Where where = p.region_where[r];
+    std::vector<std::string> names{original.name};
+    int suffix = 2;
+    for (std::size_t k = 1; k < it->parts.size(); ++k) {
+      names.push_back(freeName(s, taken, original.name, suffix));
+      taken.insert(names.back());
+    }
+    s.regions[r].polygon = reshape(grid, it->parts[0]);
+    for (std::size_t k = 1; k < it->parts.size(); ++k) {
+      RegionSpec part = original;
+      part.name = names[k];
+      part.polygon = reshape(grid, it->parts[k]);
+      s.regions.insert(s.regions.begin() + r + static_cast<std::ptrdiff_t>(k), part);
+      p.region_where.insert(p.region_where.begin() + r + static_cast<std::ptrdiff_t>(k), where);
+    }
+    p.map_regions += it->parts.size() - 1;
+    if (it->parts.size() > 1) {
+      std::string text = "region '" + original.name + "' is split by walls into " + std::to_string(it->parts.size()) +
+                         " parts that only doors join; the largest (" + area(it->parts[0].size(), kRes) +
+                         ") keeps the name, ";
+      for (std::size_t k = 1; k < it->parts.size(); ++k)
+        text += std::string(k > 1 ? (k + 1 == it->parts.size() ? " and " : ", ") : "") + "'" + names[k] + "' (" +
+                area(it->parts[k].size(), kRes) + ")";
+      text += it->parts.size() > 2 ? " are new regions" : " is a new region";
+      if (it->slivers) text += "; slivers of " + area(it->slivers, kRes) + " beyond its walls are dropped";
+      split_notes.push_back({RepairNote::Subject::Region, original.name, where.loc, text});
+    }
+    result.add(original.name, names);
+  }
+  notes.insert(notes.end(), split_notes.rbegin(), split_notes.rend());
+  return result;
+}
+
+void repairApproaches(Parsed& p, std::size_t first_door, std::vector<RepairNote>& notes) {
+  WorldSpec& s = p.spec;
+  const double radius = s.robot.footprint_radius;
+  auto clearance = [&](const Vec2& q) { return std::min(distanceToWalls(s, q), distanceToObstacles(s, q)); };
+  for (std::size_t i = first_door; i < s.doors.size(); ++i) {
+    const DoorSpec& d = s.doors[i];
+    for (int k = 0; k < 2; ++k) {
+      const std::string& name = p.door_between[i][k].first;
+      const int r = s.regionIndex(name);
+      auto it = p.door_approach[i].find(name);
+      if (r < 0 || it == p.door_approach[i].end()) continue;
+      Pose2& pose = it->second.first;
+      const Where& where = it->second.second;
+      if (!pointInPolygon(pose.position, s.regions[r].polygon)) continue;  // a strict error
+      const double before = clearance(pose.position);
+      if (before >= radius) continue;
+      const double side = (pose.position - d.center).dot(d.normal()) >= 0.0 ? 1.0 : -1.0;
+      const Vec2 out = side * d.normal();
+      std::optional<Vec2> found;
+      const double step = 0.01;
+      for (int j = 1; j * step <= kApproachSearch + 1e-9 && !found; ++j)
+        for (double sign : {1.0, -1.0}) {
+          const Vec2 q = pose.position + sign * j * step * out;
+          if ((q - d.center).dot(out) >= radius && pointInPolygon(q, s.regions[r].polygon) && clearance(q) >= radius) {
+            found = q;
+            break;
+          }
+        }
+      const std::string what = "approach pose of door '" + d.name + "' for '" + name + "' at " + at(pose.position) +
+                               " is " + num(before) + " m from an obstacle, closer than the robot's radius " +
+                               num(radius) + " m; ";
+      if (found) {
+        auto nm = [](double v) { return std::round(v * 1e6) / 1e6; };
+        const Vec2 q(nm(found->x()), nm(found->y()));
+        notes.push_back({RepairNote::Subject::Door, d.name, where.loc,
+                         what + "it moves " + num((q - pose.position).norm()) + " m along the door's normal to " +
+                             at(q)});
+        const Vec2 face = d.center - q;
+        pose = Pose2{q, std::atan2(face.y(), face.x())};
+      } else {
+        notes.push_back({RepairNote::Subject::Door, d.name, where.loc,
+                         what + "no clear pose lies within " + num(kApproachSearch) +
+                             " m along the door's normal, so the door is kept but unreachable from '" + name +
+                             "', and plans do not go through it"});
+        p.door_unreachable[i].push_back({name, where});
+      }
+    }
+  }
+}
+
+std::string connectionAfterDrop(const Parsed& p, const std::string& a, const std::string& b) {
+  const WorldSpec& s = p.spec;
+  const int ra = s.regionIndex(a), rb = s.regionIndex(b);
+  if (ra < 0 || rb < 0) return "";
+  const GridMap grid = closedRaster(s);
+  std::vector<int> label;
+  labelComponents(grid, label);
+  // Regions joined: by sharing a room (doors closed), or by a door.
+  std::vector<int> parent(s.regions.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> root = [&](int x) { return parent[x] == x ? x : parent[x] = root(parent[x]); };
+  std::map<int, int> room_region;
+  for (std::size_t r = 0; r < s.regions.size(); ++r)
+    for (int c : cellsInPolygon(grid, s.regions[r].polygon))
+      if (label[c] >= 0) {
+        auto [it, fresh] = room_region.insert({label[c], static_cast<int>(r)});
+        if (!fresh) parent[root(static_cast<int>(r))] = root(it->second);
+      }
+  for (std::size_t i = 0; i < s.doors.size(); ++i) {
+    const int x = s.regionIndex(p.door_between[i][0].first), y = s.regionIndex(p.door_between[i][1].first);
+    if (x >= 0 && y >= 0) parent[root(x)] = root(y);
+  }
+  return root(ra) == root(rb) ? "'" + a + "' and '" + b + "' stay connected by other ways"
+                              : "'" + a + "' and '" + b + "' lose their connection";
+}
+
+}  // namespace tmprl::world::repair
