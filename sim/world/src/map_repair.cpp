@@ -167,7 +167,8 @@ std::vector<std::pair<int, int>> outline(const CellSet& s) {
     const auto& a = loop[(i + n - 1) % n];
     const auto& b = loop[i];
     const auto& c = loop[(i + 1) % n];
-    const bool straight = (a.first == b.first && b.first == c.first) || (a.second == b.second && b.second == c.second);
+    const bool straight =
+        (a.first == b.first && b.first == c.first) || (a.second == b.second && b.second == c.second);
     if (!straight) out.push_back(b);
   }
   return out;
@@ -188,7 +189,8 @@ Polygon reshape(const GridMap& g, const std::vector<int>& cells) {
   return toPolygon(g, outline(s));
 }
 
-std::string freeName(const WorldSpec& spec, const std::set<std::string>& taken, const std::string& base, int& k) {
+std::string freeName(const WorldSpec& spec, const std::set<std::string>& taken, const std::string& base,
+                     int& k) {
   for (;; ++k) {
     const std::string name = base + "." + std::to_string(k);
     if (spec.regionIndex(name) < 0 && !taken.count(name)) return name;
@@ -197,7 +199,8 @@ std::string freeName(const WorldSpec& spec, const std::set<std::string>& taken, 
 
 }  // namespace
 
-std::optional<double> snapDistance(const OccupancyMap& map, const Vec2& end, const Vec2& outwards, double limit) {
+std::optional<double> snapDistance(const OccupancyMap& map, const Vec2& end, const Vec2& outwards,
+                                   double limit) {
   const double step = 0.25 * map.resolution;
   for (double t = 0.0; t <= limit; t += step) {
     int col, row;
@@ -229,11 +232,12 @@ void cutPaintedDoors(OccupancyMap& map, const std::vector<MapDoor>& doors, std::
         if (s > kPaintedWall) wall = false;
       }
     if (!wall || cut.empty()) continue;
-    for (const auto& [c, r] : cut) map.cells[static_cast<std::size_t>(r) * map.width + c] = OccupancyMap::Free;
+    for (const auto& [c, r] : cut)
+      map.cells[static_cast<std::size_t>(r) * map.width + c] = OccupancyMap::Free;
     notes.push_back({RepairNote::Subject::Door, d.name, d.where,
-                     "door '" + d.name + "' is painted into the map as wall: its doorway from " + at(d.corner1) +
-                         " to " + at(d.corner2) + " is cut into the wall (" + std::to_string(cut.size()) +
-                         " cells cleared)"});
+                     "door '" + d.name + "' is painted into the map as wall: its doorway from " +
+                         at(d.corner1) + " to " + at(d.corner2) + " is cut into the wall (" +
+                         std::to_string(cut.size()) + " cells cleared)"});
   }
 }
 
@@ -321,7 +325,8 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
     if (who.size() < 2 || label[c] >= 0 || !contested(who)) continue;
     int winner = who[0];
     for (int r : who)
-      if (r != winner && (free_won[r] > free_won[winner] || (free_won[r] == free_won[winner] && smaller(r, winner))))
+      if (r != winner &&
+          (free_won[r] > free_won[winner] || (free_won[r] == free_won[winner] && smaller(r, winner))))
         winner = r;
     award(c, winner);
   }
@@ -335,7 +340,8 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
     std::string text = "region '" + ng + "' overlaps region '" + nt + "' by " +
                        area(static_cast<std::size_t>(shared[pair]), kRes) + "; ";
     if (to_giver)
-      text += area(to_taker, kRes) + " of it goes to '" + nt + "' and " + area(to_giver, kRes) + " stays with '" + ng + "'";
+      text += area(to_taker, kRes) + " of it goes to '" + nt + "' and " + area(to_giver, kRes) +
+              " stays with '" + ng + "'";
     else
       text += "it goes to '" + nt + "'";
     text += ", the room each part lies in";
@@ -357,10 +363,11 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
     std::map<int, int> votes;
     for (int c : kept)
       if (label[c] >= 0) ++votes[label[c]];
-    if (votes.empty()) continue;  // no free space: validation says so
+    if (votes.empty()) continue;             // no free space: validation says so
     std::vector<std::pair<int, int>> rooms;  // (cells, component)
     for (const auto& [comp, count] : votes) rooms.push_back({count, comp});
-    std::stable_sort(rooms.begin(), rooms.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::stable_sort(rooms.begin(), rooms.end(),
+                     [](const auto& x, const auto& y) { return x.first > y.first; });
     std::vector<int> part_rooms{rooms[0].second};
     for (std::size_t i = 1; i < rooms.size(); ++i)
       if (rooms[i].first >= footprint) part_rooms.push_back(rooms[i].second);
@@ -422,12 +429,12 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
     }
     p.map_regions += it->parts.size() - 1;
     if (it->parts.size() > 1) {
-      std::string text = "region '" + original.name + "' is split by walls into " + std::to_string(it->parts.size()) +
-                         " parts that only doors join; the largest (" + area(it->parts[0].size(), kRes) +
-                         ") keeps the name, ";
+      std::string text = "region '" + original.name + "' is split by walls into " +
+                         std::to_string(it->parts.size()) + " parts that only doors join; the largest (" +
+                         area(it->parts[0].size(), kRes) + ") keeps the name, ";
       for (std::size_t k = 1; k < it->parts.size(); ++k)
-        text += std::string(k > 1 ? (k + 1 == it->parts.size() ? " and " : ", ") : "") + "'" + names[k] + "' (" +
-                area(it->parts[k].size(), kRes) + ")";
+        text += std::string(k > 1 ? (k + 1 == it->parts.size() ? " and " : ", ") : "") + "'" + names[k] +
+                "' (" + area(it->parts[k].size(), kRes) + ")";
       text += it->parts.size() > 2 ? " are new regions" : " is a new region";
       if (it->slivers) text += "; slivers of " + area(it->slivers, kRes) + " beyond its walls are dropped";
       split_notes.push_back({RepairNote::Subject::Region, original.name, where.loc, text});
@@ -461,20 +468,21 @@ void repairApproaches(Parsed& p, std::size_t first_door, std::vector<RepairNote>
       for (int j = 1; j * step <= kApproachSearch + 1e-9 && !found; ++j)
         for (double sign : {1.0, -1.0}) {
           const Vec2 q = pose.position + sign * j * step * out;
-          if ((q - d.center).dot(out) >= radius && pointInPolygon(q, s.regions[r].polygon) && clearance(q) >= radius) {
+          if ((q - d.center).dot(out) >= radius && pointInPolygon(q, s.regions[r].polygon) &&
+              clearance(q) >= radius) {
             found = q;
             break;
           }
         }
-      const std::string what = "approach pose of door '" + d.name + "' for '" + name + "' at " + at(pose.position) +
-                               " is " + num(before) + " m from an obstacle, closer than the robot's radius " +
-                               num(radius) + " m; ";
+      const std::string what = "approach pose of door '" + d.name + "' for '" + name + "' at " +
+                               at(pose.position) + " is " + num(before) +
+                               " m from an obstacle, closer than the robot's radius " + num(radius) + " m; ";
       if (found) {
         auto nm = [](double v) { return std::round(v * 1e6) / 1e6; };
         const Vec2 q(nm(found->x()), nm(found->y()));
         notes.push_back({RepairNote::Subject::Door, d.name, where.loc,
-                         what + "it moves " + num((q - pose.position).norm()) + " m along the door's normal to " +
-                             at(q)});
+                         what + "it moves " + num((q - pose.position).norm()) +
+                             " m along the door's normal to " + at(q)});
         const Vec2 face = d.center - q;
         pose = Pose2{q, std::atan2(face.y(), face.x())};
       } else {

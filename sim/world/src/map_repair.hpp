@@ -17,13 +17,14 @@ namespace tmprl::world::repair {
 
 constexpr double kDoorSnap = 0.5;        ///< m an end moves to its wall in the strict reading (3NE needs it)
 constexpr double kDoorSnapRepair = 1.5;  ///< m it may move as a repair; beyond, the door is dropped
-constexpr double kPaintedWall = 0.6;     ///< m a painted doorway's wall reaches at most, each side of its line
+constexpr double kPaintedWall = 0.6;  ///< m a painted doorway's wall reaches at most, each side of its line
 constexpr double kApproachSearch = 1.5;  ///< m an approach pose moves at most along its door's normal
 
 /// How far one end of a door moves outwards along its line, in steps of a quarter cell, to the
 /// first blocked cell, at most `limit` metres; nullopt when no wall is within reach. The end
 /// then goes one cell further, into the wall, so that the door closes its doorway.
-std::optional<double> snapDistance(const OccupancyMap& map, const Vec2& end, const Vec2& outwards, double limit);
+std::optional<double> snapDistance(const OccupancyMap& map, const Vec2& end, const Vec2& outwards,
+                                   double limit);
 
 /// Cuts the doorway of each door painted into the raster as wall (the cell of its middle is
 /// blocked): every blocked cell whose centre lies between its corners, through the wall's
@@ -37,7 +38,9 @@ class RegionParts {
   /// The part of annotated region `name` that contains `p` (the name itself when the region
   /// was not split, or when no part contains p).
   std::string partAt(const WorldSpec& spec, const std::string& name, const Vec2& p) const;
-  void add(const std::string& name, std::vector<std::string> parts) { parts_.push_back({name, std::move(parts)}); }
+  void add(const std::string& name, std::vector<std::string> parts) {
+    parts_.push_back({name, std::move(parts)});
+  }
 
  private:
   std::vector<std::pair<std::string, std::vector<std::string>>> parts_;
