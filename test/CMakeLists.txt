@@ -11,6 +11,7 @@ add_executable(test_world
   world/test_world_writer.cpp
   world/test_clock.cpp
   world/test_people_spec.cpp
+  world/test_map_repair.cpp
 )
 target_link_libraries(test_world PRIVATE tmprl::world tmprl_reference_grid GTest::gtest GTest::gtest_main)
 target_include_directories(test_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/world/src)
@@ -53,6 +54,7 @@ add_executable(test_planning
   planning/test_task_planner.cpp
   planning/test_real_map_navigation.cpp
   planning/test_crowds.cpp
+  planning/test_messy_maps.cpp
 )
 target_link_libraries(test_planning PRIVATE tmprl::planning tmprl_reference_paths GTest::gtest GTest::gtest_main)
 target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/planning/src)
@@ -181,6 +183,21 @@ set_tests_properties(cli.import_ros_bwi_3ne PROPERTIES FIXTURES_SETUP imported_3
 add_test(NAME cli.imported_world_checks_ok COMMAND ${EXPECT_EXIT} 0 "doors: 25"
   $<TARGET_FILE:tmprl> check ${CMAKE_BINARY_DIR}/test-out/3ne/world.yaml)
 set_tests_properties(cli.imported_world_checks_ok PROPERTIES FIXTURES_REQUIRED imported_3ne)
+# A messy floor (test/data/messy_maps/): repaired, each repair a note at its file:line:col, and
+# refused with --strict.
+set(MESSY ${CMAKE_CURRENT_SOURCE_DIR}/data/messy_maps/everything)
+add_test(NAME cli.import_ros_repairs_a_messy_floor COMMAND ${EXPECT_EXIT} 0
+  "everything/locations.yaml:5:3: note: region 'lab' is split by walls into 2 parts"
+  $<TARGET_FILE:tmprl> import-ros ${MESSY}/map.yaml --doors ${MESSY}/doors.yaml --locations ${MESSY}/locations.yaml
+  --objects ${MESSY}/objects.yaml --out ${CMAKE_BINARY_DIR}/test-out/messy/world.yaml)
+set_tests_properties(cli.import_ros_repairs_a_messy_floor PROPERTIES FIXTURES_SETUP imported_messy)
+add_test(NAME cli.repaired_world_checks_ok COMMAND ${EXPECT_EXIT} 0 "doors: 3"
+  $<TARGET_FILE:tmprl> check ${CMAKE_BINARY_DIR}/test-out/messy/world.yaml)
+set_tests_properties(cli.repaired_world_checks_ok PROPERTIES FIXTURES_REQUIRED imported_messy)
+add_test(NAME cli.import_ros_strict_exits_2 COMMAND ${EXPECT_EXIT} 2
+  "everything/doors.yaml:18:3: error: door 'dAB' is approached twice from 'lab'"
+  $<TARGET_FILE:tmprl> import-ros ${MESSY}/map.yaml --doors ${MESSY}/doors.yaml --locations ${MESSY}/locations.yaml
+  --objects ${MESSY}/objects.yaml --strict --out ${CMAKE_BINARY_DIR}/test-out/messy-strict/world.yaml)
 add_test(NAME cli.import_ros_bad_map_exits_2 COMMAND ${EXPECT_EXIT} 2 "bad_map.yaml:2:13: error: expected a finite number (resolution)"
   $<TARGET_FILE:tmprl> import-ros ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_maps/bad_map.yaml
   --out ${CMAKE_BINARY_DIR}/test-out/bad/world.yaml)

@@ -20,6 +20,7 @@ add_library(tmprl_world
   src/png_file.cpp
   src/map_image.cpp
   src/ros_map.cpp
+  src/ros_import.cpp
   src/world_writer.cpp
   src/trajectory.cpp
   src/scan.cpp

@@ -30,6 +30,10 @@ void printDoors(const world::WorldSpec& w) {
                              d.open_windows.empty() ? "" : " otherwise");
     for (const auto& ow : d.open_windows)
       std::cout << fmt::format("  {:<16}   {:<11} {}\n", "", ow.window.text(), openTimeText(ow.open_time));
+    for (int k = 0; k < 2; ++k)
+      if (!d.reachable[k])
+        std::cout << fmt::format("  {:<16}   unreachable from {}: never planned through\n", "",
+                                 w.regions[d.regions[k]].name);
   }
 }
 
@@ -78,6 +82,10 @@ void printSummary(const world::WorldSpec& w) {
   for (const auto& [id, names] : groups)
     std::cout << "  {" << fmt::format("{}", fmt::join(names, ", ")) << "}\n";
   if (!w.map_file.empty()) std::cout << fmt::format("static geometry from the map {}\n", w.map_file);
+  if (!w.repairs.empty()) {
+    std::cout << fmt::format("repairs of the map's annotations: {}\n", w.repairs.size());
+    for (const auto& r : w.repairs) std::cout << "  " << r.format() << "\n";
+  }
   if (!w.notes.empty()) {
     std::cout << fmt::format("notes: {}\n", w.notes.size());
     for (const auto& n : w.notes) std::cout << "  " << n << "\n";

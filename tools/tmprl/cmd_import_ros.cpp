@@ -5,7 +5,6 @@
 // beside the item in the world), validates them as a world, and writes an editable world file
 // with every wall, region, door and landmark explicit. --strict refuses instead of repairing.
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -28,51 +27,30 @@ struct ImportOptions {
   bool strict = false;
 };
 
-std::string quoted(const std::string& s) {
-  return nlohmann::json(s).dump();
-}
 std::string absolute(const std::string& p) {
   return fs::absolute(p).lexically_normal().string();
 }
 
 void importRos(const ImportOptions& o) {
-  world::loadOccupancyMap(o.map);  // a broken map is reported first, with its own file:line:col
-  const std::string robot =
-      o.robot.empty() ? (fs::path(dataDirectory()) / "models" / "segbot.yaml").string() : o.robot;
-  std::ostringstream text;
-  text << "name: " << quoted(o.name.empty() ? fs::path(o.out).stem().string() : o.name) << '\n';
-  text << "robot: " << quoted(absolute(robot)) << '\n';
-  text << "map:\n  file: " << quoted(absolute(o.map)) << '\n';
-  text << "  open_time: {mean: " << o.open_mean << ", stddev: " << o.open_stddev << "}\n";
-  if (!o.strict) text << "  repair: true\n";
-  for (const auto& [key, value] : {std::pair{"doors", o.doors},
-                                   {"locations", o.locations},
-                                   {"objects", o.objects},
-                                   {"connectivity", o.connectivity}})
-    if (!value.empty()) text << "  " << key << ": " << quoted(absolute(value)) << '\n';
-  if (!o.start.empty()) {
-    text << "start: {landmark: " << quoted(o.start) << "}\n";
-  } else if (o.start_pose.size() == 2) {
-    text << "start: {pose: [" << o.start_pose[0] << ", " << o.start_pose[1] << "]}\n";
-  } else {
-    // No start given: the first object, else the first door's first approach point.
-    std::string start;
-    if (!o.objects.empty()) {
-      const auto objects = world::loadMapLandmarks(o.objects);
-      if (!objects.empty()) start = "{landmark: " + quoted(objects.front().name) + "}";
-    }
-    if (start.empty() && !o.doors.empty()) {
-      const auto doors = world::loadMapDoors(o.doors);
-      if (!doors.empty()) {
-        const world::Vec2 p = doors.front().approach.front().second.position;
-        start = fmt::format("{{pose: [{}, {}]}}", p.x(), p.y());
-      }
-    }
-    if (start.empty())
-      throw ExitError(2, "import-ros: give --start or --start-pose (no objects or doors to start at)");
-    text << "start: " << start << '\n';
+  world::RosImport in;
+  in.map = o.map;
+  in.doors = o.doors;
+  in.locations = o.locations;
+  in.objects = o.objects;
+  in.connectivity = o.connectivity;
+  in.robot = o.robot.empty() ? (fs::path(dataDirectory()) / "models" / "segbot.yaml").string() : o.robot;
+  in.name = o.name.empty() ? fs::path(o.out).stem().string() : o.name;
+  in.start_landmark = o.start;
+  if (o.start_pose.size() == 2) in.start_position = world::Vec2(o.start_pose[0], o.start_pose[1]);
+  in.open_mean = o.open_mean;
+  in.open_stddev = o.open_stddev;
+  in.strict = o.strict;
+  if (o.start.empty() && !in.start_position && o.objects.empty() && o.doors.empty()) {
+    world::loadOccupancyMap(o.map);  // a broken map is still reported first
+    throw ExitError(2, "import-ros: give --start or --start-pose (no objects or doors to start at)");
   }
-  const world::WorldSpec world = world::parseWorld(text.str(), o.map + " (import)", fs::current_path());
+  const world::WorldSpec world = world::importRos(in);
+  const std::string robot = in.robot.string();
 
   const fs::path out = fs::absolute(o.out);
   // Relative to the new file when it sits near the robot model, so the pair can move together.

@@ -343,8 +343,8 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
       text += area(to_taker, kRes) + " of it goes to '" + nt + "' and " + area(to_giver, kRes) +
               " stays with '" + ng + "'";
     else
-      text += "it goes to '" + nt + "'";
-    text += ", the room each part lies in";
+      text += "it goes to '" + nt + "', whose room it lies in";
+    if (to_giver) text += ", the room each part lies in";
     notes.push_back({RepairNote::Subject::Region, ng, p.region_where[giver].loc, text});
   }
 

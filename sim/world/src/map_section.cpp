@@ -119,11 +119,11 @@ void placeDoors(const std::vector<MapDoor>& doors, const OccupancyMap& map, cons
       for (int e = 0; e < 2; ++e)
         if (ends.moved[e] > repair::kDoorSnap)
           short_ends += std::string(short_ends.empty() ? "" : " and ") + "its end at (" +
-                        shortNumber(corner[e].x()) + ", " + shortNumber(corner[e].y()) + ") " +
+                        shortNumber(corner[e].x()) + ", " + shortNumber(corner[e].y()) + ") by " +
                         shortNumber(ends.moved[e]) + " m";
       if (!short_ends.empty())
         notes.push_back({RepairNote::Subject::Door, md.name, md.where,
-                         "door '" + md.name + "' falls short of its wall, " + short_ends +
+                         "door '" + md.name + "' falls short of its wall: " + short_ends +
                              "; it is snapped along its line to the wall"});
     }
     const Vec2 span = ends.end[1] - ends.end[0];

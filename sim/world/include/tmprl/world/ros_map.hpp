@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -104,6 +105,24 @@ std::vector<MapRegion> loadMapRegions(const std::filesystem::path& file, const O
 std::vector<MapLandmark> loadMapLandmarks(const std::filesystem::path& file);
 /// connectivity.yaml: region -> the regions it is said to connect to.
 std::map<std::string, std::vector<std::string>> loadMapConnectivity(const std::filesystem::path& file);
+
+// --- Importing -------------------------------------------------------------------------------
+
+/// What `tmprl import-ros` reads: a map, its annotations, and what the world file adds.
+struct RosImport {
+  std::filesystem::path map, doors, locations, objects, connectivity;  ///< all but map optional
+  std::filesystem::path robot;                                         ///< the robot model file
+  std::string name;                                                    ///< the world's name
+  std::string start_landmark;                                          ///< start at this landmark, or
+  std::optional<Vec2> start_position;  ///< at this position; else the first object, else the first door
+  double open_mean = 20.0, open_stddev = 10.0;  ///< every door's open time, seconds
+  bool strict = false;  ///< refuse what needs a repair (today's errors) instead of repairing it
+};
+
+/// Reads a map and its annotations into a validated world, as a world file with `map:` would
+/// (with `repair: true` unless strict; WorldSpec::repairs lists what changed). Throws LoadError
+/// with file:line:col diagnostics.
+WorldSpec importRos(const RosImport& in);
 
 /// Where a world's own connectivity (doors and door-free components) disagrees with a
 /// connectivity.yaml, one sentence per disagreeing pair, sorted.
