@@ -47,9 +47,9 @@ std::vector<std::string> expectedLines(const std::string& map, const std::string
   return lines;
 }
 
-const std::vector<std::string> kCorpus = {"clean",        "split_region",       "overlap",   "door_short",
-                                          "door_stale",   "painted_door",       "cluttered_approach",
-                                          "everything"};
+const std::vector<std::string> kCorpus = {
+    "clean",        "split_region",       "overlap",   "door_short", "door_stale",
+    "painted_door", "cluttered_approach", "everything"};
 
 }  // namespace
 
@@ -116,7 +116,8 @@ TEST(MapRepair, WhatEachRepairChanged) {
   w = importRos(corpusImport("painted_door", false));
   const DoorSpec& cut = w.doors[w.doorIndex("dAB")];
   for (const auto& wall : w.walls)
-    EXPECT_GT(distanceToRect(cut.center, wall.center(), wall.axis(), wall.halfLength(), wall.halfWidth()), 0.0);
+    EXPECT_GT(distanceToRect(cut.center, wall.center(), wall.axis(), wall.halfLength(), wall.halfWidth()),
+              0.0);
   // A door short of its wall reaches it; a stale one is gone.
   w = importRos(corpusImport("door_short", false));
   EXPECT_NEAR(w.doors[w.doorIndex("dB")].width, 2.2 + 2 * 0.05, 0.06);

@@ -63,8 +63,8 @@ WorldSpec importRos(const RosImport& in) {
       }
     }
     if (start.empty())
-      throw LoadError({Diagnostic{{in.map.string(), 0, 0},
-                                  "no start: give one (there are no objects or doors to start at)", ""}});
+      throw LoadError({Diagnostic{
+          {in.map.string(), 0, 0}, "no start: give one (there are no objects or doors to start at)", ""}});
     text << "start: " << start << '\n';
   }
   return parseWorld(text.str(), in.map.string() + " (import)", fs::current_path());
