@@ -206,6 +206,8 @@ add_test(NAME cli.check_bwi_3ne_reports_connectivity COMMAND ${EXPECT_EXIT} 0
   $<TARGET_FILE:tmprl> check bwi-3ne)
 add_test(NAME cli.bench_realmap_smoke COMMAND bash -c "\"$1\" bench realmap --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" realmap \"$2\""
   _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/realmap_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
+add_test(NAME cli.bench_floor_smoke COMMAND bash -c "\"$1\" bench floor --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" floor \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/floor_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 
 # A run killed by SIGINT or SIGKILL at seeded random moments, then --resume: byte-identical to
 # the uninterrupted run.

@@ -139,6 +139,47 @@ TEST(WorldPhysics, AThousandTopSpeedDrivesIntoThinWallsAndClosedDoorsNeverPassTh
   EXPECT_EQ(passes, 0) << passes << " of " << drives << " drives passed through";
 }
 
+// The two rooms, with 600 more wall boxes (a row of small pillars south of them): above
+// 512 boxes, the walls go into Bullet as one compound body, as a whole floor's do.
+std::string withManyWallBoxes(std::string text) {
+  std::string pillars;
+  for (int i = 0; i < 600; ++i)
+    pillars += "  - [" + std::to_string(0.015 * i) + ", -1, " + std::to_string(0.015 * i) + ", -1.05]\n";
+  text.replace(text.find("walls:\n"), 7, "walls:\n" + pillars);
+  return text;
+}
+
+TEST(WorldPhysics, CompoundWallsStopTheRobotAndNeverLetItThrough) {
+  std::string text = "wall_thickness: 0.02\n" + withManyWallBoxes(tmprl::test::kTwoRooms);
+  const WorldSpec spec = parseWorld(text, "many_walls.yaml", ".");
+  ASSERT_GT(spec.walls.size(), 512u);
+  WorldConfig config;
+  config.lidar_enabled = false;
+  World world(spec, 1, config);
+  // Into the west wall at the top speed: stopped in contact, as with one body per box.
+  world.teleportRobot({{2.0, 1.5}, kPi});
+  const double r = spec.robot.footprint_radius;
+  world.command(spec.robot.maxLinearSpeed(), 0.0);
+  for (int i = 0; i < 500; ++i) world.step();
+  EXPECT_NEAR(world.robotPose().position.x(), 0.01 + r, 0.02);
+  EXPECT_TRUE(touches(world, "wall"));
+  EXPECT_LT(std::abs(world.robotTwist().v), 0.05);
+  // And 300 drives at the 2 cm dividing wall (the door closed): none passes.
+  Rng rng(2025);
+  int passes = 0;
+  for (int drive = 0; drive < 300; ++drive) {
+    world.teleportRobot({{rng.uniform(3.5, 4.7), rng.uniform(0.4, 2.3)}, rng.uniform(-1.2, 1.2)});
+    world.command(spec.robot.maxLinearSpeed(), 0.0);
+    bool through = false;
+    for (int i = 0; i < 200; ++i) {
+      world.step();
+      through = through || world.robotPose().position.x() > 5.0;
+    }
+    passes += through;
+  }
+  EXPECT_EQ(passes, 0);
+}
+
 TEST(WorldPhysics, DifferentSeedsDrawDifferentDoorTimes) {
   World a(tmprl::test::twoRooms(), 5, {}), b(tmprl::test::twoRooms(), 6, {});
   EXPECT_NE(a.requestOpen(0), b.requestOpen(0));

@@ -30,6 +30,10 @@ def check(name, j):
         assert j["navigation"]["outcome"] == "reached", j["navigation"]
         assert (j["regions"], j["doors"]) == (32, 25), j
         assert j["rtf"] > 0 and j["load_ms"] > 0
+    elif name == "floor":
+        assert j["navigation"]["outcome"] == "reached", j["navigation"]
+        assert (j["cells"], j["regions"], j["doors"], j["repairs"]) == ([2000, 1000], 60, 40, 0), j
+        assert j["walls"] > 512 and j["rtf"] > 0 and j["import_and_load_s"] > 0, j
     elif name == "crowd":
         assert j["outcomes"] == {"reached": j["goals"]} and j["goals"] > 0, j["outcomes"]
         assert j["people"] >= 30 and j["person_contacts_robot_moving"] == 0, j

@@ -45,5 +45,6 @@ nlohmann::json benchRender(const BenchOptions& options);
 nlohmann::json benchRealmap(const BenchOptions& options);
 nlohmann::json benchSoak(const BenchOptions& options);
 nlohmann::json benchCrowd(const BenchOptions& options);
+nlohmann::json benchFloor(const BenchOptions& options);
 
 }  // namespace tmprl::cli

@@ -32,7 +32,8 @@ void addBenchCommand(CLI::App& app) {
       {"sim", benchSim},       {"plan", benchPlan},
       {"nav", benchNav},       {"experiment", benchExperiment},
       {"render", benchRender}, {"realmap", benchRealmap},
-      {"soak", benchSoak},     {"crowd", benchCrowd}};
+      {"soak", benchSoak},     {"crowd", benchCrowd},
+      {"floor", benchFloor}};
   auto* cmd = app.add_subcommand("bench", "Run one benchmark and print its figures as JSON");
   auto name = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();

@@ -17,6 +17,9 @@ using world::cross;
 namespace {
 
 // What a collision object is, kept in its user index; its number in user index 2.
+// Worlds with more wall boxes than this put them into Bullet as one compound body (buildPhysics).
+constexpr std::size_t kCompoundWalls = 512;
+
 enum ObjectKind : int { kWall = 1, kDoor = 2, kObstacle = 3, kRobot = 4, kRuntimeObstacle = 5, kPerson = 6 };
 
 // How often walkers steer (the social force); they move every physics step.
@@ -145,11 +148,30 @@ void World::buildPhysics() {
   ph.world.getSolverInfo().m_numIterations = config_.solver_iterations;
   const double h = spec_.wall_height;
 
+  // Bullet walks every collision object each step (activation, kinematic state, bounding
+  // boxes), so a whole floor's thousand wall boxes cost more than the robot's contacts. Above
+  // kCompoundWalls the walls become the children of one compound body, whose tree of child
+  // boxes finds the few near the robot. Smaller worlds (the office, 3NE) keep one body per box,
+  // as their recorded results were made with.
+  const bool compound = spec_.walls.size() > kCompoundWalls;
+  auto walls =
+      compound ? std::make_unique<btCompoundShape>(true, static_cast<int>(spec_.walls.size())) : nullptr;
   for (std::size_t i = 0; i < spec_.walls.size(); ++i) {
     const auto& w = spec_.walls[i];
     const Vec2 u = w.axis();
-    ph.addStatic(Physics::box(w.halfLength(), w.halfWidth(), 0.5 * h),
-                 planarTransform(w.center(), std::atan2(u.y(), u.x()), 0.5 * h), kWall, static_cast<int>(i));
+    auto box = Physics::box(w.halfLength(), w.halfWidth(), 0.5 * h);
+    const btTransform t = planarTransform(w.center(), std::atan2(u.y(), u.x()), 0.5 * h);
+    if (!compound) {
+      ph.addStatic(std::move(box), t, kWall, static_cast<int>(i));
+      continue;
+    }
+    walls->addChildShape(t, box.get());
+    ph.shapes.push_back(std::move(box));
+  }
+  if (compound) {
+    btTransform identity;
+    identity.setIdentity();
+    ph.addStatic(std::move(walls), identity, kWall, -1);
   }
   for (std::size_t i = 0; i < spec_.obstacles.size(); ++i) {
     const auto& o = spec_.obstacles[i];
