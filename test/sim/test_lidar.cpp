@@ -117,6 +117,30 @@ TEST(Lidar, PlanarCasterIsExactAgainstBruteForce) {
   }
 }
 
+TEST(Lidar, PlanarCasterIsExactOverCompoundWallsNearAndBeyondItsRange) {
+  // A 60 m x 40 m hall with 600 small pillars on a 2 m grid: more than 512 wall boxes, so they
+  // go into Bullet as compound bodies of 8 m squares, and the lidar skips the squares beyond its
+  // 20 m range. Between the pillars rays run far; every one still matches the brute force over
+  // every box.
+  std::string text =
+      "walls:\n  - [0, 0, 60, 0]\n  - [60, 0, 60, 40]\n  - [60, 40, 0, 40]\n  - [0, 40, 0, 0]\n";
+  for (int i = 0; i < 600; ++i) {
+    const std::string x = std::to_string(1 + 2 * (i % 30)), y = std::to_string(1 + 2 * (i / 30));
+    text += "  - {from: [" + x + ", " + y + "], to: [" + x + ", " + y + "], thickness: 0.04}\n";
+  }
+  text += "regions:\n  - {name: hall, rect: [0, 0, 60, 40]}\nstart: {pose: [2, 2, 0]}\n";
+  const WorldSpec w = parseWorld(text, "hall.yaml", ".");
+  ASSERT_GT(w.walls.size(), 512u);
+  World world(w, 1, noiseless());
+  const auto edges = specBoxEdges(w, false);
+  for (const Pose2& p : randomFreePoses(w, 30, 12, 0.05)) {
+    const LidarScan scan = world.scanFrom(p);
+    for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
+      expectSameHit(edges, p.position, p.yaw + scan.angleOf(i), scan.ranges[i], scan.range_max,
+                    "ray " + std::to_string(i));
+  }
+}
+
 TEST(Lidar, PartialFieldOfView) {
   WorldSpec w = loadWorld(tmprl::test::worldPath("office"));
   w.robot.lidar.fov = degToRad(270);

@@ -156,6 +156,12 @@ TEST(WorldPhysics, CompoundWallsStopTheRobotAndNeverLetItThrough) {
   WorldConfig config;
   config.lidar_enabled = false;
   World world(spec, 1, config);
+  // The lidar sees the compound's boxes: the west wall's inner face, 2 m straight ahead.
+  const LidarScan scan = world.scanFrom({{2.0, 1.5}, kPi});
+  int ahead = 0;
+  for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
+    if (std::abs(scan.angleOf(i)) < std::abs(scan.angleOf(ahead))) ahead = i;
+  EXPECT_NEAR(scan.ranges[ahead], 2.0 - 0.01, 0.01);
   // Into the west wall at the top speed: stopped in contact, as with one body per box.
   world.teleportRobot({{2.0, 1.5}, kPi});
   const double r = spec.robot.footprint_radius;

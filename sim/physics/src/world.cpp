@@ -19,6 +19,7 @@ namespace {
 // What a collision object is, kept in its user index; its number in user index 2.
 // Worlds with more wall boxes than this put them into Bullet as one compound body (buildPhysics).
 constexpr std::size_t kCompoundWalls = 512;
+constexpr double kWallTile = 8.0;  // metres, the side of a compound's square
 
 enum ObjectKind : int { kWall = 1, kDoor = 2, kObstacle = 3, kRobot = 4, kRuntimeObstacle = 5, kPerson = 6 };
 
@@ -149,29 +150,33 @@ void World::buildPhysics() {
   const double h = spec_.wall_height;
 
   // Bullet walks every collision object each step (activation, kinematic state, bounding
-  // boxes), so a whole floor's thousand wall boxes cost more than the robot's contacts. Above
-  // kCompoundWalls the walls become the children of one compound body, whose tree of child
-  // boxes finds the few near the robot. Smaller worlds (the office, 3NE) keep one body per box,
-  // as their recorded results were made with.
-  const bool compound = spec_.walls.size() > kCompoundWalls;
-  auto walls =
-      compound ? std::make_unique<btCompoundShape>(true, static_cast<int>(spec_.walls.size())) : nullptr;
-  for (std::size_t i = 0; i < spec_.walls.size(); ++i) {
-    const auto& w = spec_.walls[i];
-    const Vec2 u = w.axis();
-    auto box = Physics::box(w.halfLength(), w.halfWidth(), 0.5 * h);
-    const btTransform t = planarTransform(w.center(), std::atan2(u.y(), u.x()), 0.5 * h);
-    if (!compound) {
-      ph.addStatic(std::move(box), t, kWall, static_cast<int>(i));
-      continue;
+  // boxes), and so does the lidar's scene, so a whole floor's thousand wall boxes cost more than
+  // the robot's contacts. Above kCompoundWalls the walls are grouped by the kWallTile square
+  // their centre falls in, one compound body per square: Bullet pairs the robot with the few
+  // squares it overlaps, and the lidar skips squares beyond its range. Smaller worlds (the
+  // office, 3NE) keep one body per box, as their recorded results were made with.
+  if (spec_.walls.size() <= kCompoundWalls) {
+    for (std::size_t i = 0; i < spec_.walls.size(); ++i) {
+      const auto& w = spec_.walls[i];
+      const Vec2 u = w.axis();
+      ph.addStatic(Physics::box(w.halfLength(), w.halfWidth(), 0.5 * h),
+                   planarTransform(w.center(), std::atan2(u.y(), u.x()), 0.5 * h), kWall,
+                   static_cast<int>(i));
     }
-    walls->addChildShape(t, box.get());
-    ph.shapes.push_back(std::move(box));
-  }
-  if (compound) {
+  } else {
+    std::map<std::pair<long, long>, std::unique_ptr<btCompoundShape>> tiles;
+    for (const auto& w : spec_.walls) {
+      const Vec2 u = w.axis(), c = w.center();
+      auto& tile =
+          tiles[{std::lround(std::floor(c.x() / kWallTile)), std::lround(std::floor(c.y() / kWallTile))}];
+      if (!tile) tile = std::make_unique<btCompoundShape>(true);
+      auto box = Physics::box(w.halfLength(), w.halfWidth(), 0.5 * h);
+      tile->addChildShape(planarTransform(c, std::atan2(u.y(), u.x()), 0.5 * h), box.get());
+      ph.shapes.push_back(std::move(box));
+    }
     btTransform identity;
     identity.setIdentity();
-    ph.addStatic(std::move(walls), identity, kWall, -1);
+    for (auto& [key, tile] : tiles) ph.addStatic(std::move(tile), identity, kWall, -1);
   }
   for (std::size_t i = 0; i < spec_.obstacles.size(); ++i) {
     const auto& o = spec_.obstacles[i];
@@ -341,39 +346,62 @@ std::vector<Contact> World::robotContacts(double threshold) const {
   return out;
 }
 
+namespace {
+
+// The lidar's view of one Bullet shape at transform t, cut by the scan plane: a box's edges that
+// face the sensor, a cylinder's circle, a compound's children in turn.
+void addToScene(PlanarScene& scene, const btCollisionShape* shape, const btTransform& t, double plane,
+                const Vec2& origin) {
+  const btVector3& c = t.getOrigin();
+  if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
+    const btVector3 half = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
+    if (plane < c.z() - half.z() || plane > c.z() + half.z()) return;
+    const btMatrix3x3& b = t.getBasis();
+    const Vec2 ux(b[0][0], b[1][0]), uy(b[0][1], b[1][1]);
+    const Vec2 ctr(c.x(), c.y());
+    // Corners counter-clockwise; an edge faces the sensor when the sensor is on its right.
+    const Vec2 corners[4] = {ctr - half.x() * ux - half.y() * uy, ctr + half.x() * ux - half.y() * uy,
+                             ctr + half.x() * ux + half.y() * uy, ctr - half.x() * ux + half.y() * uy};
+    for (int k = 0; k < 4; ++k) {
+      const Vec2& a = corners[k];
+      const Vec2& e = corners[(k + 1) % 4];
+      if (cross(e - a, origin - a) < 0.0) scene.segments.push_back({a, e});
+    }
+  } else if (shape->getShapeType() == CYLINDER_SHAPE_PROXYTYPE) {
+    const auto* cyl = static_cast<const btCylinderShape*>(shape);
+    const double hz = cyl->getHalfExtentsWithMargin().z();
+    if (plane < c.z() - hz || plane > c.z() + hz) return;
+    scene.circles.push_back({Vec2(c.x(), c.y()), cyl->getRadius()});
+  } else if (shape->getShapeType() == COMPOUND_SHAPE_PROXYTYPE) {
+    const auto* compound = static_cast<const btCompoundShape*>(shape);
+    for (int i = 0; i < compound->getNumChildShapes(); ++i)
+      addToScene(scene, compound->getChildShape(i), t * compound->getChildTransform(i), plane, origin);
+  }
+  // World builds only boxes, upright cylinders and compounds of boxes; the lidar sees those.
+}
+
+}  // namespace
+
 void World::buildScene(const Vec2& origin) {
   PlanarScene& scene = caster_->scene;
   scene.clear();
   const double plane = spec_.robot.lidar.height;
   const btCollisionObjectArray& objects = physics_->world.getCollisionObjectArray();
   const btCollisionObject* robot = physics_->robot.get();
+  const double range = spec_.robot.lidar.range_max;
   for (int i = 0; i < objects.size(); ++i) {
     const btCollisionObject* obj = objects[i];
     if (obj == robot || obj->getUserIndex() == kPerson) continue;  // walkers: below
-    const btTransform& t = obj->getWorldTransform();
     const btCollisionShape* shape = obj->getCollisionShape();
-    const btVector3& c = t.getOrigin();
-    if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
-      const btVector3 half = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
-      if (plane < c.z() - half.z() || plane > c.z() + half.z()) continue;
-      const btMatrix3x3& b = t.getBasis();
-      const Vec2 ux(b[0][0], b[1][0]), uy(b[0][1], b[1][1]);
-      const Vec2 ctr(c.x(), c.y());
-      // Corners counter-clockwise; an edge faces the sensor when the sensor is on its right.
-      const Vec2 corners[4] = {ctr - half.x() * ux - half.y() * uy, ctr + half.x() * ux - half.y() * uy,
-                               ctr + half.x() * ux + half.y() * uy, ctr - half.x() * ux + half.y() * uy};
-      for (int k = 0; k < 4; ++k) {
-        const Vec2& a = corners[k];
-        const Vec2& e = corners[(k + 1) % 4];
-        if (cross(e - a, origin - a) < 0.0) scene.segments.push_back({a, e});
-      }
-    } else if (shape->getShapeType() == CYLINDER_SHAPE_PROXYTYPE) {
-      const auto* cyl = static_cast<const btCylinderShape*>(shape);
-      const double hz = cyl->getHalfExtentsWithMargin().z();
-      if (plane < c.z() - hz || plane > c.z() + hz) continue;
-      scene.circles.push_back({Vec2(c.x(), c.y()), cyl->getRadius()});
+    if (shape->getShapeType() == COMPOUND_SHAPE_PROXYTYPE) {
+      // A square of walls wholly beyond the lidar's range cannot shorten a ray: exact to skip.
+      btVector3 lo, hi;
+      shape->getAabb(obj->getWorldTransform(), lo, hi);
+      const double dx = std::max({lo.x() - origin.x(), 0.0, origin.x() - hi.x()});
+      const double dy = std::max({lo.y() - origin.y(), 0.0, origin.y() - hi.y()});
+      if (dx * dx + dy * dy > range * range) continue;
     }
-    // World builds only boxes and upright cylinders; other shapes are not seen by the lidar.
+    addToScene(scene, shape, obj->getWorldTransform(), plane, origin);
   }
   // Walkers, where the pedestrian model has them (near the robot, their bodies are there too).
   if (!people_) return;
