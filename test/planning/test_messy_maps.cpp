@@ -31,7 +31,7 @@ world::WorldSpec importCorpusMap(const std::string& map) {
 
 TEST(MessyMaps, TheRobotDrivesAcrossEveryRepairedFloor) {
   for (const std::string map : {"clean", "split_region", "overlap", "door_short", "door_stale",
-                                "painted_door", "cluttered_approach", "everything"}) {
+                                "empty_region", "painted_door", "cluttered_approach", "everything"}) {
     SCOPED_TRACE(map);
     const world::WorldSpec spec = importCorpusMap(map);
     sim::World world(spec, 3);

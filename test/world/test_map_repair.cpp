@@ -47,9 +47,9 @@ std::vector<std::string> expectedLines(const std::string& map, const std::string
   return lines;
 }
 
-const std::vector<std::string> kCorpus = {
-    "clean",        "split_region",       "overlap",   "door_short", "door_stale",
-    "painted_door", "cluttered_approach", "everything"};
+const std::vector<std::string> kCorpus = {"clean",        "split_region",       "overlap",
+                                          "door_short",   "door_stale",         "empty_region",
+                                          "painted_door", "cluttered_approach", "everything"};
 
 }  // namespace
 

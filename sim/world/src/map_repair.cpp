@@ -273,6 +273,10 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
       if (label[c] >= 0) ++in_room[r][label[c]];
   std::vector<double> polygon_area(n_regions);
   for (int r = 0; r < n_regions; ++r) polygon_area[r] = std::abs(signedArea(s.regions[r].polygon));
+  // A region with no free space is dropped below; it claims nothing from the others.
+  for (int r = 0; r < n_regions; ++r)
+    if (in_room[r].empty())
+      for (int c : cells[r]) claims[c].erase(std::find(claims[c].begin(), claims[c].end(), r));
 
   // Overlaps: the pairs that validation reports (at least kMinOverlapCells cells in common).
   constexpr int kMinOverlapCells = 4;
@@ -363,7 +367,10 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
     std::map<int, int> votes;
     for (int c : kept)
       if (label[c] >= 0) ++votes[label[c]];
-    if (votes.empty()) continue;             // no free space: validation says so
+    if (votes.empty()) {  // drawn over walls only: nothing of it can be reached
+      reshaped.push_back({r, {}, 0});
+      continue;
+    }
     std::vector<std::pair<int, int>> rooms;  // (cells, component)
     for (const auto& [comp, count] : votes) rooms.push_back({count, comp});
     std::stable_sort(rooms.begin(), rooms.end(),
@@ -413,6 +420,16 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
     const int r = it->region;
     const RegionSpec original = s.regions[r];
     const Where where = p.region_where[r];
+    if (it->parts.empty()) {
+      s.regions.erase(s.regions.begin() + r);
+      p.region_where.erase(p.region_where.begin() + r);
+      --p.map_regions;
+      split_notes.push_back(
+          {RepairNote::Subject::Region, original.name, where.loc,
+           "region '" + original.name + "' has no free space (it covers only walls); it is dropped"});
+      result.add(original.name, {});
+      continue;
+    }
     std::vector<std::string> names{original.name};
     int suffix = 2;
     for (std::size_t k = 1; k < it->parts.size(); ++k) {

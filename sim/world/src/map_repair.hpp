@@ -41,6 +41,12 @@ class RegionParts {
   void add(const std::string& name, std::vector<std::string> parts) {
     parts_.push_back({name, std::move(parts)});
   }
+  /// Whether annotated region `name` was dropped (it held no free space).
+  bool dropped(const std::string& name) const {
+    for (const auto& [old, parts] : parts_)
+      if (old == name && parts.empty()) return true;
+    return false;
+  }
 
  private:
   std::vector<std::pair<std::string, std::vector<std::string>>> parts_;
@@ -49,8 +55,9 @@ class RegionParts {
 /// Over the map's regions [0, p.map_regions), with the map's walls and doors (closed) in
 /// p.spec: a reported overlap goes cell by cell to one region (free space to the region that
 /// owns most of the room it lies in, wall to the smaller region), and a region that walls split
-/// into pieces larger than the robot's footprint becomes one region per piece. Reshaped regions
-/// follow the outline of their cells on the validation raster.
+/// into pieces larger than the robot's footprint becomes one region per piece, and a region
+/// with no free space at all is dropped. Reshaped regions follow the outline of their cells on
+/// the validation raster.
 RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes);
 
 /// Map doors [first_door, doors.size()) with an approach pose closer to an obstacle than the

@@ -234,6 +234,22 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
   placeDoors(doors, map, k, p, placed, dropped, notes);
   repair::RegionParts parts;
   if (k.repair && !ctx.failed()) parts = repair::repairRegions(p, notes);
+  std::vector<std::string> gone;                 // doors no longer in the world
+  for (std::size_t i = 0; i < placed.size();) {  // the doors of a dropped region go with it
+    const MapDoor& md = *placed[i];
+    const auto with = std::find_if(md.approach.begin(), md.approach.end(),
+                                   [&](const auto& a) { return parts.dropped(a.first); });
+    if (with == md.approach.end()) {
+      ++i;
+      continue;
+    }
+    notes.push_back({RepairNote::Subject::Door, md.name, md.where,
+                     "door '" + md.name + "' is dropped with region '" + with->first + "'"});
+    gone.push_back(md.name);
+    s.doors.erase(s.doors.begin() + static_cast<std::ptrdiff_t>(first_door + i));
+    p.door_where.erase(p.door_where.begin() + static_cast<std::ptrdiff_t>(first_door + i));
+    placed.erase(placed.begin() + static_cast<std::ptrdiff_t>(i));
+  }
   bindDoors(placed, first_door, parts, p);
   for (const auto& [md, end] : dropped) {
     const std::string a = parts.partAt(s, md->approach[0].first, md->approach[0].second.position);
@@ -246,12 +262,9 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
   }
   if (k.repair) repair::repairApproaches(p, first_door, notes);
   s.repairs = std::move(notes);
-  auto was_dropped = [&](const std::string& name) {
-    return std::any_of(dropped.begin(), dropped.end(),
-                       [&](const DroppedDoor& d) { return d.door->name == name; });
-  };
+  for (const auto& d : dropped) gone.push_back(d.door->name);
   for (const auto& [name, ow] : k.open_times)
-    if (s.doorIndex(name) < 0 && !was_dropped(name))
+    if (s.doorIndex(name) < 0 && std::find(gone.begin(), gone.end(), name) == gone.end())
       ctx.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
   try {
     if (!k.objects.empty()) addLandmarks(loadMapLandmarks(base_dir / k.objects), p);

@@ -130,6 +130,9 @@ def main():
     # A stale door in the middle of the corridor, far from any wall along its line.
     write("door_stale", base_floor(), three, [d_a(), d_b(), d_ab(), d_stale()])
 
+    # A closet annotated over the corridor's north wall: no free space in it at all.
+    write("empty_region", base_floor(), three + [("closet", rect(2.4, 1.6, 3.3, 1.7))], [d_a(), d_b(), d_ab()])
+
     # Doorway dAB painted over as wall.
     write("painted_door", base_floor(dab_open=False), three, [d_a(), d_b(), d_ab()])
 
