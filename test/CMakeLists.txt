@@ -194,6 +194,14 @@ set_tests_properties(cli.import_ros_repairs_a_messy_floor PROPERTIES FIXTURES_SE
 add_test(NAME cli.repaired_world_checks_ok COMMAND ${EXPECT_EXIT} 0 "doors: 3"
   $<TARGET_FILE:tmprl> check ${CMAKE_BINARY_DIR}/test-out/messy/world.yaml)
 set_tests_properties(cli.repaired_world_checks_ok PROPERTIES FIXTURES_REQUIRED imported_messy)
+add_test(NAME cli.repaired_world_navigates COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
+  $<TARGET_FILE:tmprl> navigate ${CMAKE_BINARY_DIR}/test-out/messy/world.yaml --to desk_b --doors open)
+set_tests_properties(cli.repaired_world_navigates PROPERTIES FIXTURES_REQUIRED imported_messy)
+# The three agents learn on it, and every episode reaches the split region's larger part.
+add_test(NAME cli.repaired_world_runs_an_experiment COMMAND sh -c
+  "rm -rf \"$1/experiment\" && printf 'world: %s\\nagents: [tmp, tp-rl, tmp-rl]\\nruns: 1\\nepisodes: 3\\nseed: 3\\ntasks:\\n  - {name: into_lab, from: start, to: lab}\\n' \"$1/world.yaml\" > \"$1/experiment.yaml\" && \"$2\" experiment \"$1/experiment.yaml\" --out \"$1/experiment\" --threads 1 > /dev/null && awk -F, 'NR > 1 && $8 != 1 { bad = 1 } END { exit bad }' \"$1/experiment/episodes.csv\" && echo ran"
+  _ ${CMAKE_BINARY_DIR}/test-out/messy $<TARGET_FILE:tmprl>)
+set_tests_properties(cli.repaired_world_runs_an_experiment PROPERTIES FIXTURES_REQUIRED imported_messy PASS_REGULAR_EXPRESSION "ran")
 add_test(NAME cli.import_ros_strict_exits_2 COMMAND ${EXPECT_EXIT} 2
   "everything/doors.yaml:18:3: error: door 'dAB' is approached twice from 'lab'"
   $<TARGET_FILE:tmprl> import-ros ${MESSY}/map.yaml --doors ${MESSY}/doors.yaml --locations ${MESSY}/locations.yaml

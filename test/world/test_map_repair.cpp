@@ -127,7 +127,7 @@ TEST(MapRepair, WhatEachRepairChanged) {
   w = importRos(corpusImport("cluttered_approach", false));
   const DoorSpec& da = w.doors[w.doorIndex("dA")];
   EXPECT_TRUE(da.usable());
-  EXPECT_NEAR(da.approach[1].position.y(), 2.81, 1e-9);
+  EXPECT_NEAR(da.approach[1].position.y(), 3.03, 1e-9);
   const DoorSpec& db = w.doors[w.doorIndex("dB")];
   EXPECT_FALSE(db.reachable[db.sideOf(w.regionIndex("roomB"))]);
   EXPECT_TRUE(db.reachable[db.sideOf(w.regionIndex("corridor"))]);

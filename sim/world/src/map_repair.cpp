@@ -486,7 +486,7 @@ void repairApproaches(Parsed& p, std::size_t first_door, std::vector<RepairNote>
         for (double sign : {1.0, -1.0}) {
           const Vec2 q = pose.position + sign * j * step * out;
           if ((q - d.center).dot(out) >= radius && pointInPolygon(q, s.regions[r].polygon) &&
-              clearance(q) >= radius) {
+              clearance(q) >= radius + kApproachMargin) {
             found = q;
             break;
           }

@@ -19,6 +19,11 @@ constexpr double kDoorSnap = 0.5;        ///< m an end moves to its wall in the 
 constexpr double kDoorSnapRepair = 1.5;  ///< m it may move as a repair; beyond, the door is dropped
 constexpr double kPaintedWall = 0.6;  ///< m a painted doorway's wall reaches at most, each side of its line
 constexpr double kApproachSearch = 1.5;  ///< m an approach pose moves at most along its door's normal
+/// m of clearance beyond the robot's radius that a moved approach pose keeps. The motion
+/// planner keeps 8 cm beyond the radius along its paths, and the robot stops within its goal
+/// tolerance of a pose: at the bare radius a pose is one the robot can stand at but hardly
+/// plan away from (seen on the corpus's cabinet with 10 cm: an explored episode found no path).
+constexpr double kApproachMargin = 0.2;
 
 /// How far one end of a door moves outwards along its line, in steps of a quarter cell, to the
 /// first blocked cell, at most `limit` metres; nullopt when no wall is within reach. The end
@@ -61,8 +66,9 @@ class RegionParts {
 RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes);
 
 /// Map doors [first_door, doors.size()) with an approach pose closer to an obstacle than the
-/// robot's radius: the pose moves along the door's normal to the nearest clear pose within
-/// kApproachSearch that stays in its region and on its side; without one, the side is
+/// robot's radius: the pose moves along the door's normal to the nearest pose within
+/// kApproachSearch that is clear by the radius plus kApproachMargin, stays in its region and on
+/// its side; without one, the side is
 /// unreachable (p.door_unreachable) and the door is kept but not planned through.
 void repairApproaches(Parsed& p, std::size_t first_door, std::vector<RepairNote>& notes);
 
