@@ -206,6 +206,15 @@ add_test(NAME cli.import_ros_strict_exits_2 COMMAND ${EXPECT_EXIT} 2
   "everything/doors.yaml:18:3: error: door 'dAB' is approached twice from 'lab'"
   $<TARGET_FILE:tmprl> import-ros ${MESSY}/map.yaml --doors ${MESSY}/doors.yaml --locations ${MESSY}/locations.yaml
   --objects ${MESSY}/objects.yaml --strict --out ${CMAKE_BINARY_DIR}/test-out/messy-strict/world.yaml)
+# Replays: a recorded drive as a page, checked in a real browser (Debian's chromium, headless,
+# through chromium-driver and selenium, networking off); bad recordings are exit 2.
+add_test(NAME replay.viewer_in_a_real_browser COMMAND bash -c
+  "mkdir -p \"$1\" && \"$2\" navigate office --to mail_room --record \"$1/office.rec\" > /dev/null && \"$2\" replay \"$1/office.rec\" --html \"$1/office.html\" && /usr/bin/python3 \"$3\" \"$1/office.rec\" \"$1/office.html\" \"$1/browser.png\""
+  _ ${CMAKE_BINARY_DIR}/test-out/replay $<TARGET_FILE:tmprl> ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_in_browser.py)
+set_tests_properties(replay.viewer_in_a_real_browser PROPERTIES PASS_REGULAR_EXPRESSION "ok: the viewer replays")
+add_test(NAME replay.bad_recordings_exit_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/replay_errors.sh
+  $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/test-out/replay-errors)
+set_tests_properties(replay.bad_recordings_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "ok: replay refuses bad recordings")
 add_test(NAME cli.import_ros_bad_map_exits_2 COMMAND ${EXPECT_EXIT} 2 "bad_map.yaml:2:13: error: expected a finite number (resolution)"
   $<TARGET_FILE:tmprl> import-ros ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_maps/bad_map.yaml
   --out ${CMAKE_BINARY_DIR}/test-out/bad/world.yaml)

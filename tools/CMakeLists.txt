@@ -21,6 +21,9 @@ add_executable(tmprl
   tmprl/bench_soak.cpp
   tmprl/bench_crowd.cpp
   tmprl/bench_floor.cpp
+  tmprl/recording.cpp
+  tmprl/cmd_replay.cpp
+  tmprl/replay_html.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl::render tmprl::world tmprl_reference_grid tmprl_reference_paths

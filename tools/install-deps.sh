@@ -13,6 +13,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module and its tests
   clang-format-14   # tools/format.sh, which CI runs
   slurm-wlm munge   # tools/slurm/local-cluster.sh and the Slurm test
+  chromium chromium-driver python3-selenium   # the replay viewer's test in a real browser
 )
 
 missing=()

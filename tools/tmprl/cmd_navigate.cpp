@@ -8,8 +8,10 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
+#include "recording.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/render/renderer.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -28,6 +30,7 @@ struct NavigateArgs {
   double scan_period = 1.0;
   std::string at = "09:00";
   std::string people;
+  std::string record;
 };
 
 // People files (world/trajectory.hpp): every walker present at each control tick.
@@ -76,8 +79,11 @@ void run(const NavigateArgs& a) {
     // Every scan_period seconds of simulated time, the latest scan, at the controller's ticks.
     // Times are from the start of the goal, as in the trajectory file.
   }
-  if (scans.is_open() || people.is_open())
+  std::unique_ptr<RecordingWriter> recording;
+  const std::string action = "navigate to " + a.to;
+  if (scans.is_open() || people.is_open() || !a.record.empty())
     config.on_tick = [&](sim::World& w, double elapsed) {
+      if (recording) recording->tick(w, elapsed, action);
       if (people.is_open()) writePeople(people, w, elapsed);
       if (!scans.is_open()) return;
       world::LidarScan s = w.scan();
@@ -99,7 +105,15 @@ void run(const NavigateArgs& a) {
   if (a.doors == "open") world.stepFor(world.requestAllOpen() - world.time() + world.dt());
   const double t_start = world.time();
   const std::string time_of_day = world::formatTimeOfDay(world.timeOfDay());
+  if (!a.record.empty()) {
+    recording = std::make_unique<RecordingWriter>(a.record, world, spec.name + ": " + action);
+    recording->tick(world, 0.0, action);
+  }
   const planning::NavResult r = navigator.navigate(goal);
+  if (recording) {
+    recording->path(0.0, r.path);
+    recording->finish(toString(r.outcome), r.sim_time);
+  }
 
   if (!a.trajectory.empty()) world::writeTrajectoryCsv(a.trajectory, r.trajectory);
   const std::string blocked = r.blocked_door >= 0 ? spec.doors[r.blocked_door].name : "";
@@ -159,6 +173,8 @@ void addNavigateCommand(CLI::App& app) {
   cmd->add_option("--scan-period", args->scan_period, "Simulated seconds between recorded scans")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--at", args->at, "Time of day the simulation starts, HH:MM[:SS] (default 09:00)");
+  cmd->add_option("--record", args->record,
+                  "Record the drive for `tmprl replay` (poses, scans, doors, the path; docs/rendering.md)");
   cmd->add_option("--people", args->people,
                   "Write the people's positions (t,name,x,y,radius) at every control step");
   cmd->callback([args] { run(*args); });

@@ -27,6 +27,7 @@ void addExperimentCommands(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addReproduceCommand(CLI::App& app);
 void addImportRosCommand(CLI::App& app);
+void addReplayCommand(CLI::App& app);
 void addSlurmCommand(CLI::App& app);
 void addDeployCommand(CLI::App& app);
 

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   tmprl::cli::addRenderCommand(app);
   tmprl::cli::addReproduceCommand(app);
   tmprl::cli::addImportRosCommand(app);
+  tmprl::cli::addReplayCommand(app);
   tmprl::cli::addSlurmCommand(app);
   tmprl::cli::addDeployCommand(app);
   tmprl::cli::addBenchCommand(app);

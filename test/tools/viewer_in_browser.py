@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""The replay viewer (tmprl replay --html) in a real browser: Debian's chromium, headless,
+driven through chromium-driver by selenium, with networking off.
+
+viewer_in_browser.py RECORDING PAGE SCREENSHOT: loads PAGE, moves the timeline slider to
+recorded times, reads the robot's drawn position from the page and checks it against the
+RECORDING within 1 cm, checks that the page logged no errors, and saves a screenshot.
+"""
+import json
+import sys
+
+from selenium import webdriver
+from selenium.webdriver.chrome.options import Options
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+
+
+def main(recording, page, screenshot):
+    frames = [j for j in map(json.loads, open(recording)) if "pose" in j]
+    assert len(frames) > 10, f"{recording}: only {len(frames)} frames"
+    text = open(page).read()
+    assert "http://" not in text and "https://" not in text, "the page refers to the network"
+
+    options = Options()
+    options.binary_location = "/usr/bin/chromium"
+    for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1250,800"):
+        options.add_argument(arg)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+    try:
+        driver.set_network_conditions(offline=True, latency=0, download_throughput=0, upload_throughput=0)
+        driver.get("file://" + page)
+        slider = driver.find_element(By.ID, "time")
+        robot = driver.find_element(By.ID, "robot")
+        assert float(slider.get_attribute("max")) >= frames[-1]["t"], "the timeline is shorter than the drive"
+        drawn = []
+        # Three recorded times: early, the middle, late. The slider is moved as a person would
+        # (its value, then an input event), and the page draws the robot there.
+        for f in (frames[len(frames) // 10], frames[len(frames) // 2], frames[-len(frames) // 10]):
+            driver.execute_script(
+                "const s = arguments[0]; s.value = arguments[1]; s.dispatchEvent(new Event('input'));",
+                slider, str(f["t"]))
+            t = float(robot.get_attribute("data-t"))
+            x, y = float(robot.get_attribute("data-x")), float(robot.get_attribute("data-y"))
+            assert abs(t - f["t"]) < 1e-9, f"slider at {f['t']}, the page drew t = {t}"
+            # And the robot is on the canvas there: half its radius behind its centre (away from
+            # the heading line) the pixel is its orange.
+            rgba = driver.execute_script(
+                "const c = document.getElementById('view'), d = document.getElementById('robot').dataset;"
+                "const yaw = Number(d.yaw), h = Number(d.pr) / 2;"
+                "const x = Math.round(Number(d.px) - h * Math.cos(yaw)), y = Math.round(Number(d.py) + h * Math.sin(yaw));"
+                "return Array.from(c.getContext('2d').getImageData(x, y, 1, 1).data);")
+            assert abs(rgba[0] - 255) < 40 and abs(rgba[1] - 127) < 40 and rgba[2] < 60, f"no robot drawn there: {rgba}"
+            err = ((x - f["pose"][0]) ** 2 + (y - f["pose"][1]) ** 2) ** 0.5
+            assert err <= 0.01, f"at t = {f['t']} the robot is drawn at ({x}, {y}), recorded at {f['pose'][:2]}"
+            drawn.append((x, y, float(robot.get_attribute("data-px")), float(robot.get_attribute("data-py"))))
+            print(f"t = {f['t']:.2f} s: drawn at ({x:.4f}, {y:.4f}), recorded {f['pose'][:2]}, {err * 1000:.2f} mm off")
+        # The map is drawn as seen from above, north up: x to the right, y up, one scale.
+        (x0, y0, u0, v0), (x1, y1, u1, v1) = drawn[0], drawn[-1]
+        assert (u1 - u0) * (x1 - x0) > 0 and (v1 - v0) * (y1 - y0) < 0, f"the map is flipped: {drawn}"
+        sx, sy = abs(u1 - u0) / abs(x1 - x0), abs(v1 - v0) / abs(y1 - y0)
+        assert abs(sx - sy) < 0.02 * sx, f"x and y drawn at different scales: {sx} and {sy} px/m"
+        clock = driver.find_element(By.ID, "clock").text
+        assert clock.startswith("t = "), clock
+        errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
+        assert not errors, f"the page logged errors: {errors}"
+        driver.save_screenshot(screenshot)
+        print(f"ok: the viewer replays {len(frames)} frames offline; screenshot {screenshot}")
+    finally:
+        driver.quit()
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:4])
