@@ -24,8 +24,14 @@ add_executable(tmprl
   tmprl/recording.cpp
   tmprl/cmd_replay.cpp
   tmprl/replay_html.cpp
+  tmprl/replay_video.cpp
+  tmprl/video.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
+# Videos of replays (video.cpp): FFmpeg's libraries, found through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+target_link_libraries(tmprl PRIVATE PkgConfig::FFMPEG)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl::render tmprl::world tmprl_reference_grid tmprl_reference_paths
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(tmprl PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")

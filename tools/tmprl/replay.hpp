@@ -1,14 +1,51 @@
 #pragma once
 // `tmprl replay`: a recording (recording.hpp) as an interactive page (replay_html.cpp).
 
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "recording.hpp"
+#include "tmprl/render/renderer.hpp"
 
 namespace tmprl::cli {
 
 /// One self-contained HTML page that replays the recording: the map, the robot, its lidar and
 /// path, the doors, a timeline with play, pause and speed, and the time and action.
 std::string replayHtml(const Recording& recording);
+
+/// The world as the recording drew it: walls, doors and regions (enough to draw, not to run).
+world::WorldSpec recordedWorld(const Recording& recording);
+/// The robot at simulated time t: a recorded frame, or between two, linearly.
+world::Pose2 recordedPose(const Recording& recording, double t);
+/// The recording's length in simulated seconds.
+double recordedDuration(const Recording& recording);
+
+/// How a video shows the recording: the whole map from above, a window that follows the robot,
+/// or the perspective camera behind it.
+struct ReplayView {
+  enum class Kind { Top, Follow, Perspective };
+  Kind kind = Kind::Top;
+  int width = 1280, height = 720;
+  bool lidar = true, path = true;
+};
+
+/// Draws a recording's moments, off-screen.
+class ReplayFrames {
+ public:
+  ReplayFrames(const Recording& recording, const ReplayView& view);
+  ~ReplayFrames();
+  /// The picture at simulated time t: the map, the doors as they were, the planned path, the
+  /// trail, the latest scan's rays, the robot, and the clock and action in the title.
+  render::Image at(double t);
+
+ private:
+  const Recording& r_;
+  ReplayView view_;
+  world::WorldSpec world_;
+  render::Renderer renderer_;
+  std::vector<world::Vec2> trail_;
+  world::LidarScan scan_;
+};
 
 }  // namespace tmprl::cli

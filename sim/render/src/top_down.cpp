@@ -20,10 +20,13 @@ constexpr Rgba kRegionName{130, 130, 140, 255};
 constexpr Rgba kText{20, 20, 20, 255};
 
 // Fits the world's bounds, kept square, below the title.
-MapTransform fit(const WorldSpec& w, int width, int height) {
-  auto [lo, hi] = w.bounds();
-  lo -= Vec2(kMapMargin, kMapMargin);
-  hi += Vec2(kMapMargin, kMapMargin);
+MapTransform fit(const WorldSpec& w, const std::optional<std::pair<Vec2, Vec2>>& view, int width,
+                 int height) {
+  auto [lo, hi] = view ? *view : w.bounds();
+  if (!view) {
+    lo -= Vec2(kMapMargin, kMapMargin);
+    hi += Vec2(kMapMargin, kMapMargin);
+  }
   MapTransform t;
   const double sx = (width - 2.0 * kPad) / (hi.x() - lo.x()),
                sy = (height - 2.0 * kPad - kTitle) / (hi.y() - lo.y());
@@ -102,6 +105,17 @@ void drawMarks(const MapPainter& paint, const TopDownScene& scene) {
     const Vec2 p = l.pose.position;
     paint.fill({p + Vec2(r, 0), p + Vec2(0, r), p - Vec2(r, 0), p - Vec2(0, r)}, Palette::landmark);
   }
+  if (scene.scan && scene.scan_rays) {  // faint rays from the sensor to each hit
+    glLineWidth(1.0f);
+    colour(Palette::scan, 0.18f);
+    glBegin(GL_LINES);
+    for (int i = 0; i < static_cast<int>(scene.scan->ranges.size()); ++i)
+      if (scene.scan->ranges[i] < scene.scan->range_max) {
+        paint.vertex(scene.scan->pose.position);
+        paint.vertex(scene.scan->point(i));
+      }
+    glEnd();
+  }
   if (scene.scan) {
     glPointSize(3.0f);
     colour(Palette::scan);
@@ -164,7 +178,7 @@ Image Renderer::topDown(const TopDownScene& scene) {
   if (!scene.world) throw std::invalid_argument("Renderer: no world");
   if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
     throw std::runtime_error("OSMesa could not make its context current");
-  impl_->map = fit(*scene.world, width_, height_);
+  impl_->map = fit(*scene.world, scene.view, width_, height_);
   beginFlat(width_, height_);
   const MapPainter paint(impl_->map, height_);
   drawStructure(paint, *scene.world, scene.door_open);

@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tmprl/render/image.hpp"
@@ -53,9 +54,13 @@ struct TopDownScene {
   std::optional<Pose2> robot;
   std::vector<PersonFigure> people;
   const LidarScan* scan = nullptr;
+  bool scan_rays = false;  ///< also a faint ray from the sensor to each hit (replays)
   std::string title;
   bool region_names = true;
   bool landmark_names = true;
+  /// The part of the world to show, as (min, max) corners; empty: the whole world. A replay's
+  /// follow view keeps a window around the robot.
+  std::optional<std::pair<Vec2, Vec2>> view;
 };
 
 struct PerspectiveScene {
