@@ -212,6 +212,12 @@ add_test(NAME replay.viewer_in_a_real_browser COMMAND bash -c
   "mkdir -p \"$1\" && \"$2\" navigate office --to mail_room --record \"$1/office.rec\" > /dev/null && \"$2\" replay \"$1/office.rec\" --html \"$1/office.html\" && /usr/bin/python3 \"$3\" \"$1/office.rec\" \"$1/office.html\" \"$1/browser.png\""
   _ ${CMAKE_BINARY_DIR}/test-out/replay $<TARGET_FILE:tmprl> ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_in_browser.py)
 set_tests_properties(replay.viewer_in_a_real_browser PROPERTIES PASS_REGULAR_EXPRESSION "ok: the viewer replays")
+add_test(NAME replay.video_is_h264_as_long_as_the_drive_over_the_speed COMMAND bash -c
+  "mkdir -p \"$1\" && \"$2\" navigate office --to kitchen --record \"$1/kitchen.rec\" > /dev/null && \"$2\" replay \"$1/kitchen.rec\" --video \"$1/kitchen.mp4\" --speed 4 --view follow && /usr/bin/python3 \"$3\" \"$1/kitchen.rec\" \"$1/kitchen.mp4\" 4 h264 && \"$2\" replay \"$1/kitchen.rec\" --gif \"$1/kitchen.gif\" --speed 10 && /usr/bin/python3 \"$3\" \"$1/kitchen.rec\" \"$1/kitchen.gif\" 10 gif"
+  _ ${CMAKE_BINARY_DIR}/test-out/replay-video $<TARGET_FILE:tmprl> ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_video.py)
+set_tests_properties(replay.video_is_h264_as_long_as_the_drive_over_the_speed PROPERTIES PASS_REGULAR_EXPRESSION "ok: .*kitchen.gif: gif")
+add_test(NAME cli.bench_replay_smoke COMMAND bash -c "\"$1\" bench replay --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" replay \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/replay_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 add_test(NAME replay.bad_recordings_exit_2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/replay_errors.sh
   $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/test-out/replay-errors)
 set_tests_properties(replay.bad_recordings_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "ok: replay refuses bad recordings")

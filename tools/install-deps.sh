@@ -14,6 +14,8 @@ packages=(
   clang-format-14   # tools/format.sh, which CI runs
   slurm-wlm munge   # tools/slurm/local-cluster.sh and the Slurm test
   chromium chromium-driver python3-selenium   # the replay viewer's test in a real browser
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev   # replay videos (FFmpeg's libraries)
+  ffmpeg   # ffprobe, which the video test reads the videos with
 )
 
 missing=()

@@ -30,6 +30,9 @@ def check(name, j):
         assert j["navigation"]["outcome"] == "reached", j["navigation"]
         assert (j["regions"], j["doors"]) == (32, 25), j
         assert j["rtf"] > 0 and j["load_ms"] > 0
+    elif name == "replay":
+        assert j["drive"]["outcome"] == "reached" and j["codec"] in ("libx264", "h264"), j
+        assert j["frames"] > 0 and j["fps"] > 0 and j["size"] == [1280, 720] and j["video_bytes"] > 0, j
     elif name == "floor":
         assert j["navigation"]["outcome"] == "reached", j["navigation"]
         assert (j["cells"], j["regions"], j["doors"], j["repairs"]) == ([2000, 1000], 60, 40, 0), j

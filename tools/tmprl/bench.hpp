@@ -46,5 +46,6 @@ nlohmann::json benchRealmap(const BenchOptions& options);
 nlohmann::json benchSoak(const BenchOptions& options);
 nlohmann::json benchCrowd(const BenchOptions& options);
 nlohmann::json benchFloor(const BenchOptions& options);
+nlohmann::json benchReplay(const BenchOptions& options);
 
 }  // namespace tmprl::cli

@@ -33,7 +33,7 @@ void addBenchCommand(CLI::App& app) {
       {"nav", benchNav},       {"experiment", benchExperiment},
       {"render", benchRender}, {"realmap", benchRealmap},
       {"soak", benchSoak},     {"crowd", benchCrowd},
-      {"floor", benchFloor}};
+      {"floor", benchFloor},   {"replay", benchReplay}};
   auto* cmd = app.add_subcommand("bench", "Run one benchmark and print its figures as JSON");
   auto name = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
