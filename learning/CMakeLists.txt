@@ -18,6 +18,7 @@ add_library(tmprl_learning
   src/merge.cpp
   src/results_folder.cpp
   src/build_info.cpp
+  src/recording.cpp
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning

@@ -22,7 +22,6 @@ add_executable(tmprl
   tmprl/bench_crowd.cpp
   tmprl/bench_floor.cpp
   tmprl/bench_replay.cpp
-  tmprl/recording.cpp
   tmprl/cmd_replay.cpp
   tmprl/replay_html.cpp
   tmprl/replay_video.cpp

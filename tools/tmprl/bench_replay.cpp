@@ -7,7 +7,6 @@
 
 #include "bench.hpp"
 #include "commands.hpp"
-#include "recording.hpp"
 #include "replay.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -24,16 +23,18 @@ nlohmann::json benchReplay(const BenchOptions& options) {
   world.stepFor(world.requestAllOpen() - world.time() + world.dt());
   planning::MotionPlanner planner(spec, options.seed);
   planning::NavigatorConfig config;
-  std::unique_ptr<RecordingWriter> rec;
-  config.on_tick = [&](sim::World& w, double elapsed) { rec->tick(w, elapsed, "navigate to mail_room"); };
+  learning::Recorder rec;
+  config.on_tick = [&](sim::World& w, double) { rec.tick(w, "navigate to mail_room"); };
   planning::Navigator navigator(world, planner, config);
-  rec = std::make_unique<RecordingWriter>(dir / "drive.rec", world, "bench replay");
+  const double start = world.time();
+  rec.begin(world, "bench replay");
   planning::NavGoal goal;
   goal.pose = spec.landmarks[std::max(0, spec.landmarkIndex("mail_room"))].pose;
   const planning::NavResult nav = navigator.navigate(goal);
-  rec->path(0.0, nav.path);
-  rec->finish(planning::toString(nav.outcome), nav.sim_time);
-  const Recording r = readRecording(dir / "drive.rec");
+  rec.path(start, nav.path);
+  rec.end(world, planning::toString(nav.outcome));
+  rec.write(dir / "drive.rec");
+  const Recording r = learning::readRecording(dir / "drive.rec");
 
   // The video: frames at 30 fps of video, 2 simulated seconds per second.
   ReplayView view;

@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "recording.hpp"
+#include "tmprl/learning/recording.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/render/renderer.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -79,11 +79,11 @@ void run(const NavigateArgs& a) {
     // Every scan_period seconds of simulated time, the latest scan, at the controller's ticks.
     // Times are from the start of the goal, as in the trajectory file.
   }
-  std::unique_ptr<RecordingWriter> recording;
+  learning::Recorder recording;
   const std::string action = "navigate to " + a.to;
   if (scans.is_open() || people.is_open() || !a.record.empty())
     config.on_tick = [&](sim::World& w, double elapsed) {
-      if (recording) recording->tick(w, elapsed, action);
+      recording.tick(w, action);
       if (people.is_open()) writePeople(people, w, elapsed);
       if (!scans.is_open()) return;
       world::LidarScan s = w.scan();
@@ -106,13 +106,14 @@ void run(const NavigateArgs& a) {
   const double t_start = world.time();
   const std::string time_of_day = world::formatTimeOfDay(world.timeOfDay());
   if (!a.record.empty()) {
-    recording = std::make_unique<RecordingWriter>(a.record, world, spec.name + ": " + action);
-    recording->tick(world, 0.0, action);
+    recording.begin(world, spec.name + ": " + action);
+    recording.tick(world, action);
   }
   const planning::NavResult r = navigator.navigate(goal);
-  if (recording) {
-    recording->path(0.0, r.path);
-    recording->finish(toString(r.outcome), r.sim_time);
+  if (recording.active()) {
+    recording.end(world, toString(r.outcome));
+    recording.path(t_start, r.path);  // the first plan, made at the start
+    recording.write(a.record);
   }
 
   if (!a.trajectory.empty()) world::writeTrajectoryCsv(a.trajectory, r.trajectory);

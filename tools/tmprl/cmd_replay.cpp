@@ -84,7 +84,7 @@ void run(const ReplayArgs& a) {
   if (a.html.empty() && a.video.empty() && a.gif.empty())
     if (a.png.empty())
       throw ExitError(2, "replay: give --html OUT.html, --video OUT.mp4, --gif OUT.gif or --png OUT.png");
-  const Recording r = readRecording(a.recording);
+  const Recording r = learning::readRecording(a.recording);
   if (!a.html.empty()) {
     writeWhole(a.html, replayHtml(r));
     std::cout << a.html << ": " << r.frames.size() << " frames, " << r.scans.size() << " scans, "

@@ -5,10 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "recording.hpp"
+#include "tmprl/learning/recording.hpp"
 #include "tmprl/render/renderer.hpp"
 
 namespace tmprl::cli {
+
+using learning::Recording;
 
 /// One self-contained HTML page that replays the recording: the map, the robot, its lidar and
 /// path, the doors, a timeline with play, pause and speed, and the time and action.
