@@ -24,7 +24,8 @@ add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+find_package(ZLIB REQUIRED)  # recordings are gzip-compressed (recording.cpp)
 target_link_libraries(tmprl_learning
   PUBLIC tmprl::planning tmprl::sim
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads ZLIB::ZLIB)
 set_target_properties(tmprl_learning PROPERTIES EXPORT_NAME learning)

@@ -23,6 +23,9 @@ ActionStatus statusOf(planning::NavOutcome outcome) {
   TMPRL_CHECK(false, "a navigation outcome without an action status");
 }
 
+// While waiting at a door, a recording's frame every this many physics steps (20 Hz at 100 Hz).
+constexpr int kRecordEverySteps = 5;
+
 }  // namespace
 
 Executor::Executor(sim::World& world, planning::MotionPlanner& planner,
@@ -33,7 +36,10 @@ Executor::Executor(sim::World& world, planning::MotionPlanner& planner,
                  [this] {
                    planning::NavigatorConfig c;
                    c.record_trajectory = true;  // cheap: one pose per control tick
-                   c.on_tick = [this](sim::World&, double) { samplePeople(); };
+                   c.on_tick = [this](sim::World&, double) {
+                     samplePeople();
+                     if (recorder_) recorder_->tick(world_, action_);
+                   };
                    return c;
                  }()),
       params_(params) {}
@@ -51,6 +57,7 @@ ActionOutcome Executor::drive(const world::Pose2& target) {
   const planning::NavResult r = navigator_.navigate(goal);
   if (record_)
     for (const auto& s : r.trajectory) record_->push_back({t0 + s.t, s.pose});
+  if (recorder_) recorder_->path(t0, r.path);
   ActionOutcome out;
   out.status = statusOf(r.outcome);
   out.sim_time = r.sim_time;
@@ -63,6 +70,7 @@ ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning
   TMPRL_CHECK(domain_.apply(s, a).has_value(),
               domain_.actionName(a) + " does not apply in state " + domain_.keyName(s.key()));
   const auto& door = domain_.world().doors[a.door];
+  if (recorder_) action_ = domain_.actionName(a);
   switch (a.type) {
     case planning::ActionType::Approach: {
       const int side = door.sideOf(domain_.approachSide(s.in, a.door));
@@ -78,10 +86,12 @@ ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning
       world_.requestOpen(a.door);
       const double give_up = t0 + params_.door_timeout;
       if (record_) record_->push_back({world_.time(), world_.robotPose()});
-      while (!world_.doorOpen(a.door) && world_.time() < give_up) {
+      for (int step = 0; !world_.doorOpen(a.door) && world_.time() < give_up; ++step) {
         world_.step();
         samplePeople();
+        if (recorder_ && step % kRecordEverySteps == 0) recorder_->tick(world_, action_);
       }
+      if (recorder_) recorder_->tick(world_, action_);
       if (record_) record_->push_back({world_.time(), world_.robotPose()});
       ActionOutcome out;
       out.sim_time = world_.time() - t0;

@@ -284,6 +284,9 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   m.read("planner", c.planner);
   if (c.planner != "native" && c.planner != "clingo")
     ctx.error(m.get("planner"), "planner", "planner must be 'native' or 'clingo', not '" + c.planner + "'");
+  m.read("record", c.record);
+  if (c.record != "drawn" && c.record != "all" && c.record != "none")
+    ctx.error(m.get("record"), "record", "record must be 'drawn', 'all' or 'none', not '" + c.record + "'");
   if (const YAML::Node t = m.get("time_of_day"); t.IsDefined())
     if (auto v = world::yaml::toTimeOfDay(ctx, t, "time_of_day")) c.start_of_day = *v;
   if (c.runs < 1) ctx.error(m.get("runs"), "runs", "runs must be at least 1");

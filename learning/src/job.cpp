@@ -142,6 +142,10 @@ JobEnd runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, c
   const bool has_people = ctx.spec.hasPeople();
   if (has_people) executor.recordPeople(&people);
   std::set<std::string> plans_seen;
+  // Recordings for tmprl replay: every episode is recorded in memory, the kept ones written.
+  const fs::path recordings = parts.parent_path() / "recordings";
+  Recorder recorder;
+  if (c.record != "none") executor.recordTo(&recorder);
 
   int episode = 0;
   // One episode of `task` starting at `time_of_day` on `day`; `last` when it is the job's last.
@@ -153,16 +157,24 @@ JobEnd runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, c
     samples.push_back({world.time(), world.robotPose()});
     people.clear();
     if (has_people) executor.recordPeople(&people);  // from the episode's start
+    if (c.record != "none")
+      recorder.begin(world, fmt::format("{}, run {}, episode {}: {}", agent_name, run, episode, task.name));
     EpisodeRow row = runEpisode(r, task, episode, seed);
     row.day = day;
     row.time_of_day = time_of_day;
     out.write(row);
     out.flush();
     // The drive of each plan's first execution in this job, and of the job's last episode.
-    if (plans_seen.insert(row.plan).second || is_last(row)) {
+    const bool drawn = plans_seen.insert(row.plan).second || is_last(row);
+    if (drawn) {
       const fs::path file = trajectories / fmt::format("{}-ep{:04d}.csv", name, episode);
       world::writeTrajectoryCsv(file.string(), samples);
       if (has_people) world::writePeopleCsv(peopleFile(file.string()), people);
+    }
+    // "drawn": the episodes the pictures draw, run 0's first execution of each plan and its last.
+    if (c.record == "all" || (c.record == "drawn" && drawn && run == 0)) {
+      recorder.end(world, row.success ? "success" : "failure");
+      recorder.write(recordings / fmt::format("{}-ep{:04d}.rec", name, episode));
     }
     ++episodes_done;
     ++episode;

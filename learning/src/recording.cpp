@@ -1,7 +1,11 @@
 #include "tmprl/learning/recording.hpp"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "tmprl/sim/lidar.hpp"
@@ -72,6 +76,7 @@ void Recorder::begin(const sim::World& world, const std::string& title) {
   *this = Recorder();
   active_ = true;
   header_ = describe(world, title);
+  header_["people"] = world.spec().hasPeople();
   t0_ = world.time();
   last_scan_ = world.scanCount();
 }
@@ -85,6 +90,14 @@ void Recorder::tick(const sim::World& world, const std::string& action) {
   Frame f{t, world.robotPose(), std::vector<std::uint8_t>(world.spec().doors.size()),
           static_cast<int>(actions_.size()) - 1};
   for (std::size_t d = 0; d < f.doors.size(); ++d) f.doors[d] = world.doorOpen(static_cast<int>(d)) ? 1 : 0;
+  if (world.spec().hasPeople()) {
+    people_now_.clear();
+    world.recordPeople(t, people_now_);
+    for (const auto& p : people_now_) {
+      f.people.push_back(p.position);
+      person_radius_ = p.radius;
+    }
+  }
   frames_.push_back(std::move(f));
   if (world.scanCount() != last_scan_ && !world.scan().ranges.empty()) {
     last_scan_ = world.scanCount();
@@ -107,8 +120,10 @@ void Recorder::write(const fs::path& file) const {
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
   const fs::path part = file.string() + ".part";
   {
-    std::ofstream out(part, std::ios::binary);
-    out << header_.dump() << '\n';
+    std::ostringstream out;
+    nlohmann::json header = header_;
+    header["person_radius"] = person_radius_;
+    out << header.dump() << '\n';
     // Frames, scans and paths in one time order (a scan after the frame of its tick).
     std::size_t s = 0, p = 0;
     auto flushUpTo = [&](double t) {
@@ -127,26 +142,48 @@ void Recorder::write(const fs::path& file) const {
       }
     };
     for (const auto& f : frames_) {
-      out << nlohmann::json{{"t", fine(f.t)},
-                            {"pose", pose(f.pose)},
-                            {"doors", f.doors},
-                            {"action", actions_[f.action]}}
-                 .dump()
-          << '\n';
+      nlohmann::json j{
+          {"t", fine(f.t)}, {"pose", pose(f.pose)}, {"doors", f.doors}, {"action", actions_[f.action]}};
+      if (header_.value("people", false)) {
+        nlohmann::json people = nlohmann::json::array();
+        for (const auto& p : f.people) people.push_back(point(p));
+        j["people"] = people;
+      }
+      out << j.dump() << '\n';
       flushUpTo(f.t);
     }
     flushUpTo(1e300);
     out << nlohmann::json{{"end", true}, {"outcome", outcome_}, {"sim_time", fine(sim_time_)}}.dump() << '\n';
-    if (!out) throw std::runtime_error("cannot write " + part.string());
+    // gzip at its fastest level: about a fifth of the text, at little cost per episode.
+    const std::string text = out.str();
+    gzFile gz = gzopen(part.c_str(), "wb1");
+    const bool ok =
+        gz && gzwrite(gz, text.data(), static_cast<unsigned>(text.size())) == static_cast<int>(text.size());
+    if (!gz || gzclose(gz) != Z_OK || !ok) throw std::runtime_error("cannot write " + part.string());
   }
   fs::rename(part, file);
 }
 
 Recording readRecording(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
+  // gzip or plain text alike (zlib reads an uncompressed file as it is).
+  std::unique_ptr<gzFile_s, int (*)(gzFile)> gz(
+      fs::is_regular_file(file) ? gzopen(file.c_str(), "rb") : nullptr, gzclose);
+  if (!gz)
     throw world::LoadError(
         {world::Diagnostic{{file.string(), 0, 0}, "cannot read the recording (missing or unreadable)", ""}});
+  std::string all;
+  char buf[1 << 16];
+  for (int n; (n = gzread(gz.get(), buf, sizeof buf)) > 0;) all.append(buf, static_cast<std::size_t>(n));
+  int zerr = Z_OK;
+  const char* zmsg = gzerror(gz.get(), &zerr);
+  if (zerr != Z_OK && zerr != Z_STREAM_END) {
+    const int lines = static_cast<int>(std::count(all.begin(), all.end(), '\n'));
+    throw world::LoadError({world::Diagnostic{
+        {file.string(), lines + 1, 1},
+        std::string("the recording is truncated or damaged: its compressed text ends early (") + zmsg + ")",
+        ""}});
+  }
+  std::istringstream in(all);
   Recording r;
   std::string text;
   int line_no = 0;

@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """check_video.py RECORDING VIDEO SPEED CODEC: ffprobe (Debian's ffmpeg) reads VIDEO as CODEC,
 and its duration is within 5% of the recording's simulated time / SPEED."""
+import gzip
 import json
 import subprocess
 import sys
 
 
 def main(recording, video, speed, codec):
-    end = [j for j in map(json.loads, open(recording)) if j.get("end")][0]
+    end = [j for j in map(json.loads, gzip.open(recording, 'rt')) if j.get("end")][0]
     probe = json.loads(subprocess.run(
         ["/usr/bin/ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames",
          "-show_entries", "stream=codec_name,width,height,nb_read_frames:format=duration", "-of", "json", video],

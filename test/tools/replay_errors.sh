@@ -6,7 +6,8 @@ tmprl=$1 dir=$2
 rm -rf "$dir" && mkdir -p "$dir"
 fail() { echo "FAIL: $*"; exit 1; }
 "$tmprl" navigate office --to kitchen --record "$dir/whole.rec" > /dev/null || fail "navigate --record"
-head -n 40 "$dir/whole.rec" > "$dir/truncated.rec"
+head -c "$(( $(stat -c %s "$dir/whole.rec") / 2 ))" "$dir/whole.rec" > "$dir/truncated.rec"   # cut mid-stream
+zcat "$dir/whole.rec" | head -n 40 > "$dir/unended.rec"   # whole lines, but no end line
 printf 'name: not a recording\n' > "$dir/foreign.rec"
 : > "$dir/empty.rec"
 printf '{"format": "rosbag-json", "version": 1}\n' > "$dir/other.rec"
@@ -18,7 +19,8 @@ check() {  # check CASE EXPECTED-MESSAGE
   echo "ok: $1: $out"
 }
 check missing "cannot read the recording"
-check truncated "truncated.rec:40:1: error: the recording is truncated"
+check truncated "error: the recording is truncated or damaged"
+check unended "unended.rec:40:1: error: the recording is truncated"
 check foreign "foreign.rec:1:1: error: not a JSON object"
 check empty "empty.rec:1:1: error: an empty file"
 check other "other.rec:1:1: error: not a tmprl recording"

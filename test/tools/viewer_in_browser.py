@@ -6,6 +6,7 @@ viewer_in_browser.py RECORDING PAGE SCREENSHOT: loads PAGE, moves the timeline s
 recorded times, reads the robot's drawn position from the page and checks it against the
 RECORDING within 1 cm, checks that the page logged no errors, and saves a screenshot.
 """
+import gzip
 import json
 import sys
 
@@ -16,7 +17,7 @@ from selenium.webdriver.common.by import By
 
 
 def main(recording, page, screenshot):
-    frames = [j for j in map(json.loads, open(recording)) if "pose" in j]
+    frames = [j for j in map(json.loads, gzip.open(recording, 'rt')) if "pose" in j]
     assert len(frames) > 10, f"{recording}: only {len(frames)} frames"
     text = open(page).read()
     assert "http://" not in text and "https://" not in text, "the page refers to the network"

@@ -148,7 +148,7 @@ void addExperimentCommands(CLI::App& app) {
       std::string world, agent = "tmp-rl", from, to, out, at;
       std::uint64_t seed = 1;
       int episodes = 10;
-      bool resume = false, force = false;
+      bool resume = false, force = false, record = false;
     };
     auto a = std::make_shared<Args>();
     auto* cmd = app.add_subcommand("episode", "A quick look at one learner: one run of K episodes");
@@ -163,16 +163,18 @@ void addExperimentCommands(CLI::App& app) {
     cmd->add_option("--at", a->at, "Time of day every episode starts, HH:MM[:SS] (default 09:00)");
     cmd->add_flag("--resume", a->resume, "Finish an interrupted look in --out");
     cmd->add_flag("--force", a->force, "Replace the results in --out, once the new ones are complete");
+    cmd->add_flag("--record", a->record, "Record every episode into OUT/recordings/ for tmprl replay");
     cmd->callback([a] {
       if (a->out.empty()) a->out = "results/episode-" + a->agent;
       if (!a->at.empty() && !world::parseTimeOfDay(a->at))
         throw ExitError(2, "--at takes a time of day HH:MM or HH:MM:SS, not '" + a->at + "'");
       // The same runner and files as `tmprl experiment`, from a config written here.
       const std::string text = fmt::format(
-          "# written by tmprl episode\nworld: {}\nagents: [{}]\nruns: 1\nepisodes: {}\nseed: {}\n{}"
+          "# written by tmprl episode\nworld: {}\nagents: [{}]\nruns: 1\nepisodes: {}\nseed: {}\n{}{}"
           "tasks:\n  - {{name: task, from: {}, to: {}}}\n",
           a->world, a->agent, a->episodes, a->seed,
-          a->at.empty() ? std::string() : fmt::format("time_of_day: \"{}\"\n", a->at), a->from, a->to);
+          a->at.empty() ? std::string() : fmt::format("time_of_day: \"{}\"\n", a->at),
+          a->record ? "record: all\n" : "", a->from, a->to);
       const auto config = learning::parseExperimentConfig(text, "tmprl-episode.yaml");
       learning::RunOptions options;
       options.progress = false;

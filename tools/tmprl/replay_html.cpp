@@ -135,6 +135,10 @@ constexpr const char* kPage = R"HTML(<!doctype html>
       });
       g.stroke();
     }
+    (frame.people || []).forEach(q => {
+      g.beginPath(); g.arc(px(q[0]), py(q[1]), (head.person_radius || 0.25) * scale, 0, 2 * Math.PI);
+      g.fillStyle = "rgba(40, 40, 160, 0.85)"; g.fill();
+    });
     const rx = px(pose[0]), ry = py(pose[1]), rr = head.robot.radius * scale;
     g.beginPath(); g.arc(rx, ry, rr, 0, 2 * Math.PI);
     g.fillStyle = "#ff7f0e"; g.fill(); g.strokeStyle = "#7a3a00"; g.lineWidth = 1.5; g.stroke();

@@ -100,6 +100,10 @@ render::Image ReplayFrames::at(double t) {
   if (frame.contains("doors"))
     for (std::size_t d = 0; d < open.size() && d < frame["doors"].size(); ++d)
       open[d] = frame["doors"][d] == 1;
+  std::vector<render::PersonFigure> people;
+  if (frame.contains("people"))
+    for (const auto& q : frame["people"])
+      people.push_back({vec(q), r_.header.value("person_radius", 0.25), 1.7});
   // The trail driven so far, from the frames.
   trail_.clear();
   for (int i = 0; i <= fi; ++i) trail_.push_back(vec(r_.frames[i]["pose"]));
@@ -112,6 +116,7 @@ render::Image ReplayFrames::at(double t) {
     scene.world = &world_;
     scene.door_open = open;
     scene.robot = pose;
+    scene.people = people;
     scene.trail = render::LabelledPath{trail_, "driven", std::nullopt};
     scene.title = title;
     return renderer_.perspective(scene);
@@ -120,6 +125,7 @@ render::Image ReplayFrames::at(double t) {
   scene.world = &world_;
   scene.door_open = open;
   scene.robot = pose;
+  scene.people = people;
   scene.title = title;
   scene.landmark_names = false;
   const int pi = lastAt(r_.paths, t);

@@ -12,6 +12,7 @@
 
 #include <string>
 
+#include "tmprl/learning/recording.hpp"
 #include "tmprl/learning/results.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/planning/symbolic_domain.hpp"
@@ -53,6 +54,9 @@ class Executor {
     last_people_ = -1e9;
   }
   static constexpr double kPeopleRecordPeriod = 0.5;  ///< s
+  /// While set, every action adds its moments to `recorder` (when it is active): a frame per
+  /// control tick named by the action, the scans, and each drive's planned path.
+  void recordTo(Recorder* recorder) { recorder_ = recorder; }
 
  private:
   ActionOutcome drive(const world::Pose2& target);
@@ -64,6 +68,8 @@ class Executor {
   ExecutionParams params_;
   world::Trajectory* record_ = nullptr;
   world::PeopleRecord* people_ = nullptr;
+  Recorder* recorder_ = nullptr;
+  std::string action_;         ///< the action being executed, for the recording
   double last_people_ = -1e9;  ///< world time of the latest people sample
 };
 

@@ -67,6 +67,9 @@ struct ExperimentConfig {
   AgentParams agent;
   ExecutionParams execution;
   std::string planner = "native";  ///< task planner backend: native or clingo
+  /// Which episodes get a recording for `tmprl replay` (recordings/, docs/rendering.md): those
+  /// the pictures draw (run 0's first execution of each plan, and its last episode), all, or none.
+  std::string record = "drawn";
   /// When every episode starts, seconds since midnight (`time_of_day: "HH:MM"`, default 09:00).
   double start_of_day = world::kDefaultStartOfDay;
   Deployment deployment;

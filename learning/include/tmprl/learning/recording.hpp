@@ -2,9 +2,9 @@
 // Recordings (docs/rendering.md, "Recordings"): everything needed to replay a drive or an
 // episode, one JSON object per line. The first line describes the world as drawn (walls, doors,
 // regions, the robot and its lidar); then, in time order, a frame per control tick ({"t",
-// "pose", "doors", "action"}), a scan at the lidar's rate ({"t", "scan", "from"}) and each
-// planned path ({"t", "path"}); the last line, {"end": true, "outcome", "sim_time"}, marks a
-// complete file. Times are simulated seconds from the start of the recording.
+// "pose", "doors", "action", and "people" where anyone walks}), a scan at the lidar's rate ({"t", "scan",
+// "from"}) and each planned path ({"t", "path"}); the last line, {"end": true, "outcome", "sim_time"}, marks
+// a complete file. Times are simulated seconds from the start of the recording.
 //
 // A Recorder keeps the moments in memory (poses, door bits, the scans' floats) and writes the
 // file only when asked, so that an experiment can record every episode and keep the ones it
@@ -46,6 +46,7 @@ class Recorder {
     world::Pose2 pose;
     std::vector<std::uint8_t> doors;
     int action;
+    std::vector<world::Vec2> people;  ///< positions of those present (worlds with people)
   };
   struct Scan {
     double t;
@@ -59,6 +60,8 @@ class Recorder {
   bool active_ = false;
   nlohmann::json header_;
   double t0_ = 0.0, last_t_ = -1.0;
+  double person_radius_ = 0.25;
+  world::PeopleRecord people_now_;  // scratch
   std::int64_t last_scan_ = 0;
   std::vector<std::string> actions_;
   std::vector<Frame> frames_;
