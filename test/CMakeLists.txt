@@ -281,6 +281,13 @@ set_tests_properties(cli.reproduce_quick PROPERTIES FIXTURES_SETUP paper_report 
 add_test(NAME cli.reproduce_must_hold_claims_hold COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_report.py
   ${CMAKE_BINARY_DIR}/test-out/paper/report.md)
 set_tests_properties(cli.reproduce_must_hold_claims_hold PROPERTIES FIXTURES_REQUIRED paper_report)
+# The report's replays: tmp-rl's last episode of run 0, H.264 at 10x, as long as the episode / 10,
+# and linked from report.md.
+add_test(NAME cli.reproduce_replays_are_videos_of_their_episodes COMMAND bash -c
+  "rec=$(ls \"$1\"/main/recordings/job*-tmp-rl-run000-ep0024.rec) && /usr/bin/python3 \"$2\" \"$rec\" \"$1/replays/tmp-rl.mp4\" 10 h264 && grep -qF '(replays/tmp-rl.mp4)' \"$1/report.md\" && grep -qF '(replays/tmp-rl.html)' \"$1/report.md\" && test -s \"$1/replays/tmp-rl.html\" && echo linked"
+  _ ${CMAKE_BINARY_DIR}/test-out/paper ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_video.py)
+set_tests_properties(cli.reproduce_replays_are_videos_of_their_episodes PROPERTIES FIXTURES_REQUIRED paper_report
+  PASS_REGULAR_EXPRESSION "linked")
 
 # The installed package: install into a fresh prefix, build examples/downstream against it (its
 # own controller, tested with the kit), run its tests.

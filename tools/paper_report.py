@@ -171,6 +171,16 @@ def main():
                     "noncomp": noncomp}
         w(f"| {a} | {sum(c is not None for c in conv)} / {len(conv)} | {med} | {stats[a]['last10']:.1f} | {noncomp} |")
     w("")
+    # Replays of one episode per agent (tmprl reproduce writes them; docs/rendering.md).
+    replays = [a for a in AGENTS if os.path.exists(os.path.join(out, "replays", f"{a}.mp4"))]
+    if replays:
+        w("Watch one episode of each agent, the last of run 0: a video at 10× (top view), and a viewer "
+          "with a timeline to open in a browser, offline.\n")
+        w("| agent | video | viewer |")
+        w("|---|---|---|")
+        for a in replays:
+            w(f"| {a} | [replays/{a}.mp4](replays/{a}.mp4) | [replays/{a}.html](replays/{a}.html) |")
+        w("")
 
     # Plan distribution, two ways.
     w("## Plan distribution\n")

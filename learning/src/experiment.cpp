@@ -152,6 +152,13 @@ std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, co
   return (fs::path(dir) / "trajectories" / fmt::format("{}-ep{:04d}.csv", job, episode)).string();
 }
 
+std::string recordingFile(const ExperimentConfig& c, const std::string& dir, const std::string& agent,
+                          int run, int episode) {
+  const fs::path trajectory(trajectoryFile(c, dir, agent, run, episode));
+  return (trajectory.parent_path().parent_path() / "recordings" / (trajectory.stem().string() + ".rec"))
+      .string();
+}
+
 std::string peopleFile(const std::string& trajectory_file) {
   fs::path p(trajectory_file);
   return (p.parent_path() / (p.stem().string() + "-people.csv")).string();

@@ -29,8 +29,6 @@ struct ReplayArgs {
   bool no_lidar = false, no_path = false;
 };
 
-// Renders every frame of the recording and encodes it: frame k shows simulated time
-// k * speed / fps, so the clip lasts the drive's simulated time / speed.
 ReplayView viewOf(const ReplayArgs& a, int width, int height) {
   ReplayView view;
   view.kind = a.view == "follow"        ? ReplayView::Kind::Follow
@@ -43,6 +41,7 @@ ReplayView viewOf(const ReplayArgs& a, int width, int height) {
   return view;
 }
 
+// A video or GIF of the options' size, speed and view.
 void writeVideo(const Recording& r, const ReplayArgs& a, const std::string& file, bool gif) {
   VideoOptions vo;
   vo.file = file;
@@ -53,31 +52,10 @@ void writeVideo(const Recording& r, const ReplayArgs& a, const std::string& file
     throw ExitError(2, "--size takes WxH, for example 1280x720, not '" + a.size + "'");
   if (vo.width < 64 || vo.height < 64 || vo.width > 7680 || vo.height > 4320)
     throw ExitError(2, "--size " + a.size + " is outside 64x64 .. 7680x4320");
-  const ReplayView view = viewOf(a, vo.width, vo.height);
-  const double duration = recordedDuration(r);
-  const long frames = static_cast<long>(std::floor(duration * vo.fps / a.speed)) + 1;
-  ReplayFrames draw(r, view);
-  VideoEncoder enc(vo);
-  for (long k = 0; k < frames; ++k) enc.add(draw.at(std::min(duration, k * a.speed / vo.fps)));
-  enc.finish();
+  const long frames = writeReplayVideo(r, viewOf(a, vo.width, vo.height), file, a.speed, vo.fps);
   std::cout << fmt::format(
-      "{}: {} frames at {} fps, {:.2f} s of video for {:.2f} s simulated ({}x speed, {} view, {})\n", file,
-      frames, vo.fps, static_cast<double>(frames) / vo.fps, duration, a.speed, a.view, enc.codecName());
-}
-
-// Writes `text` to `file` whole or not at all.
-void writeWhole(const fs::path& file, const std::string& text) {
-  if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  const fs::path part = file.string() + ".part";
-  {
-    std::ofstream out(part, std::ios::binary);
-    out << text;
-    if (!out) {
-      fs::remove(part);
-      throw ExitError(1, "cannot write " + part.string());
-    }
-  }
-  fs::rename(part, file);
+      "{}: {} frames at {} fps, {:.2f} s of video for {:.2f} s simulated ({}x speed, {} view)\n", file,
+      frames, vo.fps, static_cast<double>(frames) / vo.fps, recordedDuration(r), a.speed, a.view);
 }
 
 void run(const ReplayArgs& a) {

@@ -1,6 +1,7 @@
 #pragma once
 // `tmprl replay`: a recording (recording.hpp) as an interactive page (replay_html.cpp).
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@ using learning::Recording;
 /// One self-contained HTML page that replays the recording: the map, the robot, its lidar and
 /// path, the doors, a timeline with play, pause and speed, and the time and action.
 std::string replayHtml(const Recording& recording);
+
+/// Writes `text` to `file` whole or not at all (FILE.part, then renamed).
+void writeWhole(const std::filesystem::path& file, const std::string& text);
 
 /// The world as the recording drew it: walls, doors and regions (enough to draw, not to run).
 world::WorldSpec recordedWorld(const Recording& recording);
@@ -49,5 +53,10 @@ class ReplayFrames {
   std::vector<world::Vec2> trail_;
   world::LidarScan scan_;
 };
+
+/// The video of a recording at `speed` simulated seconds per second (frame k shows simulated
+/// time k * speed / fps, so it lasts the recording's time / speed). Returns the frame count.
+long writeReplayVideo(const Recording& recording, const ReplayView& view, const std::string& file,
+                      double speed, int fps);
 
 }  // namespace tmprl::cli

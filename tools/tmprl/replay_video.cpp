@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
+#include "commands.hpp"
 #include "replay.hpp"
 #include "tmprl/render/renderer.hpp"
 #include "video.hpp"
@@ -154,6 +157,37 @@ render::Image ReplayFrames::at(double t) {
         std::pair{Vec2(pose.position - Vec2(half_w, half_h)), Vec2(pose.position + Vec2(half_w, half_h))};
   }
   return renderer_.topDown(scene);
+}
+
+void writeWhole(const std::filesystem::path& file, const std::string& text) {
+  namespace fs = std::filesystem;
+  if (file.has_parent_path()) fs::create_directories(file.parent_path());
+  const fs::path part = file.string() + ".part";
+  {
+    std::ofstream out(part, std::ios::binary);
+    out << text;
+    if (!out) {
+      fs::remove(part);
+      throw ExitError(1, "cannot write " + part.string());
+    }
+  }
+  fs::rename(part, file);
+}
+
+long writeReplayVideo(const Recording& r, const ReplayView& view, const std::string& file, double speed,
+                      int fps) {
+  VideoOptions vo;
+  vo.file = file;
+  vo.fps = fps;
+  vo.width = view.width;
+  vo.height = view.height;
+  const double duration = recordedDuration(r);
+  const long frames = static_cast<long>(std::floor(duration * fps / speed)) + 1;
+  ReplayFrames draw(r, view);
+  VideoEncoder enc(vo);
+  for (long k = 0; k < frames; ++k) enc.add(draw.at(std::min(duration, k * speed / fps)));
+  enc.finish();
+  return frames;
 }
 
 }  // namespace tmprl::cli

@@ -67,6 +67,9 @@ std::uint64_t motionSeed(std::uint64_t seed);
 /// `agent` is its name in the results ("tmp-rl", "tmp-rl-t4").
 std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, const std::string& agent,
                            int run, int episode);
+/// Where the recording of one episode is (or would be): recordings/ beside trajectories/.
+std::string recordingFile(const ExperimentConfig& config, const std::string& dir, const std::string& agent,
+                          int run, int episode);
 /// The people file recorded beside a trajectory file (worlds with people only):
 /// "…-ep0003.csv" -> "…-ep0003-people.csv".
 std::string peopleFile(const std::string& trajectory_file);
