@@ -219,6 +219,13 @@ def main(folder):
     out += ["", "## The plans through the day", ""]
     for a in agents:
         out += [f"![{a}](deployment/{a}-day.png)", ""]
+    replays = [a for a in agents if os.path.exists(os.path.join(folder, "replays", f"{a}.mp4"))]
+    if replays:
+        out += ["## Replays", "", "The last episode of run 0 of each agent: a video at 10× (top view) and a viewer "
+                "with a timeline to open in a browser, offline (docs/rendering.md).", "",
+                "| agent | video | viewer |", "|---|---|---|"]
+        out += [f"| {a} | [replays/{a}.mp4](replays/{a}.mp4) | [replays/{a}.html](replays/{a}.html) |" for a in replays]
+        out.append("")
     open(os.path.join(folder, "report.md"), "w").write("\n".join(out) + "\n")
 
 

@@ -10,12 +10,17 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 
 "$tmprl" deploy "$src/experiments/office-day.yaml" --quick --out dep --threads 2 > deploy.log 2>&1 ||
   { cat deploy.log; fail "deploy --quick"; }
-for f in report.md oracle.csv claims.json episodes.csv deployment/cumulative-regret.png deployment/tmp-rl-t4-day.png; do
+for f in report.md oracle.csv claims.json episodes.csv deployment/cumulative-regret.png deployment/tmp-rl-t4-day.png \
+  replays/tmp-rl.mp4 replays/tmp-rl.html; do
   [ -s "dep/$f" ] || fail "no dep/$f"
 done
 for section in "## Claims" "## The oracle" "## Regret and task time per day" "## Adaptation lag" \
   "## The plans through the day" "Wall time"; do
   grep -qF -- "$section" dep/report.md || fail "report.md lacks '$section'"
+done
+# Each agent's replays, linked from the report.
+for link in "(replays/tmp-rl.mp4)" "(replays/tmp-rl.html)" "(replays/tmp.mp4)"; do
+  grep -qF -- "$link" dep/report.md || fail "report.md does not link $link"
 done
 $py - dep <<'PY' || exit 1
 import csv, json, sys

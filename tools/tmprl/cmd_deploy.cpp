@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "replay.hpp"
 #include "tmprl/learning/deployment.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -86,6 +87,7 @@ void addDeployCommand(CLI::App& app) {
                                      {"threads", a->threads},
                                      {"quick", a->quick}};
       std::ofstream(std::filesystem::path(dir) / "deployment-timing.json") << timing.dump(2) << '\n';
+      writeAgentReplays(config, dir, dir);  // one episode per agent to watch, linked from the report
       const std::string script = dataDirectory() + "/tools/deployment_report.py";
       const std::string run = fmt::format("/usr/bin/python3 '{}' '{}'", script, dir);
       if (std::system(run.c_str()) != 0) throw ExitError(1, "the report script failed: " + run);

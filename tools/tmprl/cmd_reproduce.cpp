@@ -183,16 +183,8 @@ void reproduce(const ReproduceArgs& args, const fs::path& out) {
   {
     // One episode per agent to watch: the last of run 0, as a video (10x) and a viewer page.
     const auto t_replays = std::chrono::steady_clock::now();
-    const learning::ExperimentConfig c =
-        learning::loadExperimentConfig((out / "main" / "config.yaml").string());
-    for (std::size_t i = 0; i < c.agents.size(); ++i) {
-      const std::string agent = c.agentName(static_cast<int>(i));
-      const fs::path rec = learning::recordingFile(c, (out / "main").string(), agent, 0, c.episodes - 1);
-      if (!fs::exists(rec)) continue;
-      const learning::Recording r = learning::readRecording(rec);
-      writeReplayVideo(r, ReplayView{}, (out / "replays" / (agent + ".mp4")).string(), 10.0, 30);
-      writeWhole(out / "replays" / (agent + ".html"), replayHtml(r));
-    }
+    writeAgentReplays(learning::loadExperimentConfig((out / "main" / "config.yaml").string()), out / "main",
+                      out);
     timing["replays_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_replays).count();
   }
   if (!sc.transfer_config.empty()) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tmprl/learning/experiment_config.hpp"
 #include "tmprl/learning/recording.hpp"
 #include "tmprl/render/renderer.hpp"
 
@@ -58,5 +59,11 @@ class ReplayFrames {
 /// time k * speed / fps, so it lasts the recording's time / speed). Returns the frame count.
 long writeReplayVideo(const Recording& recording, const ReplayView& view, const std::string& file,
                       double speed, int fps);
+
+/// For each agent of an experiment's results in `dir`: the last episode of run 0, from its
+/// recording, as replays/AGENT.mp4 (10x, top view) and replays/AGENT.html under `out`.
+/// Agents without that recording are skipped. Returns how many were written.
+int writeAgentReplays(const learning::ExperimentConfig& config, const std::filesystem::path& dir,
+                      const std::filesystem::path& out);
 
 }  // namespace tmprl::cli

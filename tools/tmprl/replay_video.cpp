@@ -6,9 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "commands.hpp"
 #include "replay.hpp"
+#include "tmprl/learning/experiment.hpp"
 #include "tmprl/render/renderer.hpp"
 #include "video.hpp"
 
@@ -188,6 +191,33 @@ long writeReplayVideo(const Recording& r, const ReplayView& view, const std::str
   for (long k = 0; k < frames; ++k) enc.add(draw.at(std::min(duration, k * speed / fps)));
   enc.finish();
   return frames;
+}
+
+int writeAgentReplays(const learning::ExperimentConfig& c, const std::filesystem::path& dir,
+                      const std::filesystem::path& out) {
+  // Run 0's last episode of each agent, from episodes.csv (a deployment's count varies).
+  std::map<std::string, int> last;
+  std::ifstream csv(dir / "episodes.csv");
+  std::string line;
+  std::getline(csv, line);  // agent,run,episode,...
+  while (std::getline(csv, line)) {
+    std::istringstream fields(line);
+    std::string agent, run, episode;
+    std::getline(fields, agent, ',');
+    std::getline(fields, run, ',');
+    std::getline(fields, episode, ',');
+    if (run == "0") last[agent] = std::max(last[agent], std::stoi(episode));
+  }
+  int written = 0;
+  for (const auto& [agent, episode] : last) {
+    const std::filesystem::path rec = learning::recordingFile(c, dir.string(), agent, 0, episode);
+    if (!std::filesystem::exists(rec)) continue;
+    const Recording r = learning::readRecording(rec);
+    writeReplayVideo(r, ReplayView{}, (out / "replays" / (agent + ".mp4")).string(), 10.0, 30);
+    writeWhole(out / "replays" / (agent + ".html"), replayHtml(r));
+    ++written;
+  }
+  return written;
 }
 
 }  // namespace tmprl::cli
