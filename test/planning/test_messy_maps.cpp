@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "support/test_helpers.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/planning/symbolic_domain.hpp"
 #include "tmprl/world/ros_map.hpp"
@@ -16,15 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 world::WorldSpec importCorpusMap(const std::string& map) {
-  const fs::path d = fs::path(TMPRL_TEST_DATA_DIR) / "messy_maps" / map;
-  world::RosImport in;
-  in.map = d / "map.yaml";
-  in.doors = d / "doors.yaml";
-  in.locations = d / "locations.yaml";
-  in.objects = d / "objects.yaml";
-  in.robot = fs::path(TMPRL_SOURCE_DATA_DIR) / "models" / "segbot.yaml";
-  in.name = map;
-  return world::importRos(in);
+  return world::importRos(tmprl::test::messyMapImport(map));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // Shared helpers of the tests: where the worlds are, and small worlds written inline.
 #include <string>
 
+#include "tmprl/world/ros_map.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::test {
@@ -14,6 +15,23 @@ namespace tmprl::test {
 inline std::filesystem::path tempPath(const std::string& name) {
   return std::filesystem::temp_directory_path() / ("tmprl-" + std::to_string(::getpid()) + "-" + name);
 }
+
+#if defined(TMPRL_TEST_DATA_DIR) && defined(TMPRL_SOURCE_DATA_DIR)
+/// The import of one map of the messy-annotation corpus (test/data/messy_maps/), with the
+/// segbot, repaired unless `strict`.
+inline world::RosImport messyMapImport(const std::string& map, bool strict = false) {
+  const std::filesystem::path d = std::filesystem::path(TMPRL_TEST_DATA_DIR) / "messy_maps" / map;
+  world::RosImport in;
+  in.map = d / "map.yaml";
+  in.doors = d / "doors.yaml";
+  in.locations = d / "locations.yaml";
+  in.objects = d / "objects.yaml";
+  in.robot = std::filesystem::path(TMPRL_SOURCE_DATA_DIR) / "models" / "segbot.yaml";
+  in.name = map;
+  in.strict = strict;
+  return in;
+}
+#endif
 
 inline std::string worldPath(const std::string& name) {
   return std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/" + name + ".yaml";

@@ -21,16 +21,7 @@ fs::path corpus() {
 }
 
 RosImport corpusImport(const std::string& map, bool strict) {
-  RosImport in;
-  const fs::path d = corpus() / map;
-  in.map = d / "map.yaml";
-  in.doors = d / "doors.yaml";
-  in.locations = d / "locations.yaml";
-  in.objects = d / "objects.yaml";
-  in.robot = fs::path(TMPRL_SOURCE_DATA_DIR) / "models" / "segbot.yaml";
-  in.name = map;
-  in.strict = strict;
-  return in;
+  return tmprl::test::messyMapImport(map, strict);
 }
 
 // A line as the corpus writes it: file names relative to the corpus folder.

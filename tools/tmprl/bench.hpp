@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "tmprl/planning/navigator.hpp"
 
 namespace tmprl::cli {
 
@@ -32,6 +35,16 @@ inline double median(std::vector<double> v) {
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+
+/// The door approach pose farthest from the world's start, and its name "DOOR@REGION": the
+/// longest drive of bench realmap and bench floor.
+std::pair<world::Pose2, std::string> farthestApproach(const world::WorldSpec& spec);
+
+/// `runs` drives from the world's start to `goal` with every door open, each in a fresh world:
+/// their real-time factors; `last` and `last_wall_s` get the last drive's result and seconds.
+std::vector<double> navigationRtfs(const world::WorldSpec& spec, planning::MotionPlanner& planner,
+                                   const world::Pose2& goal, int runs, std::uint64_t seed,
+                                   planning::NavResult& last, double& last_wall_s);
 
 /// The three agents on the slow-door world (or options.world), from west_end into room_b: the
 /// experiment that bench experiment and bench soak run, at their own sizes.

@@ -165,30 +165,12 @@ nlohmann::json benchFloor(const BenchOptions& options) {
   fs::remove_all(dir);
 
   // The longest drive: from the corridor's west end to the door approach pose farthest from it.
-  world::Pose2 goal_pose = spec.start;
-  std::string goal_name;
-  for (const auto& d : spec.doors)
-    for (int k = 0; k < 2; ++k)
-      if ((d.approach[k].position - spec.start.position).norm() >
-          (goal_pose.position - spec.start.position).norm()) {
-        goal_pose = d.approach[k];
-        goal_name = d.name + "@" + spec.regions[d.regions[k]].name;
-      }
+  const auto [goal_pose, goal_name] = farthestApproach(spec);
   planning::MotionPlanner planner(spec, options.seed);
-  std::vector<double> rtfs;
   planning::NavResult nav;
-  const int runs = std::max(1, static_cast<int>(3 * options.scale));
-  for (int run = 0; run < runs; ++run) {
-    sim::World world(spec, options.seed);
-    world.stepFor(world.requestAllOpen() - world.time() + world.dt());
-    world.teleportRobot(spec.start);
-    planning::Navigator navigator(world, planner);
-    planning::NavGoal goal;
-    goal.pose = goal_pose;
-    const auto t0 = BenchClock::now();
-    nav = navigator.navigate(goal);
-    rtfs.push_back(nav.sim_time / std::max(msSince(t0) / 1e3, 1e-9));
-  }
+  double wall_s = 0.0;
+  const std::vector<double> rtfs = navigationRtfs(
+      spec, planner, goal_pose, std::max(1, static_cast<int>(3 * options.scale)), options.seed, nav, wall_s);
 
   const double import_and_load_s = (median(import_ms) + median(load_ms)) / 1e3;
   nlohmann::json f;

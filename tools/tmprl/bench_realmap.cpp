@@ -19,6 +19,38 @@ using Clock = BenchClock;
 
 }  // namespace
 
+std::pair<world::Pose2, std::string> farthestApproach(const world::WorldSpec& spec) {
+  world::Pose2 goal = spec.start;
+  std::string name;
+  for (const auto& d : spec.doors)
+    for (int k = 0; k < 2; ++k)
+      if ((d.approach[k].position - spec.start.position).norm() >
+          (goal.position - spec.start.position).norm()) {
+        goal = d.approach[k];
+        name = d.name + "@" + spec.regions[d.regions[k]].name;
+      }
+  return {goal, name};
+}
+
+std::vector<double> navigationRtfs(const world::WorldSpec& spec, planning::MotionPlanner& planner,
+                                   const world::Pose2& goal, int runs, std::uint64_t seed,
+                                   planning::NavResult& last, double& last_wall_s) {
+  std::vector<double> rtfs;
+  for (int run = 0; run < runs; ++run) {
+    sim::World world(spec, seed);
+    world.stepFor(world.requestAllOpen() - world.time() + world.dt());
+    world.teleportRobot(spec.start);
+    planning::Navigator navigator(world, planner);
+    planning::NavGoal g;
+    g.pose = goal;
+    const auto t0 = BenchClock::now();
+    last = navigator.navigate(g);
+    last_wall_s = msSince(t0) / 1e3;
+    rtfs.push_back(last.sim_time / std::max(last_wall_s, 1e-9));
+  }
+  return rtfs;
+}
+
 nlohmann::json benchRealmap(const BenchOptions& options) {
   const auto path = world::resolveWorldPath(options.world.empty() ? "bwi-3ne" : options.world);
   // Loading: the whole world (map, merge, annotations, validation), and the map alone.
@@ -39,32 +71,12 @@ nlohmann::json benchRealmap(const BenchOptions& options) {
   }
 
   // The longest drive: from the start to the door approach pose farthest from it, every door open.
-  world::Pose2 goal_pose = spec.start;
-  std::string goal_name;
-  for (const auto& d : spec.doors)
-    for (int k = 0; k < 2; ++k)
-      if ((d.approach[k].position - spec.start.position).norm() >
-          (goal_pose.position - spec.start.position).norm()) {
-        goal_pose = d.approach[k];
-        goal_name = d.name + "@" + spec.regions[d.regions[k]].name;
-      }
+  const auto [goal_pose, goal_name] = farthestApproach(spec);
   planning::MotionPlanner planner(spec, options.seed);
-  std::vector<double> rtfs;
   planning::NavResult nav;
   double wall_s = 0.0;
-  const int runs = std::max(1, static_cast<int>(3 * options.scale));
-  for (int run = 0; run < runs; ++run) {
-    sim::World world(spec, options.seed);
-    world.stepFor(world.requestAllOpen() - world.time() + world.dt());
-    world.teleportRobot(spec.start);
-    planning::Navigator navigator(world, planner);
-    planning::NavGoal goal;
-    goal.pose = goal_pose;
-    const auto t0 = Clock::now();
-    nav = navigator.navigate(goal);
-    wall_s = msSince(t0) / 1e3;
-    rtfs.push_back(nav.sim_time / std::max(wall_s, 1e-9));
-  }
+  const std::vector<double> rtfs = navigationRtfs(
+      spec, planner, goal_pose, std::max(1, static_cast<int>(3 * options.scale)), options.seed, nav, wall_s);
 
   // One scan: the planar caster against Bullet's rayTest, ray by ray, at the start.
   sim::World world(spec, options.seed);
