@@ -1,6 +1,7 @@
 // tmprl check WORLD: validates a world file and prints what it holds.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <map>
 
@@ -30,6 +31,17 @@ void printDoors(const world::WorldSpec& w) {
                              d.open_windows.empty() ? "" : " otherwise");
     for (const auto& ow : d.open_windows)
       std::cout << fmt::format("  {:<16}   {:<11} {}\n", "", ow.window.text(), openTimeText(ow.open_time));
+    if (d.model == world::DoorModel::Hinge) {
+      const auto& sw = d.swing;
+      std::cout << fmt::format("  {:<16}   hinge at its {}, swings {:g} deg into {} in {:g} s, motor {:g} N m, {}\n",
+                               "", sw.hinge_end == 0 ? "start" : "end", world::radToDeg(sw.open_angle),
+                               w.regions[d.regions[sw.side]].name, sw.swing_time, sw.max_torque,
+                               std::isfinite(sw.closes_after)
+                                   ? fmt::format("closes {:g} s after the robot clears it", sw.closes_after)
+                                   : std::string("stays open"));
+    } else {
+      std::cout << fmt::format("  {:<16}   vanishes as it opens\n", "");
+    }
     for (int k = 0; k < 2; ++k)
       if (!d.reachable[k])
         std::cout << fmt::format("  {:<16}   unreachable from {}: never planned through\n", "",

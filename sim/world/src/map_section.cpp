@@ -161,6 +161,7 @@ void bindDoors(const std::vector<const MapDoor*>& placed, std::size_t first, con
     p.door_between.push_back(between);
     p.door_approach.push_back(approach);
     p.door_unreachable.push_back({});
+    p.door_swing.push_back({});  // the floor's doors: the validation hangs their leaves
   }
 }
 

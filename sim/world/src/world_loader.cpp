@@ -41,6 +41,8 @@ Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& 
   r.readPositive("wall_height", p.spec.wall_height);
   double wall_thickness = 0.1;
   r.readPositive("wall_thickness", wall_thickness);
+  if (const YAML::Node dm = r.get("door_model"); dm.IsDefined())
+    if (auto m = readDoorModel(ctx, dm, "door_model")) p.door_model = *m;
   if (const YAML::Node m = r.get("map"); m.IsDefined()) readMap(ctx, m, base_dir, p);
   const bool has_map = r.has("map");
   if (const YAML::Node w = has_map ? r.get("walls") : r.require("walls"); w.IsDefined())
@@ -98,6 +100,13 @@ void validateWorld(WorldSpec& spec) {
     for (int k = 0; k < 2; ++k)
       if (!d.reachable[k]) unreachable.push_back({p.spec.regions[d.regions[k]].name, none});
     p.door_unreachable.push_back(unreachable);
+    // A built spec's leaves are as given: its hinge and side are fixed.
+    DoorSwingAsWritten swing;
+    swing.model = d.model;
+    swing.model_where = swing.hinge_where = swing.swings_where = none;
+    swing.hinge_end = d.swing.hinge_end;
+    swing.swings_into = p.spec.regions.at(d.regions[d.swing.side]).name;
+    p.door_swing.push_back(swing);
   }
   if (p.spec.start_landmark >= 0) p.start_landmark_name = p.spec.landmarks[p.spec.start_landmark].name;
   p.person_where.assign(p.spec.people.size(), none);

@@ -23,6 +23,17 @@ struct Where {
   std::string path;
 };
 
+/// How a door's leaf was written: what the file fixed, and where. What it leaves open the
+/// validation chooses (resolveDoors): a hinge and a side that give the leaf room to swing.
+struct DoorSwingAsWritten {
+  std::optional<DoorModel> model;  ///< `model:`; else the world's `door_model:`, else hinge
+  Where model_where;
+  std::optional<int> hinge_end;  ///< `hinge: start | end`
+  Where hinge_where;
+  std::string swings_into;  ///< `swings_into:`, a region name; empty when not given
+  Where swings_where;
+};
+
 /// A world as read, before validation: the spec and where each of its items was written.
 struct Parsed {
   WorldSpec spec;
@@ -31,6 +42,8 @@ struct Parsed {
   std::vector<std::map<std::string, std::pair<Pose2, Where>>> door_approach;
   /// Per door, the regions from which it cannot be reached (`unreachable_from:`), as written.
   std::vector<std::vector<std::pair<std::string, Where>>> door_unreachable;
+  std::vector<DoorSwingAsWritten> door_swing;
+  DoorModel door_model = DoorModel::Hinge;  ///< the world's `door_model:`
   std::vector<Where> door_where, region_where, landmark_where, wall_where;
   Where start_where;
   std::string start_landmark_name;
@@ -70,6 +83,8 @@ std::vector<TimeWindow> readWindows(yaml::Context& ctx, const YAML::Node& list, 
 void readPeople(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readCrowds(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readDoors(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
+/// `hinge` or `vanish` (a door's `model:`, the world's `door_model:`).
+std::optional<DoorModel> readDoorModel(yaml::Context& ctx, const YAML::Node& n, const std::string& path);
 void readLandmarks(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readStart(yaml::Context& ctx, const YAML::Node& n, Parsed& p);
 /// `map:`: static geometry, regions, doors and landmarks from a ROS map and BWI's files.

@@ -1,6 +1,8 @@
 // The sections of a world file: walls, obstacles, regions, doors, landmarks and the start.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "world_parse.hpp"
 
@@ -157,6 +159,60 @@ void readRegions(Context& ctx, const YAML::Node& list, Parsed& p) {
   }
 }
 
+std::optional<DoorModel> readDoorModel(Context& ctx, const YAML::Node& n, const std::string& path) {
+  const auto s = yaml::toString(ctx, n, path);
+  if (!s) return std::nullopt;
+  if (*s == "hinge") return DoorModel::Hinge;
+  if (*s == "vanish") return DoorModel::Vanish;
+  ctx.error(n, path, "unknown door model '" + *s + "'; expected hinge or vanish");
+  return std::nullopt;
+}
+
+namespace {
+
+// A door's leaf: model, hinge end, side, and the motor's figures (docs/world-format.md).
+DoorSwingAsWritten readSwing(Context& ctx, MapReader& r, DoorSpec& d) {
+  DoorSwingAsWritten w;
+  if (const YAML::Node m = r.get("model"); m.IsDefined()) {
+    w.model = readDoorModel(ctx, m, r.pathOf("model"));
+    w.model_where = {ctx.at(m), r.pathOf("model")};
+  }
+  if (const YAML::Node h = r.get("hinge"); h.IsDefined()) {
+    w.hinge_where = {ctx.at(h), r.pathOf("hinge")};
+    if (const auto s = yaml::toString(ctx, h, r.pathOf("hinge"))) {
+      if (*s == "start")
+        w.hinge_end = 0;
+      else if (*s == "end")
+        w.hinge_end = 1;
+      else
+        ctx.error(h, r.pathOf("hinge"),
+                  "unknown hinge '" + *s + "'; expected start (the end at center - width/2 along yaw) or end");
+    }
+  }
+  if (const YAML::Node into = r.get("swings_into"); into.IsDefined()) {
+    w.swings_where = {ctx.at(into), r.pathOf("swings_into")};
+    if (const auto s = yaml::toString(ctx, into, r.pathOf("swings_into"))) w.swings_into = *s;
+  }
+  SwingSpec& sw = d.swing;
+  double open_deg = radToDeg(sw.open_angle);
+  r.readPositive("open_angle", open_deg);
+  if (open_deg > 180.0) ctx.error(r.get("open_angle"), r.pathOf("open_angle"), "open_angle must be at most 180 degrees");
+  sw.open_angle = degToRad(open_deg);
+  r.readPositive("swing_time", sw.swing_time);
+  r.readPositive("max_torque", sw.max_torque);
+  r.readPositive("leaf_mass", sw.mass);
+  if (const YAML::Node c = r.get("closes_after"); c.IsDefined()) {
+    if (c.IsScalar() && c.Scalar() == "never") {
+      sw.closes_after = std::numeric_limits<double>::infinity();
+    } else {
+      r.readNonNegative("closes_after", sw.closes_after);
+    }
+  }
+  return w;
+}
+
+}  // namespace
+
 void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
   if (!list.IsSequence()) {
     ctx.error(list, "doors", "expected a list of doors");
@@ -203,6 +259,7 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
       readOpenTime(ctx, o, r.pathOf("open_time"), times);
       times.applyTo(d);
     }
+    DoorSwingAsWritten swing = readSwing(ctx, r, d);
     std::vector<std::pair<std::string, Where>> unreachable;
     if (const YAML::Node u = r.get("unreachable_from"); u.IsDefined()) {
       if (!u.IsSequence())
@@ -222,6 +279,7 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
     p.door_between.push_back(between);
     p.door_approach.push_back(approach);
     p.door_unreachable.push_back(unreachable);
+    p.door_swing.push_back(swing);
     p.door_where.push_back({d.where, path});
   }
 }

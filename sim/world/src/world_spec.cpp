@@ -1,6 +1,8 @@
 #include "tmprl/world/world_spec.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace tmprl::world {
 
@@ -12,6 +14,37 @@ int indexByName(const std::vector<T>& items, const std::string& name) {
   return -1;
 }
 }  // namespace
+
+const char* toString(DoorModel m) {
+  return m == DoorModel::Hinge ? "hinge" : "vanish";
+}
+
+double DoorSpec::swingSign() const {
+  // The leaf runs from the hinge along +axis (hinge at end 0) or -axis; it turns toward
+  // `toward` * normal, and cross(axis, normal) = +1.
+  return (swing.hinge_end == 0 ? 1.0 : -1.0) * swing.toward;
+}
+
+Vec2 DoorSpec::leafDirection(double angle) const {
+  const Vec2 shut = swing.hinge_end == 0 ? axis() : Vec2(-axis());
+  const double a = swingSign() * angle, c = std::cos(a), s = std::sin(a);
+  return {c * shut.x() - s * shut.y(), s * shut.x() + c * shut.y()};
+}
+
+Pose2 DoorSpec::leafPose(double angle) const {
+  const Vec2 dir = leafDirection(angle);
+  return {hinge() + 0.5 * width * dir, std::atan2(dir.y(), dir.x())};
+}
+
+double DoorSpec::distanceToSweep(const Vec2& p) const {
+  if (model != DoorModel::Hinge) return std::numeric_limits<double>::infinity();
+  const Vec2 h = hinge(), v = p - h, shut = leafDirection(0.0);
+  const double r = v.norm();
+  const double phi = swingSign() * std::atan2(cross(shut, v), shut.dot(v));  // from shut, toward open
+  if (phi >= 0.0 && phi <= swing.open_angle) return std::max(0.0, r - width);
+  return std::min(distanceToSegment(p, h, h + width * shut),
+                  distanceToSegment(p, h, h + width * leafDirection(swing.open_angle)));
+}
 
 int WorldSpec::regionIndex(const std::string& n) const {
   return indexByName(regions, n);

@@ -2,6 +2,7 @@
 // doors sit in walls between the regions they name, approach poses are placed and clear,
 // regions do not overlap, are not split by walls and are reachable; connectivity is derived.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "tmprl/world/occupancy.hpp"
@@ -55,6 +56,110 @@ void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const V
 }
 
 const double kDoorInWallTolerance = 0.05;  // metres between a door's end and its wall
+const double kSweepStandoff = 0.1;         // m beyond the robot's radius a derived pose keeps from a sweep
+const double kJambBand = 0.2;  // m either side of a door's line where its leaf may meet the wall
+
+// How far from the doorway's centre a derived approach pose on the swing side stands: clear of
+// the leaf's quarter disc by the robot's radius and kSweepStandoff.
+double swingSideApproach(const WorldSpec& s, const DoorSpec& d) {
+  const double reach = d.width + s.robot.footprint_radius + kSweepStandoff;
+  const double half = 0.5 * d.width;
+  return std::max(std::max(0.75, s.robot.footprint_radius + 0.4), std::sqrt(reach * reach - half * half));
+}
+
+// Whether the leaf sweeps through a wall or an obstacle: its length from kHingeClear to the free
+// end, every 5 degrees from shut to open, against the walls and obstacles near the hinge.
+bool sweepHitsGeometry(const WorldSpec& s, const DoorSpec& d) {
+  const Vec2 h = d.hinge();
+  const double reach = d.width + 0.5 * d.thickness;
+  WorldSpec near;  // the walls and obstacles within the leaf's reach
+  for (const auto& w : s.walls)
+    if (distanceToRect(h, w.center(), w.axis(), w.halfLength(), w.halfWidth()) < reach) near.walls.push_back(w);
+  near.obstacles = s.obstacles;
+  const int steps = std::max(1, static_cast<int>(std::ceil(radToDeg(d.swing.open_angle) / 5.0)));
+  for (int a = 1; a <= steps; ++a) {
+    const Vec2 dir = d.leafDirection(d.swing.open_angle * a / steps);
+    for (double r = 0.05; r <= d.width + 1e-9; r += 0.05) {
+      const Vec2 q = h + r * dir;
+      // Within the wall's band the leaf meets its own jambs (a leaf turns in the wall's
+      // thickness): only the sweep beyond the band must be clear.
+      if (std::abs((q - d.center).dot(d.normal())) < kJambBand) continue;
+      if (std::min(distanceToWalls(near, q), distanceToObstacles(near, q)) < 0.5 * d.thickness) return true;
+    }
+  }
+  return false;
+}
+
+// Hangs a hinged door's leaf: the hinge end and the side the file gives, else the first of
+// (start, end) x (second region, first region) whose sweep meets no wall and leaves the approach
+// pose on that side standing outside it. A door with no such choice and no `model: hinge` of
+// its own vanishes as it opens, with a note; with one, it is an error. Returns false on error.
+bool hangLeaf(std::vector<Diagnostic>& out, WorldSpec& s, DoorSpec& d, const DoorSwingAsWritten& sw,
+              const std::array<const std::pair<Pose2, Where>*, 2>& given, const std::array<double, 2>& toward,
+              const Where& dw) {
+  int side_given = -1;
+  if (!sw.swings_into.empty()) {
+    const int r = s.regionIndex(sw.swings_into);
+    side_given = r < 0 ? -1 : d.sideOf(r);
+    if (side_given < 0) {
+      out.push_back({sw.swings_where.loc,
+                     "door '" + d.name + "' swings into '" + sw.swings_into + "', which it does not join",
+                     sw.swings_where.path});
+      return false;
+    }
+  }
+  const double radius = s.robot.footprint_radius;
+  std::string why;  // why the first choice tried fails
+  Where why_at = dw;
+  auto fail = [&](const std::string& what, const Where& at) {
+    if (!why.empty()) return;
+    why = what;
+    why_at = at;
+  };
+  for (int side : side_given >= 0 ? std::vector<int>{side_given} : std::vector<int>{1, 0}) {
+    for (int end : sw.hinge_end ? std::vector<int>{*sw.hinge_end} : std::vector<int>{0, 1}) {
+      d.swing.hinge_end = end;
+      d.swing.side = side;
+      d.swing.toward = toward[side];
+      const std::string choice = std::string("hinged at its ") + (end == 0 ? "start" : "end") +
+                                 " and swinging into '" + s.regions[d.regions[side]].name + "'";
+      if (sweepHitsGeometry(s, d)) {
+        fail("door '" + d.name + "' " + choice + " sweeps its leaf through a wall or an obstacle", dw);
+        continue;
+      }
+      if (given[side]) {
+        const double clear = d.distanceToSweep(given[side]->first.position);
+        if (clear < radius) {
+          fail("approach pose of door '" + d.name + "' for '" + s.regions[d.regions[side]].name +
+                   "' stands in the leaf's swing (" + choice + "): " +
+                   (clear <= 0.0 ? std::string("it is inside")
+                                 : "its footprint reaches " + fmtNum(radius - clear) + " m into") +
+                   " the quarter disc of radius " + fmtNum(d.width) +
+                   " m about the hinge; move the pose out of it, or set hinge: or swings_into:",
+               given[side]->second);
+          continue;
+        }
+      } else {
+        const Vec2 c = d.center + toward[side] * swingSideApproach(s, d) * d.normal();
+        if (!pointInPolygon(c, s.regions[d.regions[side]].polygon) ||
+            std::min(distanceToWalls(s, c), distanceToObstacles(s, c)) < radius) {
+          fail("door '" + d.name + "' " + choice + " leaves no room for an approach pose beyond its sweep, " +
+                   fmtNum(swingSideApproach(s, d)) + " m from the doorway",
+               dw);
+          continue;
+        }
+      }
+      return true;
+    }
+  }
+  if (sw.model || sw.hinge_end || side_given >= 0) {
+    out.push_back({why_at.loc, why, why_at.path});
+    return false;
+  }
+  d.model = DoorModel::Vanish;
+  s.notes.push_back("door '" + d.name + "' has no room to swing a leaf, so it vanishes as it opens: " + why);
+  return true;
+}
 
 void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
   WorldSpec& s = p.spec;
@@ -116,33 +221,47 @@ void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
                        "approach pose for '" + name + "', which door '" + d.name + "' does not join",
                        pw.second.path});
     }
+    // Which way each side lies along the normal: its given approach pose's, else the one whose
+    // derived pose falls in the region.
+    std::array<const std::pair<Pose2, Where>*, 2> given{nullptr, nullptr};
+    std::array<double, 2> toward{0.0, 0.0};
     for (int k = 0; k < 2; ++k) {
       const std::string& rname = s.regions[d.regions[k]].name;
-      const auto it = p.door_approach[i].find(rname);
+      if (const auto it = p.door_approach[i].find(rname); it != p.door_approach[i].end()) {
+        given[k] = &it->second;
+        toward[k] = (it->second.first.position - d.center).dot(d.normal()) < 0.0 ? -1.0 : 1.0;
+        continue;
+      }
+      for (double sgn : {1.0, -1.0})
+        if (pointInPolygon(d.center + sgn * approach_distance * d.normal(), s.regions[d.regions[k]].polygon)) {
+          toward[k] = sgn;
+          break;
+        }
+      if (toward[k] == 0.0)
+        out.push_back({dw.loc,
+                       "cannot place an approach pose for door '" + d.name + "' in region '" + rname +
+                           "': neither side of the doorway is in it; give approach: {" + rname +
+                           ": [x, y, yaw]}",
+                       dw.path});
+    }
+    if (toward[0] == 0.0 || toward[1] == 0.0) continue;
+    const DoorSwingAsWritten& sw = p.door_swing[i];
+    d.model = sw.model.value_or(p.door_model);
+    if (d.model == DoorModel::Hinge && !hangLeaf(out, s, d, sw, given, toward, dw)) continue;
+    for (int k = 0; k < 2; ++k) {
+      const std::string& rname = s.regions[d.regions[k]].name;
       Where where = dw;
-      if (it != p.door_approach[i].end()) {
-        d.approach[k] = it->second.first;
-        where = it->second.second;
+      if (given[k]) {
+        d.approach[k] = given[k]->first;
+        where = given[k]->second;
       } else {
-        // Derive: in front of the doorway on this region's side, facing the door.
-        bool placed = false;
-        for (double sgn : {1.0, -1.0}) {
-          const Vec2 c = d.center + sgn * approach_distance * d.normal();
-          if (pointInPolygon(c, s.regions[d.regions[k]].polygon)) {
-            const Vec2 face = d.center - c;
-            d.approach[k] = Pose2{c, std::atan2(face.y(), face.x())};
-            placed = true;
-            break;
-          }
-        }
-        if (!placed) {
-          out.push_back({dw.loc,
-                         "cannot place an approach pose for door '" + d.name + "' in region '" + rname +
-                             "': neither side of the doorway is in it; give approach: {" + rname +
-                             ": [x, y, yaw]}",
-                         dw.path});
-          continue;
-        }
+        // Derive: in front of the doorway on this region's side, facing the door (beyond the
+        // leaf's sweep on the side it swings into).
+        const bool swing_side = d.model == DoorModel::Hinge && d.swing.side == k;
+        const Vec2 c =
+            d.center + toward[k] * (swing_side ? swingSideApproach(s, d) : approach_distance) * d.normal();
+        const Vec2 face = d.center - c;
+        d.approach[k] = Pose2{c, std::atan2(face.y(), face.x())};
       }
       if (!pointInPolygon(d.approach[k].position, s.regions[d.regions[k]].polygon))
         out.push_back(

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace tmprl::world {
@@ -92,6 +93,19 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
         << "\n    width: " << num(d.width) << "\n    thickness: " << num(d.thickness) << "\n    approach: {"
         << a << ": " << pose(d.approach[0]) << ", " << b << ": " << pose(d.approach[1])
         << "}\n    open_time: " << openTime(d) << '\n';
+      if (d.model == DoorModel::Vanish) {
+        o << "    model: vanish\n";
+      } else {
+        const SwingSpec& sw = d.swing;
+        const SwingSpec usual;
+        o << "    hinge: " << (sw.hinge_end == 0 ? "start" : "end") << "\n    swings_into: " << w.regions[d.regions[sw.side]].name
+          << '\n';
+        if (sw.open_angle != usual.open_angle) o << "    open_angle: " << num(radToDeg(sw.open_angle)) << '\n';
+        if (sw.swing_time != usual.swing_time) o << "    swing_time: " << num(sw.swing_time) << '\n';
+        if (sw.max_torque != usual.max_torque) o << "    max_torque: " << num(sw.max_torque) << '\n';
+        if (sw.mass != usual.mass) o << "    leaf_mass: " << num(sw.mass) << '\n';
+        if (std::isfinite(sw.closes_after)) o << "    closes_after: " << num(sw.closes_after) << '\n';
+      }
       if (!d.usable()) {
         o << "    unreachable_from: [";
         for (int k = 0, n = 0; k < 2; ++k)

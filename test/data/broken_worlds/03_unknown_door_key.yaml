@@ -1,4 +1,4 @@
-# expect: 18:5: error: unknown key 'hinge' (doors[0].hinge)
+# expect: 18:5: error: unknown key 'handle' (doors[0].handle)
 walls:
   - [0, 0, 10, 0]
   - [10, 0, 10, 6]
@@ -15,7 +15,7 @@ doors:
     center: [5, 3]
     yaw: 90
     width: 1.0
-    hinge: left
+    handle: left
     open_time: {mean: 20, stddev: 10}
 landmarks:
   - {name: home, pose: [1, 1, 0]}

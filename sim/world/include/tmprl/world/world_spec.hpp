@@ -69,6 +69,26 @@ struct OpenTimeWindow {
   SourceLocation where;
 };
 
+/// How a door's leaf moves (docs/simulation.md, "Doors"): a rigid leaf on a hinge that a
+/// torque-limited motor swings open and shut, or a leaf that vanishes the instant the door opens
+/// (the simulator's first model, kept for comparison).
+enum class DoorModel { Hinge, Vanish };
+const char* toString(DoorModel m);
+
+/// A hinged leaf: its hinge at one end of the doorway, swinging into one of the door's regions.
+struct SwingSpec {
+  int hinge_end = 0;          ///< 0: the end at center - width/2 along the axis; 1: the other
+  int side = 1;               ///< the index into DoorSpec::regions the leaf swings into
+  double toward = 1.0;        ///< that side along the door's normal: +1 or -1 (the loader's)
+  double open_angle = 1.5707963267948966;  ///< rad from shut (default 90 degrees)
+  double swing_time = 2.0;    ///< s from shut to within 2 degrees of open, unhindered
+  double max_torque = 30.0;   ///< N m the motor gives at most
+  double mass = 15.0;         ///< kg
+  /// s after the robot has passed through and cleared the sweep until the door shuts again;
+  /// +inf: it stays open.
+  double closes_after = std::numeric_limits<double>::infinity();
+};
+
 struct DoorSpec {
   std::string name;
   Vec2 center = Vec2::Zero();
@@ -83,6 +103,8 @@ struct DoorSpec {
   /// side lies in clutter with no clear pose near it stays in the world (its leaf still closes
   /// the doorway) but is never planned through: going through ends on the side it cannot reach.
   std::array<bool, 2> reachable{true, true};
+  DoorModel model = DoorModel::Hinge;
+  SwingSpec swing;  ///< for DoorModel::Hinge
   SourceLocation where;
 
   /// The open-time distribution for a request at time of day `t`: the window that holds t,
@@ -98,6 +120,18 @@ struct DoorSpec {
   int sideOf(int region) const { return regions[0] == region ? 0 : regions[1] == region ? 1 : -1; }
   /// Whether plans may use the door: the robot can stand on both of its sides.
   bool usable() const { return reachable[0] && reachable[1]; }
+
+  // The leaf of a hinged door, at `angle` rad from shut (0) toward open (swing.open_angle).
+  Vec2 hinge() const { return center + (swing.hinge_end == 0 ? -0.5 : 0.5) * width * axis(); }
+  /// +1 when the leaf opens counter-clockwise (seen from above), -1 when clockwise.
+  double swingSign() const;
+  /// Unit direction from the hinge along the leaf.
+  Vec2 leafDirection(double angle) const;
+  /// The leaf's centre and yaw (of its length, as `yaw` is the shut leaf's).
+  Pose2 leafPose(double angle) const;
+  /// Distance from p to the quarter disc the leaf sweeps between shut and open (zero inside);
+  /// +inf for a door that vanishes.
+  double distanceToSweep(const Vec2& p) const;
 };
 
 /// Pedestrians are upright cylinders in the physics, walking by the social force model
