@@ -26,6 +26,7 @@ add_executable(test_sim
   sim/test_door_controller.cpp
   sim/test_lidar.cpp
   sim/test_world_physics.cpp
+  sim/test_doors.cpp
   sim/test_real_map_lidar.cpp
   sim/test_social_force.cpp
   sim/test_people.cpp

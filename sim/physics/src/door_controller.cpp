@@ -55,6 +55,11 @@ void DoorController::update(double now, std::vector<int>& opened) {
   }
 }
 
+void DoorController::close(int d) {
+  doors_.at(d).state = DoorState::Closed;
+  doors_.at(d).open_at = std::numeric_limits<double>::infinity();
+}
+
 void DoorController::reset() {
   for (auto& door : doors_) {
     door.state = DoorState::Closed;

@@ -35,6 +35,15 @@ constexpr double kTouchDistance = 0.005;
 // How far an open door is moved: out of the scan plane and of every contact.
 constexpr double kOpenDoorDrop = 50.0;
 
+// Hinged leaves. A leaf meets the robot only: walls and furniture it is hung clear of (the
+// loader checks its sweep), and people it stops for from the pedestrian model (updateLeaves).
+constexpr int kLeafGroup = 1 << 6;
+constexpr int kLeafMask = btBroadphaseProxy::DefaultFilter;
+constexpr double kLeafArrived = 0.004;  // rad from its target at which a leaf has arrived
+constexpr double kWithinOpen = 2.0 * world::kPi / 180.0;  // rad: a swing's time is until it is this near
+constexpr double kLeafTouch = 0.002;    // m: a contact this close stops a leaf
+constexpr double kSweepMargin = 0.05;   // m a body must keep from a sweep for the leaf to move on
+
 btTransform planarTransform(const Vec2& p, double yaw, double z) {
   btTransform t;
   t.setIdentity();
@@ -68,6 +77,7 @@ struct World::Physics {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;
   std::vector<btRigidBody*> doors;  // by door index
+  std::vector<std::unique_ptr<btHingeConstraint>> hinges;  // by door index; null for vanishing doors
   std::unique_ptr<btDefaultMotionState> robot_state;
   std::unique_ptr<btRigidBody> robot;
   std::map<int, std::unique_ptr<btRigidBody>> runtime;     // added at run time, by handle
@@ -75,6 +85,7 @@ struct World::Physics {
   std::vector<char> person_in_world;
 
   ~Physics() {
+    for (int i = world.getNumConstraints() - 1; i >= 0; --i) world.removeConstraint(world.getConstraint(i));
     for (int i = world.getNumCollisionObjects() - 1; i >= 0; --i)
       world.removeCollisionObject(world.getCollisionObjectArray()[i]);
   }
@@ -184,10 +195,33 @@ void World::buildPhysics() {
                  static_cast<int>(i));
   }
   ph.doors.clear();
+  ph.hinges.clear();
   for (std::size_t i = 0; i < spec_.doors.size(); ++i) {
     const auto& d = spec_.doors[i];
-    ph.doors.push_back(ph.addStatic(Physics::box(0.5 * d.width, 0.5 * d.thickness, 0.5 * h),
-                                    planarTransform(d.center, d.yaw, 0.5 * h), kDoor, static_cast<int>(i)));
+    if (d.model == world::DoorModel::Vanish) {
+      ph.doors.push_back(ph.addStatic(Physics::box(0.5 * d.width, 0.5 * d.thickness, 0.5 * h),
+                                      planarTransform(d.center, d.yaw, 0.5 * h), kDoor, static_cast<int>(i)));
+      ph.hinges.push_back(nullptr);
+      continue;
+    }
+    // A hinged leaf: a box whose local x runs from the hinge (at -width/2) to its free end. It
+    // starts shut and static; it is a dynamic body on its hinge only while the motor turns it.
+    const Pose2 shut = d.leafPose(0.0);
+    auto shape = Physics::box(0.5 * d.width, 0.5 * d.thickness, 0.5 * h);
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+    info.m_startWorldTransform = planarTransform(shut.position, shut.yaw, 0.5 * h);
+    info.m_friction = 0.3;
+    info.m_restitution = 0.0;
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setUserIndex(kDoor);
+    body->setUserIndex2(static_cast<int>(i));
+    ph.world.addRigidBody(body.get(), kLeafGroup, kLeafMask);
+    body->forceActivationState(ISLAND_SLEEPING);
+    ph.hinges.push_back(std::make_unique<btHingeConstraint>(*body, btVector3(-0.5 * d.width, 0, 0),
+                                                            btVector3(0, 0, d.swingSign())));
+    ph.doors.push_back(body.get());
+    ph.shapes.push_back(std::move(shape));
+    ph.statics.push_back(std::move(body));
   }
 
   // The robot: an upright cylinder, moving in the plane only.
@@ -215,7 +249,29 @@ void World::buildPhysics() {
   ph.world.addRigidBody(ph.robot.get());
   ph.shapes.push_back(std::move(shape));
 
-  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) applyDoorState(d);
+  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d)
+    if (spec_.doors[d].model == world::DoorModel::Vanish) applyDoorState(d);
+  leaves_.assign(spec_.doors.size(), Leaf{});
+  for (std::size_t i = 0; i < spec_.doors.size(); ++i) {
+    // The motor's profile: up to `cruise` at the torque's acceleration a, then slowing at
+    // `brake` b (half of a) so that it stops on its target. Unhindered, it comes within
+    // kWithinOpen of open in  T = θ/v + v/(2a) + v/(2b) - sqrt(2 b δ)/b;  cruise v solves that
+    // for T = swing_time (docs/simulation.md, "Doors").
+    const auto& d = spec_.doors[i];
+    if (d.model != world::DoorModel::Hinge) continue;
+    const world::SwingSpec& sw = d.swing;
+    const double inertia = sw.mass * (d.width * d.width + d.thickness * d.thickness) / 12.0 +
+                           sw.mass * 0.25 * d.width * d.width;
+    const double accel = sw.max_torque / inertia;
+    Leaf& leaf = leaves_[i];
+    leaf.brake = 0.5 * accel;
+    const double k = 0.5 / accel + 0.5 / leaf.brake;
+    const double t = sw.swing_time + std::sqrt(2.0 * leaf.brake * kWithinOpen) / leaf.brake;
+    const double disc = t * t - 4.0 * k * sw.open_angle;
+    // Too weak a motor for the swing time: as fast as it can (the swing takes longer).
+    leaf.cruise = disc > 0.0 ? (t - std::sqrt(disc)) / (2.0 * k) : t / (2.0 * k);
+    leaf.robot_side = (spec_.start.position - d.center).dot(d.normal()) < 0.0 ? -1 : 1;
+  }
 
   // People: a collision object per walker, in the world while present. The pedestrian model
   // moves them (people.hpp); the robot's contacts and the lidar see them where they are. The
@@ -247,6 +303,198 @@ void World::applyDoorState(int door) {
   physics_->world.updateSingleAabb(body);
 }
 
+// --- doors ------------------------------------------------------------------------------------
+
+const char* toString(LeafState s) {
+  switch (s) {
+    case LeafState::Shut:
+      return "shut";
+    case LeafState::Opening:
+      return "opening";
+    case LeafState::Open:
+      return "open";
+    case LeafState::Closing:
+      return "closing";
+    case LeafState::Blocked:
+      return "blocked";
+  }
+  return "?";
+}
+
+bool World::doorOpen(int door) const {
+  if (spec_.doors[door].model == world::DoorModel::Vanish) return doors_.isOpen(door);
+  return leaves_[door].state == LeafState::Open;
+}
+
+LeafState World::leafState(int door) const {
+  if (spec_.doors[door].model == world::DoorModel::Vanish)
+    return doors_.isOpen(door) ? LeafState::Open : LeafState::Shut;
+  return leaves_[door].state;
+}
+
+double World::leafAngle(int door) const {
+  if (spec_.doors[door].model == world::DoorModel::Vanish)
+    return doors_.isOpen(door) ? spec_.doors[door].swing.open_angle : 0.0;
+  return leaves_[door].angle;
+}
+
+Pose2 World::leafPose(int door) const {
+  const btTransform& t = physics_->doors[door]->getWorldTransform();
+  const btMatrix3x3& b = t.getBasis();
+  return Pose2{Vec2(t.getOrigin().x(), t.getOrigin().y()), std::atan2(b[1][0], b[0][0])};
+}
+
+void World::closeDoor(int door) {
+  doors_.close(door);
+  if (spec_.doors[door].model == world::DoorModel::Vanish)
+    applyDoorState(door);
+  else if (leaves_[door].state != LeafState::Shut)
+    startSwing(door, 0.0);
+}
+
+// The motor of each moving leaf: toward its target at `cruise`, slowing at `brake` so that it
+// comes to rest there (v = sqrt(2 brake |e|) near the end), with at most max_torque.
+void World::driveLeaves() {
+  for (std::size_t d = 0; d < leaves_.size(); ++d) {
+    const Leaf& leaf = leaves_[d];
+    if (leaf.state != LeafState::Opening && leaf.state != LeafState::Closing) continue;
+    const double e = leaf.target - leaf.angle;
+    const double v = std::copysign(std::min(leaf.cruise, std::sqrt(2.0 * leaf.brake * std::abs(e))), e);
+    physics_->hinges[d]->enableAngularMotor(true, v, spec_.doors[d].swing.max_torque * config_.dt);
+  }
+}
+
+// What the step did to each hinged leaf: where it turned to, whether it met the robot or a
+// person (it stops there, Blocked, until its sweep is clear again), whether it arrived, and,
+// for a door with a closer, whether the robot has gone through and cleared it.
+void World::updateLeaves() {
+  Physics& ph = *physics_;
+  const Vec2 robot = robotPose().position;
+  const double radius = spec_.robot.footprint_radius;
+  for (int d = 0; d < static_cast<int>(leaves_.size()); ++d) {
+    const auto& spec = spec_.doors[d];
+    if (spec.model != world::DoorModel::Hinge) continue;
+    Leaf& leaf = leaves_[d];
+    if (leaf.state == LeafState::Opening || leaf.state == LeafState::Closing) {
+      const Pose2 pose = leafPose(d);
+      leaf.angle = spec.swingSign() * world::wrapAngle(pose.yaw - spec.leafPose(0.0).yaw);
+      bool touched = false;
+      btCollisionDispatcher& disp = ph.dispatcher;
+      for (int m = 0; m < disp.getNumManifolds() && !touched; ++m) {
+        const btPersistentManifold* man = disp.getManifoldByIndexInternal(m);
+        const btCollisionObject* a = man->getBody0();
+        const btCollisionObject* b = man->getBody1();
+        if (!((a == ph.doors[d] && b == ph.robot.get()) || (b == ph.doors[d] && a == ph.robot.get()))) continue;
+        for (int c = 0; c < man->getNumContacts(); ++c)
+          if (man->getContactPoint(c).getDistance() <= kLeafTouch) touched = true;
+      }
+      if (people_ && !touched) {
+        const Vec2 h = spec.hinge(), tip = h + spec.width * spec.leafDirection(leaf.angle);
+        for (const auto& w : people_->walkers())
+          if (w.present() &&
+              world::distanceToSegment(w.position, h, tip) < w.body.radius + 0.5 * spec.thickness + kLeafTouch)
+            touched = true;
+      }
+      if (touched)
+        holdLeaf(d, LeafState::Blocked, leaf.angle);
+      else if (std::abs(leaf.target - leaf.angle) < kLeafArrived)
+        holdLeaf(d, leaf.target > 0.0 ? LeafState::Open : LeafState::Shut, leaf.target);
+    } else if (leaf.state == LeafState::Blocked) {
+      if (sweepClear(d, leaf.angle, leaf.target)) {
+        leaf.state = LeafState::Shut;  // held still, as a shut leaf is: startSwing puts it on its hinge
+        startSwing(d, leaf.target);
+      }
+    }
+    if (!std::isfinite(spec.swing.closes_after)) continue;
+    // The closer: the robot goes through (crosses the door's line within the doorway), then
+    // leaves the sweep and the doorway; the leaf swings shut so as to be shut closes_after later.
+    const Vec2 rel = robot - spec.center;
+    const int side = rel.dot(spec.normal()) < 0.0 ? -1 : 1;
+    if (side != leaf.robot_side && std::abs(rel.dot(spec.axis())) < 0.5 * spec.width) leaf.passed = true;
+    leaf.robot_side = side;
+    if (leaf.state != LeafState::Open || !leaf.passed) continue;
+    const bool clear = sweepClear(d, 0.0, spec.swing.open_angle) &&
+                       world::distanceToRect(robot, spec.center, spec.axis(), 0.5 * spec.width,
+                                             0.5 * spec.thickness) >= radius + kSweepMargin;
+    if (!clear) {
+      leaf.clear_since = -1.0;
+      continue;
+    }
+    if (leaf.clear_since < 0.0) leaf.clear_since = time();
+    if (time() - leaf.clear_since >= std::max(0.0, spec.swing.closes_after - spec.swing.swing_time) - 1e-9) {
+      doors_.close(d);  // a later open_door asks afresh
+      leaf.passed = false;
+      leaf.clear_since = -1.0;
+      startSwing(d, 0.0);
+    }
+  }
+}
+
+// Whether the robot and every person present keep clear of the leaf's sweep between two angles.
+bool World::sweepClear(int door, double from, double to) const {
+  const auto& spec = spec_.doors[door];
+  const double pad = 0.5 * spec.thickness + kSweepMargin;
+  if (spec.distanceToSweep(robotPose().position, from, to) < spec_.robot.footprint_radius + pad) return false;
+  if (people_)
+    for (const auto& w : people_->walkers())
+      if (w.present() && spec.distanceToSweep(w.position, from, to) < w.body.radius + pad) return false;
+  return true;
+}
+
+// Sets a leaf turning toward `target` on its hinge (a dynamic body while it moves). A blocked
+// leaf takes the new target and moves once its sweep is clear.
+void World::startSwing(int door, double target) {
+  Leaf& leaf = leaves_[door];
+  const LeafState was = leaf.state;
+  leaf.target = target;
+  if (target > 0.0 && was != LeafState::Opening) {
+    leaf.passed = false;
+    leaf.clear_since = -1.0;
+  }
+  if (was == LeafState::Blocked) return;
+  leaf.state = target > 0.0 ? LeafState::Opening : LeafState::Closing;
+  if (was == LeafState::Opening || was == LeafState::Closing) return;  // already on its hinge
+  Physics& ph = *physics_;
+  btRigidBody* body = ph.doors[door];
+  const world::SwingSpec& sw = spec_.doors[door].swing;
+  ph.world.removeRigidBody(body);
+  btVector3 inertia(0, 0, 0);
+  body->getCollisionShape()->calculateLocalInertia(sw.mass, inertia);
+  body->setMassProps(sw.mass, inertia);
+  body->updateInertiaTensor();
+  body->setLinearFactor(btVector3(1, 1, 0));
+  body->setAngularFactor(btVector3(0, 0, 1));
+  body->setLinearVelocity(btVector3(0, 0, 0));
+  body->setAngularVelocity(btVector3(0, 0, 0));
+  body->setDamping(0.0, 0.0);
+  ph.world.addRigidBody(body, kLeafGroup, kLeafMask);
+  body->forceActivationState(DISABLE_DEACTIVATION);
+  ph.world.addConstraint(ph.hinges[door].get(), true);
+}
+
+// Stops a leaf where it is, `angle` from shut, as a static body (as rigid as a wall).
+void World::holdLeaf(int door, LeafState state, double angle) {
+  Leaf& leaf = leaves_[door];
+  const bool moving = leaf.state == LeafState::Opening || leaf.state == LeafState::Closing;
+  leaf.state = state;
+  leaf.angle = angle;
+  if (!moving) return;
+  Physics& ph = *physics_;
+  btRigidBody* body = ph.doors[door];
+  ph.world.removeConstraint(ph.hinges[door].get());
+  ph.world.removeRigidBody(body);
+  body->setMassProps(0.0, btVector3(0, 0, 0));
+  body->setLinearVelocity(btVector3(0, 0, 0));
+  body->setAngularVelocity(btVector3(0, 0, 0));
+  const Pose2 pose = spec_.doors[door].leafPose(angle);
+  const btTransform t = planarTransform(pose.position, pose.yaw, 0.5 * spec_.wall_height);
+  body->setWorldTransform(t);
+  body->setInterpolationWorldTransform(t);
+  ph.world.addRigidBody(body, kLeafGroup, kLeafMask);
+  body->forceActivationState(ISLAND_SLEEPING);
+  ph.world.updateSingleAabb(body);
+}
+
 void World::step() {
   Physics& ph = *physics_;
   base_.update(config_.dt);
@@ -255,6 +503,7 @@ void World::step() {
   ph.robot->setLinearVelocity(btVector3(t.v * std::cos(pose.yaw), t.v * std::sin(pose.yaw), 0));
   ph.robot->setAngularVelocity(btVector3(0, 0, t.omega));
   if (people_) stepPeopleBefore();
+  driveLeaves();
   ph.world.stepSimulation(config_.dt, 1, config_.dt);
   pose_.reset();
   ++steps_;
@@ -262,7 +511,13 @@ void World::step() {
 
   opened_.clear();
   doors_.update(time(), opened_);
-  for (int d : opened_) applyDoorState(d);
+  for (int d : opened_) {
+    if (spec_.doors[d].model == world::DoorModel::Vanish)
+      applyDoorState(d);
+    else
+      startSwing(d, spec_.doors[d].swing.open_angle);
+  }
+  updateLeaves();
 
   if (config_.lidar_enabled && steps_ % scan_period_steps_ == 0) {
     takeScan(scan_, robotPose(), config_.lidar_noise ? Noise::On : Noise::Off);
@@ -529,7 +784,7 @@ void World::stepPeopleBefore() {
   Physics& ph = *physics_;
   if (steps_ == 0) people_->reset(people_rng_, timeOfDay(), robotPose().position);
   door_closed_.resize(spec_.doors.size());
-  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) door_closed_[d] = !doors_.isOpen(d);
+  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) door_closed_[d] = !doorOpen(d);
   const double radius = spec_.robot.footprint_radius;
   if (steps_ % steer_period_steps_ == 0) {
     entered_.clear();

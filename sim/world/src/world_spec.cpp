@@ -36,14 +36,15 @@ Pose2 DoorSpec::leafPose(double angle) const {
   return {hinge() + 0.5 * width * dir, std::atan2(dir.y(), dir.x())};
 }
 
-double DoorSpec::distanceToSweep(const Vec2& p) const {
+double DoorSpec::distanceToSweep(const Vec2& p, double a, double b) const {
   if (model != DoorModel::Hinge) return std::numeric_limits<double>::infinity();
+  if (a > b) std::swap(a, b);
   const Vec2 h = hinge(), v = p - h, shut = leafDirection(0.0);
   const double r = v.norm();
   const double phi = swingSign() * std::atan2(cross(shut, v), shut.dot(v));  // from shut, toward open
-  if (phi >= 0.0 && phi <= swing.open_angle) return std::max(0.0, r - width);
-  return std::min(distanceToSegment(p, h, h + width * shut),
-                  distanceToSegment(p, h, h + width * leafDirection(swing.open_angle)));
+  if (phi >= a && phi <= b) return std::max(0.0, r - width);
+  return std::min(distanceToSegment(p, h, h + width * leafDirection(a)),
+                  distanceToSegment(p, h, h + width * leafDirection(b)));
 }
 
 int WorldSpec::regionIndex(const std::string& n) const {

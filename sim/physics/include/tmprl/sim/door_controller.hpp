@@ -44,6 +44,8 @@ class DoorController {
   double openTime(int d) const { return doors_[d].open_at; }
   int size() const { return static_cast<int>(doors_.size()); }
 
+  /// Closes door d (its closer shut it): a later request draws a new delay.
+  void close(int d);
   /// Closes every door and forgets every request. The random stream goes on unless reseeded.
   void reset();
   void reseed(Rng rng) { rng_ = rng; }

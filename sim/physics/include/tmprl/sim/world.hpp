@@ -75,6 +75,11 @@ struct Contact {
   double distance = 0.0;  ///< negative when penetrating, metres
 };
 
+/// Where a hinged door's leaf is (docs/simulation.md, "Doors"). Shut, Open and Blocked leaves
+/// hold still as static bodies; Opening and Closing ones are driven by the hinge's motor.
+enum class LeafState { Shut, Opening, Open, Closing, Blocked };
+const char* toString(LeafState s);
+
 class People;  // the walkers' runtime (src/people.hpp)
 
 class World {
@@ -118,8 +123,20 @@ class World {
   /// Asks every door to open; returns when the last of them will (doors that never open aside;
   /// now, if none will).
   double requestAllOpen();
-  bool doorOpen(int door) const { return doors_.isOpen(door); }
+  /// Whether the doorway is open: a vanishing door once its delay has passed, a hinged one once
+  /// its leaf has reached its open angle (and until it starts to close).
+  bool doorOpen(int door) const;
   const DoorController& doors() const { return doors_; }
+  /// A hinged door's leaf: its state, its angle from shut (rad, toward open) and its pose as
+  /// Bullet has it. A vanishing door's leaf is Shut at angle 0 until it opens, then Open.
+  LeafState leafState(int door) const;
+  double leafAngle(int door) const;
+  Pose2 leafPose(int door) const;
+  /// Shuts a door now (someone closes it): a hinged leaf swings shut, a vanishing door is back at
+  /// once. A later requestOpen draws a new delay.
+  void closeDoor(int door);
+  /// True while a hinged door's leaf is stopped against the robot or a person.
+  bool doorBlocked(int door) const { return leafState(door) == LeafState::Blocked; }
 
   // --- people ---------------------------------------------------------------------------------
   /// Every walker of the world, present or not. People take their places at the first step after
@@ -168,6 +185,22 @@ class World {
   void takeScan(LidarScan& out, const Pose2& sensor, Noise noise);
   void buildScene(const Vec2& origin);
   void applyDoorState(int door);
+  // Hinged leaves (world.cpp, "doors"): each step's motor commands, then what the step did.
+  struct Leaf {
+    LeafState state = LeafState::Shut;
+    double angle = 0.0;        // rad from shut, toward open
+    double target = 0.0;       // the angle the motor drives to (while moving or blocked)
+    double cruise = 0.0;       // rad/s the motor turns the leaf at
+    double brake = 0.0;        // rad/s^2 it slows down with, near the target
+    int robot_side = 0;        // the side of the door's line the robot was on (closers)
+    bool passed = false;       // the robot went through since the leaf last opened
+    double clear_since = -1.0;  // when the robot and people last left the sweep, or -1
+  };
+  void driveLeaves();
+  void updateLeaves();
+  void startSwing(int door, double target);
+  void holdLeaf(int door, LeafState state, double angle);
+  bool sweepClear(int door, double from, double to) const;
 
   WorldSpec spec_;
   WorldConfig config_;
@@ -189,6 +222,7 @@ class World {
   std::vector<char> door_closed_;    // scratch
   std::int64_t steer_period_steps_ = 10;
   std::vector<int> opened_;  // scratch
+  std::vector<Leaf> leaves_;  // by door; used for hinged doors only
   std::vector<ObstacleSpec> runtime_obstacles_;
   // robotPose() once per change of the robot's transform (a step, a teleport, a rebuild): the
   // Navigator and the world ask for it several times a step.

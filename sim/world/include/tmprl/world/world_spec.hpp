@@ -131,7 +131,9 @@ struct DoorSpec {
   Pose2 leafPose(double angle) const;
   /// Distance from p to the quarter disc the leaf sweeps between shut and open (zero inside);
   /// +inf for a door that vanishes.
-  double distanceToSweep(const Vec2& p) const;
+  double distanceToSweep(const Vec2& p) const { return distanceToSweep(p, 0.0, swing.open_angle); }
+  /// As distanceToSweep(p), over the part of the sweep between angles a and b (either order).
+  double distanceToSweep(const Vec2& p, double a, double b) const;
 };
 
 /// Pedestrians are upright cylinders in the physics, walking by the social force model
