@@ -115,6 +115,7 @@ class NavigationRun {
   std::vector<Vec2> waited_on_;  // the unknown returns when they last moved
   std::int64_t waited_scan_ = -1;
   std::int64_t blocked_at_scan_ = -1;  // the scan count when the robot last stopped for an obstacle
+  double doorway_since_ = -1.0;        // when the robot began waiting at a doorway, or -1
 };
 
 // Steps the physics, integrating the distance driven and the time in contact.
@@ -259,7 +260,17 @@ std::optional<NavResult> NavigationRun::whenBlocked(const PursuitOutput& out, do
       controller_->path().at(out.progress + (std::isfinite(out.free_distance) ? out.free_distance : 0.0));
   const double reach = config_.pursuit.footprint_radius + config_.pursuit.safety_margin + config_.door_match;
   for (const Core& c : field_.cores())
-    if (c.door >= 0 && open_.size() > 0 && open_.open(c.door) && c.distance(at) <= reach) {
+    if (c.door >= 0 && !c.when_open && open_.size() > 0 && open_.open(c.door) && c.distance(at) <= reach) {
+      // A hinged door's doorway may be closing, still swinging open, or crossed by its leaf's
+      // sweep: the robot waits for the lidar to show it clear (the controller drives on by
+      // itself then), up to doorway_wait, before giving up on it.
+      if (world_.spec().doors[c.door].model == world::DoorModel::Hinge) {
+        if (doorway_since_ < 0.0) doorway_since_ = now;
+        if (now - doorway_since_ < config_.doorway_wait) {
+          last_progress_ = now;  // waiting at a doorway is not being stuck
+          return std::nullopt;
+        }
+      }
       result_.blocked_door = c.door;
       faceTowards(c.centre);
       return finish(NavOutcome::Blocked);
@@ -319,6 +330,7 @@ NavResult NavigationRun::run() {
       default:
         blocked_at_scan_ = -1;
         waiting_since_ = -1.0;
+        doorway_since_ = -1.0;
         if (const double cap = cautionCap(); out.command.v > cap) {
           // Slow near people, on the same arc.
           world_.command(cap, out.command.omega * cap / out.command.v);

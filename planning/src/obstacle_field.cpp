@@ -152,6 +152,13 @@ std::vector<Core> worldCores(const world::WorldSpec& spec) {
     const auto& d = spec.doors[i];
     cores.push_back(rectCore(d.center, d.axis(), 0.5 * d.width, 0.5 * d.thickness, static_cast<int>(i)));
   }
+  for (std::size_t i = 0; i < spec.doors.size(); ++i) {
+    const auto& d = spec.doors[i];
+    if (d.model != world::DoorModel::Hinge) continue;
+    const world::Pose2 leaf = d.leafPose(d.swing.open_angle);
+    cores.push_back(rectCore(leaf.position, leaf.heading(), 0.5 * d.width, 0.5 * d.thickness, static_cast<int>(i)));
+    cores.back().when_open = true;
+  }
   return cores;
 }
 
@@ -334,7 +341,7 @@ void ObstacleField::doorsNear(const Vec2& a, const Vec2& b, double radius, std::
   visitAlong(a, b, [&](int bucket) {
     for (std::uint32_t i = start_[bucket]; i < start_[bucket + 1]; ++i) {
       const Core& c = cores_[items_[i]];
-      if (c.door < 0 || std::find(out.begin(), out.end(), c.door) != out.end()) continue;
+      if (c.door < 0 || c.when_open || std::find(out.begin(), out.end(), c.door) != out.end()) continue;
       if (c.distance(a, b) < radius) out.push_back(c.door);
     }
     return true;

@@ -173,12 +173,12 @@ TEST(Doors, TopSpeedDrivesNeverPassThroughMovingOrHalfOpenLeaves) {
       } else {
         last = 0.0;  // round the free end: the line beyond the leaf is not the leaf
       }
-      touch = touch || world.doorBlocked(0);
+      for (const auto& c : world.robotContacts(0.01)) touch = touch || c.with == "door:door";
     }
     touched += touch ? 1 : 0;
   }
   printf("DBG touched %d nearest %.4f\n", touched, nearest);
   EXPECT_EQ(passed, 0);
   EXPECT_GT(nearest, r - 0.02);
-  EXPECT_GT(touched, 500) << "most drives met a leaf";
+  EXPECT_GT(touched, 700) << "most drives met a leaf";
 }

@@ -58,7 +58,9 @@ TEST(WorldPhysics, TopSpeedIntoAWallStopsInContact) {
 }
 
 TEST(WorldPhysics, ClosedDoorStopsTheRobotUntilItOpens) {
-  World world(tmprl::test::twoRooms(), 1, {});
+  for (const char* model : {"vanish", "hinge"}) {
+  SCOPED_TRACE(model);
+  World world(tmprl::test::twoRooms(std::string("door_model: ") + model + "\n"), 1, {});
   const double vmax = world.spec().robot.maxLinearSpeed();
   world.command(vmax, 0.0);  // from home (2, 3) straight at the door at x = 5
   double max_x = -1e9;
@@ -73,10 +75,17 @@ TEST(WorldPhysics, ClosedDoorStopsTheRobotUntilItOpens) {
   const double opens_at = world.requestOpen(0);
   EXPECT_GT(opens_at, world.time());
   while (!world.doorOpen(0)) world.step();
-  EXPECT_NEAR(world.time(), opens_at, world.dt() + 1e-9);
+  if (world.spec().doors[0].model == DoorModel::Vanish) {
+    EXPECT_NEAR(world.time(), opens_at, world.dt() + 1e-9);
+  } else {
+    // The leaf swings away from the robot, which leans on it (and pushes it on).
+    EXPECT_GT(world.time(), opens_at);
+    EXPECT_LT(world.time(), opens_at + 1.1 * world.spec().doors[0].swing.swing_time);
+  }
   world.stepFor(4.0);
   EXPECT_GT(world.robotPose().position.x(), 6.0) << "drove through the open doorway";
   EXPECT_LT(world.robotPose().position.x(), 9.95 - r + 0.02);
+  }
 }
 
 TEST(WorldPhysics, NeverPassesThroughClosedDoorsOrWalls) {
@@ -304,7 +313,8 @@ TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
   constexpr Golden kGoldens[] = {
       {0x91e549485aa5b635ull, 0xf920f9aa6394835dull, "AMD EPYC, glibc 2.36, Debian 12"},
   };
-  World world(tmprl::test::twoRooms(), 2026, {});
+  // The vanishing door: its golden predates hinged leaves, and the model is kept as it was.
+  World world(tmprl::test::twoRooms("door_model: vanish\n"), 2026, {});
   Fnv f;
   world.requestOpen(0);
   for (int i = 0; i < 4000; ++i) {

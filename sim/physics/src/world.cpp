@@ -352,6 +352,14 @@ void World::closeDoor(int door) {
     startSwing(door, 0.0);
 }
 
+namespace {
+// The angle of p about a door's hinge, from the shut leaf toward open.
+double sweepAngle(const world::DoorSpec& d, const Vec2& p) {
+  const Vec2 shut = d.leafDirection(0.0), v = p - d.hinge();
+  return d.swingSign() * std::atan2(cross(shut, v), shut.dot(v));
+}
+}  // namespace
+
 // The motor of each moving leaf: toward its target at `cruise`, slowing at `brake` so that it
 // comes to rest there (v = sqrt(2 brake |e|) near the end), with at most max_torque.
 void World::driveLeaves() {
@@ -378,9 +386,12 @@ void World::updateLeaves() {
     if (leaf.state == LeafState::Opening || leaf.state == LeafState::Closing) {
       const Pose2 pose = leafPose(d);
       leaf.angle = spec.swingSign() * world::wrapAngle(pose.yaw - spec.leafPose(0.0).yaw);
+      // Only a body ahead of the leaf stops it; one behind it (pushing it on) does not.
+      const double heading = leaf.target > leaf.angle ? 1.0 : -1.0;
+      auto ahead = [&](const Vec2& p) { return heading * (sweepAngle(spec, p) - leaf.angle) > 0.0; };
       bool touched = false;
       btCollisionDispatcher& disp = ph.dispatcher;
-      for (int m = 0; m < disp.getNumManifolds() && !touched; ++m) {
+      for (int m = 0; m < disp.getNumManifolds() && !touched && ahead(robot); ++m) {
         const btPersistentManifold* man = disp.getManifoldByIndexInternal(m);
         const btCollisionObject* a = man->getBody0();
         const btCollisionObject* b = man->getBody1();
@@ -391,7 +402,7 @@ void World::updateLeaves() {
       if (people_ && !touched) {
         const Vec2 h = spec.hinge(), tip = h + spec.width * spec.leafDirection(leaf.angle);
         for (const auto& w : people_->walkers())
-          if (w.present() &&
+          if (w.present() && ahead(w.position) &&
               world::distanceToSegment(w.position, h, tip) < w.body.radius + 0.5 * spec.thickness + kLeafTouch)
             touched = true;
       }

@@ -6,7 +6,8 @@
 //
 //   Reached  within the goal tolerance (and heading, if the goal has one), at rest
 //   Blocked  a closed door stands on the path: the robot stopped in front of it, facing it,
-//            without touching it (blocked_door says which); or the way stayed blocked by
+//            without touching it (blocked_door says which; a hinged door's doorway is waited
+//            on for doorway_wait first, until the lidar shows it clear); or the way stayed blocked by
 //            obstacles the map does not know (people, a jammed corridor) for jam_timeout
 //            seconds while the robot waited (blocked_door is -1)
 //   NoPath   the planner finds no way to the goal (or the goal is in collision)
@@ -61,6 +62,9 @@ struct NavigatorConfig {
   double replan_deviation = 0.5;  ///< m off the path triggers a replan
   double replan_wait = 1.0;       ///< s between replans while blocked by an unknown obstacle
   double door_match = 0.15;       ///< m: scan returns this close to a door's panel are the door
+  /// s the robot waits at a hinged door's doorway that the plan passes but the lidar shows
+  /// obstructed (its leaf still swinging, or shutting) before the goal ends Blocked
+  double doorway_wait = 10.0;
   double settle_speed = 0.02;     ///< m/s: at rest below this
   bool record_trajectory = false;
   /// Called at every control tick before the command is sent, with the time since the goal

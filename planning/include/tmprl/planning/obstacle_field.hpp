@@ -52,6 +52,9 @@ struct Core {
   double half_width = 0.0;   ///< rect
   double radius = 0.0;       ///< disc
   int door = -1;             ///< the door this core is, or -1
+  /// A hinged door's leaf at its open angle: present while the door is open (a door's own core,
+  /// the shut leaf, is present while it is closed).
+  bool when_open = false;
 
   /// Distance from p to the shape (zero inside).
   double distance(const Vec2& p) const;
@@ -68,7 +71,8 @@ struct Core {
 };
 
 /// The cores of a world's walls (boxes over each segment, extended by half the thickness at
-/// both ends, as the simulator builds them), obstacles and doors.
+/// both ends, as the simulator builds them), obstacles and doors: a door's shut leaf, and a
+/// hinged door's leaf at its open angle (Core::when_open).
 std::vector<Core> worldCores(const world::WorldSpec& spec);
 
 class ObstacleField {
@@ -100,12 +104,15 @@ class ObstacleField {
   /// clearance there (or `cap`) and the segment parameter t in [0, 1] where it happens.
   std::pair<double, double> closestApproach(const Vec2& a, const Vec2& b, const DoorSet& open,
                                             double cap) const;
-  /// The doors whose cores come within `radius` of the segment, whatever their state.
+  /// The doors whose shut leaves come within `radius` of the segment, whatever their state (an
+  /// open leaf is not counted: what is clear with every door open is clear of it, shut or not).
   void doorsNear(const Vec2& a, const Vec2& b, double radius, std::vector<int>& out) const;
 
  private:
   bool present(const Core& c, const DoorSet& open) const {
-    return c.door < 0 || open.size() == 0 || !open.open(c.door);
+    if (c.door < 0) return true;
+    const bool is_open = open.size() != 0 && open.open(c.door);
+    return c.when_open ? is_open : !is_open;
   }
   void checkDoors(const DoorSet& open) const;
   int bucketIndex(int ix, int iy) const { return iy * nx_ + ix; }
