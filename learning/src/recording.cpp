@@ -40,12 +40,17 @@ nlohmann::json describe(const sim::World& world, const std::string& title) {
     if (o.shape == world::ObstacleSpec::Shape::Box)
       walls.push_back({fine(o.pose.position.x()), fine(o.pose.position.y()), fine(0.5 * o.size.x()),
                        fine(0.5 * o.size.y()), fine(o.pose.yaw)});
-  for (const auto& d : s.doors)
+  for (const auto& d : s.doors) {
     doors.push_back({{"name", d.name},
                      {"center", point(d.center)},
                      {"yaw", fine(d.yaw)},
                      {"width", fine(d.width)},
                      {"thickness", fine(d.thickness)}});
+    if (d.model == world::DoorModel::Hinge)  // where the leaf hangs: frames carry its angle
+      doors.back()["leaf"] = {{"hinge_end", d.swing.hinge_end},
+                              {"toward", d.swing.toward},
+                              {"open_angle", fine(d.swing.open_angle)}};
+  }
   for (const auto& r : s.regions) {
     nlohmann::json poly = nlohmann::json::array();
     for (const auto& p : r.polygon) poly.push_back(point(p));
@@ -77,6 +82,7 @@ void Recorder::begin(const sim::World& world, const std::string& title) {
   active_ = true;
   header_ = describe(world, title);
   header_["people"] = world.spec().hasPeople();
+  for (const auto& d : world.spec().doors) hinged_ = hinged_ || d.model == world::DoorModel::Hinge;
   t0_ = world.time();
   last_scan_ = world.scanCount();
 }
@@ -88,8 +94,10 @@ void Recorder::tick(const sim::World& world, const std::string& action) {
   last_t_ = t;
   if (actions_.empty() || actions_.back() != action) actions_.push_back(action);
   Frame f{t, world.robotPose(), std::vector<std::uint8_t>(world.spec().doors.size()),
-          static_cast<int>(actions_.size()) - 1};
+          static_cast<int>(actions_.size()) - 1, {}, {}};
   for (std::size_t d = 0; d < f.doors.size(); ++d) f.doors[d] = world.doorOpen(static_cast<int>(d)) ? 1 : 0;
+  if (hinged_)
+    for (std::size_t d = 0; d < f.doors.size(); ++d) f.leaves.push_back(world.leafAngle(static_cast<int>(d)));
   if (world.spec().hasPeople()) {
     people_now_.clear();
     world.recordPeople(t, people_now_);
@@ -144,6 +152,11 @@ void Recorder::write(const fs::path& file) const {
     for (const auto& f : frames_) {
       nlohmann::json j{
           {"t", fine(f.t)}, {"pose", pose(f.pose)}, {"doors", f.doors}, {"action", actions_[f.action]}};
+      if (!f.leaves.empty()) {
+        nlohmann::json leaves = nlohmann::json::array();
+        for (double a : f.leaves) leaves.push_back(fine(a));
+        j["leaves"] = leaves;
+      }
       if (header_.value("people", false)) {
         nlohmann::json people = nlohmann::json::array();
         for (const auto& p : f.people) people.push_back(point(p));

@@ -110,22 +110,30 @@ TEST(Core, ClearlyBeyondNeverSkipsACoreWithinReach) {
 TEST(ObstacleField, AgreesWithBruteForceOnRandomSegments) {
   const world::WorldSpec w = smallWorld();
   const ObstacleField field(w, 1.0, 0.7);
-  const DoorSet closed = DoorSet::allClosed(w.doors.size());
   sim::Rng rng(5);
   int free_count = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    const Vec2 a(rng.uniform(-1, 13), rng.uniform(-1, 8));
-    const Vec2 b = a + Vec2(rng.uniform(-4, 4), rng.uniform(-4, 4));
-    const double r = rng.uniform(0.05, 0.6);
-    double nearest = 1e9;
-    for (const Core& c : field.cores()) nearest = std::min(nearest, c.distance(a, b));
-    EXPECT_EQ(field.segmentFree(a, b, r, closed), nearest >= r) << "trial " << trial;
-    // A point is free when every obstacle core is at least r from it (a core's distance to the
-    // zero-length segment a-a, computed apart from the field's own point query).
-    double nearest_point = 1e9;
-    for (const Core& c : field.cores()) nearest_point = std::min(nearest_point, c.distance(a, a));
-    EXPECT_EQ(field.pointFree(a, r, closed), nearest_point >= r) << "trial " << trial;
-    free_count += nearest >= r;
+  // With every door closed, the shut leaves are there; with every door open, the open leaves of
+  // the hinged doors are.
+  ASSERT_TRUE(std::any_of(field.cores().begin(), field.cores().end(), [](const Core& c) { return c.when_open; }));
+  for (const bool open : {false, true}) {
+    const DoorSet doors = open ? DoorSet::allOpen(w.doors.size()) : DoorSet::allClosed(w.doors.size());
+    auto present = [&](const Core& c) { return c.door < 0 || c.when_open == open; };
+    for (int trial = 0; trial < 2000; ++trial) {
+      const Vec2 a(rng.uniform(-1, 13), rng.uniform(-1, 8));
+      const Vec2 b = a + Vec2(rng.uniform(-4, 4), rng.uniform(-4, 4));
+      const double r = rng.uniform(0.05, 0.6);
+      double nearest = 1e9;
+      for (const Core& c : field.cores())
+        if (present(c)) nearest = std::min(nearest, c.distance(a, b));
+      EXPECT_EQ(field.segmentFree(a, b, r, doors), nearest >= r) << "trial " << trial;
+      // A point is free when every obstacle core is at least r from it (a core's distance to the
+      // zero-length segment a-a, computed apart from the field's own point query).
+      double nearest_point = 1e9;
+      for (const Core& c : field.cores())
+        if (present(c)) nearest_point = std::min(nearest_point, c.distance(a, a));
+      EXPECT_EQ(field.pointFree(a, r, doors), nearest_point >= r) << "trial " << trial;
+      free_count += nearest >= r;
+    }
   }
   EXPECT_GT(free_count, 200);  // the test saw both answers
   EXPECT_LT(free_count, 1800);

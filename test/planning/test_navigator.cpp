@@ -30,7 +30,14 @@ struct Rig {
   }
   void openAllDoors() {
     world.stepFor(world.requestAllOpen() - world.time() + world.dt());
-    for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d) ASSERT_TRUE(world.doorOpen(d));
+    // Answered; hinged leaves take their swing time on top.
+    auto all_open = [&] {
+      for (int d = 0; d < static_cast<int>(spec.doors.size()); ++d)
+        if (!world.doorOpen(d)) return false;
+      return true;
+    };
+    for (int k = 0; k < 1000 && !all_open(); ++k) world.step();
+    ASSERT_TRUE(all_open());
   }
   world::WorldSpec spec;
   sim::World world;
@@ -86,6 +93,7 @@ TEST(Navigator, ClosedDoorBlocksInFrontOfItThenOpensTheWay) {
   // Once it opens, the same goal is reached.
   const double opens_at = rig.world.requestOpen(door);
   rig.world.stepFor(opens_at - rig.world.time() + rig.world.dt());
+  for (int k = 0; k < 1000 && !rig.world.doorOpen(door); ++k) rig.world.step();  // a leaf's swing
   ASSERT_TRUE(rig.world.doorOpen(door));
   const NavResult reached = rig.navigator.navigate(through);
   EXPECT_EQ(reached.outcome, NavOutcome::Reached);

@@ -1,5 +1,6 @@
 // bench sim: the real-time factor of headless stepping with the robot driving, 100 Hz
-// physics, a 360-ray lidar at 10 Hz and every door of the world; µs per lidar scan against a
+// physics, a 360-ray lidar at 10 Hz and every door of the world (half of them swinging open
+// and shut again every 30 s; the same drive with vanishing doors for comparison); µs per lidar scan against a
 // naive loop of Bullet rayTest calls, and µs per physics step. Wall-clock time is read here
 // only, never in the simulation.
 #include <algorithm>
@@ -58,13 +59,21 @@ DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBa
   cfg.lidar_backend = backend;
   sim::World world(spec, seed, cfg);
   // Open half of the doors at once so the robot can wander through them; the rest stay shut.
+  // Every kCycle seconds those doors are shut and asked open again, so hinged leaves swing.
+  constexpr double kCycle = 30.0;
   for (int d = 0; d < static_cast<int>(spec.doors.size()); d += 2) world.requestOpen(d);
   const std::int64_t steps = std::llround(sim_seconds / world.dt());
+  const std::int64_t cycle = std::llround(kCycle / world.dt());
   DriveResult r{0, 0, 0, 0};
   world::Vec2 last = world.robotPose().position;
   const auto t0 = Clock::now();
   for (std::int64_t i = 0; i < steps; ++i) {
     if (i % 10 == 0) wanderStep(world);  // controller at 10 Hz, on the latest scan
+    if (i > 0 && i % cycle == 0)
+      for (int d = 0; d < static_cast<int>(spec.doors.size()); d += 2) {
+        world.closeDoor(d);
+        world.requestOpen(d);
+      }
     world.step();
   }
   const double wall = secondsSince(t0);
@@ -84,6 +93,15 @@ nlohmann::json benchSim(const BenchOptions& options) {
   // 1. Real-time factor, robot driving, lidar on: ours and the naive rayTest lidar.
   const DriveResult ours = drive(spec, options.seed, sim::LidarBackend::PlanarCaster, 600.0 * scale);
   const DriveResult naive = drive(spec, options.seed, sim::LidarBackend::BulletRayTest, 60.0 * scale);
+  // The same drive with every door vanishing as it opens (the first door model): what hinged
+  // leaves cost.
+  world::WorldSpec vanishing = spec;
+  int hinged = 0;
+  for (auto& d : vanishing.doors) {
+    hinged += d.model == world::DoorModel::Hinge ? 1 : 0;
+    d.model = world::DoorModel::Vanish;
+  }
+  const DriveResult vanish = drive(vanishing, options.seed, sim::LidarBackend::PlanarCaster, 600.0 * scale);
 
   // 2. µs per physics step, lidar off, driving in circles.
   double step_us;
@@ -145,6 +163,11 @@ nlohmann::json benchSim(const BenchOptions& options) {
       {"rtf_speedup_vs_naive", ours.rtf / naive.rtf},
       {"rtf_target", 1500.0},
       {"rtf_vs_target", ours.rtf / 1500.0},
+      {"hinged_doors", hinged},
+      {"rtf_hinged_target", 2000.0},
+      {"rtf_vs_hinged_target", ours.rtf / 2000.0},
+      {"rtf_vanishing_doors", vanish.rtf},
+      {"rtf_hinged_over_vanishing", ours.rtf / vanish.rtf},
       {"sim_seconds", ours.sim_seconds},
       {"step_us", step_us},
       {"lidar_us_per_scan", planar_us},

@@ -113,6 +113,18 @@ constexpr const char* kPage = R"HTML(<!doctype html>
     head.walls.forEach(w => { box(w[0], w[1], w[2], w[3], w[4]); g.fill(); });
     head.doors.forEach((d, i) => {
       const open = frame.doors && frame.doors[i] === 1;
+      const a = d.leaf && frame.leaves ? frame.leaves[i] : 0;
+      if (d.leaf && a > 1e-3) {  // a hinged leaf off its frame, at its angle
+        const ux = Math.cos(d.yaw), uy = Math.sin(d.yaw), e = d.leaf.hinge_end === 0 ? 1 : -1;
+        const hx = d.center[0] - e * ux * d.width / 2, hy = d.center[1] - e * uy * d.width / 2;
+        const yaw = Math.atan2(e * uy, e * ux) + e * d.leaf.toward * a;
+        box(d.center[0], d.center[1], d.width / 2, Math.max(d.thickness, 0.05) / 2, d.yaw);
+        g.setLineDash([4, 3]); g.strokeStyle = "#2e8b57"; g.lineWidth = 1.5; g.stroke(); g.setLineDash([]);
+        box(hx + Math.cos(yaw) * d.width / 2, hy + Math.sin(yaw) * d.width / 2, d.width / 2,
+            Math.max(d.thickness, 0.05) / 2, yaw);
+        g.fillStyle = open ? "#2e8b57" : "#e69500"; g.fill();
+        return;
+      }
       box(d.center[0], d.center[1], d.width / 2, Math.max(d.thickness, 0.05) / 2, d.yaw);
       if (open) { g.setLineDash([4, 3]); g.strokeStyle = "#2e8b57"; g.lineWidth = 1.5; g.stroke(); g.setLineDash([]); }
       else { g.fillStyle = "#b5651d"; g.fill(); }

@@ -64,6 +64,14 @@ world::WorldSpec recordedWorld(const Recording& r) {
     door.yaw = d.value("yaw", 0.0);
     door.width = d.value("width", 1.0);
     door.thickness = d.value("thickness", 0.05);
+    door.model = world::DoorModel::Vanish;
+    if (d.contains("leaf")) {
+      const auto& leaf = d.at("leaf");
+      door.model = world::DoorModel::Hinge;
+      door.swing.hinge_end = leaf.value("hinge_end", 0);
+      door.swing.toward = leaf.value("toward", 1.0);
+      door.swing.open_angle = leaf.value("open_angle", door.swing.open_angle);
+    }
     w.doors.push_back(door);
   }
   for (const auto& g : h.at("regions")) {
@@ -106,6 +114,9 @@ render::Image ReplayFrames::at(double t) {
   if (frame.contains("doors"))
     for (std::size_t d = 0; d < open.size() && d < frame["doors"].size(); ++d)
       open[d] = frame["doors"][d] == 1;
+  std::vector<double> angles;  // hinged leaves where they were (empty: no hinged doors)
+  if (frame.contains("leaves"))
+    for (const auto& a : frame["leaves"]) angles.push_back(a.get<double>());
   std::vector<render::PersonFigure> people;
   if (frame.contains("people"))
     for (const auto& q : frame["people"])
@@ -121,6 +132,7 @@ render::Image ReplayFrames::at(double t) {
     render::PerspectiveScene scene;
     scene.world = &world_;
     scene.door_open = open;
+    scene.door_angle = angles;
     scene.robot = pose;
     scene.people = people;
     scene.trail = render::LabelledPath{trail_, "driven", std::nullopt};
@@ -130,6 +142,7 @@ render::Image ReplayFrames::at(double t) {
   render::TopDownScene scene;
   scene.world = &world_;
   scene.door_open = open;
+  scene.door_angle = angles;
   scene.robot = pose;
   scene.people = people;
   scene.title = title;

@@ -124,6 +124,14 @@ Image Renderer::perspective(const PerspectiveScene& scene) {
   for (std::size_t d = 0; d < w.doors.size(); ++d) {
     const auto& door = w.doors[d];
     const bool open = d < scene.door_open.size() && scene.door_open[d];
+    if (door.model == world::DoorModel::Hinge) {  // the leaf where it is
+      const double angle = shownLeafAngle(w, scene.door_open, scene.door_angle, d);
+      const Pose2 leaf = door.leafPose(angle);
+      colour(angle < 1e-3 ? Palette::door_closed : open ? Palette::door_open : Palette::door_moving);
+      extrude(rectCorners(leaf.position, leaf.heading(), 0.5 * door.width, 0.5 * door.thickness), 0.0,
+              std::min(kMaxDoorHeight, w.wall_height));
+      continue;
+    }
     if (open) continue;  // an open door is out of the way
     colour(Palette::door_closed);
     extrude(rectCorners(door.center, door.axis(), 0.5 * door.width, 0.5 * door.thickness), 0.0,

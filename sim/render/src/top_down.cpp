@@ -16,6 +16,9 @@ using world::WorldSpec;
 constexpr double kMapMargin = 0.3;   // m around the world's bounds
 constexpr double kMarkRadius = 5.0;  // pixels: start and end marks, landmarks
 constexpr Rgba kRegionOutline{190, 190, 196, 255};
+constexpr Rgba kSweepRim{150, 150, 158, 255};  // the rim of a hinged leaf's sweep
+constexpr int kRimSegments = 24;
+constexpr double kShutLeaf = 1e-3;  // rad: a leaf this near shut is drawn as a closed door
 constexpr Rgba kRegionName{130, 130, 140, 255};
 constexpr Rgba kText{20, 20, 20, 255};
 
@@ -55,7 +58,18 @@ void beginFlat(int width, int height) {
   glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
-void drawStructure(const MapPainter& paint, const WorldSpec& w, const std::vector<bool>& door_open) {
+}  // namespace
+
+double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open, const std::vector<double>& door_angle,
+                      std::size_t d) {
+  if (d < door_angle.size()) return door_angle[d];
+  return d < door_open.size() && door_open[d] ? w.doors[d].swing.open_angle : 0.0;
+}
+
+namespace {
+
+void drawStructure(const MapPainter& paint, const WorldSpec& w, const std::vector<bool>& door_open,
+                   const std::vector<double>& door_angle) {
   for (const auto& r : w.regions)
     paint.fill(r.polygon, r.kind == "corridor" ? Palette::corridor : Palette::floor);
   for (const auto& r : w.regions) paint.outline(r.polygon, kRegionOutline, 1.0f);
@@ -73,6 +87,21 @@ void drawStructure(const MapPainter& paint, const WorldSpec& w, const std::vecto
     const bool open = d < door_open.size() && door_open[d];
     const auto c = rectCorners(door.center, door.axis(), 0.5 * door.width,
                                std::max(0.5 * door.thickness, min_half_thickness));
+    if (door.model == world::DoorModel::Hinge && shownLeafAngle(w, door_open, door_angle, d) > kShutLeaf) {
+      // A hinged leaf off its frame: the doorway pale, the sweep's rim faint, the leaf at its
+      // angle (green once open, amber while it moves or stands stopped short).
+      const double angle = shownLeafAngle(w, door_open, door_angle, d);
+      paint.fill(Polygon(c.begin(), c.end()), open ? Palette::door_open : Palette::door_moving, 0.25f);
+      std::vector<Vec2> rim;
+      for (int k = 0; k <= kRimSegments; ++k)
+        rim.push_back(door.hinge() + door.width * door.leafDirection(door.swing.open_angle * k / kRimSegments));
+      paint.polyline(rim, kSweepRim, 1.0f, 1.0f);
+      const Pose2 leaf = door.leafPose(angle);
+      paint.quad(rectCorners(leaf.position, leaf.heading(), 0.5 * door.width,
+                             std::max(0.5 * door.thickness, min_half_thickness)),
+                 open ? Palette::door_open : Palette::door_moving);
+      continue;
+    }
     if (open) {
       // An open door: its doorway outlined, with a pale fill, so the way through shows.
       paint.fill(Polygon(c.begin(), c.end()), Palette::door_open, 0.35f);
@@ -181,7 +210,7 @@ Image Renderer::topDown(const TopDownScene& scene) {
   impl_->map = fit(*scene.world, scene.view, width_, height_);
   beginFlat(width_, height_);
   const MapPainter paint(impl_->map, height_);
-  drawStructure(paint, *scene.world, scene.door_open);
+  drawStructure(paint, *scene.world, scene.door_open, scene.door_angle);
   drawPaths(paint, scene.trajectories);
   drawMarks(paint, scene);
   Image img = readBack(impl_->buffer, width_, height_);

@@ -52,7 +52,7 @@ TangentGraph::TangentGraph(const ObstacleField& field, double radius, const Door
     : field_(field), radius_(radius), open_(open) {
   // The rounding circles of every present core.
   for (const Core& c : field.cores()) {
-    if (c.door >= 0 && open.size() > 0 && open.open(c.door)) continue;
+    if (c.door >= 0 && c.when_open != (open.size() > 0 && open.open(c.door))) continue;  // absent now
     if (c.kind == Core::Kind::Disc) {
       circles_.push_back({c.centre, c.radius + radius, {}});
     } else {

@@ -139,8 +139,10 @@ class WorldTest : public ::testing::Test {
     render::Renderer r(1024, 768);
     render::TopDownScene scene;
     scene.world = spec_.get();
-    for (int d = 0; d < static_cast<int>(spec_->doors.size()); ++d)
+    for (int d = 0; d < static_cast<int>(spec_->doors.size()); ++d) {
       scene.door_open.push_back(world_->doorOpen(d));
+      scene.door_angle.push_back(world_->leafAngle(d));
+    }
     scene.trajectories.push_back({world::positions(recording_.poses), "recorded drive", std::nullopt});
     if (!recording_.poses.empty()) scene.robot = recording_.poses.back().pose;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

@@ -47,6 +47,7 @@ class Recorder {
     std::vector<std::uint8_t> doors;
     int action;
     std::vector<world::Vec2> people;  ///< positions of those present (worlds with people)
+    std::vector<double> leaves;       ///< each door's leaf angle, rad (worlds with hinged doors)
   };
   struct Scan {
     double t;
@@ -58,6 +59,7 @@ class Recorder {
     std::vector<world::Vec2> points;
   };
   bool active_ = false;
+  bool hinged_ = false;  // the world has hinged doors: frames carry leaf angles
   nlohmann::json header_;
   double t0_ = 0.0, last_t_ = -1.0;
   double person_radius_ = 0.25;

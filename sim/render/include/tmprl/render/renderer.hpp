@@ -50,6 +50,9 @@ struct PersonFigure {
 struct TopDownScene {
   const WorldSpec* world = nullptr;
   std::vector<bool> door_open;  ///< per door; empty: all closed
+  /// Per door, a hinged leaf's angle from shut (rad); empty: shut, or at its open angle where
+  /// door_open says so. A vanishing door ignores it.
+  std::vector<double> door_angle;
   std::vector<LabelledPath> trajectories;
   std::optional<Pose2> robot;
   std::vector<PersonFigure> people;
@@ -63,9 +66,14 @@ struct TopDownScene {
   std::optional<std::pair<Vec2, Vec2>> view;
 };
 
+/// The angle a scene shows door d's leaf at (see TopDownScene::door_angle).
+double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open, const std::vector<double>& door_angle,
+                      std::size_t d);
+
 struct PerspectiveScene {
   const WorldSpec* world = nullptr;
   std::vector<bool> door_open;
+  std::vector<double> door_angle;  ///< as TopDownScene::door_angle
   Pose2 robot;
   const Mesh* robot_mesh = nullptr;  ///< null: a cylinder of the footprint
   std::vector<PersonFigure> people;
@@ -84,6 +92,7 @@ struct Palette {
   static constexpr Rgba obstacle{120, 120, 128, 255};
   static constexpr Rgba door_closed{214, 39, 40, 255};
   static constexpr Rgba door_open{44, 160, 44, 255};
+  static constexpr Rgba door_moving{255, 160, 0, 255};  ///< a leaf on its way, or stopped short
   static constexpr Rgba landmark{20, 20, 20, 255};
   static constexpr Rgba robot{255, 127, 14, 255};
   static constexpr Rgba scan{255, 140, 0, 255};
