@@ -205,3 +205,41 @@ TEST(Navigator, AGoalThatOutlastsItsTimeBudgetEndsTimeout) {
   rig.world.teleportRobot(rig.landmark("west_end"));
   EXPECT_EQ(rig.navigator.navigate(rig.goal("east_end")).outcome, NavOutcome::Reached);
 }
+
+// A hinged door that the plan takes as open while its leaf is still on its way: the robot
+// stops short of the leaf, waits for the lidar to show the doorway clear, and drives through
+// without touching it. With a leaf that never moves, the goal ends Blocked, cleanly.
+TEST(Navigator, WaitsAtAHingedDoorwayUntilTheLidarShowsItClear) {
+  for (const bool opens : {true, false}) {
+    SCOPED_TRACE(opens ? "the leaf swings open" : "the leaf stays shut");
+    std::string text = tmprl::test::kTwoRooms;
+    const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
+    text.replace(text.find(old), old.size(), opens ? "    open_time: {mean: 3, stddev: 0}\n" : "    open_time: never\n");
+    const world::WorldSpec spec = world::parseWorld(text, "two_rooms.yaml", ".");
+    ASSERT_EQ(spec.doors[0].model, world::DoorModel::Hinge);
+    sim::World world(spec, 1);
+    MotionPlanner planner(spec, 1);
+    world.requestOpen(0);
+    NavGoal goal;
+    goal.pose = spec.landmarks[spec.landmarkIndex("away")].pose;
+    goal.open = DoorSet::allOpen(spec.doors.size());  // what a flag would say
+    double crossed_at_angle = -1.0;
+    Navigator watched(world, planner, [&] {
+      NavigatorConfig c;
+      c.on_tick = [&](sim::World& w, double) {
+        if (crossed_at_angle < 0.0 && w.robotPose().position.x() > 5.0) crossed_at_angle = w.leafAngle(0);
+      };
+      return c;
+    }());
+    const NavResult r = watched.navigate(goal);
+    EXPECT_EQ(r.contact_time, 0.0);
+    if (opens) {
+      EXPECT_EQ(r.outcome, NavOutcome::Reached);
+      EXPECT_GT(crossed_at_angle, 80.0 * world::kPi / 180.0) << "went through before the leaf was out of the way";
+    } else {
+      EXPECT_EQ(r.outcome, NavOutcome::Blocked);
+      EXPECT_EQ(r.blocked_door, 0);
+      EXPECT_LT(world.robotPose().position.x(), 5.0);
+    }
+  }
+}

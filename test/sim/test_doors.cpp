@@ -49,7 +49,7 @@ TEST(Doors, AHingedLeafOpensToItsAngleInItsSwingTime) {
         reached = world.time();
     }
     ASSERT_GT(reached, 0.0) << "never came within 2 degrees of open";
-    printf("DBG swing %.3f of %.3f final %.3f deg\n", reached - answered, door.swing.swing_time, bulletAngle(world, 0) / kDeg);
+    std::printf("swing: %.3f s to within 2 degrees, for a swing time of %.3f s; at rest at %.3f degrees\n", reached - answered, door.swing.swing_time, bulletAngle(world, 0) / kDeg);
     EXPECT_NEAR(reached - answered, door.swing.swing_time, 0.1 * door.swing.swing_time);
     EXPECT_EQ(world.leafState(0), LeafState::Open);
     EXPECT_TRUE(world.doorOpen(0));
@@ -72,7 +72,7 @@ TEST(Doors, TheRobotInTheArcStopsTheLeafAndIsNotPushed) {
   EXPECT_TRUE(world.doorBlocked(0));
   EXPECT_FALSE(world.doorOpen(0));
   const double angle = bulletAngle(world, 0);
-  printf("DBG blocked at %.2f deg, pushed %.4f m, v %.5f\n", angle / kDeg, (world.robotPose().position - placed.position).norm(), world.robotTwist().v);
+  std::printf("blocked at %.2f degrees; the robot moved %.4f m and drives %.5f m/s\n", angle / kDeg, (world.robotPose().position - placed.position).norm(), world.robotTwist().v);
   EXPECT_GT(angle, 5.0 * kDeg) << "the leaf moved";
   EXPECT_LT(angle, door.swing.open_angle - 10.0 * kDeg) << "and stopped against the robot";
   EXPECT_LT((world.robotPose().position - placed.position).norm(), 0.05);
@@ -105,7 +105,7 @@ TEST(Doors, ACloserShutsTheDoorItsTimeAfterTheRobotClearsItAndOpenDoorOpensItAga
   }
   ASSERT_EQ(world.leafState(0), LeafState::Shut);
   ASSERT_GT(cleared, 0.0);
-  printf("DBG shut %.3f after clearing\n", world.time() - cleared);
+  std::printf("shut %.3f s after the robot cleared it\n", world.time() - cleared);
   EXPECT_NEAR(world.time() - cleared, 5.0, 0.5);
   EXPECT_FALSE(world.doorOpen(0));
   EXPECT_NEAR(bulletAngle(world, 0), 0.0, 1e-6);
@@ -166,8 +166,6 @@ TEST(Doors, TopSpeedDrivesNeverPassThroughMovingOrHalfOpenLeaves) {
       const double along = rel.dot(u), off = cross(u, rel);
       if (along >= 0.0 && along <= door.width) {
         if (last != 0.0 && off * last < 0.0) ++passed;
-        if (std::abs(off) - 0.5 * door.thickness < r - 0.02 && nearest >= r - 0.02)
-          printf("DBG drive %d closing %d side %.0f k %d along %.3f off %.3f state %s angle %.1f\n", drive, closing, side, k, along, off, toString(world.leafState(0)), world.leafAngle(0) / kDeg);
         nearest = std::min(nearest, std::abs(off) - 0.5 * door.thickness);
         last = off;
       } else {
@@ -177,8 +175,44 @@ TEST(Doors, TopSpeedDrivesNeverPassThroughMovingOrHalfOpenLeaves) {
     }
     touched += touch ? 1 : 0;
   }
-  printf("DBG touched %d nearest %.4f\n", touched, nearest);
+  std::printf("%d drives touched a leaf; the nearest the centre came to a leaf face: %.4f m\n", touched, nearest);
   EXPECT_EQ(passed, 0);
   EXPECT_GT(nearest, r - 0.02);
   EXPECT_GT(touched, 700) << "most drives met a leaf";
+}
+
+TEST(Doors, TheLidarSeesTheLeafAtItsAngle) {
+  World world(twoRoomsWith("    open_time: {mean: 0, stddev: 0}\n"), 3, {});
+  const DoorSpec& door = world.spec().doors[0];
+  world.requestOpen(0);
+  world.step();  // answered: the leaf starts to swing
+  for (int k = 0; k < 80; ++k) world.step();
+  ASSERT_EQ(world.leafState(0), LeafState::Opening);
+  // From the east room, toward the middle of the leaf as Bullet has it: the range is the
+  // distance to its face, along the leaf's normal.
+  const Pose2 leaf = world.leafPose(0);
+  const Vec2 normal(-std::sin(leaf.yaw), std::cos(leaf.yaw));
+  const Vec2 side = normal.dot(Vec2(1, 0)) > 0 ? normal : Vec2(-normal);
+  const Vec2 sensor = leaf.position + 1.5 * side;
+  const LidarScan scan = world.scanFrom({sensor, std::atan2(-side.y(), -side.x())});
+  const int mid = static_cast<int>(std::lround(-scan.angle_min / scan.angle_increment));
+  EXPECT_NEAR(scan.ranges[mid], 1.5 - 0.5 * door.thickness, 0.01);
+}
+
+TEST(Doors, SameSeedSameSwingsAndTrajectory) {
+  auto run = [] {
+    World world(twoRoomsWith("    open_time: {mean: 1, stddev: 0.5}\n    closes_after: 2\n"), 11, {});
+    std::vector<double> out;
+    world.requestOpen(0);
+    for (int i = 0; i < 3000; ++i) {
+      if (i % 10 == 0) world.command(i < 1200 ? 0.0 : 0.6, 0.02 * std::sin(0.01 * i));
+      world.step();
+      out.push_back(world.robotPose().position.x());
+      out.push_back(world.robotPose().position.y());
+      out.push_back(bulletAngle(world, 0));
+    }
+    return out;
+  };
+  const std::vector<double> a = run(), b = run();
+  EXPECT_EQ(a, b);
 }
