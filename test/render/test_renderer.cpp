@@ -57,6 +57,32 @@ TEST(Renderer, TopDownPixelsShowWallsFloorTrajectoryAndDoorStates) {
   EXPECT_EQ(open.at(2, open.height() - 3), Palette::background);
 }
 
+TEST(Renderer, AHingedLeafIsDrawnAtItsAngle) {
+  const WorldSpec w = tmprl::test::twoRooms();  // the door hinged at (5, 2.5), swinging east
+  const DoorSpec& door = w.doors[0];
+  ASSERT_EQ(door.model, DoorModel::Hinge);
+  Renderer r(500, 400);
+  TopDownScene scene;
+  scene.world = &w;
+  scene.region_names = scene.landmark_names = false;
+  const double half = 0.5 * door.swing.open_angle;
+  scene.door_angle = {half};
+  const Image moving = r.topDown(scene);
+  const Vec2 on_leaf = door.hinge() + 0.6 * door.width * door.leafDirection(half);
+  EXPECT_LT(distance(pixelAt(r, moving, on_leaf), Palette::door_moving), 10);
+  // The doorway is no longer painted shut, and the room beyond the leaf is floor.
+  EXPECT_GT(distance(pixelAt(r, moving, door.center + Vec2(0.0, 0.3)), Palette::door_closed), 100);
+  EXPECT_LT(distance(pixelAt(r, moving, door.hinge() + 0.6 * door.width * door.leafDirection(0.9 * door.swing.open_angle)),
+                     Palette::floor), 10);
+  // Open: the leaf lies at its open angle, green.
+  scene.door_angle.clear();
+  scene.door_open = {true};
+  const Image open = r.topDown(scene);
+  EXPECT_LT(distance(pixelAt(r, open, door.hinge() + 0.6 * door.width * door.leafDirection(door.swing.open_angle)),
+                     Palette::door_open),
+            10);
+}
+
 TEST(Renderer, PeopleAreDrawnWhereTheyStand) {
   const WorldSpec w = tmprl::test::twoRooms();
   Renderer r(500, 400);
