@@ -180,6 +180,19 @@ void bindPhysics(py::module_& m) {
           [](const sim::World& w, const py::object& door) { return w.doorOpen(doorOf(w.spec(), door)); },
           py::arg("door"))
       .def(
+          "close_door", [](sim::World& w, const py::object& door) { w.closeDoor(doorOf(w.spec(), door)); },
+          py::arg("door"), "Shuts the door now; a later request_open draws a new delay")
+      .def(
+          "leaf_state",
+          [](const sim::World& w, const py::object& door) {
+            return std::string(sim::toString(w.leafState(doorOf(w.spec(), door))));
+          },
+          py::arg("door"), "'shut', 'opening', 'open', 'closing' or 'blocked'")
+      .def(
+          "leaf_angle",
+          [](const sim::World& w, const py::object& door) { return w.leafAngle(doorOf(w.spec(), door)); },
+          py::arg("door"), "A hinged leaf's angle from shut, radians")
+      .def(
           "teleport",
           [](sim::World& w, const py::object& where) { w.teleportRobot(placeOrPose(w.spec(), where)); },
           py::arg("pose"), "Puts the robot, at rest, at (x, y, yaw) or at a named place")

@@ -214,7 +214,7 @@ TEST(Navigator, WaitsAtAHingedDoorwayUntilTheLidarShowsItClear) {
     SCOPED_TRACE(opens ? "the leaf swings open" : "the leaf stays shut");
     std::string text = tmprl::test::kTwoRooms;
     const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
-    text.replace(text.find(old), old.size(), opens ? "    open_time: {mean: 3, stddev: 0}\n" : "    open_time: never\n");
+    text.replace(text.find(old), old.size(), opens ? "    open_time: {mean: 7, stddev: 0}\n" : "    open_time: never\n");
     const world::WorldSpec spec = world::parseWorld(text, "two_rooms.yaml", ".");
     ASSERT_EQ(spec.doors[0].model, world::DoorModel::Hinge);
     sim::World world(spec, 1);

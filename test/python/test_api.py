@@ -77,6 +77,24 @@ def test_doors_open_when_their_delay_has_passed():
         w.request_open(7)
 
 
+def test_a_hinged_leaf_swings_open_and_shut():
+    w = tmprl.World(tmprl.load_world("office"), seed=2)
+    assert w.leaf_state("door_1") == "shut"
+    answered = w.request_open("door_1")
+    w.step_for(answered - w.time() + 1.0)
+    assert w.leaf_state("door_1") == "opening"
+    assert 0.2 < w.leaf_angle("door_1") < 1.4
+    assert not w.door_open("door_1")
+    w.step_for(1.5)
+    assert w.door_open("door_1")
+    assert w.leaf_angle("door_1") == pytest.approx(np.pi / 2)
+    w.close_door("door_1")
+    assert w.leaf_state("door_1") == "closing"
+    w.step_for(3.0)
+    assert w.leaf_state("door_1") == "shut"
+    assert w.leaf_angle("door_1") == 0.0
+
+
 def test_a_time_of_day_is_checked_and_kept():
     spec = tmprl.load_world("small")
     assert tmprl.World(spec, seed=1, at="10:52").time_of_day() == "10:52:00"
