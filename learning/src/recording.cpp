@@ -93,8 +93,12 @@ void Recorder::tick(const sim::World& world, const std::string& action) {
   if (t <= last_t_) return;
   last_t_ = t;
   if (actions_.empty() || actions_.back() != action) actions_.push_back(action);
-  Frame f{t, world.robotPose(), std::vector<std::uint8_t>(world.spec().doors.size()),
-          static_cast<int>(actions_.size()) - 1, {}, {}};
+  Frame f{t,
+          world.robotPose(),
+          std::vector<std::uint8_t>(world.spec().doors.size()),
+          static_cast<int>(actions_.size()) - 1,
+          {},
+          {}};
   for (std::size_t d = 0; d < f.doors.size(); ++d) f.doors[d] = world.doorOpen(static_cast<int>(d)) ? 1 : 0;
   if (hinged_)
     for (std::size_t d = 0; d < f.doors.size(); ++d) f.leaves.push_back(world.leafAngle(static_cast<int>(d)));

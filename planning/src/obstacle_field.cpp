@@ -156,7 +156,8 @@ std::vector<Core> worldCores(const world::WorldSpec& spec) {
     const auto& d = spec.doors[i];
     if (d.model != world::DoorModel::Hinge) continue;
     const world::Pose2 leaf = d.leafPose(d.swing.open_angle);
-    cores.push_back(rectCore(leaf.position, leaf.heading(), 0.5 * d.width, 0.5 * d.thickness, static_cast<int>(i)));
+    cores.push_back(
+        rectCore(leaf.position, leaf.heading(), 0.5 * d.width, 0.5 * d.thickness, static_cast<int>(i)));
     cores.back().when_open = true;
   }
   return cores;

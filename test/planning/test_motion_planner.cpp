@@ -114,7 +114,8 @@ TEST(ObstacleField, AgreesWithBruteForceOnRandomSegments) {
   int free_count = 0;
   // With every door closed, the shut leaves are there; with every door open, the open leaves of
   // the hinged doors are.
-  ASSERT_TRUE(std::any_of(field.cores().begin(), field.cores().end(), [](const Core& c) { return c.when_open; }));
+  ASSERT_TRUE(
+      std::any_of(field.cores().begin(), field.cores().end(), [](const Core& c) { return c.when_open; }));
   for (const bool open : {false, true}) {
     const DoorSet doors = open ? DoorSet::allOpen(w.doors.size()) : DoorSet::allClosed(w.doors.size());
     auto present = [&](const Core& c) { return c.door < 0 || c.when_open == open; };

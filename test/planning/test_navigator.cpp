@@ -214,7 +214,8 @@ TEST(Navigator, WaitsAtAHingedDoorwayUntilTheLidarShowsItClear) {
     SCOPED_TRACE(opens ? "the leaf swings open" : "the leaf stays shut");
     std::string text = tmprl::test::kTwoRooms;
     const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
-    text.replace(text.find(old), old.size(), opens ? "    open_time: {mean: 7, stddev: 0}\n" : "    open_time: never\n");
+    text.replace(text.find(old), old.size(),
+                 opens ? "    open_time: {mean: 7, stddev: 0}\n" : "    open_time: never\n");
     const world::WorldSpec spec = world::parseWorld(text, "two_rooms.yaml", ".");
     ASSERT_EQ(spec.doors[0].model, world::DoorModel::Hinge);
     sim::World world(spec, 1);
@@ -235,7 +236,8 @@ TEST(Navigator, WaitsAtAHingedDoorwayUntilTheLidarShowsItClear) {
     EXPECT_EQ(r.contact_time, 0.0);
     if (opens) {
       EXPECT_EQ(r.outcome, NavOutcome::Reached);
-      EXPECT_GT(crossed_at_angle, 80.0 * world::kPi / 180.0) << "went through before the leaf was out of the way";
+      EXPECT_GT(crossed_at_angle, 80.0 * world::kPi / 180.0)
+          << "went through before the leaf was out of the way";
     } else {
       EXPECT_EQ(r.outcome, NavOutcome::Blocked);
       EXPECT_EQ(r.blocked_door, 0);

@@ -72,15 +72,19 @@ TEST(Renderer, AHingedLeafIsDrawnAtItsAngle) {
   EXPECT_LT(distance(pixelAt(r, moving, on_leaf), Palette::door_moving), 10);
   // The doorway is no longer painted shut, and the room beyond the leaf is floor.
   EXPECT_GT(distance(pixelAt(r, moving, door.center + Vec2(0.0, 0.3)), Palette::door_closed), 100);
-  EXPECT_LT(distance(pixelAt(r, moving, door.hinge() + 0.6 * door.width * door.leafDirection(0.9 * door.swing.open_angle)),
-                     Palette::floor), 10);
+  EXPECT_LT(
+      distance(pixelAt(r, moving,
+                       door.hinge() + 0.6 * door.width * door.leafDirection(0.9 * door.swing.open_angle)),
+               Palette::floor),
+      10);
   // Open: the leaf lies at its open angle, green.
   scene.door_angle.clear();
   scene.door_open = {true};
   const Image open = r.topDown(scene);
-  EXPECT_LT(distance(pixelAt(r, open, door.hinge() + 0.6 * door.width * door.leafDirection(door.swing.open_angle)),
-                     Palette::door_open),
-            10);
+  EXPECT_LT(
+      distance(pixelAt(r, open, door.hinge() + 0.6 * door.width * door.leafDirection(door.swing.open_angle)),
+               Palette::door_open),
+      10);
 }
 
 TEST(Renderer, PeopleAreDrawnWhereTheyStand) {

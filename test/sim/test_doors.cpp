@@ -49,7 +49,8 @@ TEST(Doors, AHingedLeafOpensToItsAngleInItsSwingTime) {
         reached = world.time();
     }
     ASSERT_GT(reached, 0.0) << "never came within 2 degrees of open";
-    std::printf("swing: %.3f s to within 2 degrees, for a swing time of %.3f s; at rest at %.3f degrees\n", reached - answered, door.swing.swing_time, bulletAngle(world, 0) / kDeg);
+    std::printf("swing: %.3f s to within 2 degrees, for a swing time of %.3f s; at rest at %.3f degrees\n",
+                reached - answered, door.swing.swing_time, bulletAngle(world, 0) / kDeg);
     EXPECT_NEAR(reached - answered, door.swing.swing_time, 0.1 * door.swing.swing_time);
     EXPECT_EQ(world.leafState(0), LeafState::Open);
     EXPECT_TRUE(world.doorOpen(0));
@@ -72,7 +73,8 @@ TEST(Doors, TheRobotInTheArcStopsTheLeafAndIsNotPushed) {
   EXPECT_TRUE(world.doorBlocked(0));
   EXPECT_FALSE(world.doorOpen(0));
   const double angle = bulletAngle(world, 0);
-  std::printf("blocked at %.2f degrees; the robot moved %.4f m and drives %.5f m/s\n", angle / kDeg, (world.robotPose().position - placed.position).norm(), world.robotTwist().v);
+  std::printf("blocked at %.2f degrees; the robot moved %.4f m and drives %.5f m/s\n", angle / kDeg,
+              (world.robotPose().position - placed.position).norm(), world.robotTwist().v);
   EXPECT_GT(angle, 5.0 * kDeg) << "the leaf moved";
   EXPECT_LT(angle, door.swing.open_angle - 10.0 * kDeg) << "and stopped against the robot";
   EXPECT_LT((world.robotPose().position - placed.position).norm(), 0.05);
@@ -97,11 +99,13 @@ TEST(Doors, ACloserShutsTheDoorItsTimeAfterTheRobotClearsItAndOpenDoorOpensItAga
     world.step();
     const Vec2 p = world.robotPose().position;
     if (p.x() >= 7.5) world.command(0.0, 0.0);
-    const bool clear = p.x() > 5.0 && door.distanceToSweep(p) >= r &&
-                       distanceToRect(p, door.center, door.axis(), 0.5 * door.width, 0.5 * door.thickness) >= r;
+    const bool clear =
+        p.x() > 5.0 && door.distanceToSweep(p) >= r &&
+        distanceToRect(p, door.center, door.axis(), 0.5 * door.width, 0.5 * door.thickness) >= r;
     if (clear && cleared < 0.0) cleared = world.time();
     if (!clear) cleared = -1.0;
-    EXPECT_TRUE(cleared >= 0.0 || world.leafState(0) == LeafState::Open) << "moved while the robot was in the way";
+    EXPECT_TRUE(cleared >= 0.0 || world.leafState(0) == LeafState::Open)
+        << "moved while the robot was in the way";
   }
   ASSERT_EQ(world.leafState(0), LeafState::Shut);
   ASSERT_GT(cleared, 0.0);
@@ -140,7 +144,8 @@ TEST(Doors, TopSpeedDrivesNeverPassThroughMovingOrHalfOpenLeaves) {
     // Aim at a point of the leaf as it will be in ~0.7 s, from 0.6 to 1.4 m off it, on either side.
     const double when = 0.7;
     const double open = door.swing.open_angle;
-    const double expect = closing ? open * (1.0 - when / door.swing.swing_time) : open * when / door.swing.swing_time;
+    const double expect =
+        closing ? open * (1.0 - when / door.swing.swing_time) : open * when / door.swing.swing_time;
     const Vec2 h = door.hinge(), dir = door.leafDirection(expect);
     const Vec2 aim = h + rng.uniform(0.3, 0.95) * door.width * dir;
     const Vec2 across(-dir.y(), dir.x());
@@ -175,7 +180,8 @@ TEST(Doors, TopSpeedDrivesNeverPassThroughMovingOrHalfOpenLeaves) {
     }
     touched += touch ? 1 : 0;
   }
-  std::printf("%d drives touched a leaf; the nearest the centre came to a leaf face: %.4f m\n", touched, nearest);
+  std::printf("%d drives touched a leaf; the nearest the centre came to a leaf face: %.4f m\n", touched,
+              nearest);
   EXPECT_EQ(passed, 0);
   EXPECT_GT(nearest, r - 0.02);
   EXPECT_GT(touched, 700) << "most drives met a leaf";

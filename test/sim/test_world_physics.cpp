@@ -59,32 +59,32 @@ TEST(WorldPhysics, TopSpeedIntoAWallStopsInContact) {
 
 TEST(WorldPhysics, ClosedDoorStopsTheRobotUntilItOpens) {
   for (const char* model : {"vanish", "hinge"}) {
-  SCOPED_TRACE(model);
-  World world(tmprl::test::twoRooms(std::string("door_model: ") + model + "\n"), 1, {});
-  const double vmax = world.spec().robot.maxLinearSpeed();
-  world.command(vmax, 0.0);  // from home (2, 3) straight at the door at x = 5
-  double max_x = -1e9;
-  for (int i = 0; i < 600; ++i) {
-    world.step();
-    max_x = std::max(max_x, world.robotPose().position.x());
-  }
-  const double r = world.spec().robot.footprint_radius;
-  EXPECT_LT(max_x, 4.975 - r + 0.02) << "passed into the door";
-  EXPECT_TRUE(touches(world, "door:door"));
+    SCOPED_TRACE(model);
+    World world(tmprl::test::twoRooms(std::string("door_model: ") + model + "\n"), 1, {});
+    const double vmax = world.spec().robot.maxLinearSpeed();
+    world.command(vmax, 0.0);  // from home (2, 3) straight at the door at x = 5
+    double max_x = -1e9;
+    for (int i = 0; i < 600; ++i) {
+      world.step();
+      max_x = std::max(max_x, world.robotPose().position.x());
+    }
+    const double r = world.spec().robot.footprint_radius;
+    EXPECT_LT(max_x, 4.975 - r + 0.02) << "passed into the door";
+    EXPECT_TRUE(touches(world, "door:door"));
 
-  const double opens_at = world.requestOpen(0);
-  EXPECT_GT(opens_at, world.time());
-  while (!world.doorOpen(0)) world.step();
-  if (world.spec().doors[0].model == DoorModel::Vanish) {
-    EXPECT_NEAR(world.time(), opens_at, world.dt() + 1e-9);
-  } else {
-    // The leaf swings away from the robot, which leans on it (and pushes it on).
-    EXPECT_GT(world.time(), opens_at);
-    EXPECT_LT(world.time(), opens_at + 1.1 * world.spec().doors[0].swing.swing_time);
-  }
-  world.stepFor(4.0);
-  EXPECT_GT(world.robotPose().position.x(), 6.0) << "drove through the open doorway";
-  EXPECT_LT(world.robotPose().position.x(), 9.95 - r + 0.02);
+    const double opens_at = world.requestOpen(0);
+    EXPECT_GT(opens_at, world.time());
+    while (!world.doorOpen(0)) world.step();
+    if (world.spec().doors[0].model == DoorModel::Vanish) {
+      EXPECT_NEAR(world.time(), opens_at, world.dt() + 1e-9);
+    } else {
+      // The leaf swings away from the robot, which leans on it (and pushes it on).
+      EXPECT_GT(world.time(), opens_at);
+      EXPECT_LT(world.time(), opens_at + 1.1 * world.spec().doors[0].swing.swing_time);
+    }
+    world.stepFor(4.0);
+    EXPECT_GT(world.robotPose().position.x(), 6.0) << "drove through the open doorway";
+    EXPECT_LT(world.robotPose().position.x(), 9.95 - r + 0.02);
   }
 }
 

@@ -59,6 +59,17 @@ void expectSameWorld(const WorldSpec& a, const WorldSpec& b) {
     for (int k = 0; k < 2; ++k)
       expectPose(x.approach[k], y.approach[k], x.name + " approach " + std::to_string(k));
     expectOpenTime(x.open_time, y.open_time, x.name);
+    EXPECT_EQ(x.model, y.model) << x.name;
+    if (x.model == DoorModel::Hinge) {
+      EXPECT_EQ(x.swing.hinge_end, y.swing.hinge_end) << x.name;
+      EXPECT_EQ(x.swing.side, y.swing.side) << x.name;
+      EXPECT_EQ(x.swing.toward, y.swing.toward) << x.name;
+      EXPECT_NEAR(x.swing.open_angle, y.swing.open_angle, 1e-9) << x.name;
+      EXPECT_EQ(x.swing.swing_time, y.swing.swing_time) << x.name;
+      EXPECT_EQ(x.swing.max_torque, y.swing.max_torque) << x.name;
+      EXPECT_EQ(x.swing.mass, y.swing.mass) << x.name;
+      EXPECT_EQ(x.swing.closes_after, y.swing.closes_after) << x.name;
+    }
     ASSERT_EQ(x.open_windows.size(), y.open_windows.size()) << x.name;
     for (std::size_t w = 0; w < x.open_windows.size(); ++w) {
       expectWindows({x.open_windows[w].window}, {y.open_windows[w].window}, x.name);
@@ -116,6 +127,23 @@ TEST(WorldWriter, TheDayWorldReadsBackTheSame) {
   ASSERT_TRUE(
       std::any_of(w.doors.begin(), w.doors.end(), [](const DoorSpec& d) { return !d.open_windows.empty(); }));
   expectSameWorld(w, roundTrip(w));
+}
+
+TEST(WorldWriter, HingedLeavesAndVanishingDoorsReadBackTheSame) {
+  std::string text = tmprl::test::kTwoRooms;
+  const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
+  text.replace(text.find(old), old.size(),
+               "    open_time: {mean: 2, stddev: 0.5}\n    hinge: end\n    swings_into: west\n"
+               "    open_angle: 100\n    swing_time: 2.5\n    max_torque: 40\n    leaf_mass: 12\n"
+               "    closes_after: 6\n");
+  const WorldSpec hinged = parseWorld(text, "two_rooms.yaml", ".");
+  ASSERT_EQ(hinged.doors[0].model, DoorModel::Hinge);
+  EXPECT_EQ(hinged.doors[0].swing.hinge_end, 1);
+  EXPECT_EQ(hinged.regions[hinged.doors[0].regions[hinged.doors[0].swing.side]].name, "west");
+  expectSameWorld(hinged, roundTrip(hinged));
+  const WorldSpec vanishing = tmprl::test::twoRooms("door_model: vanish\n");
+  ASSERT_EQ(vanishing.doors[0].model, DoorModel::Vanish);
+  expectSameWorld(vanishing, roundTrip(vanishing));
 }
 
 TEST(WorldWriter, ObstaclesApproachPosesAndAPoseStartReadBackTheSame) {

@@ -33,12 +33,13 @@ void printDoors(const world::WorldSpec& w) {
       std::cout << fmt::format("  {:<16}   {:<11} {}\n", "", ow.window.text(), openTimeText(ow.open_time));
     if (d.model == world::DoorModel::Hinge) {
       const auto& sw = d.swing;
-      std::cout << fmt::format("  {:<16}   hinge at its {}, swings {:g} deg into {} in {:g} s, motor {:g} N m, {}\n",
-                               "", sw.hinge_end == 0 ? "start" : "end", world::radToDeg(sw.open_angle),
-                               w.regions[d.regions[sw.side]].name, sw.swing_time, sw.max_torque,
-                               std::isfinite(sw.closes_after)
-                                   ? fmt::format("closes {:g} s after the robot clears it", sw.closes_after)
-                                   : std::string("stays open"));
+      std::cout << fmt::format(
+          "  {:<16}   hinge at its {}, swings {:g} deg into {} in {:g} s, motor {:g} N m, {}\n", "",
+          sw.hinge_end == 0 ? "start" : "end", world::radToDeg(sw.open_angle),
+          w.regions[d.regions[sw.side]].name, sw.swing_time, sw.max_torque,
+          std::isfinite(sw.closes_after)
+              ? fmt::format("closes {:g} s after the robot clears it", sw.closes_after)
+              : std::string("stays open"));
     } else {
       std::cout << fmt::format("  {:<16}   vanishes as it opens\n", "");
     }

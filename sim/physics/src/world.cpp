@@ -39,10 +39,10 @@ constexpr double kOpenDoorDrop = 50.0;
 // loader checks its sweep), and people it stops for from the pedestrian model (updateLeaves).
 constexpr int kLeafGroup = 1 << 6;
 constexpr int kLeafMask = btBroadphaseProxy::DefaultFilter;
-constexpr double kLeafArrived = 0.004;  // rad from its target at which a leaf has arrived
+constexpr double kLeafArrived = 0.004;                    // rad from its target at which a leaf has arrived
 constexpr double kWithinOpen = 2.0 * world::kPi / 180.0;  // rad: a swing's time is until it is this near
-constexpr double kLeafTouch = 0.002;    // m: a contact this close stops a leaf
-constexpr double kSweepMargin = 0.05;   // m a body must keep from a sweep for the leaf to move on
+constexpr double kLeafTouch = 0.002;                      // m: a contact this close stops a leaf
+constexpr double kSweepMargin = 0.05;  // m a body must keep from a sweep for the leaf to move on
 
 btTransform planarTransform(const Vec2& p, double yaw, double z) {
   btTransform t;
@@ -76,7 +76,7 @@ struct World::Physics {
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;
-  std::vector<btRigidBody*> doors;  // by door index
+  std::vector<btRigidBody*> doors;                         // by door index
   std::vector<std::unique_ptr<btHingeConstraint>> hinges;  // by door index; null for vanishing doors
   std::unique_ptr<btDefaultMotionState> robot_state;
   std::unique_ptr<btRigidBody> robot;
@@ -260,8 +260,8 @@ void World::buildPhysics() {
     const auto& d = spec_.doors[i];
     if (d.model != world::DoorModel::Hinge) continue;
     const world::SwingSpec& sw = d.swing;
-    const double inertia = sw.mass * (d.width * d.width + d.thickness * d.thickness) / 12.0 +
-                           sw.mass * 0.25 * d.width * d.width;
+    const double inertia =
+        sw.mass * (d.width * d.width + d.thickness * d.thickness) / 12.0 + sw.mass * 0.25 * d.width * d.width;
     const double accel = sw.max_torque / inertia;
     Leaf& leaf = leaves_[i];
     leaf.brake = 0.5 * accel;
@@ -395,7 +395,8 @@ void World::updateLeaves() {
         const btPersistentManifold* man = disp.getManifoldByIndexInternal(m);
         const btCollisionObject* a = man->getBody0();
         const btCollisionObject* b = man->getBody1();
-        if (!((a == ph.doors[d] && b == ph.robot.get()) || (b == ph.doors[d] && a == ph.robot.get()))) continue;
+        if (!((a == ph.doors[d] && b == ph.robot.get()) || (b == ph.doors[d] && a == ph.robot.get())))
+          continue;
         for (int c = 0; c < man->getNumContacts(); ++c)
           if (man->getContactPoint(c).getDistance() <= kLeafTouch) touched = true;
       }
@@ -403,7 +404,8 @@ void World::updateLeaves() {
         const Vec2 h = spec.hinge(), tip = h + spec.width * spec.leafDirection(leaf.angle);
         for (const auto& w : people_->walkers())
           if (w.present() && ahead(w.position) &&
-              world::distanceToSegment(w.position, h, tip) < w.body.radius + 0.5 * spec.thickness + kLeafTouch)
+              world::distanceToSegment(w.position, h, tip) <
+                  w.body.radius + 0.5 * spec.thickness + kLeafTouch)
             touched = true;
       }
       if (touched)

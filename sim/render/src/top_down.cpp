@@ -60,8 +60,8 @@ void beginFlat(int width, int height) {
 
 }  // namespace
 
-double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open, const std::vector<double>& door_angle,
-                      std::size_t d) {
+double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open,
+                      const std::vector<double>& door_angle, std::size_t d) {
   if (d < door_angle.size()) return door_angle[d];
   return d < door_open.size() && door_open[d] ? w.doors[d].swing.open_angle : 0.0;
 }
@@ -94,7 +94,8 @@ void drawStructure(const MapPainter& paint, const WorldSpec& w, const std::vecto
       paint.fill(Polygon(c.begin(), c.end()), open ? Palette::door_open : Palette::door_moving, 0.25f);
       std::vector<Vec2> rim;
       for (int k = 0; k <= kRimSegments; ++k)
-        rim.push_back(door.hinge() + door.width * door.leafDirection(door.swing.open_angle * k / kRimSegments));
+        rim.push_back(door.hinge() +
+                      door.width * door.leafDirection(door.swing.open_angle * k / kRimSegments));
       paint.polyline(rim, kSweepRim, 1.0f, 1.0f);
       const Pose2 leaf = door.leafPose(angle);
       paint.quad(rectCorners(leaf.position, leaf.heading(), 0.5 * door.width,

@@ -185,8 +185,9 @@ DoorSwingAsWritten readSwing(Context& ctx, MapReader& r, DoorSpec& d) {
       else if (*s == "end")
         w.hinge_end = 1;
       else
-        ctx.error(h, r.pathOf("hinge"),
-                  "unknown hinge '" + *s + "'; expected start (the end at center - width/2 along yaw) or end");
+        ctx.error(
+            h, r.pathOf("hinge"),
+            "unknown hinge '" + *s + "'; expected start (the end at center - width/2 along yaw) or end");
     }
   }
   if (const YAML::Node into = r.get("swings_into"); into.IsDefined()) {
@@ -196,7 +197,8 @@ DoorSwingAsWritten readSwing(Context& ctx, MapReader& r, DoorSpec& d) {
   SwingSpec& sw = d.swing;
   double open_deg = radToDeg(sw.open_angle);
   r.readPositive("open_angle", open_deg);
-  if (open_deg > 180.0) ctx.error(r.get("open_angle"), r.pathOf("open_angle"), "open_angle must be at most 180 degrees");
+  if (open_deg > 180.0)
+    ctx.error(r.get("open_angle"), r.pathOf("open_angle"), "open_angle must be at most 180 degrees");
   sw.open_angle = degToRad(open_deg);
   r.readPositive("swing_time", sw.swing_time);
   r.readPositive("max_torque", sw.max_torque);

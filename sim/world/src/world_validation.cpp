@@ -57,7 +57,7 @@ void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const V
 
 const double kDoorInWallTolerance = 0.05;  // metres between a door's end and its wall
 const double kSweepStandoff = 0.1;         // m beyond the robot's radius a derived pose keeps from a sweep
-const double kJambBand = 0.2;  // m either side of a door's line where its leaf may meet the wall
+const double kJambBand = 0.2;              // m either side of a door's line where its leaf may meet the wall
 
 // How far from the doorway's centre a derived approach pose on the swing side stands: clear of
 // the leaf's quarter disc by the robot's radius and kSweepStandoff.
@@ -74,7 +74,8 @@ bool sweepHitsGeometry(const WorldSpec& s, const DoorSpec& d) {
   const double reach = d.width + 0.5 * d.thickness;
   WorldSpec near;  // the walls and obstacles within the leaf's reach
   for (const auto& w : s.walls)
-    if (distanceToRect(h, w.center(), w.axis(), w.halfLength(), w.halfWidth()) < reach) near.walls.push_back(w);
+    if (distanceToRect(h, w.center(), w.axis(), w.halfLength(), w.halfWidth()) < reach)
+      near.walls.push_back(w);
   near.obstacles = s.obstacles;
   const int steps = std::max(1, static_cast<int>(std::ceil(radToDeg(d.swing.open_angle) / 5.0)));
   for (int a = 1; a <= steps; ++a) {
@@ -233,7 +234,8 @@ void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
         continue;
       }
       for (double sgn : {1.0, -1.0})
-        if (pointInPolygon(d.center + sgn * approach_distance * d.normal(), s.regions[d.regions[k]].polygon)) {
+        if (pointInPolygon(d.center + sgn * approach_distance * d.normal(),
+                           s.regions[d.regions[k]].polygon)) {
           toward[k] = sgn;
           break;
         }

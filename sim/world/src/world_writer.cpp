@@ -98,9 +98,10 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
       } else {
         const SwingSpec& sw = d.swing;
         const SwingSpec usual;
-        o << "    hinge: " << (sw.hinge_end == 0 ? "start" : "end") << "\n    swings_into: " << w.regions[d.regions[sw.side]].name
-          << '\n';
-        if (sw.open_angle != usual.open_angle) o << "    open_angle: " << num(radToDeg(sw.open_angle)) << '\n';
+        o << "    hinge: " << (sw.hinge_end == 0 ? "start" : "end")
+          << "\n    swings_into: " << w.regions[d.regions[sw.side]].name << '\n';
+        if (sw.open_angle != usual.open_angle)
+          o << "    open_angle: " << num(radToDeg(sw.open_angle)) << '\n';
         if (sw.swing_time != usual.swing_time) o << "    swing_time: " << num(sw.swing_time) << '\n';
         if (sw.max_torque != usual.max_torque) o << "    max_torque: " << num(sw.max_torque) << '\n';
         if (sw.mass != usual.mass) o << "    leaf_mass: " << num(sw.mass) << '\n';

@@ -65,7 +65,7 @@ struct NavigatorConfig {
   /// s the robot waits at a hinged door's doorway that the plan passes but the lidar shows
   /// obstructed (its leaf still swinging, or shutting) before the goal ends Blocked
   double doorway_wait = 10.0;
-  double settle_speed = 0.02;     ///< m/s: at rest below this
+  double settle_speed = 0.02;  ///< m/s: at rest below this
   bool record_trajectory = false;
   /// Called at every control tick before the command is sent, with the time since the goal
   /// began: for disturbances in tests and scenarios (push the robot, drop an obstacle).

@@ -188,12 +188,12 @@ class World {
   // Hinged leaves (world.cpp, "doors"): each step's motor commands, then what the step did.
   struct Leaf {
     LeafState state = LeafState::Shut;
-    double angle = 0.0;        // rad from shut, toward open
-    double target = 0.0;       // the angle the motor drives to (while moving or blocked)
-    double cruise = 0.0;       // rad/s the motor turns the leaf at
-    double brake = 0.0;        // rad/s^2 it slows down with, near the target
-    int robot_side = 0;        // the side of the door's line the robot was on (closers)
-    bool passed = false;       // the robot went through since the leaf last opened
+    double angle = 0.0;         // rad from shut, toward open
+    double target = 0.0;        // the angle the motor drives to (while moving or blocked)
+    double cruise = 0.0;        // rad/s the motor turns the leaf at
+    double brake = 0.0;         // rad/s^2 it slows down with, near the target
+    int robot_side = 0;         // the side of the door's line the robot was on (closers)
+    bool passed = false;        // the robot went through since the leaf last opened
     double clear_since = -1.0;  // when the robot and people last left the sweep, or -1
   };
   void driveLeaves();
@@ -221,7 +221,7 @@ class World {
   std::vector<int> entered_, left_;  // scratch
   std::vector<char> door_closed_;    // scratch
   std::int64_t steer_period_steps_ = 10;
-  std::vector<int> opened_;  // scratch
+  std::vector<int> opened_;   // scratch
   std::vector<Leaf> leaves_;  // by door; used for hinged doors only
   std::vector<ObstacleSpec> runtime_obstacles_;
   // robotPose() once per change of the robot's transform (a step, a teleport, a rebuild): the

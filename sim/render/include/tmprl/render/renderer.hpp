@@ -67,8 +67,8 @@ struct TopDownScene {
 };
 
 /// The angle a scene shows door d's leaf at (see TopDownScene::door_angle).
-double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open, const std::vector<double>& door_angle,
-                      std::size_t d);
+double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open,
+                      const std::vector<double>& door_angle, std::size_t d);
 
 struct PerspectiveScene {
   const WorldSpec* world = nullptr;

@@ -77,13 +77,13 @@ const char* toString(DoorModel m);
 
 /// A hinged leaf: its hinge at one end of the doorway, swinging into one of the door's regions.
 struct SwingSpec {
-  int hinge_end = 0;          ///< 0: the end at center - width/2 along the axis; 1: the other
-  int side = 1;               ///< the index into DoorSpec::regions the leaf swings into
-  double toward = 1.0;        ///< that side along the door's normal: +1 or -1 (the loader's)
+  int hinge_end = 0;                       ///< 0: the end at center - width/2 along the axis; 1: the other
+  int side = 1;                            ///< the index into DoorSpec::regions the leaf swings into
+  double toward = 1.0;                     ///< that side along the door's normal: +1 or -1 (the loader's)
   double open_angle = 1.5707963267948966;  ///< rad from shut (default 90 degrees)
-  double swing_time = 2.0;    ///< s from shut to within 2 degrees of open, unhindered
-  double max_torque = 30.0;   ///< N m the motor gives at most
-  double mass = 15.0;         ///< kg
+  double swing_time = 2.0;                 ///< s from shut to within 2 degrees of open, unhindered
+  double max_torque = 30.0;                ///< N m the motor gives at most
+  double mass = 15.0;                      ///< kg
   /// s after the robot has passed through and cleared the sweep until the door shuts again;
   /// +inf: it stays open.
   double closes_after = std::numeric_limits<double>::infinity();
