@@ -352,14 +352,6 @@ void World::closeDoor(int door) {
     startSwing(door, 0.0);
 }
 
-namespace {
-// The angle of p about a door's hinge, from the shut leaf toward open.
-double sweepAngle(const world::DoorSpec& d, const Vec2& p) {
-  const Vec2 shut = d.leafDirection(0.0), v = p - d.hinge();
-  return d.swingSign() * std::atan2(cross(shut, v), shut.dot(v));
-}
-}  // namespace
-
 // The motor of each moving leaf: toward its target at `cruise`, slowing at `brake` so that it
 // comes to rest there (v = sqrt(2 brake |e|) near the end), with at most max_torque.
 void World::driveLeaves() {
@@ -388,7 +380,7 @@ void World::updateLeaves() {
       leaf.angle = spec.swingSign() * world::wrapAngle(pose.yaw - spec.leafPose(0.0).yaw);
       // Only a body ahead of the leaf stops it; one behind it (pushing it on) does not.
       const double heading = leaf.target > leaf.angle ? 1.0 : -1.0;
-      auto ahead = [&](const Vec2& p) { return heading * (sweepAngle(spec, p) - leaf.angle) > 0.0; };
+      auto ahead = [&](const Vec2& p) { return heading * (spec.angleAboutHinge(p) - leaf.angle) > 0.0; };
       bool touched = false;
       btCollisionDispatcher& disp = ph.dispatcher;
       for (int m = 0; m < disp.getNumManifolds() && !touched && ahead(robot); ++m) {
@@ -414,8 +406,8 @@ void World::updateLeaves() {
         holdLeaf(d, leaf.target > 0.0 ? LeafState::Open : LeafState::Shut, leaf.target);
     } else if (leaf.state == LeafState::Blocked) {
       if (sweepClear(d, leaf.angle, leaf.target)) {
-        leaf.state = LeafState::Shut;  // held still, as a shut leaf is: startSwing puts it on its hinge
-        startSwing(d, leaf.target);
+        leaf.state = leaf.target > 0.0 ? LeafState::Opening : LeafState::Closing;
+        putOnHinge(d);
       }
     }
     if (!std::isfinite(spec.swing.closes_after)) continue;
@@ -466,7 +458,11 @@ void World::startSwing(int door, double target) {
   }
   if (was == LeafState::Blocked) return;
   leaf.state = target > 0.0 ? LeafState::Opening : LeafState::Closing;
-  if (was == LeafState::Opening || was == LeafState::Closing) return;  // already on its hinge
+  if (was == LeafState::Shut || was == LeafState::Open) putOnHinge(door);  // else already on it
+}
+
+// Makes a held leaf a dynamic body on its hinge, at rest, for the motor to turn.
+void World::putOnHinge(int door) {
   Physics& ph = *physics_;
   btRigidBody* body = ph.doors[door];
   const world::SwingSpec& sw = spec_.doors[door].swing;

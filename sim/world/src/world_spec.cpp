@@ -36,13 +36,17 @@ Pose2 DoorSpec::leafPose(double angle) const {
   return {hinge() + 0.5 * width * dir, std::atan2(dir.y(), dir.x())};
 }
 
+double DoorSpec::angleAboutHinge(const Vec2& p) const {
+  const Vec2 shut = leafDirection(0.0), v = p - hinge();
+  return swingSign() * std::atan2(cross(shut, v), shut.dot(v));
+}
+
 double DoorSpec::distanceToSweep(const Vec2& p, double a, double b) const {
   if (model != DoorModel::Hinge) return std::numeric_limits<double>::infinity();
   if (a > b) std::swap(a, b);
-  const Vec2 h = hinge(), v = p - h, shut = leafDirection(0.0);
-  const double r = v.norm();
-  const double phi = swingSign() * std::atan2(cross(shut, v), shut.dot(v));  // from shut, toward open
-  if (phi >= a && phi <= b) return std::max(0.0, r - width);
+  const Vec2 h = hinge();
+  const double phi = angleAboutHinge(p);
+  if (phi >= a && phi <= b) return std::max(0.0, (p - h).norm() - width);
   return std::min(distanceToSegment(p, h, h + width * leafDirection(a)),
                   distanceToSegment(p, h, h + width * leafDirection(b)));
 }

@@ -199,6 +199,7 @@ class World {
   void driveLeaves();
   void updateLeaves();
   void startSwing(int door, double target);
+  void putOnHinge(int door);
   void holdLeaf(int door, LeafState state, double angle);
   bool sweepClear(int door, double from, double to) const;
 

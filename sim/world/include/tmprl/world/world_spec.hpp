@@ -129,6 +129,8 @@ struct DoorSpec {
   Vec2 leafDirection(double angle) const;
   /// The leaf's centre and yaw (of its length, as `yaw` is the shut leaf's).
   Pose2 leafPose(double angle) const;
+  /// The angle of p about the hinge, from the shut leaf toward open (rad, in (-pi, pi]).
+  double angleAboutHinge(const Vec2& p) const;
   /// Distance from p to the quarter disc the leaf sweeps between shut and open (zero inside);
   /// +inf for a door that vanishes.
   double distanceToSweep(const Vec2& p) const { return distanceToSweep(p, 0.0, swing.open_angle); }
