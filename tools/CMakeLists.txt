@@ -22,6 +22,7 @@ add_executable(tmprl
   tmprl/bench_crowd.cpp
   tmprl/bench_floor.cpp
   tmprl/bench_replay.cpp
+  tmprl/bench_segmentation.cpp
   tmprl/cmd_replay.cpp
   tmprl/replay_html.cpp
   tmprl/replay_video.cpp

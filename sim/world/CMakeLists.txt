@@ -12,6 +12,9 @@ add_library(tmprl_world
   src/world_sections.cpp
   src/map_section.cpp
   src/map_repair.cpp
+  src/cell_outline.cpp
+  src/segmentation.cpp
+  src/segmentation_score.cpp
   src/world_validation.cpp
   src/people_sections.cpp
   src/people_validation.cpp

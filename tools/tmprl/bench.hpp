@@ -18,6 +18,7 @@ struct BenchOptions {
   std::string world;   ///< world name or path; empty for the benchmark's default
   double scale = 1.0;  ///< multiplies the amount of work (smaller for smoke runs)
   std::uint64_t seed = 1;
+  std::string dir;  ///< a folder of inputs (bench segmentation)
 };
 
 /// The machine the figures were taken on: host name, CPU model, core count.
@@ -60,5 +61,6 @@ nlohmann::json benchSoak(const BenchOptions& options);
 nlohmann::json benchCrowd(const BenchOptions& options);
 nlohmann::json benchFloor(const BenchOptions& options);
 nlohmann::json benchReplay(const BenchOptions& options);
+nlohmann::json benchSegmentation(const BenchOptions& options);
 
 }  // namespace tmprl::cli

@@ -33,7 +33,8 @@ void addBenchCommand(CLI::App& app) {
       {"nav", benchNav},       {"experiment", benchExperiment},
       {"render", benchRender}, {"realmap", benchRealmap},
       {"soak", benchSoak},     {"crowd", benchCrowd},
-      {"floor", benchFloor},   {"replay", benchReplay}};
+      {"floor", benchFloor},   {"replay", benchReplay},
+      {"segmentation", benchSegmentation}};
   auto* cmd = app.add_subcommand("bench", "Run one benchmark and print its figures as JSON");
   auto name = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
@@ -41,6 +42,7 @@ void addBenchCommand(CLI::App& app) {
   std::vector<std::string> names;
   for (const auto& kv : benches) names.push_back(kv.first);
   cmd->add_option("name", *name, "Benchmark to run")->required()->check(CLI::IsMember(names));
+  cmd->add_option("dir", options->dir, "A folder of inputs (bench segmentation: maps with ground truth)");
   cmd->add_option("--world", options->world, "World to run in (default: the benchmark's own)");
   cmd->add_option("--scale", options->scale, "Multiplies the amount of work; below 1 for a smoke run")
       ->check(CLI::Range(0.001, 1000.0));

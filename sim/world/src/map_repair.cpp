@@ -8,6 +8,7 @@
 #include <numeric>
 #include <set>
 
+#include "cell_outline.hpp"
 #include "tmprl/world/occupancy.hpp"
 
 namespace tmprl::world::repair {
@@ -30,163 +31,11 @@ GridMap closedRaster(const WorldSpec& spec) {
   return rasterize(spec, Doorways::Closed, kRes, 0.75 * kRes);
 }
 
-// --- Cell sets and their outlines -------------------------------------------------------------
-
-// A set of grid cells in a window of the grid, as a mask.
-struct CellSet {
-  int x0 = 0, y0 = 0, w = 0, h = 0;
-  std::vector<std::uint8_t> in;
-
-  bool has(int x, int y) const {
-    return x >= x0 && y >= y0 && x < x0 + w && y < y0 + h && in[(y - y0) * w + (x - x0)];
-  }
-  void set(int x, int y, bool v) { in[(y - y0) * w + (x - x0)] = v; }
-  std::size_t count() const { return static_cast<std::size_t>(std::count(in.begin(), in.end(), 1)); }
-};
-
-CellSet makeSet(const GridMap& g, const std::vector<int>& cells) {
-  CellSet s;
-  int x1 = -1, y1 = -1;
-  s.x0 = g.width;
-  s.y0 = g.height;
-  for (int c : cells) {
-    s.x0 = std::min(s.x0, c % g.width);
-    s.y0 = std::min(s.y0, c / g.width);
-    x1 = std::max(x1, c % g.width);
-    y1 = std::max(y1, c / g.width);
-  }
-  // One empty cell of margin on every side, so that outside is always reachable.
-  s.x0 -= 1;
-  s.y0 -= 1;
-  s.w = x1 - s.x0 + 2;
-  s.h = y1 - s.y0 + 2;
-  s.in.assign(static_cast<std::size_t>(s.w) * s.h, 0);
-  for (int c : cells) s.set(c % g.width, c / g.width, true);
-  return s;
-}
-
-// 4-connected components of the set's cells (label per mask index, -1 outside); returns sizes.
-std::vector<int> setComponents(const CellSet& s, std::vector<int>& label, bool of_complement) {
-  label.assign(s.in.size(), -1);
-  std::vector<int> sizes, stack;
-  for (int start = 0; start < static_cast<int>(s.in.size()); ++start) {
-    if ((s.in[start] != 0) == of_complement || label[start] >= 0) continue;
-    const int id = static_cast<int>(sizes.size());
-    sizes.push_back(0);
-    label[start] = id;
-    stack.push_back(start);
-    while (!stack.empty()) {
-      const int c = stack.back();
-      stack.pop_back();
-      ++sizes[id];
-      const int cx = c % s.w, cy = c / s.w;
-      const int nx[4] = {cx - 1, cx + 1, cx, cx}, ny[4] = {cy, cy, cy - 1, cy + 1};
-      for (int k = 0; k < 4; ++k) {
-        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= s.w || ny[k] >= s.h) continue;
-        const int n = ny[k] * s.w + nx[k];
-        if ((s.in[n] != 0) == of_complement || label[n] >= 0) continue;
-        label[n] = id;
-        stack.push_back(n);
-      }
-    }
-  }
-  return sizes;
-}
-
-// Makes the set one 4-connected piece without holes and without two cells that touch only at
-// a corner, so that its outline is one simple polygon. It only ever removes cells: a pinch loses
-// one of its two cells, a hole is opened by a one-cell channel straight up to the outside, and
-// pieces cut off are dropped (the largest stays).
-void makeSimple(CellSet& s) {
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int y = 0; y + 1 < s.h; ++y)
-      for (int x = 0; x + 1 < s.w; ++x) {
-        const bool a = s.in[y * s.w + x], b = s.in[y * s.w + x + 1];
-        const bool c = s.in[(y + 1) * s.w + x], d = s.in[(y + 1) * s.w + x + 1];
-        if (a && d && !b && !c) {
-          s.in[y * s.w + x] = 0;
-          changed = true;
-        } else if (b && c && !a && !d) {
-          s.in[y * s.w + x + 1] = 0;
-          changed = true;
-        }
-      }
-    std::vector<int> label;
-    const std::vector<int> sizes = setComponents(s, label, false);
-    if (sizes.size() > 1) {
-      const int keep = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-      for (std::size_t i = 0; i < s.in.size(); ++i)
-        if (s.in[i] && label[i] != keep) s.in[i] = 0;
-      changed = true;
-    }
-    // Holes: components of the complement that do not reach the margin.
-    std::vector<int> outside;
-    const std::vector<int> holes = setComponents(s, outside, true);
-    std::vector<std::uint8_t> border(holes.size(), 0);
-    for (int x = 0; x < s.w; ++x) border[outside[x]] = border[outside[(s.h - 1) * s.w + x]] = 1;
-    for (int y = 0; y < s.h; ++y) border[outside[y * s.w]] = border[outside[y * s.w + s.w - 1]] = 1;
-    for (int hole = 0; hole < static_cast<int>(holes.size()); ++hole) {
-      if (border[hole]) continue;
-      int top = -1;  // the hole's highest cell, leftmost of them
-      for (int i = 0; i < static_cast<int>(s.in.size()); ++i)
-        if (outside[i] == hole && (top < 0 || i / s.w > top / s.w)) top = i;
-      for (int y = top / s.w + 1, x = top % s.w; y < s.h && s.in[y * s.w + x]; ++y) s.in[y * s.w + x] = 0;
-      changed = true;
-      break;  // the complement changed: look again
-    }
-  }
-}
-
-// The outline of a simple cell set, counter-clockwise, in grid-corner coordinates, without
-// collinear vertices.
-std::vector<std::pair<int, int>> outline(const CellSet& s) {
-  // Each boundary edge, with the set on its left, keyed by its start corner.
-  std::map<std::pair<int, int>, std::pair<int, int>> next;
-  for (int y = 0; y < s.h; ++y)
-    for (int x = 0; x < s.w; ++x) {
-      if (!s.in[y * s.w + x]) continue;
-      const int gx = x + s.x0, gy = y + s.y0;
-      auto empty = [&](int dx, int dy) { return !s.has(gx + dx, gy + dy); };
-      if (empty(0, -1)) next[{gx, gy}] = {gx + 1, gy};
-      if (empty(1, 0)) next[{gx + 1, gy}] = {gx + 1, gy + 1};
-      if (empty(0, 1)) next[{gx + 1, gy + 1}] = {gx, gy + 1};
-      if (empty(-1, 0)) next[{gx, gy + 1}] = {gx, gy};
-    }
-  std::vector<std::pair<int, int>> loop;
-  if (next.empty()) return loop;
-  const auto start = next.begin()->first;  // the lowest-left corner
-  auto v = start;
-  do {
-    loop.push_back(v);
-    v = next.at(v);
-  } while (v != start && loop.size() <= next.size());
-  std::vector<std::pair<int, int>> out;
-  const std::size_t n = loop.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& a = loop[(i + n - 1) % n];
-    const auto& b = loop[i];
-    const auto& c = loop[(i + 1) % n];
-    const bool straight =
-        (a.first == b.first && b.first == c.first) || (a.second == b.second && b.second == c.second);
-    if (!straight) out.push_back(b);
-  }
-  return out;
-}
-
-Polygon toPolygon(const GridMap& g, const std::vector<std::pair<int, int>>& corners) {
-  auto nm = [](double v) { return std::round(v * 1e9) / 1e9; };
-  Polygon poly;
-  for (const auto& [x, y] : corners)
-    poly.push_back(Vec2(nm(g.origin.x() + x * g.resolution), nm(g.origin.y() + y * g.resolution)));
-  return poly;
-}
-
 // A region's cells, reshaped: the outline of a simple version of the set.
 Polygon reshape(const GridMap& g, const std::vector<int>& cells) {
-  CellSet s = makeSet(g, cells);
-  makeSimple(s);
-  return toPolygon(g, outline(s));
+  cells::CellSet s = cells::makeSet(g.width, cells);
+  cells::makeSimple(s);
+  return cells::toPolygon(g.origin, g.resolution, cells::outline(s));
 }
 
 std::string freeName(const WorldSpec& spec, const std::set<std::string>& taken, const std::string& base,

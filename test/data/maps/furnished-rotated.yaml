@@ -1,0 +1,6 @@
+image: furnished-rotated.png
+resolution: 0.05
+origin: [-3.3500, -16.0000, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

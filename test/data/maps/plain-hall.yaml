@@ -1,0 +1,6 @@
+image: plain-hall.png
+resolution: 0.05
+origin: [-11.4000, -7.2500, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

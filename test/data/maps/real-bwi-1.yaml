@@ -1,0 +1,6 @@
+image: ../../../worlds/maps/bwi-floors/1/1.pgm
+resolution: 0.05
+origin: [-60.45, -23.4, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
