@@ -12,6 +12,7 @@ add_executable(test_world
   world/test_clock.cpp
   world/test_people_spec.cpp
   world/test_map_repair.cpp
+  world/test_segmentation.cpp
 )
 target_link_libraries(test_world PRIVATE tmprl::world tmprl_reference_grid GTest::gtest GTest::gtest_main)
 target_include_directories(test_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/world/src)

@@ -11,6 +11,7 @@ add_library(tmprl_world
   src/world_spec.cpp
   src/world_sections.cpp
   src/map_section.cpp
+  src/map_segment.cpp
   src/map_repair.cpp
   src/cell_outline.cpp
   src/segmentation.cpp

@@ -44,7 +44,8 @@ struct Sums {
 }  // namespace
 
 nlohmann::json benchSegmentation(const BenchOptions& options) {
-  const fs::path dir = options.dir.empty() ? fs::path(dataDirectory()) / "test" / "data" / "maps" : fs::path(options.dir);
+  const fs::path dir =
+      options.dir.empty() ? fs::path(dataDirectory()) / "test" / "data" / "maps" : fs::path(options.dir);
   if (!fs::is_directory(dir)) throw ExitError(2, "bench segmentation: no folder " + dir.string());
   std::vector<fs::path> maps;
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -53,7 +54,8 @@ nlohmann::json benchSegmentation(const BenchOptions& options) {
     if (p.extension() == ".yaml" && fs::exists(dir / (stem + "_gt.png"))) maps.push_back(p);
   }
   std::sort(maps.begin(), maps.end());
-  if (maps.empty()) throw ExitError(2, "bench segmentation: no NAME.yaml with NAME_gt.png in " + dir.string());
+  if (maps.empty())
+    throw ExitError(2, "bench segmentation: no NAME.yaml with NAME_gt.png in " + dir.string());
   nlohmann::json per_map = nlohmann::json::object();
   Sums all;
   std::map<std::string, Sums> groups;
@@ -67,9 +69,15 @@ nlohmann::json benchSegmentation(const BenchOptions& options) {
     const world::Segmentation seg = world::segmentMap(map);
     const double secs = msSince(t0) / 1e3;
     const world::SegmentationScore s = world::scoreSegmentation(seg, truth, map);
-    per_map[name] = {{"recall", s.recall},       {"precision", s.precision}, {"doors_found", s.doors_found},
-                     {"doors_matched", s.doors_matched}, {"rooms", s.rooms},   {"regions", s.regions},
-                     {"gt_doors", s.gt_doors},   {"doors", s.doors},         {"cells", map.width * map.height},
+    per_map[name] = {{"recall", s.recall},
+                     {"precision", s.precision},
+                     {"doors_found", s.doors_found},
+                     {"doors_matched", s.doors_matched},
+                     {"rooms", s.rooms},
+                     {"regions", s.regions},
+                     {"gt_doors", s.gt_doors},
+                     {"doors", s.doors},
+                     {"cells", map.width * map.height},
                      {"seconds", secs}};
     all.add(s, secs);
     groups[name.substr(0, name.find('-'))].add(s, secs);

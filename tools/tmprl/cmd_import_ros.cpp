@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "tmprl/render/renderer.hpp"
 #include "tmprl/world/ros_map.hpp"
 #include "tmprl/world/world_loader.hpp"
 #include "tmprl/world/world_writer.hpp"
@@ -19,16 +20,48 @@ namespace tmprl::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using world::Vec2;
 
 struct ImportOptions {
-  std::string map, doors, locations, objects, connectivity, out, name, start, robot;
+  std::string map, doors, locations, objects, connectivity, out, name, start, robot, picture;
   std::vector<double> start_pose;
   double open_mean = 20.0, open_stddev = 10.0;
-  bool strict = false;
+  bool strict = false, no_segment = false;
 };
 
 std::string absolute(const std::string& p) {
   return fs::absolute(p).lexically_normal().string();
+}
+
+// The imported world drawn: the map's walls, each region in its own colour and named, the
+// doors with their approach poses (hollow where a side is unreachable), the landmarks, and the
+// robot at the start. About 1600 pixels along the longer side.
+void drawImport(const world::WorldSpec& world, const std::string& file, const std::string& title) {
+  // Framed on the regions (a map's image is mostly unknown space around the building).
+  Vec2 lo = world.bounds().second, hi = world.bounds().first;
+  for (const auto& r : world.regions) {
+    const auto [rlo, rhi] = world::bounds(r.polygon);
+    lo = lo.cwiseMin(rlo);
+    hi = hi.cwiseMax(rhi);
+  }
+  if (world.regions.empty()) std::tie(lo, hi) = world.bounds();
+  lo -= Vec2(1.0, 1.0);
+  hi += Vec2(1.0, 1.0);
+  const double aspect = (hi.x() - lo.x()) / std::max(1e-6, hi.y() - lo.y());
+  const int width = aspect >= 1.0 ? 1600 : std::max(400, static_cast<int>(1600 * aspect));
+  const int height = aspect >= 1.0 ? std::max(400, static_cast<int>(1600 / aspect)) + 40 : 1640;
+  render::Renderer renderer(width, height);
+  render::TopDownScene scene;
+  scene.world = &world;
+  scene.region_colours = true;
+  scene.approach_poses = true;
+  scene.landmark_names = false;
+  scene.robot = world.start;
+  scene.title = title;
+  scene.view = std::pair{lo, hi};
+  const fs::path path = fs::absolute(file);
+  fs::create_directories(path.parent_path());
+  render::writePng(path.string(), renderer.topDown(scene));
 }
 
 void importRos(const ImportOptions& o) {
@@ -45,7 +78,8 @@ void importRos(const ImportOptions& o) {
   in.open_mean = o.open_mean;
   in.open_stddev = o.open_stddev;
   in.strict = o.strict;
-  if (o.start.empty() && !in.start_position && o.objects.empty() && o.doors.empty()) {
+  in.segment = !o.no_segment;
+  if (o.no_segment && o.start.empty() && !in.start_position && o.objects.empty() && o.doors.empty()) {
     world::loadOccupancyMap(o.map);  // a broken map is still reported first
     throw ExitError(2, "import-ros: give --start or --start-pose (no objects or doors to start at)");
   }
@@ -77,6 +111,11 @@ void importRos(const ImportOptions& o) {
   fs::rename(tmp, out);
   for (const auto& rep : world.repairs) std::cerr << rep.format() << '\n';
   for (const auto& n : world.notes) std::cerr << "tmprl: note: " << n << '\n';
+  if (!o.picture.empty())
+    drawImport(
+        world, o.picture,
+        fmt::format("{}: {} regions, {} doors, {}", in.name, world.regions.size(), world.doors.size(),
+                    o.doors.empty() && o.locations.empty() ? "from the map alone" : "map and annotations"));
   std::cout << fmt::format("{}: {} walls, {} regions, {} doors, {} landmarks\n", out.string(),
                            world.walls.size(), world.regions.size(), world.doors.size(),
                            world.landmarks.size());
@@ -107,6 +146,11 @@ void addImportRosCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--strict", o->strict,
                 "Refuse annotations that need repairs (an error each, exit 2) instead of repairing them");
+  cmd->add_option(
+      "--picture", o->picture,
+      "Also draw the imported world as a PNG: regions coloured and named, doors, approach poses, start");
+  cmd->add_flag("--no-segment", o->no_segment,
+                "Do not segment the free space that no annotated region covers (docs/real-maps.md)");
   cmd->callback([o] { importRos(*o); });
 }
 

@@ -13,6 +13,15 @@ Rgba Palette::trajectory(std::size_t i) {
   return colours[i % (sizeof(colours) / sizeof(colours[0]))];
 }
 
+Rgba Palette::region(std::size_t i) {
+  // Pastels, twelve of them, so that neighbours rarely share one.
+  static const Rgba colours[] = {{174, 199, 232, 255}, {255, 187, 120, 255}, {152, 223, 138, 255},
+                                 {255, 152, 150, 255}, {197, 176, 213, 255}, {196, 156, 148, 255},
+                                 {247, 182, 210, 255}, {219, 219, 141, 255}, {158, 218, 229, 255},
+                                 {199, 199, 199, 255}, {255, 221, 153, 255}, {170, 225, 200, 255}};
+  return colours[i % (sizeof(colours) / sizeof(colours[0]))];
+}
+
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   if (width < 16 || height < 16) throw std::invalid_argument("Renderer: image too small");
   impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);

@@ -68,10 +68,16 @@ double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open,
 
 namespace {
 
-void drawStructure(const MapPainter& paint, const WorldSpec& w, const std::vector<bool>& door_open,
-                   const std::vector<double>& door_angle) {
-  for (const auto& r : w.regions)
-    paint.fill(r.polygon, r.kind == "corridor" ? Palette::corridor : Palette::floor);
+void drawStructure(const MapPainter& paint, const TopDownScene& scene) {
+  const WorldSpec& w = *scene.world;
+  const std::vector<bool>& door_open = scene.door_open;
+  const std::vector<double>& door_angle = scene.door_angle;
+  for (std::size_t i = 0; i < w.regions.size(); ++i) {
+    const auto& r = w.regions[i];
+    paint.fill(r.polygon, scene.region_colours   ? Palette::region(i)
+                          : r.kind == "corridor" ? Palette::corridor
+                                                 : Palette::floor);
+  }
   for (const auto& r : w.regions) paint.outline(r.polygon, kRegionOutline, 1.0f);
   for (const auto& b : wallBoxes(w)) paint.quad(b, Palette::wall);
   for (const auto& o : w.obstacles) {
@@ -135,6 +141,17 @@ void drawMarks(const MapPainter& paint, const TopDownScene& scene) {
     const Vec2 p = l.pose.position;
     paint.fill({p + Vec2(r, 0), p + Vec2(0, r), p - Vec2(r, 0), p - Vec2(0, r)}, Palette::landmark);
   }
+  if (scene.approach_poses)
+    for (const auto& d : w.doors)
+      for (int k = 0; k < 2; ++k) {
+        const Pose2& a = d.approach[k];
+        const Vec2 h = a.heading(), n(-h.y(), h.x());
+        const Polygon arrow{a.position + 1.6 * r * h, a.position - r * h + r * n, a.position - r * h - r * n};
+        if (d.reachable[k])
+          paint.fill(arrow, Palette::door_closed);
+        else
+          paint.outline(arrow, Palette::door_closed, 1.5f);
+      }
   if (scene.scan && scene.scan_rays) {  // faint rays from the sensor to each hit
     glLineWidth(1.0f);
     colour(Palette::scan, 0.18f);
@@ -176,8 +193,18 @@ void drawText(Image& img, Font& font, const MapTransform& t, const TopDownScene&
   const WorldSpec& w = *scene.world;
   const int small = std::clamp(static_cast<int>(t.scale * 0.45), 9, 14);
   if (scene.region_names)
-    for (const auto& r : w.regions) {
-      const Eigen::Vector2d c = t.toPixel(world::centroid(r.polygon));
+    for (std::size_t i = 0; i < w.regions.size(); ++i) {
+      const auto& r = w.regions[i];
+      // At the centroid, or where its first landmark stands when the centroid is outside it
+      // (an L-shaped corridor).
+      Vec2 at = world::centroid(r.polygon);
+      if (!world::pointInPolygon(at, r.polygon))
+        for (const auto& l : w.landmarks)
+          if (l.region == static_cast<int>(i)) {
+            at = l.pose.position;
+            break;
+          }
+      const Eigen::Vector2d c = t.toPixel(at);
       const int tw = font.measure(r.name, small);
       font.draw(img, static_cast<int>(c.x()) - tw / 2, static_cast<int>(c.y()) + small / 2, r.name, small,
                 kRegionName);
@@ -211,7 +238,7 @@ Image Renderer::topDown(const TopDownScene& scene) {
   impl_->map = fit(*scene.world, scene.view, width_, height_);
   beginFlat(width_, height_);
   const MapPainter paint(impl_->map, height_);
-  drawStructure(paint, *scene.world, scene.door_open, scene.door_angle);
+  drawStructure(paint, scene);
   drawPaths(paint, scene.trajectories);
   drawMarks(paint, scene);
   Image img = readBack(impl_->buffer, width_, height_);

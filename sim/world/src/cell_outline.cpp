@@ -83,14 +83,19 @@ void makeSimple(CellSet& s) {
     std::vector<std::uint8_t> border(holes.size(), 0);
     for (int x = 0; x < s.w; ++x) border[outside[x]] = border[outside[(s.h - 1) * s.w + x]] = 1;
     for (int y = 0; y < s.h; ++y) border[outside[y * s.w]] = border[outside[y * s.w + s.w - 1]] = 1;
+    // Each hole's highest cell, leftmost of them; from each, a channel straight up. Holes are
+    // opened together: a channel stops at the first cell outside the set, so one that meets
+    // another hole leaves the rest to that hole's own channel.
+    std::vector<int> top(holes.size(), -1);
+    for (int i = 0; i < static_cast<int>(s.in.size()); ++i) {
+      const int hole = outside[i];
+      if (hole >= 0 && !border[hole] && (top[hole] < 0 || i / s.w > top[hole] / s.w)) top[hole] = i;
+    }
     for (int hole = 0; hole < static_cast<int>(holes.size()); ++hole) {
-      if (border[hole]) continue;
-      int top = -1;  // the hole's highest cell, leftmost of them
-      for (int i = 0; i < static_cast<int>(s.in.size()); ++i)
-        if (outside[i] == hole && (top < 0 || i / s.w > top / s.w)) top = i;
-      for (int y = top / s.w + 1, x = top % s.w; y < s.h && s.in[y * s.w + x]; ++y) s.in[y * s.w + x] = 0;
+      if (top[hole] < 0) continue;
+      for (int y = top[hole] / s.w + 1, x = top[hole] % s.w; y < s.h && s.in[y * s.w + x]; ++y)
+        s.in[y * s.w + x] = 0;
       changed = true;
-      break;  // the complement changed: look again
     }
   }
 }

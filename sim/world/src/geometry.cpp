@@ -24,6 +24,9 @@ double distanceToRect(const Vec2& p, const Vec2& centre, const Vec2& u, double h
   const double along = std::abs(d.dot(u)) - half_length;
   const double across = std::abs(cross(u, d)) - half_width;
   const double ox = std::max(along, 0.0), oy = std::max(across, 0.0);
+  // hypot(0, y) is exactly y: the common cases (inside, or beside an edge) skip it.
+  if (ox == 0.0) return oy;
+  if (oy == 0.0) return ox;
   return std::hypot(ox, oy);
 }
 

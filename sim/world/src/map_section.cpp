@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "map_repair.hpp"
+#include "map_segment.hpp"
 #include "tmprl/world/ros_map.hpp"
 #include "world_parse.hpp"
 
@@ -42,7 +43,10 @@ struct MapKey {
   DoorOpenTimes default_open;
   std::map<std::string, std::pair<DoorOpenTimes, Where>> open_times;  // by door name
   std::vector<std::pair<std::string, Where>> corridors;
-  bool repair = false;  // repair the annotations (docs/real-maps.md, "Repairs") instead of refusing them
+  bool repair = false;   // repair the annotations (docs/real-maps.md, "Repairs") instead of refusing them
+  bool segment = false;  // segment what the annotated regions leave uncovered (docs/real-maps.md)
+  SegmentationParams segmentation;
+  std::vector<std::pair<std::string, Where>> exclude;  // annotated items left out
 };
 
 MapKey readMapKey(Context& ctx, MapReader& r) {
@@ -53,6 +57,15 @@ MapKey readMapKey(Context& ctx, MapReader& r) {
   r.read("objects", k.objects);
   r.read("connectivity", k.connectivity);
   r.read("repair", k.repair);
+  readSegmentationKey(ctx, r, k.segment, k.segmentation);
+  if (const YAML::Node e = r.get("exclude"); e.IsDefined()) {
+    if (!e.IsSequence())
+      ctx.error(e, "map.exclude", "expected a list of annotated door, region and object names");
+    else
+      for (std::size_t i = 0; i < e.size(); ++i)
+        if (auto s = yaml::toString(ctx, e[i], indexPath("map.exclude", i)))
+          k.exclude.push_back({*s, {ctx.at(e[i]), indexPath("map.exclude", i)}});
+  }
   if (const YAML::Node o = r.get("open_time"); o.IsDefined())
     readOpenTime(ctx, o, "map.open_time", k.default_open);
   if (const YAML::Node o = r.get("open_times"); o.IsDefined()) {
@@ -176,6 +189,18 @@ void addLandmarks(const std::vector<MapLandmark>& landmarks, Parsed& p) {
   }
 }
 
+// Leaves out the annotated items that `exclude` names, marking each name used.
+template <class Item>
+void leaveOut(std::vector<Item>& items, const MapKey& k, std::vector<bool>& used) {
+  for (std::size_t e = 0; e < k.exclude.size(); ++e) {
+    const auto it =
+        std::find_if(items.begin(), items.end(), [&](const Item& i) { return i.name == k.exclude[e].first; });
+    if (it == items.end()) continue;
+    items.erase(it);
+    used[e] = true;
+  }
+}
+
 }  // namespace
 
 void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& base_dir, Parsed& p) {
@@ -202,22 +227,29 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
   // are made; their problems are reported after the regions', in the files' usual order.
   std::vector<MapDoor> doors;
   std::vector<Diagnostic> door_problems;
+  std::vector<bool> excluded(k.exclude.size(), false);
   try {
     if (!k.doors.empty()) doors = loadMapDoors(base_dir / k.doors, k.repair);
   } catch (const LoadError& e) {
     door_problems = e.diagnostics();
   }
+  leaveOut(doors, k, excluded);
   std::vector<RepairNote> notes;
   if (k.repair) repair::cutPaintedDoors(map, doors, notes);
+  std::vector<MapRegion> regions;
+  try {
+    if (!k.locations.empty()) {
+      regions = loadMapRegions(base_dir / k.locations, map);
+      leaveOut(regions, k, excluded);
+    }
+  } catch (const LoadError& e) {
+    collect(e);
+  }
   for (auto& w : rectangleWalls(map, mergeBlockedCells(map))) {
     p.wall_where.push_back({w.where, "map.file"});
     s.walls.push_back(std::move(w));
   }
-  try {
-    if (!k.locations.empty()) addRegions(loadMapRegions(base_dir / k.locations, map), k.locations, p);
-  } catch (const LoadError& e) {
-    collect(e);
-  }
+  addRegions(regions, k.locations, p);
   p.map_regions = s.regions.size();
   for (const auto& [name, where] : k.corridors) {
     const int i = s.regionIndex(name);
@@ -264,14 +296,35 @@ void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& bas
   if (k.repair) repair::repairApproaches(p, first_door, notes);
   s.repairs = std::move(notes);
   for (const auto& d : dropped) gone.push_back(d.door->name);
-  for (const auto& [name, ow] : k.open_times)
-    if (s.doorIndex(name) < 0 && std::find(gone.begin(), gone.end(), name) == gone.end())
-      ctx.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
   try {
-    if (!k.objects.empty()) addLandmarks(loadMapLandmarks(base_dir / k.objects), p);
+    if (!k.objects.empty()) {
+      auto objects = loadMapLandmarks(base_dir / k.objects);
+      leaveOut(objects, k, excluded);
+      addLandmarks(objects, p);
+    }
   } catch (const LoadError& e) {
     collect(e);
   }
+  // The free space that no annotated region covers, segmented into regions, doors and landmarks.
+  const std::size_t first_found = s.doors.size();
+  if (k.segment && !ctx.failed()) {
+    std::vector<std::string> names;
+    for (const auto& [name, where] : k.exclude) names.push_back(name);
+    std::vector<bool> used(names.size(), false);
+    addSegmentation(map, k.segmentation, k.default_open, names, used, p);
+    for (std::size_t e = 0; e < used.size(); ++e) excluded[e] = excluded[e] || used[e];
+  }
+  for (std::size_t e = 0; e < k.exclude.size(); ++e)
+    if (!excluded[e])
+      ctx.error(
+          k.exclude[e].second.loc, k.exclude[e].second.path,
+          "exclude names '" + k.exclude[e].first + "', which the map has no door, region or landmark of");
+  for (std::size_t i = first_found; i < s.doors.size(); ++i)
+    if (auto it = k.open_times.find(s.doors[i].name); it != k.open_times.end())
+      it->second.first.applyTo(s.doors[i]);
+  for (const auto& [name, ow] : k.open_times)
+    if (s.doorIndex(name) < 0 && std::find(gone.begin(), gone.end(), name) == gone.end())
+      ctx.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
   try {
     if (!k.connectivity.empty()) {
       p.map_connectivity = loadMapConnectivity(base_dir / k.connectivity);

@@ -62,9 +62,28 @@ std::vector<int> cellsInPolygon(const GridMap& grid, const Polygon& polygon) {
   const int y0 = std::max(0, static_cast<int>((lo.y() - grid.origin.y()) / res) - 1);
   const int x1 = std::min(grid.width - 1, static_cast<int>((hi.x() - grid.origin.x()) / res) + 1);
   const int y1 = std::min(grid.height - 1, static_cast<int>((hi.y() - grid.origin.y()) / res) + 1);
-  for (int iy = y0; iy <= y1; ++iy)
-    for (int ix = x0; ix <= x1; ++ix)
-      if (pointInPolygon(grid.cellCenter(ix, iy), polygon)) out.push_back(grid.index(ix, iy));
+  // Row by row, the crossings of the row's centre line with the edges, computed exactly as
+  // pointInPolygon computes them: a centre is inside when an odd number lie to its right. The
+  // same cells as testing each centre, in O(rows x edges + cells) instead of O(cells x edges).
+  std::vector<double> xs;
+  for (int iy = y0; iy <= y1; ++iy) {
+    const double py = grid.cellCenter(x0, iy).y();
+    xs.clear();
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[j];
+      if ((a.y() > py) != (b.y() > py))
+        xs.push_back((b.x() - a.x()) * (py - a.y()) / (b.y() - a.y()) + a.x());
+    }
+    if (xs.empty()) continue;
+    std::sort(xs.begin(), xs.end());
+    std::size_t left = 0;  // crossings at or left of the centre (px < x fails for them)
+    for (int ix = x0; ix <= x1; ++ix) {
+      const double px = grid.cellCenter(ix, iy).x();
+      while (left < xs.size() && !(px < xs[left])) ++left;
+      if ((xs.size() - left) % 2 == 1) out.push_back(grid.index(ix, iy));
+    }
+  }
   return out;
 }
 

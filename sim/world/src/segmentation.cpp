@@ -103,7 +103,8 @@ int components4(int w, int h, In in, std::vector<int>& label) {
       const int c = stack.back();
       stack.pop_back();
       const int cx = c % w, cy = c / w;
-      const int nb[4] = {cx > 0 ? c - 1 : -1, cx + 1 < w ? c + 1 : -1, cy > 0 ? c - w : -1, cy + 1 < h ? c + w : -1};
+      const int nb[4] = {cx > 0 ? c - 1 : -1, cx + 1 < w ? c + 1 : -1, cy > 0 ? c - w : -1,
+                         cy + 1 < h ? c + w : -1};
       for (int n : nb)
         if (n >= 0 && label[n] < 0 && in(n)) {
           label[n] = count;
@@ -205,7 +206,8 @@ class Segmenter {
         for (int dx = -reach; dx <= reach && clear; ++dx) {
           const int x = cx + dx, y = cy + dy;
           if (x < 0 || y < 0 || x >= w_ || y >= h_ || !blocked_[y * w_ + x]) continue;
-          const double ex = std::max(0.0, std::abs(dx) - 0.5) * res_, ey = std::max(0.0, std::abs(dy) - 0.5) * res_;
+          const double ex = std::max(0.0, std::abs(dx) - 0.5) * res_,
+                       ey = std::max(0.0, std::abs(dy) - 0.5) * res_;
           if (ex * ex + ey * ey <= need * need) clear = false;
         }
       segmentable_[c] = clear;
@@ -226,7 +228,8 @@ class Segmenter {
       if (s < lo || s > hi) continue;
       const int cx = c % w_, cy = c / w_;
       const int fx = near_[c] % w_, fy = near_[c] / w_;
-      for (int n : {cx + 1 < w_ ? c + 1 : -1, cy + 1 < h_ ? c + w_ : -1, cx > 0 ? c - 1 : -1, cy > 0 ? c - w_ : -1}) {
+      for (int n :
+           {cx + 1 < w_ ? c + 1 : -1, cy + 1 < h_ ? c + w_ : -1, cx > 0 ? c - 1 : -1, cy > 0 ? c - w_ : -1}) {
         if (n < 0 || near_[n] < 0 || blocked_[n]) continue;
         const int gx = near_[n] % w_ - fx, gy = near_[n] / w_ - fy;
         if (gx * gx + gy * gy >= jump * jump) {
@@ -238,30 +241,45 @@ class Segmenter {
     std::vector<int> points;
     for (int c = 0; c < n_; ++c)
       if (graph[c]) points.push_back(c);
-    std::sort(points.begin(), points.end(), [&](int a, int b) { return d2_[a] != d2_[b] ? d2_[a] < d2_[b] : a < b; });
+    std::sort(points.begin(), points.end(),
+              [&](int a, int b) { return d2_[a] != d2_[b] ? d2_[a] < d2_[b] : a < b; });
     std::vector<int> stamp(n_, -1);
+    std::vector<std::uint8_t> claimed(n_, 0);
     int visit = 0;
     for (int c : points) {
       ++critical_points_;
+      if (claimed[c]) continue;  // within half a doorway of one taken already
       Candidate cand;
       if (!criticalLine(c, cand)) continue;
       if (cand.width < p_.door_width_min || cand.width > p_.door_width_max) continue;
       const int structure = static_cast<int>(p_.structure_area / (res_ * res_));
       // A jamb of furniture (a chair, a bin, a column) is no jamb.
-      if (blocked_size_[blocked_comp_[cand.jamb[0]]] < structure || blocked_size_[blocked_comp_[cand.jamb[1]]] < structure)
+      if (blocked_size_[blocked_comp_[cand.jamb[0]]] < structure ||
+          blocked_size_[blocked_comp_[cand.jamb[1]]] < structure)
         continue;
       if (!wallEnd(cand, 0) || !wallEnd(cand, 1)) continue;
-      const Vec2 pc = centre(c);
-      bool same = false;
-      for (const Candidate& d : doors_)
-        same = same || distanceToSegment(pc, centre(d.jamb[0]), centre(d.jamb[1])) < std::max(0.5 * d.width, 0.3);
-      if (same) continue;
       const double s = metres(d2_[c]);
       const double need = std::max(p_.widening_ratio * s, s + p_.widening_margin);
       const auto need2 = static_cast<std::int32_t>(std::ceil((need / res_) * (need / res_)));
       if (!widens(cand, +1.0, need2, stamp, visit) || !widens(cand, -1.0, need2, stamp, visit)) continue;
+      claim(cand, claimed);
       doors_.push_back(cand);
     }
+  }
+
+  // Marks the cells within half the door's width (at least 0.3 m) of its line: a critical point
+  // there is the same doorway.
+  void claim(const Candidate& cand, std::vector<std::uint8_t>& claimed) const {
+    const Vec2 a = centre(cand.jamb[0]), b = centre(cand.jamb[1]);
+    const double reach = std::max(0.5 * cand.width, 0.3);
+    const int k = static_cast<int>(std::ceil(reach / res_)) + 1;
+    const int x0 = std::min(cand.jamb[0] % w_, cand.jamb[1] % w_) - k;
+    const int x1 = std::max(cand.jamb[0] % w_, cand.jamb[1] % w_) + k;
+    const int y0 = std::min(cand.jamb[0] / w_, cand.jamb[1] / w_) - k;
+    const int y1 = std::max(cand.jamb[0] / w_, cand.jamb[1] / w_) + k;
+    for (int y = std::max(0, y0); y <= std::min(h_ - 1, y1); ++y)
+      for (int x = std::max(0, x0); x <= std::min(w_ - 1, x1); ++x)
+        if (distanceToSegment(map_.cellCenter(x, y), a, b) < reach) claimed[y * w_ + x] = 1;
   }
 
   // The critical line of a critical point: its nearest blocked cell, and the nearest blocked
@@ -275,17 +293,19 @@ class Segmenter {
     if (ul < 1e-9) return false;
     const int speck = static_cast<int>(p_.speck_area / (res_ * res_));
     const int r = static_cast<int>(std::ceil(ul)) + 3;
-    int best = -1;
-    double best_d = 1e300;
+    int best = -1, best_d2 = r * r + 1;
     for (int dy = -r; dy <= r; ++dy)
       for (int dx = -r; dx <= r; ++dx) {
+        const int d2 = dx * dx + dy * dy;
+        if (d2 >= best_d2) continue;
         const int x = cx + dx, y = cy + dy;
         if (x < 0 || y < 0 || x >= w_ || y >= h_) continue;
         const int q = y * w_ + x;
         if (!blocked_[q] || blocked_size_[blocked_comp_[q]] <= speck) continue;
-        const double d = std::hypot(dx, dy);
-        if (d > r || dx * ux + dy * uy > -0.5 * d * ul || d >= best_d) continue;
-        best_d = d;
+        // More than 120 degrees around from the first basis point: cos < -1/2.
+        const double along = dx * ux + dy * uy;
+        if (along >= 0.0 || along * along < 0.25 * d2 * ul * ul) continue;
+        best_d2 = d2;
         best = q;
       }
     if (best < 0) return false;
@@ -362,7 +382,8 @@ class Segmenter {
       if (before && after) return true;
       if (k >= steps) continue;
       const int qx = q % w_, qy = q / w_;
-      for (int m : {qx > 0 ? q - 1 : -1, qx + 1 < w_ ? q + 1 : -1, qy > 0 ? q - w_ : -1, qy + 1 < h_ ? q + w_ : -1})
+      for (int m :
+           {qx > 0 ? q - 1 : -1, qx + 1 < w_ ? q + 1 : -1, qy > 0 ? q - w_ : -1, qy + 1 < h_ ? q + w_ : -1})
         if (m >= 0 && !blocked_[m] && stamp[m] != visit) {
           stamp[m] = visit;
           queue.push_back({m, k + 1});
@@ -436,7 +457,8 @@ class Segmenter {
     std::vector<Candidate> kept;
     for (int i = 0; i < static_cast<int>(doors_.size()); ++i) {
       const auto sides = sidesOf(doors_[i], comp);
-      if (doors_[i].annotated || (sides[0] >= 0 && sides[1] >= 0 && sides[0] != sides[1])) kept.push_back(doors_[i]);
+      if (doors_[i].annotated || (sides[0] >= 0 && sides[1] >= 0 && sides[0] != sides[1]))
+        kept.push_back(doors_[i]);
     }
     doors_ = std::move(kept);
     barrier_.assign(n_, -1);
@@ -455,7 +477,8 @@ class Segmenter {
     }
     for (auto& d : doors_) {
       const auto sides = sidesOf(d, side_label);
-      for (int k = 0; k < 2; ++k) d.side_region[k] = sides[k] < 0 ? -1 : sides[k] >= pieces ? -2 - (sides[k] - pieces) : sides[k];
+      for (int k = 0; k < 2; ++k)
+        d.side_region[k] = sides[k] < 0 ? -1 : sides[k] >= pieces ? -2 - (sides[k] - pieces) : sides[k];
     }
   }
 
@@ -489,12 +512,15 @@ class Segmenter {
       if (via < 0) {
         // A piece on its own (free space that walls or unknown cells enclose): a region when
         // it is large enough to stand in, else nothing.
-        if (cells[smallest] < min_piece) dropped[smallest] = 1;
-        else alone[smallest] = 1;
+        if (cells[smallest] < min_piece)
+          dropped[smallest] = 1;
+        else
+          alone[smallest] = 1;
       } else {
         door_gone[via] = 1;
         const auto& d = doors_[via];
-        const int other = sets.find(d.side_region[0]) == smallest ? sets.find(d.side_region[1]) : sets.find(d.side_region[0]);
+        const int other = sets.find(d.side_region[0]) == smallest ? sets.find(d.side_region[1])
+                                                                  : sets.find(d.side_region[0]);
         sets.parent[smallest] = other;
         cells[other] += cells[smallest];
       }
@@ -540,7 +566,8 @@ class Segmenter {
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const int c = queue[head];
       const int cx = c % w_, cy = c / w_;
-      const int nb[4] = {cx > 0 ? c - 1 : -1, cx + 1 < w_ ? c + 1 : -1, cy > 0 ? c - w_ : -1, cy + 1 < h_ ? c + w_ : -1};
+      const int nb[4] = {cx > 0 ? c - 1 : -1, cx + 1 < w_ ? c + 1 : -1, cy > 0 ? c - w_ : -1,
+                         cy + 1 < h_ ? c + w_ : -1};
       for (int n : nb) {
         if (n < 0 || dist[n] >= 0 || annotatedAt(n) >= 0) continue;
         // Free cells as far as free space goes (the raster's margin, the door lines, thin
@@ -554,7 +581,8 @@ class Segmenter {
     // Free space enclosed on its own that holds no piece (too thin for the raster's margin):
     // a region of its own when it is min_piece_area or more.
     std::vector<int> raw;
-    const int raw_count = components4(w_, h_, [&](int c) { return !blocked_[c] && annotatedAt(c) < 0; }, raw);
+    const int raw_count = components4(
+        w_, h_, [&](int c) { return !blocked_[c] && annotatedAt(c) < 0; }, raw);
     std::vector<int> raw_size(raw_count, 0);
     std::vector<std::uint8_t> raw_owned(raw_count, 0);
     for (int c = 0; c < n_; ++c)
@@ -566,12 +594,26 @@ class Segmenter {
     std::vector<int> raw_region(raw_count, -1);
     for (int k = 0; k < raw_count; ++k)
       if (!raw_owned[k] && raw_size[k] >= min_piece) raw_region[k] = regions++;
-    for (int c = 0; c < n_; ++c)
+    std::vector<std::uint8_t> own(n_, 0);  // a region's own cells: its pieces, or its fragment
+    for (int c = 0; c < n_; ++c) {
       if (raw[c] >= 0 && raw_region[raw[c]] >= 0) owner[c] = raw_region[raw[c]];
-    std::vector<std::vector<int>> members(regions);
-    for (int c = 0; c < n_; ++c)
-      if (owner[c] >= 0) members[owner[c]].push_back(upIndex(c));
+      own[c] = owner[c] >= 0 && (piece_[c] == owner[c] || (raw[c] >= 0 && raw_region[raw[c]] == owner[c]));
+    }
+    // The segmentation's partition: every free cell to its nearest region through free space.
     out.label.assign(n_, -1);
+    for (int c = 0; c < n_; ++c)
+      if (!blocked_[c]) out.label[c] = owner[c];
+    // What the world holds of each: its own cells, the free cells within a rim of them (the
+    // raster's margin, the door lines), the wall one cell deep; not free space beyond a gap
+    // that the validation raster closes, which would be a piece of it that no door reaches.
+    const int rim = static_cast<int>(std::ceil(0.15 / res_)) + 1;
+    std::vector<std::vector<int>> members(regions), outline_members(regions);
+    for (int c = 0; c < n_; ++c) {
+      if (owner[c] < 0) continue;
+      outline_members[owner[c]].push_back(upIndex(c));
+      if (own[c] || blocked_[c] || (!segmentable_[c] && dist[c] <= rim))
+        members[owner[c]].push_back(upIndex(c));
+    }
     out.regions.resize(regions);
     for (int r = 0; r < regions; ++r) {
       cells::CellSet set = cells::makeSet(w_, members[r]);
@@ -580,7 +622,6 @@ class Segmenter {
       SegmentedRegion& reg = out.regions[r];
       reg.polygon = cells::toPolygon(map_.origin, res_, cells::outline(set));
       // What the world will hold: the free cells inside the simple set.
-      double sum = 0.0;
       std::int32_t best = -1;
       int best_cell = -1;
       for (int y = 0; y < set.h; ++y)
@@ -588,24 +629,49 @@ class Segmenter {
           if (!set.in[y * set.w + x]) continue;
           const int c = mapIndex(x + set.x0, y + set.y0);
           if (blocked_[c]) continue;
-          out.label[c] = r;
           ++reg.cells;
-          sum += metres(d2_[c]);
+          if (segmentable_[c]) ++reg.open_cells;
           if (d2_walls_[c] > best || (d2_walls_[c] == best && c < best_cell)) {
             best = d2_walls_[c];
             best_cell = c;
           }
         }
       reg.area = reg.cells * res_ * res_;
-      reg.width = reg.cells > 0 ? 4.0 * sum / reg.cells : 0.0;
-      reg.length = reg.width > 0.0 ? reg.area / reg.width : 0.0;
-      reg.kind = reg.width > 0.0 && reg.length / reg.width >= p_.corridor_elongation ? "corridor" : "room";
+      shape(cells::makeSet(w_, outline_members[r]), reg);
+      const bool corridor = reg.width > 0.0 && reg.length / reg.width >= p_.corridor_elongation &&
+                            reg.length >= p_.corridor_min_length;
+      reg.kind = corridor ? "corridor" : "room";
       if (best_cell >= 0) {
         reg.open_point = centre(best_cell);
         reg.clearance = boxClearance(best_cell);
         reg.standable = reg.clearance >= p_.robot_radius + p_.approach_margin;
       }
     }
+  }
+
+  // A region's width and length from its outer outline, furniture, pockets of unknown cells and
+  // all (clutter narrows the free space, not the room): 4 x the mean distance of the cells inside
+  // it to the outside, a rectangle's width when it is long, and the area over that.
+  void shape(const cells::CellSet& set, SegmentedRegion& reg) const {
+    // Outside: the complement's part that reaches the window's margin (holes are the region's).
+    std::vector<int> label;
+    const std::vector<int> sizes = cells::setComponents(set, label, true);
+    std::vector<std::uint8_t> border(sizes.size(), 0);
+    for (int x = 0; x < set.w; ++x) border[label[x]] = border[label[(set.h - 1) * set.w + x]] = 1;
+    for (int y = 0; y < set.h; ++y) border[label[y * set.w]] = border[label[y * set.w + set.w - 1]] = 1;
+    std::vector<std::uint8_t> outside(set.in.size());
+    for (std::size_t i = 0; i < set.in.size(); ++i) outside[i] = !set.in[i] && border[label[i]];
+    std::vector<std::int32_t> d2, unused;
+    distanceTransform(outside, set.w, set.h, d2, unused);
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < set.in.size(); ++i)
+      if (!outside[i]) {
+        sum += metres(d2[i]) - 0.5 * res_;
+        ++n;
+      }
+    reg.width = n > 0 ? 4.0 * sum / n : 0.0;
+    reg.length = reg.width > 0.0 ? n * res_ * res_ / reg.width : 0.0;
   }
 
   // Grid indices: the map's rows run down, the cell sets' (and polygons') y runs up.
@@ -615,8 +681,8 @@ class Segmenter {
   // The clearance of a cell's centre to the nearest blocked cell's box, at least.
   double boxClearance(int c) const { return metres(d2_walls_[c]) - 0.5 * std::sqrt(2.0) * res_; }
 
-  // Holes of region r's set that hold no other region's cells (furniture, a pillar, a speck of
-  // free space enclosed by unknown cells) are its own.
+  // Holes of region r's set that hold no other region's cells and no room of the raster
+  // (furniture, a pillar, a speck of free space enclosed by unknown cells) are its own.
   void fillIslands(cells::CellSet& set, const std::vector<int>& owner, int r) const {
     std::vector<int> label;
     const std::vector<int> sizes = cells::setComponents(set, label, true);
@@ -628,7 +694,7 @@ class Segmenter {
         const int l = label[y * set.w + x];
         if (l < 0 || !fill[l]) continue;
         const int c = mapIndex(x + set.x0, y + set.y0);
-        if (annotatedAt(c) >= 0 || (owner[c] >= 0 && owner[c] != r)) fill[l] = 0;
+        if (annotatedAt(c) >= 0 || (owner[c] >= 0 && owner[c] != r) || segmentable_[c]) fill[l] = 0;
       }
     for (int i = 0; i < set.w * set.h; ++i)
       if (label[i] >= 0 && fill[label[i]]) set.in[i] = 1;
@@ -645,7 +711,8 @@ class Segmenter {
         if (s == -1) ok = false;
         door.regions[k] = s >= 0 ? annotated + s : -2 - s;
       }
-      if (!ok || door.regions[0] == door.regions[1] || (door.regions[0] < annotated && door.regions[1] < annotated))
+      if (!ok || door.regions[0] == door.regions[1] ||
+          (door.regions[0] < annotated && door.regions[1] < annotated))
         continue;
       door.end[0] = centre(d.jamb[0]);
       door.end[1] = centre(d.jamb[1]);
@@ -671,7 +738,8 @@ class Segmenter {
         const int q = cellAt(c + s * 3.0 * res_ * n);
         if (q < 0) continue;
         const int here = region >= annotated ? out.label[q] + annotated : annotatedAt(q);
-        if ((region >= annotated && out.label[q] >= 0 && here == region) || (region < annotated && here == region)) {
+        if ((region >= annotated && out.label[q] >= 0 && here == region) ||
+            (region < annotated && here == region)) {
           sign = s;
           break;
         }
@@ -738,7 +806,8 @@ class Segmenter {
         continue;
       }
       const bool best_corridor = out.regions[best].kind == "corridor";
-      if ((corridor && !best_corridor) || (corridor == best_corridor && reg.area > out.regions[best].area)) best = r;
+      if ((corridor && !best_corridor) || (corridor == best_corridor && reg.area > out.regions[best].area))
+        best = r;
     }
     out.start_region = best;
   }
@@ -757,7 +826,8 @@ void distanceTransform(const std::vector<std::uint8_t>& blocked, int width, int 
       if (blocked[static_cast<std::size_t>(y) * width + x]) last = y;
       if (last >= 0) {
         const std::int64_t dy = y - last;
-        g[static_cast<std::size_t>(y) * width + x] = static_cast<std::int32_t>(std::min<std::int64_t>(kFar, dy * dy));
+        g[static_cast<std::size_t>(y) * width + x] =
+            static_cast<std::int32_t>(std::min<std::int64_t>(kFar, dy * dy));
         grow[static_cast<std::size_t>(y) * width + x] = last;
       }
     }
@@ -788,7 +858,8 @@ void distanceTransform(const std::vector<std::uint8_t>& blocked, int width, int 
   }
 }
 
-Segmentation segmentMap(const OccupancyMap& map, const SegmentationParams& params, const SegmentationHints& hints) {
+Segmentation segmentMap(const OccupancyMap& map, const SegmentationParams& params,
+                        const SegmentationHints& hints) {
   return Segmenter(map, params, hints).run();
 }
 

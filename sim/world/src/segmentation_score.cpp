@@ -55,8 +55,9 @@ GroundTruth readGroundTruth(const OccupancyMap& map, const std::filesystem::path
     throw fileError(gt_png, e.what());
   }
   if (img.width != map.width || img.height != map.height)
-    throw fileError(gt_png, "ground truth is " + std::to_string(img.width) + " x " + std::to_string(img.height) +
-                                " pixels, the map " + std::to_string(map.width) + " x " + std::to_string(map.height));
+    throw fileError(gt_png, "ground truth is " + std::to_string(img.width) + " x " +
+                                std::to_string(img.height) + " pixels, the map " + std::to_string(map.width) +
+                                " x " + std::to_string(map.height));
   const int w = map.width, h = map.height;
   auto grey = [&](int c) {
     const std::uint8_t* p = &img.rgba[static_cast<std::size_t>(c) * 4];
@@ -64,7 +65,8 @@ GroundTruth readGroundTruth(const OccupancyMap& map, const std::filesystem::path
   };
   GroundTruth gt;
   std::vector<int> label;
-  const std::vector<int> sizes = components8(w, h, [&](int c) { return grey(c) > 250; }, label);
+  const std::vector<int> sizes = components8(
+      w, h, [&](int c) { return grey(c) > 250; }, label);
   std::vector<int> id(sizes.size(), -1);
   for (std::size_t i = 0; i < sizes.size(); ++i)
     if (sizes[i] > min_room_pixels) {
@@ -81,8 +83,9 @@ GroundTruth readGroundTruth(const OccupancyMap& map, const std::filesystem::path
   }
   // The lines: free map cells that are no room's, in runs that touch two rooms.
   std::vector<int> line;
-  components8(w, h, [&](int c) { return map.cells[c] == OccupancyMap::Free && gt.room[c] < 0 && grey(c) <= 250; },
-              line);
+  components8(
+      w, h, [&](int c) { return map.cells[c] == OccupancyMap::Free && gt.room[c] < 0 && grey(c) <= 250; },
+      line);
   std::map<int, std::vector<int>> runs;
   for (int c = 0; c < w * h; ++c)
     if (line[c] >= 0) runs[line[c]].push_back(c);
@@ -92,7 +95,8 @@ GroundTruth readGroundTruth(const OccupancyMap& map, const std::filesystem::path
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const int x = c % w + dx, y = c / w + dy;
-          if (x >= 0 && y >= 0 && x < w && y < h && gt.room[y * w + x] >= 0) touched.insert(gt.room[y * w + x]);
+          if (x >= 0 && y >= 0 && x < w && y < h && gt.room[y * w + x] >= 0)
+            touched.insert(gt.room[y * w + x]);
         }
     if (touched.size() < 2) continue;
     // End to end: the two cells farthest apart (from the first, then from that one).
@@ -113,8 +117,8 @@ GroundTruth readGroundTruth(const OccupancyMap& map, const std::filesystem::path
   return gt;
 }
 
-SegmentationScore scoreSegmentation(const Segmentation& seg, const GroundTruth& truth, const OccupancyMap& map,
-                                    double tolerance) {
+SegmentationScore scoreSegmentation(const Segmentation& seg, const GroundTruth& truth,
+                                    const OccupancyMap& map, double tolerance) {
   SegmentationScore s;
   s.rooms = static_cast<int>(truth.room_cells.size());
   s.regions = static_cast<int>(seg.regions.size());
@@ -148,9 +152,11 @@ SegmentationScore scoreSegmentation(const Segmentation& seg, const GroundTruth& 
   };
   int found = 0, matched = 0;
   for (const auto& d : truth.doors)
-    found += std::any_of(seg.doors.begin(), seg.doors.end(), [&](const auto& sd) { return near(sd.center(), d); });
+    found +=
+        std::any_of(seg.doors.begin(), seg.doors.end(), [&](const auto& sd) { return near(sd.center(), d); });
   for (const auto& sd : seg.doors)
-    matched += std::any_of(truth.doors.begin(), truth.doors.end(), [&](const auto& d) { return near(sd.center(), d); });
+    matched += std::any_of(truth.doors.begin(), truth.doors.end(),
+                           [&](const auto& d) { return near(sd.center(), d); });
   s.doors_found = s.gt_doors > 0 ? static_cast<double>(found) / s.gt_doors : 1.0;
   s.doors_matched = s.doors > 0 ? static_cast<double>(matched) / s.doors : 1.0;
   return s;

@@ -47,6 +47,10 @@ struct Parsed {
   std::vector<Where> door_where, region_where, landmark_where, wall_where;
   Where start_where;
   std::string start_landmark_name;
+  /// `start: auto`: the landmark that the map's segmentation suggests (suggested_start), or the
+  /// validation's choice (chooseStart).
+  bool start_auto = false;
+  std::string suggested_start;
   std::optional<double> start_yaw;  ///< an explicit start yaw, overriding the landmark's
   /// Regions [0, map_regions) came from a map's annotations: one that no door reaches is a
   /// note, not an error (real floors have rooms whose doors nobody annotated).

@@ -317,6 +317,11 @@ void readLandmarks(Context& ctx, const YAML::Node& list, Parsed& p) {
 }
 
 void readStart(Context& ctx, const YAML::Node& n, Parsed& p) {
+  if (n.IsScalar() && n.Scalar() == "auto") {  // the validation chooses (chooseStart)
+    p.start_auto = true;
+    p.start_where = {ctx.at(n), "start"};
+    return;
+  }
   MapReader r(ctx, n, "start");
   if (!r.valid()) return;
   p.start_where = {r.where(), "start"};

@@ -307,6 +307,7 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
   std::vector<int> closed;
   labelComponents(grid, closed);
   s.region_component.assign(s.regions.size(), -1);
+  s.unreachable_regions.clear();
   for (std::size_t r = 0; r < s.regions.size(); ++r) {
     std::map<int, int> votes;
     int free_cells = 0;
@@ -348,10 +349,11 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
     const bool reached =
         std::any_of(cells_of[r].begin(), cells_of[r].end(), [&](int c) { return open[c] == start_comp; });
     if (reached) continue;
-    if (r < p.map_regions)
+    if (r < p.map_regions) {
       s.notes.push_back("map region '" + s.regions[r].name +
                         "' is unreachable from the start, even with every door open");
-    else
+      s.unreachable_regions.push_back(static_cast<int>(r));
+    } else
       out.push_back(
           {p.region_where[r].loc,
            "region '" + s.regions[r].name + "' is unreachable from the start, even with every door open",
@@ -359,10 +361,60 @@ void checkRegions(std::vector<Diagnostic>& out, Parsed& p) {
   }
 }
 
+// `start: auto`, in the largest part of the free space (doors open): the landmark the map's
+// segmentation suggests (the largest corridor's, for a map alone), else the first of the map's
+// objects there, else the landmark in its largest corridor, else in its largest region.
+void chooseStart(std::vector<Diagnostic>& out, Parsed& p) {
+  WorldSpec& s = p.spec;
+  const GridMap open = rasterize(s, Doorways::Open, 0.05, 0.75 * 0.05);
+  std::vector<int> label;
+  const int parts = labelComponents(open, label);
+  // Its size: the free cells of its regions (the raster's margin beyond a map is free too).
+  std::vector<int> size(parts, 0);
+  for (const auto& r : s.regions)
+    for (int c : cellsInPolygon(open, r.polygon))
+      if (label[c] >= 0) ++size[label[c]];
+  auto partOf = [&](const Vec2& q) {
+    const int x = static_cast<int>((q.x() - open.origin.x()) / open.resolution);
+    const int y = static_cast<int>((q.y() - open.origin.y()) / open.resolution);
+    return open.contains(x, y) ? label[open.index(x, y)] : -1;
+  };
+  const int main =
+      parts > 0 ? static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin()) : -1;
+  int best = -1;
+  double best_key = -1.0;
+  for (std::size_t i = 0; i < s.landmarks.size(); ++i) {
+    const auto& l = s.landmarks[i];
+    if (main < 0 || partOf(l.pose.position) != main) continue;
+    const int r = s.regionAt(l.pose.position);
+    if (r < 0) continue;
+    // The segmentation's suggestion first, then the map's objects in file order.
+    if (l.name == p.suggested_start || p.landmark_where[i].path.rfind("object '", 0) == 0) {
+      best = static_cast<int>(i);
+      break;
+    }
+    // Corridors first, then by area.
+    const double key =
+        (s.regions[r].kind == "corridor" ? 1e12 : 0.0) + std::abs(signedArea(s.regions[r].polygon));
+    if (key > best_key) {
+      best_key = key;
+      best = static_cast<int>(i);
+    }
+  }
+  if (best < 0) {
+    out.push_back({p.start_where.loc,
+                   "start: auto finds no landmark in the largest part of the free space; name one",
+                   p.start_where.path});
+    return;
+  }
+  p.start_landmark_name = s.landmarks[best].name;
+}
+
 }  // namespace
 
 void validate(Parsed& p, std::vector<Diagnostic>& out) {
   WorldSpec& s = p.spec;
+  if (p.start_auto) chooseStart(out, p);
   // Landmarks and the start.
   for (std::size_t i = 0; i < s.landmarks.size(); ++i) {
     auto& l = s.landmarks[i];

@@ -9,7 +9,12 @@ namespace tmprl::world {
 
 namespace {
 
+// The shortest text that reads back as v; a value that floating point left a hair off a round
+// one (within 1e-12 of the nanometre or nanodegree) is written round: coordinates computed from
+// a map's cells read 38.275, not 38.275000000000006.
 std::string num(double v) {
+  const double r = std::round(v * 1e9) / 1e9;
+  if (std::abs(r - v) <= 1e-12 * std::max(1.0, std::abs(v))) v = r == 0.0 ? 0.0 : r;
   return fmt::format("{}", v);
 }
 std::string point(const Vec2& p) {

@@ -61,6 +61,11 @@ struct TopDownScene {
   std::string title;
   bool region_names = true;
   bool landmark_names = true;
+  /// Each region filled in a colour of its own (an imported world's segmentation) instead of
+  /// floor and corridor.
+  bool region_colours = false;
+  /// Each door's approach poses as arrows facing it (hollow on a side it is unreachable from).
+  bool approach_poses = false;
   /// The part of the world to show, as (min, max) corners; empty: the whole world. A replay's
   /// follow view keeps a window around the robot.
   std::optional<std::pair<Vec2, Vec2>> view;
@@ -99,6 +104,8 @@ struct Palette {
   static constexpr Rgba person{40, 40, 160, 255};
   /// The i-th trajectory colour.
   static Rgba trajectory(std::size_t i);
+  /// The i-th region's fill when regions are told apart (pale, so walls and doors stand out).
+  static Rgba region(std::size_t i);
 };
 
 class Renderer {

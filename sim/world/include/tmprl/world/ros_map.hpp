@@ -114,14 +114,20 @@ struct RosImport {
   std::filesystem::path robot;                                         ///< the robot model file
   std::string name;                                                    ///< the world's name
   std::string start_landmark;                                          ///< start at this landmark, or
-  std::optional<Vec2> start_position;  ///< at this position; else the first object, else the first door
+  /// at this position; else `start: auto` (the first object, else the largest corridor, in the
+  /// largest part of the free space), else the first door's first approach point
+  std::optional<Vec2> start_position;
   double open_mean = 20.0, open_stddev = 10.0;  ///< every door's open time, seconds
   bool strict = false;  ///< refuse what needs a repair (today's errors) instead of repairing it
+  bool segment = true;  ///< segment the free space that no annotated region covers
 };
 
 /// Reads a map and its annotations into a validated world, as a world file with `map:` would
-/// (with `repair: true` unless strict; WorldSpec::repairs lists what changed). Throws LoadError
-/// with file:line:col diagnostics.
+/// (with `repair: true` unless strict, and `segment: true`; WorldSpec::repairs lists what
+/// changed). Annotations that still do not fit are left out, one repair note each, and regions
+/// that nothing reaches from the start are dropped (a note), so the world passes `tmprl check`.
+/// A map that cannot be read, or a problem that is no annotation's, throws LoadError with
+/// file:line:col diagnostics.
 WorldSpec importRos(const RosImport& in);
 
 /// Where a world's own connectivity (doors and door-free components) disagrees with a

@@ -47,34 +47,37 @@ namespace tmprl::world {
 
 /// What the segmentation takes as a doorway, a room and noise; lengths in metres, areas in m^2.
 struct SegmentationParams {
-  double door_width_min = 0.5;      ///< narrowest gap between jambs that is a doorway
-  double door_width_max = 1.6;      ///< widest (double doors)
-  double widening_ratio = 1.25;     ///< the clearance beyond a doorway reaches this times its own...
-  double widening_margin = 0.15;    ///< ...and at least this much more
-  double widening_reach = 1.5;      ///< within this distance of the doorway, on each side
-  double core_area = 0.25;          ///< over at least this area on each side
-  double sideways_margin = 0.5;     ///< or it runs this far past both jambs (a corridor beyond)
-  double wall_thickness_max = 0.5;  ///< jambs are ends of walls no thicker than this
+  double door_width_min = 0.5;       ///< narrowest gap between jambs that is a doorway
+  double door_width_max = 1.6;       ///< widest (double doors)
+  double widening_ratio = 1.25;      ///< the clearance beyond a doorway reaches this times its own...
+  double widening_margin = 0.15;     ///< ...and at least this much more
+  double widening_reach = 1.5;       ///< within this distance of the doorway, on each side
+  double core_area = 0.25;           ///< over at least this area on each side
+  double sideways_margin = 0.5;      ///< or it runs this far past both jambs (a corridor beyond)
+  double wall_thickness_max = 0.5;   ///< jambs are ends of walls no thicker than this
   double structure_area = 0.25;      ///< a blocked component this large is wall; smaller, furniture
-  double speck_area = 0.01;         ///< blocked components this small are sensor noise, ignored
-  double min_region_area = 1.0;     ///< a smaller piece joins a neighbour across a door...
-  double min_piece_area = 0.25;     ///< ...and one with none is a region if it is this large
+  double speck_area = 0.01;          ///< blocked components this small are sensor noise, ignored
+  double min_region_area = 1.0;      ///< a smaller piece joins a neighbour across a door...
+  double min_piece_area = 0.25;      ///< ...and one with none is a region if it is this large
   double corridor_elongation = 4.0;  ///< length over width at which a region is a corridor
-  double robot_radius = 0.25;       ///< for the approach poses and the landmarks
-  double approach_margin = 0.1;     ///< clearance beyond the radius that an approach pose keeps
+  double corridor_min_length = 6.0;  ///< and at least this long (a narrow closet is a room)
+  double robot_radius = 0.25;        ///< for the approach poses and the landmarks
+  double approach_margin = 0.1;      ///< clearance beyond the radius that an approach pose keeps
 };
 
 struct SegmentedRegion {
-  std::string name;          ///< kind and number in reading order: "corridor_1", "room_3"
-  std::string kind;          ///< "room" or "corridor", from its shape
-  Polygon polygon;           ///< world coordinates, counter-clockwise, on cell corners
-  int cells = 0;             ///< free cells
-  double area = 0.0;         ///< m^2 of free cells
-  double width = 0.0;        ///< m, 4 x its mean clearance (a rectangle's width)
-  double length = 0.0;       ///< m, area / width
+  std::string name;    ///< kind and number in reading order: "corridor_1", "room_3"
+  std::string kind;    ///< "room" or "corridor", from its shape
+  Polygon polygon;     ///< world coordinates, counter-clockwise, on cell corners
+  int cells = 0;       ///< free cells
+  int open_cells = 0;  ///< of them, those the world's validation raster leaves free
+  double area = 0.0;   ///< m^2 of free cells
+  double width =
+      0.0;  ///< m, 4 x the mean distance inside its outline to the outside (a long rectangle's width)
+  double length = 0.0;             ///< m, the outline's area over its width
   Vec2 open_point = Vec2::Zero();  ///< centre of its most open cell, where its landmark stands
-  double clearance = 0.0;    ///< m, the clearance there
-  bool standable = false;    ///< the robot fits at open_point (clearance > radius + margin)
+  double clearance = 0.0;          ///< m, the clearance there
+  bool standable = false;          ///< the robot fits at open_point (clearance > radius + margin)
 };
 
 struct SegmentedDoor {
@@ -83,7 +86,7 @@ struct SegmentedDoor {
   /// then into Segmentation::regions (offset by the annotated count).
   std::array<int, 2> regions{-1, -1};
   std::array<Vec2, 2> end{Vec2::Zero(), Vec2::Zero()};  ///< centres of the blocked jamb cells
-  double width = 0.0;  ///< m, the gap between the jambs' faces
+  double width = 0.0;                                   ///< m, the gap between the jambs' faces
   /// Per side, a pose facing the door where the robot stands clear; none where none is.
   std::array<std::optional<Pose2>, 2> approach;
   Vec2 center() const { return 0.5 * (end[0] + end[1]); }
@@ -102,10 +105,12 @@ struct SegmentationHints {
 struct Segmentation {
   std::vector<SegmentedRegion> regions;
   std::vector<SegmentedDoor> doors;
-  /// Per map cell (row-major, row 0 at the top): the index of the region it lies in, -1 for
-  /// blocked cells and cells of no new region.
+  /// The partition of the free space (row-major, row 0 at the top): each free cell's region,
+  /// the nearest through free space; -1 for blocked cells and free space no region reaches.
+  /// What the benchmark scores; a region's polygon holds the part of it the world can (its own
+  /// pieces and their rim, not free space beyond a gap too narrow for the validation raster).
   std::vector<int> label;
-  int start_region = -1;  ///< the largest standable corridor, else the largest standable region
+  int start_region = -1;    ///< the largest standable corridor, else the largest standable region
   int critical_points = 0;  ///< saddles examined (for the docs and the bench)
 };
 

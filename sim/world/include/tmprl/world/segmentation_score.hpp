@@ -39,7 +39,7 @@ struct SegmentationScore {
   int rooms = 0, regions = 0, gt_doors = 0, doors = 0;
 };
 
-SegmentationScore scoreSegmentation(const Segmentation& seg, const GroundTruth& truth, const OccupancyMap& map,
-                                    double tolerance = 0.5);
+SegmentationScore scoreSegmentation(const Segmentation& seg, const GroundTruth& truth,
+                                    const OccupancyMap& map, double tolerance = 0.5);
 
 }  // namespace tmprl::world

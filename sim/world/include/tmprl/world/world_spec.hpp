@@ -186,7 +186,7 @@ struct LandmarkSpec {
 /// What `tmprl import-ros` (a world's `map: {repair: true}`) changed in a map's annotations to
 /// make them a world that runs (docs/real-maps.md, "Repairs"). `where` is the annotation repaired.
 struct RepairNote {
-  enum class Subject { Region, Door };
+  enum class Subject { Region, Door, Landmark };
   Subject subject = Subject::Region;
   std::string name;  ///< the region or door in the repaired world ("l3_400.2"), or as annotated
   SourceLocation where;
@@ -214,6 +214,9 @@ struct WorldSpec {
   /// crossing a door (the paper's connected(R1, R2)); computed by flood fill with every
   /// door closed.
   std::vector<int> region_component;
+  /// Derived by validation: map regions that nothing reaches from the start, even with every
+  /// door open (a note each; `tmprl import-ros` drops them).
+  std::vector<int> unreachable_regions;
 
   /// The map_server map the static geometry came from, if any (see docs/real-maps.md).
   std::string map_file;
