@@ -13,6 +13,7 @@ add_executable(test_world
   world/test_people_spec.cpp
   world/test_map_repair.cpp
   world/test_segmentation.cpp
+  world/test_import.cpp
 )
 target_link_libraries(test_world PRIVATE tmprl::world tmprl_reference_grid GTest::gtest GTest::gtest_main)
 target_include_directories(test_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/world/src)
@@ -239,6 +240,12 @@ add_test(NAME cli.bench_floor_smoke COMMAND bash -c "\"$1\" bench floor --scale 
 add_test(NAME cli.killed_mid_run_and_resumed_equals_uninterrupted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/kill_resume.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/kill_resume)
 set_tests_properties(cli.killed_mid_run_and_resumed_equals_uninterrupted PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+
+# BWI's real floors 1 and 2, with their annotations and from the map alone: imported, checked,
+# driven across and learnt on (docs/real-maps.md); broken maps refused before anything is written.
+add_test(NAME cli.real_floors_import_navigate_and_learn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/real_floors.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/real_floors)
+set_tests_properties(cli.real_floors_import_navigate_and_learn PROPERTIES TIMEOUT 600)
 
 # Results are never silently replaced; --version; every documented exit code.
 add_test(NAME cli.results_never_silently_replaced_and_exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli_habits.sh

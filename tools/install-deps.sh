@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libpng-dev gringo python3 python3-matplotlib
+  python3-pil python3-yaml   # test/data/maps/make_floors.py, the segmentation corpus
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module and its tests
   clang-format-14   # tools/format.sh, which CI runs
   slurm-wlm munge   # tools/slurm/local-cluster.sh and the Slurm test

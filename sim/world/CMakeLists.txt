@@ -14,7 +14,10 @@ add_library(tmprl_world
   src/map_segment.cpp
   src/map_repair.cpp
   src/cell_outline.cpp
+  src/distance_transform.cpp
   src/segmentation.cpp
+  src/segmentation_doorways.cpp
+  src/segmentation_regions.cpp
   src/segmentation_score.cpp
   src/world_validation.cpp
   src/people_sections.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "tmprl/world/ros_map.hpp"
@@ -111,8 +112,12 @@ TEST(Segmentation, TwoRoomsAndACorridorThroughTheirDoorways) {
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"corridor_1:corridor", "room_1:room", "room_2:room"}));
   for (const auto& r : s.regions) {
-    if (r.name == "room_1") EXPECT_LT(r.open_point.x(), 5.0) << "room_1 is the western room";
-    if (r.name == "room_2") EXPECT_GT(r.open_point.x(), 5.0);
+    if (r.name == "room_1") {
+      EXPECT_LT(r.open_point.x(), 5.0) << "room_1 is the western room";
+    }
+    if (r.name == "room_2") {
+      EXPECT_GT(r.open_point.x(), 5.0);
+    }
   }
   ASSERT_GE(s.start_region, 0);
   EXPECT_EQ(s.regions[s.start_region].name, "corridor_1");
@@ -120,7 +125,9 @@ TEST(Segmentation, TwoRoomsAndACorridorThroughTheirDoorways) {
 }
 
 TEST(Segmentation, ApproachPosesStandClearOnBothSidesFacingTheDoor) {
-  const OccupancyMap m = twoRooms().map();
+  Floor f = twoRooms();
+  f.block(2.2, 3.1, 2.7, 3.6);  // a cabinet in the west room, where its approach pose would stand
+  const OccupancyMap m = f.map();
   const Segmentation s = segmentMap(m);
   for (const auto& d : s.doors)
     for (int k = 0; k < 2; ++k) {
@@ -133,7 +140,9 @@ TEST(Segmentation, ApproachPosesStandClearOnBothSidesFacingTheDoor) {
       // Clear of every blocked cell by the radius and the margin.
       for (int y = 0; y < m.height; ++y)
         for (int x = 0; x < m.width; ++x)
-          if (m.blocked(x, y)) ASSERT_GT((m.cellCenter(x, y) - a.position).norm() - 0.05, 0.25 + 0.1 - 0.04);
+          if (m.blocked(x, y)) {
+            ASSERT_GT((m.cellCenter(x, y) - a.position).norm() - 0.05, 0.25 + 0.1 - 0.04);
+          }
       const Vec2 to_door = d.center() - a.position;
       EXPECT_NEAR(wrapAngle(std::atan2(to_door.y(), to_door.x()) - a.yaw), 0.0, 1e-9);
     }
@@ -163,20 +172,20 @@ TEST(Segmentation, ATurnedFloorSegmentsAsTheStraightOne) {
   }
 }
 
-// A room (x 0..6, y 2..7) over a corridor, its doorway at x 1..1.9; an alcove on its north side
-// (x 2.5..4.5, y 7..8.5) whose mouth something partly blocks.
+// A room (x 0..7, y 2..7) over a corridor, its doorway at x 1..1.9; an alcove on its north side
+// (x 2..5, y 7..9.5), 3 m wide and 2.5 m deep, whose mouth something partly blocks.
 Floor roomWithAlcove() {
-  Floor f(7.0, 9.0);
-  f.carve(0.15, 0.15, 6.15, 2.0);
-  f.carve(0.15, 2.15, 6.15, 7.15);
+  Floor f(8.0, 10.0);
+  f.carve(0.15, 0.15, 7.15, 2.0);
+  f.carve(0.15, 2.15, 7.15, 7.15);
   f.carve(1.0, 1.9, 1.9, 2.25);
-  f.carve(2.5, 7.0, 4.5, 8.5);
+  f.carve(2.0, 7.0, 5.0, 9.5);
   return f;
 }
 
 TEST(Segmentation, AChairInAnAlcovesMouthIsNoJamb) {
   Floor f = roomWithAlcove();
-  f.block(3.3, 7.0, 3.7, 7.4);  // a chair, 0.4 m: two gaps of 0.8 m beside it
+  f.block(3.3, 7.0, 3.7, 7.4);  // a chair, 0.4 m (0.16 m^2): gaps of 1.3 m beside it
   const Segmentation s = segmentMap(f.map());
   EXPECT_EQ(s.regions.size(), 2u) << "the alcove is the room's";
   EXPECT_EQ(s.doors.size(), 1u);
@@ -184,8 +193,7 @@ TEST(Segmentation, AChairInAnAlcovesMouthIsNoJamb) {
 
 TEST(Segmentation, ADeskInAnAlcovesMouthIsNoWall) {
   Floor f = roomWithAlcove();
-  f.carve(2.0, 7.0, 5.0, 8.5);  // a wider alcove (3 m)...
-  f.block(2.8, 7.0, 4.2, 7.7);  // ...and a desk 1.4 x 0.7 in its mouth: gaps of 0.8 m
+  f.block(2.8, 7.0, 4.2, 7.7);  // a desk 1.4 x 0.7 m in its mouth: gaps of 0.8 m beside it
   const Segmentation s = segmentMap(f.map());
   EXPECT_EQ(s.regions.size(), 2u) << "the alcove is the room's";
   EXPECT_EQ(s.doors.size(), 1u);
@@ -251,18 +259,22 @@ TEST(Segmentation, ASmallRoomJoinsItsNeighbourAcrossItsDoor) {
 }
 
 TEST(Segmentation, FreeSpaceEnclosedOnItsOwnIsARegionWhenItIsBigEnough) {
-  Floor f(8.0, 4.0);
+  Floor f(10.0, 4.0);
   f.carve(0.15, 0.15, 6.0, 3.0);
-  f.carve(6.5, 1.0, 7.1, 1.6);  // 0.6 x 0.6 m, walled in
-  f.carve(7.5, 0.5, 7.7, 0.7);  // 0.2 x 0.2 m: a speck of free space
+  f.carve(6.5, 1.0, 7.3, 1.8);  // 0.8 x 0.8 m, walled in: a piece too small to be a room
+  f.carve(7.6, 0.5, 7.7, 3.5);  // 3 m x 0.1 m: free cells too thin for any piece
+  f.carve(8.5, 0.5, 8.7, 0.7);  // 0.2 x 0.2 m: a speck of free space, no region
   const Segmentation s = segmentMap(f.map());
-  ASSERT_EQ(s.regions.size(), 2u);
-  int small = -1;
-  for (int i = 0; i < 2; ++i)
-    if (s.regions[i].area < 1.0) small = i;
-  ASSERT_GE(small, 0);
-  EXPECT_FALSE(s.regions[small].standable) << "the robot (0.25 m, and 0.1 m of margin) does not fit in 0.6 m";
-  EXPECT_EQ(s.regions[1 - small].kind, "room");
+  ASSERT_EQ(s.regions.size(), 3u);
+  std::vector<std::pair<double, bool>> small;  // area, standable
+  for (const auto& r : s.regions)
+    if (r.area < 1.0) small.push_back({r.area, r.standable});
+  std::sort(small.begin(), small.end());
+  ASSERT_EQ(small.size(), 2u);
+  EXPECT_NEAR(small[0].first, 0.3, 0.05) << "the slot";
+  EXPECT_FALSE(small[0].second) << "the robot does not fit in 0.1 m";
+  EXPECT_NEAR(small[1].first, 0.64, 0.05) << "the box";
+  EXPECT_TRUE(small[1].second) << "the robot (0.25 m, and 0.1 m of margin) fits in 0.8 m";
 }
 
 TEST(Segmentation, SpecksInADoorwayAreSensorNoise) {
@@ -340,6 +352,53 @@ TEST(SegmentationScore, RecallPrecisionAndDoorsOfAHandWorkedCase) {
   EXPECT_DOUBLE_EQ(score.doors_matched, 0.0);
   s.doors[0].end = {Vec2(2.3, 0.0), Vec2(2.3, 1.0)};
   EXPECT_DOUBLE_EQ(scoreSegmentation(s, gt, m, 0.5).doors_found, 1.0);
+}
+
+// The bounds, on the generated corpus (test/data/maps/, make_floors.py): mean recall and
+// precision at least 0.95 without furniture and 0.90 with it, and 0.90 of the doors found.
+TEST(SegmentationCorpus, TheGeneratedFloorsMeetTheirBounds) {
+  const fs::path dir = fs::path(TMPRL_TEST_DATA_DIR) / "maps";
+  std::map<std::string, std::vector<SegmentationScore>> groups;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().stem().string();
+    if (e.path().extension() != ".yaml" || !fs::exists(dir / (name + "_gt.png")) ||
+        name.rfind("real-", 0) == 0)
+      continue;
+    const OccupancyMap map = loadOccupancyMap(e.path());
+    const GroundTruth truth = readGroundTruth(map, dir / (name + "_gt.png"), dir / (name + "_doors.yaml"));
+    const SegmentationScore score = scoreSegmentation(segmentMap(map), truth, map);
+    EXPECT_GE(score.doors_found, 0.9) << name;
+    groups[name.substr(0, name.find('-'))].push_back(score);
+  }
+  ASSERT_EQ(groups["plain"].size(), 10u);
+  ASSERT_EQ(groups["furnished"].size(), 10u);
+  for (const auto& [group, scores] : groups) {
+    double recall = 0, precision = 0, doors = 0;
+    for (const auto& s : scores) {
+      recall += s.recall / scores.size();
+      precision += s.precision / scores.size();
+      doors += s.doors_found / scores.size();
+    }
+    const double bound = group == "plain" ? 0.95 : 0.90;
+    EXPECT_GE(recall, bound) << group;
+    EXPECT_GE(precision, bound) << group;
+    EXPECT_GE(doors, 0.90) << group;
+  }
+}
+
+// The paper's real floor: its annotated doors are the truth. 17 of its 25 are found (the eight
+// missed open onto one wide opening with a neighbour's); among them the doorways side by side
+// with a partition ending between them.
+TEST(SegmentationCorpus, MostOf3NEsDoorsAreFoundFromTheMapAlone) {
+  const fs::path dir = fs::path(TMPRL_SOURCE_DATA_DIR) / "worlds" / "maps" / "bwi-3ne";
+  const OccupancyMap map = loadOccupancyMap(dir / "3ne.yaml");
+  const GroundTruth truth = readGroundTruth(
+      map, fs::path(TMPRL_TEST_DATA_DIR) / "maps" / "real-bwi-3ne_gt.png", dir / "doors.yaml");
+  const SegmentationScore score = scoreSegmentation(segmentMap(map), truth, map);
+  EXPECT_GE(score.doors_found * score.gt_doors, 17 - 1e-9);
+  EXPECT_GE(score.doors_matched, 0.85);
+  EXPECT_GE(score.recall, 0.95);
+  EXPECT_GE(score.precision, 0.95);
 }
 
 }  // namespace

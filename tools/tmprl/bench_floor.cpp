@@ -4,7 +4,8 @@
 // (read, repair, validate) and the imported world file takes to load, and the real-time factor
 // of a drive along the whole floor with the lidar and controller running (docs/real-maps.md).
 // Each room has two desks and a scatter of mapping noise, so the map merges into about 1300
-// boxes, where 3NE has 323.
+// boxes, where 3NE has 323. Then two such floors stacked, 2000 x 2000 cells, imported from the
+// map alone (room segmentation, `import_alone_s`, target < 3 s).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -136,6 +137,27 @@ fs::path writeFloor(const Floor& f, const fs::path& dir) {
   return dir / "floor.yaml";
 }
 
+// Two floors one above the other, a 2000 x 2000 map with nothing but the map: the rooms on the
+// first floor's south side open through a doorway into those on the second's north side, so
+// that it is one building. For the import from the map alone (room segmentation).
+fs::path writeTallFloor(std::uint64_t seed, const fs::path& dir) {
+  const Floor a = makeFloor(seed), b = makeFloor(seed + 1);
+  std::vector<std::uint8_t> px(a.px);
+  px.insert(px.end(), b.px.begin(), b.px.end());
+  for (int r = kH - 4; r < kH + 4; ++r)  // a 1 m doorway through the two outer walls
+    for (int c = 990; c < 1010; ++c) px[static_cast<std::size_t>(r) * kW + c] = 254;
+  fs::create_directories(dir);
+  {
+    std::ofstream pgm(dir / "tall.pgm", std::ios::binary);
+    pgm << "P5\n" << kW << ' ' << 2 * kH << "\n255\n";
+    pgm.write(reinterpret_cast<const char*>(px.data()), static_cast<std::streamsize>(px.size()));
+  }
+  std::ofstream(dir / "tall.yaml")
+      << "image: tall.pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+         "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  return dir / "tall.yaml";
+}
+
 }  // namespace
 
 nlohmann::json benchFloor(const BenchOptions& options) {
@@ -161,6 +183,19 @@ nlohmann::json benchFloor(const BenchOptions& options) {
     t0 = BenchClock::now();
     spec = world::loadWorld(written);
     load_ms.push_back(msSince(t0));
+  }
+  // The map alone: twice the cells, no annotations; the segmentation finds rooms and doors.
+  world::RosImport alone;
+  alone.map = writeTallFloor(options.seed, dir);
+  alone.robot = in.robot;
+  alone.name = "tall";
+  std::vector<double> alone_ms;
+  world::WorldSpec tall;
+  for (int i = 0; i < 3; ++i) {
+    const auto t0 = BenchClock::now();
+    tall = world::importRos(alone);
+    std::ofstream(dir / "tall-world.yaml") << world::worldToYaml(tall, in.robot.string(), "bench floor");
+    alone_ms.push_back(msSince(t0));
   }
   fs::remove_all(dir);
 
@@ -193,7 +228,12 @@ nlohmann::json benchFloor(const BenchOptions& options) {
   f["rtf_runs"] = rtfs;
   f["import_and_load_over_target"] = import_and_load_s / 2.0;
   f["rtf_over_target"] = median(rtfs) / 1000.0;
-  f["targets"] = {{"import_and_load_s", 2.0}, {"rtf", 1000.0}};
+  f["alone"] = {
+      {"cells", {kW, 2 * kH}},      {"regions", tall.regions.size()},     {"doors", tall.doors.size()},
+      {"walls", tall.walls.size()}, {"import_s", median(alone_ms) / 1e3}, {"import_s_runs", alone_ms}};
+  f["import_alone_s"] = median(alone_ms) / 1e3;
+  f["import_alone_over_target"] = median(alone_ms) / 1e3 / 3.0;
+  f["targets"] = {{"import_and_load_s", 2.0}, {"rtf", 1000.0}, {"import_alone_s", 3.0}};
   return f;
 }
 

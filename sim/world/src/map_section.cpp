@@ -203,136 +203,188 @@ void leaveOut(std::vector<Item>& items, const MapKey& k, std::vector<bool>& used
 
 }  // namespace
 
+namespace {
+
+// One `map:` key read, step by step; each file reports its own file:line:col, and every step
+// gathers them before the reading gives up.
+class MapReading {
+ public:
+  MapReading(Context& ctx, const MapKey& k, const std::filesystem::path& base_dir, Parsed& p)
+      : ctx_(ctx), k_(k), base_(base_dir), p_(p), s_(p.spec), excluded_(k.exclude.size(), false) {}
+
+  bool loadMap() {
+    try {
+      map_ = loadOccupancyMap(base_ / k_.file);
+    } catch (const LoadError& e) {
+      collect(e);
+      return false;
+    }
+    s_.map_file = map_.source_file;
+    return true;
+  }
+
+  // The doors are read first, since a door painted into the map is cut into it before the walls
+  // are made; their problems are reported after the regions', in the files' usual order.
+  void geometry() {
+    std::vector<Diagnostic> door_problems;
+    try {
+      if (!k_.doors.empty()) doors_ = loadMapDoors(base_ / k_.doors, k_.repair);
+    } catch (const LoadError& e) {
+      door_problems = e.diagnostics();
+    }
+    leaveOut(doors_, k_, excluded_);
+    if (k_.repair) repair::cutPaintedDoors(map_, doors_, notes_);
+    std::vector<MapRegion> regions;
+    try {
+      if (!k_.locations.empty()) {
+        regions = loadMapRegions(base_ / k_.locations, map_);
+        leaveOut(regions, k_, excluded_);
+      }
+    } catch (const LoadError& e) {
+      collect(e);
+    }
+    for (auto& w : rectangleWalls(map_, mergeBlockedCells(map_))) {
+      p_.wall_where.push_back({w.where, "map.file"});
+      s_.walls.push_back(std::move(w));
+    }
+    addRegions(regions, k_.locations, p_);
+    p_.map_regions = s_.regions.size();
+    for (const auto& [name, where] : k_.corridors) {
+      const int i = s_.regionIndex(name);
+      if (i < 0)
+        ctx_.error(where.loc, where.path, "corridor names unknown region '" + name + "'");
+      else
+        s_.regions[i].kind = "corridor";
+    }
+    ctx_.diagnostics().insert(ctx_.diagnostics().end(), door_problems.begin(), door_problems.end());
+  }
+
+  // Doors, then (with repairs) the regions that the walls and closed doors split or that
+  // overlap, then the doors bound to the regions their approach points are in, then their
+  // approach poses.
+  void annotatedDoors() {
+    std::vector<const MapDoor*> placed;
+    const std::size_t first_door = s_.doors.size();
+    placeDoors(doors_, map_, k_, p_, placed, dropped_, notes_);
+    repair::RegionParts parts;
+    if (k_.repair && !ctx_.failed()) parts = repair::repairRegions(p_, notes_);
+    for (std::size_t i = 0; i < placed.size();) {  // the doors of a dropped region go with it
+      const MapDoor& md = *placed[i];
+      const auto with = std::find_if(md.approach.begin(), md.approach.end(),
+                                     [&](const auto& a) { return parts.dropped(a.first); });
+      if (with == md.approach.end()) {
+        ++i;
+        continue;
+      }
+      notes_.push_back({RepairNote::Subject::Door, md.name, md.where,
+                        "door '" + md.name + "' is dropped with region '" + with->first + "'"});
+      gone_.push_back(md.name);
+      s_.doors.erase(s_.doors.begin() + static_cast<std::ptrdiff_t>(first_door + i));
+      p_.door_where.erase(p_.door_where.begin() + static_cast<std::ptrdiff_t>(first_door + i));
+      placed.erase(placed.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+    bindDoors(placed, first_door, parts, p_);
+    noteDroppedDoors(parts);
+    if (k_.repair) repair::repairApproaches(p_, first_door, notes_);
+    s_.repairs = std::move(notes_);
+    for (const auto& d : dropped_) gone_.push_back(d.door->name);
+  }
+
+  void objects() {
+    try {
+      if (!k_.objects.empty()) {
+        auto objects = loadMapLandmarks(base_ / k_.objects);
+        leaveOut(objects, k_, excluded_);
+        addLandmarks(objects, p_);
+      }
+    } catch (const LoadError& e) {
+      collect(e);
+    }
+  }
+
+  // The free space that no annotated region covers, segmented into regions, doors and landmarks;
+  // then every name `exclude` gives must have been something's.
+  void segmentation() {
+    first_found_ = s_.doors.size();
+    if (k_.segment && !ctx_.failed()) {
+      std::vector<std::string> names;
+      for (const auto& [name, where] : k_.exclude) names.push_back(name);
+      std::vector<bool> used(names.size(), false);
+      addSegmentation(map_, k_.segmentation, k_.default_open, names, used, p_);
+      for (std::size_t e = 0; e < used.size(); ++e) excluded_[e] = excluded_[e] || used[e];
+    }
+    for (std::size_t e = 0; e < k_.exclude.size(); ++e)
+      if (!excluded_[e])
+        ctx_.error(
+            k_.exclude[e].second.loc, k_.exclude[e].second.path,
+            "exclude names '" + k_.exclude[e].first + "', which the map has no door, region or landmark of");
+  }
+
+  // Open times by name, for annotated and segmented doors alike; then the connectivity file.
+  void openTimesAndConnectivity() {
+    for (std::size_t i = first_found_; i < s_.doors.size(); ++i)
+      if (auto it = k_.open_times.find(s_.doors[i].name); it != k_.open_times.end())
+        it->second.first.applyTo(s_.doors[i]);
+    for (const auto& [name, ow] : k_.open_times)
+      if (s_.doorIndex(name) < 0 && std::find(gone_.begin(), gone_.end(), name) == gone_.end())
+        ctx_.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
+    try {
+      if (!k_.connectivity.empty()) {
+        p_.map_connectivity = loadMapConnectivity(base_ / k_.connectivity);
+        p_.has_map_connectivity = true;
+      }
+    } catch (const LoadError& e) {
+      collect(e);
+    }
+  }
+
+ private:
+  Context& ctx_;
+  const MapKey& k_;
+  const std::filesystem::path& base_;
+  Parsed& p_;
+  WorldSpec& s_;
+  OccupancyMap map_;
+  std::vector<MapDoor> doors_;
+  std::vector<bool> excluded_;
+  std::vector<RepairNote> notes_;
+  std::vector<DroppedDoor> dropped_;
+  std::vector<std::string> gone_;  // doors no longer in the world
+  std::size_t first_found_ = 0;
+
+  void collect(const LoadError& e) {
+    for (const auto& d : e.diagnostics()) ctx_.diagnostics().push_back(d);
+  }
+
+  void noteDroppedDoors(const repair::RegionParts& parts) {
+    for (const auto& [md, end] : dropped_) {
+      const std::string a = parts.partAt(s_, md->approach[0].first, md->approach[0].second.position);
+      const std::string b = parts.partAt(s_, md->approach[1].first, md->approach[1].second.position);
+      std::string text = "door '" + md->name + "' is dropped: its end at (" + shortNumber(end.x()) + ", " +
+                         shortNumber(end.y()) + ") reaches no wall within " +
+                         shortNumber(repair::kDoorSnapRepair) + " m along the door's line";
+      if (const std::string after = repair::connectionAfterDrop(p_, a, b); !after.empty())
+        text += "; " + after;
+      notes_.push_back({RepairNote::Subject::Door, md->name, md->where, text});
+    }
+  }
+};
+
+}  // namespace
+
 void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& base_dir, Parsed& p) {
   MapReader r(ctx, n, "map");
   if (!r.valid()) return;
   const MapKey k = readMapKey(ctx, r);
   r.finish();
   if (ctx.failed() || k.file.empty()) return;
-
-  // Each file reports its own file:line:col; gather them all before giving up.
-  auto collect = [&](const LoadError& e) {
-    for (const auto& d : e.diagnostics()) ctx.diagnostics().push_back(d);
-  };
-  OccupancyMap map;
-  try {
-    map = loadOccupancyMap(base_dir / k.file);
-  } catch (const LoadError& e) {
-    collect(e);
-    return;
-  }
-  WorldSpec& s = p.spec;
-  s.map_file = map.source_file;
-  // The doors are read first, since a door painted into the map is cut into it before the walls
-  // are made; their problems are reported after the regions', in the files' usual order.
-  std::vector<MapDoor> doors;
-  std::vector<Diagnostic> door_problems;
-  std::vector<bool> excluded(k.exclude.size(), false);
-  try {
-    if (!k.doors.empty()) doors = loadMapDoors(base_dir / k.doors, k.repair);
-  } catch (const LoadError& e) {
-    door_problems = e.diagnostics();
-  }
-  leaveOut(doors, k, excluded);
-  std::vector<RepairNote> notes;
-  if (k.repair) repair::cutPaintedDoors(map, doors, notes);
-  std::vector<MapRegion> regions;
-  try {
-    if (!k.locations.empty()) {
-      regions = loadMapRegions(base_dir / k.locations, map);
-      leaveOut(regions, k, excluded);
-    }
-  } catch (const LoadError& e) {
-    collect(e);
-  }
-  for (auto& w : rectangleWalls(map, mergeBlockedCells(map))) {
-    p.wall_where.push_back({w.where, "map.file"});
-    s.walls.push_back(std::move(w));
-  }
-  addRegions(regions, k.locations, p);
-  p.map_regions = s.regions.size();
-  for (const auto& [name, where] : k.corridors) {
-    const int i = s.regionIndex(name);
-    if (i < 0)
-      ctx.error(where.loc, where.path, "corridor names unknown region '" + name + "'");
-    else
-      s.regions[i].kind = "corridor";
-  }
-  ctx.diagnostics().insert(ctx.diagnostics().end(), door_problems.begin(), door_problems.end());
-  // Doors, then (with repairs) the regions that the walls and closed doors split or that overlap,
-  // then the doors bound to the regions their approach points are in, then their approach poses.
-  std::vector<const MapDoor*> placed;
-  std::vector<DroppedDoor> dropped;
-  const std::size_t first_door = s.doors.size();
-  placeDoors(doors, map, k, p, placed, dropped, notes);
-  repair::RegionParts parts;
-  if (k.repair && !ctx.failed()) parts = repair::repairRegions(p, notes);
-  std::vector<std::string> gone;                 // doors no longer in the world
-  for (std::size_t i = 0; i < placed.size();) {  // the doors of a dropped region go with it
-    const MapDoor& md = *placed[i];
-    const auto with = std::find_if(md.approach.begin(), md.approach.end(),
-                                   [&](const auto& a) { return parts.dropped(a.first); });
-    if (with == md.approach.end()) {
-      ++i;
-      continue;
-    }
-    notes.push_back({RepairNote::Subject::Door, md.name, md.where,
-                     "door '" + md.name + "' is dropped with region '" + with->first + "'"});
-    gone.push_back(md.name);
-    s.doors.erase(s.doors.begin() + static_cast<std::ptrdiff_t>(first_door + i));
-    p.door_where.erase(p.door_where.begin() + static_cast<std::ptrdiff_t>(first_door + i));
-    placed.erase(placed.begin() + static_cast<std::ptrdiff_t>(i));
-  }
-  bindDoors(placed, first_door, parts, p);
-  for (const auto& [md, end] : dropped) {
-    const std::string a = parts.partAt(s, md->approach[0].first, md->approach[0].second.position);
-    const std::string b = parts.partAt(s, md->approach[1].first, md->approach[1].second.position);
-    std::string text = "door '" + md->name + "' is dropped: its end at (" + shortNumber(end.x()) + ", " +
-                       shortNumber(end.y()) + ") reaches no wall within " +
-                       shortNumber(repair::kDoorSnapRepair) + " m along the door's line";
-    if (const std::string after = repair::connectionAfterDrop(p, a, b); !after.empty()) text += "; " + after;
-    notes.push_back({RepairNote::Subject::Door, md->name, md->where, text});
-  }
-  if (k.repair) repair::repairApproaches(p, first_door, notes);
-  s.repairs = std::move(notes);
-  for (const auto& d : dropped) gone.push_back(d.door->name);
-  try {
-    if (!k.objects.empty()) {
-      auto objects = loadMapLandmarks(base_dir / k.objects);
-      leaveOut(objects, k, excluded);
-      addLandmarks(objects, p);
-    }
-  } catch (const LoadError& e) {
-    collect(e);
-  }
-  // The free space that no annotated region covers, segmented into regions, doors and landmarks.
-  const std::size_t first_found = s.doors.size();
-  if (k.segment && !ctx.failed()) {
-    std::vector<std::string> names;
-    for (const auto& [name, where] : k.exclude) names.push_back(name);
-    std::vector<bool> used(names.size(), false);
-    addSegmentation(map, k.segmentation, k.default_open, names, used, p);
-    for (std::size_t e = 0; e < used.size(); ++e) excluded[e] = excluded[e] || used[e];
-  }
-  for (std::size_t e = 0; e < k.exclude.size(); ++e)
-    if (!excluded[e])
-      ctx.error(
-          k.exclude[e].second.loc, k.exclude[e].second.path,
-          "exclude names '" + k.exclude[e].first + "', which the map has no door, region or landmark of");
-  for (std::size_t i = first_found; i < s.doors.size(); ++i)
-    if (auto it = k.open_times.find(s.doors[i].name); it != k.open_times.end())
-      it->second.first.applyTo(s.doors[i]);
-  for (const auto& [name, ow] : k.open_times)
-    if (s.doorIndex(name) < 0 && std::find(gone.begin(), gone.end(), name) == gone.end())
-      ctx.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
-  try {
-    if (!k.connectivity.empty()) {
-      p.map_connectivity = loadMapConnectivity(base_dir / k.connectivity);
-      p.has_map_connectivity = true;
-    }
-  } catch (const LoadError& e) {
-    collect(e);
-  }
+  MapReading reading(ctx, k, base_dir, p);
+  if (!reading.loadMap()) return;
+  reading.geometry();
+  reading.annotatedDoors();
+  reading.objects();
+  reading.segmentation();
+  reading.openTimesAndConnectivity();
 }
 
 }  // namespace tmprl::world

@@ -58,11 +58,12 @@ void readSegmentationKey(yaml::Context& ctx, yaml::MapReader& r, bool& on, Segme
     ctx.error(n, r.pathOf("segmentation"), "door_width_min is above door_width_max");
 }
 
-void addSegmentation(const OccupancyMap& map, const SegmentationParams& given, const DoorOpenTimes& open,
-                     const std::vector<std::string>& exclude, std::vector<bool>& used, Parsed& p) {
-  WorldSpec& s = p.spec;
-  SegmentationParams params = given;
-  params.robot_radius = s.robot.footprint_radius;
+namespace {
+
+// What the annotations already hold: their regions' cells and names, their doors' lines, and
+// every name taken.
+SegmentationHints hintsFrom(const OccupancyMap& map, const Parsed& p) {
+  const WorldSpec& s = p.spec;
   SegmentationHints hints;
   hints.region_of_cell = annotatedCells(map, s, p.map_regions);
   for (std::size_t r = 0; r < p.map_regions; ++r) hints.regions.push_back(s.regions[r].name);
@@ -74,116 +75,160 @@ void addSegmentation(const OccupancyMap& map, const SegmentationParams& given, c
     hints.taken_names.push_back(d.name);
   }
   for (const auto& l : s.landmarks) hints.taken_names.push_back(l.name);
-  const Segmentation seg = segmentMap(map, params, hints);
+  return hints;
+}
 
-  auto excluded = [&](const std::string& name) {
-    const auto it = std::find(exclude.begin(), exclude.end(), name);
-    if (it == exclude.end()) return false;
-    used[it - exclude.begin()] = true;
-    return true;
-  };
-  const SourceLocation file{map.source_file, 0, 0};
-  const int annotated = static_cast<int>(p.map_regions);
-  auto regionName = [&](int i) {
-    return i < annotated ? s.regions[i].name : seg.regions[i - annotated].name;
-  };
+// The segmentation's items, added to the world being read.
+class Adder {
+ public:
+  Adder(const OccupancyMap& map, const Segmentation& seg, const std::vector<std::string>& exclude,
+        std::vector<bool>& used, Parsed& p)
+      : map_(map),
+        seg_(seg),
+        exclude_(exclude),
+        used_(used),
+        p_(p),
+        s_(p.spec),
+        annotated_(static_cast<int>(p.map_regions)),
+        file_{map.source_file, 0, 0} {}
+
   // A region is where the robot fits: room in the validation raster and a pose clear by its
   // radius (not a strip along a wall, not a fragment of free space in a blot of unknown cells).
   // The others are not regions, and their doors are no doors.
-  std::set<std::string> thin;
-  double thin_area = 0.0;
-  for (const auto& sr : seg.regions)
-    if (!sr.standable ||
-        sr.open_cells * map.resolution * map.resolution < kPi * std::pow(s.robot.footprint_radius, 2)) {
-      thin.insert(sr.name);
-      thin_area += sr.area;
+  void regions() {
+    double thin_area = 0.0;
+    for (const auto& sr : seg_.regions)
+      if (!sr.standable ||
+          sr.open_cells * map_.resolution * map_.resolution < kPi * std::pow(s_.robot.footprint_radius, 2)) {
+        thin_.insert(sr.name);
+        thin_area += sr.area;
+      }
+    if (!thin_.empty())
+      s_.notes.push_back(
+          fmt::format("{} piece{} of free space too small or thin for the robot ({} m^2 in all) "
+                      "{} no region{}",
+                      thin_.size(), thin_.size() == 1 ? "" : "s", shortNumber(thin_area),
+                      thin_.size() == 1 ? "is" : "are", thin_.size() == 1 ? "" : "s"));
+    for (const auto& sr : seg_.regions) {
+      if (excluded(sr.name) || thin_.count(sr.name)) continue;
+      RegionSpec reg;
+      reg.name = sr.name;
+      reg.kind = sr.kind;
+      reg.polygon = sr.polygon;
+      reg.where = file_;
+      s_.regions.push_back(reg);
+      p_.region_where.push_back({file_, "region '" + sr.name + "' (segmented from the map)"});
     }
-  if (!thin.empty())
-    s.notes.push_back(
-        fmt::format("{} piece{} of free space too small or thin for the robot ({} m^2 in all) "
-                    "{} no region{}",
-                    thin.size(), thin.size() == 1 ? "" : "s", shortNumber(thin_area),
-                    thin.size() == 1 ? "is" : "are", thin.size() == 1 ? "" : "s"));
-  for (const auto& sr : seg.regions) {
-    if (excluded(sr.name) || thin.count(sr.name)) continue;
-    RegionSpec reg;
-    reg.name = sr.name;
-    reg.kind = sr.kind;
-    reg.polygon = sr.polygon;
-    reg.where = file;
-    s.regions.push_back(reg);
-    p.region_where.push_back({file, "region '" + sr.name + "' (segmented from the map)"});
   }
-  for (const auto& sd : seg.doors) {
-    if (excluded(sd.name) || excluded(regionName(sd.regions[0])) || excluded(regionName(sd.regions[1])) ||
-        thin.count(regionName(sd.regions[0])) || thin.count(regionName(sd.regions[1])))
-      continue;
+
+  void doors(const DoorOpenTimes& open) {
+    for (const auto& sd : seg_.doors)
+      if (!excluded(sd.name) && !gone(sd.regions[0]) && !gone(sd.regions[1])) door(sd, open);
+  }
+
+  // A landmark at each region's most open point.
+  void landmarks() {
+    for (const auto& sr : seg_.regions) {
+      const std::string name = "in_" + sr.name;
+      if (thin_.count(sr.name) || s_.landmarkIndex(name) >= 0 || excluded(sr.name) || excluded(name))
+        continue;
+      LandmarkSpec l;
+      l.name = name;
+      l.pose = Pose2{sr.open_point, 0.0};
+      l.where = file_;
+      s_.landmarks.push_back(l);
+      p_.landmark_where.push_back({file_, "landmark '" + name + "' (segmented from the map)"});
+    }
+  }
+
+ private:
+  const OccupancyMap& map_;
+  const Segmentation& seg_;
+  const std::vector<std::string>& exclude_;
+  std::vector<bool>& used_;
+  Parsed& p_;
+  WorldSpec& s_;
+  const int annotated_;
+  const SourceLocation file_;
+  std::set<std::string> thin_;
+
+  bool excluded(const std::string& name) const {
+    const auto it = std::find(exclude_.begin(), exclude_.end(), name);
+    if (it == exclude_.end()) return false;
+    used_[it - exclude_.begin()] = true;
+    return true;
+  }
+  std::string regionName(int i) const {
+    return i < annotated_ ? s_.regions[i].name : seg_.regions[i - annotated_].name;
+  }
+  bool gone(int i) const { return excluded(regionName(i)) || thin_.count(regionName(i)); }
+  const Polygon& polygonOf(int i) const {
+    return i < annotated_ ? s_.regions[i].polygon : seg_.regions[i - annotated_].polygon;
+  }
+
+  // A side with no clear pose: the door is kept but never planned through from there; its pose
+  // stands on the normal, inside the region, where the robot would have to stand.
+  std::optional<Pose2> poseInside(const DoorSpec& d, const Polygon& poly) const {
+    const Vec2 n = d.normal();
+    for (double t = s_.robot.footprint_radius; t <= 2.0; t += map_.resolution)
+      for (double sign : {1.0, -1.0}) {
+        const Vec2 q = d.center + sign * t * n;
+        if (!pointInPolygon(q, poly)) continue;
+        const Vec2 face = d.center - q;
+        return Pose2{q, std::atan2(face.y(), face.x())};
+      }
+    return std::nullopt;
+  }
+
+  void door(const SegmentedDoor& sd, const DoorOpenTimes& open) {
     DoorSpec d;
     d.name = sd.name;
-    d.where = file;
+    d.where = file_;
     const Vec2 span = sd.end[1] - sd.end[0];
     d.center = sd.center();
     d.yaw = std::atan2(span.y(), span.x());
     d.width = span.norm();
     open.applyTo(d);
-    const Where w{file, "door '" + sd.name + "' (segmented from the map)"};
+    const Where w{file_, "door '" + sd.name + "' (segmented from the map)"};
     std::array<std::pair<std::string, Where>, 2> between;
     std::map<std::string, std::pair<Pose2, Where>> approach;
     std::vector<std::pair<std::string, Where>> unreachable;
-    bool placed = true;
     for (int k = 0; k < 2; ++k) {
       const std::string name = regionName(sd.regions[k]);
       between[k] = {name, w};
-      if (sd.approach[k]) {
-        approach[name] = {*sd.approach[k], w};
-        continue;
-      }
-      // No clear pose on this side: the door is kept but never planned through from here; its
-      // pose stands on the normal, inside the region, where the robot would have to stand.
-      const Vec2 n(-std::sin(d.yaw), std::cos(d.yaw));
-      const Polygon& poly = sd.regions[k] < annotated ? s.regions[sd.regions[k]].polygon
-                                                      : seg.regions[sd.regions[k] - annotated].polygon;
-      std::optional<Pose2> pose;
-      for (double t = s.robot.footprint_radius; t <= 2.0 && !pose; t += map.resolution)
-        for (double sign : {1.0, -1.0}) {
-          const Vec2 q = d.center + sign * t * n;
-          if (!pointInPolygon(q, poly)) continue;
-          const Vec2 face = d.center - q;
-          pose = Pose2{q, std::atan2(face.y(), face.x())};
-          break;
-        }
+      const std::optional<Pose2> pose =
+          sd.approach[k] ? sd.approach[k] : poseInside(d, polygonOf(sd.regions[k]));
       if (!pose) {
-        placed = false;
-        break;
+        s_.notes.push_back("door '" + sd.name + "' found at " + at(d.center) +
+                           " is left out: one of its sides has no room to stand in");
+        return;
       }
       approach[name] = {*pose, w};
-      unreachable.push_back({name, w});
+      if (!sd.approach[k]) unreachable.push_back({name, w});
     }
-    if (!placed) {
-      s.notes.push_back("door '" + sd.name + "' found at " + at(d.center) +
-                        " is left out: one of its sides has no room to stand in");
-      continue;
-    }
-    s.doors.push_back(d);
-    p.door_where.push_back(w);
-    p.door_between.push_back(between);
-    p.door_approach.push_back(approach);
-    p.door_unreachable.push_back(unreachable);
-    p.door_swing.push_back({});  // the validation hangs the leaf where it has room
+    s_.doors.push_back(d);
+    p_.door_where.push_back(w);
+    p_.door_between.push_back(between);
+    p_.door_approach.push_back(approach);
+    p_.door_unreachable.push_back(unreachable);
+    p_.door_swing.push_back({});  // the validation hangs the leaf where it has room
   }
-  for (const auto& sr : seg.regions) {
-    if (thin.count(sr.name) || s.landmarkIndex("in_" + sr.name) >= 0 || excluded(sr.name) ||
-        excluded("in_" + sr.name))
-      continue;
-    LandmarkSpec l;
-    l.name = "in_" + sr.name;
-    l.pose = Pose2{sr.open_point, 0.0};
-    l.where = file;
-    s.landmarks.push_back(l);
-    p.landmark_where.push_back({file, "landmark '" + l.name + "' (segmented from the map)"});
-  }
-  if (seg.start_region >= 0 && annotated == 0) p.suggested_start = "in_" + seg.regions[seg.start_region].name;
-  p.map_regions = s.regions.size();
+};
+
+}  // namespace
+
+void addSegmentation(const OccupancyMap& map, const SegmentationParams& given, const DoorOpenTimes& open,
+                     const std::vector<std::string>& exclude, std::vector<bool>& used, Parsed& p) {
+  SegmentationParams params = given;
+  params.robot_radius = p.spec.robot.footprint_radius;
+  const Segmentation seg = segmentMap(map, params, hintsFrom(map, p));
+  Adder add(map, seg, exclude, used, p);
+  add.regions();
+  add.doors(open);
+  add.landmarks();
+  if (seg.start_region >= 0 && p.map_regions == 0)
+    p.suggested_start = "in_" + seg.regions[seg.start_region].name;
+  p.map_regions = p.spec.regions.size();
 }
 
 }  // namespace tmprl::world
