@@ -78,7 +78,7 @@ add_library(tmprl_bullet INTERFACE)
 target_include_directories(tmprl_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(tmprl_bullet INTERFACE ${BULLET_LIBRARIES})
 
-# The version and git revision compiled into tmprl::world (tmprl/version.hpp): written at
+# The version and git revision compiled into tmprl::core (tmprl/version.hpp): written at
 # configure time and refreshed before every build, rewritten only when the revision changes.
 set(TMPRL_REVISION_SOURCE ${CMAKE_BINARY_DIR}/generated/revision.cpp)
 set(TMPRL_REVISION_ARGS -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${TMPRL_REVISION_SOURCE} -DVERSION=${PROJECT_VERSION}
@@ -87,6 +87,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} ${TMPRL_REVISION_ARGS})
 add_custom_target(tmprl_revision COMMAND ${CMAKE_COMMAND} ${TMPRL_REVISION_ARGS} BYPRODUCTS ${TMPRL_REVISION_SOURCE}
   COMMENT "Checking the git revision")
 
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(planning)
 add_subdirectory(learning)
@@ -107,13 +108,13 @@ add_subdirectory(fuzz)
 include(CMakePackageConfigHelpers)
 # Bullet, OMPL and the rendering libraries are private to the shared libraries that use them, so
 # they are not part of the package's interface.
-install(TARGETS tmprl_world tmprl_sim tmprl_render tmprl_planning tmprl_learning tmprl_testing
+install(TARGETS tmprl_core tmprl_world tmprl_sim tmprl_render tmprl_planning tmprl_learning tmprl_testing
   EXPORT tmprlTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS tmprl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir sim/world/include sim/physics/include sim/render/include planning/include learning/include testing/include)
+foreach(dir core/include sim/world/include sim/physics/include sim/render/include planning/include learning/include testing/include)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(DIRECTORY worlds models experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl)

@@ -19,6 +19,7 @@ add_library(tmprl_learning
   src/results_folder.cpp
   src/build_info.cpp
   src/recording.cpp
+  src/recording_read.cpp
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning

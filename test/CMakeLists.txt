@@ -3,6 +3,13 @@ include(GoogleTest)
 
 # One test program per target, mirroring the source tree. support/ holds the shared helpers and
 # the exact references (tmprl_reference_grid, tmprl_reference_paths).
+add_executable(test_core
+  core/test_rng.cpp
+  core/test_suggest.cpp
+)
+target_link_libraries(test_core PRIVATE tmprl::core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
+
 add_executable(test_world
   world/test_geometry.cpp
   world/test_world_loader.cpp
@@ -23,7 +30,6 @@ target_compile_definitions(test_world PRIVATE
 gtest_discover_tests(test_world DISCOVERY_TIMEOUT 60)
 
 add_executable(test_sim
-  sim/test_rng.cpp
   sim/test_diff_drive.cpp
   sim/test_door_controller.cpp
   sim/test_lidar.cpp
@@ -97,6 +103,19 @@ add_test(NAME cli.navigate_no_path_with_doors_closed COMMAND ${EXPECT_EXIT} 3 "o
   $<TARGET_FILE:tmprl> navigate small --from west_end --to desk_a --doors closed)
 add_test(NAME cli.navigate_unknown_landmark_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown landmark 'nowhere'"
   $<TARGET_FILE:tmprl> navigate small --from west_end --to nowhere)
+# Typos get help: the closest command, option, landmark, door or region, and the short lists.
+add_test(NAME cli.a_mistyped_command_names_the_closest COMMAND ${EXPECT_EXIT} 2
+  "unknown command 'navigat'; did you mean 'navigate'?" $<TARGET_FILE:tmprl> navigat small)
+add_test(NAME cli.a_mistyped_option_names_the_closest COMMAND ${EXPECT_EXIT} 2
+  "unknown option '--seeed'; did you mean '--seed'?" $<TARGET_FILE:tmprl> navigate small --to desk_b --seeed 3)
+add_test(NAME cli.a_mistyped_landmark_names_the_closest COMMAND ${EXPECT_EXIT} 2
+  "unknown landmark 'desk_bb'; did you mean 'desk_b'" $<TARGET_FILE:tmprl> navigate small --to desk_bb)
+add_test(NAME cli.a_mistyped_door_names_the_closest COMMAND ${EXPECT_EXIT} 2
+  "unknown door 'dor_a'; did you mean 'door_a'" $<TARGET_FILE:tmprl> navigate small --to dor_a@room_a)
+add_test(NAME cli.a_mistyped_region_lists_the_regions COMMAND ${EXPECT_EXIT} 2
+  "unknown region 'attic' (known: " $<TARGET_FILE:tmprl> plan small --from west_end --to attic)
+add_test(NAME cli.the_old_spelling_at_still_sets_the_time_of_day COMMAND ${EXPECT_EXIT} 0 "time of day: 10:52"
+  $<TARGET_FILE:tmprl> navigate small --to desk_b --at 10:52)
 add_test(NAME cli.navigate_to_door_approach COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
   $<TARGET_FILE:tmprl> navigate small --from desk_a --to door_ab@room_a --doors closed)
 add_test(NAME cli.bench_nav_smoke COMMAND bash -c "\"$1\" bench nav --scale 0.05 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" nav \"$2\""
@@ -122,8 +141,9 @@ add_executable(test_learning
   learning/test_merge.cpp
   learning/test_results_folder.cpp
   learning/test_agents.cpp
+  learning/test_recording.cpp
 )
-target_link_libraries(test_learning PRIVATE tmprl::learning GTest::gtest GTest::gtest_main)
+target_link_libraries(test_learning PRIVATE tmprl::learning fmt::fmt ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_include_directories(test_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/learning/src)
 target_compile_definitions(test_learning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_learning DISCOVERY_TIMEOUT 60)
@@ -212,9 +232,10 @@ add_test(NAME cli.import_ros_strict_exits_2 COMMAND ${EXPECT_EXIT} 2
 # Replays: a recorded drive as a page, checked in a real browser (Debian's chromium, headless,
 # through chromium-driver and selenium, networking off); bad recordings are exit 2.
 add_test(NAME replay.viewer_in_a_real_browser COMMAND bash -c
-  "mkdir -p \"$1\" && \"$2\" navigate office --to mail_room --record \"$1/office.rec\" > /dev/null && \"$2\" replay \"$1/office.rec\" --html \"$1/office.html\" && /usr/bin/python3 \"$3\" \"$1/office.rec\" \"$1/office.html\" \"$1/browser.png\""
-  _ ${CMAKE_BINARY_DIR}/test-out/replay $<TARGET_FILE:tmprl> ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_in_browser.py)
-set_tests_properties(replay.viewer_in_a_real_browser PROPERTIES PASS_REGULAR_EXPRESSION "ok: the viewer replays")
+  "mkdir -p \"$1\" && \"$2\" navigate \"$4\" --to mail_room --record \"$1/office.rec\" > /dev/null && \"$2\" replay \"$1/office.rec\" --html \"$1/office.html\" && /usr/bin/python3 \"$3\" \"$1/office.rec\" \"$1/office.html\" \"$1/browser.png\""
+  _ ${CMAKE_BINARY_DIR}/test-out/replay $<TARGET_FILE:tmprl> ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_in_browser.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/office_cart.yaml)
+set_tests_properties(replay.viewer_in_a_real_browser PROPERTIES PASS_REGULAR_EXPRESSION "cylinder at .*ok: the viewer replays")
 add_test(NAME replay.video_is_h264_as_long_as_the_drive_over_the_speed COMMAND bash -c
   "mkdir -p \"$1\" && \"$2\" navigate office --to kitchen --record \"$1/kitchen.rec\" > /dev/null && \"$2\" replay \"$1/kitchen.rec\" --video \"$1/kitchen.mp4\" --speed 4 --view follow && /usr/bin/python3 \"$3\" \"$1/kitchen.rec\" \"$1/kitchen.mp4\" 4 h264 && \"$2\" replay \"$1/kitchen.rec\" --gif \"$1/kitchen.gif\" --speed 10 && /usr/bin/python3 \"$3\" \"$1/kitchen.rec\" \"$1/kitchen.gif\" 10 gif"
   _ ${CMAKE_BINARY_DIR}/test-out/replay-video $<TARGET_FILE:tmprl> ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_video.py)
@@ -258,6 +279,10 @@ set_tests_properties(cli.results_never_silently_replaced_and_exit_codes PROPERTI
 add_test(NAME cli.a_day_world_from_the_command_line COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/day_world.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/day_world)
 set_tests_properties(cli.a_day_world_from_the_command_line PROPERTIES TIMEOUT 300)
+
+# The house check that CI runs (tools/house_check.py): each of its rules, broken once.
+add_test(NAME house.check_names_long_functions_big_files_cycles_and_stray_includes COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/tools/house_check.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/house)
 
 # Behaviours of the program no other test covers: plan's exits and options, navigate --json on a
 # static world, a rendered PNG's content, import-ros --start, reproduce --world bwi-3ne --quick.

@@ -1,32 +1,36 @@
-# The tmprl command line: one program, one subcommand per file in tools/tmprl/.
+# The tmprl command line: one program, in rooms by job (tools/tmprl/): commands/ one file per
+# subcommand, bench/ one file per benchmark, media/ the pictures, the replays (viewer page, video).
 add_executable(tmprl
   tmprl/main.cpp
-  tmprl/cmd_check.cpp
-  tmprl/cmd_plan.cpp
-  tmprl/cmd_navigate.cpp
-  tmprl/cmd_experiment.cpp
-  tmprl/cmd_render.cpp
-  tmprl/pictures.cpp
-  tmprl/cmd_reproduce.cpp
-  tmprl/cmd_import_ros.cpp
-  tmprl/cmd_slurm.cpp
-  tmprl/cmd_deploy.cpp
-  tmprl/cmd_bench.cpp
-  tmprl/bench_sim.cpp
-  tmprl/bench_plan.cpp
-  tmprl/bench_nav.cpp
-  tmprl/bench_experiment.cpp
-  tmprl/bench_render.cpp
-  tmprl/bench_realmap.cpp
-  tmprl/bench_soak.cpp
-  tmprl/bench_crowd.cpp
-  tmprl/bench_floor.cpp
-  tmprl/bench_replay.cpp
-  tmprl/bench_segmentation.cpp
-  tmprl/cmd_replay.cpp
-  tmprl/replay_html.cpp
-  tmprl/replay_video.cpp
-  tmprl/video.cpp
+  # One subcommand per file.
+  tmprl/commands/cmd_bench.cpp
+  tmprl/commands/cmd_check.cpp
+  tmprl/commands/cmd_deploy.cpp
+  tmprl/commands/cmd_experiment.cpp
+  tmprl/commands/cmd_import_ros.cpp
+  tmprl/commands/cmd_navigate.cpp
+  tmprl/commands/cmd_plan.cpp
+  tmprl/commands/cmd_render.cpp
+  tmprl/commands/cmd_replay.cpp
+  tmprl/commands/cmd_reproduce.cpp
+  tmprl/commands/cmd_slurm.cpp
+  # tmprl bench NAME: one benchmark per file.
+  tmprl/bench/bench_crowd.cpp
+  tmprl/bench/bench_experiment.cpp
+  tmprl/bench/bench_floor.cpp
+  tmprl/bench/bench_nav.cpp
+  tmprl/bench/bench_plan.cpp
+  tmprl/bench/bench_realmap.cpp
+  tmprl/bench/bench_render.cpp
+  tmprl/bench/bench_replay.cpp
+  tmprl/bench/bench_segmentation.cpp
+  tmprl/bench/bench_sim.cpp
+  tmprl/bench/bench_soak.cpp
+  # Pictures, replays and videos.
+  tmprl/media/pictures.cpp
+  tmprl/media/replay_html.cpp
+  tmprl/media/replay_video.cpp
+  tmprl/media/video.cpp
 )
 target_include_directories(tmprl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tmprl)
 # Videos of replays (video.cpp): FFmpeg's libraries, found through pkg-config.

@@ -12,7 +12,7 @@ packages=(
   libpng-dev gringo python3 python3-matplotlib
   python3-pil python3-yaml   # test/data/maps/make_floors.py, the segmentation corpus
   pybind11-dev python3-dev python3-numpy python3-pytest   # the Python module and its tests
-  clang-format-14   # tools/format.sh, which CI runs
+  clang-format-14 universal-ctags   # tools/format.sh and tools/house_check.py, which CI runs
   slurm-wlm munge   # tools/slurm/local-cluster.sh and the Slurm test
   chromium chromium-driver python3-selenium   # the replay viewer's test in a real browser
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev   # replay videos (FFmpeg's libraries)

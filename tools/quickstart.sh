@@ -42,7 +42,7 @@ build/bin/tmprl bench segmentation --out "$out/bench/segmentation.json"
 build/bin/tmprl import-ros worlds/maps/bwi-floors/1/1.yaml --out "$out/floor1/world.yaml" --picture "$out/floor1/world.png"
 build/bin/tmprl check "$out/floor1/world.yaml" > "$out/floor1/check.txt"
 # The day: a class break in the office's north corridor, drawn with its people.
-build/bin/tmprl navigate office-day --from start_area --to door_top@corridor_n8 --doors closed --at 10:52 \
+build/bin/tmprl navigate office-day --from start_area --to door_top@corridor_n8 --doors closed --time-of-day 10:52 \
   --seed 1 --json --trajectory "$out/class-break.csv" --people "$out/class-break-people.csv" | tee "$out/class-break.json"
 build/bin/tmprl render office-day --trajectory "$out/class-break.csv=class break" --people "$out/class-break-people.csv" \
   --at 60 --out "$out/class-break.png"

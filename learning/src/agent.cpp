@@ -65,7 +65,7 @@ const char* toString(MotionUnits units) {
 }
 
 Agent::Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::TaskPlanner& planner,
-             planning::MotionPlanner* motion, AgentParams params, sim::Rng explore)
+             planning::MotionPlanner* motion, AgentParams params, Rng explore)
     : kind_(kind),
       domain_(domain),
       planner_(planner),

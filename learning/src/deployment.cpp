@@ -9,7 +9,7 @@
 
 #include "files.hpp"
 #include "tmprl/learning/evaluation.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/seeds.hpp"
 
 namespace tmprl::learning {
 
@@ -57,7 +57,7 @@ std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::Wor
       const TaskSpec& task = c.tasks[cell.task->task];
       const world::TimeWindow& w = windows[cell.window];
       // Executions start in the middle of the window, each with its own seeded world.
-      const std::uint64_t seed = sim::deriveSeed(c.seed, fmt::format("oracle/{}/{}", task.name, cell.window));
+      const std::uint64_t seed = seeds::oracle(c.seed, task.name, static_cast<int>(cell.window));
       const auto m = measurePlan(spec, planThroughDoors(cell.task->plans[cell.plan]), task.from,
                                  d.oracle_executions, seed, c.execution, 0.5 * (w.from + w.to));
       rows[i] = {task.name, w, m.plan, m.executions, m.successes, m.cost_mean, m.time_mean, false};

@@ -4,13 +4,14 @@
 #include <stdexcept>
 
 #include "tmprl/learning/agent.hpp"
+#include "tmprl/seeds.hpp"
 #include "tmprl/sim/world.hpp"
 
 namespace tmprl::learning {
 
 PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& names,
                             const std::string& from_landmark, int executions, std::uint64_t seed,
-                            const ExecutionParams& params, double start_of_day) {
+                            const ExecutionParams& params, double time_of_day) {
   const planning::SymbolicDomain domain(world);
   const int landmark = world.landmarkIndex(from_landmark);
   if (landmark < 0) throw std::invalid_argument("unknown landmark '" + from_landmark + "'");
@@ -27,7 +28,7 @@ PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std
       throw std::invalid_argument("action '" + domain.actionName(step.action) + "' cannot be executed there");
     s = *next;
   }
-  planning::MotionPlanner motion(world, sim::deriveSeed(seed, "motion"));
+  planning::MotionPlanner motion(world, seeds::motion(seed));
   PlanMeasurement m;
   m.actions = static_cast<int>(plan.size());
   m.plan = planning::planText(domain, plan);
@@ -37,7 +38,7 @@ PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std
   Executor executor(w, motion, domain, params);
   std::vector<double> times;
   for (int e = 0; e < executions; ++e) {
-    w.reset(sim::deriveSeed(sim::deriveSeed(seed, "table2"), static_cast<std::uint64_t>(e)), start_of_day);
+    w.reset(seeds::table2(seed, e), time_of_day);
     w.teleportRobot(world.landmarks[landmark].pose);
     world::Trajectory drive{{0.0, w.robotPose()}};
     executor.record(&drive);

@@ -19,6 +19,7 @@
 #include "job.hpp"
 #include "progress.hpp"
 #include "tmprl/learning/build_info.hpp"
+#include "tmprl/seeds.hpp"
 
 namespace tmprl::learning {
 namespace fs = std::filesystem;
@@ -88,7 +89,7 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
   Progress progress(static_cast<int>(jobs.size()) * std::max(0, c.episodesPerRun()),
                     options.progress ? &std::cerr : nullptr,
                     isatty(2) ? ProgressStyle::Bar : ProgressStyle::Lines);
-  const std::uint64_t motion_seed = motionSeed(c.seed);
+  const std::uint64_t motion_seed = seeds::motion(c.seed);
 
   // One roadmap, built once and shared; one motion planner per thread over it. The roadmap
   // depends on the seed only and a planner's cost cache returns what it would compute, so

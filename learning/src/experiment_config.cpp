@@ -218,18 +218,16 @@ void checkAgainstWorld(Context& ctx, const std::string& file_name, ExperimentCon
   const world::WorldSpec w = world::loadWorld(c.world);
   for (const auto& t : c.tasks) {
     if (w.landmarkIndex(t.from) < 0)
-      ctx.error(t.where, "tasks",
-                "task '" + t.name + "': unknown landmark '" + t.from + "' in world '" + w.name + "'");
+      ctx.error(t.where, "tasks", "task '" + t.name + "': " + w.unknownLandmark(t.from));
     if (w.regionIndex(t.to) < 0)
-      ctx.error(t.where, "tasks",
-                "task '" + t.name + "': unknown region '" + t.to + "' in world '" + w.name + "'");
+      ctx.error(t.where, "tasks", "task '" + t.name + "': " + w.unknownRegion(t.to));
   }
   for (const auto& dt : c.deployment.tasks)
     for (const auto& plan : dt.plans)
       for (const auto& door : plan)
         if (w.doorIndex(door) < 0)
           ctx.error(dt.where, "deployment.tasks",
-                    "a plan of task '" + c.tasks[dt.task].name + "' names unknown door '" + door + "'");
+                    "a plan of task '" + c.tasks[dt.task].name + "' names an " + w.unknownDoor(door));
 }
 }  // namespace
 
@@ -288,7 +286,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   if (c.record != "drawn" && c.record != "all" && c.record != "none")
     ctx.error(m.get("record"), "record", "record must be 'drawn', 'all' or 'none', not '" + c.record + "'");
   if (const YAML::Node t = m.get("time_of_day"); t.IsDefined())
-    if (auto v = world::yaml::toTimeOfDay(ctx, t, "time_of_day")) c.start_of_day = *v;
+    if (auto v = world::yaml::toTimeOfDay(ctx, t, "time_of_day")) c.time_of_day = *v;
   if (c.runs < 1) ctx.error(m.get("runs"), "runs", "runs must be at least 1");
   if (c.episodes < 1) ctx.error(m.get("episodes"), "episodes", "episodes must be at least 1");
 

@@ -1,29 +1,14 @@
 #pragma once
-// Result files written so that a reader, or a kill, never sees half of one (private to
-// tmprl::learning): each is written under a temporary name and renamed into place.
+// Reading result files back (private to tmprl::learning); writing them whole is
+// tmprl/atomic_file.hpp's.
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "tmprl/atomic_file.hpp"
+
 namespace tmprl::learning {
-
-/// A file written under `path`.tmp and renamed to `path` on commit(); streamed, so the whole
-/// text is never held in memory. Destroyed without commit(), it leaves `path` untouched.
-class AtomicFile {
- public:
-  explicit AtomicFile(std::filesystem::path path);
-  std::ofstream& stream() { return out_; }
-  /// Closes and renames into place; throws std::runtime_error when the file could not be written.
-  void commit();
-
- private:
-  std::filesystem::path path_, tmp_;
-  std::ofstream out_;
-};
-
-/// Writes `text` to `path` through an AtomicFile.
-void writeAtomically(const std::filesystem::path& path, const std::string& text);
 
 /// The whole file as bytes (empty when it cannot be read).
 std::string readFile(const std::filesystem::path& path);

@@ -10,6 +10,7 @@
 #include "tmprl/check.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/learning/results.hpp"
+#include "tmprl/seeds.hpp"
 #include "tmprl/sim/world.hpp"
 #include "tmprl/world/trajectory.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -18,9 +19,6 @@ namespace tmprl::learning {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Episode e of run r draws its world from index r * kRunSeedStride + e (docs/experiments.md).
-constexpr std::uint64_t kRunSeedStride = 1000000u;
 
 // The two part files of one job, with their headers, flushed after every episode.
 class PartWriter {
@@ -56,13 +54,21 @@ struct Run {
   int run = 0;
 };
 
+// An episode's row and what ended it: "reached" when the task was done, else the failing
+// action's status ("no_path" when no plan was found).
+struct EpisodeEnd {
+  EpisodeRow row;
+  ActionStatus outcome = ActionStatus::NoPath;
+};
+
 // One episode from the robot at the task's start: plan (line 4 of Algorithm 2), execute each
-// action in physics, learn from every transition. Writes its action rows; returns its row.
-EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed) {
+// action in physics, learn from every transition. Writes its action rows.
+EpisodeEnd runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed) {
   const JobContext& ctx = r.ctx;
   const EpisodePlan ep = r.agent.plan(task);
   planning::SymbolicState s = ctx.domain.initialState(task.from_landmark);
-  EpisodeRow row;
+  EpisodeEnd end;
+  EpisodeRow& row = end.row;
   row.agent = r.agent_name;
   row.run = r.run;
   row.episode = episode;
@@ -83,11 +89,13 @@ EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
                           o.status, o.reward, o.sim_time, o.distance});
     if (!o.success()) {
       row.success = false;
+      end.outcome = o.status;
       break;
     }
     s = *next;
   }
   row.success = row.success && s.in == task.goal_region;
+  if (row.success) end.outcome = ActionStatus::Reached;
   row.sim_time = r.world.time();
   row.plan = planning::planText(ctx.domain, ep.plan);
   row.n_actions = static_cast<int>(ep.plan.size());
@@ -96,134 +104,178 @@ EpisodeRow runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
   row.explored = ep.explored;
   row.quality = ep.plan.quality;
   row.tmp_iterations = ep.tmp_iterations;
-  return row;
+  return end;
 }
+
+// One job as it runs: its agent, world and executor, and what it keeps of its episodes (the
+// part files, the drawn drives with their people, and the recordings).
+class Job {
+ public:
+  Job(const JobContext& ctx, int job, planning::MotionPlanner& motion, const fs::path& parts,
+      std::atomic<int>& budget, std::atomic<int>& episodes_done)
+      : ctx_(ctx),
+        c_(ctx.config),
+        agent_index_(job / c_.runs),
+        kind_(c_.agents[agent_index_]),
+        run_(job % c_.runs),
+        name_(c_.jobName(job)),
+        agent_name_(c_.agentName(agent_index_)),
+        parts_(parts),
+        trajectories_(parts.parent_path() / "trajectories"),
+        recordings_(parts.parent_path() / "recordings"),
+        budget_(budget),
+        episodes_done_(episodes_done),
+        out_(parts, name_),
+        planner_(c_.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain)
+                                        : planning::makeNativePlanner(ctx.domain)),
+        world_(ctx.spec, c_.seed),
+        executor_(world_, motion, ctx.domain, c_.execution),
+        params_(paramsOf(c_, agent_index_)),
+        agent_(kind_, ctx.domain, *planner_, kind_ == AgentKind::TpRl ? nullptr : &motion, params_,
+               Rng(seeds::exploration(c_.seed, agent_name_, run_))),
+        r_{ctx, agent_, executor_, world_, motion, out_, agent_name_, run_},
+        has_people_(ctx.spec.hasPeople()) {
+    fs::create_directories(trajectories_);
+    executor_.record(&samples_);
+    // Worlds with people record them beside the drives, for pictures at a moment.
+    if (has_people_) executor_.recordPeople(&people_);
+    // Recordings for tmprl replay: every episode is recorded in memory, the kept ones written.
+    if (c_.record != "none") executor_.recordTo(&recorder_);
+  }
+
+  JobEnd run() {
+    const bool finished = c_.deployment.enabled ? runDays() : runSchedule();
+    if (finished) std::ofstream(parts_ / (name_ + ".done")) << episode_ << '\n';
+    return {episode_, finished};
+  }
+
+ private:
+  static AgentParams paramsOf(const ExperimentConfig& c, int agent_index) {
+    AgentParams params = c.agent;
+    params.time_buckets = c.time_buckets.at(agent_index);
+    return params;
+  }
+
+  Task taskOf(const TaskSpec& ts) const {
+    return Task{ts.name, ctx_.spec.landmarkIndex(ts.from), ctx_.spec.regionIndex(ts.to)};
+  }
+
+  bool stopNow() {
+    if (budget_.fetch_sub(1) <= 0) return true;  // killed, for the resume tests
+    return ctx_.stop && ctx_.stop->load();       // asked to stop: --resume goes on from here
+  }
+
+  // The schedule's episodes, each at the config's time of day. False when stopped early.
+  bool runSchedule() {
+    const auto schedule = c_.effectiveSchedule();
+    const int total = c_.episodesPerRun();
+    for (std::size_t si = 0; si < schedule.size(); ++si) {
+      const ScheduleItem& item = schedule[si];
+      const auto& ts = *std::find_if(c_.tasks.begin(), c_.tasks.end(),
+                                     [&](const TaskSpec& t) { return t.name == item.task; });
+      if (si > 0 && !item.keep_values) agent_.resetValues();
+      for (int e = 0; e < item.episodes; ++e) {
+        if (stopNow()) return false;
+        runOne(taskOf(ts), c_.time_of_day, 1, [&](const EpisodeRow&) { return episode_ + 1 == total; });
+      }
+    }
+    return true;
+  }
+
+  // Working days: tasks drawn by weight one after another, each starting when the last ended
+  // plus the gap; the same draws for every agent of a run (docs/deployment.md).
+  bool runDays() {
+    const Deployment& d = c_.deployment;
+    Rng draws(seeds::deploymentTasks(c_.seed, run_));
+    double total_weight = 0.0;
+    for (const auto& dt : d.tasks) total_weight += dt.weight;
+    for (int day = 1; day <= d.days; ++day)
+      for (double t = d.day_start; t < d.day_end;) {
+        if (stopNow()) return false;
+        double u = draws.uniform() * total_weight;
+        std::size_t pick = 0;
+        while (pick + 1 < d.tasks.size() && u >= d.tasks[pick].weight) u -= d.tasks[pick++].weight;
+        const double gap = d.gap_max > d.gap_min ? draws.uniform(d.gap_min, d.gap_max) : d.gap_min;
+        agent_.setBucket(d.bucketOf(t, params_.time_buckets));
+        const EpisodeRow row = runOne(taskOf(c_.tasks[d.tasks[pick].task]), t, day, [&](const EpisodeRow& e) {
+          return day == d.days && t + e.sim_time + gap >= d.day_end;
+        });
+        t += row.sim_time + gap;
+      }
+    return true;
+  }
+
+  // One episode of `task` starting at `time_of_day` on `day`; is_last(row) when it is the job's last.
+  template <class IsLast>
+  EpisodeRow runOne(const Task& task, double time_of_day, int day, IsLast is_last) {
+    const std::uint64_t seed = seeds::episode(c_.seed, run_, episode_);
+    world_.reset(seed, time_of_day);
+    world_.teleportRobot(ctx_.spec.landmarks[task.from_landmark].pose);
+    samples_.clear();
+    samples_.push_back({world_.time(), world_.robotPose()});
+    people_.clear();
+    if (has_people_) executor_.recordPeople(&people_);  // from the episode's start
+    if (c_.record != "none")
+      recorder_.begin(world_,
+                      fmt::format("{}, run {}, episode {}: {}", agent_name_, run_, episode_, task.name));
+    EpisodeEnd end = runEpisode(r_, task, episode_, seed);
+    EpisodeRow& row = end.row;
+    row.day = day;
+    row.time_of_day = time_of_day;
+    out_.write(row);
+    out_.flush();
+    keep(end, plans_seen_.insert(row.plan).second || is_last(row));
+    ++episodes_done_;
+    ++episode_;
+    return row;
+  }
+
+  // The drive of each plan's first execution in this job, and of the job's last episode, are
+  // `drawn`; their recordings are kept as the config's `record` says ("drawn": run 0's).
+  void keep(const EpisodeEnd& end, bool drawn) {
+    if (drawn) {
+      const fs::path file = trajectories_ / fmt::format("{}-ep{:04d}.csv", name_, episode_);
+      world::writeTrajectoryCsv(file.string(), samples_);
+      if (has_people_) world::writePeopleCsv(peopleFile(file.string()), people_);
+    }
+    if (c_.record == "all" || (c_.record == "drawn" && drawn && run_ == 0)) {
+      recorder_.end(world_, toString(end.outcome));
+      recorder_.write(recordings_ / fmt::format("{}-ep{:04d}.rec", name_, episode_));
+    }
+  }
+
+  const JobContext& ctx_;
+  const ExperimentConfig& c_;
+  const int agent_index_;
+  const AgentKind kind_;
+  const int run_;
+  const std::string name_, agent_name_;
+  const fs::path parts_, trajectories_, recordings_;
+  std::atomic<int>& budget_;
+  std::atomic<int>& episodes_done_;
+  PartWriter out_;
+  std::unique_ptr<planning::TaskPlanner> planner_;
+  sim::World world_;
+  Executor executor_;
+  const AgentParams params_;
+  Agent agent_;
+  Run r_;
+  const bool has_people_;
+  world::Trajectory samples_;
+  world::PeopleRecord people_;
+  std::set<std::string> plans_seen_;
+  Recorder recorder_;
+  int episode_ = 0;
+};
 
 }  // namespace
-
-std::uint64_t episodeSeed(std::uint64_t seed, int run, int episode) {
-  return sim::deriveSeed(sim::deriveSeed(seed, "episode"), static_cast<std::uint64_t>(run) * kRunSeedStride +
-                                                               static_cast<std::uint64_t>(episode));
-}
-
-std::uint64_t motionSeed(std::uint64_t seed) {
-  return sim::deriveSeed(seed, "motion");
-}
 
 JobContext::JobContext(const ExperimentConfig& c)
     : config(c), spec(world::loadWorld(c.world)), domain(spec) {}
 
 JobEnd runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, const fs::path& parts,
               std::atomic<int>& budget, std::atomic<int>& episodes_done) {
-  const ExperimentConfig& c = ctx.config;
-  const int agent_index = job / c.runs;
-  const AgentKind kind = c.agents[agent_index];
-  const int run = job % c.runs;
-  const std::string name = c.jobName(job);
-  const std::string agent_name = c.agentName(agent_index);
-  PartWriter out(parts, name);
-
-  auto planner = c.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain)
-                                       : planning::makeNativePlanner(ctx.domain);
-  sim::World world(ctx.spec, c.seed);
-  Executor executor(world, motion, ctx.domain, c.execution);
-  AgentParams params = c.agent;
-  params.time_buckets = c.time_buckets.at(agent_index);
-  Agent agent(kind, ctx.domain, *planner, kind == AgentKind::TpRl ? nullptr : &motion, params,
-              sim::Rng(sim::deriveSeed(c.seed, fmt::format("explore/{}/{}", agent_name, run))));
-  Run r{ctx, agent, executor, world, motion, out, agent_name, run};
-
-  const fs::path trajectories = parts.parent_path() / "trajectories";
-  fs::create_directories(trajectories);
-  world::Trajectory samples;
-  executor.record(&samples);
-  // Worlds with people record them beside the drives, for pictures at a moment.
-  world::PeopleRecord people;
-  const bool has_people = ctx.spec.hasPeople();
-  if (has_people) executor.recordPeople(&people);
-  std::set<std::string> plans_seen;
-  // Recordings for tmprl replay: every episode is recorded in memory, the kept ones written.
-  const fs::path recordings = parts.parent_path() / "recordings";
-  Recorder recorder;
-  if (c.record != "none") executor.recordTo(&recorder);
-
-  int episode = 0;
-  // One episode of `task` starting at `time_of_day` on `day`; `last` when it is the job's last.
-  auto runOne = [&](const Task& task, double time_of_day, int day, auto is_last) {
-    const std::uint64_t seed = episodeSeed(c.seed, run, episode);
-    world.reset(seed, time_of_day);
-    world.teleportRobot(ctx.spec.landmarks[task.from_landmark].pose);
-    samples.clear();
-    samples.push_back({world.time(), world.robotPose()});
-    people.clear();
-    if (has_people) executor.recordPeople(&people);  // from the episode's start
-    if (c.record != "none")
-      recorder.begin(world, fmt::format("{}, run {}, episode {}: {}", agent_name, run, episode, task.name));
-    EpisodeRow row = runEpisode(r, task, episode, seed);
-    row.day = day;
-    row.time_of_day = time_of_day;
-    out.write(row);
-    out.flush();
-    // The drive of each plan's first execution in this job, and of the job's last episode.
-    const bool drawn = plans_seen.insert(row.plan).second || is_last(row);
-    if (drawn) {
-      const fs::path file = trajectories / fmt::format("{}-ep{:04d}.csv", name, episode);
-      world::writeTrajectoryCsv(file.string(), samples);
-      if (has_people) world::writePeopleCsv(peopleFile(file.string()), people);
-    }
-    // "drawn": the episodes the pictures draw, run 0's first execution of each plan and its last.
-    if (c.record == "all" || (c.record == "drawn" && drawn && run == 0)) {
-      recorder.end(world, row.success ? "success" : "failure");
-      recorder.write(recordings / fmt::format("{}-ep{:04d}.rec", name, episode));
-    }
-    ++episodes_done;
-    ++episode;
-    return row;
-  };
-  auto stopNow = [&] {
-    if (budget.fetch_sub(1) <= 0) return true;  // killed, for the resume tests
-    return ctx.stop && ctx.stop->load();        // asked to stop: --resume goes on from here
-  };
-  auto taskOf = [&](const TaskSpec& ts) {
-    return Task{ts.name, ctx.spec.landmarkIndex(ts.from), ctx.spec.regionIndex(ts.to)};
-  };
-
-  if (c.deployment.enabled) {
-    // Working days: tasks drawn by weight one after another, each starting when the last ended
-    // plus the gap; the same draws for every agent of a run (docs/deployment.md).
-    const Deployment& d = c.deployment;
-    sim::Rng draws(sim::deriveSeed(c.seed, fmt::format("deployment/{}", run)));
-    double total_weight = 0.0;
-    for (const auto& dt : d.tasks) total_weight += dt.weight;
-    for (int day = 1; day <= d.days; ++day)
-      for (double t = d.day_start; t < d.day_end;) {
-        if (stopNow()) return {episode, false};
-        double u = draws.uniform() * total_weight;
-        std::size_t pick = 0;
-        while (pick + 1 < d.tasks.size() && u >= d.tasks[pick].weight) u -= d.tasks[pick++].weight;
-        const double gap = d.gap_max > d.gap_min ? draws.uniform(d.gap_min, d.gap_max) : d.gap_min;
-        agent.setBucket(d.bucketOf(t, params.time_buckets));
-        const EpisodeRow row = runOne(taskOf(c.tasks[d.tasks[pick].task]), t, day, [&](const EpisodeRow& e) {
-          return day == d.days && t + e.sim_time + gap >= d.day_end;
-        });
-        t += row.sim_time + gap;
-      }
-  } else {
-    const auto schedule = c.effectiveSchedule();
-    const int total = c.episodesPerRun();
-    for (std::size_t si = 0; si < schedule.size(); ++si) {
-      const ScheduleItem& item = schedule[si];
-      const auto& ts = *std::find_if(c.tasks.begin(), c.tasks.end(),
-                                     [&](const TaskSpec& t) { return t.name == item.task; });
-      if (si > 0 && !item.keep_values) agent.resetValues();
-      for (int e = 0; e < item.episodes; ++e) {
-        if (stopNow()) return {episode, false};
-        runOne(taskOf(ts), c.start_of_day, 1, [&](const EpisodeRow&) { return episode + 1 == total; });
-      }
-    }
-  }
-  std::ofstream(parts / (name + ".done")) << episode << '\n';
-  return {episode, true};
+  return Job(ctx, job, motion, parts, budget, episodes_done).run();
 }
 
 }  // namespace tmprl::learning

@@ -2,9 +2,9 @@
 // One job of an experiment: one agent's one run, every episode of its schedule, executed in
 // physics (private to tmprl::learning; the runner in experiment.cpp hands jobs to threads).
 //
-// Seeds: episode e of run r uses deriveSeed(deriveSeed(seed, "episode"), r * 1e6 + e) for the
-// world, the same for every agent (common random numbers); the agent's exploration stream is
-// derived from the seed, the agent and the run. A job's files depend on nothing else.
+// Seeds (tmprl/seeds.hpp): episode e of run r uses seeds::episode(seed, r, e) for the world, the
+// same for every agent (common random numbers); the agent's exploration stream is
+// seeds::exploration(seed, agent, run). A job's files depend on nothing else.
 
 #include <atomic>
 #include <filesystem>

@@ -14,74 +14,178 @@ namespace tmprl::learning {
 namespace {
 
 namespace fs = std::filesystem;
+using nlohmann::json;
 
 // A tenth of a millimetre (and of a milliradian) is finer than anything drawn; rounding keeps
-// files small.
+// files small. Ranges are kept to the millimetre. Both are idempotent, so a recording read back
+// writes the same text.
 double fine(double v) {
   return std::round(v * 1e4) / 1e4;
 }
-nlohmann::json point(const world::Vec2& p) {
+json point(const world::Vec2& p) {
   return {fine(p.x()), fine(p.y())};
 }
-nlohmann::json pose(const world::Pose2& p) {
+json pose(const world::Pose2& p) {
   return {fine(p.position.x()), fine(p.position.y()), fine(p.yaw)};
 }
 
-nlohmann::json describe(const sim::World& world, const std::string& title) {
-  const world::WorldSpec& s = world.spec();
-  nlohmann::json walls = nlohmann::json::array(), doors = nlohmann::json::array(),
-                 regions = nlohmann::json::array();
-  for (const auto& w : s.walls) {
-    const world::Vec2 u = w.axis();
-    walls.push_back({fine(w.center().x()), fine(w.center().y()), fine(w.halfLength()), fine(w.halfWidth()),
-                     fine(std::atan2(u.y(), u.x()))});
-  }
-  for (const auto& o : s.obstacles)
-    if (o.shape == world::ObstacleSpec::Shape::Box)
-      walls.push_back({fine(o.pose.position.x()), fine(o.pose.position.y()), fine(0.5 * o.size.x()),
-                       fine(0.5 * o.size.y()), fine(o.pose.yaw)});
-  for (const auto& d : s.doors) {
+// --- the lines of the file ---------------------------------------------------------------------
+
+json headerJson(const RecordingHeader& h) {
+  json walls = json::array(), doors = json::array(), regions = json::array();
+  for (const auto& b : h.walls)
+    walls.push_back({fine(b.x), fine(b.y), fine(b.half_length), fine(b.half_width), fine(b.yaw)});
+  for (const auto& d : h.doors) {
     doors.push_back({{"name", d.name},
                      {"center", point(d.center)},
                      {"yaw", fine(d.yaw)},
                      {"width", fine(d.width)},
                      {"thickness", fine(d.thickness)}});
-    if (d.model == world::DoorModel::Hinge)  // where the leaf hangs: frames carry its angle
-      doors.back()["leaf"] = {{"hinge_end", d.swing.hinge_end},
-                              {"toward", d.swing.toward},
-                              {"open_angle", fine(d.swing.open_angle)}};
+    if (d.leaf)
+      doors.back()["leaf"] = {{"hinge_end", d.leaf->hinge_end},
+                              {"toward", d.leaf->toward},
+                              {"open_angle", fine(d.leaf->open_angle)}};
   }
-  for (const auto& r : s.regions) {
-    nlohmann::json poly = nlohmann::json::array();
+  for (const auto& r : h.regions) {
+    json poly = json::array();
     for (const auto& p : r.polygon) poly.push_back(point(p));
     regions.push_back({{"name", r.name}, {"polygon", poly}});
   }
+  json out{{"format", kRecordingFormat},
+           {"version", kRecordingVersion},
+           {"title", h.title},
+           {"world", h.world},
+           {"time_of_day", h.time_of_day},
+           {"robot", {{"radius", h.robot_radius}}},
+           {"lidar",
+            {{"rays", h.lidar.rays},
+             {"angle_min", h.lidar.angle_min},
+             {"angle_increment", h.lidar.angle_increment},
+             {"range_max", h.lidar.range_max}}},
+           {"walls", walls},
+           {"doors", doors},
+           {"regions", regions},
+           {"people", h.people},
+           {"person_radius", h.person_radius}};
+  if (!h.cylinders.empty()) {
+    json cylinders = json::array();
+    for (const auto& c : h.cylinders) cylinders.push_back({fine(c.x), fine(c.y), fine(c.radius)});
+    out["cylinders"] = cylinders;
+  }
+  return out;
+}
+
+json frameJson(const RecordedFrame& f, bool people) {
+  json j{{"t", fine(f.t)}, {"pose", pose(f.pose)}, {"doors", f.doors}, {"action", f.action}};
+  if (!f.leaves.empty()) {
+    json leaves = json::array();
+    for (double a : f.leaves) leaves.push_back(fine(a));
+    j["leaves"] = leaves;
+  }
+  if (people) {
+    json ps = json::array();
+    for (const auto& p : f.people) ps.push_back(point(p));
+    j["people"] = ps;
+  }
+  return j;
+}
+
+json scanJson(const RecordedScan& s) {
+  std::vector<double> ranges(s.ranges.size());
+  for (std::size_t i = 0; i < ranges.size(); ++i) ranges[i] = std::round(s.ranges[i] * 1e3) / 1e3;
+  return {{"t", fine(s.t)}, {"scan", ranges}, {"from", pose(s.from)}};
+}
+
+json pathJson(const RecordedPath& p) {
+  json pts = json::array();
+  for (const auto& q : p.points) pts.push_back(point(q));
+  return {{"t", fine(p.t)}, {"path", pts}};
+}
+
+json endJson(const Recording& r) {
+  return {{"end", true}, {"outcome", r.outcome}, {"sim_time", fine(r.sim_time)}};
+}
+
+// The world as it is drawn, rounded as it is written.
+RecordingHeader describe(const sim::World& world, const std::string& title) {
+  const world::WorldSpec& s = world.spec();
+  RecordingHeader h;
+  h.title = title;
+  h.world = s.name;
+  h.time_of_day = world.timeOfDay();
+  h.robot_radius = s.robot.footprint_radius;
+  for (const auto& w : s.walls) {
+    const world::Vec2 u = w.axis();
+    h.walls.push_back(
+        {w.center().x(), w.center().y(), w.halfLength(), w.halfWidth(), std::atan2(u.y(), u.x())});
+  }
+  for (const auto& o : s.obstacles) {
+    if (o.shape == world::ObstacleSpec::Shape::Box)
+      h.walls.push_back(
+          {o.pose.position.x(), o.pose.position.y(), 0.5 * o.size.x(), 0.5 * o.size.y(), o.pose.yaw});
+    else
+      h.cylinders.push_back({o.pose.position.x(), o.pose.position.y(), o.radius});
+  }
+  for (const auto& d : s.doors) {
+    RecordingHeader::Door door{d.name, d.center, d.yaw, d.width, d.thickness, std::nullopt};
+    if (d.model == world::DoorModel::Hinge)
+      door.leaf = RecordingHeader::Leaf{d.swing.hinge_end, d.swing.toward, d.swing.open_angle};
+    h.doors.push_back(door);
+  }
+  for (const auto& r : s.regions) h.regions.push_back({r.name, r.polygon});
   const world::LidarSpec& lidar = s.robot.lidar;
-  double angle_min = 0.0, increment = 0.0;
-  sim::lidarAngles(lidar, angle_min, increment);
-  return {{"format", kRecordingFormat},
-          {"version", kRecordingVersion},
-          {"title", title},
-          {"world", s.name},
-          {"start_of_day", world.timeOfDay()},
-          {"robot", {{"radius", s.robot.footprint_radius}}},
-          {"lidar",
-           {{"rays", lidar.rays},
-            {"angle_min", angle_min},
-            {"angle_increment", increment},
-            {"range_max", lidar.range_max}}},
-          {"walls", walls},
-          {"doors", doors},
-          {"regions", regions}};
+  h.lidar.rays = lidar.rays;
+  h.lidar.range_max = lidar.range_max;
+  sim::lidarAngles(lidar, h.lidar.angle_min, h.lidar.angle_increment);
+  h.people = s.hasPeople();
+  return h;
 }
 
 }  // namespace
+
+// --- Recording ----------------------------------------------------------------------------------
+
+double Recording::duration() const {
+  return std::max(frames.empty() ? 0.0 : frames.back().t, sim_time);
+}
+
+namespace {
+template <class List>
+int lastAt(const List& list, double t) {
+  const auto it =
+      std::upper_bound(list.begin(), list.end(), t, [](double v, const auto& r) { return v < r.t; });
+  return static_cast<int>(it - list.begin()) - 1;
+}
+}  // namespace
+
+int Recording::frameAt(double t) const {
+  return lastAt(frames, t);
+}
+int Recording::scanAt(double t) const {
+  return lastAt(scans, t);
+}
+int Recording::pathAt(double t) const {
+  return lastAt(paths, t);
+}
+
+world::Pose2 Recording::poseAt(double t) const {
+  const int i = std::max(0, frameAt(t));
+  const world::Pose2 a = frames[i].pose;
+  if (i + 1 >= static_cast<int>(frames.size())) return a;
+  const double t0 = frames[i].t, t1 = frames[i + 1].t;
+  if (t <= t0 || t1 <= t0) return a;
+  const world::Pose2& g = frames[i + 1].pose;
+  const double s = (t - t0) / (t1 - t0);
+  const double dyaw = std::remainder(g.yaw - a.yaw, 2.0 * M_PI);
+  return world::Pose2{a.position + s * (g.position - a.position), a.yaw + s * dyaw};
+}
+
+// --- Recorder -----------------------------------------------------------------------------------
 
 void Recorder::begin(const sim::World& world, const std::string& title) {
   *this = Recorder();
   active_ = true;
   header_ = describe(world, title);
-  header_["people"] = world.spec().hasPeople();
   for (const auto& d : world.spec().doors) hinged_ = hinged_ || d.model == world::DoorModel::Hinge;
   t0_ = world.time();
   last_scan_ = world.scanCount();
@@ -107,7 +211,7 @@ void Recorder::tick(const sim::World& world, const std::string& action) {
     world.recordPeople(t, people_now_);
     for (const auto& p : people_now_) {
       f.people.push_back(p.position);
-      person_radius_ = p.radius;
+      header_.person_radius = p.radius;
     }
   }
   frames_.push_back(std::move(f));
@@ -128,123 +232,61 @@ void Recorder::end(const sim::World& world, const std::string& outcome) {
   sim_time_ = world.time() - t0_;
 }
 
-void Recorder::write(const fs::path& file) const {
-  if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  const fs::path part = file.string() + ".part";
-  {
-    std::ostringstream out;
-    nlohmann::json header = header_;
-    header["person_radius"] = person_radius_;
-    out << header.dump() << '\n';
-    // Frames, scans and paths in one time order (a scan after the frame of its tick).
-    std::size_t s = 0, p = 0;
-    auto flushUpTo = [&](double t) {
-      for (; p < paths_.size() && paths_[p].t <= t; ++p) {
-        nlohmann::json pts = nlohmann::json::array();
-        for (const auto& q : paths_[p].points) pts.push_back(point(q));
-        out << nlohmann::json{{"t", fine(paths_[p].t)}, {"path", pts}}.dump() << '\n';
-      }
-      for (; s < scans_.size() && scans_[s].t <= t; ++s) {
-        std::vector<double> ranges(scans_[s].ranges.size());
-        for (std::size_t i = 0; i < ranges.size(); ++i)
-          ranges[i] = std::round(scans_[s].ranges[i] * 1e3) / 1e3;
-        out << nlohmann::json{{"t", fine(scans_[s].t)}, {"scan", ranges}, {"from", pose(scans_[s].from)}}
-                   .dump()
-            << '\n';
-      }
-    };
-    for (const auto& f : frames_) {
-      nlohmann::json j{
-          {"t", fine(f.t)}, {"pose", pose(f.pose)}, {"doors", f.doors}, {"action", actions_[f.action]}};
-      if (!f.leaves.empty()) {
-        nlohmann::json leaves = nlohmann::json::array();
-        for (double a : f.leaves) leaves.push_back(fine(a));
-        j["leaves"] = leaves;
-      }
-      if (header_.value("people", false)) {
-        nlohmann::json people = nlohmann::json::array();
-        for (const auto& p : f.people) people.push_back(point(p));
-        j["people"] = people;
-      }
-      out << j.dump() << '\n';
-      flushUpTo(f.t);
-    }
-    flushUpTo(1e300);
-    out << nlohmann::json{{"end", true}, {"outcome", outcome_}, {"sim_time", fine(sim_time_)}}.dump() << '\n';
-    // gzip at its fastest level: about a fifth of the text, at little cost per episode.
-    const std::string text = out.str();
-    gzFile gz = gzopen(part.c_str(), "wb1");
-    const bool ok =
-        gz && gzwrite(gz, text.data(), static_cast<unsigned>(text.size())) == static_cast<int>(text.size());
-    if (!gz || gzclose(gz) != Z_OK || !ok) throw std::runtime_error("cannot write " + part.string());
-  }
-  fs::rename(part, file);
+Recording Recorder::recording() const {
+  Recording r;
+  r.header = header_;
+  for (const auto& f : frames_)
+    r.frames.push_back({f.t, f.pose, f.doors, actions_[f.action], f.leaves, f.people});
+  for (const auto& s : scans_)
+    r.scans.push_back({s.t, s.from, std::vector<double>(s.ranges.begin(), s.ranges.end())});
+  r.paths = paths_;
+  r.outcome = outcome_;
+  r.sim_time = sim_time_;
+  return r;
 }
 
-Recording readRecording(const fs::path& file) {
-  // gzip or plain text alike (zlib reads an uncompressed file as it is).
-  std::unique_ptr<gzFile_s, int (*)(gzFile)> gz(
-      fs::is_regular_file(file) ? gzopen(file.c_str(), "rb") : nullptr, gzclose);
-  if (!gz)
-    throw world::LoadError(
-        {world::Diagnostic{{file.string(), 0, 0}, "cannot read the recording (missing or unreadable)", ""}});
-  std::string all;
-  char buf[1 << 16];
-  for (int n; (n = gzread(gz.get(), buf, sizeof buf)) > 0;) all.append(buf, static_cast<std::size_t>(n));
-  int zerr = Z_OK;
-  const char* zmsg = gzerror(gz.get(), &zerr);
-  if (zerr != Z_OK && zerr != Z_STREAM_END) {
-    const int lines = static_cast<int>(std::count(all.begin(), all.end(), '\n'));
-    throw world::LoadError({world::Diagnostic{
-        {file.string(), lines + 1, 1},
-        std::string("the recording is truncated or damaged: its compressed text ends early (") + zmsg + ")",
-        ""}});
-  }
-  std::istringstream in(all);
-  Recording r;
-  std::string text;
-  int line_no = 0;
-  auto fail = [&](const std::string& why) {
-    throw world::LoadError({world::Diagnostic{{file.string(), line_no, 1}, why, ""}});
+void Recorder::write(const fs::path& file) const {
+  writeRecording(recording(), file);
+}
+
+// --- the file -----------------------------------------------------------------------------------
+
+json recordingJson(const Recording& r) {
+  json frames = json::array(), scans = json::array(), paths = json::array();
+  for (const auto& f : r.frames) frames.push_back(frameJson(f, r.header.people));
+  for (const auto& s : r.scans) scans.push_back(scanJson(s));
+  for (const auto& p : r.paths) paths.push_back(pathJson(p));
+  return {{"header", headerJson(r.header)},
+          {"frames", frames},
+          {"scans", scans},
+          {"paths", paths},
+          {"end", endJson(r)}};
+}
+
+void writeRecording(const Recording& r, const fs::path& file) {
+  if (file.has_parent_path()) fs::create_directories(file.parent_path());
+  const fs::path part = file.string() + ".part";
+  std::ostringstream out;
+  out << headerJson(r.header).dump() << '\n';
+  // Frames, scans and paths in one time order (a path, then a scan, after the frame of its tick).
+  std::size_t s = 0, p = 0;
+  auto flushUpTo = [&](double t) {
+    for (; p < r.paths.size() && r.paths[p].t <= t; ++p) out << pathJson(r.paths[p]).dump() << '\n';
+    for (; s < r.scans.size() && r.scans[s].t <= t; ++s) out << scanJson(r.scans[s]).dump() << '\n';
   };
-  while (std::getline(in, text)) {
-    ++line_no;
-    if (text.empty()) continue;
-    if (!r.end.is_null()) fail("text after the recording's end line");
-    nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-    if (j.is_discarded() || !j.is_object())
-      fail("not a JSON object: not a tmprl recording, or a damaged one");
-    if (line_no == 1) {
-      if (j.value("format", "") != kRecordingFormat)
-        fail("not a tmprl recording (no \"format\": \"tmprl-recording\")");
-      if (j.value("version", 0) != kRecordingVersion)
-        fail("recording version " + j.value("version", nlohmann::json()).dump() +
-             ", this tmprl reads version " + std::to_string(kRecordingVersion));
-      r.header = std::move(j);
-      continue;
-    }
-    if (j.contains("end")) {
-      r.end = std::move(j);
-    } else if (!j.contains("t") || !j["t"].is_number()) {
-      fail("a line without its time \"t\"");
-    } else if (j.contains("pose")) {
-      if (!j["pose"].is_array() || j["pose"].size() != 3) fail("a frame's pose is not [x, y, yaw]");
-      r.frames.push_back(std::move(j));
-    } else if (j.contains("scan")) {
-      r.scans.push_back(std::move(j));
-    } else if (j.contains("path")) {
-      r.paths.push_back(std::move(j));
-    } else {
-      fail("a line that is no frame, scan, path or end");
-    }
+  for (const auto& f : r.frames) {
+    out << frameJson(f, r.header.people).dump() << '\n';
+    flushUpTo(f.t);
   }
-  if (r.header.is_null()) {
-    line_no = 1;
-    fail("an empty file, not a tmprl recording");
-  }
-  if (r.end.is_null()) fail("the recording is truncated: it has no end line (was the run cut off?)");
-  if (r.frames.empty()) fail("the recording has no frames");
-  return r;
+  flushUpTo(1e300);
+  out << endJson(r).dump() << '\n';
+  // gzip at its fastest level: about a fifth of the text, at little cost per episode.
+  const std::string text = out.str();
+  gzFile gz = gzopen(part.c_str(), "wb1");
+  const bool ok =
+      gz && gzwrite(gz, text.data(), static_cast<unsigned>(text.size())) == static_cast<int>(text.size());
+  if (!gz || gzclose(gz) != Z_OK || !ok) throw std::runtime_error("cannot write " + part.string());
+  fs::rename(part, file);
 }
 
 }  // namespace tmprl::learning

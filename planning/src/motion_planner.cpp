@@ -19,7 +19,7 @@
 #include "path_tightening.hpp"
 #include "roadmap.hpp"
 #include "tmprl/check.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/seeds.hpp"
 
 namespace tmprl::planning {
 namespace ob = ompl::base;
@@ -78,7 +78,7 @@ class SeededSampler : public ob::ValidStateSampler {
  public:
   SeededSampler(const ob::SpaceInformation* si, std::vector<Vec2> seeds, Vec2 lo, Vec2 hi, std::uint64_t seed)
       : ob::ValidStateSampler(si), seeds_(std::move(seeds)), lo_(lo), hi_(hi) {
-    sim::Rng rng(seed);
+    Rng rng(seed);
     shift_ = Vec2(rng.uniform(), rng.uniform());
     name_ = "seeded_halton";
   }
@@ -249,7 +249,7 @@ std::shared_ptr<ob::SpaceInformation> MotionPlanner::Impl::space(const world::Wo
     seeds.push_back(d.center);
     for (const auto& a : d.approach) seeds.push_back(a.position);
   }
-  const std::uint64_t sampler_seed = sim::deriveSeed(seed, "motion_planner");
+  const std::uint64_t sampler_seed = seeds::roadmap(seed);
   si->setValidStateSamplerAllocator([seeds, lo, hi, sampler_seed](const ob::SpaceInformation* info) {
     return std::make_shared<SeededSampler>(info, seeds, lo, hi, sampler_seed);
   });

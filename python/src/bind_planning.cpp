@@ -10,6 +10,7 @@
 #include "tmprl/learning/results_folder.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/planning/task_planner.hpp"
+#include "tmprl/seeds.hpp"
 
 namespace py = pybind11;
 
@@ -74,10 +75,10 @@ class PyTaskPlanner {
                     const py::object& bound, int horizon) {
     planning::PlanRequest req;
     const int l = spec_->landmarkIndex(start);
-    if (l < 0) throw py::value_error("unknown landmark '" + start + "'");
+    if (l < 0) throw py::value_error(spec_->unknownLandmark(start));
     req.initial = domain_.initialState(l);
     req.goal_region = spec_->regionIndex(goal);
-    if (req.goal_region < 0) throw py::value_error("unknown region '" + goal + "'");
+    if (req.goal_region < 0) throw py::value_error(spec_->unknownRegion(goal));
     planning::RhoTable table;
     if (!rho.is_none()) {
       for (const auto& [k, v] : rho.cast<py::dict>()) {
@@ -183,7 +184,7 @@ void bindPlanning(py::module_& m) {
   m.def("run_experiment", &runExperiment, py::arg("config"), py::arg("out"), py::arg("threads") = 1,
         py::arg("resume") = false, py::arg("force") = false, py::arg("progress") = false,
         "Runs an experiment config (a YAML file) into the folder `out`, as `tmprl experiment` does");
-  m.def("episode_seed", &learning::episodeSeed, py::arg("seed"), py::arg("run"), py::arg("episode"),
+  m.def("episode_seed", &seeds::episode, py::arg("seed"), py::arg("run"), py::arg("episode"),
         "The world seed of episode `episode` of run `run` in an experiment seeded `seed`");
 }
 

@@ -40,7 +40,7 @@ int doorOf(const world::WorldSpec& spec, const py::object& door) {
   int d = -1;
   if (py::isinstance<py::str>(door)) {
     d = spec.doorIndex(door.cast<std::string>());
-    if (d < 0) throw py::value_error("unknown door '" + door.cast<std::string>() + "'");
+    if (d < 0) throw py::value_error(spec.unknownDoor(door.cast<std::string>()));
     return d;
   }
   d = door.cast<int>();
@@ -53,6 +53,14 @@ double timeOfDayArg(const std::string& text) {
   const auto t = world::parseTimeOfDay(text);
   if (!t) throw py::value_error("expected a time of day HH:MM or HH:MM:SS, not '" + text + "'");
   return *t;
+}
+
+std::optional<double> timeOfDayArg(const std::optional<std::string>& time_of_day,
+                                   const std::optional<std::string>& at) {
+  if (time_of_day && at) throw py::value_error("give time_of_day= or its old spelling at=, not both");
+  if (time_of_day) return timeOfDayArg(*time_of_day);
+  if (at) return timeOfDayArg(*at);
+  return std::nullopt;
 }
 
 namespace {
@@ -96,7 +104,7 @@ void bindSpec(py::module_& m) {
           "region_kind",
           [](const world::WorldSpec& w, const std::string& region) {
             const int r = w.regionIndex(region);
-            if (r < 0) throw py::value_error("unknown region '" + region + "'");
+            if (r < 0) throw py::value_error(w.unknownRegion(region));
             return w.regions[r].kind;
           },
           py::arg("region"), "\"room\" or \"corridor\"")
@@ -125,12 +133,14 @@ void bindSpec(py::module_& m) {
 
 void bindPhysics(py::module_& m) {
   py::class_<sim::World>(m, "World", "The Bullet world: the robot, its lidar, the doors, and people")
-      .def(py::init([](const world::WorldSpec& spec, std::uint64_t seed, const std::string& at) {
+      .def(py::init([](const world::WorldSpec& spec, std::uint64_t seed,
+                       const std::optional<std::string>& time_of_day, const std::optional<std::string>& at) {
              sim::WorldConfig c;
-             c.start_of_day = timeOfDayArg(at);
+             c.time_of_day = timeOfDayArg(time_of_day, at).value_or(world::kDefaultTimeOfDay);
              return std::make_unique<sim::World>(spec, seed, c);
            }),
-           py::arg("spec"), py::arg("seed") = 1, py::arg("at") = "09:00")
+           py::arg("spec"), py::arg("seed") = 1, py::kw_only(), py::arg("time_of_day") = py::none(),
+           py::arg("at") = py::none())
       .def_property_readonly("spec", &sim::World::spec, py::return_value_policy::reference_internal)
       .def(
           "step",
@@ -198,10 +208,11 @@ void bindPhysics(py::module_& m) {
           py::arg("pose"), "Puts the robot, at rest, at (x, y, yaw) or at a named place")
       .def(
           "reset",
-          [](sim::World& w, std::uint64_t seed, const std::optional<std::string>& at) {
-            w.reset(seed, at ? timeOfDayArg(*at) : w.startOfDay());
+          [](sim::World& w, std::uint64_t seed, const std::optional<std::string>& time_of_day,
+             const std::optional<std::string>& at) {
+            w.reset(seed, timeOfDayArg(time_of_day, at).value_or(w.timeOfDayAtStart()));
           },
-          py::arg("seed"), py::arg("at") = py::none(),
+          py::arg("seed"), py::kw_only(), py::arg("time_of_day") = py::none(), py::arg("at") = py::none(),
           "Pristine again: robot at the start, doors closed, time zero, streams from `seed`")
       .def("in_contact", [](const sim::World& w) { return w.robotInContact(); })
       .def("person_contacts", [](const sim::World& w) { return contactsDict(w.personContacts()); })

@@ -3,6 +3,7 @@
 // name or index, times of day as HH:MM[:SS] text.
 #include <pybind11/pybind11.h>
 
+#include <optional>
 #include <string>
 
 #include "tmprl/sim/world.hpp"
@@ -18,6 +19,10 @@ world::Pose2 placeOrPose(const world::WorldSpec& spec, const pybind11::object& w
 int doorOf(const world::WorldSpec& spec, const pybind11::object& door);
 /// Seconds since midnight; ValueError for anything but HH:MM[:SS].
 double timeOfDayArg(const std::string& text);
+/// The `time_of_day=` argument, or its old spelling `at=`, as seconds since midnight; nullopt
+/// when neither is given. Both at once is a ValueError.
+std::optional<double> timeOfDayArg(const std::optional<std::string>& time_of_day,
+                                   const std::optional<std::string>& at);
 /// {"robot_moving": n, "robot_stopped": n, "total": n}
 pybind11::dict personContacts(const sim::PersonContacts& c);
 

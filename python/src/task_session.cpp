@@ -17,6 +17,7 @@
 #include "tmprl/learning/agent.hpp"
 #include "tmprl/learning/executor.hpp"
 #include "tmprl/learning/experiment.hpp"
+#include "tmprl/seeds.hpp"
 #include "tmprl/sim/world.hpp"
 
 namespace py = pybind11;
@@ -36,18 +37,18 @@ struct StepResult {
 class TaskSession {
  public:
   TaskSession(const world::WorldSpec& spec, const std::string& start, const std::string& goal,
-              std::uint64_t seed, const std::string& at, double door_timeout, double failure_reward)
+              std::uint64_t seed, const std::string& time_of_day, double door_timeout, double failure_reward)
       : spec_(std::make_unique<world::WorldSpec>(spec)),
         domain_(*spec_),
         keys_(domain_.allKeys()),
-        start_of_day_(timeOfDayArg(at)),
+        time_of_day_at_start_(timeOfDayArg(time_of_day)),
         world_(*spec_, seed),
-        motion_(*spec_, learning::motionSeed(seed)),
+        motion_(*spec_, seeds::motion(seed)),
         executor_(world_, motion_, domain_, learning::ExecutionParams{door_timeout, failure_reward}) {
     start_ = spec_->landmarkIndex(start);
-    if (start_ < 0) throw py::value_error("unknown landmark '" + start + "'");
+    if (start_ < 0) throw py::value_error(spec_->unknownLandmark(start));
     goal_ = spec_->regionIndex(goal);
-    if (goal_ < 0) throw py::value_error("unknown region '" + goal + "'");
+    if (goal_ < 0) throw py::value_error(spec_->unknownRegion(goal));
     state_ = domain_.initialState(start_);
   }
 
@@ -65,7 +66,7 @@ class TaskSession {
   }
 
   int reset(std::uint64_t episode_seed) {
-    world_.reset(episode_seed, start_of_day_);
+    world_.reset(episode_seed, time_of_day_at_start_);
     world_.teleportRobot(spec_->landmarks[start_].pose);
     state_ = domain_.initialState(start_);
     done_ = false;
@@ -122,7 +123,7 @@ class TaskSession {
     std::vector<double> times;
     py::gil_scoped_release release;
     for (std::uint64_t seed : seeds) {
-      world_.reset(seed, start_of_day_);
+      world_.reset(seed, time_of_day_at_start_);
       world_.teleportRobot(spec_->landmarks[start_].pose);
       state_ = domain_.initialState(start_);
       done_ = false;
@@ -145,7 +146,7 @@ class TaskSession {
   std::unique_ptr<world::WorldSpec> spec_;
   planning::SymbolicDomain domain_;
   std::vector<planning::StateKey> keys_;
-  double start_of_day_;
+  double time_of_day_at_start_;
   sim::World world_;
   planning::MotionPlanner motion_;
   learning::Executor executor_;
@@ -167,7 +168,8 @@ void bindSession(py::module_& m) {
   py::class_<TaskSession>(m, "TaskSession", "One task executed action by action in the physics")
       .def(py::init<const world::WorldSpec&, const std::string&, const std::string&, std::uint64_t,
                     const std::string&, double, double>(),
-           py::arg("spec"), py::arg("start"), py::arg("goal"), py::arg("seed"), py::arg("at") = "09:00",
+           py::arg("spec"), py::arg("start"), py::arg("goal"), py::arg("seed"),
+           py::arg("time_of_day") = "09:00",
            py::arg("door_timeout") = learning::ExecutionParams().door_timeout,
            py::arg("failure_reward") = learning::ExecutionParams().failure_reward)
       .def_property_readonly("num_states", &TaskSession::numStates)

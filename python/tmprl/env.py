@@ -32,19 +32,23 @@ class TaskEnv(_Base):
     seed: the experiment seed. Its motion planner (roadmap) is seeded as an experiment's, and
         the k-th reset() without a seed runs the world of episode k of run 0 of an experiment
         with this seed, so that the same actions give the same simulated times as in C++.
-    at: the time of day every episode starts (HH:MM[:SS]).
+    time_of_day: the time of day every episode starts (HH:MM[:SS]); `at` is its old spelling.
     max_actions: an episode is truncated after this many actions.
     """
 
     metadata = {"render_modes": []}
 
-    def __init__(self, world, start, goal, seed=None, at="09:00", door_timeout=120.0,
-                 failure_reward=-300.0, max_actions=50):
+    def __init__(self, world, start, goal, seed=None, time_of_day=None, door_timeout=120.0,
+                 failure_reward=-300.0, max_actions=50, *, at=None):
+        if time_of_day is not None and at is not None:
+            raise ValueError("give time_of_day= or its old spelling at=, not both")
+        time_of_day = time_of_day or at or "09:00"
         spec = world if isinstance(world, _core.WorldSpec) else _core.load_world(str(world))
         self.spec = spec
         self.start, self.goal = start, goal
         self._seed = 1 if seed is None else int(seed)
-        self._session = _core.TaskSession(spec, start, goal, self._seed, at, door_timeout, failure_reward)
+        self._session = _core.TaskSession(spec, start, goal, self._seed, time_of_day, door_timeout,
+                                          failure_reward)
         self.failure_reward = failure_reward
         self.max_actions = max_actions
         self.state_names = list(self._session.state_names)

@@ -2,7 +2,6 @@
 # diagnostics, validation, ROS map_server maps with BWI annotations, the world writer, and the
 # recorded-drive and scan file formats. No Bullet, no rendering; libpng only to read map images.
 add_library(tmprl_world
-  src/check.cpp
   src/clock.cpp
   src/diagnostics.cpp
   src/yaml_reader.cpp
@@ -31,13 +30,11 @@ add_library(tmprl_world
   src/world_writer.cpp
   src/trajectory.cpp
   src/scan.cpp
-  ${TMPRL_REVISION_SOURCE}
 )
-add_dependencies(tmprl_world tmprl_revision)
 add_library(tmprl::world ALIAS tmprl_world)
 target_include_directories(tmprl_world
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tmprl_world PUBLIC Eigen3::Eigen yaml-cpp PRIVATE fmt::fmt PNG::PNG)
+target_link_libraries(tmprl_world PUBLIC tmprl::core Eigen3::Eigen yaml-cpp PRIVATE fmt::fmt PNG::PNG)
 target_compile_definitions(tmprl_world PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 set_target_properties(tmprl_world PROPERTIES EXPORT_NAME world)

@@ -150,7 +150,7 @@ struct Planning {
 int exploredOf(Planning& p, double epsilon, int calls) {
   AgentParams params;
   params.epsilon = epsilon;
-  Agent agent(AgentKind::TpRl, p.domain, *p.planner, nullptr, params, sim::Rng(11));
+  Agent agent(AgentKind::TpRl, p.domain, *p.planner, nullptr, params, Rng(11));
   int explored = 0;
   for (int i = 0; i < calls; ++i) explored += agent.plan(p.task()).explored;
   return explored;
@@ -175,8 +175,8 @@ TEST(Agents, MotionCostsInSecondsAreMetresOverTheNominalSpeed) {
   metres.epsilon = seconds.epsilon = 0.0;
   seconds.motion_units = MotionUnits::Seconds;
   seconds.nominal_speed = 0.5;
-  Agent a(AgentKind::TmpRl, p.domain, *p.planner, &p.motion, metres, sim::Rng(1));
-  Agent b(AgentKind::TmpRl, p.domain, *p.planner, &p.motion, seconds, sim::Rng(1));
+  Agent a(AgentKind::TmpRl, p.domain, *p.planner, &p.motion, metres, Rng(1));
+  Agent b(AgentKind::TmpRl, p.domain, *p.planner, &p.motion, seconds, Rng(1));
   const EpisodePlan pa = a.plan(p.task()), pb = b.plan(p.task());
   ASSERT_FALSE(pa.plan.empty());
   EXPECT_EQ(planning::planText(p.domain, pa.plan), planning::planText(p.domain, pb.plan))

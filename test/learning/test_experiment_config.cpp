@@ -35,9 +35,9 @@ TEST(Experiment, BadConfigsGetFileLineColumnErrors) {
 
 TEST(ExperimentConfig, EpisodesStartAtTheConfiguredTimeOfDay) {
   const std::string tasks = "tasks: [{from: west_end, to: room_b}]\n";
-  EXPECT_DOUBLE_EQ(parseExperimentConfig("world: slow_door\n" + tasks, "a.yaml").start_of_day, 9 * 3600.0);
+  EXPECT_DOUBLE_EQ(parseExperimentConfig("world: slow_door\n" + tasks, "a.yaml").time_of_day, 9 * 3600.0);
   EXPECT_DOUBLE_EQ(
-      parseExperimentConfig("world: slow_door\ntime_of_day: \"10:52:30\"\n" + tasks, "b.yaml").start_of_day,
+      parseExperimentConfig("world: slow_door\ntime_of_day: \"10:52:30\"\n" + tasks, "b.yaml").time_of_day,
       10 * 3600.0 + 52 * 60 + 30);
 }
 

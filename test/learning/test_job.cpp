@@ -10,6 +10,7 @@
 #include "job.hpp"
 #include "learning/helpers.hpp"
 #include "tmprl/learning/results.hpp"
+#include "tmprl/seeds.hpp"
 
 using namespace tmprl;
 using namespace tmprl::learning;
@@ -21,7 +22,7 @@ struct OneJob {
   ExperimentConfig config =
       parseExperimentConfig(configText("slow_door", 2, 3, 7, "[tp-rl, tmp-rl]"), "job.yaml");
   JobContext context{config};
-  planning::MotionPlanner motion{context.spec, motionSeed(config.seed)};
+  planning::MotionPlanner motion{context.spec, seeds::motion(config.seed)};
   fs::path parts;
   explicit OneJob(const std::string& name) : parts(scratch(name) / "parts") { fs::create_directories(parts); }
 };

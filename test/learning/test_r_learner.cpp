@@ -6,7 +6,7 @@
 
 #include "tmprl/check.hpp"
 #include "tmprl/learning/r_learner.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 using namespace tmprl;
@@ -121,7 +121,7 @@ TEST(RLearner, LearnedQualityApproachesAPlansMeanReturn) {
     planning::RhoDefaults d;
     d.motion_distance = motion_defaults;
     RLearner l(f.domain, d);
-    sim::Rng rng(11);
+    Rng rng(11);
     double sum = 0.0;
     const int n = 4000;
     for (int i = 0; i < n; ++i) {

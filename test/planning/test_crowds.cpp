@@ -19,10 +19,9 @@ std::string dataWorld(const std::string& name) {
 }
 
 NavResult drive(const world::WorldSpec& spec, MotionPlanner& planner, const world::Pose2& from,
-                const world::Pose2& to, std::uint64_t seed, double start_of_day,
-                NavigatorConfig config = {}) {
+                const world::Pose2& to, std::uint64_t seed, double time_of_day, NavigatorConfig config = {}) {
   sim::WorldConfig wc;
-  wc.start_of_day = start_of_day;
+  wc.time_of_day = time_of_day;
   sim::World world(spec, seed, wc);
   world.teleportRobot(from);
   Navigator nav(world, planner, config);
@@ -61,7 +60,7 @@ TEST(Crowds, TwoHundredCrossingsAmongTenPeopleWithoutRunningIntoAnyone) {
   for (int k = 0; k < 200; ++k) {
     const bool eastward = k % 2 == 0;
     const NavResult r = drive(spec, planner, eastward ? west : east, eastward ? east : west, 1000 + k,
-                              world::kDefaultStartOfDay);
+                              world::kDefaultTimeOfDay);
     moving += r.person_contacts.robot_moving;
     stopped += r.person_contacts.robot_stopped;
     reached += r.outcome == NavOutcome::Reached;
@@ -81,9 +80,9 @@ TEST(Crowds, AThrongIsCrossedSlowlyWithoutTouchingAnyone) {
   MotionPlanner planner(spec, 1), bare(empty, 1);
   for (std::uint64_t seed : {3, 4}) {
     const NavResult through =
-        drive(spec, planner, spec.landmarks[0].pose, spec.landmarks[1].pose, seed, world::kDefaultStartOfDay);
+        drive(spec, planner, spec.landmarks[0].pose, spec.landmarks[1].pose, seed, world::kDefaultTimeOfDay);
     const NavResult clear =
-        drive(empty, bare, spec.landmarks[0].pose, spec.landmarks[1].pose, seed, world::kDefaultStartOfDay);
+        drive(empty, bare, spec.landmarks[0].pose, spec.landmarks[1].pose, seed, world::kDefaultTimeOfDay);
     EXPECT_EQ(through.outcome, NavOutcome::Reached) << toString(through.outcome);
     EXPECT_GT(through.sim_time, 1.5 * clear.sim_time) << "the robot slows among people";
     EXPECT_EQ(through.person_contacts.total(), 0);

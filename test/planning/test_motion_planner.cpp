@@ -11,7 +11,7 @@
 #include "support/test_helpers.hpp"
 #include "tmprl/check.hpp"
 #include "tmprl/planning/motion_planner.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 
 using namespace tmprl;
 using namespace tmprl::planning;
@@ -68,7 +68,7 @@ std::vector<Vec2> queryPoints(const world::WorldSpec& w) {
 }  // namespace
 
 TEST(Core, SegmentDistanceMatchesSampling) {
-  sim::Rng rng(3);
+  Rng rng(3);
   const std::vector<Core> cores = {rect({0, 0}, 0.3, 1.0, 0.2), rect({1, 2}, -1.1, 0.05, 2.0),
                                    disc({-1, 1}, 0.4)};
   for (int trial = 0; trial < 300; ++trial) {
@@ -84,7 +84,7 @@ TEST(Core, SegmentDistanceMatchesSampling) {
 // The cheap bound the field's queries skip cores with: whenever it says "beyond r", the exact
 // distance is at least r, and it says so for most far cores (or it would save nothing).
 TEST(Core, ClearlyBeyondNeverSkipsACoreWithinReach) {
-  sim::Rng rng(8);
+  Rng rng(8);
   const std::vector<Core> cores = {rect({0, 0}, 0.3, 1.0, 0.2), rect({1, 2}, -1.1, 0.05, 2.0),
                                    rect({-2, 0.5}, 0.0, 0.6, 0.6)};
   int beyond = 0, far = 0;
@@ -110,7 +110,7 @@ TEST(Core, ClearlyBeyondNeverSkipsACoreWithinReach) {
 TEST(ObstacleField, AgreesWithBruteForceOnRandomSegments) {
   const world::WorldSpec w = smallWorld();
   const ObstacleField field(w, 1.0, 0.7);
-  sim::Rng rng(5);
+  Rng rng(5);
   int free_count = 0;
   // With every door closed, the shut leaves are there; with every door open, the open leaves of
   // the hinged doors are.
@@ -366,7 +366,7 @@ TEST(MotionPlanner, CachedAnswersAreThoseOfTheExactDoorSetAsked) {
   MotionPlanner cached(w, 5), fresh(w, 5);
   const Vec2 a = w.landmarks[0].pose.position, b = w.landmarks[w.landmarks.size() - 1].pose.position;
   const unsigned subsets = 1u << w.doors.size();
-  tmprl::sim::Rng rng(9);
+  tmprl::Rng rng(9);
   for (int round = 0; round < 2; ++round)
     for (unsigned k = 0; k < subsets; ++k) {
       const unsigned mask = static_cast<unsigned>(rng.below(subsets));

@@ -6,7 +6,7 @@
 #include <queue>
 
 #include "open_list.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 
 using tmprl::planning::OpenList;
 
@@ -15,7 +15,7 @@ namespace {
 // A random search-like sequence: push nodes, lower some keys, pop, and never push a node that
 // came out (as A* never reopens a closed node). Keys collide often, so the tie-break is tested.
 void compareOnRandomSequence(std::uint64_t seed) {
-  tmprl::sim::Rng rng(seed);
+  tmprl::Rng rng(seed);
   const int n = 200;
   OpenList ours(n);
   std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,

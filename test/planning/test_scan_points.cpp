@@ -8,7 +8,7 @@
 
 #include "tmprl/planning/pure_pursuit.hpp"
 #include "tmprl/planning/scan_points.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 
 using namespace tmprl::planning;
 using tmprl::world::LidarScan;
@@ -20,7 +20,7 @@ bool sameBits(const Vec2& a, const Vec2& b) {
 }
 
 // A scan with some rays seeing nothing, returns from 5 cm to 20 m, at a random pose.
-LidarScan randomScan(tmprl::sim::Rng& rng) {
+LidarScan randomScan(tmprl::Rng& rng) {
   LidarScan s;
   s.pose = {{rng.uniform(-5, 5), rng.uniform(-5, 5)}, rng.uniform(-3.2, 3.2)};
   s.angle_min = -tmprl::world::kPi;
@@ -41,7 +41,7 @@ std::vector<Vec2> allReturns(const LidarScan& s) {
 }  // namespace
 
 TEST(ScanPoints, WithinGivesEveryReturnInReachBitForBitAndInRayOrder) {
-  tmprl::sim::Rng rng(11);
+  tmprl::Rng rng(11);
   for (int trial = 0; trial < 200; ++trial) {
     const LidarScan scan = randomScan(rng);
     const std::vector<Vec2> all = allReturns(scan);
@@ -69,7 +69,7 @@ TEST(ScanPoints, WithinGivesEveryReturnInReachBitForBitAndInRayOrder) {
 }
 
 TEST(ScanPoints, PurePursuitAskingByAreaDecidesAsWithEveryReturn) {
-  tmprl::sim::Rng rng(5);
+  tmprl::Rng rng(5);
   int blocked = 0, changed = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     LidarScan scan = randomScan(rng);

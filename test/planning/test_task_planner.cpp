@@ -7,7 +7,7 @@
 #include "support/test_helpers.hpp"
 #include "tmprl/check.hpp"
 #include "tmprl/planning/task_planner.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 using namespace tmprl;
@@ -40,7 +40,7 @@ std::vector<std::string> names(const SymbolicDomain& d, const Plan& p) {
 
 // A random ρ table over every key and action, all <= 0, seeded.
 RhoTable randomTable(const SymbolicDomain& d, std::uint64_t seed, double density) {
-  sim::Rng rng(seed);
+  Rng rng(seed);
   RhoTable t;
   for (const StateKey& k : d.allKeys())
     for (const Action& a : d.actions())
@@ -243,7 +243,7 @@ TEST(ClingoPlanner, AgreesWithNativeOnRandomTables) {
     Fixture f(world);
     auto native = makeNativePlanner(f.domain);
     auto clingo = makeClingoPlanner(f.domain);
-    sim::Rng rng(77);
+    Rng rng(77);
     const std::vector<std::pair<std::string, std::string>> tasks =
         std::string(world) == "small"
             ? std::vector<std::pair<std::string, std::string>>{{"west_end", "room_b"},

@@ -97,9 +97,22 @@ def test_a_hinged_leaf_swings_open_and_shut():
 
 def test_a_time_of_day_is_checked_and_kept():
     spec = tmprl.load_world("small")
-    assert tmprl.World(spec, seed=1, at="10:52").time_of_day() == "10:52:00"
+    assert tmprl.World(spec, seed=1, time_of_day="10:52").time_of_day() == "10:52:00"
     with pytest.raises(ValueError, match="HH:MM"):
-        tmprl.World(spec, seed=1, at="25:00")
+        tmprl.World(spec, seed=1, time_of_day="25:00")
+    # reset keeps the time of day unless given a new one
+    w = tmprl.World(spec, seed=1, time_of_day="10:52")
+    w.reset(2)
+    assert w.time_of_day() == "10:52:00"
+    w.reset(2, time_of_day="14:00")
+    assert w.time_of_day() == "14:00:00"
+
+
+def test_at_is_the_old_spelling_of_time_of_day():
+    spec = tmprl.load_world("small")
+    assert tmprl.World(spec, seed=1, at="10:52").time_of_day() == "10:52:00"
+    with pytest.raises(ValueError, match="not both"):
+        tmprl.World(spec, seed=1, time_of_day="10:52", at="11:00")
 
 
 def test_the_navigator_reaches_a_landmark_through_the_physics():

@@ -2,8 +2,11 @@
 
 #include <cmath>
 
+#include "tmprl/seeds.hpp"
 #include "tmprl/sim/door_controller.hpp"
 
+using tmprl::Rng;
+namespace seeds = tmprl::seeds;
 using namespace tmprl::sim;
 using namespace tmprl::world;
 
@@ -74,7 +77,7 @@ TEST(DoorController, NeverDoorNeverOpens) {
 
 TEST(DoorController, SeedsDecideTheDraws) {
   auto draws = [](std::uint64_t seed) {
-    DoorController d({{false, 20, 10}, {false, 20, 10}}, Rng::stream(seed, "doors"));
+    DoorController d({{false, 20, 10}, {false, 20, 10}}, seeds::doors(seed));
     return std::make_pair(d.request(0, 0), d.request(1, 0));
   };
   EXPECT_EQ(draws(3), draws(3));

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "support/test_helpers.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 #include "tmprl/sim/world.hpp"
 
 using namespace tmprl::sim;
@@ -129,7 +129,7 @@ TEST(Doors, TopSpeedDrivesNeverPassThroughMovingOrHalfOpenLeaves) {
   World world(spec, 1, {});
   const DoorSpec& door = spec.doors[0];
   const double r = spec.robot.footprint_radius, vmax = spec.robot.maxLinearSpeed();
-  Rng rng(20261217);
+  tmprl::Rng rng(20261217);
   int passed = 0, touched = 0;
   double nearest = 1e9;
   for (int drive = 0; drive < 1000; ++drive) {

@@ -7,6 +7,7 @@
 #include "support/test_helpers.hpp"
 #include "tmprl/sim/world.hpp"
 
+using tmprl::Rng;
 using namespace tmprl::sim;
 using namespace tmprl::world;
 

@@ -30,7 +30,7 @@ double wallGap(const WorldSpec& w, const Vec2& p) {
 
 WorldConfig startingAt(double t) {
   WorldConfig c;
-  c.start_of_day = t;
+  c.time_of_day = t;
   return c;
 }
 
@@ -242,7 +242,7 @@ TEST(People, AWorldWithoutPeopleHasNone) {
   world.step();
   EXPECT_TRUE(world.people().empty());
   EXPECT_EQ(world.peoplePresent(), 0);
-  EXPECT_EQ(world.timeOfDay(), kDefaultStartOfDay + world.dt());
+  EXPECT_EQ(world.timeOfDay(), kDefaultTimeOfDay + world.dt());
 }
 
 TEST(People, CrowdMembersWalkRoundARobotInTheirWayInsteadOfLeaningOnIt) {

@@ -25,7 +25,7 @@ done
 
 # navigate --json: the start's time of day and the contacts, counted by who moved.
 "$tmprl" navigate "$src/worlds/office-day.yaml" --from start_area --to door_top@corridor_n8 --doors closed \
-  --at 10:55 --seed 3 --json > nav.json || fail "navigate at 10:55 did not reach"
+  --time-of-day 10:55 --seed 3 --json > nav.json || fail "navigate at 10:55 did not reach"
 $py - nav.json <<'PY' || exit 1
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -37,7 +37,7 @@ assert j["outcome"] == "reached", j["outcome"]
 PY
 out=$("$tmprl" navigate office-day --to door_top@corridor_n8 --at 9:61 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "navigate --at 9:61 exited $rc"
-case $out in *"--at takes a time of day"*) ;; *) fail "navigate --at 9:61 said: $out" ;; esac
+case $out in *"--time-of-day takes a time of day"*) ;; *) fail "navigate --at 9:61 said: $out" ;; esac
 
 # An experiment in the class break: 1 and 2 threads give the same bytes, people files included.
 cat > day.yaml <<YAML
@@ -70,7 +70,7 @@ PY
 
 # episode --at: the config it runs says when.
 "$tmprl" episode "$src/worlds/office-day.yaml" --from start_area --to corridor_n8 --agent tmp --episodes 1 \
-  --at 14:55 --out ep > /dev/null 2>&1 || fail "episode --at 14:55"
+  --time-of-day 14:55 --out ep > /dev/null 2>&1 || fail "episode --at 14:55"
 grep -qF 'time_of_day: "14:55"' ep/config.yaml || fail "episode --at is not in its config"
 out=$("$tmprl" episode office-day --from start_area --to corridor_n8 --at 25:00 --out ep25 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "episode --at 25:00 exited $rc"

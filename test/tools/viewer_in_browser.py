@@ -4,7 +4,9 @@ driven through chromium-driver by selenium, with networking off.
 
 viewer_in_browser.py RECORDING PAGE SCREENSHOT: loads PAGE, moves the timeline slider to
 recorded times, reads the robot's drawn position from the page and checks it against the
-RECORDING within 1 cm, checks that the page logged no errors, and saves a screenshot.
+RECORDING within 1 cm, checks that every cylinder obstacle of the recording is drawn (the
+canvas at its centre is the walls' colour), that the page logged no errors, and saves a
+screenshot.
 """
 import gzip
 import json
@@ -17,7 +19,9 @@ from selenium.webdriver.common.by import By
 
 
 def main(recording, page, screenshot):
-    frames = [j for j in map(json.loads, gzip.open(recording, 'rt')) if "pose" in j]
+    lines = list(map(json.loads, gzip.open(recording, 'rt')))
+    frames = [j for j in lines if "pose" in j]
+    cylinders = lines[0].get("cylinders", [])
     assert len(frames) > 10, f"{recording}: only {len(frames)} frames"
     text = open(page).read()
     assert "http://" not in text and "https://" not in text, "the page refers to the network"
@@ -61,6 +65,14 @@ def main(recording, page, screenshot):
         assert (u1 - u0) * (x1 - x0) > 0 and (v1 - v0) * (y1 - y0) < 0, f"the map is flipped: {drawn}"
         sx, sy = abs(u1 - u0) / abs(x1 - x0), abs(v1 - v0) / abs(y1 - y0)
         assert abs(sx - sy) < 0.02 * sx, f"x and y drawn at different scales: {sx} and {sy} px/m"
+        # Every obstacle kind is drawn: at each cylinder's centre, the walls' dark grey.
+        for c in cylinders:
+            rgba = driver.execute_script(
+                "const p = window.tmprlReplay.toCanvas(arguments[0], arguments[1]);"
+                "return Array.from(document.getElementById('view').getContext('2d')"
+                ".getImageData(Math.round(p[0]), Math.round(p[1]), 1, 1).data);", c[0], c[1])
+            assert all(abs(v - 60) < 20 for v in rgba[:3]), f"the cylinder at {c[:2]} is not drawn: {rgba}"
+            print(f"cylinder at ({c[0]}, {c[1]}), r = {c[2]}: drawn {rgba[:3]}")
         clock = driver.find_element(By.ID, "clock").text
         assert clock.startswith("t = "), clock
         errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]

@@ -230,7 +230,7 @@ TEST(RealMap, BadInputGetsItsMessage) {
           "doors.yaml:1:3: error: door 'd' does not sit in a wall: its end at (1.8, 2.5) touches no wall"),
       std::string::npos)
       << door_error;
-  EXPECT_NE(door_error.find("doors.yaml:4:30: error: door 'd' names unknown region 'inside2'"),
+  EXPECT_NE(door_error.find("doors.yaml:4:30: error: door 'd' names an unknown region 'inside2'"),
             std::string::npos)
       << door_error;
   // A door across the box's middle (its ends snap to the walls), approached from too close

@@ -88,8 +88,12 @@ void expectSameWorld(const WorldSpec& a, const WorldSpec& b) {
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.shape, y.shape) << x.name;
     expectPose(x.pose, y.pose, x.name);
-    if (x.shape == ObstacleSpec::Shape::Box) EXPECT_EQ(x.size, y.size) << x.name;
-    if (x.shape == ObstacleSpec::Shape::Cylinder) EXPECT_EQ(x.radius, y.radius) << x.name;
+    if (x.shape == ObstacleSpec::Shape::Box) {
+      EXPECT_EQ(x.size, y.size) << x.name;
+    }
+    if (x.shape == ObstacleSpec::Shape::Cylinder) {
+      EXPECT_EQ(x.radius, y.radius) << x.name;
+    }
   }
   ASSERT_EQ(a.people.size(), b.people.size());
   for (std::size_t i = 0; i < a.people.size(); ++i) {

@@ -7,6 +7,7 @@
 #include "tmprl/check.hpp"
 #include "tmprl/learning/build_info.hpp"
 #include "tmprl/learning/results_folder.hpp"
+#include "tmprl/suggest.hpp"
 #include "tmprl/world/diagnostics.hpp"
 
 void tmprl::cli::ensureParentFolder(const std::string& file) {
@@ -44,6 +45,29 @@ constexpr const char* kExitCodes = R"(Exit codes:
   130  interrupted (SIGINT or SIGTERM): what is finished is kept; rerun with --resume
 )";
 
+// A typo in a command or an option names what was meant: "unknown command 'navigat'; did you
+// mean 'navigate'?". Empty when the parse error is of another kind.
+std::string typoHint(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  const bool no_command = app.get_subcommands().empty();
+  if (no_command && dynamic_cast<const CLI::RequiredError*>(&e) && argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+    return tmprl::unknownName("command", argv[1], commands, 20);
+  }
+  if (!dynamic_cast<const CLI::ExtrasError*>(&e)) return "";
+  CLI::App* command = no_command ? &app : app.get_subcommands().back();
+  std::vector<std::string> options;
+  for (const CLI::Option* o : command->get_options())
+    for (const std::string& name : o->get_lnames()) options.push_back("--" + name);
+  std::string hint;
+  for (const std::string& arg : command->remaining())
+    if (arg.size() > 1 && arg[0] == '-') {
+      const std::string typed = arg.substr(0, arg.find('='));
+      hint += (hint.empty() ? "" : "\n") + tmprl::unknownName("option", typed, options, 0);
+    }
+  return hint;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,6 +91,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; any other parse error is bad usage.
+    if (const std::string hint = typoHint(app, e, argc, argv); !hint.empty()) {
+      std::cerr << "tmprl: " << hint << "\nRun with --help for more information.\n";
+      return 2;
+    }
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const tmprl::world::LoadError& e) {
     std::cerr << e.what() << '\n';

@@ -207,15 +207,15 @@ Vec2 People::acceleration(int i, const Vec2& goal, const world::Pose2& robot, do
 }
 
 namespace {
-bool activeAt(const std::vector<world::TimeWindow>& active, double day_time) {
+bool activeAt(const std::vector<world::TimeWindow>& active, double time_of_day) {
   if (active.empty()) return true;
   return std::any_of(active.begin(), active.end(),
-                     [&](const world::TimeWindow& a) { return a.contains(day_time); });
+                     [&](const world::TimeWindow& a) { return a.contains(time_of_day); });
 }
 }  // namespace
 
-bool People::shouldBeHere(const Walker& w, double day_time) const {
-  return activeAt(w.crowd >= 0 ? spec_->crowds[w.crowd].active : spec_->people[w.person].active, day_time);
+bool People::shouldBeHere(const Walker& w, double time_of_day) const {
+  return activeAt(w.crowd >= 0 ? spec_->crowds[w.crowd].active : spec_->people[w.person].active, time_of_day);
 }
 
 int People::presentCount() const {
@@ -241,7 +241,7 @@ void People::pickGoal(Walker& w) {
   } while (w.goal == w.at || !std::isfinite(map.dist[static_cast<std::size_t>(w.at) * map.size() + w.goal]));
 }
 
-void People::reset(Rng rng, double day_time, const Vec2& robot) {
+void People::reset(Rng rng, double time_of_day, const Vec2& robot) {
   rng_ = rng;
   // Every draw in a fixed order: speeds first, then the walkers present at the start.
   for (Walker& w : walkers_) {
@@ -258,7 +258,7 @@ void People::reset(Rng rng, double day_time, const Vec2& robot) {
   }
   for (std::size_t c = 0; c < spec_->crowds.size(); ++c) was_active_[c] = 0;
   for (Walker& w : walkers_) {
-    if (!shouldBeHere(w, day_time)) continue;
+    if (!shouldBeHere(w, time_of_day)) continue;
     if (w.crowd >= 0) {
       const CrowdMap& map = maps_[w.crowd];
       was_active_[w.crowd] = 1;
@@ -289,20 +289,20 @@ void People::reset(Rng rng, double day_time, const Vec2& robot) {
   }
 }
 
-void People::enterOrLeave(double day_time, const Vec2& robot, std::vector<int>& entered) {
+void People::enterOrLeave(double time_of_day, const Vec2& robot, std::vector<int>& entered) {
   // A crowd's window opening schedules its members' entries, one every kEntryGap.
   for (std::size_t c = 0; c < spec_->crowds.size(); ++c) {
-    const bool active = activeAt(spec_->crowds[c].active, day_time);
+    const bool active = activeAt(spec_->crowds[c].active, time_of_day);
     if (active && !was_active_[c]) {
       int k = 0;
       for (Walker& w : walkers_)
-        if (w.crowd == static_cast<int>(c) && !w.present()) w.until = day_time + kEntryGap * k++;
+        if (w.crowd == static_cast<int>(c) && !w.present()) w.until = time_of_day + kEntryGap * k++;
     }
     was_active_[c] = active;
   }
   for (int i = 0; i < static_cast<int>(walkers_.size()); ++i) {
     Walker& w = walkers_[i];
-    const bool here = shouldBeHere(w, day_time);
+    const bool here = shouldBeHere(w, time_of_day);
     if (w.present()) {
       if (!here && w.state != Walker::State::Leaving) {
         w.state = Walker::State::Leaving;
@@ -319,7 +319,7 @@ void People::enterOrLeave(double day_time, const Vec2& robot, std::vector<int>& 
       }
       continue;
     }
-    if (!here || day_time < w.until) continue;
+    if (!here || time_of_day < w.until) continue;
     Vec2 door;
     int node = -1;
     if (w.crowd >= 0) {
@@ -346,7 +346,7 @@ void People::enterOrLeave(double day_time, const Vec2& robot, std::vector<int>& 
   }
 }
 
-Vec2 People::target(Walker& w, double day_time, const Vec2& robot, double robot_radius) {
+Vec2 People::target(Walker& w, double time_of_day, const Vec2& robot, double robot_radius) {
   if (w.crowd < 0) {
     const auto& person = spec_->people[w.person];
     const int n = static_cast<int>(person.route.size());
@@ -365,7 +365,7 @@ Vec2 People::target(Walker& w, double day_time, const Vec2& robot, double robot_
   const int n = map.size();
   if ((map.nodes[w.at] - w.position).norm() > kResnapDistance) w.at = map.nearestNode(w.position);
   if (w.state == Walker::State::Pausing) {
-    if (day_time < w.until) return w.position;
+    if (time_of_day < w.until) return w.position;
     w.state = Walker::State::Walking;
     pickGoal(w);
   }
@@ -387,21 +387,21 @@ Vec2 People::target(Walker& w, double day_time, const Vec2& robot, double robot_
     w.at = hop;
     if (w.at == w.goal && w.state == Walker::State::Walking) {
       w.state = Walker::State::Pausing;
-      w.until = day_time + rng_.uniform(0.0, spec_->crowds[w.crowd].max_pause);
+      w.until = time_of_day + rng_.uniform(0.0, spec_->crowds[w.crowd].max_pause);
       return w.position;
     }
   }
   return map.nodes[hop];
 }
 
-void People::steer(double day_time, double period, const world::Pose2& robot, double robot_radius,
+void People::steer(double time_of_day, double period, const world::Pose2& robot, double robot_radius,
                    const std::vector<char>& door_closed, std::vector<int>& entered, std::vector<int>& left) {
-  enterOrLeave(day_time, robot.position, entered);
+  enterOrLeave(time_of_day, robot.position, entered);
   fillBuckets();
   for (int i = 0; i < static_cast<int>(walkers_.size()); ++i) {
     Walker& w = walkers_[i];
     if (!w.present()) continue;
-    const Vec2 goal = target(w, day_time, robot.position, robot_radius);
+    const Vec2 goal = target(w, time_of_day, robot.position, robot_radius);
     // Out through its door: a crowd member at its exit, a person back at its first waypoint.
     const bool out =
         w.state == Walker::State::Leaving &&

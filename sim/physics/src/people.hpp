@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 #include "tmprl/sim/social_force.hpp"
 #include "tmprl/world/world_spec.hpp"
 
@@ -106,15 +106,15 @@ class People {
 
   People(const world::WorldSpec& spec, const SocialForceParams& params);
 
-  /// The walkers present at the start: those whose window holds `day_time` (absolute seconds
+  /// The walkers present at the start: those whose window holds `time_of_day` (absolute seconds
   /// of day, which may run past midnight), placed away from the robot.
-  void reset(Rng rng, double day_time, const world::Vec2& robot);
+  void reset(Rng rng, double time_of_day, const world::Vec2& robot);
 
   /// A steering tick (10 Hz): who enters (appended to `entered`, placed at their door) and leaves
   /// (`left`), and every present walker's velocity until the next tick, `period` seconds on, by
   /// the social force. Walkers far from the robot (not near(), below) then move the whole
   /// period at once: they are where they should be at the next tick, when the lidar looks.
-  void steer(double day_time, double period, const world::Pose2& robot, double robot_radius,
+  void steer(double time_of_day, double period, const world::Pose2& robot, double robot_radius,
              const std::vector<char>& door_closed, std::vector<int>& entered, std::vector<int>& left);
   /// One physics step of dt for the walkers near the robot: each moves at its velocity, kept
   /// out of walls, obstacles, closed doors and the robot (it stops where it would overlap one,
@@ -130,9 +130,9 @@ class People {
   int presentCount() const;
 
  private:
-  bool shouldBeHere(const Walker& w, double day_time) const;
-  world::Vec2 target(Walker& w, double day_time, const world::Vec2& robot, double robot_radius);
-  void enterOrLeave(double day_time, const world::Vec2& robot, std::vector<int>& entered);
+  bool shouldBeHere(const Walker& w, double time_of_day) const;
+  world::Vec2 target(Walker& w, double time_of_day, const world::Vec2& robot, double robot_radius);
+  void enterOrLeave(double time_of_day, const world::Vec2& robot, std::vector<int>& entered);
   bool spotFree(const world::Vec2& p, double radius, const world::Vec2& robot, double robot_gap) const;
   void pickGoal(Walker& w);
   void fillBuckets();

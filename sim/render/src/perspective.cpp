@@ -125,7 +125,7 @@ Image Renderer::perspective(const PerspectiveScene& scene) {
     const auto& door = w.doors[d];
     const bool open = d < scene.door_open.size() && scene.door_open[d];
     if (door.model == world::DoorModel::Hinge) {  // the leaf where it is
-      const double angle = shownLeafAngle(w, scene.door_open, scene.door_angle, d);
+      const double angle = scene.leafAngle(d);
       const Pose2 leaf = door.leafPose(angle);
       colour(angle < 1e-3 ? Palette::door_closed : open ? Palette::door_open : Palette::door_moving);
       extrude(rectCorners(leaf.position, leaf.heading(), 0.5 * door.width, 0.5 * door.thickness), 0.0,

@@ -60,10 +60,9 @@ void beginFlat(int width, int height) {
 
 }  // namespace
 
-double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open,
-                      const std::vector<double>& door_angle, std::size_t d) {
+double SceneMoment::leafAngle(std::size_t d) const {
   if (d < door_angle.size()) return door_angle[d];
-  return d < door_open.size() && door_open[d] ? w.doors[d].swing.open_angle : 0.0;
+  return d < door_open.size() && door_open[d] ? world->doors[d].swing.open_angle : 0.0;
 }
 
 namespace {
@@ -71,7 +70,6 @@ namespace {
 void drawStructure(const MapPainter& paint, const TopDownScene& scene) {
   const WorldSpec& w = *scene.world;
   const std::vector<bool>& door_open = scene.door_open;
-  const std::vector<double>& door_angle = scene.door_angle;
   for (std::size_t i = 0; i < w.regions.size(); ++i) {
     const auto& r = w.regions[i];
     paint.fill(r.polygon, scene.region_colours   ? Palette::region(i)
@@ -93,10 +91,10 @@ void drawStructure(const MapPainter& paint, const TopDownScene& scene) {
     const bool open = d < door_open.size() && door_open[d];
     const auto c = rectCorners(door.center, door.axis(), 0.5 * door.width,
                                std::max(0.5 * door.thickness, min_half_thickness));
-    if (door.model == world::DoorModel::Hinge && shownLeafAngle(w, door_open, door_angle, d) > kShutLeaf) {
+    if (door.model == world::DoorModel::Hinge && scene.leafAngle(d) > kShutLeaf) {
       // A hinged leaf off its frame: the doorway pale, the sweep's rim faint, the leaf at its
       // angle (green once open, amber while it moves or stands stopped short).
-      const double angle = shownLeafAngle(w, door_open, door_angle, d);
+      const double angle = scene.leafAngle(d);
       paint.fill(Polygon(c.begin(), c.end()), open ? Palette::door_open : Palette::door_moving, 0.25f);
       std::vector<Vec2> rim;
       for (int k = 0; k <= kRimSegments; ++k)

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "cell_outline.hpp"
@@ -101,142 +102,164 @@ std::string RegionParts::partAt(const WorldSpec& spec, const std::string& name, 
   return name;
 }
 
-RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
-  RegionParts result;
-  WorldSpec& s = p.spec;
-  const int n_regions = static_cast<int>(p.map_regions);
-  if (n_regions == 0) return result;
-  const GridMap grid = closedRaster(s);
-  std::vector<std::vector<int>> cells(n_regions);
-  std::vector<std::vector<int>> claims(grid.blocked.size());
-  for (int r = 0; r < n_regions; ++r) {
-    cells[r] = cellsInPolygon(grid, s.regions[r].polygon);
-    for (int c : cells[r]) claims[c].push_back(r);
-  }
-  std::vector<int> label;
-  labelComponents(grid, label);
-  // Free cells of each region in each component (room) of the raster.
-  std::vector<std::map<int, int>> in_room(n_regions);
-  for (int r = 0; r < n_regions; ++r)
-    for (int c : cells[r])
-      if (label[c] >= 0) ++in_room[r][label[c]];
-  std::vector<double> polygon_area(n_regions);
-  for (int r = 0; r < n_regions; ++r) polygon_area[r] = std::abs(signedArea(s.regions[r].polygon));
-  // A region with no free space is dropped below; it claims nothing from the others.
-  for (int r = 0; r < n_regions; ++r)
-    if (in_room[r].empty())
-      for (int c : cells[r]) claims[c].erase(std::find(claims[c].begin(), claims[c].end(), r));
+namespace {
 
-  // Overlaps: the pairs that validation reports (at least kMinOverlapCells cells in common).
-  constexpr int kMinOverlapCells = 4;
-  std::map<std::pair<int, int>, int> shared;
-  for (const auto& who : claims)
-    for (std::size_t i = 0; i < who.size(); ++i)
-      for (std::size_t j = i + 1; j < who.size(); ++j) ++shared[{who[i], who[j]}];
-  std::set<std::pair<int, int>> reported;
-  for (const auto& [pair, count] : shared)
-    if (count >= kMinOverlapCells) reported.insert(pair);
-  std::vector<std::set<int>> lost(n_regions);
-  std::map<std::pair<int, int>, std::array<int, 2>> went;  // pair -> cells to first, to second
-  auto smaller = [&](int a, int b) {
-    return polygon_area[a] < polygon_area[b] || (polygon_area[a] == polygon_area[b] && a < b);
+// One repair of a file's regions, in four steps: claim the raster's cells, settle the
+// overlaps (each contested cell to one claimant), reshape the regions that lost cells or that
+// walls split, and rewrite the spec.
+class RegionRepair {
+ public:
+  explicit RegionRepair(Parsed& p)
+      : p_(p), s_(p.spec), n_(static_cast<int>(p.map_regions)), grid_(closedRaster(p.spec)) {}
+
+  RegionParts run(std::vector<RepairNote>& notes) {
+    claim();
+    settleOverlaps(notes);
+    std::vector<Reshaped> reshaped;
+    for (int r = 0; r < n_; ++r)
+      if (auto rs = reshapeRegion(r)) reshaped.push_back(std::move(*rs));
+    return rewrite(reshaped, notes);
+  }
+
+ private:
+  struct Reshaped {
+    int region;
+    std::vector<std::vector<int>> parts;  // cells of each part, the largest first
+    std::size_t slivers = 0;              // free cells dropped
   };
-  auto contested = [&](const std::vector<int>& who) {
+  // Overlaps that validation reports: at least this many cells in common.
+  static constexpr int kMinOverlapCells = 4;
+
+  bool smaller(int a, int b) const {
+    return polygon_area_[a] < polygon_area_[b] || (polygon_area_[a] == polygon_area_[b] && a < b);
+  }
+  bool contested(const std::vector<int>& who) const {
     for (std::size_t i = 0; i < who.size(); ++i)
       for (std::size_t j = i + 1; j < who.size(); ++j)
-        if (reported.count({who[i], who[j]})) return true;
+        if (reported_.count({who[i], who[j]})) return true;
     return false;
-  };
-  auto award = [&](std::size_t c, int winner) {
-    const auto& who = claims[c];
+  }
+
+  // Each region's cells, who claims each cell, and each region's free cells per room.
+  void claim() {
+    cells_.resize(n_);
+    claims_.resize(grid_.blocked.size());
+    for (int r = 0; r < n_; ++r) {
+      cells_[r] = cellsInPolygon(grid_, s_.regions[r].polygon);
+      for (int c : cells_[r]) claims_[c].push_back(r);
+    }
+    labelComponents(grid_, label_);
+    in_room_.resize(n_);
+    for (int r = 0; r < n_; ++r)
+      for (int c : cells_[r])
+        if (label_[c] >= 0) ++in_room_[r][label_[c]];
+    polygon_area_.resize(n_);
+    for (int r = 0; r < n_; ++r) polygon_area_[r] = std::abs(signedArea(s_.regions[r].polygon));
+    // A region with no free space is dropped later; it claims nothing from the others.
+    for (int r = 0; r < n_; ++r)
+      if (in_room_[r].empty())
+        for (int c : cells_[r]) claims_[c].erase(std::find(claims_[c].begin(), claims_[c].end(), r));
+  }
+
+  // The cell goes to `winner`; the others lose it, and each reported pair counts where it went.
+  void award(std::size_t c, int winner) {
+    const auto& who = claims_[c];
     for (int r : who)
-      if (r != winner) lost[r].insert(static_cast<int>(c));
+      if (r != winner) lost_[r].insert(static_cast<int>(c));
     for (std::size_t i = 0; i < who.size(); ++i)
       for (std::size_t j = i + 1; j < who.size(); ++j)
-        if (reported.count({who[i], who[j]})) {
-          if (winner == who[i]) ++went[{who[i], who[j]}][0];
-          if (winner == who[j]) ++went[{who[i], who[j]}][1];
+        if (reported_.count({who[i], who[j]})) {
+          if (winner == who[i]) ++went_[{who[i], who[j]}][0];
+          if (winner == who[j]) ++went_[{who[i], who[j]}][1];
         }
-  };
-  // Free cells first, each to the claimant with most free cells in the cell's room.
-  std::vector<int> free_won(n_regions, 0);
-  for (std::size_t c = 0; c < claims.size(); ++c) {
-    const auto& who = claims[c];
-    if (who.size() < 2 || label[c] < 0 || !contested(who)) continue;
-    int winner = who[0];
-    for (int r : who) {
-      const int mine = in_room[r][label[c]], best = in_room[winner][label[c]];
-      if (r != winner && (mine > best || (mine == best && smaller(r, winner)))) winner = r;
+  }
+
+  void settleOverlaps(std::vector<RepairNote>& notes) {
+    for (const auto& who : claims_)
+      for (std::size_t i = 0; i < who.size(); ++i)
+        for (std::size_t j = i + 1; j < who.size(); ++j) ++shared_[{who[i], who[j]}];
+    for (const auto& [pair, count] : shared_)
+      if (count >= kMinOverlapCells) reported_.insert(pair);
+    lost_.resize(n_);
+    // Free cells first, each to the claimant with most free cells in the cell's room.
+    std::vector<int> free_won(n_, 0);
+    for (std::size_t c = 0; c < claims_.size(); ++c) {
+      const auto& who = claims_[c];
+      if (who.size() < 2 || label_[c] < 0 || !contested(who)) continue;
+      int winner = who[0];
+      for (int r : who) {
+        const int mine = in_room_[r][label_[c]], best = in_room_[winner][label_[c]];
+        if (r != winner && (mine > best || (mine == best && smaller(r, winner)))) winner = r;
+      }
+      ++free_won[winner];
+      award(c, winner);
     }
-    ++free_won[winner];
-    award(c, winner);
+    // Then the wall between them, to the claimant that won most of the free space (so that the
+    // region drawn into its neighbour is the one reshaped), else to the smaller one.
+    for (std::size_t c = 0; c < claims_.size(); ++c) {
+      const auto& who = claims_[c];
+      if (who.size() < 2 || label_[c] >= 0 || !contested(who)) continue;
+      int winner = who[0];
+      for (int r : who)
+        if (r != winner &&
+            (free_won[r] > free_won[winner] || (free_won[r] == free_won[winner] && smaller(r, winner))))
+          winner = r;
+      award(c, winner);
+    }
+    for (const auto& [pair, count] : went_) noteOverlap(pair, count, notes);
   }
-  // Then the wall between them, to the claimant that won most of the free space (so that the
-  // region drawn into its neighbour is the one reshaped), else to the smaller one.
-  for (std::size_t c = 0; c < claims.size(); ++c) {
-    const auto& who = claims[c];
-    if (who.size() < 2 || label[c] >= 0 || !contested(who)) continue;
-    int winner = who[0];
-    for (int r : who)
-      if (r != winner &&
-          (free_won[r] > free_won[winner] || (free_won[r] == free_won[winner] && smaller(r, winner))))
-        winner = r;
-    award(c, winner);
-  }
-  for (const auto& [pair, count] : went) {
-    // Told of the region that gives up more of the overlap: the one drawn into its neighbour.
+
+  // Told of the region that gives up more of the overlap: the one drawn into its neighbour.
+  void noteOverlap(const std::pair<int, int>& pair, const std::array<int, 2>& count,
+                   std::vector<RepairNote>& notes) {
     const bool first_gives = count[0] < count[1];
     const int giver = first_gives ? pair.first : pair.second, taker = first_gives ? pair.second : pair.first;
-    const std::string& ng = s.regions[giver].name;
-    const std::string& nt = s.regions[taker].name;
+    const std::string& ng = s_.regions[giver].name;
+    const std::string& nt = s_.regions[taker].name;
     const int to_giver = first_gives ? count[0] : count[1], to_taker = first_gives ? count[1] : count[0];
     std::string text = "region '" + ng + "' overlaps region '" + nt + "' by " +
-                       area(static_cast<std::size_t>(shared[pair]), kRes) + "; ";
+                       area(static_cast<std::size_t>(shared_[pair]), kRes) + "; ";
     if (to_giver)
       text += area(to_taker, kRes) + " of it goes to '" + nt + "' and " + area(to_giver, kRes) +
               " stays with '" + ng + "'";
     else
       text += "it goes to '" + nt + "', whose room it lies in";
     if (to_giver) text += ", the room each part lies in";
-    notes.push_back({RepairNote::Subject::Region, ng, p.region_where[giver].loc, text});
+    notes.push_back({RepairNote::Subject::Region, ng, p_.region_where[giver].loc, text});
   }
 
-  // Splits, with the overlaps gone: pieces of a region in different rooms (doors closed).
-  const double footprint = kPi * s.robot.footprint_radius * s.robot.footprint_radius / (kRes * kRes);
-  struct Reshaped {
-    int region;
-    std::vector<std::vector<int>> parts;  // cells of each part, the largest first
-    std::size_t slivers = 0;              // free cells dropped
-  };
-  std::vector<Reshaped> reshaped;
-  for (int r = 0; r < n_regions; ++r) {
+  // With the overlaps gone, region r's parts: one per room (doors closed) that holds its
+  // largest piece or at least a robot's footprint of it. Nullopt when r stays as it is.
+  std::optional<Reshaped> reshapeRegion(int r) const {
+    const double footprint = kPi * s_.robot.footprint_radius * s_.robot.footprint_radius / (kRes * kRes);
     std::vector<int> kept;
-    for (int c : cells[r])
-      if (!lost[r].count(c)) kept.push_back(c);
+    for (int c : cells_[r])
+      if (!lost_[r].count(c)) kept.push_back(c);
     std::map<int, int> votes;
     for (int c : kept)
-      if (label[c] >= 0) ++votes[label[c]];
-    if (votes.empty()) {  // drawn over walls only: nothing of it can be reached
-      reshaped.push_back({r, {}, 0});
-      continue;
-    }
-    std::vector<std::pair<int, int>> rooms;  // (cells, component)
+      if (label_[c] >= 0) ++votes[label_[c]];
+    if (votes.empty()) return Reshaped{r, {}, 0};  // drawn over walls only: nothing of it can be reached
+    std::vector<std::pair<int, int>> rooms;        // (cells, component)
     for (const auto& [comp, count] : votes) rooms.push_back({count, comp});
     std::stable_sort(rooms.begin(), rooms.end(),
                      [](const auto& x, const auto& y) { return x.first > y.first; });
     std::vector<int> part_rooms{rooms[0].second};
     for (std::size_t i = 1; i < rooms.size(); ++i)
       if (rooms[i].first >= footprint) part_rooms.push_back(rooms[i].second);
-    if (part_rooms.size() == 1 && lost[r].empty()) continue;
-    // Each part: its room's free cells, and the region's walls nearest to it (breadth first).
+    if (part_rooms.size() == 1 && lost_[r].empty()) return std::nullopt;
+    return partsOf(r, kept, part_rooms);
+  }
+
+  // Each part: its room's free cells, and the region's walls nearest to it (breadth first).
+  Reshaped partsOf(int r, const std::vector<int>& kept, const std::vector<int>& part_rooms) const {
     std::map<int, int> part_of_room;
     for (std::size_t k = 0; k < part_rooms.size(); ++k) part_of_room[part_rooms[k]] = static_cast<int>(k);
     std::map<int, int> part;  // cell -> part
     std::vector<int> queue;
     std::size_t slivers = 0;
     for (int c : kept) {
-      if (label[c] < 0) continue;
-      if (auto it = part_of_room.find(label[c]); it != part_of_room.end()) {
+      if (label_[c] < 0) continue;
+      if (auto it = part_of_room.find(label_[c]); it != part_of_room.end()) {
         part[c] = it->second;
         queue.push_back(c);
       } else {
@@ -245,13 +268,13 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
     }
     std::set<int> walls;
     for (int c : kept)
-      if (label[c] < 0) walls.insert(c);
+      if (label_[c] < 0) walls.insert(c);
     for (std::size_t q = 0; q < queue.size(); ++q) {
-      const int c = queue[q], cx = c % grid.width, cy = c / grid.width;
+      const int c = queue[q], cx = c % grid_.width, cy = c / grid_.width;
       const int nx[4] = {cx - 1, cx + 1, cx, cx}, ny[4] = {cy, cy, cy - 1, cy + 1};
       for (int k = 0; k < 4; ++k) {
-        if (!grid.contains(nx[k], ny[k])) continue;
-        const int nb = grid.index(nx[k], ny[k]);
+        if (!grid_.contains(nx[k], ny[k])) continue;
+        const int nb = grid_.index(nx[k], ny[k]);
         if (!walls.count(nb) || part.count(nb)) continue;
         part[nb] = part[c];
         queue.push_back(nb);
@@ -259,56 +282,86 @@ RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
     }
     Reshaped rs{r, std::vector<std::vector<int>>(part_rooms.size()), slivers};
     for (const auto& [c, k] : part) rs.parts[k].push_back(c);
-    reshaped.push_back(std::move(rs));
+    return rs;
   }
 
-  // Rewrite, from the last region back, so that inserted parts do not move those still to come.
-  std::set<std::string> taken;
-  std::vector<RepairNote> split_notes;
-  for (auto it = reshaped.rbegin(); it != reshaped.rend(); ++it) {
-    const int r = it->region;
-    const RegionSpec original = s.regions[r];
-    const Where where = p.region_where[r];
-    if (it->parts.empty()) {
-      s.regions.erase(s.regions.begin() + r);
-      p.region_where.erase(p.region_where.begin() + r);
-      --p.map_regions;
-      split_notes.push_back(
-          {RepairNote::Subject::Region, original.name, where.loc,
-           "region '" + original.name + "' has no free space (it covers only walls); it is dropped"});
-      result.add(original.name, {});
-      continue;
+  // Rewrites the spec, from the last region back, so that inserted parts do not move those
+  // still to come; the notes come out in the regions' order.
+  RegionParts rewrite(const std::vector<Reshaped>& reshaped, std::vector<RepairNote>& notes) {
+    RegionParts result;
+    std::set<std::string> taken;
+    std::vector<RepairNote> split_notes;
+    for (auto it = reshaped.rbegin(); it != reshaped.rend(); ++it) {
+      const int r = it->region;
+      const RegionSpec original = s_.regions[r];
+      const Where where = p_.region_where[r];
+      if (it->parts.empty()) {
+        s_.regions.erase(s_.regions.begin() + r);
+        p_.region_where.erase(p_.region_where.begin() + r);
+        --p_.map_regions;
+        split_notes.push_back(
+            {RepairNote::Subject::Region, original.name, where.loc,
+             "region '" + original.name + "' has no free space (it covers only walls); it is dropped"});
+        result.add(original.name, {});
+        continue;
+      }
+      std::vector<std::string> names{original.name};
+      int suffix = 2;
+      for (std::size_t k = 1; k < it->parts.size(); ++k) {
+        names.push_back(freeName(s_, taken, original.name, suffix));
+        taken.insert(names.back());
+      }
+      s_.regions[r].polygon = reshape(grid_, it->parts[0]);
+      for (std::size_t k = 1; k < it->parts.size(); ++k) {
+        RegionSpec part = original;
+        part.name = names[k];
+        part.polygon = reshape(grid_, it->parts[k]);
+        s_.regions.insert(s_.regions.begin() + r + static_cast<std::ptrdiff_t>(k), part);
+        p_.region_where.insert(p_.region_where.begin() + r + static_cast<std::ptrdiff_t>(k), where);
+      }
+      p_.map_regions += it->parts.size() - 1;
+      if (it->parts.size() > 1)
+        split_notes.push_back(
+            {RepairNote::Subject::Region, original.name, where.loc, splitText(original.name, *it, names)});
+      result.add(original.name, names);
     }
-    std::vector<std::string> names{original.name};
-    int suffix = 2;
-    for (std::size_t k = 1; k < it->parts.size(); ++k) {
-      names.push_back(freeName(s, taken, original.name, suffix));
-      taken.insert(names.back());
-    }
-    s.regions[r].polygon = reshape(grid, it->parts[0]);
-    for (std::size_t k = 1; k < it->parts.size(); ++k) {
-      RegionSpec part = original;
-      part.name = names[k];
-      part.polygon = reshape(grid, it->parts[k]);
-      s.regions.insert(s.regions.begin() + r + static_cast<std::ptrdiff_t>(k), part);
-      p.region_where.insert(p.region_where.begin() + r + static_cast<std::ptrdiff_t>(k), where);
-    }
-    p.map_regions += it->parts.size() - 1;
-    if (it->parts.size() > 1) {
-      std::string text = "region '" + original.name + "' is split by walls into " +
-                         std::to_string(it->parts.size()) + " parts that only doors join; the largest (" +
-                         area(it->parts[0].size(), kRes) + ") keeps the name, ";
-      for (std::size_t k = 1; k < it->parts.size(); ++k)
-        text += std::string(k > 1 ? (k + 1 == it->parts.size() ? " and " : ", ") : "") + "'" + names[k] +
-                "' (" + area(it->parts[k].size(), kRes) + ")";
-      text += it->parts.size() > 2 ? " are new regions" : " is a new region";
-      if (it->slivers) text += "; slivers of " + area(it->slivers, kRes) + " beyond its walls are dropped";
-      split_notes.push_back({RepairNote::Subject::Region, original.name, where.loc, text});
-    }
-    result.add(original.name, names);
+    notes.insert(notes.end(), split_notes.rbegin(), split_notes.rend());
+    return result;
   }
-  notes.insert(notes.end(), split_notes.rbegin(), split_notes.rend());
-  return result;
+
+  static std::string splitText(const std::string& name, const Reshaped& rs,
+                               const std::vector<std::string>& names) {
+    std::string text = "region '" + name + "' is split by walls into " + std::to_string(rs.parts.size()) +
+                       " parts that only doors join; the largest (" + area(rs.parts[0].size(), kRes) +
+                       ") keeps the name, ";
+    for (std::size_t k = 1; k < rs.parts.size(); ++k)
+      text += std::string(k > 1 ? (k + 1 == rs.parts.size() ? " and " : ", ") : "") + "'" + names[k] + "' (" +
+              area(rs.parts[k].size(), kRes) + ")";
+    text += rs.parts.size() > 2 ? " are new regions" : " is a new region";
+    if (rs.slivers) text += "; slivers of " + area(rs.slivers, kRes) + " beyond its walls are dropped";
+    return text;
+  }
+
+  Parsed& p_;
+  WorldSpec& s_;
+  const int n_;
+  const GridMap grid_;
+  std::vector<std::vector<int>> cells_;   // each region's raster cells
+  std::vector<std::vector<int>> claims_;  // each cell's claimants
+  std::vector<int> label_;                // each cell's room (component), -1 for walls
+  std::vector<std::map<int, int>> in_room_;
+  std::vector<double> polygon_area_;
+  std::map<std::pair<int, int>, int> shared_;  // cells in common per pair
+  std::set<std::pair<int, int>> reported_;
+  std::vector<std::set<int>> lost_;
+  std::map<std::pair<int, int>, std::array<int, 2>> went_;  // pair -> cells to first, to second
+};
+
+}  // namespace
+
+RegionParts repairRegions(Parsed& p, std::vector<RepairNote>& notes) {
+  if (p.map_regions == 0) return RegionParts();
+  return RegionRepair(p).run(notes);
 }
 
 void repairApproaches(Parsed& p, std::size_t first_door, std::vector<RepairNote>& notes) {

@@ -252,7 +252,7 @@ class MapReading {
     for (const auto& [name, where] : k_.corridors) {
       const int i = s_.regionIndex(name);
       if (i < 0)
-        ctx_.error(where.loc, where.path, "corridor names unknown region '" + name + "'");
+        ctx_.error(where.loc, where.path, "corridor names an " + s_.unknownRegion(name));
       else
         s_.regions[i].kind = "corridor";
     }
@@ -327,7 +327,7 @@ class MapReading {
         it->second.first.applyTo(s_.doors[i]);
     for (const auto& [name, ow] : k_.open_times)
       if (s_.doorIndex(name) < 0 && std::find(gone_.begin(), gone_.end(), name) == gone_.end())
-        ctx_.error(ow.second.loc, ow.second.path, "open time for unknown door '" + name + "'");
+        ctx_.error(ow.second.loc, ow.second.path, "open time for an " + s_.unknownDoor(name));
     try {
       if (!k_.connectivity.empty()) {
         p_.map_connectivity = loadMapConnectivity(base_ / k_.connectivity);

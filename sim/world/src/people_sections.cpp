@@ -156,14 +156,7 @@ void readBody(MapReader& r, PedestrianBody& body) {
 }  // namespace
 
 void readPeople(Context& ctx, const YAML::Node& list, Parsed& p) {
-  if (!list.IsSequence()) {
-    ctx.error(list, "people", "expected a list of people");
-    return;
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = indexPath("people", i);
-    MapReader r(ctx, list[i], path);
-    if (!r.valid()) continue;
+  forEachEntry(ctx, list, "people", "people", [&](MapReader& r, std::size_t, const std::string& path) {
     PersonSpec person;
     person.where = r.where();
     r.read("name", person.name, yaml::Key::Required);
@@ -185,39 +178,26 @@ void readPeople(Context& ctx, const YAML::Node& list, Parsed& p) {
     if (const YAML::Node a = r.get("active"); a.IsDefined())
       person.active = readWindows(ctx, a, r.pathOf("active"));
     r.finish();
-    if (person.name.empty()) continue;
+    if (person.name.empty()) return;
     for (const auto& other : p.spec.people)
       if (other.name == person.name)
         ctx.error(r.get("name"), r.pathOf("name"), "duplicate person '" + person.name + "'");
     p.spec.people.push_back(person);
     p.person_where.push_back({person.where, path});
     p.waypoint_where.push_back(waypoints);
-  }
+  });
 }
 
 void readCrowds(Context& ctx, const YAML::Node& list, Parsed& p) {
-  if (!list.IsSequence()) {
-    ctx.error(list, "crowds", "expected a list of crowds");
-    return;
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = indexPath("crowds", i);
-    MapReader r(ctx, list[i], path);
-    if (!r.valid()) continue;
+  forEachEntry(ctx, list, "crowds", "crowds", [&](MapReader& r, std::size_t, const std::string& path) {
     CrowdSpec crowd;
     crowd.where = r.where();
     r.read("name", crowd.name, yaml::Key::Required);
     r.read("count", crowd.count, yaml::Key::Required);
     if (crowd.count < 1) ctx.error(r.get("count"), r.pathOf("count"), "a crowd has at least one person");
-    std::vector<std::pair<std::string, Where>> regions;
-    if (const YAML::Node g = r.require("regions"); g.IsDefined()) {
-      if (!g.IsSequence() || g.size() == 0)
-        ctx.error(g, r.pathOf("regions"), "expected a list of region names");
-      else
-        for (std::size_t k = 0; k < g.size(); ++k)
-          if (auto name = yaml::toString(ctx, g[k], indexPath(r.pathOf("regions"), k)))
-            regions.push_back({*name, {ctx.at(g[k]), indexPath(r.pathOf("regions"), k)}});
-    }
+    NamesAt regions;
+    if (const YAML::Node g = r.require("regions"); g.IsDefined())
+      regions = readNames(ctx, g, r.pathOf("regions"), 1, "expected a list of region names");
     if (const YAML::Node sp = r.get("speed"); sp.IsDefined()) {
       if (auto v = yaml::toNumbers(ctx, sp, r.pathOf("speed"), 2)) {
         if (!((*v)[0] > 0.0 && (*v)[1] >= (*v)[0]))
@@ -233,14 +213,14 @@ void readCrowds(Context& ctx, const YAML::Node& list, Parsed& p) {
     if (const YAML::Node a = r.get("active"); a.IsDefined())
       crowd.active = readWindows(ctx, a, r.pathOf("active"));
     r.finish();
-    if (crowd.name.empty()) continue;
+    if (crowd.name.empty()) return;
     for (const auto& other : p.spec.crowds)
       if (other.name == crowd.name)
         ctx.error(r.get("name"), r.pathOf("name"), "duplicate crowd '" + crowd.name + "'");
     p.spec.crowds.push_back(crowd);
     p.crowd_where.push_back({crowd.where, path});
     p.crowd_regions.push_back(regions);
-  }
+  });
 }
 
 }  // namespace tmprl::world

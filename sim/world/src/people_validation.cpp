@@ -101,7 +101,7 @@ void checkCrowds(std::vector<Diagnostic>& out, Parsed& p) {
       const int r = s.regionIndex(name);
       if (r < 0)
         out.push_back(
-            {where.loc, "crowd '" + crowd.name + "' names unknown region '" + name + "'", where.path});
+            {where.loc, "crowd '" + crowd.name + "' names an " + s.unknownRegion(name), where.path});
       else
         crowd.regions.push_back(r);
     }

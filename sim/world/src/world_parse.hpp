@@ -23,6 +23,31 @@ struct Where {
   std::string path;
 };
 
+/// Names as written in a list, each with where.
+using NamesAt = std::vector<std::pair<std::string, Where>>;
+
+/// The loop every list section of a world file shares: entry(reader, i, path) for each item of
+/// the section `key` that is a mapping (any other is reported and skipped); a section that is
+/// not a list is reported as "expected a list of WHAT".
+template <class Entry>
+void forEachEntry(yaml::Context& ctx, const YAML::Node& list, const std::string& key, const std::string& what,
+                  Entry entry) {
+  if (!list.IsSequence()) {
+    ctx.error(list, key, "expected a list of " + what);
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = yaml::indexPath(key, i);
+    yaml::MapReader r(ctx, list[i], path);
+    if (r.valid()) entry(r, i, path);
+  }
+}
+
+/// A list of names at `path` (at least `min_size` of them), each with where it was written;
+/// `error` is reported when the node is not such a list.
+NamesAt readNames(yaml::Context& ctx, const YAML::Node& list, const std::string& path, std::size_t min_size,
+                  const std::string& error);
+
 /// How a door's leaf was written: what the file fixed, and where. What it leaves open the
 /// validation chooses (resolveDoors): a hinge and a side that give the leaf room to swing.
 struct DoorSwingAsWritten {
@@ -41,7 +66,7 @@ struct Parsed {
   std::vector<std::array<std::pair<std::string, Where>, 2>> door_between;
   std::vector<std::map<std::string, std::pair<Pose2, Where>>> door_approach;
   /// Per door, the regions from which it cannot be reached (`unreachable_from:`), as written.
-  std::vector<std::vector<std::pair<std::string, Where>>> door_unreachable;
+  std::vector<NamesAt> door_unreachable;
   std::vector<DoorSwingAsWritten> door_swing;
   DoorModel door_model = DoorModel::Hinge;  ///< the world's `door_model:`
   std::vector<Where> door_where, region_where, landmark_where, wall_where;
@@ -60,7 +85,7 @@ struct Parsed {
   // People and crowds: where each was written, and each crowd's region names as written.
   std::vector<Where> person_where, crowd_where;
   std::vector<std::vector<Where>> waypoint_where;
-  std::vector<std::vector<std::pair<std::string, Where>>> crowd_regions;
+  std::vector<NamesAt> crowd_regions;
 };
 
 /// A door's open times as written: one distribution, or windows of the day each with its own

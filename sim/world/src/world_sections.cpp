@@ -12,6 +12,19 @@ using yaml::Context;
 using yaml::indexPath;
 using yaml::MapReader;
 
+NamesAt readNames(Context& ctx, const YAML::Node& list, const std::string& path, std::size_t min_size,
+                  const std::string& error) {
+  NamesAt names;
+  if (!list.IsSequence() || list.size() < min_size) {
+    ctx.error(list, path, error);
+    return names;
+  }
+  for (std::size_t k = 0; k < list.size(); ++k)
+    if (auto name = yaml::toString(ctx, list[k], indexPath(path, k)))
+      names.push_back({*name, {ctx.at(list[k]), indexPath(path, k)}});
+  return names;
+}
+
 void readWalls(Context& ctx, const YAML::Node& list, double default_thickness, Parsed& p) {
   if (!list.IsSequence()) {
     ctx.error(list, "walls", "expected a list of walls");
@@ -54,64 +67,51 @@ void readWalls(Context& ctx, const YAML::Node& list, double default_thickness, P
 }
 
 void readObstacles(Context& ctx, const YAML::Node& list, Parsed& p) {
-  if (!list.IsSequence()) {
-    ctx.error(list, "obstacles", "expected a list of obstacles");
-    return;
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = indexPath("obstacles", i);
-    MapReader r(ctx, list[i], path);
-    if (!r.valid()) continue;
-    ObstacleSpec o;
-    o.where = r.where();
-    o.name = "obstacle" + std::to_string(i);
-    r.read("name", o.name);
-    const bool is_box = r.has("box"), is_cyl = r.has("cylinder");
-    if (is_box == is_cyl) {
-      r.get("box");
-      r.get("cylinder");
-      ctx.error(r.node(), path, "an obstacle needs exactly one of 'box' or 'cylinder'");
-      r.finish();
-      continue;
-    }
-    MapReader s(ctx, r.get(is_box ? "box" : "cylinder"), r.pathOf(is_box ? "box" : "cylinder"));
-    if (s.valid()) {
-      const YAML::Node c = s.require("center");
-      if (c.IsDefined())
-        if (auto v = yaml::toVec2(ctx, c, s.pathOf("center"))) o.pose.position = *v;
-      if (is_box) {
-        o.shape = ObstacleSpec::Shape::Box;
-        const YAML::Node sz = s.require("size");
-        if (sz.IsDefined())
-          if (auto v = yaml::toVec2(ctx, sz, s.pathOf("size"))) {
-            if (v->minCoeff() <= 0.0)
-              ctx.error(sz, s.pathOf("size"), "sizes must be > 0");
-            else
-              o.size = *v;
-          }
-        double yaw_deg = 0.0;
-        s.read("yaw", yaw_deg);
-        o.pose.yaw = wrapAngle(degToRad(yaw_deg));
-      } else {
-        o.shape = ObstacleSpec::Shape::Cylinder;
-        s.readPositive("radius", o.radius, yaml::Key::Required);
-      }
-      s.finish();
-    }
-    r.finish();
-    p.spec.obstacles.push_back(o);
-  }
+  forEachEntry(ctx, list, "obstacles", "obstacles",
+               [&](MapReader& r, std::size_t i, const std::string& path) {
+                 ObstacleSpec o;
+                 o.where = r.where();
+                 o.name = "obstacle" + std::to_string(i);
+                 r.read("name", o.name);
+                 const bool is_box = r.has("box"), is_cyl = r.has("cylinder");
+                 if (is_box == is_cyl) {
+                   r.get("box");
+                   r.get("cylinder");
+                   ctx.error(r.node(), path, "an obstacle needs exactly one of 'box' or 'cylinder'");
+                   r.finish();
+                   return;
+                 }
+                 MapReader s(ctx, r.get(is_box ? "box" : "cylinder"), r.pathOf(is_box ? "box" : "cylinder"));
+                 if (s.valid()) {
+                   const YAML::Node c = s.require("center");
+                   if (c.IsDefined())
+                     if (auto v = yaml::toVec2(ctx, c, s.pathOf("center"))) o.pose.position = *v;
+                   if (is_box) {
+                     o.shape = ObstacleSpec::Shape::Box;
+                     const YAML::Node sz = s.require("size");
+                     if (sz.IsDefined())
+                       if (auto v = yaml::toVec2(ctx, sz, s.pathOf("size"))) {
+                         if (v->minCoeff() <= 0.0)
+                           ctx.error(sz, s.pathOf("size"), "sizes must be > 0");
+                         else
+                           o.size = *v;
+                       }
+                     double yaw_deg = 0.0;
+                     s.read("yaw", yaw_deg);
+                     o.pose.yaw = wrapAngle(degToRad(yaw_deg));
+                   } else {
+                     o.shape = ObstacleSpec::Shape::Cylinder;
+                     s.readPositive("radius", o.radius, yaml::Key::Required);
+                   }
+                   s.finish();
+                 }
+                 r.finish();
+                 p.spec.obstacles.push_back(o);
+               });
 }
 
 void readRegions(Context& ctx, const YAML::Node& list, Parsed& p) {
-  if (!list.IsSequence()) {
-    ctx.error(list, "regions", "expected a list of regions");
-    return;
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = indexPath("regions", i);
-    MapReader r(ctx, list[i], path);
-    if (!r.valid()) continue;
+  forEachEntry(ctx, list, "regions", "regions", [&](MapReader& r, std::size_t, const std::string& path) {
     RegionSpec reg;
     reg.where = r.where();
     r.read("name", reg.name, yaml::Key::Required);
@@ -149,14 +149,14 @@ void readRegions(Context& ctx, const YAML::Node& list, Parsed& p) {
       }
     }
     r.finish();
-    if (reg.name.empty() || reg.polygon.empty()) continue;
+    if (reg.name.empty() || reg.polygon.empty()) return;
     if (p.spec.regionIndex(reg.name) >= 0) {
       ctx.error(r.get("name"), r.pathOf("name"), "duplicate region name '" + reg.name + "'");
-      continue;
+      return;
     }
     p.spec.regions.push_back(reg);
     p.region_where.push_back({reg.where, path});
-  }
+  });
 }
 
 std::optional<DoorModel> readDoorModel(Context& ctx, const YAML::Node& n, const std::string& path) {
@@ -216,14 +216,7 @@ DoorSwingAsWritten readSwing(Context& ctx, MapReader& r, DoorSpec& d) {
 }  // namespace
 
 void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
-  if (!list.IsSequence()) {
-    ctx.error(list, "doors", "expected a list of doors");
-    return;
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = indexPath("doors", i);
-    MapReader r(ctx, list[i], path);
-    if (!r.valid()) continue;
+  forEachEntry(ctx, list, "doors", "doors", [&](MapReader& r, std::size_t, const std::string& path) {
     DoorSpec d;
     d.where = r.where();
     r.read("name", d.name, yaml::Key::Required);
@@ -238,12 +231,11 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
 
     std::array<std::pair<std::string, Where>, 2> between;
     if (const YAML::Node b = r.require("between"); b.IsDefined()) {
-      if (!b.IsSequence() || b.size() != 2) {
+      if (b.IsSequence() && b.size() != 2) {
         ctx.error(b, r.pathOf("between"), "expected [region, region]");
       } else {
-        for (std::size_t k = 0; k < 2; ++k)
-          if (auto s = yaml::toString(ctx, b[k], indexPath(r.pathOf("between"), k)))
-            between[k] = {*s, {ctx.at(b[k]), indexPath(r.pathOf("between"), k)}};
+        const NamesAt names = readNames(ctx, b, r.pathOf("between"), 2, "expected [region, region]");
+        for (std::size_t k = 0; k < names.size(); ++k) between[k] = names[k];
       }
     }
     std::map<std::string, std::pair<Pose2, Where>> approach;
@@ -262,20 +254,14 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
       times.applyTo(d);
     }
     DoorSwingAsWritten swing = readSwing(ctx, r, d);
-    std::vector<std::pair<std::string, Where>> unreachable;
-    if (const YAML::Node u = r.get("unreachable_from"); u.IsDefined()) {
-      if (!u.IsSequence())
-        ctx.error(u, r.pathOf("unreachable_from"), "expected a list of regions");
-      else
-        for (std::size_t k = 0; k < u.size(); ++k)
-          if (auto s = yaml::toString(ctx, u[k], indexPath(r.pathOf("unreachable_from"), k)))
-            unreachable.push_back({*s, {ctx.at(u[k]), indexPath(r.pathOf("unreachable_from"), k)}});
-    }
+    NamesAt unreachable;
+    if (const YAML::Node u = r.get("unreachable_from"); u.IsDefined())
+      unreachable = readNames(ctx, u, r.pathOf("unreachable_from"), 0, "expected a list of regions");
     r.finish();
-    if (d.name.empty()) continue;
+    if (d.name.empty()) return;
     if (p.spec.doorIndex(d.name) >= 0) {
       ctx.error(r.get("name"), r.pathOf("name"), "duplicate door name '" + d.name + "'");
-      continue;
+      return;
     }
     p.spec.doors.push_back(d);
     p.door_between.push_back(between);
@@ -283,18 +269,11 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
     p.door_unreachable.push_back(unreachable);
     p.door_swing.push_back(swing);
     p.door_where.push_back({d.where, path});
-  }
+  });
 }
 
 void readLandmarks(Context& ctx, const YAML::Node& list, Parsed& p) {
-  if (!list.IsSequence()) {
-    ctx.error(list, "landmarks", "expected a list of landmarks");
-    return;
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = indexPath("landmarks", i);
-    MapReader r(ctx, list[i], path);
-    if (!r.valid()) continue;
+  forEachEntry(ctx, list, "landmarks", "landmarks", [&](MapReader& r, std::size_t, const std::string& path) {
     LandmarkSpec l;
     l.where = r.where();
     r.read("name", l.name, yaml::Key::Required);
@@ -305,15 +284,15 @@ void readLandmarks(Context& ctx, const YAML::Node& list, Parsed& p) {
         ok = true;
       }
     r.finish();
-    if (l.name.empty() || !ok) continue;
+    if (l.name.empty() || !ok) return;
     if (p.spec.landmarkIndex(l.name) >= 0 || p.spec.doorIndex(l.name) >= 0) {
       ctx.error(r.get("name"), r.pathOf("name"),
                 "duplicate name '" + l.name + "' (landmarks and doors share one namespace)");
-      continue;
+      return;
     }
     p.spec.landmarks.push_back(l);
     p.landmark_where.push_back({l.where, path});
-  }
+  });
 }
 
 void readStart(Context& ctx, const YAML::Node& n, Parsed& p) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "tmprl/suggest.hpp"
+
 namespace tmprl::world {
 
 namespace {
@@ -61,6 +63,25 @@ int WorldSpec::landmarkIndex(const std::string& n) const {
   return indexByName(landmarks, n);
 }
 
+namespace {
+template <class Items>
+std::vector<std::string> namesOf(const Items& items) {
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(item.name);
+  return names;
+}
+}  // namespace
+
+std::string WorldSpec::unknownRegion(const std::string& n) const {
+  return unknownName("region", n, namesOf(regions));
+}
+std::string WorldSpec::unknownDoor(const std::string& n) const {
+  return unknownName("door", n, namesOf(doors));
+}
+std::string WorldSpec::unknownLandmark(const std::string& n) const {
+  return unknownName("landmark", n, namesOf(landmarks));
+}
+
 std::optional<Pose2> WorldSpec::placePose(const std::string& name, std::string* error) const {
   auto fail = [&](const std::string& why) -> std::optional<Pose2> {
     if (error) *error = why;
@@ -69,14 +90,15 @@ std::optional<Pose2> WorldSpec::placePose(const std::string& name, std::string* 
   if (const auto at = name.find('@'); at != std::string::npos) {
     const std::string door = name.substr(0, at), region = name.substr(at + 1);
     const int d = doorIndex(door);
-    if (d < 0) return fail("unknown door '" + door + "'");
+    if (d < 0) return fail(unknownDoor(door));
     const int r = regionIndex(region);
     const int side = r < 0 ? -1 : doors[d].sideOf(r);
     if (side < 0) return fail("door '" + door + "' does not open onto '" + region + "'");
     return doors[d].approach[side];
   }
   const int l = landmarkIndex(name);
-  if (l < 0) return fail("unknown landmark '" + name + "'");
+  if (l < 0)
+    return fail(unknownLandmark(name) + (doorIndex(name) >= 0 ? "; a door's side is DOOR@REGION" : ""));
   return landmarks[l].pose;
 }
 

@@ -162,118 +162,155 @@ bool hangLeaf(std::vector<Diagnostic>& out, WorldSpec& s, DoorSpec& d, const Doo
   return true;
 }
 
+// Door i's two regions, by name: both known, and not the same one.
+bool joinRegions(std::vector<Diagnostic>& out, Parsed& p, std::size_t i) {
+  WorldSpec& s = p.spec;
+  DoorSpec& d = s.doors[i];
+  bool ok = true;
+  for (int k = 0; k < 2; ++k) {
+    const auto& [name, where] = p.door_between[i][k];
+    if (name.empty()) {
+      ok = false;
+      continue;
+    }
+    d.regions[k] = s.regionIndex(name);
+    if (d.regions[k] < 0) {
+      out.push_back({where.loc, "door '" + d.name + "' names an " + s.unknownRegion(name), where.path});
+      ok = false;
+    }
+  }
+  if (ok && d.regions[0] == d.regions[1]) {
+    out.push_back({p.door_between[i][1].second.loc,
+                   "door '" + d.name + "' joins region '" + s.regions[d.regions[0]].name + "' to itself",
+                   p.door_between[i][1].second.path});
+    ok = false;
+  }
+  return ok;
+}
+
+// A door sits in a wall: both of its ends touch a wall, and its middle is a gap.
+bool sitsInWall(std::vector<Diagnostic>& out, const WorldSpec& s, const DoorSpec& d, const Where& dw) {
+  bool ok = true;
+  const Vec2 half = 0.5 * d.width * d.axis();
+  for (const Vec2& end : {Vec2(d.center - half), Vec2(d.center + half)}) {
+    if (distanceToWalls(s, end) > kDoorInWallTolerance) {
+      out.push_back({dw.loc,
+                     "door '" + d.name + "' does not sit in a wall: its end at (" + fmtNum(end.x()) + ", " +
+                         fmtNum(end.y()) + ") touches no wall",
+                     dw.path});
+      ok = false;
+      break;
+    }
+  }
+  if (distanceToWalls(s, d.center) < 1e-9) {
+    out.push_back(
+        {dw.loc, "door '" + d.name + "' is inside a wall; leave a gap in the wall for the doorway", dw.path});
+    ok = false;
+  }
+  return ok;
+}
+
+// The sides named unreachable, and the approach poses given, each for a region the door joins.
+void markSides(std::vector<Diagnostic>& out, Parsed& p, std::size_t i) {
+  const WorldSpec& s = p.spec;
+  DoorSpec& d = p.spec.doors[i];
+  d.reachable = {true, true};
+  for (const auto& [name, where] : p.door_unreachable[i]) {
+    const int side = s.regionIndex(name) < 0 ? -1 : d.sideOf(s.regionIndex(name));
+    if (side < 0)
+      out.push_back({where.loc,
+                     "unreachable_from names '" + name + "', which door '" + d.name + "' does not join",
+                     where.path});
+    else
+      d.reachable[side] = false;
+  }
+  for (const auto& [name, pw] : p.door_approach[i]) {
+    if (s.regionIndex(name) < 0 || d.sideOf(s.regionIndex(name)) < 0)
+      out.push_back({pw.second.loc,
+                     "approach pose for '" + name + "', which door '" + d.name + "' does not join",
+                     pw.second.path});
+  }
+}
+
+// Door i's two sides: the approach pose given for each (or null), and which way each side
+// lies along the normal, from its given pose, else the one whose derived pose falls in the
+// region. False, with a diagnostic, when a side lies neither way.
+struct DoorSides {
+  std::array<const std::pair<Pose2, Where>*, 2> given{nullptr, nullptr};
+  std::array<double, 2> toward{0.0, 0.0};
+};
+bool orientSides(std::vector<Diagnostic>& out, const Parsed& p, std::size_t i, double approach_distance,
+                 DoorSides& sides) {
+  const WorldSpec& s = p.spec;
+  const DoorSpec& d = s.doors[i];
+  const Where& dw = p.door_where[i];
+  for (int k = 0; k < 2; ++k) {
+    const std::string& rname = s.regions[d.regions[k]].name;
+    if (const auto it = p.door_approach[i].find(rname); it != p.door_approach[i].end()) {
+      sides.given[k] = &it->second;
+      sides.toward[k] = (it->second.first.position - d.center).dot(d.normal()) < 0.0 ? -1.0 : 1.0;
+      continue;
+    }
+    for (double sgn : {1.0, -1.0})
+      if (pointInPolygon(d.center + sgn * approach_distance * d.normal(), s.regions[d.regions[k]].polygon)) {
+        sides.toward[k] = sgn;
+        break;
+      }
+    if (sides.toward[k] == 0.0)
+      out.push_back({dw.loc,
+                     "cannot place an approach pose for door '" + d.name + "' in region '" + rname +
+                         "': neither side of the doorway is in it; give approach: {" + rname +
+                         ": [x, y, yaw]}",
+                     dw.path});
+  }
+  return sides.toward[0] != 0.0 && sides.toward[1] != 0.0;
+}
+
+// Each side's approach pose: the given one, or derived in front of the doorway on that side,
+// facing the door (beyond the leaf's sweep on the side it swings into). It must lie in its
+// region, and where the robot can stand on a reachable side.
+void placeApproaches(std::vector<Diagnostic>& out, const WorldSpec& s, DoorSpec& d, const DoorSides& sides,
+                     const Where& dw, double approach_distance) {
+  for (int k = 0; k < 2; ++k) {
+    const std::string& rname = s.regions[d.regions[k]].name;
+    Where where = dw;
+    if (sides.given[k]) {
+      d.approach[k] = sides.given[k]->first;
+      where = sides.given[k]->second;
+    } else {
+      const bool swing_side = d.model == DoorModel::Hinge && d.swing.side == k;
+      const Vec2 c = d.center + sides.toward[k] * (swing_side ? swingSideApproach(s, d) : approach_distance) *
+                                    d.normal();
+      const Vec2 face = d.center - c;
+      d.approach[k] = Pose2{c, std::atan2(face.y(), face.x())};
+    }
+    if (!pointInPolygon(d.approach[k].position, s.regions[d.regions[k]].polygon))
+      out.push_back(
+          {where.loc,
+           "approach pose of door '" + d.name + "' for region '" + rname + "' is not inside that region",
+           where.path});
+    else if (d.reachable[k])  // an unreachable side is where the robot cannot stand
+      checkStandable(out, s, d.approach[k].position, where,
+                     "approach pose of door '" + d.name + "' for '" + rname + "'");
+  }
+}
+
 void resolveDoors(std::vector<Diagnostic>& out, Parsed& p) {
   WorldSpec& s = p.spec;
   const double approach_distance = std::max(0.75, s.robot.footprint_radius + 0.4);
   for (std::size_t i = 0; i < s.doors.size(); ++i) {
     DoorSpec& d = s.doors[i];
     const Where& dw = p.door_where[i];
-    bool ok = true;
-    for (int k = 0; k < 2; ++k) {
-      const auto& [name, where] = p.door_between[i][k];
-      if (name.empty()) {
-        ok = false;
-        continue;
-      }
-      d.regions[k] = s.regionIndex(name);
-      if (d.regions[k] < 0) {
-        out.push_back({where.loc, "door '" + d.name + "' names unknown region '" + name + "'", where.path});
-        ok = false;
-      }
-    }
-    if (ok && d.regions[0] == d.regions[1]) {
-      out.push_back({p.door_between[i][1].second.loc,
-                     "door '" + d.name + "' joins region '" + s.regions[d.regions[0]].name + "' to itself",
-                     p.door_between[i][1].second.path});
-      ok = false;
-    }
-    // A door sits in a wall: both of its ends touch a wall, and its middle is a gap.
-    const Vec2 half = 0.5 * d.width * d.axis();
-    for (const Vec2& end : {Vec2(d.center - half), Vec2(d.center + half)}) {
-      if (distanceToWalls(s, end) > kDoorInWallTolerance) {
-        out.push_back({dw.loc,
-                       "door '" + d.name + "' does not sit in a wall: its end at (" + fmtNum(end.x()) + ", " +
-                           fmtNum(end.y()) + ") touches no wall",
-                       dw.path});
-        ok = false;
-        break;
-      }
-    }
-    if (distanceToWalls(s, d.center) < 1e-9) {
-      out.push_back({dw.loc,
-                     "door '" + d.name + "' is inside a wall; leave a gap in the wall for the doorway",
-                     dw.path});
-      ok = false;
-    }
-    if (!ok) continue;
-    d.reachable = {true, true};
-    for (const auto& [name, where] : p.door_unreachable[i]) {
-      const int side = s.regionIndex(name) < 0 ? -1 : d.sideOf(s.regionIndex(name));
-      if (side < 0)
-        out.push_back({where.loc,
-                       "unreachable_from names '" + name + "', which door '" + d.name + "' does not join",
-                       where.path});
-      else
-        d.reachable[side] = false;
-    }
-    for (const auto& [name, pw] : p.door_approach[i]) {
-      if (s.regionIndex(name) < 0 || d.sideOf(s.regionIndex(name)) < 0)
-        out.push_back({pw.second.loc,
-                       "approach pose for '" + name + "', which door '" + d.name + "' does not join",
-                       pw.second.path});
-    }
-    // Which way each side lies along the normal: its given approach pose's, else the one whose
-    // derived pose falls in the region.
-    std::array<const std::pair<Pose2, Where>*, 2> given{nullptr, nullptr};
-    std::array<double, 2> toward{0.0, 0.0};
-    for (int k = 0; k < 2; ++k) {
-      const std::string& rname = s.regions[d.regions[k]].name;
-      if (const auto it = p.door_approach[i].find(rname); it != p.door_approach[i].end()) {
-        given[k] = &it->second;
-        toward[k] = (it->second.first.position - d.center).dot(d.normal()) < 0.0 ? -1.0 : 1.0;
-        continue;
-      }
-      for (double sgn : {1.0, -1.0})
-        if (pointInPolygon(d.center + sgn * approach_distance * d.normal(),
-                           s.regions[d.regions[k]].polygon)) {
-          toward[k] = sgn;
-          break;
-        }
-      if (toward[k] == 0.0)
-        out.push_back({dw.loc,
-                       "cannot place an approach pose for door '" + d.name + "' in region '" + rname +
-                           "': neither side of the doorway is in it; give approach: {" + rname +
-                           ": [x, y, yaw]}",
-                       dw.path});
-    }
-    if (toward[0] == 0.0 || toward[1] == 0.0) continue;
+    const bool joined = joinRegions(out, p, i);
+    const bool in_wall = sitsInWall(out, s, d, dw);
+    if (!joined || !in_wall) continue;
+    markSides(out, p, i);
+    DoorSides sides;
+    if (!orientSides(out, p, i, approach_distance, sides)) continue;
     const DoorSwingAsWritten& sw = p.door_swing[i];
     d.model = sw.model.value_or(p.door_model);
-    if (d.model == DoorModel::Hinge && !hangLeaf(out, s, d, sw, given, toward, dw)) continue;
-    for (int k = 0; k < 2; ++k) {
-      const std::string& rname = s.regions[d.regions[k]].name;
-      Where where = dw;
-      if (given[k]) {
-        d.approach[k] = given[k]->first;
-        where = given[k]->second;
-      } else {
-        // Derive: in front of the doorway on this region's side, facing the door (beyond the
-        // leaf's sweep on the side it swings into).
-        const bool swing_side = d.model == DoorModel::Hinge && d.swing.side == k;
-        const Vec2 c =
-            d.center + toward[k] * (swing_side ? swingSideApproach(s, d) : approach_distance) * d.normal();
-        const Vec2 face = d.center - c;
-        d.approach[k] = Pose2{c, std::atan2(face.y(), face.x())};
-      }
-      if (!pointInPolygon(d.approach[k].position, s.regions[d.regions[k]].polygon))
-        out.push_back(
-            {where.loc,
-             "approach pose of door '" + d.name + "' for region '" + rname + "' is not inside that region",
-             where.path});
-      else if (d.reachable[k])  // an unreachable side is where the robot cannot stand
-        checkStandable(out, s, d.approach[k].position, where,
-                       "approach pose of door '" + d.name + "' for '" + rname + "'");
-    }
+    if (d.model == DoorModel::Hinge && !hangLeaf(out, s, d, sw, sides.given, sides.toward, dw)) continue;
+    placeApproaches(out, s, d, sides, dw, approach_distance);
   }
 }
 
@@ -429,7 +466,7 @@ void validate(Parsed& p, std::vector<Diagnostic>& out) {
     // A landmark start stands where the landmark does, which was checked above.
     s.start_landmark = s.landmarkIndex(p.start_landmark_name);
     if (s.start_landmark < 0) {
-      out.push_back({p.start_where.loc, "start names unknown landmark '" + p.start_landmark_name + "'",
+      out.push_back({p.start_where.loc, "start names an " + s.unknownLandmark(p.start_landmark_name),
                      p.start_where.path});
     } else {
       const Pose2& at = s.landmarks[s.start_landmark].pose;

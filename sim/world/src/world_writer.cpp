@@ -53,30 +53,24 @@ void repairComments(std::ostream& o, const WorldSpec& w, RepairNote::Subject sub
     if (r.subject == subject && r.name == name) o << "  # repaired: " << r.text << '\n';
 }
 
-}  // namespace
-
-std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const std::string& header) {
-  std::ostringstream o;
-  std::istringstream lines(header);
-  for (std::string line; std::getline(lines, line);) o << (line.empty() ? "#" : "# " + line) << '\n';
-  o << "name: " << w.name << '\n';
-  o << "robot: " << robot_ref << '\n';
-  o << "wall_height: " << num(w.wall_height) << '\n';
+void writeWallsAndObstacles(std::ostream& o, const WorldSpec& w) {
   o << "walls:\n";
   for (const auto& wall : w.walls)
     o << "  - {from: " << point(wall.from) << ", to: " << point(wall.to)
       << ", thickness: " << num(wall.thickness) << "}\n";
-  if (!w.obstacles.empty()) {
-    o << "obstacles:\n";
-    for (const auto& ob : w.obstacles) {
-      o << "  - name: " << ob.name << '\n';
-      if (ob.shape == ObstacleSpec::Shape::Box)
-        o << "    box: {center: " << point(ob.pose.position) << ", size: " << point(ob.size)
-          << ", yaw: " << num(radToDeg(ob.pose.yaw)) << "}\n";
-      else
-        o << "    cylinder: {center: " << point(ob.pose.position) << ", radius: " << num(ob.radius) << "}\n";
-    }
+  if (w.obstacles.empty()) return;
+  o << "obstacles:\n";
+  for (const auto& ob : w.obstacles) {
+    o << "  - name: " << ob.name << '\n';
+    if (ob.shape == ObstacleSpec::Shape::Box)
+      o << "    box: {center: " << point(ob.pose.position) << ", size: " << point(ob.size)
+        << ", yaw: " << num(radToDeg(ob.pose.yaw)) << "}\n";
+    else
+      o << "    cylinder: {center: " << point(ob.pose.position) << ", radius: " << num(ob.radius) << "}\n";
   }
+}
+
+void writeRegions(std::ostream& o, const WorldSpec& w) {
   o << "regions:\n";
   for (const auto& r : w.regions) {
     repairComments(o, w, RepairNote::Subject::Region, r.name);
@@ -84,46 +78,50 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
     for (std::size_t i = 0; i < r.polygon.size(); ++i) o << (i ? ", " : "") << point(r.polygon[i]);
     o << "]\n";
   }
+}
+
+// A hinged door's leaf: where it hangs and which way it swings, and what differs from the usual.
+void writeLeaf(std::ostream& o, const WorldSpec& w, const DoorSpec& d) {
+  const SwingSpec& sw = d.swing;
+  const SwingSpec usual;
+  o << "    hinge: " << (sw.hinge_end == 0 ? "start" : "end")
+    << "\n    swings_into: " << w.regions[d.regions[sw.side]].name << '\n';
+  if (sw.open_angle != usual.open_angle) o << "    open_angle: " << num(radToDeg(sw.open_angle)) << '\n';
+  if (sw.swing_time != usual.swing_time) o << "    swing_time: " << num(sw.swing_time) << '\n';
+  if (sw.max_torque != usual.max_torque) o << "    max_torque: " << num(sw.max_torque) << '\n';
+  if (sw.mass != usual.mass) o << "    leaf_mass: " << num(sw.mass) << '\n';
+  if (std::isfinite(sw.closes_after)) o << "    closes_after: " << num(sw.closes_after) << '\n';
+}
+
+void writeDoors(std::ostream& o, const WorldSpec& w) {
   for (const auto& r : w.repairs)  // doors the repairs dropped
     if (r.subject == RepairNote::Subject::Door && w.doorIndex(r.name) < 0)
       o << "# repaired: " << r.text << '\n';
-  if (!w.doors.empty()) {
-    o << "doors:\n";
-    for (const auto& d : w.doors) {
-      repairComments(o, w, RepairNote::Subject::Door, d.name);
-      const std::string& a = w.regions[d.regions[0]].name;
-      const std::string& b = w.regions[d.regions[1]].name;
-      o << "  - name: " << d.name << "\n    between: [" << a << ", " << b
-        << "]\n    center: " << point(d.center) << "\n    yaw: " << num(radToDeg(d.yaw))
-        << "\n    width: " << num(d.width) << "\n    thickness: " << num(d.thickness) << "\n    approach: {"
-        << a << ": " << pose(d.approach[0]) << ", " << b << ": " << pose(d.approach[1])
-        << "}\n    open_time: " << openTime(d) << '\n';
-      if (d.model == DoorModel::Vanish) {
-        o << "    model: vanish\n";
-      } else {
-        const SwingSpec& sw = d.swing;
-        const SwingSpec usual;
-        o << "    hinge: " << (sw.hinge_end == 0 ? "start" : "end")
-          << "\n    swings_into: " << w.regions[d.regions[sw.side]].name << '\n';
-        if (sw.open_angle != usual.open_angle)
-          o << "    open_angle: " << num(radToDeg(sw.open_angle)) << '\n';
-        if (sw.swing_time != usual.swing_time) o << "    swing_time: " << num(sw.swing_time) << '\n';
-        if (sw.max_torque != usual.max_torque) o << "    max_torque: " << num(sw.max_torque) << '\n';
-        if (sw.mass != usual.mass) o << "    leaf_mass: " << num(sw.mass) << '\n';
-        if (std::isfinite(sw.closes_after)) o << "    closes_after: " << num(sw.closes_after) << '\n';
-      }
-      if (!d.usable()) {
-        o << "    unreachable_from: [";
-        for (int k = 0, n = 0; k < 2; ++k)
-          if (!d.reachable[k]) o << (n++ ? ", " : "") << w.regions[d.regions[k]].name;
-        o << "]\n";
-      }
+  if (w.doors.empty()) return;
+  o << "doors:\n";
+  for (const auto& d : w.doors) {
+    repairComments(o, w, RepairNote::Subject::Door, d.name);
+    const std::string& a = w.regions[d.regions[0]].name;
+    const std::string& b = w.regions[d.regions[1]].name;
+    o << "  - name: " << d.name << "\n    between: [" << a << ", " << b
+      << "]\n    center: " << point(d.center) << "\n    yaw: " << num(radToDeg(d.yaw))
+      << "\n    width: " << num(d.width) << "\n    thickness: " << num(d.thickness) << "\n    approach: {"
+      << a << ": " << pose(d.approach[0]) << ", " << b << ": " << pose(d.approach[1])
+      << "}\n    open_time: " << openTime(d) << '\n';
+    if (d.model == DoorModel::Vanish)
+      o << "    model: vanish\n";
+    else
+      writeLeaf(o, w, d);
+    if (!d.usable()) {
+      o << "    unreachable_from: [";
+      for (int k = 0, n = 0; k < 2; ++k)
+        if (!d.reachable[k]) o << (n++ ? ", " : "") << w.regions[d.regions[k]].name;
+      o << "]\n";
     }
   }
-  if (!w.landmarks.empty()) {
-    o << "landmarks:\n";
-    for (const auto& l : w.landmarks) o << "  - {name: " << l.name << ", pose: " << pose(l.pose) << "}\n";
-  }
+}
+
+void writePeople(std::ostream& o, const WorldSpec& w) {
   if (!w.people.empty()) {
     o << "people:\n";
     for (const auto& person : w.people) {
@@ -146,8 +144,11 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
       o << "}\n";
     }
   }
-  // At a landmark (with the yaw written out when it turns the robot from the landmark's), or at a
-  // pose of its own.
+}
+
+// At a landmark (with the yaw written out when it turns the robot from the landmark's), or at a
+// pose of its own.
+void writeStart(std::ostream& o, const WorldSpec& w) {
   const LandmarkSpec* at = w.start_landmark >= 0 ? &w.landmarks[w.start_landmark] : nullptr;
   if (at && at->pose.position == w.start.position && at->pose.yaw == w.start.yaw)
     o << "start: {landmark: " << at->name << "}\n";
@@ -155,6 +156,26 @@ std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const 
     o << "start: {landmark: " << at->name << ", yaw: " << num(radToDeg(w.start.yaw)) << "}\n";
   else
     o << "start: {pose: " << pose(w.start) << "}\n";
+}
+
+}  // namespace
+
+std::string worldToYaml(const WorldSpec& w, const std::string& robot_ref, const std::string& header) {
+  std::ostringstream o;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) o << (line.empty() ? "#" : "# " + line) << '\n';
+  o << "name: " << w.name << '\n';
+  o << "robot: " << robot_ref << '\n';
+  o << "wall_height: " << num(w.wall_height) << '\n';
+  writeWallsAndObstacles(o, w);
+  writeRegions(o, w);
+  writeDoors(o, w);
+  if (!w.landmarks.empty()) {
+    o << "landmarks:\n";
+    for (const auto& l : w.landmarks) o << "  - {name: " << l.name << ", pose: " << pose(l.pose) << "}\n";
+  }
+  writePeople(o, w);
+  writeStart(o, w);
   return o.str();
 }
 

@@ -1,4 +1,4 @@
-# expect: 21:19: error: start names unknown landmark 'office' (start.landmark)
+# expect: 21:19: error: start names an unknown landmark 'office' (known: home) (start.landmark)
 walls:
   - [0, 0, 10, 0]
   - [10, 0, 10, 6]

@@ -1,4 +1,4 @@
-# expect: 14:47: error: crowd 'break' names unknown region 'attic' (crowds[0].regions[1])
+# expect: 14:47: error: crowd 'break' names an unknown region 'attic' (known: hall_w, hall_e) (crowds[0].regions[1])
 walls:
   - [0, 0, 10, 0]
   - [10, 0, 10, 4]

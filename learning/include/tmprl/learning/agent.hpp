@@ -24,7 +24,7 @@
 
 #include "tmprl/learning/r_learner.hpp"
 #include "tmprl/planning/motion_planner.hpp"
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 
 namespace tmprl::learning {
 
@@ -80,7 +80,7 @@ class Agent {
  public:
   /// `motion` may be null for tp-rl; tmp and tmp-rl need it.
   Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::TaskPlanner& planner,
-        planning::MotionPlanner* motion, AgentParams params, sim::Rng explore);
+        planning::MotionPlanner* motion, AgentParams params, Rng explore);
 
   AgentKind kind() const { return kind_; }
   /// Line 4 of Algorithm 2 (or, for tmp, the plan of its single Algorithm 1 run).
@@ -110,7 +110,7 @@ class Agent {
   planning::TaskPlanner& planner_;
   planning::MotionPlanner* motion_;
   AgentParams params_;
-  sim::Rng explore_;
+  Rng explore_;
   RLearner& current() { return learners_[bucket_]; }
   const RLearner& current() const { return learners_[bucket_]; }
   std::vector<RLearner> learners_;  // per bucket

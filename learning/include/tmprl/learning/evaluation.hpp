@@ -29,6 +29,6 @@ struct PlanMeasurement {
 PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& actions,
                             const std::string& from_landmark, int executions, std::uint64_t seed,
                             const ExecutionParams& params = {},
-                            double start_of_day = world::kDefaultStartOfDay);
+                            double time_of_day = world::kDefaultTimeOfDay);
 
 }  // namespace tmprl::learning

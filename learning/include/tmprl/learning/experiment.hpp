@@ -57,12 +57,6 @@ struct ExperimentReport {
 
 ExperimentReport runExperiment(const ExperimentConfig& config, const RunOptions& options);
 
-/// The world seed of episode `episode` of run `run` in an experiment seeded `seed`
-/// (docs/experiments.md): every job draws its episodes' worlds from these.
-std::uint64_t episodeSeed(std::uint64_t seed, int run, int episode);
-/// The seed of an experiment's motion planner (its roadmap), shared by all of its jobs.
-std::uint64_t motionSeed(std::uint64_t seed);
-
 /// Where the trajectory of one episode is (or would be, had it been recorded).
 /// `agent` is its name in the results ("tmp-rl", "tmp-rl-t4").
 std::string trajectoryFile(const ExperimentConfig& config, const std::string& dir, const std::string& agent,

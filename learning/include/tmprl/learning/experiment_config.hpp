@@ -71,7 +71,7 @@ struct ExperimentConfig {
   /// the pictures draw (run 0's first execution of each plan, and its last episode), all, or none.
   std::string record = "drawn";
   /// When every episode starts, seconds since midnight (`time_of_day: "HH:MM"`, default 09:00).
-  double start_of_day = world::kDefaultStartOfDay;
+  double time_of_day = world::kDefaultTimeOfDay;
   Deployment deployment;
 
   /// The schedule actually run (the explicit one, or the single-task default).

@@ -1,4 +1,4 @@
-# expect: 14:21: error: door 'door' names unknown region 'attic' (doors[0].between[1])
+# expect: 14:21: error: door 'door' names an unknown region 'attic' (known: west, east) (doors[0].between[1])
 walls:
   - [0, 0, 10, 0]
   - [10, 0, 10, 6]

@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 #include "tmprl/world/world_spec.hpp"
 
 namespace tmprl::sim {

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "tmprl/sim/rng.hpp"
+#include "tmprl/rng.hpp"
 #include "tmprl/world/robot_model.hpp"
 #include "tmprl/world/scan.hpp"
 

@@ -15,7 +15,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,7 +44,7 @@ struct WorldConfig {
   bool lidar_noise = true;    ///< add the model's Gaussian range noise
   int solver_iterations = 10;
   /// The time of day at time zero, seconds since midnight (09:00); the clock runs on from it.
-  double start_of_day = world::kDefaultStartOfDay;
+  double time_of_day = world::kDefaultTimeOfDay;
   SocialForceParams pedestrians;  ///< how people walk (docs/people.md)
 };
 
@@ -80,7 +79,12 @@ struct Contact {
 enum class LeafState { Shut, Opening, Open, Closing, Blocked };
 const char* toString(LeafState s);
 
-class People;  // the walkers' runtime (src/people.hpp)
+namespace detail {  // the world's parts (src/): each in its own file
+struct BulletWorld;
+class RobotBase;
+class DoorLeaves;
+class PeopleBridge;
+}  // namespace detail
 
 class World {
  public:
@@ -100,14 +104,15 @@ class World {
   double time() const { return static_cast<double>(steps_) * config_.dt; }
   std::int64_t steps() const { return steps_; }
   double dt() const { return config_.dt; }
-  /// The time of day now: start_of_day + time(), in seconds since the first midnight (it runs
-  /// past 86400 into the next day; world::formatTimeOfDay shows it).
-  double timeOfDay() const { return start_of_day_ + time(); }
-  double startOfDay() const { return start_of_day_; }
+  /// The time of day now: the time of day at t = 0 plus time(), in seconds since the first
+  /// midnight (it runs past 86400 into the next day; world::formatTimeOfDay shows it).
+  double timeOfDay() const { return time_of_day_at_start_ + time(); }
+  /// The time of day at t = 0 (the config's, or the last reset's).
+  double timeOfDayAtStart() const { return time_of_day_at_start_; }
 
   // --- the robot ----------------------------------------------------------------------------
-  void command(double v, double omega) { base_.command(v, omega); }
-  const DiffDriveBase& base() const { return base_; }
+  void command(double v, double omega);
+  const DiffDriveBase& base() const;
   Pose2 robotPose() const;
   /// The body's actual velocity after the last step (differs from the wheels' in contact).
   Twist robotTwist() const;
@@ -119,14 +124,14 @@ class World {
 
   // --- doors --------------------------------------------------------------------------------
   /// open_door: asks the door controller; returns when the door will open (+inf for never).
-  double requestOpen(int door) { return doors_.request(door, time(), timeOfDay()); }
+  double requestOpen(int door);
   /// Asks every door to open; returns when the last of them will (doors that never open aside;
   /// now, if none will).
   double requestAllOpen();
   /// Whether the doorway is open: a vanishing door once its delay has passed, a hinged one once
   /// its leaf has reached its open angle (and until it starts to close).
   bool doorOpen(int door) const;
-  const DoorController& doors() const { return doors_; }
+  const DoorController& doors() const;
   /// A hinged door's leaf: its state, its angle from shut (rad, toward open) and its pose as
   /// Bullet has it. A vanishing door's leaf is Shut at angle 0 until it opens, then Open.
   LeafState leafState(int door) const;
@@ -145,7 +150,7 @@ class World {
   int peoplePresent() const;
   /// Appends those present now to `out`, stamped `t` (the caller's clock: a drive's time).
   void recordPeople(double t, world::PeopleRecord& out) const;
-  const PersonContacts& personContacts() const { return person_contacts_; }
+  const PersonContacts& personContacts() const;
 
   // --- lidar --------------------------------------------------------------------------------
   /// The latest scan taken at the lidar's rate (empty before the first).
@@ -167,67 +172,39 @@ class World {
 
   // --- episodes -----------------------------------------------------------------------------
   /// Rebuilds the world pristine: robot at the start, at rest; doors closed; time zero (the
-  /// clock at start_of_day); people away until the first step; obstacles added at run time
+  /// clock at time_of_day); people away until the first step; obstacles added at run time
   /// removed. The random streams go on.
   void reset();
   /// As reset(), with every random stream re-derived from `seed`.
   void reset(std::uint64_t seed);
-  /// As reset(seed), with the clock starting at `start_of_day` (seconds since midnight).
-  void reset(std::uint64_t seed, double start_of_day);
+  /// As reset(seed), with the clock starting at `time_of_day` (seconds since midnight).
+  void reset(std::uint64_t seed, double time_of_day);
 
  private:
-  struct Physics;  // every Bullet object, in build order
-  struct Caster;   // the lidar's planar caster and its scratch scene
+  struct Caster;  // the lidar's planar caster and its scratch scene (world_lidar.cpp)
   void buildPhysics();
-  void stepPeopleBefore();
-  void stepPeopleAfter();
   enum class Noise { Off, On };
   void takeScan(LidarScan& out, const Pose2& sensor, Noise noise);
   void buildScene(const Vec2& origin);
-  void applyDoorState(int door);
-  // Hinged leaves (world.cpp, "doors"): each step's motor commands, then what the step did.
-  struct Leaf {
-    LeafState state = LeafState::Shut;
-    double angle = 0.0;         // rad from shut, toward open
-    double target = 0.0;        // the angle the motor drives to (while moving or blocked)
-    double cruise = 0.0;        // rad/s the motor turns the leaf at
-    double brake = 0.0;         // rad/s^2 it slows down with, near the target
-    int robot_side = 0;         // the side of the door's line the robot was on (closers)
-    bool passed = false;        // the robot went through since the leaf last opened
-    double clear_since = -1.0;  // when the robot and people last left the sweep, or -1
-  };
-  void driveLeaves();
-  void updateLeaves();
-  void startSwing(int door, double target);
-  void putOnHinge(int door);
-  void holdLeaf(int door, LeafState state, double angle);
-  bool sweepClear(int door, double from, double to) const;
 
   WorldSpec spec_;
   WorldConfig config_;
-  std::unique_ptr<Physics> physics_;
-  DiffDriveBase base_;
-  DoorController doors_;
+  // The parts: Bullet's objects (rebuilt on reset), the robot's base, the doors, the people
+  // (null in a world without people).
+  std::unique_ptr<detail::BulletWorld> bullet_;
+  std::unique_ptr<detail::RobotBase> base_;
+  std::unique_ptr<detail::DoorLeaves> doors_;
+  std::unique_ptr<detail::PeopleBridge> people_;
   Rng lidar_rng_;
   std::int64_t steps_ = 0;
   std::int64_t scan_period_steps_ = 10;
   std::int64_t scan_count_ = 0;
   LidarScan scan_;
   std::unique_ptr<Caster> caster_;
-  std::unique_ptr<People> people_;  // null in a world without people
-  Rng people_rng_;
-  double start_of_day_ = world::kDefaultStartOfDay;
-  PersonContacts person_contacts_;
-  std::vector<char> touching_;       // per walker: touching the robot after the last step
-  std::vector<int> entered_, left_;  // scratch
-  std::vector<char> door_closed_;    // scratch
-  std::int64_t steer_period_steps_ = 10;
-  std::vector<int> opened_;   // scratch
-  std::vector<Leaf> leaves_;  // by door; used for hinged doors only
+  double time_of_day_at_start_ = world::kDefaultTimeOfDay;
+  std::vector<char> door_closed_;  // scratch
+  std::vector<int> opened_;        // scratch
   std::vector<ObstacleSpec> runtime_obstacles_;
-  // robotPose() once per change of the robot's transform (a step, a teleport, a rebuild): the
-  // Navigator and the world ask for it several times a step.
-  mutable std::optional<Pose2> pose_;
 };
 
 }  // namespace tmprl::sim

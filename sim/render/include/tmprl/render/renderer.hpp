@@ -4,7 +4,8 @@
 // written as PNG. No display is needed.
 //
 //   Renderer r(1024, 768);
-//   TopDownScene scene{&spec};
+//   TopDownScene scene;
+//   scene.world = &spec;
 //   scene.trajectories.push_back({points, "tmp-rl, episode 39"});
 //   writePng("map.png", r.topDown(scene));
 //
@@ -47,18 +48,29 @@ struct PersonFigure {
   double height = 1.7;   ///< metres
 };
 
-struct TopDownScene {
+/// The world at the moment a picture shows, as both views draw it: which doors are open, the
+/// hinged leaves' angles, the people, and the title. A replay fills it once per frame, whichever
+/// view it draws.
+struct SceneMoment {
   const WorldSpec* world = nullptr;
   std::vector<bool> door_open;  ///< per door; empty: all closed
   /// Per door, a hinged leaf's angle from shut (rad); empty: shut, or at its open angle where
   /// door_open says so. A vanishing door ignores it.
   std::vector<double> door_angle;
+  std::vector<PersonFigure> people;
+  std::string title;
+
+  /// The angle door d's leaf is shown at.
+  double leafAngle(std::size_t d) const;
+};
+
+struct TopDownScene : SceneMoment {
+  TopDownScene() = default;
+  explicit TopDownScene(SceneMoment moment) : SceneMoment(std::move(moment)) {}
   std::vector<LabelledPath> trajectories;
   std::optional<Pose2> robot;
-  std::vector<PersonFigure> people;
   const LidarScan* scan = nullptr;
   bool scan_rays = false;  ///< also a faint ray from the sensor to each hit (replays)
-  std::string title;
   bool region_names = true;
   bool landmark_names = true;
   /// Each region filled in a colour of its own (an imported world's segmentation) instead of
@@ -71,21 +83,14 @@ struct TopDownScene {
   std::optional<std::pair<Vec2, Vec2>> view;
 };
 
-/// The angle a scene shows door d's leaf at (see TopDownScene::door_angle).
-double shownLeafAngle(const WorldSpec& w, const std::vector<bool>& door_open,
-                      const std::vector<double>& door_angle, std::size_t d);
-
-struct PerspectiveScene {
-  const WorldSpec* world = nullptr;
-  std::vector<bool> door_open;
-  std::vector<double> door_angle;  ///< as TopDownScene::door_angle
+struct PerspectiveScene : SceneMoment {
+  PerspectiveScene() = default;
+  explicit PerspectiveScene(SceneMoment moment) : SceneMoment(std::move(moment)) {}
   Pose2 robot;
-  const Mesh* robot_mesh = nullptr;  ///< null: a cylinder of the footprint
-  std::vector<PersonFigure> people;
+  const Mesh* robot_mesh = nullptr;   ///< null: a cylinder of the footprint
   std::optional<LabelledPath> trail;  ///< drawn on the floor
   /// Camera: behind and above the robot by default, looking at it.
   double camera_distance = 3.0, camera_height = 5.0;  ///< high enough to see over 2 m walls
-  std::string title;
 };
 
 /// Colours of the map, exposed for tests and legends.

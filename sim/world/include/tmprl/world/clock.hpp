@@ -9,7 +9,7 @@
 namespace tmprl::world {
 
 constexpr double kSecondsPerDay = 86400.0;
-constexpr double kDefaultStartOfDay = 9.0 * 3600.0;  ///< 09:00
+constexpr double kDefaultTimeOfDay = 9.0 * 3600.0;  ///< 09:00
 
 /// Seconds since midnight for "HH:MM" or "HH:MM:SS" (00:00 to 24:00); nullopt when malformed.
 std::optional<double> parseTimeOfDay(const std::string& text);

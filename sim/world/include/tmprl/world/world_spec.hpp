@@ -229,6 +229,11 @@ struct WorldSpec {
   int regionIndex(const std::string& name) const;
   int doorIndex(const std::string& name) const;
   int landmarkIndex(const std::string& name) const;
+  /// "unknown region 'x'; did you mean 'y'? (regions: ...)" and the like, for errors that
+  /// name what is known (tmprl/suggest.hpp).
+  std::string unknownRegion(const std::string& name) const;
+  std::string unknownDoor(const std::string& name) const;
+  std::string unknownLandmark(const std::string& name) const;
   /// A place by name: a landmark's pose, or "DOOR@REGION" for that door's approach pose on the
   /// side in REGION. nullopt when there is none, with the reason in `error` if given.
   std::optional<Pose2> placePose(const std::string& name, std::string* error = nullptr) const;

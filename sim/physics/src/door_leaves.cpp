@@ -1,0 +1,287 @@
+#include "door_leaves.hpp"
+
+#include <cmath>
+
+namespace tmprl::sim::detail {
+namespace {
+
+// How far an open door is moved: out of the scan plane and of every contact.
+constexpr double kOpenDoorDrop = 50.0;
+
+// A leaf meets the robot only: walls and furniture it is hung clear of (the loader checks its
+// sweep), and people it stops for from the pedestrian model (touchedAhead).
+constexpr int kLeafGroup = 1 << 6;
+constexpr int kLeafMask = btBroadphaseProxy::DefaultFilter;
+constexpr double kLeafArrived = 0.004;                    // rad from its target at which a leaf has arrived
+constexpr double kWithinOpen = 2.0 * world::kPi / 180.0;  // rad: a swing's time is until it is this near
+constexpr double kLeafTouch = 0.002;                      // m: a contact this close stops a leaf
+constexpr double kSweepMargin = 0.05;  // m a body must keep from a sweep for the leaf to move on
+
+}  // namespace
+
+void DoorLeaves::build(BulletWorld& bullet) {
+  const double h = spec_.wall_height;
+  bullet.doors.clear();
+  bullet.hinges.clear();
+  for (std::size_t i = 0; i < spec_.doors.size(); ++i) {
+    const auto& d = spec_.doors[i];
+    if (d.model == world::DoorModel::Vanish) {
+      bullet.doors.push_back(bullet.addStatic(BulletWorld::box(0.5 * d.width, 0.5 * d.thickness, 0.5 * h),
+                                              planarTransform(d.center, d.yaw, 0.5 * h), kDoor,
+                                              static_cast<int>(i)));
+      bullet.hinges.push_back(nullptr);
+      continue;
+    }
+    // A hinged leaf: a box whose local x runs from the hinge (at -width/2) to its free end. It
+    // starts shut and static; it is a dynamic body on its hinge only while the motor turns it.
+    const Pose2 shut = d.leafPose(0.0);
+    auto shape = BulletWorld::box(0.5 * d.width, 0.5 * d.thickness, 0.5 * h);
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+    info.m_startWorldTransform = planarTransform(shut.position, shut.yaw, 0.5 * h);
+    info.m_friction = 0.3;
+    info.m_restitution = 0.0;
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setUserIndex(kDoor);
+    body->setUserIndex2(static_cast<int>(i));
+    bullet.world.addRigidBody(body.get(), kLeafGroup, kLeafMask);
+    body->forceActivationState(ISLAND_SLEEPING);
+    bullet.hinges.push_back(std::make_unique<btHingeConstraint>(*body, btVector3(-0.5 * d.width, 0, 0),
+                                                                btVector3(0, 0, d.swingSign())));
+    bullet.doors.push_back(body.get());
+    bullet.shapes.push_back(std::move(shape));
+    bullet.statics.push_back(std::move(body));
+  }
+}
+
+void DoorLeaves::buildProfiles(const Vec2& start) {
+  leaves_.assign(spec_.doors.size(), Leaf{});
+  for (std::size_t i = 0; i < spec_.doors.size(); ++i) {
+    // The motor's profile: up to `cruise` at the torque's acceleration a, then slowing at
+    // `brake` b (half of a) so that it stops on its target. Unhindered, it comes within
+    // kWithinOpen of open in  T = θ/v + v/(2a) + v/(2b) - sqrt(2 b δ)/b;  cruise v solves that
+    // for T = swing_time (docs/simulation.md, "Doors").
+    const auto& d = spec_.doors[i];
+    if (d.model != world::DoorModel::Hinge) continue;
+    const world::SwingSpec& sw = d.swing;
+    const double inertia =
+        sw.mass * (d.width * d.width + d.thickness * d.thickness) / 12.0 + sw.mass * 0.25 * d.width * d.width;
+    const double accel = sw.max_torque / inertia;
+    Leaf& leaf = leaves_[i];
+    leaf.brake = 0.5 * accel;
+    const double k = 0.5 / accel + 0.5 / leaf.brake;
+    const double t = sw.swing_time + std::sqrt(2.0 * leaf.brake * kWithinOpen) / leaf.brake;
+    const double disc = t * t - 4.0 * k * sw.open_angle;
+    // Too weak a motor for the swing time: as fast as it can (the swing takes longer).
+    leaf.cruise = disc > 0.0 ? (t - std::sqrt(disc)) / (2.0 * k) : t / (2.0 * k);
+    leaf.robot_side = (start - d.center).dot(d.normal()) < 0.0 ? -1 : 1;
+  }
+}
+
+void DoorLeaves::applyVanishing(BulletWorld& bullet, int door) {
+  const auto& d = spec_.doors[door];
+  const double z = 0.5 * spec_.wall_height - (controller_.isOpen(door) ? kOpenDoorDrop : 0.0);
+  btRigidBody* body = bullet.doors[door];
+  body->setWorldTransform(planarTransform(d.center, d.yaw, z));
+  bullet.world.updateSingleAabb(body);
+}
+
+void DoorLeaves::applyAllVanishing(BulletWorld& bullet) {
+  for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d)
+    if (spec_.doors[d].model == world::DoorModel::Vanish) applyVanishing(bullet, d);
+}
+
+bool DoorLeaves::open(int door) const {
+  if (spec_.doors[door].model == world::DoorModel::Vanish) return controller_.isOpen(door);
+  return leaves_[door].state == LeafState::Open;
+}
+
+LeafState DoorLeaves::state(int door) const {
+  if (spec_.doors[door].model == world::DoorModel::Vanish)
+    return controller_.isOpen(door) ? LeafState::Open : LeafState::Shut;
+  return leaves_[door].state;
+}
+
+double DoorLeaves::angle(int door) const {
+  if (spec_.doors[door].model == world::DoorModel::Vanish)
+    return controller_.isOpen(door) ? spec_.doors[door].swing.open_angle : 0.0;
+  return leaves_[door].angle;
+}
+
+Pose2 DoorLeaves::pose(const BulletWorld& bullet, int door) const {
+  const btTransform& t = bullet.doors[door]->getWorldTransform();
+  const btMatrix3x3& b = t.getBasis();
+  return Pose2{Vec2(t.getOrigin().x(), t.getOrigin().y()), std::atan2(b[1][0], b[0][0])};
+}
+
+void DoorLeaves::close(BulletWorld& bullet, int door) {
+  controller_.close(door);
+  if (spec_.doors[door].model == world::DoorModel::Vanish)
+    applyVanishing(bullet, door);
+  else if (leaves_[door].state != LeafState::Shut)
+    startSwing(bullet, door, 0.0);
+}
+
+// The motor of each moving leaf: toward its target at `cruise`, slowing at `brake` so that it
+// comes to rest there (v = sqrt(2 brake |e|) near the end), with at most max_torque.
+void DoorLeaves::drive(BulletWorld& bullet, double dt) {
+  for (std::size_t d = 0; d < leaves_.size(); ++d) {
+    const Leaf& leaf = leaves_[d];
+    if (leaf.state != LeafState::Opening && leaf.state != LeafState::Closing) continue;
+    const double e = leaf.target - leaf.angle;
+    const double v = std::copysign(std::min(leaf.cruise, std::sqrt(2.0 * leaf.brake * std::abs(e))), e);
+    bullet.hinges[d]->enableAngularMotor(true, v, spec_.doors[d].swing.max_torque * dt);
+  }
+}
+
+void DoorLeaves::update(const LeafContext& at, std::vector<int>& opened) {
+  opened.clear();
+  controller_.update(at.time, opened);
+  for (int d : opened) {
+    if (spec_.doors[d].model == world::DoorModel::Vanish)
+      applyVanishing(at.bullet, d);
+    else
+      startSwing(at.bullet, d, spec_.doors[d].swing.open_angle);
+  }
+  for (int d = 0; d < static_cast<int>(leaves_.size()); ++d) {
+    if (spec_.doors[d].model != world::DoorModel::Hinge) continue;
+    stepLeaf(at, d);
+    if (std::isfinite(spec_.doors[d].swing.closes_after)) closer(at, d);
+  }
+}
+
+// What the step did to a hinged leaf: where it turned to, whether it met the robot or a person
+// (it stops there, Blocked, until its sweep is clear again), whether it arrived.
+void DoorLeaves::stepLeaf(const LeafContext& at, int d) {
+  const auto& spec = spec_.doors[d];
+  Leaf& leaf = leaves_[d];
+  if (leaf.state == LeafState::Opening || leaf.state == LeafState::Closing) {
+    const Pose2 p = pose(at.bullet, d);
+    leaf.angle = spec.swingSign() * world::wrapAngle(p.yaw - spec.leafPose(0.0).yaw);
+    if (touchedAhead(at, d))
+      holdLeaf(at.bullet, d, LeafState::Blocked, leaf.angle);
+    else if (std::abs(leaf.target - leaf.angle) < kLeafArrived)
+      holdLeaf(at.bullet, d, leaf.target > 0.0 ? LeafState::Open : LeafState::Shut, leaf.target);
+  } else if (leaf.state == LeafState::Blocked) {
+    if (sweepClear(at, d, leaf.angle, leaf.target)) {
+      leaf.state = leaf.target > 0.0 ? LeafState::Opening : LeafState::Closing;
+      putOnHinge(at.bullet, d);
+    }
+  }
+}
+
+// Whether the robot (a Bullet contact) or a person (from the pedestrian model) touches the leaf
+// ahead of it: one behind it, pushing it on, does not stop it.
+bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
+  const auto& spec = spec_.doors[d];
+  const Leaf& leaf = leaves_[d];
+  const double heading = leaf.target > leaf.angle ? 1.0 : -1.0;
+  auto ahead = [&](const Vec2& p) { return heading * (spec.angleAboutHinge(p) - leaf.angle) > 0.0; };
+  bool touched = false;
+  if (ahead(at.robot_position))
+    forEachContact(at.bullet.dispatcher, at.robot, [&](const btCollisionObject* other, double closest) {
+      if (other == at.bullet.doors[d] && closest <= kLeafTouch) touched = true;
+    });
+  if (at.people && !touched) {
+    const Vec2 h = spec.hinge(), tip = h + spec.width * spec.leafDirection(leaf.angle);
+    for (const auto& w : at.people->walkers())
+      if (w.present() && ahead(w.position) &&
+          world::distanceToSegment(w.position, h, tip) < w.body.radius + 0.5 * spec.thickness + kLeafTouch)
+        touched = true;
+  }
+  return touched;
+}
+
+// The closer: the robot goes through (crosses the door's line within the doorway), then leaves
+// the sweep and the doorway; the leaf swings shut so as to be shut closes_after later.
+void DoorLeaves::closer(const LeafContext& at, int d) {
+  const auto& spec = spec_.doors[d];
+  Leaf& leaf = leaves_[d];
+  const Vec2 rel = at.robot_position - spec.center;
+  const int side = rel.dot(spec.normal()) < 0.0 ? -1 : 1;
+  if (side != leaf.robot_side && std::abs(rel.dot(spec.axis())) < 0.5 * spec.width) leaf.passed = true;
+  leaf.robot_side = side;
+  if (leaf.state != LeafState::Open || !leaf.passed) return;
+  const bool clear = sweepClear(at, d, 0.0, spec.swing.open_angle) &&
+                     world::distanceToRect(at.robot_position, spec.center, spec.axis(), 0.5 * spec.width,
+                                           0.5 * spec.thickness) >= at.robot_radius + kSweepMargin;
+  if (!clear) {
+    leaf.clear_since = -1.0;
+    return;
+  }
+  if (leaf.clear_since < 0.0) leaf.clear_since = at.time;
+  if (at.time - leaf.clear_since >= std::max(0.0, spec.swing.closes_after - spec.swing.swing_time) - 1e-9) {
+    controller_.close(d);  // a later open_door asks afresh
+    leaf.passed = false;
+    leaf.clear_since = -1.0;
+    startSwing(at.bullet, d, 0.0);
+  }
+}
+
+// Whether the robot and every person present keep clear of the leaf's sweep between two angles.
+bool DoorLeaves::sweepClear(const LeafContext& at, int door, double from, double to) const {
+  const auto& spec = spec_.doors[door];
+  const double pad = 0.5 * spec.thickness + kSweepMargin;
+  if (spec.distanceToSweep(at.robot_position, from, to) < at.robot_radius + pad) return false;
+  if (at.people)
+    for (const auto& w : at.people->walkers())
+      if (w.present() && spec.distanceToSweep(w.position, from, to) < w.body.radius + pad) return false;
+  return true;
+}
+
+// Sets a leaf turning toward `target` on its hinge (a dynamic body while it moves). A blocked
+// leaf takes the new target and moves once its sweep is clear.
+void DoorLeaves::startSwing(BulletWorld& bullet, int door, double target) {
+  Leaf& leaf = leaves_[door];
+  const LeafState was = leaf.state;
+  leaf.target = target;
+  if (target > 0.0 && was != LeafState::Opening) {
+    leaf.passed = false;
+    leaf.clear_since = -1.0;
+  }
+  if (was == LeafState::Blocked) return;
+  leaf.state = target > 0.0 ? LeafState::Opening : LeafState::Closing;
+  if (was == LeafState::Shut || was == LeafState::Open) putOnHinge(bullet, door);  // else already on it
+}
+
+// Makes a held leaf a dynamic body on its hinge, at rest, for the motor to turn.
+void DoorLeaves::putOnHinge(BulletWorld& bullet, int door) {
+  btRigidBody* body = bullet.doors[door];
+  const world::SwingSpec& sw = spec_.doors[door].swing;
+  bullet.world.removeRigidBody(body);
+  btVector3 inertia(0, 0, 0);
+  body->getCollisionShape()->calculateLocalInertia(sw.mass, inertia);
+  body->setMassProps(sw.mass, inertia);
+  body->updateInertiaTensor();
+  body->setLinearFactor(btVector3(1, 1, 0));
+  body->setAngularFactor(btVector3(0, 0, 1));
+  body->setLinearVelocity(btVector3(0, 0, 0));
+  body->setAngularVelocity(btVector3(0, 0, 0));
+  body->setDamping(0.0, 0.0);
+  bullet.world.addRigidBody(body, kLeafGroup, kLeafMask);
+  body->forceActivationState(DISABLE_DEACTIVATION);
+  bullet.world.addConstraint(bullet.hinges[door].get(), true);
+}
+
+// Stops a leaf where it is, `angle` from shut, as a static body (as rigid as a wall).
+void DoorLeaves::holdLeaf(BulletWorld& bullet, int door, LeafState state, double angle) {
+  Leaf& leaf = leaves_[door];
+  const bool moving = leaf.state == LeafState::Opening || leaf.state == LeafState::Closing;
+  leaf.state = state;
+  leaf.angle = angle;
+  if (!moving) return;
+  btRigidBody* body = bullet.doors[door];
+  bullet.world.removeConstraint(bullet.hinges[door].get());
+  bullet.world.removeRigidBody(body);
+  body->setMassProps(0.0, btVector3(0, 0, 0));
+  body->setLinearVelocity(btVector3(0, 0, 0));
+  body->setAngularVelocity(btVector3(0, 0, 0));
+  const Pose2 pose = spec_.doors[door].leafPose(angle);
+  const btTransform t = planarTransform(pose.position, pose.yaw, 0.5 * spec_.wall_height);
+  body->setWorldTransform(t);
+  body->setInterpolationWorldTransform(t);
+  bullet.world.addRigidBody(body, kLeafGroup, kLeafMask);
+  body->forceActivationState(ISLAND_SLEEPING);
+  bullet.world.updateSingleAabb(body);
+}
+
+}  // namespace tmprl::sim::detail

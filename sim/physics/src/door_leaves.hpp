@@ -1,0 +1,79 @@
+#pragma once
+// The doors as a part of sim::World (private to tmprl::sim; docs/simulation.md, "Doors"): the door
+// controller that decides when each door opens, and each door's body. A vanishing door is a box
+// that drops out of reach once open; a hinged door's leaf is a box on a btHingeConstraint whose
+// torque-limited motor swings it, that stops against the robot or a person ahead of it and
+// moves on once its sweep is clear, and that a closer swings shut behind the robot. A leaf that
+// is held still is a static body, as rigid as a wall. The bodies are the BulletWorld's.
+
+#include <vector>
+
+#include "bullet_world.hpp"
+#include "people.hpp"
+#include "tmprl/sim/door_controller.hpp"
+#include "tmprl/sim/world.hpp"
+
+namespace tmprl::sim::detail {
+
+/// What a leaf's step needs of the rest of the world.
+struct LeafContext {
+  BulletWorld& bullet;
+  const btCollisionObject* robot;
+  Vec2 robot_position;
+  double robot_radius;
+  const People* people;  ///< null in a world without people
+  double time;           ///< simulated seconds
+};
+
+class DoorLeaves {
+ public:
+  DoorLeaves(const world::WorldSpec& spec, Rng rng) : spec_(spec), controller_(spec.doors, std::move(rng)) {}
+
+  /// Adds every door's body to `bullet`: a vanishing door's box, a leaf shut and static with its
+  /// hinge (not yet in the world).
+  void build(BulletWorld& bullet);
+  /// Each vanishing door where the controller's state puts it.
+  void applyAllVanishing(BulletWorld& bullet);
+  /// Each leaf's motor profile, shut, and the robot's side of each door from `start`.
+  void buildProfiles(const Vec2& start);
+  DoorController& controller() { return controller_; }
+  const DoorController& controller() const { return controller_; }
+
+  /// Before the physics step: each moving leaf's motor command.
+  void drive(BulletWorld& bullet, double dt);
+  /// After it: the doors the controller opens now start to open, then each hinged leaf's step.
+  void update(const LeafContext& at, std::vector<int>& opened);
+
+  bool open(int door) const;
+  LeafState state(int door) const;
+  double angle(int door) const;
+  Pose2 pose(const BulletWorld& bullet, int door) const;
+  /// Shuts a door now: a hinged leaf swings shut, a vanishing door is back at once.
+  void close(BulletWorld& bullet, int door);
+
+ private:
+  struct Leaf {
+    LeafState state = LeafState::Shut;
+    double angle = 0.0;         // rad from shut, toward open
+    double target = 0.0;        // the angle the motor drives to (while moving or blocked)
+    double cruise = 0.0;        // rad/s the motor turns the leaf at
+    double brake = 0.0;         // rad/s^2 it slows down with, near the target
+    int robot_side = 0;         // the side of the door's line the robot was on (closers)
+    bool passed = false;        // the robot went through since the leaf last opened
+    double clear_since = -1.0;  // when the robot and people last left the sweep, or -1
+  };
+  const world::WorldSpec& spec_;
+  DoorController controller_;
+  std::vector<Leaf> leaves_;  // by door; used for hinged doors only
+
+  void applyVanishing(BulletWorld& bullet, int door);
+  void stepLeaf(const LeafContext& at, int door);
+  bool touchedAhead(const LeafContext& at, int door) const;
+  void closer(const LeafContext& at, int door);
+  void startSwing(BulletWorld& bullet, int door, double target);
+  void putOnHinge(BulletWorld& bullet, int door);
+  void holdLeaf(BulletWorld& bullet, int door, LeafState state, double angle);
+  bool sweepClear(const LeafContext& at, int door, double from, double to) const;
+};
+
+}  // namespace tmprl::sim::detail

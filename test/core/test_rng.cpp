@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <vector>
+
+#include "tmprl/rng.hpp"
+#include "tmprl/seeds.hpp"
+
+using tmprl::Rng;
+using tmprl::seeds::derive;
+
+TEST(Rng, SameSeedSameSequence) {
+  Rng a(42), b(42);
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(a.next(), b.next());
+}
+
+TEST(Rng, NamedStreamsDiffer) {
+  Rng doors = tmprl::seeds::doors(7), lidar = tmprl::seeds::lidar(7);
+  int equal = 0;
+  for (int i = 0; i < 1000; ++i) equal += doors.next() == lidar.next();
+  EXPECT_EQ(equal, 0);
+  EXPECT_NE(derive(7, "doors"), derive(8, "doors"));
+  EXPECT_NE(derive(7, std::uint64_t{1}), derive(7, std::uint64_t{2}));
+}
+
+// The first 8 values of every stream function, from test/data/rng_reference.py: an
+// implementation of splitmix64 and xoshiro256** written apart from rng.cpp and checked there
+// against the algorithms' published test vectors. A change here changes every episode log.
+TEST(Rng, TheFirstEightValuesOfEveryFunctionArePinned) {
+  Rng r(0);
+  const std::uint64_t next[] = {0x99EC5F36CB75F2B4ull, 0xBF6E1F784956452Aull, 0x1A5F849D4933E6E0ull,
+                                0x6AA594F1262D2D2Cull, 0xBBA5AD4A1F842E59ull, 0xFFEF8375D9EBCACAull,
+                                0x6C160DEED2F54C98ull, 0x8920AD648FC30A3Full};
+  for (std::uint64_t v : next) EXPECT_EQ(r.next(), v);
+
+  Rng u(2024);
+  const double uniform[] = {0.055792889110163335, 0.782103772866755, 0.07205494006296331,
+                            0.1597158700859702,   0.773650389718931, 0.24487212445529605,
+                            0.39433578900359967,  0.257007260628887};
+  for (double v : uniform) EXPECT_EQ(u.uniform(), v);  // exact: 53 bits times 2^-53
+
+  Rng n(2024);
+  const double normal[] = {0.7877704987458325, -0.6355328318708062, 0.07886871728579309, 0.16023541590267223,
+                           0.8680277182090708, 0.5767898247838726,  -0.363383719415514,  1.2506818103337725};
+  for (double v : normal) EXPECT_NEAR(n.normal(), v, 1e-15);  // log and sqrt: libm's last bit
+
+  Rng b(99);
+  const std::uint64_t below7[] = {2, 5, 2, 5, 3, 6, 0, 0};
+  for (std::uint64_t v : below7) EXPECT_EQ(b.below(7), v);
+  // Half the 64-bit values are rejected for n = 2^63 + 1: the rejection loop is pinned too.
+  Rng big(99);
+  const std::uint64_t below_big[] = {6432450796990294708ull, 6976827202264503747ull, 3796296939145303648ull,
+                                     5125790964700677404ull, 1081960695757752881ull, 3186031580076241874ull,
+                                     2752913396872964966ull, 2318286735033271205ull};
+  for (std::uint64_t v : below_big) EXPECT_EQ(big.below((std::uint64_t{1} << 63) + 1), v);
+
+  const char* names[] = {"", "doors", "lidar", "episode", "motion", "a", "b", "explore/tmp/0"};
+  const std::uint64_t named[] = {0x234A398DB31D26D6ull, 0x47C052D20E490683ull, 0x983A22179AF4FF65ull,
+                                 0x8A572D4B37A32274ull, 0x4B6BAE1669A7B4F9ull, 0xFD877FE2B107EF12ull,
+                                 0x02606FB1B0504296ull, 0xEFE04569A6084253ull};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(derive(7, names[i]), named[i]) << names[i];
+  const std::uint64_t indexed[] = {0x128105C0EA568C58ull, 0xD9115071DD1DD6A4ull, 0x4E817B781CD75241ull,
+                                   0x81C211ED26997862ull, 0xCAB1BFBF159B8132ull, 0x481100A45C3DB760ull,
+                                   0x369023EEDE807B29ull, 0xA90B4A1537651B04ull};
+  for (std::uint64_t i = 0; i < 8; ++i) EXPECT_EQ(derive(7, i), indexed[i]) << i;
+}
+
+TEST(Rng, UniformAndNormalMoments) {
+  Rng r(123);
+  const int n = 200000;
+  double su = 0, sn = 0, sn2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double u = r.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    su += u;
+    const double z = r.normal();
+    sn += z;
+    sn2 += z * z;
+  }
+  EXPECT_NEAR(su / n, 0.5, 0.005);
+  EXPECT_NEAR(sn / n, 0.0, 0.01);
+  EXPECT_NEAR(sn2 / n, 1.0, 0.015);
+}
+
+TEST(Rng, BelowCoversRange) {
+  Rng r(5);
+  std::set<std::uint64_t> seen;
+  for (int i = 0; i < 1000; ++i) {
+    const auto v = r.below(7);
+    ASSERT_LT(v, 7u);
+    seen.insert(v);
+  }
+  EXPECT_EQ(seen.size(), 7u);
+}
+
+// The lidar draws its noise in batches: the same numbers, bit for bit, as one call at a time,
+// and the stream left in the same place (batch sizes of a scan, and the edge cases).
+TEST(Rng, NormalsInABatchAreTheNormalsOneByOne) {
+  for (std::uint64_t seed : {0ull, 1ull, 42ull, 0xDEADBEEFull}) {
+    Rng one(seed), batch(seed);
+    for (std::size_t n : {0u, 1u, 2u, 7u, 360u, 1000u}) {
+      std::vector<double> got(n);
+      batch.normals(got.data(), n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double want = one.normal();
+        ASSERT_EQ(std::memcmp(&got[i], &want, sizeof want), 0)
+            << "seed " << seed << ", draw " << i << " of " << n;
+      }
+      ASSERT_EQ(one.next(), batch.next()) << "the streams part after a batch of " << n;
+    }
+  }
+}

@@ -1,0 +1,204 @@
+// tmprl navigate WORLD --from PLACE --to PLACE --seed N [--time-of-day HH:MM]: one navigation goal,
+// headless. Prints the outcome, the simulated time, the path length, the distance driven and
+// touches with people (or JSON). Exit code 0 when the goal is reached, 3 for any other outcome,
+// 2 for bad input.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "tmprl/learning/recording.hpp"
+#include "tmprl/planning/navigator.hpp"
+#include "tmprl/render/renderer.hpp"
+#include "tmprl/world/world_loader.hpp"
+
+namespace tmprl::cli {
+namespace {
+
+struct NavigateArgs {
+  std::string world;
+  std::string from, to;
+  std::uint64_t seed = 1;
+  std::string doors = "open";
+  bool json = false;
+  std::string trajectory;
+  std::string scans;
+  double scan_period = 1.0;
+  std::string at = "09:00";
+  std::string people;
+  std::string record;
+};
+
+// People files (world/trajectory.hpp): every walker present at each control tick.
+void writePeople(std::ofstream& out, const sim::World& w, double t) {
+  world::PeopleRecord now;
+  w.recordPeople(t, now);
+  for (const auto& p : now) out << world::peopleCsvLine(p) << '\n';
+}
+
+// A place: a landmark, or DOOR@REGION for a door's approach pose on that side.
+world::Pose2 place(const world::WorldSpec& w, const std::string& name) {
+  std::string error;
+  if (const auto pose = w.placePose(name, &error)) return *pose;
+  throw ExitError(2, error);
+}
+
+// The files written at every control tick: people (--people) and scans (--scans, the latest
+// scan every scan_period seconds of simulated time, timed from the start of the goal as in
+// the trajectory file).
+class TickFiles {
+ public:
+  explicit TickFiles(const NavigateArgs& a) : period_(a.scan_period) {
+    if (!a.people.empty()) open(people_, a.people, world::peopleCsvHeader());
+    if (!a.scans.empty()) open(scans_, a.scans, world::scanCsvHeader());
+  }
+  bool any() const { return people_.is_open() || scans_.is_open(); }
+  void tick(const sim::World& w, double elapsed) {
+    if (people_.is_open()) writePeople(people_, w, elapsed);
+    if (!scans_.is_open()) return;
+    world::LidarScan s = w.scan();
+    s.time -= w.time() - elapsed;
+    if (w.scan().ranges.empty() || s.time < last_scan_ + period_ - 1e-9) return;
+    last_scan_ = s.time;
+    scans_ << world::scanCsvLine(s) << '\n';
+  }
+
+ private:
+  static void open(std::ofstream& out, const std::string& file, const std::string& header) {
+    ensureParentFolder(file);
+    out.open(file);
+    if (!out) throw ExitError(1, "cannot write " + file);
+    out << header << '\n';
+  }
+  std::ofstream people_, scans_;
+  double period_, last_scan_ = -1e9;
+};
+
+// --doors: "open" plans through every door (and opens them in the world first, waiting for
+// the last); "closed" plans around them all; "assume-open" plans through doors that stay shut.
+planning::NavGoal goalOf(const world::WorldSpec& spec, const NavigateArgs& a, const world::Pose2& to) {
+  planning::NavGoal goal;
+  goal.pose = to;
+  if (a.doors == "closed")
+    goal.open = planning::DoorSet::allClosed(spec.doors.size());
+  else if (a.doors == "open" || a.doors == "assume-open")
+    goal.open = planning::DoorSet::allOpen(spec.doors.size());
+  return goal;
+}
+
+// What the drive did, as JSON (--json) or as text. `clock` is the time of day it began.
+void report(const world::WorldSpec& spec, const NavigateArgs& a, const planning::NavResult& r, double t_start,
+            const std::string& clock) {
+  const std::string blocked = r.blocked_door >= 0 ? spec.doors[r.blocked_door].name : "";
+  if (a.json) {
+    nlohmann::json j = {
+        {"world", spec.name},
+        {"from", a.from.empty() ? "start" : a.from},
+        {"to", a.to},
+        {"seed", a.seed},
+        {"outcome", toString(r.outcome)},
+        {"plan_status", planning::toString(r.plan_status)},
+        {"sim_time_s", r.sim_time},
+        {"start_time_s", t_start},
+        {"time_of_day", clock},
+        {"person_contacts",
+         {{"total", r.person_contacts.total()},
+          {"robot_moving", r.person_contacts.robot_moving},
+          {"robot_stopped", r.person_contacts.robot_stopped}}},
+        {"path_length_m", r.path_length},
+        {"distance_driven_m", r.distance_driven},
+        {"replans", r.replans},
+        {"blocked_door", blocked},
+        {"contact_time_s", r.contact_time},
+        {"final_pose", {r.final_pose.position.x(), r.final_pose.position.y(), r.final_pose.yaw}}};
+    std::cout << j.dump(2) << '\n';
+    return;
+  }
+  std::cout << fmt::format("outcome: {}\n", toString(r.outcome));
+  if (!blocked.empty()) std::cout << fmt::format("blocked by: {}\n", blocked);
+  std::cout << fmt::format(
+      "time of day: {}\nsim time: {:.2f} s\npath length: {:.3f} m\ndistance driven: {:.3f} m\nreplans: {}\n"
+      "contact: {:.2f} s\n",
+      clock, r.sim_time, r.path_length, r.distance_driven, r.replans, r.contact_time);
+  if (spec.hasPeople())
+    std::cout << fmt::format("person contacts: {} (robot moving {}, robot stopped {})\n",
+                             r.person_contacts.total(), r.person_contacts.robot_moving,
+                             r.person_contacts.robot_stopped);
+}
+
+void run(const NavigateArgs& a) {
+  const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(a.world));
+  const world::Pose2 from = a.from.empty() ? spec.start : place(spec, a.from);
+  const world::Pose2 to = place(spec, a.to);
+  const auto time_of_day = world::parseTimeOfDay(a.at);
+  if (!time_of_day)
+    throw ExitError(2, "--time-of-day takes a time of day HH:MM or HH:MM:SS, not '" + a.at + "'");
+  sim::WorldConfig world_config;
+  world_config.time_of_day = *time_of_day;
+  sim::World world(spec, a.seed, world_config);
+  world.teleportRobot(from);
+  planning::MotionPlanner planner(spec, a.seed);
+
+  planning::NavigatorConfig config;
+  config.record_trajectory = !a.trajectory.empty();
+  if (!a.trajectory.empty()) ensureParentFolder(a.trajectory);
+  TickFiles files(a);
+  learning::Recorder recording;
+  const std::string action = "navigate to " + a.to;
+  if (files.any() || !a.record.empty())
+    config.on_tick = [&](sim::World& w, double elapsed) {
+      recording.tick(w, action);
+      files.tick(w, elapsed);
+    };
+  planning::Navigator navigator(world, planner, config);
+  const planning::NavGoal goal = goalOf(spec, a, to);
+  if (a.doors == "open") world.stepFor(world.requestAllOpen() - world.time() + world.dt());
+  const double t_start = world.time();
+  const std::string clock = world::formatTimeOfDay(world.timeOfDay());
+  if (!a.record.empty()) {
+    recording.begin(world, spec.name + ": " + action);
+    recording.tick(world, action);
+  }
+  const planning::NavResult r = navigator.navigate(goal);
+  if (recording.active()) {
+    recording.end(world, toString(r.outcome));
+    recording.path(t_start, r.path);  // the first plan, made at the start
+    recording.write(a.record);
+  }
+  if (!a.trajectory.empty()) world::writeTrajectoryCsv(a.trajectory, r.trajectory);
+  report(spec, a, r, t_start, clock);
+  if (r.outcome != planning::NavOutcome::Reached) throw ExitError(3, "");  // ran, did not reach the goal
+}
+
+}  // namespace
+
+void addNavigateCommand(CLI::App& app) {
+  auto args = std::make_shared<NavigateArgs>();
+  auto* cmd = app.add_subcommand("navigate", "Drive one navigation goal through the physics, headless");
+  cmd->add_option("world", args->world, "World name or file")->required();
+  cmd->add_option("--from", args->from, "Start landmark, or DOOR@REGION (default: the world's start)");
+  cmd->add_option("--to", args->to, "Goal landmark, or DOOR@REGION for a door's approach pose")->required();
+  cmd->add_option("--seed", args->seed, "Seed of the run");
+  cmd->add_option("--doors", args->doors,
+                  "open: open every door first; closed: plan around closed doors; assume-open: plan "
+                  "through doors that stay closed")
+      ->check(CLI::IsMember({"open", "closed", "assume-open"}));
+  cmd->add_flag("--json", args->json, "Print the result as JSON");
+  cmd->add_option("--trajectory", args->trajectory, "Write the trajectory (t,x,y,yaw) to this CSV file");
+  cmd->add_option("--scans", args->scans, "Write lidar scans to this CSV file (see --scan-period)");
+  cmd->add_option("--scan-period", args->scan_period, "Simulated seconds between recorded scans")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--time-of-day,--at", args->at,
+                  "Time of day the simulation starts, HH:MM[:SS] (default 09:00)");
+  cmd->add_option("--record", args->record,
+                  "Record the drive for `tmprl replay` (poses, scans, doors, the path; docs/rendering.md)");
+  cmd->add_option("--people", args->people,
+                  "Write the people's positions (t,name,x,y,radius) at every control step");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace tmprl::cli
