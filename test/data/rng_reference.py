@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""rng_reference.py: the expected values of test/sim/test_rng.cpp's pins, from an implementation
-of the published algorithms written separately from sim/physics/src/rng.cpp: splitmix64
+"""rng_reference.py: the expected values of test/core/test_rng.cpp's pins, from an implementation
+of the published algorithms written separately from core/src/rng.cpp: splitmix64
 (Steele, Lea and Flood 2014; Vigna's reference code), xoshiro256** 1.0 (Blackman and Vigna
 2018), FNV-1a 64 for stream names, 53-bit uniforms, rejection for below(n) and Marsaglia's polar
 method for normal(). Run it to print the C++ initialisers again."""
