@@ -6,7 +6,10 @@ and writes DIR/report.md, its pictures in DIR/deployment/ and DIR/claims.json: p
 it executed against the time of day (one strip per day, run 0) and its reward against the time
 of day; cumulative regret over the days; the adaptation lag after each change of the oracle
 plan; the mean task time per day; the wall time; and the four claims, each marked holds, does
-not hold or not applicable, with its numbers.
+not hold or not applicable, with its numbers. The figures behind them, for a paper's own plots
+and for checks: DIR/deployment/regret.csv (each episode's window, oracle cost and regret) and
+DIR/deployment/figures.json (per agent: regret and task time per day, cumulative regret by the
+end of each day, the adaptation lags and the changes never adapted to).
 """
 
 import csv
@@ -98,6 +101,23 @@ def adaptation_lags(rows, oracle):
     return lags, missed
 
 
+def write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag):
+    with open(os.path.join(pictures, "regret.csv"), "w", newline="") as f:
+        out = csv.writer(f, lineterminator="\n")
+        out.writerow(["agent", "run", "day", "episode", "task", "time_of_day", "window", "cost", "oracle_cost",
+                      "regret", "oracle_plan"])
+        for e in episodes:
+            i = e["window"]
+            w = oracle.windows[e["task"]][i] if i is not None else None
+            out.writerow([e["agent"], e["run"], e["day"], e["episode"], e["task"], e["time_of_day"],
+                          "" if i is None else i, f"{e['cost']:.4f}", f"{w[2][w[3]]:.4f}" if w else "",
+                          f"{e['regret']:.4f}", int(e["matches"])])
+    figures = {a: {"regret_per_day": per_day_regret[a], "task_time_per_day": per_day_time[a],
+                   "cumulative_regret": cumulative[a], "lags": lag[a][0], "never_adapted": lag[a][1]}
+               for a in agents}
+    json.dump(figures, open(os.path.join(pictures, "figures.json"), "w"), indent=2)
+
+
 def main(folder):
     episodes, oracle = load(folder)
     timing = json.load(open(os.path.join(folder, "deployment-timing.json")))
@@ -182,6 +202,7 @@ def main(folder):
                        "holds": (final < first) if days > 1 else None,
                        "numbers": {"day 1": first, f"day {days}": final}})
     json.dump(claims, open(os.path.join(folder, "claims.json"), "w"), indent=2, default=float)
+    write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag)
 
     def mark(h):
         return "**holds**" if h is True else ("**does not hold**" if h is False else "not applicable (one day)")

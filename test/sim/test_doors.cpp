@@ -222,3 +222,34 @@ TEST(Doors, SameSeedSameSwingsAndTrajectory) {
   const std::vector<double> a = run(), b = run();
   EXPECT_EQ(a, b);
 }
+
+TEST(Doors, APersonInTheArcStopsTheLeafAsTheRobotDoes) {
+  // Someone pacing slowly inside the quarter disc the leaf sweeps (hinge at (5, 2.5)), the robot
+  // far away in the west room: the leaf stops against them, and never overlaps them.
+  World world(twoRoomsWith("    open_time: {mean: 0.5, stddev: 0}\n"
+                           "people:\n"
+                           "  - {name: pacer, route: [[5.5, 2.95], [5.6, 3.05]], speed: 0.05}\n"),
+              3, {});
+  const DoorSpec& door = world.spec().doors[0];
+  world.teleportRobot({{1.0, 1.0}, 0.0});
+  world.step();
+  ASSERT_EQ(world.peoplePresent(), 1);
+  world.requestOpen(0);
+  double closest = 1e9, widest = 0.0;
+  bool blocked = false;
+  for (int k = 0; k < 800; ++k) {
+    world.step();
+    const PersonState p = world.people()[0];
+    const double angle = bulletAngle(world, 0);
+    const Vec2 tip = door.hinge() + door.width * door.leafDirection(angle);
+    closest = std::min(closest, distanceToSegment(p.position, door.hinge(), tip) - p.radius);
+    widest = std::max(widest, angle);
+    blocked = blocked || world.doorBlocked(0);
+  }
+  std::printf("leaf opened to %.1f degrees; came within %.4f m of the person's body\n", widest / kDeg,
+              closest);
+  EXPECT_TRUE(blocked) << "the person never stopped the leaf";
+  EXPECT_FALSE(world.doorOpen(0));
+  EXPECT_GT(widest, 5.0 * kDeg) << "the leaf moved";
+  EXPECT_GE(closest, 0.5 * door.thickness - 0.01) << "the leaf swung through the person";
+}

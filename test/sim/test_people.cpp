@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "support/test_helpers.hpp"
 #include "tmprl/sim/world.hpp"
@@ -271,4 +273,60 @@ TEST(People, CrowdMembersWalkRoundARobotInTheirWayInsteadOfLeaningOnIt) {
   }
   EXPECT_LT(longest, 10.0) << "a member leaned on the robot for " << longest << " s";
   EXPECT_EQ(world.personContacts().robot_moving, 0);
+}
+
+namespace {
+
+// A corridor 14 m long and 1.2 m wide with one person walking east along its middle.
+WorldSpec corridorWithAWalker(double from_x, double speed) {
+  char walker[128];
+  std::snprintf(walker, sizeof walker,
+                "  - {name: walker, route: [[%.2f, 0.6], [13.5, 0.6]], speed: %.2f, loop: false}\n", from_x,
+                speed);
+  const std::string text = R"(
+walls:
+  - [0, 0, 14, 0]
+  - [14, 0, 14, 1.2]
+  - [14, 1.2, 0, 1.2]
+  - [0, 1.2, 0, 0]
+regions:
+  - {name: hall, kind: corridor, rect: [0, 0, 14, 1.2]}
+landmarks:
+  - {name: home, pose: [0.6, 0.6, 0]}
+start: {landmark: home}
+people:
+)" + std::string(walker);
+  return parseWorld(text, "corridor.yaml", ".");
+}
+
+}  // namespace
+
+TEST(People, AContactIsBlamedOnWhoeverMovedIntoTheOther) {
+  // People who do not shy from the robot, so that they touch it at all.
+  WorldConfig config;
+  config.pedestrians.robot_strength = 0.0;
+  {
+    // The robot parked across the corridor: the walker walks into it and stops there.
+    World world(corridorWithAWalker(1.0, 1.0), 1, config);
+    world.teleportRobot({{7.0, 0.6}, 1.57});
+    world.stepFor(12.0);
+    const PersonContacts& c = world.personContacts();
+    std::printf("parked robot: %d moving, %d stopped\n", c.robot_moving, c.robot_stopped);
+    EXPECT_GE(c.robot_stopped, 1) << "the walker touched the parked robot";
+    EXPECT_EQ(c.robot_moving, 0) << "a parked robot ran into nobody";
+  }
+  {
+    // The robot drives at 0.8 m/s behind a walker at 0.3 m/s and catches them up.
+    World world(corridorWithAWalker(4.0, 0.3), 1, config);
+    world.teleportRobot({{1.0, 0.6}, 0.0});
+    double first_touch = -1.0;
+    for (int k = 0; k < 1500 && first_touch < 0.0; ++k) {
+      world.command(0.8, 0.0);
+      world.step();
+      if (world.personContacts().total() > 0) first_touch = world.time();
+    }
+    ASSERT_GT(first_touch, 0.0) << "the robot never caught the walker up";
+    EXPECT_EQ(world.personContacts().robot_moving, 1) << "the robot ran into the walker";
+    EXPECT_EQ(world.personContacts().robot_stopped, 0);
+  }
 }

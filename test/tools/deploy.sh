@@ -1,7 +1,9 @@
 #!/bin/bash
 # deploy.sh TMPRL SOURCE_DIR WORK: tmprl deploy --quick on office-day writes its report with
 # every section, its oracle and its claims, and tmp's must-hold claim holds, checked from
-# episodes.csv itself; a config with a broken deployment section exits 2 and writes nothing.
+# episodes.csv itself; its oracle, regrets and lags agree with an independent recomputation, as
+# the report's do on a deployment worked by hand; a config with a broken deployment section
+# exits 2 and writes nothing.
 set -u
 tmprl=$1 src=$2 work=$3
 py=/usr/bin/python3
@@ -11,6 +13,7 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 "$tmprl" deploy "$src/experiments/office-day.yaml" --quick --out dep --threads 2 > deploy.log 2>&1 ||
   { cat deploy.log; fail "deploy --quick"; }
 for f in report.md oracle.csv claims.json episodes.csv deployment/cumulative-regret.png deployment/tmp-rl-t4-day.png \
+  deployment/regret.csv deployment/figures.json \
   replays/tmp-rl.mp4 replays/tmp-rl.html; do
   [ -s "dep/$f" ] || fail "no dep/$f"
 done
@@ -45,6 +48,12 @@ cost = {(o["from"], o["plan"].split()[0]): float(o["cost_mean"]) for o in oracle
 assert cost[("10:50", "approach(door_top)")] > cost[("08:30", "approach(door_top)")], cost
 print("ok: report, oracle and claims; tmp kept one plan in every run")
 PY
+# The report's oracle, regrets and lags against a recomputation of their own, on this deployment
+# and on one worked by hand (test/tools/check_deployment.py).
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+$py "$here/check_deployment.py" dep || fail "the deployment's figures disagree with the recomputation"
+$py "$here/check_deployment.py" --hand "$here/../../tools/deployment_report.py" hand ||
+  fail "the report disagrees with the hand-worked deployment"
 
 # Results are never silently replaced: a second deploy into the folder refuses and changes nothing.
 before=$(find dep -type f | sort | xargs md5sum)

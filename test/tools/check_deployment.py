@@ -1,0 +1,213 @@
+#!/usr/bin/env python3
+"""check_deployment.py: the deployment report's numbers, recomputed with code of its own.
+
+    check_deployment.py DIR            a deployment folder (tmprl deploy, then its report)
+    check_deployment.py --hand REPORT WORK
+                                       writes a tiny deployment worked by hand into WORK, runs the
+                                       report REPORT (tools/deployment_report.py) on it, and checks
+                                       the report against the hand-worked values and against DIR's
+                                       own recomputation
+
+The recomputation shares nothing with tools/deployment_report.py: from oracle.csv's mean costs
+it picks each window's oracle plan itself (the least mean cost, the first listed on a tie) and
+checks the `best` column that tmprl wrote; from episodes.csv it finds each episode's window,
+regret (its cost, minus its reward, less the oracle plan's mean cost), the regret per day and
+cumulative regret of each agent and the adaptation lag after each change of the oracle plan
+(docs/deployment.md), and checks them against the report's deployment/figures.json,
+deployment/regret.csv and report.md. Exits 1 with the first disagreement.
+"""
+
+import csv
+import json
+import os
+import subprocess
+import sys
+
+
+def fail(message):
+    print(f"check_deployment: FAIL: {message}")
+    sys.exit(1)
+
+
+def clock(text):
+    """Seconds since midnight of "HH:MM" or "HH:MM:SS"."""
+    h, m, *rest = text.split(":")
+    return 3600 * int(h) + 60 * int(m) + (int(rest[0]) if rest else 0)
+
+
+def close(a, b, tol=1e-3):
+    return abs(a - b) <= tol
+
+
+class Windows:
+    """Per task, the oracle's windows in order of time: (start, end, {plan: cost}, oracle plan)."""
+
+    def __init__(self, oracle_rows):
+        order, cells = [], {}
+        for row in oracle_rows:
+            key = (row["task"], clock(row["from"]), clock(row["to"]))
+            if key not in cells:
+                order.append(key)
+                cells[key] = []
+            cells[key].append(row)
+        self.by_task = {}
+        for key in sorted(order, key=lambda k: (k[0], k[1])):
+            rows = cells[key]
+            chosen = rows[0]
+            for row in rows[1:]:
+                if float(row["cost_mean"]) < float(chosen["cost_mean"]):
+                    chosen = row
+            marked = [row["plan"] for row in rows if row["best"] == "1"]
+            if marked != [chosen["plan"]]:
+                fail(f"task {key[0]} from {key[1]} s: oracle.csv marks {marked} best, but the least mean "
+                     f"cost is {chosen['plan']} ({chosen['cost_mean']})")
+            costs = {row["plan"]: float(row["cost_mean"]) for row in rows}
+            self.by_task.setdefault(key[0], []).append((key[1], key[2], costs, chosen["plan"]))
+
+    def find(self, task, t):
+        for index, (start, end, costs, best) in enumerate(self.by_task.get(task, [])):
+            if start <= t < end:
+                return index, costs[best], best
+        return None, None, None
+
+
+def recompute(folder):
+    """Per agent: each episode's regret and match, regret per day, cumulative regret, lags."""
+    windows = Windows(list(csv.DictReader(open(os.path.join(folder, "oracle.csv")))))
+    episodes = list(csv.DictReader(open(os.path.join(folder, "episodes.csv"))))
+    days = max(int(e["day"]) for e in episodes)
+    agents = {}
+    for e in episodes:
+        index, oracle_cost, best = windows.find(e["task"], clock(e["time_of_day"]))
+        cost = -float(e["reward"])
+        entry = {"run": int(e["run"]), "day": int(e["day"]), "episode": int(e["episode"]), "task": e["task"],
+                 "window": index, "cost": cost, "sim_time": float(e["sim_time"]),
+                 "regret": cost - oracle_cost if index is not None else float("nan"),
+                 "matches": index is not None and e["plan"] == best}
+        agents.setdefault(e["agent"], []).append(entry)
+    result = {}
+    for agent, eps in agents.items():
+        runs = sorted({e["run"] for e in eps})
+        regret_per_day, time_per_day, cumulative = [], [], []
+        for day in range(1, days + 1):
+            that_day = [e for e in eps if e["day"] == day]
+            regret_per_day.append(sum(e["regret"] for e in that_day) / len(that_day))
+            time_per_day.append(sum(e["sim_time"] for e in that_day) / len(that_day))
+            totals = [sum(e["regret"] for e in eps if e["run"] == r and e["day"] <= day) for r in runs]
+            cumulative.append(sum(totals) / len(totals))
+        lags, never = [], 0
+        for run in runs:
+            for day in range(1, days + 1):
+                for task, ws in windows.by_task.items():
+                    mine = [e for e in eps if (e["run"], e["day"], e["task"]) == (run, day, task)]
+                    for w in range(1, len(ws)):
+                        if ws[w][3] == ws[w - 1][3]:
+                            continue  # the oracle plan did not change here
+                        inside = [e for e in mine if e["window"] == w]
+                        if not inside:
+                            continue
+                        firsts = [k for k, e in enumerate(inside) if e["matches"]]
+                        if firsts:
+                            lags.append(firsts[0])
+                        else:
+                            never += 1
+        result[agent] = {"episodes": eps, "regret_per_day": regret_per_day, "task_time_per_day": time_per_day,
+                         "cumulative_regret": cumulative, "lags": sorted(lags), "never_adapted": never}
+    return result
+
+
+def compare(folder, mine):
+    figures = json.load(open(os.path.join(folder, "deployment", "figures.json")))
+    if set(figures) != set(mine):
+        fail(f"the report's agents {sorted(figures)} are not the episodes' {sorted(mine)}")
+    for agent, m in mine.items():
+        f = figures[agent]
+        for key in ("regret_per_day", "task_time_per_day", "cumulative_regret"):
+            if len(f[key]) != len(m[key]) or not all(close(a, b) for a, b in zip(f[key], m[key])):
+                fail(f"{agent}: the report's {key} {f[key]} against {m[key]} recomputed")
+        if sorted(f["lags"]) != m["lags"] or f["never_adapted"] != m["never_adapted"]:
+            fail(f"{agent}: the report's lags {sorted(f['lags'])} (never {f['never_adapted']}) against "
+                 f"{m['lags']} (never {m['never_adapted']}) recomputed")
+    rows = list(csv.DictReader(open(os.path.join(folder, "deployment", "regret.csv"))))
+    by_key = {(e["agent"], int(e["run"]), int(e["episode"])): e for e in rows}
+    for agent, m in mine.items():
+        for e in m["episodes"]:
+            row = by_key.get((agent, e["run"], e["episode"]))
+            if row is None or not close(float(row["regret"]), e["regret"]) or int(row["oracle_plan"]) != e["matches"]:
+                fail(f"{agent} run {e['run']} episode {e['episode']}: regret.csv says {row}, recomputed "
+                     f"regret {e['regret']:.4f}, oracle plan {e['matches']}")
+    report = open(os.path.join(folder, "report.md")).read()
+    for agent, m in mine.items():
+        cells = " | ".join(f"{r:.1f} / {t:.1f}" for r, t in zip(m["regret_per_day"], m["task_time_per_day"]))
+        line = f"| {agent} | {cells} | {m['cumulative_regret'][-1]:.0f} |"
+        if line not in report:
+            fail(f"report.md has no line '{line}'")
+    print(f"ok: {folder}: the oracle's choices, {sum(len(m['episodes']) for m in mine.values())} regrets and "
+          f"{sum(len(m['lags']) + m['never_adapted'] for m in mine.values())} changes agree with the recomputation")
+
+
+# The hand-worked deployment: one task, two windows, two plans; a sketch in docs/deployment.md.
+#   09:00-12:00  via_a 10 s, via_b 20 s: the oracle takes via_a
+#   12:00-17:00  via_a 30 s, via_b 15 s: the oracle takes via_b (a change)
+HAND_ORACLE = [("09:00", "12:00", "a", 10.0, 1), ("09:00", "12:00", "b", 20.0, 0),
+               ("12:00", "17:00", "a", 30.0, 0), ("12:00", "17:00", "b", 15.0, 1)]
+#   agent, episode, start, door, cost: regret = cost - the window's oracle cost
+HAND_EPISODES = [
+    ("tmp-rl", 0, "09:00:00", "a", 12.0),  # 12 - 10 = 2
+    ("tmp-rl", 1, "10:00:00", "a", 11.0),  # 1
+    ("tmp-rl", 2, "12:00:00", "a", 31.0),  # 31 - 15 = 16, not the oracle plan
+    ("tmp-rl", 3, "12:30:00", "b", 15.0),  # 0, the oracle plan: lag 1
+    ("tp-rl", 0, "09:00:00", "b", 20.0),   # 10
+    ("tp-rl", 1, "10:00:00", "a", 10.0),   # 0
+    ("tp-rl", 2, "12:00:00", "a", 30.0),   # 15
+    ("tp-rl", 3, "12:30:00", "a", 29.0),   # 14
+    ("tp-rl", 4, "13:00:00", "b", 16.0),   # 1, the oracle plan: lag 2
+]
+HAND = {"tmp-rl": {"regret_per_day": [19 / 4], "cumulative_regret": [19.0], "lags": [1], "never_adapted": 0},
+        "tp-rl": {"regret_per_day": [40 / 5], "cumulative_regret": [40.0], "lags": [2], "never_adapted": 0}}
+
+
+def plan_of(door):
+    return " ".join(f"{a}(door_{door})" for a in ("approach", "open_door", "go_through"))
+
+
+def hand(report_script, work):
+    os.makedirs(work, exist_ok=True)
+    with open(os.path.join(work, "oracle.csv"), "w") as f:
+        f.write("task,from,to,plan,executions,successes,cost_mean,time_mean,best\n")
+        for start, end, door, cost, best in HAND_ORACLE:
+            f.write(f"errand,{start},{end},{plan_of(door)},3,3,{cost:.4f},{cost:.4f},{best}\n")
+    with open(os.path.join(work, "episodes.csv"), "w") as f:
+        f.write("agent,run,episode,task,seed,reward,sim_time,success,plan,n_actions,motion_length,explored,"
+                "quality,tmp_iterations,day,time_of_day\n")
+        for agent, episode, start, door, cost in HAND_EPISODES:
+            f.write(f"{agent},0,{episode},errand,1,{-cost:.4f},{cost:.4f},1,{plan_of(door)},3,5.0,0,-5.0,1,1,{start}\n")
+    json.dump({"experiment_s": 1.0, "oracle_s": 1.0, "threads": 1, "quick": True},
+              open(os.path.join(work, "deployment-timing.json"), "w"))
+    done = subprocess.run([sys.executable, report_script, work], capture_output=True, text=True)
+    if done.returncode != 0:
+        fail(f"the report failed on the hand-worked deployment:\n{done.stderr}")
+    figures = json.load(open(os.path.join(work, "deployment", "figures.json")))
+    for agent, want in HAND.items():
+        for key, value in want.items():
+            got = figures[agent][key]
+            same = got == value if isinstance(value, int) else all(close(a, b) for a, b in zip(got, value))
+            if not same or (isinstance(value, list) and len(got) != len(value)):
+                fail(f"hand-worked {agent} {key}: the report says {got}, by hand {value}")
+    claims = json.load(open(os.path.join(work, "claims.json")))
+    lag_claim = next(c for c in claims if c["claim"].startswith("after a change"))
+    if lag_claim["holds"] is not True or lag_claim["numbers"] != {"tmp-rl": 1.0, "tp-rl": 2.0}:
+        fail(f"hand-worked lag claim: {lag_claim}")
+    print("ok: the hand-worked deployment's regrets, cumulative regrets, lags and lag claim")
+    return work
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 4 and sys.argv[1] == "--hand":
+        folder = hand(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) == 2:
+        folder = sys.argv[1]
+    else:
+        print(__doc__)
+        sys.exit(2)
+    compare(folder, recompute(folder))
