@@ -83,6 +83,7 @@ class NavigationRun {
  private:
   void advance(int steps);
   void record();
+  void send(double v, double omega);
   NavResult finish(NavOutcome outcome);
   void readScan();
   double cautionCap() const;
@@ -129,13 +130,19 @@ void NavigationRun::advance(int steps) {
   }
 }
 
+// Every command the run gives the robot goes through here.
+void NavigationRun::send(double v, double omega) {
+  world_.command(v, omega);
+  if (config_.on_command) config_.on_command(world_, v, omega);
+}
+
 void NavigationRun::record() {
   if (config_.record_trajectory) result_.trajectory.push_back({world_.time() - t0_, world_.robotPose()});
 }
 
 // Ends the goal: brakes to rest (at most kMaxBrakeTime) and fills in the result.
 NavResult NavigationRun::finish(NavOutcome outcome) {
-  world_.command(0.0, 0.0);
+  send(0.0, 0.0);
   for (int k = 0; k < static_cast<int>(kMaxBrakeTime / dt_); ++k) {
     const Twist tw = world_.robotTwist();
     if (std::abs(tw.v) < config_.settle_speed && std::abs(tw.omega) < kSettleTurnRate &&
@@ -206,7 +213,7 @@ void NavigationRun::faceTowards(const Vec2& target) {
     const Vec2 d = target - pose.position;
     const double e = world::wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
     if (std::abs(e) <= config_.pursuit.goal_tolerance_yaw) break;
-    world_.command(0.0, rotateInPlaceSpeed(e, config_.pursuit));
+    send(0.0, rotateInPlaceSpeed(e, config_.pursuit));
     advance(steps_per_tick_);
   }
 }
@@ -251,7 +258,7 @@ void NavigationRun::noteProgress(const PursuitOutput& out, const Pose2& pose, do
 // Stopped for something on the path: a closed door the plan goes through ends the goal
 // Blocked, in front of the door and facing it; anything else is replanned around.
 std::optional<NavResult> NavigationRun::whenBlocked(const PursuitOutput& out, double now) {
-  world_.command(0.0, 0.0);
+  send(0.0, 0.0);
   // Judge only on a scan taken after the stop began: the one that stopped the robot may
   // predate a door's opening.
   if (blocked_at_scan_ < 0) blocked_at_scan_ = world_.scanCount();
@@ -333,9 +340,9 @@ NavResult NavigationRun::run() {
         doorway_since_ = -1.0;
         if (const double cap = cautionCap(); out.command.v > cap) {
           // Slow near people, on the same arc.
-          world_.command(cap, out.command.omega * cap / out.command.v);
+          send(cap, out.command.omega * cap / out.command.v);
         } else {
-          world_.command(out.command.v, out.command.omega);
+          send(out.command.v, out.command.omega);
         }
         if (out.lateral_error > config_.replan_deviation && now - last_replan_ >= config_.replan_wait)
           replan();

@@ -14,6 +14,9 @@ def check(name, j):
         assert j["rtf"] > 0 and j["sim_seconds"] > 0
         assert j["scans_compared"] > 0 and j["lidar_vs_raytest_within_1cm"] > 0.5, j
         assert j["lidar_vs_raytest_median_abs_diff_m"] < 0.01, j
+        # hinged against vanishing doors: the same commands, interleaved, three drives of each
+        assert len(j["rtf_hinged_doors_runs"]) == len(j["rtf_vanishing_doors_runs"]) == 3, j
+        assert j["rtf_hinged_over_vanishing"] > 0 and j["vanishing_same_commands"] is True, j
     elif name == "plan":
         assert j["problems"] > 0 and j["quality_mismatches"] == 0 and j["clingo_failures"] == 0, j
     elif name == "nav":
@@ -21,6 +24,8 @@ def check(name, j):
         assert j["navigation"]["outcome"] == "reached", j["navigation"]
         assert 1.0 - 1e-9 <= j["ratio_median"] <= j["ratio_max"] < 1.05, j  # against the exact optimum
         assert j["rtf"] > 0
+        # the navigator's commands replayed without it drive the robot to the same pose, to the bit
+        assert j["bare_physics_same_drive"] is True and j["rtf_over_bare_physics"] > 0, j
     elif name == "experiment":
         assert j["identical"] is True, j
         assert j["episodes"] == j["agents"] * j["runs"] * j["episodes_per_run"] > 0, j

@@ -6,10 +6,12 @@
 // exact shortest path (TangentGraph), and the time of one uncached query. As a baseline, a
 // grid Dijkstra at 5 cm (8-connected, like ROS global_planner) on the longest pair. Then one
 // navigation between the two points farthest apart, with lidar and controller running, gives
-// the real-time factor.
+// the real-time factor, and the same drive replayed without the navigator gives its ratio to
+// the bare physics and lidar (rtf_over_bare_physics).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <queue>
 
 #include "bench/bench.hpp"
@@ -142,30 +144,74 @@ PairStats measurePairs(planning::MotionPlanner& planner, const reference::Tangen
 }
 
 // One whole navigation across the world through physics, three times over (the same seed, so
-// the same drive); the real-time factor is the median of the three.
+// the same drive); the real-time factor is the median of the three. Each run is followed by the
+// same drive without the navigator: the same world, seed and doors, and the commands the
+// navigator gave, at the same steps (bare physics and lidar). The ratio of the two rtfs is what
+// planning and control cost on top of the physics.
 struct NavRuns {
   planning::NavResult nav;
-  std::vector<double> rtfs;
+  std::vector<double> rtfs, bare_rtfs;
   double wall_s = 0.0;
+  bool same_drive = true;  ///< every bare drive ended at the navigation's final pose, to the bit
 };
+
+// The commands of a drive: commands[k] given at step steps[k], the drive ending at step `end`.
+struct CommandLog {
+  std::vector<std::int64_t> steps;
+  std::vector<sim::Twist> commands;
+  std::int64_t end = 0;
+};
+
+std::unique_ptr<sim::World> startedWorld(const world::WorldSpec& world, const world::Pose2& from,
+                                         std::uint64_t seed) {
+  auto w = std::make_unique<sim::World>(world, seed);
+  w->teleportRobot(from);
+  w->stepFor(w->requestAllOpen() - w->time() + w->dt());  // every door open first
+  return w;
+}
+
+// The logged drive again, without the navigator; returns its rtf and whether it ended at `end`.
+std::pair<double, bool> bareDrive(const world::WorldSpec& world, const world::Pose2& from, std::uint64_t seed,
+                                  const CommandLog& log, const world::Pose2& end) {
+  const std::unique_ptr<sim::World> owned = startedWorld(world, from, seed);
+  sim::World& w = *owned;
+  const double t_start = w.time();
+  const auto t0 = Clock::now();
+  for (std::size_t k = 0; k < log.steps.size(); ++k) {
+    while (w.steps() < log.steps[k]) w.step();
+    w.command(log.commands[k].v, log.commands[k].omega);
+  }
+  while (w.steps() < log.end) w.step();
+  const double wall_s = msSince(t0) / 1e3;
+  const world::Pose2 p = w.robotPose();
+  return {(w.time() - t_start) / std::max(wall_s, 1e-9), p.position == end.position && p.yaw == end.yaw};
+}
 
 NavRuns timeNavigation(const world::WorldSpec& world, planning::MotionPlanner& planner,
                        const world::Pose2& from, const world::Pose2& to, const planning::DoorSet& open,
                        std::uint64_t seed) {
   NavRuns out;
   for (int run = 0; run < 3; ++run) {
-    sim::World sim_world(world, seed);
-    sim_world.teleportRobot(from);
-    planning::Navigator navigator(sim_world, planner);
+    const std::unique_ptr<sim::World> started = startedWorld(world, from, seed);
+    sim::World& sim_world = *started;
+    CommandLog log;
+    planning::NavigatorConfig config;
+    config.on_command = [&log](sim::World& w, double v, double omega) {
+      log.steps.push_back(w.steps());
+      log.commands.push_back({v, omega});
+    };
+    planning::Navigator navigator(sim_world, planner, config);
     planning::NavGoal goal;
     goal.pose = to;
     goal.open = open;
-    sim_world.stepFor(sim_world.requestAllOpen() - sim_world.time() +
-                      sim_world.dt());  // every door open first
     const auto t0 = Clock::now();
     out.nav = navigator.navigate(goal);
     out.wall_s = msSince(t0) / 1e3;
     out.rtfs.push_back(out.nav.sim_time / std::max(out.wall_s, 1e-9));
+    log.end = sim_world.steps();
+    const auto [bare_rtf, same] = bareDrive(world, from, seed, log, sim_world.robotPose());
+    out.bare_rtfs.push_back(bare_rtf);
+    out.same_drive = out.same_drive && same;
   }
   return out;
 }
@@ -232,7 +278,15 @@ nlohmann::json benchNav(const BenchOptions& options) {
                      {"path_m", runs.nav.path_length}};
   f["rtf"] = median(runs.rtfs);
   f["rtf_runs"] = runs.rtfs;
-  f["targets"] = {{"ratio_max", 1.02}, {"ratio_median", 1.01}, {"query_ms_median", 10.0}, {"rtf", 3000.0}};
+  f["rtf_bare_physics"] = median(runs.bare_rtfs);
+  f["rtf_bare_physics_runs"] = runs.bare_rtfs;
+  f["rtf_over_bare_physics"] = median(runs.rtfs) / std::max(median(runs.bare_rtfs), 1e-9);
+  f["bare_physics_same_drive"] = runs.same_drive;
+  f["targets"] = {{"ratio_max", 1.02},
+                  {"ratio_median", 1.01},
+                  {"query_ms_median", 10.0},
+                  {"rtf", 3000.0},
+                  {"rtf_over_bare_physics", 0.85}};
   return f;
 }
 

@@ -1,8 +1,8 @@
 // bench sim: the real-time factor of headless stepping with the robot driving, 100 Hz
 // physics, a 360-ray lidar at 10 Hz and every door of the world (half of them swinging open
-// and shut again every 30 s; the same drive with vanishing doors for comparison); µs per lidar scan against a
-// naive loop of Bullet rayTest calls, and µs per physics step. Wall-clock time is read here
-// only, never in the simulation.
+// and shut again every 30 s; the same commands with vanishing doors for comparison, interleaved);
+// µs per lidar scan against a naive loop of Bullet rayTest calls, and µs per physics step. Wall-clock time is
+// read here only, never in the simulation.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -51,11 +51,15 @@ struct DriveResult {
   double rtf;
   double sim_seconds;
   double distance;
-  int contacts;  // steps that ended in contact
+  int contacts;                      // steps that ended in contact
+  std::vector<sim::Twist> commands;  // the controller's, one per control tick
 };
 
+// A drive of `sim_seconds`: the lidar-reactive wander, or, given `replay`, the commands of an
+// earlier drive at the same ticks (the same drive in another world, such as one whose doors
+// vanish).
 DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBackend backend,
-                  double sim_seconds) {
+                  double sim_seconds, const std::vector<sim::Twist>* replay = nullptr) {
   sim::WorldConfig cfg;
   cfg.lidar_backend = backend;
   sim::World world(spec, seed, cfg);
@@ -65,11 +69,19 @@ DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBa
   for (int d = 0; d < static_cast<int>(spec.doors.size()); d += 2) world.requestOpen(d);
   const std::int64_t steps = std::llround(sim_seconds / world.dt());
   const std::int64_t cycle = std::llround(kCycle / world.dt());
-  DriveResult r{0, 0, 0, 0};
+  DriveResult r{0, 0, 0, 0, {}};
+  r.commands.reserve(static_cast<std::size_t>(steps / 10 + 1));
   world::Vec2 last = world.robotPose().position;
   const auto t0 = Clock::now();
   for (std::int64_t i = 0; i < steps; ++i) {
-    if (i % 10 == 0) wanderStep(world);  // controller at 10 Hz, on the latest scan
+    if (i % 10 == 0) {  // the controller at 10 Hz, on the latest scan
+      if (replay)
+        world.command((*replay)[static_cast<std::size_t>(i / 10)].v,
+                      (*replay)[static_cast<std::size_t>(i / 10)].omega);
+      else
+        wanderStep(world);
+      r.commands.push_back(world.base().commanded());
+    }
     if (i > 0 && i % cycle == 0)
       for (int d = 0; d < static_cast<int>(spec.doors.size()); d += 2) {
         world.closeDoor(d);
@@ -84,6 +96,37 @@ DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBa
   return r;
 }
 
+// The same drive (the same commands at the same ticks) with every door vanishing as it opens
+// (the first door model): what hinged leaves cost. Interleaved with drives like the first,
+// three of each, so that both meet the same machine; the ratio is of the medians.
+struct DoorModels {
+  int hinged = 0;  // doors with a leaf in the world as written
+  std::vector<double> hinged_rtfs, vanishing_rtfs;
+  bool same_commands = true;  // every vanishing drive was given the first drive's commands
+};
+
+DoorModels compareDoorModels(const world::WorldSpec& spec, std::uint64_t seed, double sim_seconds,
+                             const DriveResult& first) {
+  DoorModels out;
+  world::WorldSpec vanishing = spec;
+  for (auto& d : vanishing.doors) {
+    out.hinged += d.model == world::DoorModel::Hinge ? 1 : 0;
+    d.model = world::DoorModel::Vanish;
+  }
+  auto same = [](const sim::Twist& a, const sim::Twist& b) { return a.v == b.v && a.omega == b.omega; };
+  out.hinged_rtfs.push_back(first.rtf);
+  for (int round = 0; round < 3; ++round) {
+    const DriveResult v =
+        drive(vanishing, seed, sim::LidarBackend::PlanarCaster, sim_seconds, &first.commands);
+    out.vanishing_rtfs.push_back(v.rtf);
+    out.same_commands = out.same_commands && v.commands.size() == first.commands.size() &&
+                        std::equal(v.commands.begin(), v.commands.end(), first.commands.begin(), same);
+    if (round < 2)
+      out.hinged_rtfs.push_back(drive(spec, seed, sim::LidarBackend::PlanarCaster, sim_seconds).rtf);
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json benchSim(const BenchOptions& options) {
@@ -94,15 +137,8 @@ nlohmann::json benchSim(const BenchOptions& options) {
   // 1. Real-time factor, robot driving, lidar on: ours and the naive rayTest lidar.
   const DriveResult ours = drive(spec, options.seed, sim::LidarBackend::PlanarCaster, 600.0 * scale);
   const DriveResult naive = drive(spec, options.seed, sim::LidarBackend::BulletRayTest, 60.0 * scale);
-  // The same drive with every door vanishing as it opens (the first door model): what hinged
-  // leaves cost.
-  world::WorldSpec vanishing = spec;
-  int hinged = 0;
-  for (auto& d : vanishing.doors) {
-    hinged += d.model == world::DoorModel::Hinge ? 1 : 0;
-    d.model = world::DoorModel::Vanish;
-  }
-  const DriveResult vanish = drive(vanishing, options.seed, sim::LidarBackend::PlanarCaster, 600.0 * scale);
+  const DoorModels doors = compareDoorModels(spec, options.seed, 600.0 * scale, ours);
+  const double hinged_rtf = median(doors.hinged_rtfs), vanishing_rtf = median(doors.vanishing_rtfs);
 
   // 2. µs per physics step, lidar off, driving in circles.
   double step_us;
@@ -159,16 +195,20 @@ nlohmann::json benchSim(const BenchOptions& options) {
       {"physics_hz", 1.0 / world.dt()},
       {"lidar_rays", lidar.rays},
       {"lidar_hz", lidar.rate_hz},
-      {"rtf", ours.rtf},
+      {"rtf", hinged_rtf},
       {"rtf_naive_raytest", naive.rtf},
-      {"rtf_speedup_vs_naive", ours.rtf / naive.rtf},
+      {"rtf_speedup_vs_naive", hinged_rtf / naive.rtf},
       {"rtf_target", 1500.0},
-      {"rtf_vs_target", ours.rtf / 1500.0},
-      {"hinged_doors", hinged},
+      {"rtf_vs_target", hinged_rtf / 1500.0},
+      {"hinged_doors", doors.hinged},
       {"rtf_hinged_target", 2000.0},
-      {"rtf_vs_hinged_target", ours.rtf / 2000.0},
-      {"rtf_vanishing_doors", vanish.rtf},
-      {"rtf_hinged_over_vanishing", ours.rtf / vanish.rtf},
+      {"rtf_vs_hinged_target", hinged_rtf / 2000.0},
+      {"rtf_hinged_doors_runs", doors.hinged_rtfs},
+      {"rtf_vanishing_doors", vanishing_rtf},
+      {"rtf_vanishing_doors_runs", doors.vanishing_rtfs},
+      {"rtf_hinged_over_vanishing", hinged_rtf / vanishing_rtf},
+      {"rtf_hinged_over_vanishing_target", 0.85},
+      {"vanishing_same_commands", doors.same_commands},
       {"sim_seconds", ours.sim_seconds},
       {"step_us", step_us},
       {"lidar_us_per_scan", planar_us},

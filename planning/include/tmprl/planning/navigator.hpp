@@ -70,6 +70,9 @@ struct NavigatorConfig {
   /// Called at every control tick before the command is sent, with the time since the goal
   /// began: for disturbances in tests and scenarios (push the robot, drop an obstacle).
   std::function<void(sim::World&, double elapsed)> on_tick;
+  /// Called after every command the navigator gives the robot (v in m/s, omega in rad/s), at
+  /// the world's step count then: to log a drive, or to replay it without the navigator.
+  std::function<void(sim::World&, double v, double omega)> on_command;
   /// The local controller; unset: a PurePursuit with `pursuit`. Called on one goal at a time.
   std::shared_ptr<LocalController> controller;
 };
