@@ -55,6 +55,11 @@ while IFS=$'\t' read -r id file find repl tests <&3; do
   if [ $# -gt 0 ] && ! printf '%s\n' "$@" | grep -qx -- "$id"; then continue; fi
   if [ -n "$changed" ] && ! grep -qx -- "$file" <<< "$changed"; then continue; fi
   t0=$SECONDS by=""
+  if [ -z "$tests" ]; then  # read collapses empty tab-separated fields: none may be empty
+    echo "| $id | $file | invalid (a field is empty; write a replacement such as a comment) | | |" >> "$report"
+    invalid=$((invalid + 1))
+    continue
+  fi
   cp "$file" "build/.mutate-backup"
   if ! apply "$file" "$find" "$repl"; then
     echo "| $id | $file | not applied (text not found once) | | |" >> "$report"
