@@ -98,6 +98,10 @@ VideoEncoder::VideoEncoder(const VideoOptions& options) : impl_(std::make_unique
   if (!m.gif) {
     m.codec->gop_size = 2 * options.fps;
     m.codec->max_b_frames = 0;
+    // One encoder thread: the same bytes on every machine (x264's output depends on its thread
+    // count, which is otherwise the core count's), and a third of the memory (no frame threads
+    // each holding their frames); the frames are drawn far slower than they are encoded.
+    m.codec->thread_count = 1;
     av_opt_set(m.codec->priv_data, "preset", "veryfast", 0);
     av_opt_set(m.codec->priv_data, "tune", "animation", 0);
     av_opt_set(m.codec->priv_data, "crf", "23", 0);
