@@ -72,7 +72,8 @@ def load(folder):
         e["cost"] = -float(e["reward"])
         i, w = oracle.window(e["task"], e["t"])
         e["window"] = i
-        e["regret"] = e["cost"] - w[2][w[3]] if w else float("nan")
+        e["oracle_cost"] = w[2][w[3]] if w else None
+        e["regret"] = e["cost"] - e["oracle_cost"] if w else float("nan")
         e["matches"] = bool(w) and e["plan"] == w[3]
     return episodes, oracle
 
@@ -107,10 +108,9 @@ def write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_ti
         out.writerow(["agent", "run", "day", "episode", "task", "time_of_day", "window", "cost", "oracle_cost",
                       "regret", "oracle_plan"])
         for e in episodes:
-            i = e["window"]
-            w = oracle.windows[e["task"]][i] if i is not None else None
+            i, oc = e["window"], e["oracle_cost"]
             out.writerow([e["agent"], e["run"], e["day"], e["episode"], e["task"], e["time_of_day"],
-                          "" if i is None else i, f"{e['cost']:.4f}", f"{w[2][w[3]]:.4f}" if w else "",
+                          "" if i is None else i, f"{e['cost']:.4f}", "" if oc is None else f"{oc:.4f}",
                           f"{e['regret']:.4f}", int(e["matches"])])
     figures = {a: {"regret_per_day": per_day_regret[a], "task_time_per_day": per_day_time[a],
                    "cumulative_regret": cumulative[a], "lags": lag[a][0], "never_adapted": lag[a][1]}
