@@ -15,6 +15,7 @@ add_executable(test_world
   world/test_world_loader.cpp
   world/test_ros_map.cpp
   world/test_trajectory.cpp
+  world/test_nav_metrics.cpp
   world/test_world_writer.cpp
   world/test_clock.cpp
   world/test_people_spec.cpp

@@ -29,6 +29,7 @@ add_library(tmprl_world
   src/ros_import.cpp
   src/world_writer.cpp
   src/trajectory.cpp
+  src/nav_metrics.cpp
   src/scan.cpp
 )
 add_library(tmprl::world ALIAS tmprl_world)
