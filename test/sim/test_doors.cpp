@@ -86,6 +86,20 @@ TEST(Doors, TheRobotInTheArcStopsTheLeafAndIsNotPushed) {
   EXPECT_EQ(world.leafState(0), LeafState::Open);
 }
 
+// A propped leaf stands at its open angle at once, and its closer does not shut it behind the robot.
+TEST(Doors, AProppedLeafIsOpenAtOnceAndItsCloserLeavesItBe) {
+  World world(twoRoomsWith("    open_time: {mean: 1, stddev: 0}\n    closes_after: 2\n"), 3, {});
+  ASSERT_EQ(world.spec().doors[0].model, DoorModel::Hinge);
+  world.propOpen(0);
+  EXPECT_EQ(world.leafState(0), LeafState::Open);
+  EXPECT_NEAR(bulletAngle(world, 0), world.spec().doors[0].swing.open_angle, 1e-9);
+  world.command(world.spec().robot.maxLinearSpeed(), 0.0);
+  world.stepFor(6.0);
+  ASSERT_GT(world.robotPose().position.x(), 6.0) << "drove through";
+  world.stepFor(10.0);
+  EXPECT_EQ(world.leafState(0), LeafState::Open) << "a propped door stays open";
+}
+
 TEST(Doors, ACloserShutsTheDoorItsTimeAfterTheRobotClearsItAndOpenDoorOpensItAgain) {
   World world(twoRoomsWith("    open_time: {mean: 1, stddev: 0}\n    closes_after: 5\n"), 3, {});
   const DoorSpec& door = world.spec().doors[0];

@@ -89,6 +89,30 @@ TEST(WorldPhysics, ClosedDoorStopsTheRobotUntilItOpens) {
   }
 }
 
+// A propped door is open at once, draws nothing from the doors' stream, lets the robot through,
+// and stays open behind it (a closer leaves it be) until someone closes it.
+TEST(WorldPhysics, AProppedDoorIsOpenAtOnceAndStaysOpen) {
+  for (const char* model : {"vanish", "hinge"}) {
+    SCOPED_TRACE(model);
+    World world(tmprl::test::twoRooms(std::string("door_model: ") + model + "\n"), 1, {});
+    World fresh(tmprl::test::twoRooms(std::string("door_model: ") + model + "\n"), 1, {});
+    world.propOpen(0);
+    EXPECT_TRUE(world.doorOpen(0));
+    EXPECT_EQ(world.leafState(0), LeafState::Open);
+    world.command(world.spec().robot.maxLinearSpeed(), 0.0);
+    world.stepFor(5.0);
+    EXPECT_GT(world.robotPose().position.x(), 6.0) << "drove through the propped doorway";
+    EXPECT_FALSE(touches(world, "door:door"));
+    world.stepFor(20.0);
+    EXPECT_TRUE(world.doorOpen(0));
+    // The next request draws what a fresh world's first request draws: propping took nothing.
+    world.closeDoor(0);
+    world.stepFor(3.0);
+    EXPECT_FALSE(world.doorOpen(0));
+    EXPECT_DOUBLE_EQ(world.requestOpen(0) - world.time(), fresh.requestOpen(0) - fresh.time());
+  }
+}
+
 TEST(WorldPhysics, NeverPassesThroughClosedDoorsOrWalls) {
   // Seeded drives at top speed from random poses in the west room: nothing reaches the east room.
   const WorldSpec spec = tmprl::test::twoRooms();

@@ -55,6 +55,11 @@ void DoorController::update(double now, std::vector<int>& opened) {
   }
 }
 
+void DoorController::openNow(int d, double now) {
+  doors_.at(d).state = DoorState::Open;
+  doors_.at(d).open_at = now;
+}
+
 void DoorController::close(int d) {
   doors_.at(d).state = DoorState::Closed;
   doors_.at(d).open_at = std::numeric_limits<double>::infinity();

@@ -113,7 +113,30 @@ Pose2 DoorLeaves::pose(const BulletWorld& bullet, int door) const {
   return Pose2{Vec2(t.getOrigin().x(), t.getOrigin().y()), std::atan2(b[1][0], b[0][0])};
 }
 
+void DoorLeaves::propOpen(BulletWorld& bullet, int door, double now) {
+  controller_.openNow(door, now);
+  if (spec_.doors[door].model == world::DoorModel::Vanish) {
+    applyVanishing(bullet, door);
+    return;
+  }
+  Leaf& leaf = leaves_[door];
+  const double open = spec_.doors[door].swing.open_angle;
+  leaf.target = open;
+  leaf.propped = true;
+  if (leaf.state == LeafState::Opening || leaf.state == LeafState::Closing) {
+    holdLeaf(bullet, door, LeafState::Open, open);  // off its hinge, static, at open
+    return;
+  }
+  leaf.state = LeafState::Open;
+  leaf.angle = open;
+  const Pose2 pose = spec_.doors[door].leafPose(open);
+  btRigidBody* body = bullet.doors[door];
+  body->setWorldTransform(planarTransform(pose.position, pose.yaw, 0.5 * spec_.wall_height));
+  bullet.world.updateSingleAabb(body);
+}
+
 void DoorLeaves::close(BulletWorld& bullet, int door) {
+  leaves_[door].propped = false;
   controller_.close(door);
   if (spec_.doors[door].model == world::DoorModel::Vanish)
     applyVanishing(bullet, door);
@@ -200,7 +223,7 @@ void DoorLeaves::closer(const LeafContext& at, int d) {
   const int side = rel.dot(spec.normal()) < 0.0 ? -1 : 1;
   if (side != leaf.robot_side && std::abs(rel.dot(spec.axis())) < 0.5 * spec.width) leaf.passed = true;
   leaf.robot_side = side;
-  if (leaf.state != LeafState::Open || !leaf.passed) return;
+  if (leaf.state != LeafState::Open || !leaf.passed || leaf.propped) return;
   const bool clear = sweepClear(at, d, 0.0, spec.swing.open_angle) &&
                      world::distanceToRect(at.robot_position, spec.center, spec.axis(), 0.5 * spec.width,
                                            0.5 * spec.thickness) >= at.robot_radius + kSweepMargin;

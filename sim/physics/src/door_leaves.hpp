@@ -48,6 +48,9 @@ class DoorLeaves {
   LeafState state(int door) const;
   double angle(int door) const;
   Pose2 pose(const BulletWorld& bullet, int door) const;
+  /// Opens a door at once and holds it open: a vanishing door drops away, a hinged leaf is put at
+  /// its open angle, and its closer leaves it be. Until close() or a reset.
+  void propOpen(BulletWorld& bullet, int door, double now);
   /// Shuts a door now: a hinged leaf swings shut, a vanishing door is back at once.
   void close(BulletWorld& bullet, int door);
 
@@ -61,6 +64,7 @@ class DoorLeaves {
     int robot_side = 0;         // the side of the door's line the robot was on (closers)
     bool passed = false;        // the robot went through since the leaf last opened
     double clear_since = -1.0;  // when the robot and people last left the sweep, or -1
+    bool propped = false;       // held open (propOpen): the closer leaves it be
   };
   const world::WorldSpec& spec_;
   DoorController controller_;

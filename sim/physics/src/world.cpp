@@ -182,6 +182,9 @@ double World::leafAngle(int door) const {
 Pose2 World::leafPose(int door) const {
   return doors_->pose(*bullet_, door);
 }
+void World::propOpen(int door) {
+  doors_->propOpen(*bullet_, door, time());
+}
 void World::closeDoor(int door) {
   doors_->close(*bullet_, door);
 }

@@ -44,6 +44,9 @@ class DoorController {
   double openTime(int d) const { return doors_[d].open_at; }
   int size() const { return static_cast<int>(doors_.size()); }
 
+  /// Opens door d at `now` without a draw (someone propped it open): the random stream is not
+  /// touched.
+  void openNow(int d, double now);
   /// Closes door d (its closer shut it): a later request draws a new delay.
   void close(int d);
   /// Closes every door and forgets every request. The random stream goes on unless reseeded.

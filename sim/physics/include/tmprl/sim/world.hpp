@@ -137,6 +137,10 @@ class World {
   LeafState leafState(int door) const;
   double leafAngle(int door) const;
   Pose2 leafPose(int door) const;
+  /// Opens a door at once, with no draw, and holds it open (someone propped it): a vanishing
+  /// door is gone, a hinged leaf stands at its open angle and no closer shuts it. For scenarios
+  /// and learners that want the doorways free (tmprl.env.NavEnv's doors="open").
+  void propOpen(int door);
   /// Shuts a door now (someone closes it): a hinged leaf swings shut, a vanishing door is back at
   /// once. A later requestOpen draws a new delay.
   void closeDoor(int door);
