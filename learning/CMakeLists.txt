@@ -20,6 +20,8 @@ add_library(tmprl_learning
   src/build_info.cpp
   src/recording.cpp
   src/recording_read.cpp
+  src/nav_env.cpp
+  src/nav_batch.cpp
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning

@@ -17,13 +17,13 @@ set(TMPRL_PYTHON_BUILT ON PARENT_SCOPE)
 set(TMPRL_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
 pybind11_add_module(tmprl_python MODULE NO_EXTRAS src/module.cpp src/bind_world.cpp src/bind_planning.cpp
-  src/task_session.cpp)
+  src/task_session.cpp src/bind_nav.cpp)
 target_link_libraries(tmprl_python PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl::world)
 set(package_dir ${CMAKE_BINARY_DIR}/python/tmprl)
 set_target_properties(tmprl_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 
 # The package's Python files, copied beside the extension at every build.
-set(package_files __init__.py env.py bench.py spaces.py)
+set(package_files __init__.py env.py vector.py bench.py spaces.py)
 foreach(f ${package_files})
   add_custom_command(OUTPUT ${package_dir}/${f}
     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/tmprl/${f} ${package_dir}/${f}

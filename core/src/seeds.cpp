@@ -59,6 +59,13 @@ std::uint64_t table2(std::uint64_t measure_seed, int execution) {
   return derive(derive(measure_seed, "table2"), static_cast<std::uint64_t>(execution));
 }
 
+std::uint64_t navEpisode(std::uint64_t env_seed, std::uint64_t episode) {
+  return derive(derive(env_seed, "nav-episode"), episode);
+}
+Rng navScenario(std::uint64_t episode_seed) {
+  return Rng(derive(episode_seed, "nav-scenario"));
+}
+
 Rng bench(std::uint64_t seed, std::string_view name) {
   return Rng(derive(seed, "bench-" + std::string(name)));
 }

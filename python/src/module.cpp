@@ -10,4 +10,5 @@ PYBIND11_MODULE(_core, m) {
   tmprl::python::bindWorld(m);
   tmprl::python::bindPlanning(m);
   tmprl::python::bindSession(m);
+  tmprl::python::bindNav(m);
 }

@@ -2,7 +2,8 @@
 
 The native core (tmprl._core, C++ through pybind11) holds the worlds, the Bullet physics, the
 navigation stack, the task planner and the experiment runner; this package adds Python names
-around it and the Gymnasium-style environment tmprl.env.TaskEnv. docs/python.md has the API.
+around it, the Gymnasium-style environments tmprl.env.TaskEnv (task level) and tmprl.env.NavEnv
+(motion level), and tmprl.vector.NavVectorEnv (many NavEnvs stepped in C++). docs/python.md has the API.
 
     import tmprl
     w = tmprl.World(tmprl.load_world("office"), seed=1)
@@ -13,6 +14,7 @@ around it and the Gymnasium-style environment tmprl.env.TaskEnv. docs/python.md 
 
 from ._core import (  # noqa: F401
     LoadError,
+    NavBatch,
     Navigator,
     ResultsExist,
     StepResult,
@@ -28,6 +30,7 @@ from ._core import (  # noqa: F401
 
 __all__ = [
     "LoadError",
+    "NavBatch",
     "Navigator",
     "ResultsExist",
     "TaskPlanner",

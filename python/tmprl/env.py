@@ -130,3 +130,67 @@ class TaskEnv(_Base):
         }
         info.update(extra)
         return info
+
+
+class NavEnv(_Base):
+    """One motion-level environment: a policy drives the base with (v, omega) commands at the
+    control rate, from the lidar, the goal and its own velocity (docs/python.md, "Motion level").
+
+    world: a name ("office-day"), a path or a WorldSpec. seed: the environment's seed (its k-th
+    episode runs in the world seed tmprl derives from it and k; reset(seed=...) sets it anew).
+
+    Options (every one has a default): beams=60, people_obs=0, discrete=False, control_hz=10,
+    time_limit=60 (s), goal_radius=0.3 (m), scenario="random" ("landmarks", "doors"),
+    min_distance=2, max_distance=0 (no bound), doors="open" ("closed"), time_of_day="09:00",
+    max_speed=0 and max_turn=0 (the robot model's limits), lidar_noise=True, reward={progress: 1,
+    time: -0.1, success: 10, collision: -10, personal_space: 0, personal_space_radius: 0.5},
+    planner_seed=1.
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, world, *, seed=0, **options):
+        from .vector import single_spaces
+
+        spec = world if isinstance(world, _core.WorldSpec) else _core.load_world(str(world))
+        self.spec = spec
+        self._batch = _core.NavBatch(spec, 1, 1, int(seed), False, options)
+        self.observation_space, self.action_space = single_spaces(self._batch)
+        self.discrete_actions = self._batch.discrete_actions
+        self._done = True
+
+    def reset(self, *, seed=None, options=None):
+        """seed: sets the environment's seed (episodes count from 0 again). options:
+        {"episode_seed": S} runs exactly the episode of world seed S."""
+        options = options or {}
+        if "episode_seed" in options:
+            obs = self._batch.reset_episode(0, int(options["episode_seed"]))
+        else:
+            obs = self._batch.reset_one(0, None if seed is None else int(seed))
+        self._done = False
+        return obs, self._info(self._batch.episode(0))
+
+    def step(self, action):
+        if self._done:
+            raise RuntimeError("the episode has ended: call reset()")
+        a = np.asarray(action, dtype=np.float32).reshape(-1)
+        obs, rewards, terminated, truncated, _ = self._batch.step(a)
+        e = self._batch.episode(0)
+        self._done = bool(terminated[0] or truncated[0])
+        return obs[0], float(rewards[0]), bool(terminated[0]), bool(truncated[0]), self._info(e)
+
+    def navigator_episode(self, episode_seed):
+        """The episode of `episode_seed` driven by tmprl's own Navigator (the same task and time
+        limit), as the info dict of an ended episode. Call reset() afterwards."""
+        self._done = True
+        return self._info(self._batch.navigator(0, int(episode_seed)))
+
+    @staticmethod
+    def _info(e):
+        info = {"episode_seed": e["episode_seed"], "start": e["start"], "goal": e["goal"],
+                "shortest_path": e["shortest_path"], "distance_to_goal": e["distance_to_goal"],
+                "sim_time": e["sim_time"], "steps": e["steps"]}
+        if e["outcome"] != "running":
+            info.update(outcome=e["outcome"], collision=e["collision"], hit=e["hit"], metrics=e["metrics"],
+                        episode={"r": e["return"], "l": e["steps"], "t": e["sim_time"]})
+        return info

@@ -44,6 +44,12 @@ std::uint64_t oracle(std::uint64_t experiment_seed, const std::string& task, int
 /// Execution `execution` of a plan measured for Table 2 (its world's seed), from the measure's seed.
 std::uint64_t table2(std::uint64_t measure_seed, int execution);
 
+// --- motion-level environments (tmprl.env.NavEnv, learning/nav_env.hpp) -----------------------
+/// The world seed of episode `episode` of an environment seeded `env_seed`.
+std::uint64_t navEpisode(std::uint64_t env_seed, std::uint64_t episode);
+/// The draws of an episode's start and goal, from its world seed.
+Rng navScenario(std::uint64_t episode_seed);
+
 // --- benchmarks --------------------------------------------------------------------------------
 /// A benchmark's own draws (its poses, its problems), named.
 Rng bench(std::uint64_t seed, std::string_view name);
