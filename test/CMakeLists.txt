@@ -143,6 +143,7 @@ add_executable(test_learning
   learning/test_results_folder.cpp
   learning/test_agents.cpp
   learning/test_recording.cpp
+  learning/test_nav_env.cpp
 )
 target_link_libraries(test_learning PRIVATE tmprl::learning fmt::fmt ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_include_directories(test_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/learning/src)
@@ -342,7 +343,7 @@ gtest_discover_tests(test_fuzz_regressions DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 # Q-learning example, run_experiment and python3 -m tmprl.bench. Nothing is written into the
 # source tree (no bytecode, no pytest cache).
 if(TMPRL_PYTHON_BUILT)
-  foreach(file test_api test_env test_example_and_bench)
+  foreach(file test_api test_env test_nav_env test_example_and_bench)
     add_test(NAME python.${file} COMMAND ${TMPRL_PYTHON_EXECUTABLE} -B -m pytest -q -p no:cacheprovider
       ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}.py)
     set_tests_properties(python.${file} PROPERTIES TIMEOUT 300 ENVIRONMENT
