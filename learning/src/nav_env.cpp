@@ -194,6 +194,7 @@ const NavEpisode& NavEnv::driveWithNavigator(std::uint64_t episode_seed) {
   reset(episode_seed, obs.data());
   planning::NavigatorConfig nc;
   nc.timeout = config_.time_limit - episode_.time;
+  nc.pursuit.goal_tolerance_xy = config_.goal_radius;  // a policy's episode ends there too
   nc.record_trajectory = true;
   const int contacts_before = world_->personContacts().total();
   nc.on_tick = [&](sim::World& w, double elapsed) {

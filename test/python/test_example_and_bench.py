@@ -1,5 +1,6 @@
-"""The Q-learning example learns the intended plan; run_experiment writes what `tmprl experiment`
-writes and never replaces results silently; python3 -m tmprl.bench reports both rates."""
+"""The Q-learning example learns the intended plan; the navigation example's learned policy beats
+a random one on held-out goals; run_experiment writes what `tmprl experiment` writes and never
+replaces results silently; python3 -m tmprl.bench reports both rates, task and nav."""
 
 import csv
 import importlib.util
@@ -13,8 +14,8 @@ import pytest
 import tmprl
 
 
-def load_example(source):
-    spec = importlib.util.spec_from_file_location("q_learning", source / "examples/python/q_learning.py")
+def load_example(source, name="q_learning"):
+    spec = importlib.util.spec_from_file_location(name, source / f"examples/python/{name}.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -29,6 +30,19 @@ def test_q_learning_learns_the_way_through_room_a(source, capsys):
         "approach(door_ab)", "open_door(door_ab)", "go_through(door_ab)"]
     assert np.mean(curve[-10:]) > np.mean(curve[:10]) + 20  # seconds saved per episode
     assert "episode  59" in capsys.readouterr().out
+
+
+def test_the_navigation_policy_learned_reaches_more_held_out_goals_than_a_random_one(source, tmp_path):
+    # A short, bounded training: 20 generations of 16 candidates on 4 episodes each (1280
+    # episodes, seconds on 2 cores); then 32 held-out goals 2 to 6 m away in the office.
+    example = load_example(source, "learn_to_navigate")
+    out = tmp_path / "learned.json"
+    example.main(["--generations", "20", "--heldout", "32", "--seed", "1", "--quiet", "--out", str(out)])
+    figures = json.loads(out.read_text())
+    success = figures["success"]
+    assert success["learned"] >= success["random"] + 0.4  # 0.69 against 0.00 when written
+    assert success["navigator"] >= 0.8  # the planner and pure pursuit, on the same goals
+    assert figures["spl"]["learned"] <= success["learned"]
 
 
 def test_run_experiment_writes_results_and_refuses_to_replace_them(source, tmp_path):
@@ -48,6 +62,19 @@ def test_run_experiment_writes_results_and_refuses_to_replace_them(source, tmp_p
     bad.write_text("world: small\nrunz: 2\ntasks: [{from: west_end, to: room_b}]\n")
     with pytest.raises(tmprl.LoadError, match=r"bad.yaml:2:1: error"):
         tmprl.run_experiment(str(bad), str(tmp_path / "bad"))
+
+
+def test_the_nav_bench_reports_steps_per_second_against_cpp(tmp_path):
+    out = tmp_path / "nav.json"
+    r = subprocess.run([sys.executable, "-m", "tmprl.bench", "nav", "--sizes", "1,4", "--rounds", "2",
+                        "--out", str(out)], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    figures = json.loads(out.read_text())
+    assert figures["same_trajectories"] is True  # both sides did the same work
+    assert [c["n"] for c in figures["cases"]] == [1, 4, 4]
+    assert figures["cases"][-1]["time_of_day"] == "10:55"  # the class break
+    for c in figures["cases"]:
+        assert c["env_steps"] == 2 * 10 * c["n"] and c["steps_per_s"] > 0 and c["ratio_over_cpp"] > 0
 
 
 def test_the_bench_reports_python_against_cpp(tmp_path):

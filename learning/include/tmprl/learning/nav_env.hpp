@@ -133,7 +133,8 @@ class NavEnv {
   void resetTo(std::uint64_t episode_seed, const NavTask& task, float* obs);
 
   /// The episode of `episode_seed` driven by tmprl's own Navigator instead of a policy: the same
-  /// task, the same world, the same time limit, no heading asked at the goal. It succeeds when
+  /// task, the same world, the same time limit, the goal radius as its tolerance and no heading
+  /// asked at the goal. It succeeds when
   /// the Navigator reaches the goal without touching anything; a touch is a collision (of the
   /// first kind touched), as it would end a policy's episode. Returns the episode with its metrics.
   const NavEpisode& driveWithNavigator(std::uint64_t episode_seed);
