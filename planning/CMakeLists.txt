@@ -8,6 +8,7 @@ add_library(tmprl_planning
   src/pure_pursuit.cpp
   src/scan_points.cpp
   src/navigator.cpp
+  src/drive_metrics.cpp
   src/symbolic_domain.cpp
   src/task_planner.cpp
   src/task_planner_clingo.cpp

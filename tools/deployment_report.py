@@ -9,7 +9,8 @@ plan; the mean task time per day; the wall time; and the four claims, each marke
 not hold or not applicable, with its numbers. The figures behind them, for a paper's own plots
 and for checks: DIR/deployment/regret.csv (each episode's window, oracle cost and regret) and
 DIR/deployment/figures.json (per agent: regret and task time per day, cumulative regret by the
-end of each day, the adaptation lags and the changes never adapted to).
+end of each day, the adaptation lags and the changes never adapted to, and the drives'
+social-navigation metrics from DIR/actions.csv, docs/metrics.md).
 """
 
 import csv
@@ -102,7 +103,43 @@ def adaptation_lags(rows, oracle):
     return lags, missed
 
 
-def write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag):
+def social_metrics(folder, agents):
+    """Per agent, over its drives (the actions.csv rows with metrics): mean SPL, path irregularity,
+    jerk and personal-space compliance (weighted by the drives' times), the nearest any person came
+    (the least clearance, m), seconds per drive in each of Hall's zones, the least time to
+    collision, and the collisions with walls and with people. None for files without metrics."""
+    path = os.path.join(folder, "actions.csv")
+    if not os.path.exists(path):
+        return None
+    rows = [r for r in csv.DictReader(open(path)) if r.get("spl") not in (None, "")]
+    if not rows:
+        return None
+    out = {}
+    for a in agents:
+        drives = [r for r in rows if r["agent"] == a]
+        if not drives:
+            continue
+        num = lambda r, k: float(r[k])  # noqa: E731
+        time = sum(num(r, "sim_time") for r in drives)
+        out[a] = {
+            "drives": len(drives),
+            "spl": mean([num(r, "spl") for r in drives]),
+            "path_irregularity": mean([num(r, "path_irregularity") for r in drives]),
+            "mean_jerk": mean([num(r, "mean_jerk") for r in drives]),
+            "personal_space_compliance":
+                sum(num(r, "personal_space_compliance") * num(r, "sim_time") for r in drives) / time if time else 1.0,
+            "min_person_distance_m": min(num(r, "min_person_distance_m") for r in drives),
+            "time_intimate_s": mean([num(r, "time_intimate_s") for r in drives]),
+            "time_personal_s": mean([num(r, "time_personal_s") for r in drives]),
+            "time_social_s": mean([num(r, "time_social_s") for r in drives]),
+            "min_time_to_collision_s": min(num(r, "min_time_to_collision_s") for r in drives),
+            "collisions_wall": sum(int(r["collisions_wall"]) for r in drives),
+            "collisions_person": sum(int(r["collisions_person"]) for r in drives),
+        }
+    return out
+
+
+def write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag, social=None):
     with open(os.path.join(pictures, "regret.csv"), "w", newline="") as f:
         out = csv.writer(f, lineterminator="\n")
         out.writerow(["agent", "run", "day", "episode", "task", "time_of_day", "window", "cost", "oracle_cost",
@@ -115,6 +152,9 @@ def write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_ti
     figures = {a: {"regret_per_day": per_day_regret[a], "task_time_per_day": per_day_time[a],
                    "cumulative_regret": cumulative[a], "lags": lag[a][0], "never_adapted": lag[a][1]}
                for a in agents}
+    for a in agents:
+        if social and a in social:
+            figures[a]["social"] = {k: (v if v != float("inf") else None) for k, v in social[a].items()}
     json.dump(figures, open(os.path.join(pictures, "figures.json"), "w"), indent=2)
 
 
@@ -202,7 +242,8 @@ def main(folder):
                        "holds": (final < first) if days > 1 else None,
                        "numbers": {"day 1": first, f"day {days}": final}})
     json.dump(claims, open(os.path.join(folder, "claims.json"), "w"), indent=2, default=float)
-    write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag)
+    social = social_metrics(folder, agents)
+    write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag, social)
 
     def mark(h):
         return "**holds**" if h is True else ("**does not hold**" if h is False else "not applicable (one day)")
@@ -237,6 +278,19 @@ def main(folder):
     for a in agents:
         lags, missed = lag[a]
         out.append(f"| {a} | {len(lags)} | {mean(lags):.2f} | {missed} |")
+    if social:
+        out += ["", "## Social navigation", "",
+                "Over each agent's drives (approach and go_through; docs/metrics.md has the definitions): mean "
+                "SPL, personal-space compliance (the share of driving time with nobody within 0.5 m), the "
+                "nearest any person came (clearance), seconds per drive in the intimate / personal / social "
+                "zones, the least time to collision, and collisions with walls and people.", "",
+                "| agent | drives | SPL | PSC | nearest person (m) | zones per drive (s) | min TTC (s) | "
+                "collisions wall / person |", "|---|---|---|---|---|---|---|---|"]
+        for a, m in social.items():
+            out.append(f"| {a} | {m['drives']} | {m['spl']:.3f} | {m['personal_space_compliance']:.3f} | "
+                       f"{m['min_person_distance_m']:.2f} | {m['time_intimate_s']:.2f} / {m['time_personal_s']:.2f}"
+                       f" / {m['time_social_s']:.2f} | {m['min_time_to_collision_s']:.2f} | "
+                       f"{m['collisions_wall']} / {m['collisions_person']} |")
     out += ["", "## The plans through the day", ""]
     for a in agents:
         out += [f"![{a}](deployment/{a}-day.png)", ""]

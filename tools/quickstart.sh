@@ -48,8 +48,12 @@ build/bin/tmprl render office-day --trajectory "$out/class-break.csv=class break
   --at 60 --out "$out/class-break.png"
 # A working day in the office's day: the four agents against the oracle (docs/deployment.md).
 build/bin/tmprl deploy experiments/office-day.yaml --quick --out "$out/deployment" --force
-# From Python, when the module was built: Python's episode rate against C++'s.
+# From Python, when the module was built: Python's episode rate against C++'s; NavVectorEnv's
+# steps per second; and a lidar policy learned by evolution strategies against a random one and
+# the Navigator on held-out goals (docs/python.md, "Motion level").
 if [ -f build/python/tmprl/__init__.py ]; then
   PYTHONPATH=build/python /usr/bin/python3 -m tmprl.bench --out "$out/bench/python.json"
+  PYTHONPATH=build/python /usr/bin/python3 -m tmprl.bench nav --out "$out/bench/python-nav.json"
+  PYTHONPATH=build/python /usr/bin/python3 examples/python/learn_to_navigate.py --quiet --out "$out/learn-to-navigate.json"
 fi
 echo "results written to $out/"

@@ -36,7 +36,8 @@ Executor::Executor(sim::World& world, planning::MotionPlanner& planner,
                  [this] {
                    planning::NavigatorConfig c;
                    c.record_trajectory = true;  // cheap: one pose per control tick
-                   c.on_tick = [this](sim::World&, double) {
+                   c.on_tick = [this](sim::World&, double elapsed) {
+                     watch_.tick(world_, elapsed);
                      samplePeople();
                      if (recorder_) recorder_->tick(world_, action_);
                    };
@@ -62,6 +63,7 @@ ActionOutcome Executor::drive(const world::Pose2& target) {
   out.status = statusOf(r.outcome);
   out.sim_time = r.sim_time;
   out.distance = r.distance_driven;
+  out.metrics = watch_.finish(world_, r, goal);
   out.reward = out.success() ? -r.sim_time : params_.failure_reward;
   return out;
 }

@@ -18,6 +18,7 @@ struct Column {
   const char* name;
   std::string (*encode)(const Row&);
   void (*decode)(Row&, const std::string&);
+  bool optional = false;  ///< files written before it was added lack it, and still read
 };
 
 std::string num(double v) {
@@ -74,6 +75,30 @@ const Column<EpisodeRow> kEpisodeColumns[] = {
      }},
 };
 
+// A drive metric's column of actions.csv: the number, or empty when the action was no drive.
+template <double world::NavMetrics::*field>
+Column<ActionRow> metricColumn(const char* name) {
+  return {name,
+          [](const ActionRow& r) { return r.metrics ? num((*r.metrics).*field) : std::string(); },
+          [](ActionRow& r, const std::string& v) {
+            if (v.empty()) return;
+            if (!r.metrics) r.metrics.emplace();
+            (*r.metrics).*field = v == "nan" ? std::nan("") : toDouble(v);
+          },
+          true};
+}
+template <int world::Collisions::*field>
+Column<ActionRow> countColumn(const char* name) {
+  return {name,
+          [](const ActionRow& r) { return r.metrics ? std::to_string(r.metrics->collisions.*field) : std::string(); },
+          [](ActionRow& r, const std::string& v) {
+            if (v.empty()) return;
+            if (!r.metrics) r.metrics.emplace();
+            r.metrics->collisions.*field = toInt(v);
+          },
+          true};
+}
+
 // The columns of actions.csv, in file order. `success` is derived from the outcome.
 const Column<ActionRow> kActionColumns[] = {
     {"agent", [](const ActionRow& r) { return r.agent; },
@@ -100,6 +125,18 @@ const Column<ActionRow> kActionColumns[] = {
      [](ActionRow& r, const std::string& v) { r.sim_time = toDouble(v); }},
     {"distance", [](const ActionRow& r) { return num(r.distance); },
      [](ActionRow& r, const std::string& v) { r.distance = toDouble(v); }},
+    // A drive's metrics (docs/metrics.md), empty for open_door.
+    metricColumn<&world::NavMetrics::spl>("spl"),
+    metricColumn<&world::NavMetrics::path_irregularity>("path_irregularity"),
+    metricColumn<&world::NavMetrics::min_person_distance>("min_person_distance_m"),
+    metricColumn<&world::NavMetrics::personal_space_compliance>("personal_space_compliance"),
+    metricColumn<&world::NavMetrics::time_intimate>("time_intimate_s"),
+    metricColumn<&world::NavMetrics::time_personal>("time_personal_s"),
+    metricColumn<&world::NavMetrics::time_social>("time_social_s"),
+    metricColumn<&world::NavMetrics::min_time_to_collision>("min_time_to_collision_s"),
+    metricColumn<&world::NavMetrics::mean_jerk>("mean_jerk"),
+    countColumn<&world::Collisions::wall>("collisions_wall"),
+    countColumn<&world::Collisions::person>("collisions_person"),
 };
 
 template <class Row>
@@ -193,6 +230,10 @@ CsvDecoder<Row>::CsvDecoder(const std::string& header_line) {
     int found = -1;
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i] == c.name) found = static_cast<int>(i);
+    if (found < 0 && c.optional) {
+      field_of_.push_back(-1);
+      continue;
+    }
     if (found < 0)
       throw std::runtime_error(
           fmt::format("{} has no column '{}' (header: {})", Schema<Row>::file, c.name, header_line));
@@ -206,6 +247,10 @@ Row CsvDecoder<Row>::operator()(const std::string& line) const {
   Row row;
   std::size_t k = 0;
   for (const auto& c : Schema<Row>::columns) {
+    if (field_of_[k] < 0) {  // an optional column the file lacks
+      ++k;
+      continue;
+    }
     const auto at = static_cast<std::size_t>(field_of_[k++]);
     if (at >= fields.size())
       throw std::runtime_error(fmt::format("malformed {} row: {}", Schema<Row>::file, line));

@@ -40,7 +40,10 @@ TEST(Results, EpisodeRowsHaveTheDocumentedColumnsInOrder) {
       episodeCsvHeader(),
       "agent,run,episode,task,seed,reward,sim_time,success,plan,n_actions,motion_length,explored,quality,"
       "tmp_iterations,day,time_of_day");
-  EXPECT_EQ(actionCsvHeader(), "agent,run,episode,step,action,outcome,success,reward,sim_time,distance");
+  EXPECT_EQ(actionCsvHeader(),
+            "agent,run,episode,step,action,outcome,success,reward,sim_time,distance,spl,path_irregularity,"
+            "min_person_distance_m,personal_space_compliance,time_intimate_s,time_personal_s,time_social_s,"
+            "min_time_to_collision_s,mean_jerk,collisions_wall,collisions_person");
   EXPECT_EQ(toCsv(sampleEpisode()),
             "tmp-rl,3,17,west_end->room_b,18446744073709551615,-123.4568,123.4568,1,approach(door_b) "
             "open_door(door_b) go_through(door_b),3,14.2500,1,-inf,4,3,10:52:07");
@@ -123,9 +126,33 @@ TEST(Results, ActionOutcomesAreAnEnumWithTheirNames) {
   EXPECT_TRUE(succeeded(ActionStatus::Opened));
   EXPECT_FALSE(succeeded(ActionStatus::Stuck));
   // The success column follows the outcome, and an unknown outcome is refused on reading.
-  const ActionRow a{"tmp", 0, 1, 2, "open_door(d)", ActionStatus::DoorTimeout, -300.0, 120.0, 0.0};
-  EXPECT_EQ(toCsv(a), "tmp,0,1,2,open_door(d),door_timeout,0,-300.0000,120.0000,0.0000");
+  const ActionRow a{"tmp", 0, 1, 2, "open_door(d)", ActionStatus::DoorTimeout, -300.0, 120.0, 0.0, {}};
+  EXPECT_EQ(toCsv(a), "tmp,0,1,2,open_door(d),door_timeout,0,-300.0000,120.0000,0.0000,,,,,,,,,,,");
   const CsvDecoder<ActionRow> decode(actionCsvHeader());
   EXPECT_EQ(decode(toCsv(a)).outcome, ActionStatus::DoorTimeout);
   EXPECT_THROW(decode("tmp,0,1,2,open_door(d),exploded,0,0,0,0"), std::runtime_error);
+}
+
+// A drive's metrics go out and come back with the row; an open_door has none; and a file written
+// before the metric columns existed still reads, without them.
+TEST(Results, ActionRowsCarryADrivesMetrics) {
+  tmprl::world::NavMetrics m;
+  m.spl = 0.8125;
+  m.min_person_distance = std::numeric_limits<double>::infinity();
+  m.time_personal = 1.5;
+  m.collisions.person = 2;
+  const ActionRow drive{"tmp-rl", 1, 2, 0, "approach(d)", ActionStatus::Reached, -9.0, 9.0, 7.5, m};
+  const CsvDecoder<ActionRow> decode(actionCsvHeader());
+  const ActionRow back = decode(toCsv(drive));
+  ASSERT_TRUE(back.metrics.has_value());
+  EXPECT_EQ(back.metrics->spl, 0.8125);
+  EXPECT_TRUE(std::isinf(back.metrics->min_person_distance));
+  EXPECT_EQ(back.metrics->time_personal, 1.5);
+  EXPECT_EQ(back.metrics->collisions.person, 2);
+  EXPECT_EQ(toCsv(back), toCsv(drive));
+  EXPECT_NE(actionCsvHeader().find(",spl,path_irregularity,min_person_distance_m,"), std::string::npos);
+  const CsvDecoder<ActionRow> old("agent,run,episode,step,action,outcome,success,reward,sim_time,distance");
+  const ActionRow before = old("tmp,0,1,2,approach(d),reached,1,-3.0000,3.0000,2.0000");
+  EXPECT_EQ(before.distance, 2.0);
+  EXPECT_FALSE(before.metrics.has_value());
 }

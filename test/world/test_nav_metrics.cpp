@@ -99,6 +99,11 @@ TEST(NavMetrics, DetourHasTheKnownSplAndIrregularity) {
   EXPECT_NEAR(m.path_irregularity, (kPi / 2 - std::atan2(4.0, 3.0)) / 7.0, 1e-9);
   EXPECT_TRUE(std::isinf(m.min_person_distance));
   EXPECT_DOUBLE_EQ(m.personal_space_compliance, 1.0);
+  // Asked to end facing west (pi), the turn from the goal's bearing to it is needed as well:
+  // atan2(4, 3) + (pi - atan2(4, 3)) = pi, more than the pi/2 turned, so nothing is irregular.
+  DriveRecord facing = record(tr, nobody, Vec2(3, 4), 5.0, true);
+  facing.goal_yaw = kPi;
+  EXPECT_DOUBLE_EQ(computeNavMetrics(facing).path_irregularity, 0.0);
   m = computeNavMetrics(record(tr, nobody, Vec2(3, 4), 5.0, false));
   EXPECT_DOUBLE_EQ(m.spl, 0.0);
   EXPECT_TRUE(std::isnan(computeNavMetrics(record(tr, nobody, Vec2(3, 4), 0.0, true)).spl));

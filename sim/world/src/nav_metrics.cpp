@@ -49,15 +49,17 @@ std::vector<PeopleMoment> peopleMoments(const PeopleRecord& record) {
   return out;
 }
 
-// Total turning beyond what facing the goal from the start takes, per metre driven.
-double pathIrregularity(const Trajectory& tr, const Vec2& goal, double length) {
+// Total turning beyond what facing the goal from the start takes (and turning from that bearing to
+// the goal's heading, when it has one), per metre driven.
+double pathIrregularity(const Trajectory& tr, const Vec2& goal, const std::optional<double>& goal_yaw,
+                        double length) {
   if (tr.size() < 2 || length <= 1e-9) return 0.0;
   double turned = 0.0;
   for (std::size_t k = 1; k < tr.size(); ++k) turned += std::abs(wrapAngle(tr[k].pose.yaw - tr[k - 1].pose.yaw));
   const Vec2 to_goal = goal - tr.front().pose.position;
-  const double needed = to_goal.norm() > 1e-9
-                            ? std::abs(wrapAngle(std::atan2(to_goal.y(), to_goal.x()) - tr.front().pose.yaw))
-                            : 0.0;
+  const double bearing = to_goal.norm() > 1e-9 ? std::atan2(to_goal.y(), to_goal.x()) : tr.front().pose.yaw;
+  double needed = std::abs(wrapAngle(bearing - tr.front().pose.yaw));
+  if (goal_yaw) needed += std::abs(wrapAngle(*goal_yaw - bearing));
   return std::max(0.0, turned - needed) / length;
 }
 
@@ -119,7 +121,7 @@ NavMetrics computeNavMetrics(const DriveRecord& drive) {
     m.path_length += (tr[k].pose.position - tr[k - 1].pose.position).norm();
   const double l = drive.shortest_path;
   m.spl = l > 0.0 ? (drive.success ? l / std::max(m.path_length, l) : 0.0) : std::nan("");
-  m.path_irregularity = pathIrregularity(tr, drive.goal, m.path_length);
+  m.path_irregularity = pathIrregularity(tr, drive.goal, drive.goal_yaw, m.path_length);
   m.mean_jerk = meanJerk(tr);
 
   const std::vector<PeopleMoment> moments = peopleMoments(drive.people);

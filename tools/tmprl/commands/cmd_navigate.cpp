@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "tmprl/learning/recording.hpp"
+#include "tmprl/planning/drive_metrics.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/render/renderer.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -92,9 +93,18 @@ planning::NavGoal goalOf(const world::WorldSpec& spec, const NavigateArgs& a, co
 
 // What the drive did, as JSON (--json) or as text. `clock` is the time of day it began.
 void report(const world::WorldSpec& spec, const NavigateArgs& a, const planning::NavResult& r, double t_start,
-            const std::string& clock) {
+            const std::string& clock, const world::NavMetrics& metrics) {
   const std::string blocked = r.blocked_door >= 0 ? spec.doors[r.blocked_door].name : "";
   if (a.json) {
+    nlohmann::json m = nlohmann::json::object();
+    for (const auto& [name, value] : world::metricFields(metrics)) {
+      if (name == "success" || name == "timeout")
+        m[name] = value != 0.0;
+      else if (name.rfind("collisions", 0) == 0)
+        m[name] = static_cast<int>(value);
+      else
+        m[name] = std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);  // inf, NaN: null
+    }
     nlohmann::json j = {
         {"world", spec.name},
         {"from", a.from.empty() ? "start" : a.from},
@@ -114,7 +124,8 @@ void report(const world::WorldSpec& spec, const NavigateArgs& a, const planning:
         {"replans", r.replans},
         {"blocked_door", blocked},
         {"contact_time_s", r.contact_time},
-        {"final_pose", {r.final_pose.position.x(), r.final_pose.position.y(), r.final_pose.yaw}}};
+        {"final_pose", {r.final_pose.position.x(), r.final_pose.position.y(), r.final_pose.yaw}},
+        {"metrics", m}};
     std::cout << j.dump(2) << '\n';
     return;
   }
@@ -128,6 +139,14 @@ void report(const world::WorldSpec& spec, const NavigateArgs& a, const planning:
     std::cout << fmt::format("person contacts: {} (robot moving {}, robot stopped {})\n",
                              r.person_contacts.total(), r.person_contacts.robot_moving,
                              r.person_contacts.robot_stopped);
+  std::cout << fmt::format("SPL: {:.3f}\npath irregularity: {:.3f} rad/m\nmean jerk: {:.2f} m/s^3\n", metrics.spl,
+                           metrics.path_irregularity, metrics.mean_jerk);
+  if (spec.hasPeople())
+    std::cout << fmt::format(
+        "nearest person: {:.2f} m\npersonal space kept: {:.0f}% of the time\n"
+        "intimate / personal / social zone: {:.1f} / {:.1f} / {:.1f} s\n",
+        metrics.min_person_distance, 100.0 * metrics.personal_space_compliance, metrics.time_intimate,
+        metrics.time_personal, metrics.time_social);
 }
 
 void run(const NavigateArgs& a) {
@@ -144,16 +163,19 @@ void run(const NavigateArgs& a) {
   planning::MotionPlanner planner(spec, a.seed);
 
   planning::NavigatorConfig config;
-  config.record_trajectory = !a.trajectory.empty();
+  config.record_trajectory = true;  // for the metrics; written out only with --trajectory
   if (!a.trajectory.empty()) ensureParentFolder(a.trajectory);
   TickFiles files(a);
   learning::Recorder recording;
   const std::string action = "navigate to " + a.to;
-  if (files.any() || !a.record.empty())
-    config.on_tick = [&](sim::World& w, double elapsed) {
-      recording.tick(w, action);
-      files.tick(w, elapsed);
-    };
+  planning::DriveMetrics watch;
+  const bool record = files.any() || !a.record.empty();
+  config.on_tick = [&](sim::World& w, double elapsed) {
+    watch.tick(w, elapsed);
+    if (!record) return;
+    recording.tick(w, action);
+    files.tick(w, elapsed);
+  };
   planning::Navigator navigator(world, planner, config);
   const planning::NavGoal goal = goalOf(spec, a, to);
   if (a.doors == "open") world.stepFor(world.requestAllOpen() - world.time() + world.dt());
@@ -170,7 +192,7 @@ void run(const NavigateArgs& a) {
     recording.write(a.record);
   }
   if (!a.trajectory.empty()) world::writeTrajectoryCsv(a.trajectory, r.trajectory);
-  report(spec, a, r, t_start, clock);
+  report(spec, a, r, t_start, clock, watch.finish(world, r, goal));
   if (r.outcome != planning::NavOutcome::Reached) throw ExitError(3, "");  // ran, did not reach the goal
 }
 

@@ -14,6 +14,7 @@
 
 #include "tmprl/learning/recording.hpp"
 #include "tmprl/learning/results.hpp"
+#include "tmprl/planning/drive_metrics.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/planning/symbolic_domain.hpp"
 
@@ -29,6 +30,7 @@ struct ActionOutcome {
   double reward = 0.0;
   double sim_time = 0.0;  ///< simulated seconds the action took
   double distance = 0.0;  ///< metres driven
+  std::optional<world::NavMetrics> metrics;  ///< a drive's (docs/metrics.md)
   bool success() const { return succeeded(status); }
 };
 
@@ -71,6 +73,7 @@ class Executor {
   Recorder* recorder_ = nullptr;
   std::string action_;         ///< the action being executed, for the recording
   double last_people_ = -1e9;  ///< world time of the latest people sample
+  planning::DriveMetrics watch_;  ///< the drive's people and touches, for its metrics
 };
 
 }  // namespace tmprl::learning

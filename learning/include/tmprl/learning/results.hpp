@@ -17,6 +17,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tmprl/world/nav_metrics.hpp"
+
 namespace tmprl::learning {
 
 /// How an executed action ended: the Navigator's outcomes for the driving actions, and the
@@ -60,6 +62,8 @@ struct ActionRow {
   double reward = 0.0;
   double sim_time = 0.0;  ///< simulated seconds the action took
   double distance = 0.0;  ///< metres driven
+  /// A drive's (approach, go_through) navigation metrics; none for open_door (empty fields).
+  std::optional<world::NavMetrics> metrics;
 };
 
 std::string episodeCsvHeader();

@@ -14,6 +14,7 @@
 //   double spl = m.spl;
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,8 @@ struct DriveRecord {
   const PeopleRecord& people;    ///< the people present at the same times (may be empty)
   double robot_radius = 0.25;    ///< m
   Vec2 goal = Vec2::Zero();      ///< where the drive was going (for path irregularity)
+  /// The heading the goal asked for, if any: turning to it at the end is needed turning too.
+  std::optional<double> goal_yaw;
   /// m, of the shortest collision-free path from the start to the goal (the motion planner's);
   /// 0 or less when unknown, and SPL is then NaN.
   double shortest_path = 0.0;
@@ -60,7 +63,8 @@ struct NavMetrics {
   double path_length = 0.0;    ///< m driven
   double shortest_path = 0.0;  ///< m (as given)
   double spl = 0.0;            ///< S * l / max(p, l); NaN when l is unknown
-  double path_irregularity = 0.0;  ///< rad/m of turning beyond what facing the goal needs
+  /// rad/m of turning beyond what facing the goal (and then its heading, if asked) needs
+  double path_irregularity = 0.0;
   /// m: the least clearance to any person over the drive; +inf with nobody present.
   double min_person_distance = std::numeric_limits<double>::infinity();
   /// fraction of the drive's time with no person within kPersonalSpaceCompliance (1 with nobody).

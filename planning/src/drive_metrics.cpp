@@ -1,0 +1,31 @@
+#include "tmprl/planning/drive_metrics.hpp"
+
+namespace tmprl::planning {
+
+void DriveMetrics::tick(const sim::World& world, double elapsed) {
+  world.recordPeople(elapsed, people_);
+  bool touching = false;
+  for (const auto& c : world.robotContacts())
+    if (c.with != "body") touching = true;  // "body": a person, counted by the contact events
+  if (touching && !touching_) ++wall_touches_;
+  touching_ = touching;
+}
+
+world::NavMetrics DriveMetrics::finish(const sim::World& world, const NavResult& r, const NavGoal& goal) {
+  world::DriveRecord d(r.trajectory, people_);
+  d.robot_radius = world.spec().robot.footprint_radius;
+  d.goal = goal.pose.position;
+  if (goal.use_heading) d.goal_yaw = goal.pose.yaw;
+  d.shortest_path = r.plan_status == PathStatus::Exact ? r.path_length : 0.0;
+  d.success = r.outcome == NavOutcome::Reached;
+  d.timeout = r.outcome == NavOutcome::Timeout;
+  d.collisions.wall = wall_touches_;
+  d.collisions.person = r.person_contacts.total();
+  const world::NavMetrics m = world::computeNavMetrics(d);
+  people_.clear();
+  wall_touches_ = 0;
+  touching_ = false;
+  return m;
+}
+
+}  // namespace tmprl::planning
