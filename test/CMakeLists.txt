@@ -65,6 +65,7 @@ add_executable(test_planning
   planning/test_real_map_navigation.cpp
   planning/test_crowds.cpp
   planning/test_messy_maps.cpp
+  planning/test_drive_metrics.cpp
 )
 target_link_libraries(test_planning PRIVATE tmprl::planning tmprl_reference_paths GTest::gtest GTest::gtest_main)
 target_include_directories(test_planning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/planning/src)
@@ -117,6 +118,12 @@ add_test(NAME cli.a_mistyped_region_lists_the_regions COMMAND ${EXPECT_EXIT} 2
   "unknown region 'attic' (known: " $<TARGET_FILE:tmprl> plan small --from west_end --to attic)
 add_test(NAME cli.the_old_spelling_at_still_sets_the_time_of_day COMMAND ${EXPECT_EXIT} 0 "time of day: 10:52"
   $<TARGET_FILE:tmprl> navigate small --to desk_b --at 10:52)
+# The metrics navigate reports agree with an independent recomputation from the files it wrote,
+# on a drive through the class break's crowd (docs/metrics.md).
+add_test(NAME cli.navigate_metrics_agree_with_its_files COMMAND bash -c
+  "mkdir -p \"$1\" && \"$2\" navigate office-day --from start_area --to door_top@corridor_n8 --doors closed --time-of-day 10:52 --seed 1 --json --trajectory \"$1/t.csv\" --people \"$1/p.csv\" > \"$1/r.json\" && /usr/bin/python3 \"$3\" \"$1/r.json\" \"$1/t.csv\" \"$1/p.csv\""
+  _ ${CMAKE_BINARY_DIR}/test-out/nav-metrics $<TARGET_FILE:tmprl> ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_nav_metrics.py)
+set_tests_properties(cli.navigate_metrics_agree_with_its_files PROPERTIES PASS_REGULAR_EXPRESSION "metrics agree")
 add_test(NAME cli.navigate_to_door_approach COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
   $<TARGET_FILE:tmprl> navigate small --from desk_a --to door_ab@room_a --doors closed)
 add_test(NAME cli.bench_nav_smoke COMMAND bash -c "\"$1\" bench nav --scale 0.05 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" nav \"$2\""
