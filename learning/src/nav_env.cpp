@@ -186,7 +186,26 @@ void NavEnv::start(const NavTask& task, float* obs) {
   trajectory_.push_back({0.0, world_->robotPose()});
   world_->recordPeople(0.0, people_);
   episode_.distance_to_goal = (world_->robotPose().position - task.goal).norm();
+  if (recording_) {
+    recorder_ = Recorder();
+    recorder_.begin(*world_, spec_.name + ": NavEnv episode " + std::to_string(episode_.seed));
+    recorder_.tick(*world_, "drive");
+    const auto shortest = planner_->plan(task.start.position, task.goal, openDoors());
+    if (shortest.ok()) recorder_.path(world_->time(), shortest.points);
+    recorded_ = true;
+  }
   observe(obs);
+}
+
+void NavEnv::writeRecording(const std::filesystem::path& file) const {
+  if (!recorded_) throw std::runtime_error("no episode was recorded: setRecording(true), then reset()");
+  if (!recorder_.active()) {
+    recorder_.write(file);
+    return;
+  }
+  Recorder so_far = recorder_;  // an episode still running: what it did until now
+  so_far.end(*world_, toString(episode_.end));
+  so_far.write(file);
 }
 
 const NavEpisode& NavEnv::driveWithNavigator(std::uint64_t episode_seed) {
@@ -199,6 +218,7 @@ const NavEpisode& NavEnv::driveWithNavigator(std::uint64_t episode_seed) {
   const int contacts_before = world_->personContacts().total();
   nc.on_tick = [&](sim::World& w, double elapsed) {
     w.recordPeople(elapsed, people_);
+    if (recording_ && recorder_.active()) recorder_.tick(w, "navigator");
     if (episode_.collision.empty()) collided(contacts_before);
   };
   people_.clear();
@@ -265,6 +285,7 @@ NavStep NavEnv::step(const float* action, float* obs) {
   const Vec2 p = world_->robotPose().position;
   episode_.distance_to_goal = (p - episode_.task.goal).norm();
   trajectory_.push_back({episode_.time, world_->robotPose()});
+  if (recording_ && recorder_.active()) recorder_.tick(*world_, "drive");
   const std::size_t people_now = people_.size();
   world_->recordPeople(episode_.time, people_);
 
@@ -303,6 +324,7 @@ double NavEnv::personalSpaceIntrusion(std::size_t first) const {
 
 void NavEnv::finish(NavEnd end) {
   episode_.end = end;
+  if (recording_ && recorder_.active()) recorder_.end(*world_, toString(end));
   world::DriveRecord d(trajectory_, people_);
   d.robot_radius = spec_.robot.footprint_radius;
   d.goal = episode_.task.goal;

@@ -206,6 +206,15 @@ class PyNavBatch {
     return batch_.run(steps, a);
   }
 
+  void setRecording(int i, bool on) {
+    check(i);
+    batch_.env(i).setRecording(on);
+  }
+  void saveRecording(int i, const std::string& path) {
+    check(i);
+    batch_.env(i).writeRecording(path);
+  }
+
   NavBatch& batch() { return batch_; }
 
  private:
@@ -234,6 +243,10 @@ void bindNav(py::module_& m) {
       .def("episode", &PyNavBatch::episode, py::arg("i"), "Environment i's episode so far, as a dict")
       .def("navigator", &PyNavBatch::navigator, py::arg("i"), py::arg("episode_seed"),
            "The episode of episode_seed in environment i driven by tmprl's Navigator")
+      .def("set_recording", &PyNavBatch::setRecording, py::arg("i"), py::arg("on"),
+           "Records environment i's episodes from its next reset (for tmprl replay)")
+      .def("save_recording", &PyNavBatch::saveRecording, py::arg("i"), py::arg("path"),
+           "Writes environment i's latest recorded episode")
       .def("run", &PyNavBatch::run, py::arg("steps"), py::arg("actions"),
            "steps batch steps with the same actions, all in C++; returns the environment steps")
       .def_property_readonly("n", [](PyNavBatch& b) { return b.batch().size(); })

@@ -179,6 +179,16 @@ class NavEnv(_Base):
         self._done = bool(terminated[0] or truncated[0])
         return obs[0], float(rewards[0]), bool(terminated[0]), bool(truncated[0]), self._info(e)
 
+    def record(self, on=True):
+        """Records every episode from the next reset: a frame per step, the scans, the planner's
+        shortest path and the outcome. save_recording(path) writes the latest; `tmprl replay
+        PATH --html OUT.html` (or --video) shows it."""
+        self._batch.set_recording(0, bool(on))
+
+    def save_recording(self, path):
+        """Writes the latest recorded episode (a running one as far as it went)."""
+        self._batch.save_recording(0, str(path))
+
     def navigator_episode(self, episode_seed):
         """The episode of `episode_seed` driven by tmprl's own Navigator (the same task and time
         limit), as the info dict of an ended episode. Call reset() afterwards."""

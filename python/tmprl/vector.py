@@ -151,6 +151,14 @@ class NavVectorEnv(_VectorBase):
         reset afterwards."""
         return self._batch.navigator(int(i), int(episode_seed))
 
+    def record(self, i, on=True):
+        """Records environment i's episodes from its next reset (tmprl.env.NavEnv.record)."""
+        self._batch.set_recording(int(i), bool(on))
+
+    def save_recording(self, i, path):
+        """Writes environment i's latest recorded episode, for `tmprl replay`."""
+        self._batch.save_recording(int(i), str(path))
+
     def run_in_cpp(self, steps, actions):
         """`steps` batch steps with the same actions, all in C++ (the benchmark's baseline)."""
         return self._batch.run(int(steps), np.asarray(actions, dtype=np.float32))

@@ -159,3 +159,31 @@ def test_stepping_releases_the_gil():
         threading.Event().wait(0.001)
     worker.join()
     assert len(ticks) > 5  # Python ran while C++ stepped
+
+
+def test_an_episode_is_recorded_for_tmprl_replay(tmp_path, tmprl_program):
+    import subprocess
+
+    env = NavEnv(SMALL, seed=2, time_limit=2.0)
+    with pytest.raises(RuntimeError, match="no episode was recorded"):
+        env.save_recording(tmp_path / "none.rec")
+    env.record()
+    obs, _ = env.reset()
+    done = False
+    while not done:
+        obs, _, terminated, truncated, info = env.step([0.3, 0.5])
+        done = terminated or truncated
+    env.save_recording(tmp_path / "episode.rec")
+    import gzip
+    import json as json_
+
+    lines = [json_.loads(x) for x in gzip.open(tmp_path / "episode.rec", "rt").read().splitlines()]
+    frames = [x for x in lines if "pose" in x and "action" in x]
+    assert len(frames) == info["steps"] + 1  # the start and one per step
+    assert lines[-1] == {"end": True, "outcome": info["outcome"], "sim_time": pytest.approx(info["sim_time"])}
+    assert any("path" in x or "paths" in x for x in lines)  # the planner's shortest path, drawn
+    r = subprocess.run([tmprl_program, "replay", str(tmp_path / "episode.rec"), "--html", str(tmp_path / "e.html")],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    page = (tmp_path / "e.html").read_text()
+    assert "NavEnv episode" in page and info["outcome"] in page

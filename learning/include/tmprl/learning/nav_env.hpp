@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "tmprl/learning/recording.hpp"
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/rng.hpp"
 #include "tmprl/sim/world.hpp"
@@ -139,6 +140,14 @@ class NavEnv {
   /// first kind touched), as it would end a policy's episode. Returns the episode with its metrics.
   const NavEpisode& driveWithNavigator(std::uint64_t episode_seed);
 
+  /// While on, every episode from the next reset is recorded (a frame per control step, the
+  /// scans, the planner's shortest path, the outcome), for `tmprl replay`. Off by default.
+  void setRecording(bool on) { recording_ = on; }
+  bool recording() const { return recording_; }
+  /// Writes the latest recorded episode (whole or as far as it went) to `file`. Throws
+  /// std::runtime_error when nothing was recorded or the file cannot be written.
+  void writeRecording(const std::filesystem::path& file) const;
+
   const NavEpisode& episode() const { return episode_; }
   sim::World& world() { return *world_; }
   planning::MotionPlanner& planner() { return *planner_; }
@@ -165,6 +174,9 @@ class NavEnv {
   world::Trajectory trajectory_;
   world::PeopleRecord people_;
   std::vector<sim::PersonState> scratch_people_;
+  bool recording_ = false;
+  Recorder recorder_;
+  bool recorded_ = false;  // an episode was recorded since recording was turned on
 };
 
 }  // namespace tmprl::learning
