@@ -85,8 +85,8 @@ EpisodeEnd runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
     const bool terminal = !o.success() || next->in == task.goal_region || k + 1 == ep.plan.steps.size();
     r.agent.observe(s.key(), a, o.reward, next->key(), successor(terminal));
     row.reward += o.reward;
-    ActionRow action{r.agent_name, r.run, episode, static_cast<int>(k), ctx.domain.actionName(a),
-                     o.status, o.reward, o.sim_time, o.distance, o.metrics};
+    ActionRow action{r.agent_name, r.run,    episode,    static_cast<int>(k), ctx.domain.actionName(a),
+                     o.status,     o.reward, o.sim_time, o.distance,          o.metrics};
     r.out.write(action);
     if (!o.success()) {
       row.success = false;

@@ -94,8 +94,8 @@ class NavBatch::Pool {
   std::exception_ptr error_;
 };
 
-NavBatch::NavBatch(const world::WorldSpec& spec, int n, const NavEnvConfig& config, int threads, std::uint64_t seed,
-                   bool autoreset)
+NavBatch::NavBatch(const world::WorldSpec& spec, int n, const NavEnvConfig& config, int threads,
+                   std::uint64_t seed, bool autoreset)
     : autoreset_(autoreset) {
   if (n < 1) throw std::invalid_argument("a batch has at least one environment");
   planner_ = std::make_unique<planning::MotionPlanner>(spec, config.planner_seed);
@@ -135,10 +135,11 @@ void NavBatch::resetEpisode(int i, std::uint64_t episode_seed, float* obs_i) {
 
 void NavBatch::reset(const std::vector<std::uint64_t>& seeds, float* obs) {
   if (!seeds.empty() && seeds.size() != envs_.size())
-    throw std::invalid_argument("reset takes one seed per environment (" + std::to_string(envs_.size()) + "), not " +
-                                std::to_string(seeds.size()));
+    throw std::invalid_argument("reset takes one seed per environment (" + std::to_string(envs_.size()) +
+                                "), not " + std::to_string(seeds.size()));
   const int m = observationSize();
-  pool_->run(size(), [&](int i) { resetOne(i, seeds.empty() ? nullptr : &seeds[i], obs + std::size_t(i) * m); });
+  pool_->run(size(),
+             [&](int i) { resetOne(i, seeds.empty() ? nullptr : &seeds[i], obs + std::size_t(i) * m); });
 }
 
 void NavBatch::stepOne(int i, const float* action, float* obs, float* reward, std::uint8_t* terminated,

@@ -15,7 +15,7 @@ using world::Vec2;
 
 namespace {
 
-constexpr int kPersonFeatures = 5;     // dx, dy, dvx, dvy (robot frame), radius
+constexpr int kPersonFeatures = 5;          // dx, dy, dvx, dvy (robot frame), radius
 constexpr double kContactDistance = 0.005;  // m: the World's own robotInContact threshold
 constexpr int kTaskTries = 1000;
 
@@ -237,7 +237,8 @@ const NavEpisode& NavEnv::driveWithNavigator(std::uint64_t episode_seed) {
   episode_.steps = static_cast<int>(r.trajectory.size());
   episode_.time = r.sim_time;
   episode_.distance_to_goal = (world_->robotPose().position - episode_.task.goal).norm();
-  const bool reached = r.outcome == planning::NavOutcome::Reached && episode_.distance_to_goal <= config_.goal_radius;
+  const bool reached =
+      r.outcome == planning::NavOutcome::Reached && episode_.distance_to_goal <= config_.goal_radius;
   finish(!episode_.collision.empty() ? NavEnd::Collision : reached ? NavEnd::Reached : NavEnd::Timeout);
   return episode_;
 }
@@ -265,7 +266,8 @@ NavStep NavEnv::step(const float* action, float* obs) {
   if (config_.discrete) {
     const int a = static_cast<int>(action[0]);
     if (a < 0 || a >= static_cast<int>(discrete_.size()))
-      throw std::out_of_range("a discrete action is an index in [0, " + std::to_string(discrete_.size()) + ")");
+      throw std::out_of_range("a discrete action is an index in [0, " + std::to_string(discrete_.size()) +
+                              ")");
     cmd = discrete_[a];
   } else {
     cmd = {clampTo(action[0], max_speed_), clampTo(action[1], max_turn_)};
@@ -316,7 +318,8 @@ double NavEnv::personalSpaceIntrusion(std::size_t first) const {
   double sum = 0.0;
   const Vec2 p = world_->robotPose().position;
   for (std::size_t i = first; i < people_.size(); ++i) {
-    const double clearance = (people_[i].position - p).norm() - spec_.robot.footprint_radius - people_[i].radius;
+    const double clearance =
+        (people_[i].position - p).norm() - spec_.robot.footprint_radius - people_[i].radius;
     sum += std::max(0.0, config_.reward.personal_space_radius - clearance);
   }
   return sum;

@@ -78,8 +78,7 @@ const Column<EpisodeRow> kEpisodeColumns[] = {
 // A drive metric's column of actions.csv: the number, or empty when the action was no drive.
 template <double world::NavMetrics::*field>
 Column<ActionRow> metricColumn(const char* name) {
-  return {name,
-          [](const ActionRow& r) { return r.metrics ? num((*r.metrics).*field) : std::string(); },
+  return {name, [](const ActionRow& r) { return r.metrics ? num((*r.metrics).*field) : std::string(); },
           [](ActionRow& r, const std::string& v) {
             if (v.empty()) return;
             if (!r.metrics) r.metrics.emplace();
@@ -90,7 +89,9 @@ Column<ActionRow> metricColumn(const char* name) {
 template <int world::Collisions::*field>
 Column<ActionRow> countColumn(const char* name) {
   return {name,
-          [](const ActionRow& r) { return r.metrics ? std::to_string(r.metrics->collisions.*field) : std::string(); },
+          [](const ActionRow& r) {
+            return r.metrics ? std::to_string(r.metrics->collisions.*field) : std::string();
+          },
           [](ActionRow& r, const std::string& v) {
             if (v.empty()) return;
             if (!r.metrics) r.metrics.emplace();

@@ -59,7 +59,8 @@ NavEnvConfig configOf(py::dict kw) {
   c.min_distance = take(kw, "min_distance", c.min_distance);
   c.max_distance = take(kw, "max_distance", c.max_distance);
   const std::string doors = take<std::string>(kw, "doors", "open");
-  if (doors != "open" && doors != "closed") throw py::value_error("doors is 'open' or 'closed', not '" + doors + "'");
+  if (doors != "open" && doors != "closed")
+    throw py::value_error("doors is 'open' or 'closed', not '" + doors + "'");
   c.doors_open = doors == "open";
   if (kw.contains("time_of_day")) c.time_of_day = timeOfDayArg(take<std::string>(kw, "time_of_day", ""));
   c.max_speed = take(kw, "max_speed", c.max_speed);
@@ -102,7 +103,8 @@ py::array_t<T> array2(py::ssize_t n, py::ssize_t m) {
 
 class PyNavBatch {
  public:
-  PyNavBatch(const world::WorldSpec& spec, int n, int threads, std::uint64_t seed, bool autoreset, py::dict kw)
+  PyNavBatch(const world::WorldSpec& spec, int n, int threads, std::uint64_t seed, bool autoreset,
+             py::dict kw)
       : batch_(spec, n, configOf(kw), threads, seed, autoreset) {}
 
   py::array_t<float> reset(const std::optional<std::vector<std::uint64_t>>& seeds) {
@@ -176,7 +178,10 @@ class PyNavBatch {
       for (std::size_t f = 0; f < fields.size(); ++f)
         columns[f].mutable_data()[i] = ended ? fields[f].second : std::numeric_limits<double>::quiet_NaN();
       outcome.mutable_data()[i] = static_cast<std::int8_t>(e.end);
-      collision.mutable_data()[i] = e.collision == "wall" ? 1 : e.collision == "person" ? 2 : e.collision == "robot" ? 3 : 0;
+      collision.mutable_data()[i] = e.collision == "wall"     ? 1
+                                    : e.collision == "person" ? 2
+                                    : e.collision == "robot"  ? 3
+                                                              : 0;
     }
     for (std::size_t f = 0; f < fields.size(); ++f) out[py::str(fields[f].first)] = columns[f];
     out["outcome"] = outcome;
@@ -200,7 +205,8 @@ class PyNavBatch {
   }
 
   std::int64_t run(int steps, const py::array_t<float, py::array::c_style | py::array::forcecast>& actions) {
-    if (actions.size() != batch_.size() * batch_.actionSize()) throw py::value_error("one action per environment");
+    if (actions.size() != batch_.size() * batch_.actionSize())
+      throw py::value_error("one action per environment");
     const float* a = actions.data();
     py::gil_scoped_release release;
     return batch_.run(steps, a);
@@ -219,7 +225,8 @@ class PyNavBatch {
 
  private:
   void check(int i) const {
-    if (i < 0 || i >= batch_.size()) throw py::index_error("environment " + std::to_string(i) + " out of range");
+    if (i < 0 || i >= batch_.size())
+      throw py::index_error("environment " + std::to_string(i) + " out of range");
   }
   NavBatch batch_;
 };
@@ -255,14 +262,16 @@ void bindNav(py::module_& m) {
       .def_property_readonly("action_size", [](PyNavBatch& b) { return b.batch().actionSize(); })
       .def_property_readonly("max_speed", [](PyNavBatch& b) { return b.batch().env(0).maxSpeed(); })
       .def_property_readonly("max_turn", [](PyNavBatch& b) { return b.batch().env(0).maxTurn(); })
-      .def_property_readonly("range_max", [](PyNavBatch& b) { return b.batch().env(0).world().spec().robot.lidar.range_max; })
+      .def_property_readonly(
+          "range_max", [](PyNavBatch& b) { return b.batch().env(0).world().spec().robot.lidar.range_max; })
       .def_property_readonly("beams", [](PyNavBatch& b) { return b.batch().config().beams; })
       .def_property_readonly("people_obs", [](PyNavBatch& b) { return b.batch().config().people_obs; })
       .def_property_readonly("discrete", [](PyNavBatch& b) { return b.batch().config().discrete; })
       .def_property_readonly("control_hz", [](PyNavBatch& b) { return b.batch().config().control_hz; })
       .def_property_readonly("discrete_actions", [](PyNavBatch& b) {
         std::vector<std::pair<double, double>> out;
-        for (const auto& t : learning::discreteActions(b.batch().env(0).maxSpeed(), b.batch().env(0).maxTurn()))
+        for (const auto& t :
+             learning::discreteActions(b.batch().env(0).maxSpeed(), b.batch().env(0).maxTurn()))
           out.push_back({t.v, t.omega});
         return out;
       });

@@ -34,13 +34,16 @@ landmarks:
   - {name: end, pose: [13, 0.6, 180]}
 start: {landmark: home}
 )";
-  if (walker) text += "people:\n  - {name: walker, route: [[10, 0.6], [0.5, 0.6]], speed: 1.0, loop: false}\n";
+  if (walker)
+    text += "people:\n  - {name: walker, route: [[10, 0.6], [0.5, 0.6]], speed: 1.0, loop: false}\n";
   return world::parseWorld(text, "corridor.yaml", ".");
 }
 
 struct Env {
   explicit Env(const world::WorldSpec& spec, NavEnvConfig c = {})
-      : planner(spec, 1), env(spec, c, planner.share()), obs(static_cast<std::size_t>(env.observationSize())) {}
+      : planner(spec, 1),
+        env(spec, c, planner.share()),
+        obs(static_cast<std::size_t>(env.observationSize())) {}
   NavStep drive(float v, float w) {
     const float a[2] = {v, w};
     return env.step(a, obs.data());
@@ -193,7 +196,8 @@ TEST(NavBatch, AutoresetIsNextStep) {
   batch.reset({}, obs.data());
   EXPECT_EQ(batch.env(1).episode().seed, seeds::navEpisode(41, 0));
   const std::vector<float> still(4, 0.0f);
-  for (int k = 0; k < 5; ++k) batch.step(still.data(), obs.data(), rewards.data(), term.data(), trunc.data(), reset_now.data());
+  for (int k = 0; k < 5; ++k)
+    batch.step(still.data(), obs.data(), rewards.data(), term.data(), trunc.data(), reset_now.data());
   EXPECT_TRUE(trunc[0] && trunc[1]) << "0.5 s at 10 Hz";
   EXPECT_FALSE(reset_now[0]);
   batch.step(still.data(), obs.data(), rewards.data(), term.data(), trunc.data(), reset_now.data());
@@ -204,8 +208,10 @@ TEST(NavBatch, AutoresetIsNextStep) {
   EXPECT_EQ(batch.env(0).episode().steps, 0);
   NavBatch once(tmprl::test::twoRooms(), 1, c, 1, 40, /*autoreset=*/false);
   once.reset({}, obs.data());
-  for (int k = 0; k < 5; ++k) once.step(still.data(), obs.data(), rewards.data(), term.data(), trunc.data(), nullptr);
-  EXPECT_THROW(once.step(still.data(), obs.data(), rewards.data(), term.data(), trunc.data(), nullptr), std::logic_error);
+  for (int k = 0; k < 5; ++k)
+    once.step(still.data(), obs.data(), rewards.data(), term.data(), trunc.data(), nullptr);
+  EXPECT_THROW(once.step(still.data(), obs.data(), rewards.data(), term.data(), trunc.data(), nullptr),
+               std::logic_error);
 }
 
 // Eight environments of the office's day, with walkers, driven by a fixed sequence of actions

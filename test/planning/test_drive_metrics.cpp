@@ -2,8 +2,8 @@
 // and each touch of a wall counted once, when it begins; and a whole drive's metrics.
 #include <gtest/gtest.h>
 
-#include "support/test_helpers.hpp"
 #include <cmath>
+#include "support/test_helpers.hpp"
 
 #include "tmprl/planning/drive_metrics.hpp"
 #include "tmprl/world/world_loader.hpp"

@@ -112,8 +112,10 @@ TEST(NavMetrics, DetourHasTheKnownSplAndIrregularity) {
 // x = t^3 has jerk 6 everywhere, and third differences of a cubic are exact; x = t^2 has none.
 TEST(NavMetrics, MeanJerkOfKnownMotions) {
   const PeopleRecord nobody;
-  EXPECT_NEAR(computeNavMetrics(record(straight(2.0, [](double t) { return t * t * t; }), nobody)).mean_jerk, 6.0, 1e-6);
-  EXPECT_NEAR(computeNavMetrics(record(straight(2.0, [](double t) { return t * t; }), nobody)).mean_jerk, 0.0, 1e-6);
+  EXPECT_NEAR(computeNavMetrics(record(straight(2.0, [](double t) { return t * t * t; }), nobody)).mean_jerk,
+              6.0, 1e-6);
+  EXPECT_NEAR(computeNavMetrics(record(straight(2.0, [](double t) { return t * t; }), nobody)).mean_jerk, 0.0,
+              1e-6);
 }
 
 TEST(NavMetrics, FieldsNameEveryMetricOnce) {

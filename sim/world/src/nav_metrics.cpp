@@ -55,7 +55,8 @@ double pathIrregularity(const Trajectory& tr, const Vec2& goal, const std::optio
                         double length) {
   if (tr.size() < 2 || length <= 1e-9) return 0.0;
   double turned = 0.0;
-  for (std::size_t k = 1; k < tr.size(); ++k) turned += std::abs(wrapAngle(tr[k].pose.yaw - tr[k - 1].pose.yaw));
+  for (std::size_t k = 1; k < tr.size(); ++k)
+    turned += std::abs(wrapAngle(tr[k].pose.yaw - tr[k - 1].pose.yaw));
   const Vec2 to_goal = goal - tr.front().pose.position;
   const double bearing = to_goal.norm() > 1e-9 ? std::atan2(to_goal.y(), to_goal.x()) : tr.front().pose.yaw;
   double needed = std::abs(wrapAngle(bearing - tr.front().pose.yaw));
@@ -142,8 +143,8 @@ NavMetrics computeNavMetrics(const DriveRecord& drive) {
       for (const auto& person : now->people) {
         const double reach = drive.robot_radius + person.radius;
         nearest = std::min(nearest, std::max(0.0, (person.position - p).norm() - reach));
-        m.min_time_to_collision =
-            std::min(m.min_time_to_collision, timeToCollision(person.position - p, person.velocity - v, reach));
+        m.min_time_to_collision = std::min(m.min_time_to_collision,
+                                           timeToCollision(person.position - p, person.velocity - v, reach));
       }
     }
     m.min_person_distance = std::min(m.min_person_distance, nearest);
@@ -155,7 +156,8 @@ NavMetrics computeNavMetrics(const DriveRecord& drive) {
     else if (nearest < kSocialZone)
       m.time_social += w;
   }
-  m.personal_space_compliance = weighed > 0.0 ? compliant / weighed : (m.min_person_distance >= kPersonalSpaceCompliance ? 1.0 : 0.0);
+  m.personal_space_compliance =
+      weighed > 0.0 ? compliant / weighed : (m.min_person_distance >= kPersonalSpaceCompliance ? 1.0 : 0.0);
   return m;
 }
 

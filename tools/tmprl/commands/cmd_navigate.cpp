@@ -139,8 +139,8 @@ void report(const world::WorldSpec& spec, const NavigateArgs& a, const planning:
     std::cout << fmt::format("person contacts: {} (robot moving {}, robot stopped {})\n",
                              r.person_contacts.total(), r.person_contacts.robot_moving,
                              r.person_contacts.robot_stopped);
-  std::cout << fmt::format("SPL: {:.3f}\npath irregularity: {:.3f} rad/m\nmean jerk: {:.2f} m/s^3\n", metrics.spl,
-                           metrics.path_irregularity, metrics.mean_jerk);
+  std::cout << fmt::format("SPL: {:.3f}\npath irregularity: {:.3f} rad/m\nmean jerk: {:.2f} m/s^3\n",
+                           metrics.spl, metrics.path_irregularity, metrics.mean_jerk);
   if (spec.hasPeople())
     std::cout << fmt::format(
         "nearest person: {:.2f} m\npersonal space kept: {:.0f}% of the time\n"

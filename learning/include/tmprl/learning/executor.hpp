@@ -28,8 +28,8 @@ struct ExecutionParams {
 struct ActionOutcome {
   ActionStatus status = ActionStatus::Reached;
   double reward = 0.0;
-  double sim_time = 0.0;  ///< simulated seconds the action took
-  double distance = 0.0;  ///< metres driven
+  double sim_time = 0.0;                     ///< simulated seconds the action took
+  double distance = 0.0;                     ///< metres driven
   std::optional<world::NavMetrics> metrics;  ///< a drive's (docs/metrics.md)
   bool success() const { return succeeded(status); }
 };
@@ -71,8 +71,8 @@ class Executor {
   world::Trajectory* record_ = nullptr;
   world::PeopleRecord* people_ = nullptr;
   Recorder* recorder_ = nullptr;
-  std::string action_;         ///< the action being executed, for the recording
-  double last_people_ = -1e9;  ///< world time of the latest people sample
+  std::string action_;            ///< the action being executed, for the recording
+  double last_people_ = -1e9;     ///< world time of the latest people sample
   planning::DriveMetrics watch_;  ///< the drive's people and touches, for its metrics
 };
 

@@ -50,8 +50,8 @@ class NavBatch {
   void resetEpisode(int i, std::uint64_t episode_seed, float* obs_i);
   /// One control period for every environment; `reset_now` (may be null) marks those that were
   /// autoreset instead of stepped. Each array holds n entries (obs: n x observationSize()).
-  void step(const float* actions, float* obs, float* rewards, std::uint8_t* terminated, std::uint8_t* truncated,
-            std::uint8_t* reset_now);
+  void step(const float* actions, float* obs, float* rewards, std::uint8_t* terminated,
+            std::uint8_t* truncated, std::uint8_t* reset_now);
   /// `steps` calls of step() with the same actions, all in C++: what stepping the worlds costs
   /// without the caller between steps (python3 -m tmprl.bench nav's baseline). Returns the
   /// environment steps taken (autoresets not counted).

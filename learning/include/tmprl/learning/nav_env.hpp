@@ -48,9 +48,9 @@ struct NavReward {
 };
 
 struct NavEnvConfig {
-  int beams = 60;          ///< the lidar's rays pooled to this many sectors, by their minimum range
-  int people_obs = 0;      ///< the k nearest people observed (relative position and velocity, radius)
-  bool discrete = false;   ///< the action is an index into discreteActions() instead of (v, omega)
+  int beams = 60;         ///< the lidar's rays pooled to this many sectors, by their minimum range
+  int people_obs = 0;     ///< the k nearest people observed (relative position and velocity, radius)
+  bool discrete = false;  ///< the action is an index into discreteActions() instead of (v, omega)
   double control_hz = 10.0;
   double time_limit = 60.0;  ///< s; the episode is truncated there
   double goal_radius = 0.3;  ///< m from the goal counts as reached
@@ -61,8 +61,8 @@ struct NavEnvConfig {
   /// world has them, and start and goal must then be connected with every door closed.
   bool doors_open = true;
   double time_of_day = world::kDefaultTimeOfDay;  ///< at each reset, seconds since midnight
-  double max_speed = 0.0;  ///< m/s the action may ask; 0: the robot model's top speed
-  double max_turn = 0.0;   ///< rad/s; 0: the model's top turn rate in place
+  double max_speed = 0.0;                         ///< m/s the action may ask; 0: the robot model's top speed
+  double max_turn = 0.0;                          ///< rad/s; 0: the model's top turn rate in place
   bool lidar_noise = true;
   NavReward reward;
   std::uint64_t planner_seed = 1;  ///< the roadmap's (shortest paths and random goals)
@@ -77,8 +77,8 @@ struct NavTask {
 
 /// Draws a task for a scenario from `rng`, with the doors in `open` open. Throws
 /// std::runtime_error when the world has no such task (too few landmarks, no free room).
-NavTask drawNavTask(const world::WorldSpec& spec, planning::MotionPlanner& planner, const NavEnvConfig& config,
-                    const planning::DoorSet& open, Rng& rng);
+NavTask drawNavTask(const world::WorldSpec& spec, planning::MotionPlanner& planner,
+                    const NavEnvConfig& config, const planning::DoorSet& open, Rng& rng);
 
 /// The discrete actions: v in {0, 1/3, 2/3, 1} x max_speed, times omega in
 /// {-1, -1/2, 0, 1/2, 1} x max_turn; index = 5 * i_v + i_omega.
@@ -111,7 +111,8 @@ struct NavEpisode {
 class NavEnv {
  public:
   /// `planner` plans on the world's roadmap (a MotionPlanner::share() of one per batch).
-  NavEnv(const world::WorldSpec& spec, const NavEnvConfig& config, std::unique_ptr<planning::MotionPlanner> planner);
+  NavEnv(const world::WorldSpec& spec, const NavEnvConfig& config,
+         std::unique_ptr<planning::MotionPlanner> planner);
   ~NavEnv();
   NavEnv(const NavEnv&) = delete;
   NavEnv& operator=(const NavEnv&) = delete;

@@ -33,7 +33,8 @@ struct Collisions {
 
 /// What a drive's metrics are computed from.
 struct DriveRecord {
-  DriveRecord(const Trajectory& trajectory, const PeopleRecord& people) : trajectory(trajectory), people(people) {}
+  DriveRecord(const Trajectory& trajectory, const PeopleRecord& people)
+      : trajectory(trajectory), people(people) {}
   const Trajectory& trajectory;  ///< the robot's poses, at a regular rate (the controller's)
   const PeopleRecord& people;    ///< the people present at the same times (may be empty)
   double robot_radius = 0.25;    ///< m
