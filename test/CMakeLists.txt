@@ -16,6 +16,7 @@ add_executable(test_world
   world/test_ros_map.cpp
   world/test_trajectory.cpp
   world/test_nav_metrics.cpp
+  world/test_door_trace.cpp
   world/test_world_writer.cpp
   world/test_clock.cpp
   world/test_people_spec.cpp
@@ -75,6 +76,7 @@ gtest_discover_tests(test_planning DISCOVERY_TIMEOUT 60)
 
 # The command line itself: exit codes and messages of `tmprl check`, and a smoke run of the benchmark.
 add_test(NAME cli.check_ok COMMAND tmprl check ${TMPRL_SOURCE_DATA_DIR}/worlds/office.yaml)
+add_test(NAME cli.check_traced_world_ok COMMAND tmprl check ${CMAKE_CURRENT_SOURCE_DIR}/data/traces/two_rooms_traced.yaml)
 set(EXPECT_EXIT sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_exit.sh)
 set(FRESH sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/fresh.sh)
 set(BROKEN ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_worlds)
@@ -124,6 +126,12 @@ add_test(NAME cli.navigate_metrics_agree_with_its_files COMMAND bash -c
   "mkdir -p \"$1\" && \"$2\" navigate office-day --from start_area --to door_top@corridor_n8 --doors closed --time-of-day 10:52 --seed 1 --json --trajectory \"$1/t.csv\" --people \"$1/p.csv\" > \"$1/r.json\" && /usr/bin/python3 \"$3\" \"$1/r.json\" \"$1/t.csv\" \"$1/p.csv\""
   _ ${CMAKE_BINARY_DIR}/test-out/nav-metrics $<TARGET_FILE:tmprl> ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_nav_metrics.py)
 set_tests_properties(cli.navigate_metrics_agree_with_its_files PROPERTIES PASS_REGULAR_EXPRESSION "metrics agree")
+add_test(NAME cli.generated_traces_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/traces.sh
+  ${CMAKE_BINARY_DIR}/test-out/traces $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR})
+set_tests_properties(cli.generated_traces_check PROPERTIES PASS_REGULAR_EXPRESSION "generated traces check")
+add_test(NAME cli.check_bad_trace_exits_2 COMMAND ${EXPECT_EXIT} 2
+  "bad_state.txt:3:12: error: a state is 0 (nobody answers) or 1 (someone does), not '2'"
+  $<TARGET_FILE:tmprl> check ${CMAKE_CURRENT_SOURCE_DIR}/data/traces/two_rooms_bad_trace.yaml)
 add_test(NAME cli.navigate_to_door_approach COMMAND ${EXPECT_EXIT} 0 "outcome: reached"
   $<TARGET_FILE:tmprl> navigate small --from desk_a --to door_ab@room_a --doors closed)
 add_test(NAME cli.bench_nav_smoke COMMAND bash -c "\"$1\" bench nav --scale 0.05 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" nav \"$2\""

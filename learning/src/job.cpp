@@ -210,6 +210,7 @@ class Job {
   template <class IsLast>
   EpisodeRow runOne(const Task& task, double time_of_day, int day, IsLast is_last) {
     const std::uint64_t seed = seeds::episode(c_.seed, run_, episode_);
+    world_.setDay(day - 1);  // the calendar's day: doors driven by traces follow it
     world_.reset(seed, time_of_day);
     world_.teleportRobot(ctx_.spec.landmarks[task.from_landmark].pose);
     samples_.clear();

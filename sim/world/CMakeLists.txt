@@ -30,6 +30,7 @@ add_library(tmprl_world
   src/world_writer.cpp
   src/trajectory.cpp
   src/nav_metrics.cpp
+  src/door_trace.cpp
   src/scan.cpp
 )
 add_library(tmprl::world ALIAS tmprl_world)

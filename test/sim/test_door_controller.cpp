@@ -2,8 +2,11 @@
 
 #include <cmath>
 
+#include "support/test_helpers.hpp"
 #include "tmprl/seeds.hpp"
 #include "tmprl/sim/door_controller.hpp"
+#include "tmprl/sim/world.hpp"
+#include "tmprl/world/world_loader.hpp"
 
 using tmprl::Rng;
 namespace seeds = tmprl::seeds;
@@ -82,4 +85,34 @@ TEST(DoorController, SeedsDecideTheDraws) {
   };
   EXPECT_EQ(draws(3), draws(3));
   EXPECT_NE(draws(3), draws(4));
+}
+
+// A door driven by a trace (weekdays 09:00-17:00 answered), through the World and its calendar:
+// answered, it opens after its N(5, 0); not, when the trace next turns 1; the calendar's days
+// move the clock by whole days, and past the trace's two weeks it wraps.
+TEST(DoorController, ATracedDoorOpensWhenItsTraceSaysSomeoneAnswers) {
+  std::string text = tmprl::test::kTwoRooms;
+  const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
+  text.replace(text.find(old), old.size(), "    open_time: {trace: weekday_hours.txt, mean: 5, stddev: 0}\n");
+  const auto spec =
+      tmprl::world::parseWorld(text, "two_rooms.yaml", std::string(TMPRL_TEST_DATA_DIR) + "/traces");
+  auto delayAt = [&](int day, double time_of_day) {
+    tmprl::sim::WorldConfig c;
+    c.time_of_day = time_of_day;
+    tmprl::sim::World world(spec, 1, c);
+    world.setDay(day);
+    world.reset(1, time_of_day);
+    EXPECT_EQ(world.unixTime(), 1767571200.0 + day * 86400.0 + time_of_day) << "Monday 2026-01-05 is day 0";
+    return world.requestOpen(0) - world.time();
+  };
+  EXPECT_DOUBLE_EQ(delayAt(0, 10 * 3600), 5.0) << "Monday 10:00: answered";
+  EXPECT_DOUBLE_EQ(delayAt(0, 8 * 3600), 3600.0) << "Monday 08:00: at 09:00";
+  EXPECT_DOUBLE_EQ(delayAt(0, 20 * 3600), 13 * 3600.0) << "Monday 20:00: Tuesday at 09:00";
+  EXPECT_DOUBLE_EQ(delayAt(5, 10 * 3600), 47 * 3600.0) << "Saturday 10:00: Monday at 09:00";
+  EXPECT_DOUBLE_EQ(delayAt(14, 10 * 3600), 5.0) << "the third Monday is the first";
+  EXPECT_DOUBLE_EQ(delayAt(19, 10 * 3600), 47 * 3600.0) << "the third Saturday is the first";
+  tmprl::sim::WorldConfig dated;
+  dated.date = 1767571200 + 5 * 86400;  // the calendar starts on the Saturday
+  tmprl::sim::World world(spec, 1, dated);
+  EXPECT_DOUBLE_EQ(world.requestOpen(0), 2 * 86400.0) << "09:00 Saturday: Monday 09:00";
 }

@@ -33,14 +33,17 @@ double DoorController::drawOpenDelay(const OpenTimeSpec& spec, Rng& rng) {
   }
 }
 
-double DoorController::request(int d, double now, double time_of_day) {
+double DoorController::request(int d, double now, double time_of_day, double unix_time) {
   Door& door = doors_.at(d);
   if (door.state == DoorState::Closed) {
     const OpenTimeSpec* spec = &door.spec;
     for (const auto& w : door.windows)
       if (w.window.contains(time_of_day)) spec = &w.open_time;
     door.state = DoorState::Opening;
-    door.open_at = now + drawOpenDelay(*spec, rng_);
+    if (spec->trace && !spec->trace->stateAt(unix_time))
+      door.open_at = now + (spec->trace->nextAnswered(unix_time) - unix_time);  // nobody there yet
+    else
+      door.open_at = now + drawOpenDelay(*spec, rng_);
   }
   return door.open_at;
 }

@@ -45,6 +45,20 @@ World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
   doors_ = std::make_unique<detail::DoorLeaves>(spec_, seeds::doors(seed));
   lidar_rng_ = seeds::lidar(seed);
   time_of_day_at_start_ = config_.time_of_day;
+  if (config_.date) {
+    date_ = *config_.date;
+  } else {
+    bool any = false;
+    for (const auto& d : spec_.doors) {
+      std::vector<const world::OpenTimeSpec*> specs{&d.open_time};
+      for (const auto& w : d.open_windows) specs.push_back(&w.open_time);
+      for (const auto* s : specs)
+        if (s->trace && (!any || s->trace->firstMidnight() < date_)) {
+          date_ = s->trace->firstMidnight();
+          any = true;
+        }
+    }
+  }
   if (spec_.hasPeople())
     people_ =
         std::make_unique<detail::PeopleBridge>(spec_, config_.pedestrians, config_.dt, seeds::people(seed));
@@ -157,7 +171,7 @@ std::vector<Contact> World::robotContacts(double threshold) const {
 // --- doors --------------------------------------------------------------------------------------
 
 double World::requestOpen(int door) {
-  return doors_->controller().request(door, time(), timeOfDay());
+  return doors_->controller().request(door, time(), timeOfDay(), unixTime());
 }
 double World::requestAllOpen() {
   double latest = time();

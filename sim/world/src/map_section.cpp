@@ -49,7 +49,7 @@ struct MapKey {
   std::vector<std::pair<std::string, Where>> exclude;  // annotated items left out
 };
 
-MapKey readMapKey(Context& ctx, MapReader& r) {
+MapKey readMapKey(Context& ctx, MapReader& r, const std::filesystem::path& base_dir) {
   MapKey k;
   r.read("file", k.file, yaml::Key::Required);
   r.read("doors", k.doors);
@@ -67,7 +67,7 @@ MapKey readMapKey(Context& ctx, MapReader& r) {
           k.exclude.push_back({*s, {ctx.at(e[i]), indexPath("map.exclude", i)}});
   }
   if (const YAML::Node o = r.get("open_time"); o.IsDefined())
-    readOpenTime(ctx, o, "map.open_time", k.default_open);
+    readOpenTime(ctx, o, "map.open_time", k.default_open, base_dir);
   if (const YAML::Node o = r.get("open_times"); o.IsDefined()) {
     MapReader orr(ctx, o, "map.open_times");
     if (orr.valid())
@@ -75,7 +75,7 @@ MapKey readMapKey(Context& ctx, MapReader& r) {
         const std::string key = kv.first.Scalar();
         DoorOpenTimes spec = k.default_open;
         spec.windows.clear();  // a door's own windows replace the default's
-        readOpenTime(ctx, orr.get(key), orr.pathOf(key), spec);
+        readOpenTime(ctx, orr.get(key), orr.pathOf(key), spec, base_dir);
         k.open_times[key] = {spec, {ctx.at(kv.first), orr.pathOf(key)}};
       }
   }
@@ -375,7 +375,7 @@ class MapReading {
 void readMap(Context& ctx, const YAML::Node& n, const std::filesystem::path& base_dir, Parsed& p) {
   MapReader r(ctx, n, "map");
   if (!r.valid()) return;
-  const MapKey k = readMapKey(ctx, r);
+  const MapKey k = readMapKey(ctx, r, base_dir);
   r.finish();
   if (ctx.failed() || k.file.empty()) return;
   MapReading reading(ctx, k, base_dir, p);

@@ -104,10 +104,12 @@ void readOpenWindows(Context& ctx, const YAML::Node& list, const std::string& pa
 
 }  // namespace
 
-void readOpenTime(Context& ctx, const YAML::Node& n, const std::string& path, DoorOpenTimes& out) {
+void readOpenTime(Context& ctx, const YAML::Node& n, const std::string& path, DoorOpenTimes& out,
+                  const std::filesystem::path& base_dir) {
   if (n.IsScalar()) {
     if (n.Scalar() == "never") {
       out.base.never = true;
+      out.base.trace.reset();
       return;
     }
     ctx.error(n, path, "expected 'never', {mean: seconds, stddev: seconds} or a list of windows");
@@ -119,6 +121,20 @@ void readOpenTime(Context& ctx, const YAML::Node& n, const std::string& path, Do
   }
   MapReader r(ctx, n, path);
   if (!r.valid()) return;
+  std::string trace;
+  out.base.trace.reset();
+  r.read("trace", trace);
+  if (!trace.empty()) {
+    const std::filesystem::path file =
+        std::filesystem::path(trace).is_absolute() ? std::filesystem::path(trace) : base_dir / trace;
+    std::vector<Diagnostic> problems;
+    out.base.trace = readDoorTrace(file, problems);
+    for (auto& d : problems) {
+      if (d.where.line == 0) d.where = ctx.at(r.get("trace"));  // unreadable: said where it is named
+      d.path = r.pathOf("trace");
+      ctx.diagnostics().push_back(d);
+    }
+  }
   r.readNonNegative("mean", out.base.mean, yaml::Key::Required);
   r.readNonNegative("stddev", out.base.stddev, yaml::Key::Required);
   r.finish();

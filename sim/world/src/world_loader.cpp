@@ -20,6 +20,7 @@ using yaml::MapReader;
 Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& base_dir,
              const std::string& file_name) {
   Parsed p;
+  p.base_dir = base_dir;
   p.spec.source_file = file_name;
   p.spec.name = std::filesystem::path(file_name).stem().string();
   MapReader r(ctx, root, "");

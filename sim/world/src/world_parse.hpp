@@ -62,6 +62,7 @@ struct DoorSwingAsWritten {
 /// A world as read, before validation: the spec and where each of its items was written.
 struct Parsed {
   WorldSpec spec;
+  std::filesystem::path base_dir;  ///< the world file's folder: relative paths start there
   // Region names per door as written, resolved after all regions are read.
   std::vector<std::array<std::pair<std::string, Where>, 2>> door_between;
   std::vector<std::map<std::string, std::pair<Pose2, Where>>> door_approach;
@@ -105,7 +106,9 @@ void readObstacles(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readRegions(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 /// `open_time:` — {mean, stddev}, `never`, or a list of {from, to, mean, stddev | never: true}
 /// windows with at most one entry without from/to for the rest of the day.
-void readOpenTime(yaml::Context& ctx, const YAML::Node& n, const std::string& path, DoorOpenTimes& out);
+/// `base_dir` resolves a trace's file (`{trace: FILE, mean: M, stddev: S}`).
+void readOpenTime(yaml::Context& ctx, const YAML::Node& n, const std::string& path, DoorOpenTimes& out,
+                  const std::filesystem::path& base_dir);
 /// `active:` — a list of {from: "HH:MM", to: "HH:MM"} windows: each ends after it starts, and
 /// none overlaps another. Each problem is reported at its entry.
 std::vector<TimeWindow> readWindows(yaml::Context& ctx, const YAML::Node& list, const std::string& path);

@@ -250,7 +250,7 @@ void readDoors(Context& ctx, const YAML::Node& list, Parsed& p) {
     }
     if (const YAML::Node o = r.require("open_time"); o.IsDefined()) {
       DoorOpenTimes times;
-      readOpenTime(ctx, o, r.pathOf("open_time"), times);
+      readOpenTime(ctx, o, r.pathOf("open_time"), times, p.base_dir);
       times.applyTo(d);
     }
     DoorSwingAsWritten swing = readSwing(ctx, r, d);

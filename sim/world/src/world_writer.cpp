@@ -1,6 +1,7 @@
 #include "tmprl/world/world_writer.hpp"
 
 #include <fmt/format.h>
+#include <filesystem>
 
 #include <cmath>
 #include <sstream>
@@ -28,6 +29,8 @@ std::string distribution(const OpenTimeSpec& t) {
 }
 std::string openTime(const DoorSpec& d) {
   const OpenTimeSpec& t = d.open_time;
+  if (d.open_windows.empty() && t.trace)  // the trace's file as resolved: the world may be written elsewhere
+    return "{trace: \"" + std::filesystem::absolute(t.trace->file).string() + "\", " + distribution(t) + "}";
   if (d.open_windows.empty()) return t.never ? "never" : "{" + distribution(t) + "}";
   std::string out = "[";
   for (const auto& w : d.open_windows)

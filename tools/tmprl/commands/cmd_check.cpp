@@ -1,5 +1,6 @@
 // tmprl check WORLD: validates a world file and prints what it holds.
 #include <fmt/format.h>
+#include <filesystem>
 
 #include <cmath>
 #include <iostream>
@@ -12,6 +13,17 @@ namespace tmprl::cli {
 namespace {
 
 std::string openTimeText(const world::OpenTimeSpec& t) {
+  if (t.trace) {
+    const world::DoorTrace& tr = *t.trace;
+    std::size_t answered = 0;
+    for (auto s : tr.states) answered += s;
+    return fmt::format(
+        "driven by {} ({} samples every {} s over {:g} days, answered {:.0f}% of the time): opens "
+        "after N({:g} s, {:g} s) when answered, else when it next is",
+        std::filesystem::path(tr.file).filename().string(), tr.states.size(), tr.period,
+        static_cast<double>(tr.span()) / world::kDaySeconds,
+        100.0 * static_cast<double>(answered) / static_cast<double>(tr.states.size()), t.mean, t.stddev);
+  }
   return t.never ? "never opens" : fmt::format("opens after N({:g} s, {:g} s)", t.mean, t.stddev);
 }
 

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ struct WorldConfig {
   int solver_iterations = 10;
   /// The time of day at time zero, seconds since midnight (09:00); the clock runs on from it.
   double time_of_day = world::kDefaultTimeOfDay;
+  /// Unix midnight (UTC) of the calendar's day 0, for doors driven by traces; unset: the first
+  /// midnight of the earliest trace.
+  std::optional<std::int64_t> date;
   SocialForceParams pedestrians;  ///< how people walk (docs/people.md)
 };
 
@@ -109,6 +113,13 @@ class World {
   double timeOfDay() const { return time_of_day_at_start_ + time(); }
   /// The time of day at t = 0 (the config's, or the last reset's).
   double timeOfDayAtStart() const { return time_of_day_at_start_; }
+  /// The calendar (docs/deployment.md): unix seconds (UTC) now, midnight of the calendar's day 0
+  /// plus setDay's days plus timeOfDay(). Day 0's midnight is the config's `date`, or else the
+  /// first midnight of the earliest door-state trace of the world (else 0).
+  double unixTime() const { return static_cast<double>(date_ + day_ * world::kDaySeconds) + timeOfDay(); }
+  /// Which day of the calendar the clock's first midnight is (0: day 0); kept across resets.
+  void setDay(int day) { day_ = day; }
+  int day() const { return day_; }
 
   // --- the robot ----------------------------------------------------------------------------
   void command(double v, double omega);
@@ -206,6 +217,8 @@ class World {
   LidarScan scan_;
   std::unique_ptr<Caster> caster_;
   double time_of_day_at_start_ = world::kDefaultTimeOfDay;
+  std::int64_t date_ = 0;  // unix midnight of the calendar's day 0
+  int day_ = 0;
   std::vector<char> door_closed_;  // scratch
   std::vector<int> opened_;        // scratch
   std::vector<ObstacleSpec> runtime_obstacles_;

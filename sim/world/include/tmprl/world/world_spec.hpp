@@ -5,12 +5,14 @@
 
 #include <array>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "tmprl/world/clock.hpp"
 #include "tmprl/world/diagnostics.hpp"
+#include "tmprl/world/door_trace.hpp"
 #include "tmprl/world/geometry.hpp"
 #include "tmprl/world/robot_model.hpp"
 
@@ -59,6 +61,9 @@ struct OpenTimeSpec {
   bool never = false;
   double mean = 20.0;    ///< seconds
   double stddev = 10.0;  ///< seconds
+  /// A door driven by a door-state trace (door_trace.hpp): when someone answers (state 1) it
+  /// opens after N(mean, stddev); when nobody does, once the trace next turns 1.
+  std::shared_ptr<const DoorTrace> trace;
 };
 
 /// An open-time distribution that holds over a window of the day (a door's occupant answers

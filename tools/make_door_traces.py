@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""make_door_traces.py --out DIR [options]: a corpus of door-state traces with known rhythms.
+
+Each door gets an occupant with a daily and a weekly rhythm: present on weekdays from an arrival
+to a departure time (drawn per door, jittered per day), often away over lunch, rarely in at
+weekends; while present, whether they answer flips now and then (a two-state Markov chain, so
+answers come in runs, as real ones do). Anomaly days break the pattern: a holiday (nobody all
+day), a late start, a day of overtime. Writes DIR/DOOR.txt, one `unix_time state` line per
+sample (docs/deployment.md, "Door-state traces"), and DIR/truth.json with every door's planted
+parameters and its anomaly days, for scoring predictors against what was planted.
+
+    python3 tools/make_door_traces.py --out traces --doors 3 --weeks 4 --seed 1
+"""
+
+import argparse
+import datetime
+import json
+import os
+import random
+import sys
+
+
+def occupant(rng):
+    return {
+        "arrive_h": rng.uniform(7.5, 9.5),
+        "leave_h": rng.uniform(16.0, 18.5),
+        "lunch_away": rng.random() < 0.7,
+        "lunch_h": rng.uniform(11.75, 12.75),
+        "answer_p": rng.uniform(0.75, 0.95),  # while present, the chain's share of answered time
+        "run_min": rng.uniform(10.0, 40.0),  # mean length of a run of answers, minutes
+        "weekend_p": rng.uniform(0.0, 0.08),  # chance of being in on a weekend day
+    }
+
+
+def anomalies(rng, days):
+    out = {}
+    for d in range(days):
+        if d % 7 >= 5:
+            continue
+        u = rng.random()
+        if u < 0.05:
+            out[d] = "holiday"
+        elif u < 0.10:
+            out[d] = "late"
+        elif u < 0.14:
+            out[d] = "overtime"
+    return out
+
+
+def trace(rng, who, odd, days, period, t0):
+    lines = []
+    state = 0
+    for day in range(days):
+        weekend = day % 7 >= 5
+        kind = odd.get(day)
+        present_day = (not weekend or rng.random() < who["weekend_p"]) and kind != "holiday"
+        arrive = who["arrive_h"] + rng.gauss(0, 0.25) + (2.5 if kind == "late" else 0.0)
+        leave = who["leave_h"] + rng.gauss(0, 0.25) + (3.0 if kind == "overtime" else 0.0)
+        if weekend:
+            arrive, leave = arrive + 1.5, min(leave, arrive + 4.0)
+        for k in range(86400 // period):
+            h = k * period / 3600.0
+            present = present_day and arrive <= h < leave
+            if present and who["lunch_away"] and who["lunch_h"] <= h < who["lunch_h"] + 0.75:
+                present = False
+            if not present:
+                state = 0
+            else:
+                # Runs of answers of mean run_min, and of silences such that the share is answer_p.
+                p_off = period / 60.0 / who["run_min"]
+                p_on = p_off * who["answer_p"] / (1.0 - who["answer_p"])
+                state = (0 if rng.random() < p_off else 1) if state else (1 if rng.random() < min(1.0, p_on) else 0)
+            lines.append(f"{t0 + day * 86400 + k * period} {state}")
+    return lines
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", required=True)
+    p.add_argument("--doors", type=int, default=3)
+    p.add_argument("--names", help="comma-separated door names (default door_1, door_2, ...)")
+    p.add_argument("--weeks", type=int, default=4)
+    p.add_argument("--period", type=int, default=60, help="seconds between samples (divides a day)")
+    p.add_argument("--start", default="2026-01-05", help="the first day, YYYY-MM-DD (a Monday by default)")
+    p.add_argument("--seed", type=int, default=1)
+    a = p.parse_args(argv)
+    if 86400 % a.period:
+        p.error("--period must divide a day")
+    start = datetime.datetime.strptime(a.start, "%Y-%m-%d").replace(tzinfo=datetime.timezone.utc)
+    t0 = int(start.timestamp())
+    names = a.names.split(",") if a.names else [f"door_{i + 1}" for i in range(a.doors)]
+    rng = random.Random(a.seed)
+    os.makedirs(a.out, exist_ok=True)
+    truth = {"start": a.start, "start_unix": t0, "weekday_of_start": start.strftime("%A"), "weeks": a.weeks,
+             "period_s": a.period, "seed": a.seed, "doors": {}}
+    days = 7 * a.weeks
+    for name in names:
+        who = occupant(rng)
+        odd = anomalies(rng, days)
+        lines = trace(rng, who, odd, days, a.period, t0)
+        with open(os.path.join(a.out, f"{name}.txt"), "w") as f:
+            f.write(f"# {name}: made by tools/make_door_traces.py --seed {a.seed}; unix_time state (1: answered)\n")
+            f.write("\n".join(lines) + "\n")
+        truth["doors"][name] = {**who, "anomalies": {str(d): k for d, k in sorted(odd.items())},
+                                "answered_share": sum(l.endswith(" 1") for l in lines) / len(lines)}
+    with open(os.path.join(a.out, "truth.json"), "w") as f:
+        json.dump(truth, f, indent=2, sort_keys=True)
+        f.write("\n")
+    print(f"{len(names)} traces of {a.weeks} weeks every {a.period} s in {a.out}/")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
