@@ -22,28 +22,29 @@ std::int64_t DoorTrace::wrapLength() const {
   return weeks > 0 ? weeks * kWeekSeconds : (span() / kDaySeconds) * kDaySeconds;
 }
 
-double DoorTrace::wrapped(double unix) const {
+double DoorTrace::wrapped(double unix_time) const {
   const double start = static_cast<double>(times.front()), length = static_cast<double>(wrapLength());
-  return start + (unix - start) - length * std::floor((unix - start) / length);
+  return start + (unix_time - start) - length * std::floor((unix_time - start) / length);
 }
 
-int DoorTrace::stateAt(double unix) const {
-  const double u = wrapped(unix);
+int DoorTrace::stateAt(double unix_time) const {
+  const double u = wrapped(unix_time);
   auto k = static_cast<std::size_t>(
       std::floor((u - static_cast<double>(times.front())) / static_cast<double>(period)));
   return states[std::min(k, states.size() - 1)];
 }
 
-double DoorTrace::nextAnswered(double unix) const {
+double DoorTrace::nextAnswered(double unix_time) const {
   const double start = static_cast<double>(times.front()), step = static_cast<double>(period);
-  const double u = wrapped(unix), length = static_cast<double>(wrapLength());
+  const double u = wrapped(unix_time), length = static_cast<double>(wrapLength());
   const std::size_t n = std::min(states.size(), static_cast<std::size_t>(wrapLength() / period));
   const std::size_t k = std::min(n - 1, static_cast<std::size_t>(std::floor((u - start) / step)));
-  if (states[k]) return unix;
+  if (states[k]) return unix_time;
   for (std::size_t j = k + 1; j < k + n; ++j) {
     const bool next_wrap = j >= n;  // the samples before k, one wrap later
     const std::size_t at = next_wrap ? j - n : j;
-    if (states[at]) return unix + (start + (next_wrap ? length : 0.0) + static_cast<double>(at) * step - u);
+    if (states[at])
+      return unix_time + (start + (next_wrap ? length : 0.0) + static_cast<double>(at) * step - u);
   }
   return std::numeric_limits<double>::infinity();
 }

@@ -34,12 +34,12 @@ struct DoorTrace {
   /// How far a time outside the trace is moved to fall in it: the whole weeks it covers, or its
   /// whole days when it covers less than a week.
   std::int64_t wrapLength() const;
-  /// `unix` moved by whole wrap lengths into the trace's span.
-  double wrapped(double unix) const;
-  /// The state at `unix` (the sample at or before it, after wrapping).
-  int stateAt(double unix) const;
-  /// The first time at or after `unix` when the state is 1 (wrapping as needed); +inf if never.
-  double nextAnswered(double unix) const;
+  /// `unix_time` moved by whole wrap lengths into the trace's span.
+  double wrapped(double unix_time) const;
+  /// The state at `unix_time` (the sample at or before it, after wrapping).
+  int stateAt(double unix_time) const;
+  /// The first time at or after `unix_time` when the state is 1 (wrapping as needed); +inf if never.
+  double nextAnswered(double unix_time) const;
 };
 
 /// Reads a trace. Returns null and appends diagnostics (file:line:col) when the file is
