@@ -28,8 +28,16 @@ T take(py::dict& d, const char* key, T value) {
   return v;
 }
 
-// The reward weights: a dict with any of NavReward's fields.
-learning::NavReward rewardOf(py::dict d) {
+// Refuses what is left of an options dict once every known key was taken, naming the first.
+void refuseLeftovers(const py::dict& d, const std::string& what, const std::string& known = "") {
+  if (!d.empty())
+    throw py::value_error("unknown " + what + " '" + py::str(d.begin()->first).cast<std::string>() + "'" +
+                          known);
+}
+
+// The reward weights: a dict with any of NavReward's fields (the caller's dict is left as it was).
+learning::NavReward rewardOf(const py::dict& weights) {
+  py::dict d = weights.attr("copy")();
   learning::NavReward r;
   r.progress = take(d, "progress", r.progress);
   r.time = take(d, "time", r.time);
@@ -37,14 +45,14 @@ learning::NavReward rewardOf(py::dict d) {
   r.collision = take(d, "collision", r.collision);
   r.personal_space = take(d, "personal_space", r.personal_space);
   r.personal_space_radius = take(d, "personal_space_radius", r.personal_space_radius);
-  if (!d.empty())
-    throw py::value_error("unknown reward weight '" + py::str(d.begin()->first).cast<std::string>() +
-                          "' (progress, time, success, collision, personal_space, personal_space_radius)");
+  refuseLeftovers(d, "reward weight",
+                  " (progress, time, success, collision, personal_space, personal_space_radius)");
   return r;
 }
 
 // NavEnvConfig from keyword arguments; an unknown one is a ValueError naming it.
-NavEnvConfig configOf(py::dict kw) {
+NavEnvConfig configOf(const py::dict& options) {
+  py::dict kw = options.attr("copy")();
   NavEnvConfig c;
   c.beams = take(kw, "beams", c.beams);
   c.people_obs = take(kw, "people_obs", c.people_obs);
@@ -68,8 +76,7 @@ NavEnvConfig configOf(py::dict kw) {
   c.lidar_noise = take(kw, "lidar_noise", c.lidar_noise);
   if (kw.contains("reward")) c.reward = rewardOf(take<py::dict>(kw, "reward", py::dict()));
   c.planner_seed = take<std::uint64_t>(kw, "planner_seed", c.planner_seed);
-  if (!kw.empty())
-    throw py::value_error("unknown NavEnv option '" + py::str(kw.begin()->first).cast<std::string>() + "'");
+  refuseLeftovers(kw, "NavEnv option");
   return c;
 }
 

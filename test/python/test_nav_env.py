@@ -82,6 +82,9 @@ def test_bad_options_are_refused_by_name():
         NavEnv(SMALL, reward={"speed": 1.0})
     with pytest.raises(ValueError, match="beams must be between 1"):
         NavEnv(SMALL, beams=0)
+    weights = {"progress": 2.0, "collision": -5.0}
+    NavEnv(SMALL, reward=weights)
+    assert weights == {"progress": 2.0, "collision": -5.0}  # the caller's dict is left as it was
 
 
 def test_people_are_observed_relative_to_the_robot():
