@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tmprl/planning/drive_metrics.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/seeds.hpp"
 
@@ -15,8 +16,7 @@ using world::Vec2;
 
 namespace {
 
-constexpr int kPersonFeatures = 5;          // dx, dy, dvx, dvy (robot frame), radius
-constexpr double kContactDistance = 0.005;  // m: the World's own robotInContact threshold
+constexpr int kPersonFeatures = 5;  // dx, dy, dvx, dvy (robot frame), radius
 constexpr int kTaskTries = 1000;
 
 double clampTo(double x, double limit) {
@@ -251,13 +251,10 @@ bool NavEnv::collided(int person_contacts_before) {
     episode_.hit = "person";
     return true;
   }
-  for (const auto& c : world_->robotContacts(kContactDistance)) {
-    if (c.with == "body") continue;  // a person's body: counted by the contact events above
-    episode_.collision = "wall";
-    episode_.hit = c.with;
-    return true;
-  }
-  return false;
+  episode_.hit = planning::touchedObstacle(*world_);
+  if (episode_.hit.empty()) return false;
+  episode_.collision = "wall";
+  return true;
 }
 
 NavStep NavEnv::step(const float* action, float* obs) {

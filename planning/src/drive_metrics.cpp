@@ -2,11 +2,15 @@
 
 namespace tmprl::planning {
 
+std::string touchedObstacle(const sim::World& world) {
+  for (const auto& c : world.robotContacts())
+    if (c.with != "body") return c.with;  // "body": a person's, counted by the contact events
+  return "";
+}
+
 void DriveMetrics::tick(const sim::World& world, double elapsed) {
   world.recordPeople(elapsed, people_);
-  bool touching = false;
-  for (const auto& c : world.robotContacts())
-    if (c.with != "body") touching = true;  // "body": a person, counted by the contact events
+  const bool touching = !touchedObstacle(world).empty();
   if (touching && !touching_) ++wall_touches_;
   touching_ = touching;
 }

@@ -10,10 +10,16 @@
 //   NavResult r = Navigator(world, planner, config).navigate(goal);
 //   world::NavMetrics m = watch.finish(world, r, goal);
 
+#include <string>
+
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/world/nav_metrics.hpp"
 
 namespace tmprl::planning {
+
+/// What the robot touches now other than a person ("wall", "door:NAME", "obstacle:NAME"), or
+/// empty. People are left out: their touches are the world's contact events (PersonContacts).
+std::string touchedObstacle(const sim::World& world);
 
 class DriveMetrics {
  public:
