@@ -42,11 +42,15 @@ def mean(xs):
 
 
 class Oracle:
+    """The oracle's windows per task and day: (task, day) -> [(from, to, {plan: cost}, best plan)].
+    An oracle measured once for every day (no calendar) files them under day 0."""
+
     def __init__(self, rows):
-        self.windows = defaultdict(list)  # task -> [(from, to, {plan: cost}, best plan)]
+        self.windows = defaultdict(list)
         grouped = defaultdict(dict)
         for r in rows:
-            key = (r["task"], seconds(r["from"]), seconds(r["to"]) if r["to"] != "24:00" else 86400)
+            key = ((r["task"], int(r.get("day") or 0)), seconds(r["from"]),
+                   seconds(r["to"]) if r["to"] != "24:00" else 86400)
             grouped[key][r["plan"]] = float(r["cost_mean"])
             if r["best"] == "1":
                 grouped[key]["__best__"] = r["plan"]
@@ -54,8 +58,15 @@ class Oracle:
             best = costs.pop("__best__")
             self.windows[task].append((lo, hi, costs, best))
 
-    def window(self, task, t):
-        for i, w in enumerate(self.windows.get(task, [])):
+    def of(self, task, day):
+        """The windows that hold on `day`: the day's own (a calendar), else those of every day."""
+        return self.windows.get((task, day)) or self.windows.get((task, 0), [])
+
+    def dated(self):
+        return any(day > 0 for _, day in self.windows)
+
+    def window(self, task, day, t):
+        for i, w in enumerate(self.of(task, day)):
             if w[0] <= t < w[1]:
                 return i, w
         return None, None
@@ -71,7 +82,7 @@ def load(folder):
         e["run"] = int(e["run"])
         e["episode"] = int(e["episode"])
         e["cost"] = -float(e["reward"])
-        i, w = oracle.window(e["task"], e["t"])
+        i, w = oracle.window(e["task"], e["day"], e["t"])
         e["window"] = i
         e["oracle_cost"] = w[2][w[3]] if w else None
         e["regret"] = e["cost"] - e["oracle_cost"] if w else float("nan")
@@ -88,7 +99,7 @@ def adaptation_lags(rows, oracle):
     for e in rows:
         by_run_day[(e["run"], e["day"], e["task"])].append(e)
     for (run, day, task), eps in by_run_day.items():
-        windows = oracle.windows.get(task, [])
+        windows = oracle.of(task, day)
         for i in range(1, len(windows)):
             if windows[i][3] == windows[i - 1][3]:
                 continue
@@ -258,8 +269,14 @@ def main(folder):
     for c in claims:
         nums = ", ".join(f"{k}: {v:.1f}" if isinstance(v, float) else f"{k}: {v}" for k, v in c["numbers"].items())
         out.append(f"- {c['claim']}: {mark(c['holds'])} ({nums})")
-    out += ["", "## The oracle", "", "| task | window | oracle plan | mean cost (s) of each plan |", "|---|---|---|---|"]
-    for task, ws in oracle.windows.items():
+    out += ["", "## The oracle", ""]
+    if oracle.dated():
+        out += ["Doors follow traces, so the oracle measured every day on its own date; the table shows "
+                "day 1 (oracle.csv has every day).", ""]
+    out += ["| task | window | oracle plan | mean cost (s) of each plan |", "|---|---|---|---|"]
+    for (task, day), ws in oracle.windows.items():
+        if day > 1:
+            continue
         for lo, hi, costs, best in ws:
             cells = "; ".join(f"{plan_label(p)} {c:.1f}" for p, c in costs.items())
             out.append(f"| {task} | {lo // 3600:02d}:{lo % 3600 // 60:02d}–{hi // 3600:02d}:{hi % 3600 // 60:02d} "

@@ -55,6 +55,10 @@ std::uint64_t deploymentTasks(std::uint64_t experiment_seed, int run) {
 std::uint64_t oracle(std::uint64_t experiment_seed, const std::string& task, int window) {
   return derive(experiment_seed, "oracle/" + task + "/" + std::to_string(window));
 }
+std::uint64_t oracle(std::uint64_t experiment_seed, const std::string& task, int day, int window) {
+  return derive(experiment_seed,
+                "oracle/" + task + "/day" + std::to_string(day) + "/" + std::to_string(window));
+}
 std::uint64_t table2(std::uint64_t measure_seed, int execution) {
   return derive(derive(measure_seed, "table2"), static_cast<std::uint64_t>(execution));
 }

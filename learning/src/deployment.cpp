@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <set>
 #include <thread>
 
@@ -30,6 +31,18 @@ std::vector<world::TimeWindow> changeWindows(const world::WorldSpec& spec, doubl
   return out;
 }
 
+std::vector<world::TimeWindow> changeWindows(const world::WorldSpec& spec, double from, double to,
+                                             double longest) {
+  std::vector<world::TimeWindow> out;
+  for (const auto& w : changeWindows(spec, from, to)) {
+    const int parts = std::max(1, static_cast<int>(std::ceil((w.to - w.from) / longest - 1e-9)));
+    for (int k = 0; k < parts; ++k)
+      out.push_back({w.from + (w.to - w.from) * k / parts,
+                     k + 1 == parts ? w.to : w.from + (w.to - w.from) * (k + 1) / parts});
+  }
+  return out;
+}
+
 std::vector<std::string> planThroughDoors(const std::vector<std::string>& doors) {
   std::vector<std::string> actions;
   for (const auto& d : doors)
@@ -40,15 +53,21 @@ std::vector<std::string> planThroughDoors(const std::vector<std::string>& doors)
 
 std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::WorldSpec& spec, int threads) {
   const Deployment& d = c.deployment;
-  const auto windows = changeWindows(spec, d.day_start, d.day_end);
+  // On a calendar every day is its own (day 1..days); else one day stands for all (day 0).
+  const bool dated = spec.hasTraces();
+  const auto windows = dated ? changeWindows(spec, d.day_start, d.day_end, d.oracle_window)
+                             : changeWindows(spec, d.day_start, d.day_end);
+  const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
   struct Cell {
     const DeploymentTask* task;
+    int day;
     std::size_t window, plan;
   };
   std::vector<Cell> cells;
   for (const auto& t : d.tasks)
-    for (std::size_t w = 0; w < windows.size(); ++w)
-      for (std::size_t p = 0; p < t.plans.size(); ++p) cells.push_back({&t, w, p});
+    for (int day = dated ? 1 : 0; day <= (dated ? d.days : 0); ++day)
+      for (std::size_t w = 0; w < windows.size(); ++w)
+        for (std::size_t p = 0; p < t.plans.size(); ++p) cells.push_back({&t, day, w, p});
   std::vector<OracleRow> rows(cells.size());
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
@@ -56,21 +75,30 @@ std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::Wor
       const Cell& cell = cells[i];
       const TaskSpec& task = c.tasks[cell.task->task];
       const world::TimeWindow& w = windows[cell.window];
-      // Executions start in the middle of the window, each with its own seeded world.
-      const std::uint64_t seed = seeds::oracle(c.seed, task.name, static_cast<int>(cell.window));
+      // Executions start in the middle of the window, each with its own seeded world; on a
+      // calendar, spread over the window on the day's date.
+      MeasureClock clock;
+      clock.time_of_day = 0.5 * (w.from + w.to);
+      std::uint64_t seed = seeds::oracle(c.seed, task.name, static_cast<int>(cell.window));
+      if (dated) {
+        clock.spread = w.to - w.from;
+        clock.date = origin;
+        clock.day = d.calendarDay(cell.day, origin);
+        seed = seeds::oracle(c.seed, task.name, cell.day, static_cast<int>(cell.window));
+      }
       const auto m = measurePlan(spec, planThroughDoors(cell.task->plans[cell.plan]), task.from,
-                                 d.oracle_executions, seed, c.execution, 0.5 * (w.from + w.to));
-      rows[i] = {task.name, w, m.plan, m.executions, m.successes, m.cost_mean, m.time_mean, false};
+                                 d.oracle_executions, seed, c.execution, clock);
+      rows[i] = {task.name, cell.day, w, m.plan, m.executions, m.successes, m.cost_mean, m.time_mean, false};
     }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  // The oracle plan of each task and window: the least mean cost (the first listed on a tie).
+  // The oracle plan of each task, day and window: the least mean cost (the first listed on a tie).
   for (std::size_t i = 0; i < rows.size();) {
     std::size_t end = i, best = i;
-    while (end < rows.size() && rows[end].task == rows[i].task &&
+    while (end < rows.size() && rows[end].task == rows[i].task && rows[end].day == rows[i].day &&
            rows[end].window.from == rows[i].window.from) {
       if (rows[end].cost_mean < rows[best].cost_mean) best = end;
       ++end;
@@ -81,16 +109,50 @@ std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::Wor
   return rows;
 }
 
+std::vector<DoorStateRow> doorStates(const ExperimentConfig& c, const world::WorldSpec& spec) {
+  const Deployment& d = c.deployment;
+  const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
+  constexpr std::int64_t kMinute = 60;
+  std::vector<DoorStateRow> rows;
+  for (std::size_t k = 0; k < spec.doors.size(); ++k) {
+    const world::DoorSpec& door = spec.doors[k];
+    const auto traces = spec.tracesOf(door);
+    const std::int64_t step = traces.empty() ? kMinute : traces.front()->period;
+    for (int day = 1; day <= d.days; ++day) {
+      const std::int64_t midnight = origin + d.calendarDay(day, origin) * world::kDaySeconds;
+      const auto first = static_cast<std::int64_t>(std::ceil(d.day_start));
+      for (std::int64_t t = first; static_cast<double>(t) < d.day_end; t += step) {
+        const world::OpenTimeSpec& o = door.openTimeAt(static_cast<double>(t));
+        const std::int64_t u = midnight + t;
+        const int state = o.trace ? o.trace->stateAt(static_cast<double>(u)) : o.never ? 0 : 1;
+        rows.push_back({static_cast<int>(k), u, day, static_cast<double>(t), state});
+      }
+    }
+  }
+  return rows;
+}
+
+void writeDoorStatesCsv(const std::string& file, const world::WorldSpec& spec,
+                        const std::vector<DoorStateRow>& rows) {
+  std::string text = "door,unix_time,day,time_of_day,state\n";
+  for (const auto& r : rows)
+    text += fmt::format("{},{},{},{},{}\n", spec.doors[r.door].name, r.unix_time, r.day,
+                        world::formatTimeOfDay(r.time_of_day), r.state);
+  writeAtomically(file, text);
+}
+
 std::string oracleCsvHeader() {
   return "task,from,to,plan,executions,successes,cost_mean,time_mean,best";
 }
 
 void writeOracleCsv(const std::string& file, const std::vector<OracleRow>& rows) {
-  std::string text = oracleCsvHeader() + "\n";
+  // A dated oracle (a calendar) says each row's day in a last column; an undated one has none.
+  const bool dated = std::any_of(rows.begin(), rows.end(), [](const OracleRow& r) { return r.day > 0; });
+  std::string text = oracleCsvHeader() + (dated ? ",day\n" : "\n");
   for (const auto& r : rows)
-    text += fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{}\n", r.task, world::formatClock(r.window.from),
+    text += fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{}{}\n", r.task, world::formatClock(r.window.from),
                         world::formatClock(r.window.to), r.plan, r.executions, r.successes, r.cost_mean,
-                        r.time_mean, r.best ? 1 : 0);
+                        r.time_mean, r.best ? 1 : 0, dated ? fmt::format(",{}", r.day) : "");
   writeAtomically(file, text);
 }
 

@@ -12,6 +12,14 @@ namespace tmprl::learning {
 PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& names,
                             const std::string& from_landmark, int executions, std::uint64_t seed,
                             const ExecutionParams& params, double time_of_day) {
+  MeasureClock clock;
+  clock.time_of_day = time_of_day;
+  return measurePlan(world, names, from_landmark, executions, seed, params, clock);
+}
+
+PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& names,
+                            const std::string& from_landmark, int executions, std::uint64_t seed,
+                            const ExecutionParams& params, const MeasureClock& clock) {
   const planning::SymbolicDomain domain(world);
   const int landmark = world.landmarkIndex(from_landmark);
   if (landmark < 0) throw std::invalid_argument("unknown landmark '" + from_landmark + "'");
@@ -34,11 +42,15 @@ PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std
   m.plan = planning::planText(domain, plan);
   // Motion length, as Algorithm 1 evaluates the plan.
   m.motion_length = planMotionLength(domain, motion, plan, domain.initialState(landmark));
-  sim::World w(world, seed);
+  sim::WorldConfig config;
+  config.date = clock.date;
+  sim::World w(world, seed, config);
+  w.setDay(clock.day);
   Executor executor(w, motion, domain, params);
   std::vector<double> times;
   for (int e = 0; e < executions; ++e) {
-    w.reset(seeds::table2(seed, e), time_of_day);
+    const double start = clock.time_of_day + clock.spread * ((e + 0.5) / executions - 0.5);
+    w.reset(seeds::table2(seed, e), start);
     w.teleportRobot(world.landmarks[landmark].pose);
     world::Trajectory drive{{0.0, w.robotPose()}};
     executor.record(&drive);

@@ -161,6 +161,17 @@ void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
     if (d.gap_min < 0 || d.gap_max < d.gap_min)
       ctx.error(g, m.pathOf("gap"), "gap is seconds, or [min, max] seconds with 0 <= min <= max");
   }
+  if (const YAML::Node sd = m.get("start_date"); sd.IsDefined()) {
+    const auto text = world::yaml::toString(ctx, sd, m.pathOf("start_date"));
+    d.start_date = text ? world::parseDate(*text) : std::nullopt;
+    if (text && !d.start_date)
+      ctx.error(sd, m.pathOf("start_date"), "start_date must be a date YYYY-MM-DD, not '" + *text + "'");
+  }
+  m.read("weekdays_only", d.weekdays_only);
+  m.read("quick_days", d.quick_days);
+  m.readPositive("oracle_window", d.oracle_window);
+  if (d.quick_days < 1)
+    ctx.error(m.get("quick_days"), m.pathOf("quick_days"), "quick_days must be at least 1");
   m.read("oracle_executions", d.oracle_executions);
   if (d.oracle_executions < 1)
     ctx.error(m.get("oracle_executions"), m.pathOf("oracle_executions"),
@@ -246,6 +257,18 @@ std::string ExperimentConfig::jobName(int job) const {
 std::string ExperimentConfig::agentName(int agent) const {
   const int k = agent < static_cast<int>(time_buckets.size()) ? time_buckets[agent] : 1;
   return k > 1 ? fmt::format("tmp-rl-t{}", k) : toString(agents[agent]);
+}
+
+int Deployment::calendarDay(int day, std::int64_t origin) const {
+  const std::int64_t first = start_date ? *start_date : origin;
+  int offset = static_cast<int>((first - origin) / world::kDaySeconds);
+  auto weekend = [&](int k) { return world::weekdayOf(origin + k * world::kDaySeconds) >= 5; };
+  if (!weekdays_only) return offset + day - 1;
+  while (weekend(offset)) ++offset;
+  for (int d = 1; d < day; ++d) do
+      ++offset;
+    while (weekend(offset));
+  return offset;
 }
 
 int Deployment::bucketOf(double time_of_day, int buckets) const {

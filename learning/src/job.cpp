@@ -129,7 +129,7 @@ class Job {
         out_(parts, name_),
         planner_(c_.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain)
                                         : planning::makeNativePlanner(ctx.domain)),
-        world_(ctx.spec, c_.seed),
+        world_(ctx.spec, c_.seed, calendarOf(c_)),
         executor_(world_, motion, ctx.domain, c_.execution),
         params_(paramsOf(c_, agent_index_)),
         agent_(kind_, ctx.domain, *planner_, kind_ == AgentKind::TpRl ? nullptr : &motion, params_,
@@ -151,6 +151,12 @@ class Job {
   }
 
  private:
+  static sim::WorldConfig calendarOf(const ExperimentConfig& c) {
+    sim::WorldConfig w;
+    w.date = c.deployment.start_date;
+    return w;
+  }
+
   static AgentParams paramsOf(const ExperimentConfig& c, int agent_index) {
     AgentParams params = c.agent;
     params.time_buckets = c.time_buckets.at(agent_index);
@@ -210,7 +216,8 @@ class Job {
   template <class IsLast>
   EpisodeRow runOne(const Task& task, double time_of_day, int day, IsLast is_last) {
     const std::uint64_t seed = seeds::episode(c_.seed, run_, episode_);
-    world_.setDay(day - 1);  // the calendar's day: doors driven by traces follow it
+    // The calendar's day (start_date, weekdays_only): doors driven by traces follow it.
+    world_.setDay(c_.deployment.calendarDay(day, world_.calendarOrigin()));
     world_.reset(seed, time_of_day);
     world_.teleportRobot(ctx_.spec.landmarks[task.from_landmark].pose);
     samples_.clear();

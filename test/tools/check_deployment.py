@@ -40,12 +40,14 @@ def close(a, b, tol=1e-3):
 
 
 class Windows:
-    """Per task, the oracle's windows in order of time: (start, end, {plan: cost}, oracle plan)."""
+    """Per task and day, the oracle's windows in order of time: (start, end, {plan: cost}, oracle
+    plan). Day 0 holds an oracle that stands for every day; a dated one (doors that follow traces)
+    has a day column."""
 
     def __init__(self, oracle_rows):
         order, cells = [], {}
         for row in oracle_rows:
-            key = (row["task"], clock(row["from"]), clock(row["to"]))
+            key = ((row["task"], int(row["day"]) if row.get("day") else 0), clock(row["from"]), clock(row["to"]))
             if key not in cells:
                 order.append(key)
                 cells[key] = []
@@ -64,8 +66,14 @@ class Windows:
             costs = {row["plan"]: float(row["cost_mean"]) for row in rows}
             self.by_task.setdefault(key[0], []).append((key[1], key[2], costs, chosen["plan"]))
 
-    def find(self, task, t):
-        for index, (start, end, costs, best) in enumerate(self.by_task.get(task, [])):
+    def on(self, task, day):
+        return self.by_task.get((task, day)) or self.by_task.get((task, 0), [])
+
+    def tasks(self):
+        return sorted({task for task, _ in self.by_task})
+
+    def find(self, task, day, t):
+        for index, (start, end, costs, best) in enumerate(self.on(task, day)):
             if start <= t < end:
                 return index, costs[best], best
         return None, None, None
@@ -78,7 +86,7 @@ def recompute(folder):
     days = max(int(e["day"]) for e in episodes)
     agents = {}
     for e in episodes:
-        index, oracle_cost, best = windows.find(e["task"], clock(e["time_of_day"]))
+        index, oracle_cost, best = windows.find(e["task"], int(e["day"]), clock(e["time_of_day"]))
         cost = -float(e["reward"])
         entry = {"run": int(e["run"]), "day": int(e["day"]), "episode": int(e["episode"]), "task": e["task"],
                  "window": index, "cost": cost, "sim_time": float(e["sim_time"]),
@@ -98,7 +106,8 @@ def recompute(folder):
         lags, never = [], 0
         for run in runs:
             for day in range(1, days + 1):
-                for task, ws in windows.by_task.items():
+                for task in windows.tasks():
+                    ws = windows.on(task, day)
                     mine = [e for e in eps if (e["run"], e["day"], e["task"]) == (run, day, task)]
                     for w in range(1, len(ws)):
                         if ws[w][3] == ws[w - 1][3]:

@@ -41,6 +41,8 @@ std::uint64_t exploration(std::uint64_t experiment_seed, const std::string& agen
 std::uint64_t deploymentTasks(std::uint64_t experiment_seed, int run);
 /// The oracle's executions of a task's plans in one window of the day.
 std::uint64_t oracle(std::uint64_t experiment_seed, const std::string& task, int window);
+/// The same on one day of a calendar (a world whose doors follow traces).
+std::uint64_t oracle(std::uint64_t experiment_seed, const std::string& task, int day, int window);
 /// Execution `execution` of a plan measured for Table 2 (its world's seed), from the measure's seed.
 std::uint64_t table2(std::uint64_t measure_seed, int execution);
 

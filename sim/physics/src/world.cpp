@@ -38,24 +38,6 @@ const char* toString(LeafState s) {
   return "?";
 }
 
-namespace {
-
-// The first midnight (UTC) of the earliest door-state trace of a world, or 0 without one: where
-// its calendar starts unless the config names a date.
-std::int64_t earliestTraceMidnight(const WorldSpec& spec) {
-  std::optional<std::int64_t> earliest;
-  for (const auto& d : spec.doors) {
-    std::vector<const world::OpenTimeSpec*> specs{&d.open_time};
-    for (const auto& w : d.open_windows) specs.push_back(&w.open_time);
-    for (const auto* s : specs)
-      if (s->trace && (!earliest || s->trace->firstMidnight() < *earliest))
-        earliest = s->trace->firstMidnight();
-  }
-  return earliest.value_or(0);
-}
-
-}  // namespace
-
 World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
     : spec_(std::move(spec)), config_(config) {
   if (!(config_.dt > 0.0)) throw std::invalid_argument("WorldConfig::dt must be > 0");
@@ -63,7 +45,7 @@ World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
   doors_ = std::make_unique<detail::DoorLeaves>(spec_, seeds::doors(seed));
   lidar_rng_ = seeds::lidar(seed);
   time_of_day_at_start_ = config_.time_of_day;
-  date_ = config_.date ? *config_.date : earliestTraceMidnight(spec_);
+  date_ = config_.date ? *config_.date : spec_.calendarOrigin();
   if (spec_.hasPeople())
     people_ =
         std::make_unique<detail::PeopleBridge>(spec_, config_.pedestrians, config_.dt, seeds::people(seed));

@@ -43,6 +43,58 @@ std::string formatClock(double s) {
   return full.substr(6) == "00" ? full.substr(0, 5) : full;
 }
 
+namespace {
+constexpr std::int64_t kDay = 86400;
+// Whole days since 1970-01-01 of unix time t (rounded down, also before 1970).
+std::int64_t daysSinceEpoch(std::int64_t t) {
+  return t >= 0 ? t / kDay : -((-t + kDay - 1) / kDay);
+}
+bool leap(int y) {
+  return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+}
+int daysIn(int y, int m) {
+  static const int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  return m == 2 && leap(y) ? 29 : kDays[m - 1];
+}
+int daysInYear(int y) {
+  return leap(y) ? 366 : 365;
+}
+}  // namespace
+
+std::optional<std::int64_t> parseDate(const std::string& text) {
+  int y = 0, m = 0, d = 0, used = 0;
+  if (text.size() != 10 || text[4] != '-' || text[7] != '-' ||
+      std::sscanf(text.c_str(), "%4d-%2d-%2d%n", &y, &m, &d, &used) != 3 || used != 10)
+    return std::nullopt;
+  if (y < 1970 || m < 1 || m > 12 || d < 1 || d > daysIn(y, m)) return std::nullopt;
+  std::int64_t days = d - 1;
+  for (int k = 1970; k < y; ++k) days += daysInYear(k);
+  for (int k = 1; k < m; ++k) days += daysIn(y, k);
+  return days * kDay;
+}
+
+std::string formatDate(std::int64_t t) {
+  std::int64_t days = daysSinceEpoch(t);
+  int y = 1970, m = 1;
+  for (; days < 0; days += daysInYear(y)) --y;  // before 1970: step back whole years
+  for (; days >= daysInYear(y); ++y) days -= daysInYear(y);
+  for (; days >= daysIn(y, m); ++m) days -= daysIn(y, m);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02d", y, m, static_cast<int>(days) + 1);
+  return buf;
+}
+
+int weekdayOf(std::int64_t t) {
+  // 1970-01-01 was a Thursday (3, counting Monday as 0).
+  const std::int64_t w = (daysSinceEpoch(t) + 3) % 7;
+  return static_cast<int>(w < 0 ? w + 7 : w);
+}
+
+const char* weekdayName(int weekday) {
+  static const char* const kNames[] = {"mon", "tue", "wed", "thu", "fri", "sat", "sun"};
+  return weekday >= 0 && weekday < 7 ? kNames[weekday] : "?";
+}
+
 std::string TimeWindow::text() const {
   return formatClock(from) + "-" + formatClock(to);
 }

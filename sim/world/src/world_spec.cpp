@@ -59,6 +59,26 @@ int WorldSpec::regionIndex(const std::string& n) const {
 int WorldSpec::doorIndex(const std::string& n) const {
   return indexByName(doors, n);
 }
+std::vector<const DoorTrace*> WorldSpec::tracesOf(const DoorSpec& door) const {
+  std::vector<const DoorTrace*> out;
+  if (door.open_time.trace) out.push_back(door.open_time.trace.get());
+  for (const auto& w : door.open_windows)
+    if (w.open_time.trace) out.push_back(w.open_time.trace.get());
+  return out;
+}
+
+bool WorldSpec::hasTraces() const {
+  return std::any_of(doors.begin(), doors.end(), [&](const DoorSpec& d) { return !tracesOf(d).empty(); });
+}
+
+std::int64_t WorldSpec::calendarOrigin() const {
+  std::optional<std::int64_t> earliest;
+  for (const auto& d : doors)
+    for (const DoorTrace* t : tracesOf(d))
+      if (!earliest || t->firstMidnight() < *earliest) earliest = t->firstMidnight();
+  return earliest.value_or(0);
+}
+
 int WorldSpec::landmarkIndex(const std::string& n) const {
   return indexByName(landmarks, n);
 }

@@ -4,7 +4,8 @@
 // (episodes.csv with day and time_of_day, actions.csv, summary.json, pictures), then the oracle
 // (DIR/oracle.csv: every competitive plan measured in every change window of the day), then
 // DIR/report.md with its pictures and DIR/claims.json, written by tools/deployment_report.py.
-// --quick: 2 runs of 1 day, 3 oracle executions per plan and window.
+// DIR/door_states.csv holds the doors' ground truth (what each would have done when asked).
+// --quick: 2 runs of `quick_days` days (default 1), 3 oracle executions per plan and window.
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
@@ -26,19 +27,20 @@
 namespace tmprl::cli {
 namespace {
 
-// The config of a quick deployment: the same, with 2 runs of 1 day and 3 oracle executions. The
-// text is rewritten (comments go), so that DIR/config.yaml says what ran.
+// The config of a quick deployment: the same, with 2 runs of `quick_days` days (default 1) and 3
+// oracle executions. The text is rewritten (comments go), so that DIR/config.yaml says what ran.
 learning::ExperimentConfig quickConfig(const learning::ExperimentConfig& full) {
   YAML::Node root = YAML::Load(full.source_text);
   root["runs"] = std::min(full.runs, 2);
-  root["deployment"]["days"] = 1;
+  const int days = std::min(full.deployment.days, full.deployment.quick_days);
+  root["deployment"]["days"] = days;
   root["deployment"]["oracle_executions"] = std::min(full.deployment.oracle_executions, 3);
   YAML::Emitter out;
   out << root;
-  return learning::parseExperimentConfig(std::string("# ") + full.source_file +
-                                             ", quick: 2 runs of 1 day (tmprl deploy --quick)\n" +
-                                             out.c_str() + "\n",
-                                         full.source_file);
+  return learning::parseExperimentConfig(
+      fmt::format("# {}, quick: {} runs of {} day{} (tmprl deploy --quick)\n{}\n", full.source_file,
+                  std::min(full.runs, 2), days, days > 1 ? "s" : "", out.c_str()),
+      full.source_file);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -60,7 +62,8 @@ void addDeployCommand(CLI::App& app) {
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->add_option("--threads", a->threads, "Runs in parallel (default: the machine's cores)")
       ->check(CLI::Range(1, 256));
-  cmd->add_flag("--quick", a->quick, "2 runs of 1 day, 3 oracle executions per plan and window");
+  cmd->add_flag("--quick", a->quick,
+                "2 runs of the config's quick_days (default 1), 3 oracle executions per plan and window");
   cmd->add_flag("--resume", a->resume, "Keep finished jobs in --out and run the rest");
   cmd->add_flag("--force", a->force, "Replace the results in --out, once the new ones are complete");
   cmd->callback([a] {
@@ -79,6 +82,8 @@ void addDeployCommand(CLI::App& app) {
       experiment_s = secondsSince(t0);
       const auto o0 = std::chrono::steady_clock::now();
       const world::WorldSpec spec = world::loadWorld(config.world);
+      learning::writeDoorStatesCsv((std::filesystem::path(dir) / "door_states.csv").string(), spec,
+                                   learning::doorStates(config, spec));
       learning::writeOracleCsv((std::filesystem::path(dir) / "oracle.csv").string(),
                                learning::measureOracle(config, spec, a->threads));
       const double oracle_s = secondsSince(o0);

@@ -9,6 +9,7 @@
 //   const auto table = measureOracle(config, spec, 2);
 //   writeOracleCsv("DIR/oracle.csv", table);
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,16 @@ namespace tmprl::learning {
 /// The working day [from, to) cut at every moment the world changes: the start or end of a
 /// door's open-time window, of a crowd's or a person's active window.
 std::vector<world::TimeWindow> changeWindows(const world::WorldSpec& spec, double from, double to);
+/// The same, each window then cut into equal parts of at most `longest` seconds.
+std::vector<world::TimeWindow> changeWindows(const world::WorldSpec& spec, double from, double to,
+                                             double longest);
 
 /// The actions of a plan given by its doors: approach, open_door and go_through of each.
 std::vector<std::string> planThroughDoors(const std::vector<std::string>& doors);
 
 struct OracleRow {
   std::string task;
+  int day = 0;  ///< the deployment day, on a calendar (doors that follow traces); 0: every day
   world::TimeWindow window;
   std::string plan;  ///< the action list, space-separated
   int executions = 0, successes = 0;
@@ -35,9 +40,26 @@ struct OracleRow {
 };
 
 /// Every task with plans x window x plan, in that order; `threads` measure side by side and the
-/// table does not depend on them.
+/// table does not depend on them. In a world whose doors follow traces every deployment day is
+/// measured on its own date (task x day x window x plan), in windows of at most
+/// `oracle_window` seconds, with the executions spread evenly over the window.
 std::vector<OracleRow> measureOracle(const ExperimentConfig& config, const world::WorldSpec& spec,
                                      int threads);
+
+/// The ground truth of the doors (docs/deployment.md, "Ground truth"): for every door, every
+/// deployment day and every trace sample of a traced door (every minute of any other) within the
+/// working day, whether a request then would be answered: the trace's state, or for a door that
+/// follows distributions 0 when it never opens then and 1 otherwise. Door-major, then by time.
+struct DoorStateRow {
+  int door = 0;  ///< index into WorldSpec::doors
+  std::int64_t unix_time = 0;
+  int day = 1;               ///< deployment day
+  double time_of_day = 0.0;  ///< seconds since midnight
+  int state = 0;
+};
+std::vector<DoorStateRow> doorStates(const ExperimentConfig& config, const world::WorldSpec& spec);
+void writeDoorStatesCsv(const std::string& file, const world::WorldSpec& spec,
+                        const std::vector<DoorStateRow>& rows);
 
 std::string oracleCsvHeader();
 void writeOracleCsv(const std::string& file, const std::vector<OracleRow>& rows);

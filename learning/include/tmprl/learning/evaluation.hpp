@@ -3,6 +3,8 @@
 // motion length as the motion planner measures it, and its execution time over many seeded
 // executions from a start landmark.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,16 @@ struct PlanMeasurement {
   world::Trajectory first_drive;  ///< the first execution's poses
 };
 
+/// When a plan's executions start. On a calendar (doors that follow traces), execution e of E
+/// starts at time_of_day + spread·((e + 1/2)/E − 1/2) on calendar day `day` (World::setDay) of a
+/// calendar whose day 0 is `date` (unset: the world's own, WorldSpec::calendarOrigin).
+struct MeasureClock {
+  double time_of_day = world::kDefaultTimeOfDay;
+  double spread = 0.0;
+  std::optional<std::int64_t> date;
+  int day = 0;
+};
+
 /// Executes `actions` (e.g. {"approach(door_top)", "open_door(door_top)", ...}) `executions`
 /// times from `from_landmark`, each in a world reset with its own seed derived from `seed`.
 /// Throws std::invalid_argument for an unknown or inapplicable action.
@@ -30,5 +42,8 @@ PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std
                             const std::string& from_landmark, int executions, std::uint64_t seed,
                             const ExecutionParams& params = {},
                             double time_of_day = world::kDefaultTimeOfDay);
+PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& actions,
+                            const std::string& from_landmark, int executions, std::uint64_t seed,
+                            const ExecutionParams& params, const MeasureClock& clock);
 
 }  // namespace tmprl::learning

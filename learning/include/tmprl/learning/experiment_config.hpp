@@ -5,6 +5,7 @@
 // values are file:line:col errors, and the tasks are checked against the world.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,16 @@ struct Deployment {
   std::vector<DeploymentTask> tasks;
   double gap_min = 600.0, gap_max = 600.0;  ///< s between a task's end and the next's start
   int oracle_executions = 10;               ///< seeded executions per plan and window
+  /// The calendar (docs/deployment.md): the date of day 1, as unix midnight UTC; unset: the
+  /// world's own (the first midnight of its earliest door-state trace, else 1970-01-01).
+  std::optional<std::int64_t> start_date;
+  bool weekdays_only = false;  ///< the days are consecutive weekdays: Saturdays and Sundays are skipped
+  int quick_days = 1;          ///< the days `tmprl deploy --quick` runs
+  /// On a calendar (doors that follow traces), the oracle's longest window, seconds.
+  double oracle_window = 3600.0;
+  /// The calendar day (whole days after `origin`, the midnight of the calendar's day 0) that
+  /// deployment day `day` (1, 2, ...) falls on.
+  int calendarDay(int day, std::int64_t origin) const;
   /// The bucket of the working day that a moment falls in, of `buckets` equal slices.
   int bucketOf(double time_of_day, int buckets) const;
 };

@@ -119,6 +119,8 @@ class World {
   double unixTime() const { return static_cast<double>(date_ + day_ * world::kDaySeconds) + timeOfDay(); }
   /// Which day of the calendar the clock's first midnight is (0: day 0); kept across resets.
   void setDay(int day) { day_ = day; }
+  /// Unix midnight of the calendar's day 0.
+  std::int64_t calendarOrigin() const { return date_; }
   int day() const { return day_; }
 
   // --- the robot ----------------------------------------------------------------------------

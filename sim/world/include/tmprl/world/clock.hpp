@@ -3,6 +3,7 @@
 // windows of the day say when a crowd walks or which open-time distribution a door follows.
 // Written `HH:MM` or `HH:MM:SS` (24-hour; "24:00" is the end of the day).
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -20,6 +21,17 @@ std::string formatTimeOfDay(double seconds);
 std::string formatClock(double seconds_of_day);
 /// The time of day of an absolute time (seconds since the first midnight): [0, 86400).
 double timeOfDay(double seconds);
+
+/// Dates of the calendar (docs/deployment.md, "The calendar"): midnight UTC in unix seconds.
+/// Unix midnight of "YYYY-MM-DD" (a real date of the proleptic Gregorian calendar); nullopt when
+/// malformed or not a date.
+std::optional<std::int64_t> parseDate(const std::string& text);
+/// "YYYY-MM-DD" of the day that holds unix time `t`.
+std::string formatDate(std::int64_t t);
+/// The day of the week of unix time `t`: 0 Monday ... 6 Sunday.
+int weekdayOf(std::int64_t t);
+/// "mon" ... "sun" for 0 ... 6.
+const char* weekdayName(int weekday);
 
 /// A span of the day, [from, to), in seconds since midnight (0 <= from < to <= 86400).
 struct TimeWindow {

@@ -244,6 +244,13 @@ struct WorldSpec {
   std::optional<Pose2> placePose(const std::string& name, std::string* error = nullptr) const;
   /// Whether anyone ever walks in this world.
   bool hasPeople() const { return !people.empty() || !crowds.empty(); }
+  /// The door-state traces of a door, in its base open time and its windows (null-free).
+  std::vector<const DoorTrace*> tracesOf(const DoorSpec& door) const;
+  /// Whether any door follows a door-state trace: then what a day holds depends on its date.
+  bool hasTraces() const;
+  /// Midnight (UTC) of the calendar's day 0 unless a config names a date: the first midnight of
+  /// the earliest door-state trace, or 0 (1970-01-01) without one.
+  std::int64_t calendarOrigin() const;
   /// The region containing p, or -1.
   int regionAt(const Vec2& p) const;
   bool connected(int region_a, int region_b) const {
