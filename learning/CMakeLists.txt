@@ -22,6 +22,7 @@ add_library(tmprl_learning
   src/recording_read.cpp
   src/nav_env.cpp
   src/nav_batch.cpp
+  src/fremen.cpp
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning
