@@ -23,6 +23,7 @@ add_library(tmprl_learning
   src/nav_env.cpp
   src/nav_batch.cpp
   src/fremen.cpp
+  src/door_prediction.cpp
 )
 add_library(tmprl::learning ALIAS tmprl_learning)
 target_include_directories(tmprl_learning

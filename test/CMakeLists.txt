@@ -160,6 +160,7 @@ add_executable(test_learning
   learning/test_recording.cpp
   learning/test_nav_env.cpp
   learning/test_fremen.cpp
+  learning/test_calendar.cpp
 )
 target_link_libraries(test_learning PRIVATE tmprl::learning fmt::fmt ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_include_directories(test_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/learning/src)

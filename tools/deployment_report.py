@@ -114,6 +114,21 @@ def adaptation_lags(rows, oracle):
     return lags, missed
 
 
+def door_prediction_errors(folder):
+    """Mean squared error per held-out row of door_predictions.csv (written by tmprl deploy for
+    an agent with door models) of each predictor: the mean, the buckets and FreMEn; None without
+    the file or rows."""
+    path = os.path.join(folder, "door_predictions.csv")
+    if not os.path.exists(path):
+        return None
+    rows = list(csv.DictReader(open(path)))
+    if not rows:
+        return None
+    out = {k: mean([(float(r[k]) - int(r["state"])) ** 2 for r in rows]) for k in ("mean", "buckets", "fremen")}
+    out["held-out rows"] = len(rows)
+    return out
+
+
 def social_metrics(folder, agents):
     """Per agent, over its drives (the actions.csv rows with metrics): mean SPL, path irregularity,
     jerk and personal-space compliance (weighted by the drives' times), the nearest any person came
@@ -184,11 +199,16 @@ def main(folder):
     # Plans and rewards against the time of day.
     for a in agents:
         fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 2.0 + 0.5 * days + 3), height_ratios=[days, 3])
+        # One call per strip and plan, and per plan: thousands of episodes draw in a second.
+        bars, points = defaultdict(list), defaultdict(list)
         for e in by_agent[a]:
             if e["run"] == runs[0]:
-                top.broken_barh([(e["t"] / 3600, float(e["sim_time"]) / 3600)], (e["day"] - 0.4, 0.8),
-                                color=colours[plan_label(e["plan"])])
-            bottom.scatter(e["t"] / 3600, float(e["reward"]), s=6, color=colours[plan_label(e["plan"])])
+                bars[(e["day"], plan_label(e["plan"]))].append((e["t"] / 3600, float(e["sim_time"]) / 3600))
+            points[plan_label(e["plan"])].append((e["t"] / 3600, float(e["reward"])))
+        for (day, label), spans in bars.items():
+            top.broken_barh(spans, (day - 0.4, 0.8), color=colours[label])
+        for label, xy in points.items():
+            bottom.scatter([x for x, _ in xy], [y for _, y in xy], s=6, color=colours[label])
         top.set_yticks(range(1, days + 1), [f"day {d}" for d in range(1, days + 1)])
         top.invert_yaxis()
         top.set_title(f"{a}: the plan executed, run {runs[0]} (one strip per day)")
@@ -252,12 +272,30 @@ def main(folder):
         claims.append({"claim": f"tmp-rl's regret on its last day (day {days}) is lower than on day 1",
                        "holds": (final < first) if days > 1 else None,
                        "numbers": {"day 1": first, f"day {days}": final}})
+    periodic = [a for a in agents if a == "tmp-rl-fremen"]
+    last_week = list(range(max(1, days - 6), days + 1))
+    week_regret = {a: mean([e["regret"] for e in by_agent[a] if e["day"] in last_week]) for a in agents}
+    if periodic and "tmp-rl" in by_agent and aware:
+        rivals = ["tmp-rl"] + aware
+        claims.append({"claim": f"in the last week (days {last_week[0]}-{days}), the periodic learner's regret per "
+                                f"task is lower than that of {' and '.join(rivals)}",
+                       "holds": (all(week_regret[periodic[0]] < week_regret[r] for r in rivals)
+                                 if days >= 14 else None),
+                       "numbers": {a: week_regret[a] for a in periodic + rivals}})
+    prediction = door_prediction_errors(folder)
+    if periodic:
+        claims.append({"claim": "predicting the doors' states on the held-out week, the periodic model's squared "
+                                "error beats the mean's and the buckets'",
+                       "holds": (prediction["fremen"] < prediction["mean"] and
+                                 prediction["fremen"] < prediction["buckets"]) if prediction else None,
+                       "numbers": prediction or {"held-out rows": 0}})
     json.dump(claims, open(os.path.join(folder, "claims.json"), "w"), indent=2, default=float)
     social = social_metrics(folder, agents)
     write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag, social)
 
     def mark(h):
-        return "**holds**" if h is True else ("**does not hold**" if h is False else "not applicable (one day)")
+        return "**holds**" if h is True else ("**does not hold**" if h is False else
+                                              "not applicable (too few days)")
 
     out = [f"# Deployment report", "",
            f"{len(agents)} agents × {len(runs)} runs × {days} day{'s' if days > 1 else ''}; "

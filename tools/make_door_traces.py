@@ -2,8 +2,8 @@
 """make_door_traces.py --out DIR [options]: a corpus of door-state traces with known rhythms.
 
 Each door gets an occupant with a daily and a weekly rhythm: present on weekdays from an arrival
-to a departure time (drawn per door, jittered per day), often away over lunch, rarely in at
-weekends; while present, whether they answer flips now and then (a two-state Markov chain, so
+to a departure time (drawn per door, jittered per day), often away over lunch, usually away at a
+standing meeting one weekday a week, rarely in at weekends; while present, whether they answer flips now and then (a two-state Markov chain, so
 answers come in runs, as real ones do). Anomaly days break the pattern: a holiday (nobody all
 day), a late start, a day of overtime. Writes DIR/DOOR.txt, one `unix_time state` line per
 sample (docs/deployment.md, "Door-state traces"), and DIR/truth.json with every door's planted
@@ -29,6 +29,10 @@ def occupant(rng):
         "answer_p": rng.uniform(0.75, 0.95),  # while present, the chain's share of answered time
         "run_min": rng.uniform(10.0, 40.0),  # mean length of a run of answers, minutes
         "weekend_p": rng.uniform(0.0, 0.08),  # chance of being in on a weekend day
+        # A weekly rhythm beside the weekend: a standing meeting, away one weekday at one hour.
+        "meeting_day": rng.randrange(5) if rng.random() < 0.8 else None,  # 0: Monday
+        "meeting_h": rng.uniform(9.5, 15.0),
+        "meeting_len_h": rng.uniform(1.0, 2.0),
     }
 
 
@@ -62,6 +66,8 @@ def trace(rng, who, odd, days, period, t0):
             h = k * period / 3600.0
             present = present_day and arrive <= h < leave
             if present and who["lunch_away"] and who["lunch_h"] <= h < who["lunch_h"] + 0.75:
+                present = False
+            if present and day % 7 == who["meeting_day"] and who["meeting_h"] <= h < who["meeting_h"] + who["meeting_len_h"]:
                 present = False
             if not present:
                 state = 0

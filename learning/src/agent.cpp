@@ -13,6 +13,24 @@ namespace {
 constexpr double kPerturbLow = 0.5, kPerturbHigh = 1.5;
 constexpr double kNoBound = -std::numeric_limits<double>::infinity();
 
+// A Gamma(shape, 1) variate for shape >= 1 (Marsaglia and Tsang, "A simple method for generating
+// gamma variables", ACM TOMS 2000).
+double gammaVariate(Rng& rng, double shape) {
+  const double d = shape - 1.0 / 3.0, c = 1.0 / std::sqrt(9.0 * d);
+  for (;;) {
+    const double x = rng.normal(), v0 = 1.0 + c * x;
+    if (v0 <= 0.0) continue;
+    const double v = v0 * v0 * v0, u = rng.uniform();
+    if (std::log(u) < 0.5 * x * x + d - d * v + d * std::log(v)) return d * v;
+  }
+}
+
+// A Beta(a, b) variate for a, b >= 1.
+double betaVariate(Rng& rng, double a, double b) {
+  const double x = gammaVariate(rng, a), y = gammaVariate(rng, b);
+  return x / (x + y);
+}
+
 planning::RhoDefaults defaultsFor(AgentKind kind, const AgentParams& p) {
   planning::RhoDefaults d;
   d.motion_distance = kind != AgentKind::TpRl;
@@ -77,6 +95,42 @@ Agent::Agent(AgentKind kind, const planning::SymbolicDomain& domain, planning::T
   if (kind != AgentKind::TpRl && !motion)
     throw std::invalid_argument("tmp and tmp-rl agents need a motion planner");
   if (params.time_buckets < 1) throw std::invalid_argument("an agent needs at least one time bucket");
+  if (params.door_model_order > 0)
+    door_models_.assign(static_cast<std::size_t>(domain.numDoors()),
+                        DoorModel{FremenModel(params.door_model_order)});
+}
+
+void Agent::setClock(double unix_time) {
+  for (DoorModel& m : door_models_) {
+    const double p = m.answers.predict(unix_time), n = m.answers.samples();
+    m.drawn = betaVariate(explore_, 1.0 + n * p, 1.0 + n * (1.0 - p));
+  }
+}
+
+const FremenModel* Agent::doorModel(int door) const {
+  return door >= 0 && door < static_cast<int>(door_models_.size()) ? &door_models_[door].answers : nullptr;
+}
+
+void Agent::observeDoor(int door, double unix_time, double wait, bool opened, double reward) {
+  if (kind_ == AgentKind::Tmp || door < 0 || door >= static_cast<int>(door_models_.size())) return;
+  DoorModel& m = door_models_[door];
+  const int answered = opened && wait <= params_.answered_within ? 1 : 0;
+  for (const StateSample& x : answerSamples(unix_time, wait, opened, params_.answered_within))
+    m.answers.add(x.t, x.state);
+  m.reward_sum[answered] += reward;
+  ++m.count[answered];
+}
+
+double Agent::value(const StateKey& s, const Action& a) const {
+  const double fact = current().fact(s, a);
+  if (a.type != planning::ActionType::OpenDoor || door_models_.empty()) return fact;
+  const DoorModel& m = door_models_[a.door];
+  if (m.answers.samples() == 0) return fact;
+  // Until the robot has seen the case: an answered door costs the planner's default for
+  // open_door, an unanswered one what open_door has cost so far.
+  const double answered = m.count[1] > 0 ? m.reward_sum[1] / m.count[1] : current().defaults().open_door;
+  const double unanswered = m.count[0] > 0 ? m.reward_sum[0] / m.count[0] : fact;
+  return m.drawn * answered + (1.0 - m.drawn) * unanswered;
 }
 
 void Agent::setBucket(int bucket) {
@@ -87,7 +141,7 @@ void Agent::setBucket(int bucket) {
 
 double Agent::quality(const planning::Plan& plan) const {
   double q = 0.0;
-  for (const auto& step : plan.steps) q += current().fact(step.key, step.action);
+  for (const auto& step : plan.steps) q += value(step.key, step.action);
   return q;
 }
 
@@ -98,19 +152,27 @@ planning::PlanResult Agent::search(const Task& task, double bound, Values values
   req.defaults = current().defaults();
   req.bound = bound;
   req.horizon = params_.horizon;
-  planning::RhoTable perturbed;
+  planning::RhoTable table;
   if (values == Values::Perturbed) {
     // Every value, learned or default, times a factor from U(low, high), in a fixed order.
     for (const StateKey& k : domain_.allKeys())
       for (const Action& a : domain_.actions())
-        perturbed.set(k, a, current().fact(k, a) * explore_.uniform(kPerturbLow, kPerturbHigh));
-    req.rho = &perturbed;
+        table.set(k, a, value(k, a) * explore_.uniform(kPerturbLow, kPerturbHigh));
+    req.rho = &table;
+  } else if (!door_models_.empty()) {
+    // The learned facts, with open_door's from the door models at the clock.
+    table = current().facts();
+    for (const StateKey& k : domain_.allKeys())
+      for (const Action& a : domain_.actions())
+        if (a.type == planning::ActionType::OpenDoor && door_models_[a.door].answers.samples() > 0)
+          table.set(k, a, value(k, a));
+    req.rho = &table;
   } else {
     req.rho = &current().facts();
   }
   planning::PlanResult r = planner_.plan(req);
   // The plan's step values are the planner's view; report them under the real values.
-  for (auto& step : r.plan.steps) step.rho = current().fact(step.key, step.action);
+  for (auto& step : r.plan.steps) step.rho = value(step.key, step.action);
   r.plan.quality = quality(r.plan);
   return r;
 }
@@ -151,7 +213,7 @@ EpisodePlan Agent::taskMotionPlan(const Task& task, double bound) {
     b = quality(out.plan);
   }
   out.plan.quality = quality(out.plan);
-  for (auto& step : out.plan.steps) step.rho = current().fact(step.key, step.action);
+  for (auto& step : out.plan.steps) step.rho = value(step.key, step.action);
   return out;
 }
 
@@ -197,6 +259,8 @@ void Agent::observe(const StateKey& s, const Action& a, double reward, const Sta
 void Agent::resetValues() {
   for (RLearner& l : learners_) l.clear();
   incumbent_.clear();
+  if (!door_models_.empty())
+    door_models_.assign(door_models_.size(), DoorModel{FremenModel(params_.door_model_order)});
 }
 
 }  // namespace tmprl::learning

@@ -58,37 +58,59 @@ std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::Wor
   const auto windows = dated ? changeWindows(spec, d.day_start, d.day_end, d.oracle_window)
                              : changeWindows(spec, d.day_start, d.day_end);
   const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
-  struct Cell {
+  // A unit of work: one plan of one task on one day, in every window (undated: in one window),
+  // measured in one world; rows are task x day x window x plan.
+  struct Unit {
     const DeploymentTask* task;
     int day;
-    std::size_t window, plan;
+    std::size_t first_window, windows, plan, row;
   };
-  std::vector<Cell> cells;
+  std::vector<Unit> units;
+  std::size_t row = 0;
   for (const auto& t : d.tasks)
-    for (int day = dated ? 1 : 0; day <= (dated ? d.days : 0); ++day)
-      for (std::size_t w = 0; w < windows.size(); ++w)
-        for (std::size_t p = 0; p < t.plans.size(); ++p) cells.push_back({&t, day, w, p});
-  std::vector<OracleRow> rows(cells.size());
+    for (int day = dated ? 1 : 0; day <= (dated ? d.days : 0); ++day) {
+      const std::size_t P = t.plans.size();
+      if (dated)
+        for (std::size_t p = 0; p < P; ++p) units.push_back({&t, day, 0, windows.size(), p, row + p});
+      else
+        for (std::size_t w = 0; w < windows.size(); ++w)
+          for (std::size_t p = 0; p < P; ++p) units.push_back({&t, day, w, 1, p, row + w * P + p});
+      row += windows.size() * P;
+    }
+  std::vector<OracleRow> rows(row);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < cells.size();) {
-      const Cell& cell = cells[i];
-      const TaskSpec& task = c.tasks[cell.task->task];
-      const world::TimeWindow& w = windows[cell.window];
+    for (std::size_t i; (i = next.fetch_add(1)) < units.size();) {
+      const Unit& u = units[i];
+      const TaskSpec& task = c.tasks[u.task->task];
+      const std::size_t P = u.task->plans.size();
       // Executions start in the middle of the window, each with its own seeded world; on a
-      // calendar, spread over the window on the day's date.
-      MeasureClock clock;
-      clock.time_of_day = 0.5 * (w.from + w.to);
-      std::uint64_t seed = seeds::oracle(c.seed, task.name, static_cast<int>(cell.window));
-      if (dated) {
-        clock.spread = w.to - w.from;
-        clock.date = origin;
-        clock.day = d.calendarDay(cell.day, origin);
-        seed = seeds::oracle(c.seed, task.name, cell.day, static_cast<int>(cell.window));
+      // calendar, spread over the window on the day's date, a day's windows in one world.
+      std::vector<MeasureClock> clocks;
+      std::vector<std::uint64_t> clock_seeds;
+      for (std::size_t w = u.first_window; w < u.first_window + u.windows; ++w) {
+        MeasureClock clock;
+        clock.time_of_day = 0.5 * (windows[w].from + windows[w].to);
+        if (dated) {
+          clock.spread = windows[w].to - windows[w].from;
+          clock.date = origin;
+          clock.day = d.calendarDay(u.day, origin);
+        }
+        clocks.push_back(clock);
+        clock_seeds.push_back(dated ? seeds::oracle(c.seed, task.name, u.day, static_cast<int>(w))
+                                    : seeds::oracle(c.seed, task.name, static_cast<int>(w)));
       }
-      const auto m = measurePlan(spec, planThroughDoors(cell.task->plans[cell.plan]), task.from,
-                                 d.oracle_executions, seed, c.execution, clock);
-      rows[i] = {task.name, cell.day, w, m.plan, m.executions, m.successes, m.cost_mean, m.time_mean, false};
+      const std::uint64_t world_seed =
+          dated ? seeds::oracle(c.seed, task.name, u.day, -1 - static_cast<int>(u.plan))
+                : clock_seeds.front();
+      const auto ms = measurePlanAt(spec, planThroughDoors(u.task->plans[u.plan]), task.from,
+                                    d.oracle_executions, world_seed, c.execution, clocks, clock_seeds);
+      for (std::size_t k = 0; k < ms.size(); ++k) {
+        const auto& m = ms[k];
+        rows[u.row + k * P] = {task.name,   u.day,        windows[u.first_window + k],
+                               m.plan,      m.executions, m.successes,
+                               m.cost_mean, m.time_mean,  false};
+      }
     }
   };
   std::vector<std::thread> pool;

@@ -26,6 +26,10 @@ void readLearning(world::yaml::Context& ctx, const YAML::Node& node, ExperimentC
   m.read("failure_reward", c.execution.failure_reward);
   m.read("motion_failure_reward", c.agent.motion_failure_reward);
   m.readPositive("door_timeout", c.execution.door_timeout);
+  m.read("fremen_order", c.fremen_order);
+  if (c.fremen_order < 1)
+    ctx.error(m.get("fremen_order"), m.pathOf("fremen_order"), "fremen_order must be at least 1");
+  m.readPositive("answered_within", c.agent.answered_within);
   if (const YAML::Node u = m.get("motion_units"); u.IsDefined()) {
     const auto s = world::yaml::toString(ctx, u, m.pathOf("motion_units"));
     if (s && *s == "metres")
@@ -43,6 +47,9 @@ void readLearning(world::yaml::Context& ctx, const YAML::Node& node, ExperimentC
 
 using world::yaml::Context;
 
+// tmp-rl whose open_door values come from FreMEn door models (agent.hpp).
+constexpr const char* kFremenAgent = "tmp-rl-fremen";
+
 // "tmp-rl-tK": tmp-rl whose values are kept per bucket of the day, K >= 1.
 std::optional<int> timeBucketsOf(const std::string& name) {
   const std::string prefix = "tmp-rl-t";
@@ -55,6 +62,7 @@ std::optional<int> timeBucketsOf(const std::string& name) {
 void readAgents(Context& ctx, const YAML::Node& agents, ExperimentConfig& c) {
   c.agents.clear();
   c.time_buckets.clear();
+  c.door_models.clear();
   if (!agents.IsSequence())
     ctx.error(agents, "agents", "agents must be a list such as [tmp, tp-rl, tmp-rl]");
   else
@@ -65,13 +73,19 @@ void readAgents(Context& ctx, const YAML::Node& agents, ExperimentConfig& c) {
       if (const auto k = parseAgent(*name)) {
         c.agents.push_back(*k);
         c.time_buckets.push_back(1);
+        c.door_models.push_back(false);
       } else if (const auto buckets = timeBucketsOf(*name)) {
         if (*buckets < 1) ctx.error(agents[i], path, "tmp-rl-tK needs K >= 1 time buckets, not " + *name);
         c.agents.push_back(AgentKind::TmpRl);
         c.time_buckets.push_back(*buckets);
+        c.door_models.push_back(false);
+      } else if (*name == kFremenAgent) {
+        c.agents.push_back(AgentKind::TmpRl);
+        c.time_buckets.push_back(1);
+        c.door_models.push_back(true);
       } else {
         ctx.error(agents[i], path,
-                  "unknown agent '" + *name + "' (expected tmp, tp-rl, tmp-rl or tmp-rl-tK)");
+                  "unknown agent '" + *name + "' (expected tmp, tp-rl, tmp-rl, tmp-rl-tK or tmp-rl-fremen)");
       }
     }
   if (agents.IsSequence() && agents.size() == 0) ctx.error(agents, "agents", "agents is empty");
@@ -127,6 +141,42 @@ void readSchedule(Context& ctx, const YAML::Node& sched, ExperimentConfig& c) {
     }
 }
 
+// `open_times: {DOOR: {mean: M, stddev: S[, trace: FILE]}, ...}`, FILE beside the config or
+// under the project's data folder.
+void readOpenTimes(Context& ctx, const YAML::Node& node, const std::string& path, Deployment& d) {
+  if (!node.IsMap()) {
+    ctx.error(node, path,
+              "open_times maps door names to {mean: seconds, stddev: seconds} with an optional trace: FILE");
+    return;
+  }
+  const fs::path beside = fs::path(ctx.file()).parent_path();
+  for (const auto& entry : node) {
+    DoorOpenTimeOverride o;
+    o.door = entry.first.Scalar();
+    o.where = ctx.at(entry.first);
+    const std::string at = path + "." + o.door;
+    world::yaml::MapReader r(ctx, entry.second, at);
+    if (!r.valid()) continue;
+    std::string file;
+    r.read("trace", file);
+    r.readNonNegative("mean", o.open_time.mean, world::yaml::Key::Required);
+    r.readNonNegative("stddev", o.open_time.stddev, world::yaml::Key::Required);
+    r.finish();
+    if (file.empty()) {
+      d.open_times.push_back(o);
+      continue;
+    }
+    std::vector<world::Diagnostic> problems;
+    o.open_time.trace = world::readDoorTrace(world::resolveDataPath(file, beside), problems);
+    for (auto& p : problems) {
+      if (p.where.line == 0) p.where = ctx.at(r.get("trace"));  // unreadable: where it is named
+      p.path = r.pathOf("trace");
+      ctx.diagnostics().push_back(p);
+    }
+    d.open_times.push_back(o);
+  }
+}
+
 // The world, resolved beside the config first, and the tasks against it.
 void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
   world::yaml::MapReader m(ctx, node, "deployment");
@@ -170,8 +220,13 @@ void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
   m.read("weekdays_only", d.weekdays_only);
   m.read("quick_days", d.quick_days);
   m.readPositive("oracle_window", d.oracle_window);
+  if (const YAML::Node traces = m.get("open_times"); traces.IsDefined())
+    readOpenTimes(ctx, traces, m.pathOf("open_times"), d);
   if (d.quick_days < 1)
     ctx.error(m.get("quick_days"), m.pathOf("quick_days"), "quick_days must be at least 1");
+  m.read("quick_runs", d.quick_runs);
+  if (d.quick_runs < 1)
+    ctx.error(m.get("quick_runs"), m.pathOf("quick_runs"), "quick_runs must be at least 1");
   m.read("oracle_executions", d.oracle_executions);
   if (d.oracle_executions < 1)
     ctx.error(m.get("oracle_executions"), m.pathOf("oracle_executions"),
@@ -227,6 +282,8 @@ void checkAgainstWorld(Context& ctx, const std::string& file_name, ExperimentCon
   }
   c.world = world_path.string();
   const world::WorldSpec w = world::loadWorld(c.world);
+  for (const auto& o : c.deployment.open_times)
+    if (w.doorIndex(o.door) < 0) ctx.error(o.where, "deployment.open_times", w.unknownDoor(o.door));
   for (const auto& t : c.tasks) {
     if (w.landmarkIndex(t.from) < 0)
       ctx.error(t.where, "tasks", "task '" + t.name + "': " + w.unknownLandmark(t.from));
@@ -242,6 +299,16 @@ void checkAgainstWorld(Context& ctx, const std::string& file_name, ExperimentCon
 }
 }  // namespace
 
+world::WorldSpec experimentWorld(const ExperimentConfig& c) {
+  world::WorldSpec spec = world::loadWorld(c.world);
+  for (const auto& o : c.deployment.open_times) {
+    world::DoorSpec& door = spec.doors.at(static_cast<std::size_t>(spec.doorIndex(o.door)));
+    door.open_time = o.open_time;
+    door.open_windows.clear();
+  }
+  return spec;
+}
+
 std::vector<ScheduleItem> ExperimentConfig::effectiveSchedule() const {
   if (!schedule.empty()) return schedule;
   ScheduleItem only;
@@ -255,6 +322,7 @@ std::string ExperimentConfig::jobName(int job) const {
 }
 
 std::string ExperimentConfig::agentName(int agent) const {
+  if (agent < static_cast<int>(door_models.size()) && door_models[agent]) return kFremenAgent;
   const int k = agent < static_cast<int>(time_buckets.size()) ? time_buckets[agent] : 1;
   return k > 1 ? fmt::format("tmp-rl-t{}", k) : toString(agents[agent]);
 }
@@ -265,9 +333,10 @@ int Deployment::calendarDay(int day, std::int64_t origin) const {
   auto weekend = [&](int k) { return world::weekdayOf(origin + k * world::kDaySeconds) >= 5; };
   if (!weekdays_only) return offset + day - 1;
   while (weekend(offset)) ++offset;
-  for (int d = 1; d < day; ++d) do
-      ++offset;
-    while (weekend(offset));
+  for (int d = 1; d < day; ++d) {
+    ++offset;
+    while (weekend(offset)) ++offset;
+  }
   return offset;
 }
 

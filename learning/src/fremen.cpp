@@ -21,6 +21,11 @@ double angle(double t, double period) {
 }
 }  // namespace
 
+std::vector<StateSample> answerSamples(double t, double wait, bool opened, double answered_within) {
+  if (opened && wait <= answered_within) return {{t, 1.0}};
+  return {{t, 0.0}, {t + wait, opened ? 1.0 : 0.0}};
+}
+
 std::vector<double> FremenModel::defaultPeriods() {
   std::vector<double> p{kWeek};
   for (int k = 2; k <= 6; ++k) p.push_back(kWeek / k);
@@ -85,7 +90,8 @@ void FremenModel::fit() const {
   }
   std::vector<std::size_t> order(k);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return strength[x] > strength[y]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return strength[x] > strength[y]; });
   order.resize(static_cast<std::size_t>(order_));
   // Least squares over the samples for μ and the chosen components.
   std::vector<std::size_t> cols{0};

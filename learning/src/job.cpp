@@ -65,6 +65,7 @@ struct EpisodeEnd {
 // action in physics, learn from every transition. Writes its action rows.
 EpisodeEnd runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed) {
   const JobContext& ctx = r.ctx;
+  r.agent.setClock(r.world.unixTime());  // door models predict for the moment of planning
   const EpisodePlan ep = r.agent.plan(task);
   planning::SymbolicState s = ctx.domain.initialState(task.from_landmark);
   EpisodeEnd end;
@@ -81,7 +82,10 @@ EpisodeEnd runEpisode(Run& r, const Task& task, int episode, std::uint64_t seed)
     const auto next = ctx.domain.apply(s, a);
     TMPRL_CHECK(next.has_value(),
                 "the planner's plan has " + ctx.domain.actionName(a) + " where it does not apply");
+    const double asked_at = r.world.unixTime();
     const ActionOutcome o = r.executor.execute(s, a);
+    if (a.type == planning::ActionType::OpenDoor)
+      r.agent.observeDoor(a.door, asked_at, o.sim_time, o.success(), o.reward);
     const bool terminal = !o.success() || next->in == task.goal_region || k + 1 == ep.plan.steps.size();
     r.agent.observe(s.key(), a, o.reward, next->key(), successor(terminal));
     row.reward += o.reward;
@@ -160,6 +164,7 @@ class Job {
   static AgentParams paramsOf(const ExperimentConfig& c, int agent_index) {
     AgentParams params = c.agent;
     params.time_buckets = c.time_buckets.at(agent_index);
+    params.door_model_order = c.door_models.at(agent_index) ? c.fremen_order : 0;
     return params;
   }
 
@@ -279,8 +284,7 @@ class Job {
 
 }  // namespace
 
-JobContext::JobContext(const ExperimentConfig& c)
-    : config(c), spec(world::loadWorld(c.world)), domain(spec) {}
+JobContext::JobContext(const ExperimentConfig& c) : config(c), spec(experimentWorld(c)), domain(spec) {}
 
 JobEnd runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, const fs::path& parts,
               std::atomic<int>& budget, std::atomic<int>& episodes_done) {

@@ -268,16 +268,27 @@ Row CsvDecoder<Row>::operator()(const std::string& line) const {
 template class CsvDecoder<EpisodeRow>;
 template class CsvDecoder<ActionRow>;
 
-std::vector<EpisodeRow> readEpisodeRows(const std::filesystem::path& file) {
+namespace {
+template <class Row>
+std::vector<Row> readRows(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file.string());
   std::string line;
   std::getline(in, line);
-  const CsvDecoder<EpisodeRow> decode(line);
-  std::vector<EpisodeRow> rows;
+  const CsvDecoder<Row> decode(line);
+  std::vector<Row> rows;
   while (std::getline(in, line))
     if (!line.empty()) rows.push_back(decode(line));
   return rows;
+}
+}  // namespace
+
+std::vector<EpisodeRow> readEpisodeRows(const std::filesystem::path& file) {
+  return readRows<EpisodeRow>(file);
+}
+
+std::vector<ActionRow> readActionRows(const std::filesystem::path& file) {
+  return readRows<ActionRow>(file);
 }
 
 }  // namespace tmprl::learning

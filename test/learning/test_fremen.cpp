@@ -27,7 +27,9 @@ double planted(double t) {
 struct Buckets {
   double sum[4] = {0, 0, 0, 0};
   int n[4] = {0, 0, 0, 0};
-  static int of(double t) { return std::clamp(static_cast<int>((std::fmod(t, kDay) - 8 * 3600.0) / 9000.0), 0, 3); }
+  static int of(double t) {
+    return std::clamp(static_cast<int>((std::fmod(t, kDay) - 8 * 3600.0) / 9000.0), 0, 3);
+  }
   void add(double t, double s) {
     sum[of(t)] += s;
     ++n[of(t)];
@@ -65,7 +67,8 @@ TEST(Fremen, BeforeAnySampleItSaysHalfAndWithoutPeriodsTheMean) {
 
 TEST(Fremen, PredictsAHeldOutWeekOfADailyAndWeeklyRhythmBetterThanTheMeanAndTheBuckets) {
   std::vector<world::Diagnostic> problems;
-  const auto trace = world::readDoorTrace(TMPRL_SOURCE_DATA_DIR "/test/data/traces/weekday_hours.txt", problems);
+  const auto trace =
+      world::readDoorTrace(TMPRL_SOURCE_DATA_DIR "/test/data/traces/weekday_hours.txt", problems);
   ASSERT_TRUE(trace) << (problems.empty() ? "" : problems.front().message);
   // What a robot sees in week 1: 30 asks a day at random moments of 08:00-18:00, every day.
   FremenModel fremen(3);
@@ -95,4 +98,20 @@ TEST(Fremen, PredictsAHeldOutWeekOfADailyAndWeeklyRhythmBetterThanTheMeanAndTheB
   EXPECT_LT(e_fremen, e_buckets);
   std::printf("held-out squared error per minute: fremen %.3f, buckets %.3f, mean %.3f\n", e_fremen / 4200,
               e_buckets / 4200, e_mean / 4200);
+}
+
+TEST(Fremen, AnAskShowsTheStateWhenAskedAndWhenTheDoorOpenedOrTheRobotGaveUp) {
+  const auto answered = answerSamples(100.0, 6.0, true, 30.0);
+  ASSERT_EQ(answered.size(), 1u);
+  EXPECT_EQ(answered[0].t, 100.0);
+  EXPECT_EQ(answered[0].state, 1.0);
+  const auto late = answerSamples(100.0, 45.0, true, 30.0);  // nobody, then someone came
+  ASSERT_EQ(late.size(), 2u);
+  EXPECT_EQ(late[0].state, 0.0);
+  EXPECT_EQ(late[1].t, 145.0);
+  EXPECT_EQ(late[1].state, 1.0);
+  const auto gave_up = answerSamples(100.0, 120.0, false, 30.0);
+  ASSERT_EQ(gave_up.size(), 2u);
+  EXPECT_EQ(gave_up[1].t, 220.0);
+  EXPECT_EQ(gave_up[1].state, 0.0);
 }

@@ -156,4 +156,12 @@ std::filesystem::path resolveWorldPath(const std::string& name_or_path) {
   return name_or_path;  // loadWorld reports that it cannot be opened
 }
 
+std::filesystem::path resolveDataPath(const std::string& path, const std::filesystem::path& beside) {
+  namespace fs = std::filesystem;
+  if (fs::path(path).is_absolute() || fs::exists(beside / path)) return beside / path;
+  for (const auto& root : dataRoots())
+    if (fs::exists(root / path)) return root / path;
+  return beside / path;
+}
+
 }  // namespace tmprl::world

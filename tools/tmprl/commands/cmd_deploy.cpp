@@ -5,12 +5,14 @@
 // (DIR/oracle.csv: every competitive plan measured in every change window of the day), then
 // DIR/report.md with its pictures and DIR/claims.json, written by tools/deployment_report.py.
 // DIR/door_states.csv holds the doors' ground truth (what each would have done when asked).
-// --quick: 2 runs of `quick_days` days (default 1), 3 oracle executions per plan and window.
+// --quick: `quick_runs` runs (default 2) of `quick_days` days (default 1), 3 oracle executions
+// per plan and window.
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -21,25 +23,28 @@
 #include "commands.hpp"
 #include "media/replay.hpp"
 #include "tmprl/learning/deployment.hpp"
+#include "tmprl/learning/door_prediction.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 namespace tmprl::cli {
 namespace {
 
-// The config of a quick deployment: the same, with 2 runs of `quick_days` days (default 1) and 3
-// oracle executions. The text is rewritten (comments go), so that DIR/config.yaml says what ran.
+// The config of a quick deployment: the same, with `quick_runs` runs (default 2) of `quick_days`
+// days (default 1) and 3 oracle executions. The text is rewritten (comments go), so that DIR/config.yaml says
+// what ran.
 learning::ExperimentConfig quickConfig(const learning::ExperimentConfig& full) {
   YAML::Node root = YAML::Load(full.source_text);
-  root["runs"] = std::min(full.runs, 2);
+  const int runs = std::min(full.runs, full.deployment.quick_runs);
+  root["runs"] = runs;
   const int days = std::min(full.deployment.days, full.deployment.quick_days);
   root["deployment"]["days"] = days;
   root["deployment"]["oracle_executions"] = std::min(full.deployment.oracle_executions, 3);
   YAML::Emitter out;
   out << root;
   return learning::parseExperimentConfig(
-      fmt::format("# {}, quick: {} runs of {} day{} (tmprl deploy --quick)\n{}\n", full.source_file,
-                  std::min(full.runs, 2), days, days > 1 ? "s" : "", out.c_str()),
+      fmt::format("# {}, quick: {} run{} of {} day{} (tmprl deploy --quick)\n{}\n", full.source_file, runs,
+                  runs > 1 ? "s" : "", days, days > 1 ? "s" : "", out.c_str()),
       full.source_file);
 }
 
@@ -63,7 +68,8 @@ void addDeployCommand(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Runs in parallel (default: the machine's cores)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quick", a->quick,
-                "2 runs of the config's quick_days (default 1), 3 oracle executions per plan and window");
+                "The config's quick_runs runs of quick_days days (default 2 of 1), 3 oracle executions per "
+                "plan and window");
   cmd->add_flag("--resume", a->resume, "Keep finished jobs in --out and run the rest");
   cmd->add_flag("--force", a->force, "Replace the results in --out, once the new ones are complete");
   cmd->callback([a] {
@@ -81,9 +87,18 @@ void addDeployCommand(CLI::App& app) {
     runInto(config, folder, options, a->out, [&](const std::string& dir) {
       experiment_s = secondsSince(t0);
       const auto o0 = std::chrono::steady_clock::now();
-      const world::WorldSpec spec = world::loadWorld(config.world);
-      learning::writeDoorStatesCsv((std::filesystem::path(dir) / "door_states.csv").string(), spec,
-                                   learning::doorStates(config, spec));
+      // One episode per agent to watch, linked from the report: rendered beside the oracle.
+      auto replays = std::async(std::launch::async, [&] { return writeAgentReplays(config, dir, dir); });
+      const world::WorldSpec spec = learning::experimentWorld(config);
+      const auto states = learning::doorStates(config, spec);
+      learning::writeDoorStatesCsv((std::filesystem::path(dir) / "door_states.csv").string(), spec, states);
+      // A learner with door models is scored on the held-out days against the truth.
+      const auto predictions = learning::predictHeldOut(
+          config, spec, learning::readEpisodeRows(std::filesystem::path(dir) / "episodes.csv"),
+          learning::readActionRows(std::filesystem::path(dir) / "actions.csv"), states);
+      if (!predictions.empty())
+        learning::writeDoorPredictionsCsv((std::filesystem::path(dir) / "door_predictions.csv").string(),
+                                          spec, predictions);
       learning::writeOracleCsv((std::filesystem::path(dir) / "oracle.csv").string(),
                                learning::measureOracle(config, spec, a->threads));
       const double oracle_s = secondsSince(o0);
@@ -92,7 +107,7 @@ void addDeployCommand(CLI::App& app) {
                                      {"threads", a->threads},
                                      {"quick", a->quick}};
       std::ofstream(std::filesystem::path(dir) / "deployment-timing.json") << timing.dump(2) << '\n';
-      writeAgentReplays(config, dir, dir);  // one episode per agent to watch, linked from the report
+      replays.get();
       const std::string script = dataDirectory() + "/tools/deployment_report.py";
       const std::string run = fmt::format("/usr/bin/python3 '{}' '{}'", script, dir);
       if (std::system(run.c_str()) != 0) throw ExitError(1, "the report script failed: " + run);

@@ -121,7 +121,7 @@ std::vector<render::LabelledPath> planTrajectories(const ExperimentConfig& c, co
 std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const std::string& dir) {
   const fs::path images = fs::path(dir) / "images";
   fs::create_directories(images);
-  const world::WorldSpec spec = world::loadWorld(c.world);
+  const world::WorldSpec spec = learning::experimentWorld(c);
   const std::vector<EpisodeRow> rows = learning::readEpisodeRows(fs::path(dir) / "episodes.csv");
   render::Renderer renderer(kMapWidth, kMapHeight);
   std::vector<std::string> written;

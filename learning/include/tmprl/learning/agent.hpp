@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "tmprl/learning/fremen.hpp"
 #include "tmprl/learning/r_learner.hpp"
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/rng.hpp"
@@ -50,6 +51,12 @@ struct AgentParams {
   /// learner and incumbents, and an episode plans and learns in the bucket it starts in. 1 is
   /// the paper's agent.
   int time_buckets = 1;
+  /// tmp-rl-fremen (docs/deployment.md, "A learner that knows time repeats"): the order n of a
+  /// FreMEn model per door of whether someone answers it, from which open_door's value comes at
+  /// the moment of planning; 0: open_door's learned value, as every other agent.
+  int door_model_order = 0;
+  /// s: an open_door that opened this soon counts as answered in the door's model.
+  double answered_within = 30.0;
 };
 
 /// The motion length of one navigation action as Algorithm 1 evaluates it: approach(D) with
@@ -97,6 +104,22 @@ class Agent {
   const RLearner& learner() const { return learners_[bucket_]; }
   /// The quality of a plan under the current values.
   double quality(const planning::Plan& plan) const;
+  /// The value the planner gets for (s, a): the learned fact, or for open_door with a door model
+  /// that has samples, the expected reward with the answer probability p drawn for the plan
+  /// (setClock):  p r̄_answered + (1 − p) r̄_unanswered,  each the mean reward observed in that
+  /// case (until it has been: the planner's default for open_door, and the learned fact).
+  double value(const StateKey& s, const Action& a) const;
+
+  /// Door models (door_model_order > 0): the unix time that the next plan is made for. Each door's
+  /// answer probability for that plan is drawn from Beta(1 + n p(t), 1 + n (1 − p(t))), with p(t)
+  /// its FreMEn prediction and n its samples (Thompson sampling: a door the robot knows little
+  /// about is tried now and then, one it knows well is planned by its prediction).
+  void setClock(double unix_time);
+  /// An executed open_door: asked at `unix_time`, waited `wait` s, opened or not, its reward.
+  /// Answered when it opened within answered_within. Nothing without door models.
+  void observeDoor(int door, double unix_time, double wait, bool opened, double reward);
+  /// The door's model, or null without door models.
+  const FremenModel* doorModel(int door) const;
 
  private:
   /// Which values a search plans with: the learned ones, or each times a random factor.
@@ -116,6 +139,15 @@ class Agent {
   std::vector<RLearner> learners_;  // per bucket
   int bucket_ = 0;
   std::map<std::pair<std::string, int>, planning::Plan> incumbent_;  // per task and bucket
+  // Door models (tmp-rl-fremen): per door, its FreMEn model and the rewards of open_door when it
+  // was answered ([1]) and when not ([0]).
+  struct DoorModel {
+    FremenModel answers;
+    double reward_sum[2] = {0.0, 0.0};
+    int count[2] = {0, 0};
+    double drawn = 0.5;  // the answer probability that the current plan is made with
+  };
+  std::vector<DoorModel> door_models_;
 };
 
 }  // namespace tmprl::learning

@@ -45,5 +45,14 @@ PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std
 PlanMeasurement measurePlan(const world::WorldSpec& world, const std::vector<std::string>& actions,
                             const std::string& from_landmark, int executions, std::uint64_t seed,
                             const ExecutionParams& params, const MeasureClock& clock);
+/// One plan at several clocks, in one world and with one motion planner built from `seed` (the
+/// oracle of a calendar measures a day's windows so): clock k's executions are seeded from
+/// clock_seeds[k], and every clock shares clocks.front().date. measurePlan is the case of one.
+std::vector<PlanMeasurement> measurePlanAt(const world::WorldSpec& world,
+                                           const std::vector<std::string>& actions,
+                                           const std::string& from_landmark, int executions,
+                                           std::uint64_t seed, const ExecutionParams& params,
+                                           const std::vector<MeasureClock>& clocks,
+                                           const std::vector<std::uint64_t>& clock_seeds);
 
 }  // namespace tmprl::learning

@@ -13,6 +13,7 @@
 #include "tmprl/learning/executor.hpp"
 #include "tmprl/world/clock.hpp"
 #include "tmprl/world/diagnostics.hpp"
+#include "tmprl/world/world_spec.hpp"
 
 namespace tmprl::learning {
 
@@ -40,6 +41,14 @@ struct DeploymentTask {
   world::SourceLocation where;
 };
 
+/// A door of the world with other open times for the deployment (`deployment.open_times`): a
+/// distribution, or a recorded door-state trace; the world's open times and windows are replaced.
+struct DoorOpenTimeOverride {
+  std::string door;
+  world::OpenTimeSpec open_time;  ///< a distribution, or a trace
+  world::SourceLocation where;
+};
+
 /// Working days (docs/deployment.md): one robot per run lives through `days` days, doing one
 /// drawn task after another from the day's start until its end.
 struct Deployment {
@@ -54,6 +63,8 @@ struct Deployment {
   std::optional<std::int64_t> start_date;
   bool weekdays_only = false;  ///< the days are consecutive weekdays: Saturdays and Sundays are skipped
   int quick_days = 1;          ///< the days `tmprl deploy --quick` runs
+  int quick_runs = 2;          ///< the runs it runs (at most `runs`)
+  std::vector<DoorOpenTimeOverride> open_times;
   /// On a calendar (doors that follow traces), the oracle's longest window, seconds.
   double oracle_window = 3600.0;
   /// The calendar day (whole days after `origin`, the midnight of the calendar's day 0) that
@@ -70,6 +81,9 @@ struct ExperimentConfig {
   std::vector<AgentKind> agents{AgentKind::Tmp, AgentKind::TpRl, AgentKind::TmpRl};
   /// Per agent, the slices of the day its values are kept by (tmp-rl-tK: K; else 1).
   std::vector<int> time_buckets{1, 1, 1};
+  /// Per agent, whether open_door's values come from FreMEn door models (tmp-rl-fremen).
+  std::vector<bool> door_models{false, false, false};
+  int fremen_order = 2;  ///< the door models' n (`learning: fremen_order`)
   int runs = 1;
   int episodes = 10;  ///< per run, when there is no schedule
   std::uint64_t seed = 1;
@@ -89,13 +103,17 @@ struct ExperimentConfig {
   std::vector<ScheduleItem> effectiveSchedule() const;
   /// Episodes per run; for a deployment, which ends with its days, -1.
   int episodesPerRun() const;
-  /// "tmp", "tp-rl", "tmp-rl", or "tmp-rl-tK" for a time-aware tmp-rl with K buckets.
+  /// "tmp", "tp-rl", "tmp-rl", "tmp-rl-tK" for a time-aware tmp-rl with K buckets, or
+  /// "tmp-rl-fremen" for tmp-rl with door models.
   std::string agentName(int agent) const;
   /// Jobs are agent x run, numbered agent-major in config order: the unit of threads and shards.
   int jobs() const { return static_cast<int>(agents.size()) * runs; }
   /// "job0003-tmp-rl-run001": the name of a job's part files and trajectories.
   std::string jobName(int job) const;
 };
+
+/// The config's world as the experiment runs it: loaded, with the deployment's door traces.
+world::WorldSpec experimentWorld(const ExperimentConfig& config);
 
 /// Loads and checks a config; throws world::LoadError with file:line:col diagnostics (the
 /// world's landmarks and regions are checked too).

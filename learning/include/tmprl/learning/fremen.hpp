@@ -26,6 +26,17 @@
 
 namespace tmprl::learning {
 
+/// A sample of a binary state: (unix time, state).
+struct StateSample {
+  double t = 0.0;
+  double state = 0.0;
+};
+
+/// What one open_door shows of whether someone answers the door: asked at t and opened within
+/// `answered_within` seconds, someone answered at t. Otherwise nobody did at t, and at t + wait
+/// either someone did (the door opened then) or still nobody (the robot gave up).
+std::vector<StateSample> answerSamples(double t, double wait, bool opened, double answered_within);
+
 struct FremenComponent {
   double period = 0.0;     ///< seconds
   double amplitude = 0.0;  ///< of the fitted cosine, sqrt(a² + b²)

@@ -88,6 +88,8 @@ extern template class CsvDecoder<ActionRow>;
 
 /// Every row of an episodes.csv.
 std::vector<EpisodeRow> readEpisodeRows(const std::filesystem::path& file);
+/// Every row of an actions.csv.
+std::vector<ActionRow> readActionRows(const std::filesystem::path& file);
 
 /// Splits a CSV line at commas (fields never hold commas: the config refuses task names with
 /// them, and action names have none).

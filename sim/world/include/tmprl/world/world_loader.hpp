@@ -24,6 +24,9 @@ void validateWorld(WorldSpec& spec);
 
 /// Resolves a world argument: an existing path, or a name looked up in the worlds/ folder.
 std::filesystem::path resolveWorldPath(const std::string& name_or_path);
+/// A data file named by a config: `path` if absolute, else beside the config (`beside`/path) when
+/// it is there, else under the project's data folder (as worlds are found), else beside.
+std::filesystem::path resolveDataPath(const std::string& path, const std::filesystem::path& beside);
 
 /// The world files in the worlds/ folder (TMPRL_DATA_DIR first, then the source tree), sorted.
 std::vector<std::filesystem::path> worldFiles();

@@ -1,0 +1,119 @@
+#include "tmprl/learning/door_prediction.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+
+#include "files.hpp"
+#include "tmprl/learning/fremen.hpp"
+
+namespace tmprl::learning {
+namespace {
+// The time-bucket agent's buckets of the working day, against which the periodic model competes.
+constexpr int kBuckets = 4;
+constexpr int kDaysPerWeek = 7;
+}  // namespace
+
+std::vector<DoorObservation> doorObservations(const ExperimentConfig& c, const world::WorldSpec& spec,
+                                              const std::string& agent, int run,
+                                              const std::vector<EpisodeRow>& episodes,
+                                              const std::vector<ActionRow>& actions) {
+  const Deployment& d = c.deployment;
+  const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
+  std::map<int, const EpisodeRow*> starts;  // by episode
+  for (const auto& e : episodes)
+    if (e.agent == agent && e.run == run) starts[e.episode] = &e;
+  std::vector<DoorObservation> out;
+  int episode = -1;
+  double clock = 0.0;  // unix time at the start of the next action
+  for (const auto& a : actions) {
+    if (a.agent != agent || a.run != run) continue;
+    const auto e = starts.find(a.episode);
+    if (e == starts.end()) continue;
+    if (a.episode != episode) {
+      episode = a.episode;
+      const EpisodeRow& row = *e->second;
+      clock = static_cast<double>(origin + d.calendarDay(row.day, origin) * world::kDaySeconds) + row.time_of_day;
+    }
+    const std::string prefix = "open_door(";
+    if (a.action.rfind(prefix, 0) == 0) {
+      const int door = spec.doorIndex(a.action.substr(prefix.size(), a.action.size() - prefix.size() - 1));
+      if (door >= 0) out.push_back({door, clock, a.sim_time, succeeded(a.outcome)});
+    }
+    clock += a.sim_time;
+  }
+  return out;
+}
+
+int heldOutFirstDay(const Deployment& d) {
+  return d.days >= 2 * kDaysPerWeek ? d.days - kDaysPerWeek + 1 : 0;
+}
+
+std::vector<DoorPredictionRow> predictHeldOut(const ExperimentConfig& c, const world::WorldSpec& spec,
+                                              const std::vector<EpisodeRow>& episodes,
+                                              const std::vector<ActionRow>& actions,
+                                              const std::vector<DoorStateRow>& states) {
+  const Deployment& d = c.deployment;
+  const int first = heldOutFirstDay(d);
+  std::vector<DoorPredictionRow> out;
+  if (first == 0) return out;
+  const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
+  const double held_out_from =
+      static_cast<double>(origin + d.calendarDay(first, origin) * world::kDaySeconds);
+  const bool traced = spec.hasTraces();
+  for (int agent = 0; agent < static_cast<int>(c.agents.size()); ++agent) {
+    if (!c.door_models.at(agent)) continue;
+    const std::string name = c.agentName(agent);
+    for (int run = 0; run < c.runs; ++run) {
+      // Per door: the three predictors, fitted on what the run saw before the held-out days.
+      struct Fit {
+        FremenModel fremen;
+        double sum = 0.0, bucket_sum[kBuckets] = {};
+        int n = 0, bucket_n[kBuckets] = {};
+      };
+      std::vector<Fit> fits(spec.doors.size(), Fit{FremenModel(c.fremen_order), 0.0, {}, 0, {}});
+      for (const auto& o : doorObservations(c, spec, name, run, episodes, actions)) {
+        // The samples the door models learn from (answerSamples), seen before the held-out days.
+        for (const StateSample& x : answerSamples(o.unix_time, o.wait, o.opened, c.agent.answered_within)) {
+          if (x.t >= held_out_from) continue;
+          Fit& f = fits[o.door];
+          const int b = d.bucketOf(world::timeOfDay(x.t), kBuckets);
+          f.fremen.add(x.t, x.state);
+          f.sum += x.state;
+          ++f.n;
+          f.bucket_sum[b] += x.state;
+          ++f.bucket_n[b];
+        }
+      }
+      for (const auto& st : states) {
+        if (st.day < first || (traced && spec.tracesOf(spec.doors[st.door]).empty())) continue;
+        const Fit& f = fits[st.door];
+        const int b = d.bucketOf(st.time_of_day, kBuckets);
+        DoorPredictionRow r;
+        r.agent = name;
+        r.run = run;
+        r.door = st.door;
+        r.unix_time = st.unix_time;
+        r.day = st.day;
+        r.state = st.state;
+        r.mean = f.n > 0 ? f.sum / f.n : 0.5;
+        r.buckets = f.bucket_n[b] > 0 ? f.bucket_sum[b] / f.bucket_n[b] : r.mean;
+        r.fremen = f.fremen.predict(static_cast<double>(st.unix_time));
+        r.samples = f.n;
+        out.push_back(r);
+      }
+    }
+  }
+  return out;
+}
+
+void writeDoorPredictionsCsv(const std::string& file, const world::WorldSpec& spec,
+                             const std::vector<DoorPredictionRow>& rows) {
+  std::string text = "agent,run,door,unix_time,day,state,mean,buckets,fremen,samples\n";
+  for (const auto& r : rows)
+    text += fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{}\n", r.agent, r.run, spec.doors[r.door].name,
+                        r.unix_time, r.day, r.state, r.mean, r.buckets, r.fremen, r.samples);
+  writeAtomically(file, text);
+}
+
+}  // namespace tmprl::learning
