@@ -54,7 +54,7 @@ std::vector<std::string> planThroughDoors(const std::vector<std::string>& doors)
 std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::WorldSpec& spec, int threads) {
   const Deployment& d = c.deployment;
   // On a calendar every day is its own (day 1..days); else one day stands for all (day 0).
-  const bool dated = spec.hasTraces();
+  const bool dated = spec.dependsOnDate();
   const auto windows = dated ? changeWindows(spec, d.day_start, d.day_end, d.oracle_window)
                              : changeWindows(spec, d.day_start, d.day_end);
   const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
@@ -144,8 +144,8 @@ std::vector<DoorStateRow> doorStates(const ExperimentConfig& c, const world::Wor
       const std::int64_t midnight = origin + d.calendarDay(day, origin) * world::kDaySeconds;
       const auto first = static_cast<std::int64_t>(std::ceil(d.day_start));
       for (std::int64_t t = first; static_cast<double>(t) < d.day_end; t += step) {
-        const world::OpenTimeSpec& o = door.openTimeAt(static_cast<double>(t));
         const std::int64_t u = midnight + t;
+        const world::OpenTimeSpec& o = door.openTimeAt(static_cast<double>(t), world::weekdayOf(u));
         const int state = o.trace ? o.trace->stateAt(static_cast<double>(u)) : o.never ? 0 : 1;
         rows.push_back({static_cast<int>(k), u, day, static_cast<double>(t), state});
       }

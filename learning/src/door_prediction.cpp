@@ -33,7 +33,8 @@ std::vector<DoorObservation> doorObservations(const ExperimentConfig& c, const w
     if (a.episode != episode) {
       episode = a.episode;
       const EpisodeRow& row = *e->second;
-      clock = static_cast<double>(origin + d.calendarDay(row.day, origin) * world::kDaySeconds) + row.time_of_day;
+      clock =
+          static_cast<double>(origin + d.calendarDay(row.day, origin) * world::kDaySeconds) + row.time_of_day;
     }
     const std::string prefix = "open_door(";
     if (a.action.rfind(prefix, 0) == 0) {
@@ -111,8 +112,9 @@ void writeDoorPredictionsCsv(const std::string& file, const world::WorldSpec& sp
                              const std::vector<DoorPredictionRow>& rows) {
   std::string text = "agent,run,door,unix_time,day,state,mean,buckets,fremen,samples\n";
   for (const auto& r : rows)
-    text += fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{}\n", r.agent, r.run, spec.doors[r.door].name,
-                        r.unix_time, r.day, r.state, r.mean, r.buckets, r.fremen, r.samples);
+    text +=
+        fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{}\n", r.agent, r.run, spec.doors[r.door].name,
+                    r.unix_time, r.day, r.state, r.mean, r.buckets, r.fremen, r.samples);
   writeAtomically(file, text);
 }
 

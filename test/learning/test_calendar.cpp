@@ -28,11 +28,13 @@ constexpr std::int64_t kDay = 86400;
 // working day at `from`, from `start_date`, for `days` days.
 std::string tracedText(const std::string& start_date, int days, const std::string& from = "10:00",
                        const std::string& extra = "", const std::string& agents = "[tmp, tmp-rl-fremen]") {
-  return "world: " + std::string(TMPRL_SOURCE_DATA_DIR) + "/test/data/traces/two_rooms_traced.yaml\nagents: " +
-         agents + "\nruns: 1\nseed: 3\nrecord: none\ndeployment:\n  start_date: \"" + start_date +
-         "\"\n  days: " + std::to_string(days) + "\n  day: {from: \"" + from + "\", to: \"" + from.substr(0, 3) +
-         "04\"}\n  gap: 30\n  oracle_executions: 1\n" + extra +
-         "  tasks:\n    - {name: across, from: home, to: east, plans: [[door]]}\nlearning: {door_timeout: 20}\n";
+  return "world: " + std::string(TMPRL_SOURCE_DATA_DIR) +
+         "/test/data/traces/two_rooms_traced.yaml\nagents: " + agents +
+         "\nruns: 1\nseed: 3\nrecord: none\ndeployment:\n  start_date: \"" + start_date +
+         "\"\n  days: " + std::to_string(days) + "\n  day: {from: \"" + from + "\", to: \"" +
+         from.substr(0, 3) + "04\"}\n  gap: 30\n  oracle_executions: 1\n" + extra +
+         "  tasks:\n    - {name: across, from: home, to: east, plans: [[door]]}\nlearning: {door_timeout: "
+         "20}\n";
 }
 }  // namespace
 
@@ -59,7 +61,7 @@ TEST(Calendar, DaysRunOnFromTheStartDateAndWeekdaysOnlySkipsWeekends) {
   EXPECT_EQ(d.calendarDay(5, kMonday), 4);  // Friday
   EXPECT_EQ(d.calendarDay(6, kMonday), 7);  // the next Monday
   EXPECT_EQ(d.calendarDay(11, kMonday), 14);
-  d.start_date = kMonday + 5 * kDay;       // a Saturday
+  d.start_date = kMonday + 5 * kDay;        // a Saturday
   EXPECT_EQ(d.calendarDay(1, kMonday), 7);  // the first weekday on or after it
   d.weekdays_only = false;
   EXPECT_EQ(d.calendarDay(1, kMonday), 5);
@@ -194,11 +196,29 @@ TEST(Calendar, HeldOutPredictionsUseOnlyWhatCameBefore) {
 }
 
 TEST(Calendar, BadCalendarsGetFileLineColumnErrors) {
-  expectConfigError(tracedText("2026-13-01", 1), "bad.yaml:7:15: error: start_date must be a date YYYY-MM-DD");
-  expectConfigError(tracedText("2026-01-05", 1, "10:00", "  quick_runs: 0\n"), "quick_runs must be at least 1");
+  expectConfigError(tracedText("2026-13-01", 1),
+                    "bad.yaml:7:15: error: start_date must be a date YYYY-MM-DD");
+  expectConfigError(tracedText("2026-01-05", 1, "10:00", "  quick_runs: 0\n"),
+                    "quick_runs must be at least 1");
   expectConfigError(tracedText("2026-01-05", 1, "10:00", "  open_times: {attic: {mean: 5, stddev: 1}}\n"),
                     "unknown door 'attic'");
-  expectConfigError(
-      tracedText("2026-01-05", 1, "10:00", "  open_times: {door: {trace: missing.txt, mean: 5, stddev: 1}}\n"),
-      "missing.txt");
+  expectConfigError(tracedText("2026-01-05", 1, "10:00",
+                               "  open_times: {door: {trace: missing.txt, mean: 5, stddev: 1}}\n"),
+                    "missing.txt");
+}
+
+TEST(Calendar, TheGroundTruthOfDoorsThatFollowWindowsIsWhetherTheyOpenAtAll) {
+  const auto config =
+      loadExperimentConfig(std::string(TMPRL_SOURCE_DATA_DIR) + "/experiments/office-day.yaml");
+  const auto spec = experimentWorld(config);
+  const auto states = doorStates(config, spec);
+  // Every door, every minute of 08:00-18:00 on each of the 5 days.
+  EXPECT_EQ(states.size(), spec.doors.size() * 600u * 5u);
+  const int bottom = spec.doorIndex("door_bottom"), top = spec.doorIndex("door_top");
+  for (const auto& s : states) {
+    if (s.door == bottom)
+      EXPECT_EQ(s.state, s.time_of_day < 17.5 * 3600 ? 1 : 0) << s.time_of_day;  // nobody after 17:30
+    if (s.door == top) EXPECT_EQ(s.state, 1);  // slow at lunch, but answered
+    EXPECT_EQ(s.unix_time, (s.day - 1) * kDay + static_cast<std::int64_t>(s.time_of_day));  // 1970, no traces
+  }
 }

@@ -7,6 +7,7 @@
 #include "tmprl/sim/door_controller.hpp"
 #include "tmprl/sim/world.hpp"
 #include "tmprl/world/world_loader.hpp"
+#include "tmprl/world/world_writer.hpp"
 
 using tmprl::Rng;
 namespace seeds = tmprl::seeds;
@@ -115,4 +116,75 @@ TEST(DoorController, ATracedDoorOpensWhenItsTraceSaysSomeoneAnswers) {
   dated.date = 1767571200 + 5 * 86400;  // the calendar starts on the Saturday
   tmprl::sim::World world(spec, 1, dated);
   EXPECT_DOUBLE_EQ(world.requestOpen(0), 2 * 86400.0) << "09:00 Saturday: Monday 09:00";
+}
+
+TEST(DoorController, AWindowOnSomeDaysHoldsOnlyOnThem) {
+  // Answered at once on weekday mornings; on Monday mornings (a meeting) never; else in 60 s.
+  std::string text = tmprl::test::kTwoRooms;
+  const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
+  text.replace(text.find(old), old.size(),
+               "    open_time:\n"
+               "      - {from: \"09:00\", to: \"12:00\", days: [mon], never: true}\n"
+               "      - {from: \"09:00\", to: \"12:00\", days: [tue, wed, thu, fri], mean: 1, stddev: 0}\n"
+               "      - {mean: 60, stddev: 0}\n");
+  const auto spec = tmprl::world::parseWorld(text, "two_rooms.yaml", TMPRL_TEST_DATA_DIR);
+  EXPECT_TRUE(spec.dependsOnDate());
+  auto delayAt = [&](int day, double time_of_day) {
+    tmprl::sim::WorldConfig c;
+    c.date = 1767571200;  // Monday 2026-01-05
+    tmprl::sim::World world(spec, 1, c);
+    world.setDay(day);
+    world.reset(1, time_of_day);
+    return world.requestOpen(0) - world.time();
+  };
+  EXPECT_TRUE(std::isinf(delayAt(0, 10 * 3600))) << "Monday 10:00: the meeting";
+  EXPECT_DOUBLE_EQ(delayAt(1, 10 * 3600), 1.0) << "Tuesday 10:00";
+  EXPECT_DOUBLE_EQ(delayAt(5, 10 * 3600), 60.0) << "Saturday 10:00: no window holds";
+  EXPECT_DOUBLE_EQ(delayAt(0, 13 * 3600), 60.0) << "Monday 13:00: after the window";
+  EXPECT_TRUE(std::isinf(delayAt(7, 9 * 3600))) << "the next Monday";
+}
+
+TEST(DoorController, DayWindowsAreCheckedAndWrittenBack) {
+  std::string text = tmprl::test::kTwoRooms;
+  const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
+  auto with = [&](const std::string& windows) {
+    std::string t = text;
+    t.replace(t.find(old), old.size(), "    open_time:\n" + windows);
+    return t;
+  };
+  // Windows that overlap in time on no common day are fine; on a common day, not.
+  const auto ok = tmprl::world::parseWorld(
+      with("      - {from: \"09:00\", to: \"12:00\", days: [sat, sun], never: true}\n"
+           "      - {from: \"10:00\", to: \"11:00\", days: [mon], mean: 3, stddev: 1}\n"
+           "      - {mean: 5, stddev: 1}\n"),
+      "ok.yaml", TMPRL_TEST_DATA_DIR);
+  ASSERT_EQ(ok.doors[0].open_windows.size(), 2u);
+  EXPECT_EQ(tmprl::world::daysText(ok.doors[0].open_windows[0].days), "sat, sun");
+  EXPECT_EQ(ok.doors[0].openTimeAt(10.5 * 3600, 0).mean, 3.0);
+  EXPECT_TRUE(ok.doors[0].openTimeAt(10.5 * 3600, 6).never);
+  EXPECT_EQ(ok.doors[0].openTimeAt(10.5 * 3600, 2).mean, 5.0);
+  const auto again = tmprl::world::parseWorld(
+      tmprl::world::worldToYaml(ok, std::string(TMPRL_SOURCE_DATA_DIR) + "/models/segbot.yaml"), "again.yaml",
+      TMPRL_TEST_DATA_DIR);
+  EXPECT_EQ(again.doors[0].open_windows[0].days, ok.doors[0].open_windows[0].days);
+  EXPECT_EQ(again.doors[0].open_windows[1].days, ok.doors[0].open_windows[1].days);
+  auto expectError = [&](const std::string& windows, const std::string& want) {
+    try {
+      tmprl::world::parseWorld(with(windows), "bad.yaml", TMPRL_TEST_DATA_DIR);
+      ADD_FAILURE() << "no error for " << windows;
+    } catch (const tmprl::world::LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  };
+  expectError(
+      "      - {from: \"09:00\", to: \"12:00\", days: [mon, tue], never: true}\n"
+      "      - {from: \"10:00\", to: \"11:00\", days: [tue], mean: 3, stddev: 1}\n"
+      "      - {mean: 5, stddev: 1}\n",
+      "open-time window 10:00-11:00 overlaps 09:00-12:00");
+  expectError(
+      "      - {from: \"09:00\", to: \"12:00\", days: [monday], never: true}\n      - {mean: 5, stddev: 1}\n",
+      "unknown day 'monday'");
+  expectError("      - {from: \"00:00\", to: \"24:00\", days: [mon], mean: 3, stddev: 1}\n",
+              "no open time from 00:00 to 24:00");
+  expectError("      - {days: [mon], mean: 3, stddev: 1}\n", "days belongs to a window");
 }

@@ -22,14 +22,14 @@ double at(const char* hhmm) {
 TEST(DayWorld, DoorsFollowTheWindowThatHoldsTheRequest) {
   const WorldSpec w = loadWorld(tmprl::test::worldPath("office-day"));
   const DoorSpec& top = w.doors[w.doorIndex("door_top")];
-  EXPECT_EQ(top.openTimeAt(at("09:00")).mean, 20.0);
-  EXPECT_EQ(top.openTimeAt(at("12:00")).mean, 90.0);  // the window holds its start
-  EXPECT_EQ(top.openTimeAt(at("12:59")).stddev, 30.0);
-  EXPECT_EQ(top.openTimeAt(at("13:00")).mean, 20.0);  // and not its end
+  EXPECT_EQ(top.openTimeAt(at("09:00"), 0).mean, 20.0);
+  EXPECT_EQ(top.openTimeAt(at("12:00"), 0).mean, 90.0);  // the window holds its start
+  EXPECT_EQ(top.openTimeAt(at("12:59"), 0).stddev, 30.0);
+  EXPECT_EQ(top.openTimeAt(at("13:00"), 0).mean, 20.0);  // and not its end
   const DoorSpec& bottom = w.doors[w.doorIndex("door_bottom")];
-  EXPECT_FALSE(bottom.openTimeAt(at("17:29")).never);
-  EXPECT_TRUE(bottom.openTimeAt(at("17:30")).never);
-  EXPECT_TRUE(bottom.openTimeAt(at("23:59")).never);
+  EXPECT_FALSE(bottom.openTimeAt(at("17:29"), 0).never);
+  EXPECT_TRUE(bottom.openTimeAt(at("17:30"), 0).never);
+  EXPECT_TRUE(bottom.openTimeAt(at("23:59"), 0).never);
   EXPECT_TRUE(w.doors[w.doorIndex("door_1")].open_windows.empty());
 }
 

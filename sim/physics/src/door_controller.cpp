@@ -1,5 +1,7 @@
 #include "tmprl/sim/door_controller.hpp"
 
+#include <cmath>
+
 namespace tmprl::sim {
 
 const char* toString(DoorState s) {
@@ -37,8 +39,9 @@ double DoorController::request(int d, double now, double time_of_day, double uni
   Door& door = doors_.at(d);
   if (door.state == DoorState::Closed) {
     const OpenTimeSpec* spec = &door.spec;
+    const int weekday = world::weekdayOf(static_cast<std::int64_t>(std::floor(unix_time)));
     for (const auto& w : door.windows)
-      if (w.window.contains(time_of_day)) spec = &w.open_time;
+      if (w.holds(time_of_day, weekday)) spec = &w.open_time;
     door.state = DoorState::Opening;
     if (spec->trace && !spec->trace->stateAt(unix_time))
       door.open_at = now + (spec->trace->nextAnswered(unix_time) - unix_time);  // nobody there yet

@@ -37,15 +37,38 @@ struct Written {
   TimeWindow window;
   SourceLocation where;
   std::string path;
+  std::uint8_t days = kEveryDay;
 };
 
-// Windows must not overlap: the later one written is reported.
+// Windows must not overlap on a day they share: the later one written is reported.
 void checkOverlaps(Context& ctx, const std::vector<Written>& windows, const std::string& what) {
   for (std::size_t i = 0; i < windows.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (windows[i].window.overlaps(windows[j].window))
+      if (windows[i].window.overlaps(windows[j].window) && (windows[i].days & windows[j].days))
         ctx.error(windows[i].where, windows[i].path,
                   what + " window " + windows[i].window.text() + " overlaps " + windows[j].window.text());
+}
+
+// `days: [mon, tue, ...]` of a window: the set of weekdays (every day when absent).
+std::uint8_t readDays(Context& ctx, MapReader& r) {
+  const YAML::Node n = r.get("days");
+  if (!n.IsDefined()) return kEveryDay;
+  if (!n.IsSequence() || n.size() == 0) {
+    ctx.error(n, r.pathOf("days"), "days is a non-empty list such as [mon, tue, wed, thu, fri]");
+    return kEveryDay;
+  }
+  std::uint8_t days = 0;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string name = n[i].IsScalar() ? n[i].Scalar() : "";
+    int k = 0;
+    while (k < 7 && name != weekdayName(k)) ++k;
+    if (k == 7)
+      ctx.error(n[i], indexPath(r.pathOf("days"), i),
+                "unknown day '" + name + "' (expected mon, tue, wed, thu, fri, sat or sun)");
+    else
+      days |= static_cast<std::uint8_t>(1u << k);
+  }
+  return days;
 }
 
 void readDistribution(MapReader& r, OpenTimeSpec& out) {
@@ -67,6 +90,9 @@ void readOpenWindows(Context& ctx, const YAML::Node& list, const std::string& pa
     if (!r.valid()) continue;
     if (!r.has("from") && !r.has("to")) {
       // The rest of the day.
+      if (r.has("days"))
+        ctx.error(r.get("days"), r.pathOf("days"),
+                  "days belongs to a window; give it {from, to} (00:00 to 24:00)");
       if (has_base) ctx.error(r.node(), r.path(), "a second open time without a window; give it {from, to}");
       has_base = true;
       readDistribution(r, out.base);
@@ -76,20 +102,22 @@ void readOpenWindows(Context& ctx, const YAML::Node& list, const std::string& pa
     OpenTimeWindow w;
     w.where = r.where();
     const auto window = readWindow(ctx, r);
+    w.days = readDays(ctx, r);
     readDistribution(r, w.open_time);
     r.finish();
     if (!window) continue;
     w.window = *window;
-    seen.push_back({w.window, w.where, r.path()});
+    seen.push_back({w.window, w.where, r.path(), w.days});
     out.windows.push_back(w);
   }
   checkOverlaps(ctx, seen, "open-time");
   std::sort(out.windows.begin(), out.windows.end(),
             [](const OpenTimeWindow& a, const OpenTimeWindow& b) { return a.window.from < b.window.from; });
   if (has_base || ctx.failed()) return;
-  // Without a default, the windows must hold the whole day.
+  // Without a default, the windows of every day must hold the whole day.
   double covered = 0.0, gap_end = kSecondsPerDay;
   for (const auto& w : out.windows) {
+    if (w.days != kEveryDay) continue;
     if (w.window.from > covered) {
       gap_end = w.window.from;
       break;

@@ -71,6 +71,21 @@ bool WorldSpec::hasTraces() const {
   return std::any_of(doors.begin(), doors.end(), [&](const DoorSpec& d) { return !tracesOf(d).empty(); });
 }
 
+bool WorldSpec::dependsOnDate() const {
+  for (const auto& d : doors)
+    for (const auto& w : d.open_windows)
+      if (w.days != kEveryDay) return true;
+  return hasTraces();
+}
+
+std::string daysText(std::uint8_t days) {
+  if (days == kEveryDay) return "every day";
+  std::string out;
+  for (int k = 0; k < 7; ++k)
+    if (days >> k & 1) out += std::string(out.empty() ? "" : ", ") + weekdayName(k);
+  return out;
+}
+
 std::int64_t WorldSpec::calendarOrigin() const {
   std::optional<std::int64_t> earliest;
   for (const auto& d : doors)

@@ -35,7 +35,8 @@ std::string openTime(const DoorSpec& d) {
   std::string out = "[";
   for (const auto& w : d.open_windows)
     out += "{from: \"" + formatClock(w.window.from) + "\", to: \"" + formatClock(w.window.to) + "\", " +
-           distribution(w.open_time) + "}, ";
+           (w.days == kEveryDay ? "" : "days: [" + daysText(w.days) + "], ") + distribution(w.open_time) +
+           "}, ";
   return out + "{" + distribution(t) + "}]";
 }
 std::string windows(const std::vector<TimeWindow>& active) {

@@ -42,7 +42,8 @@ void printDoors(const world::WorldSpec& w) {
                              w.regions[d.regions[1]].name, d.width, openTimeText(d.open_time),
                              d.open_windows.empty() ? "" : " otherwise");
     for (const auto& ow : d.open_windows)
-      std::cout << fmt::format("  {:<16}   {:<11} {}\n", "", ow.window.text(), openTimeText(ow.open_time));
+      std::cout << fmt::format("  {:<16}   {:<11} {}{}\n", "", ow.window.text(), openTimeText(ow.open_time),
+                               ow.days == world::kEveryDay ? "" : " on " + world::daysText(ow.days));
     if (d.model == world::DoorModel::Hinge) {
       const auto& sw = d.swing;
       std::cout << fmt::format(

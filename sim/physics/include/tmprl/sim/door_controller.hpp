@@ -33,9 +33,9 @@ class DoorController {
   /// nothing and returns the same time.
   double request(int d, double now) { return request(d, now, now); }
   /// As request(d, now), the distribution chosen by `time_of_day` (seconds since midnight, taken
-  /// modulo a day). A door driven by a trace asks its trace at `unix_time` (the world's calendar,
-  /// seconds UTC): answered, it opens after a draw of its distribution; not, when the trace next
-  /// turns 1 (+inf if it never does).
+  /// modulo a day) and the weekday of `unix_time` (the world's calendar, seconds UTC; a window's
+  /// `days`). A door driven by a trace asks its trace at `unix_time`: answered, it opens after a
+  /// draw of its distribution; not, when the trace next turns 1 (+inf if it never does).
   double request(int d, double now, double time_of_day, double unix_time = 0.0);
   /// Opens every door whose time has come; appends the doors that opened now to `opened`.
   void update(double now, std::vector<int>& opened);

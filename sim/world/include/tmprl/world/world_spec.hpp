@@ -4,6 +4,7 @@
 // domain all read it and none of them re-checks it.
 
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -66,12 +67,22 @@ struct OpenTimeSpec {
   std::shared_ptr<const DoorTrace> trace;
 };
 
+/// Days of the week as a set: bit k for weekday k (0 Monday ... 6 Sunday, world::weekdayOf).
+constexpr std::uint8_t kEveryDay = 0x7f;
+/// "mon, tue, wed" of a set of days; "every day" for kEveryDay.
+std::string daysText(std::uint8_t days);
+
 /// An open-time distribution that holds over a window of the day (a door's occupant answers
-/// quickly in the morning, slowly over lunch, never in the evening).
+/// quickly in the morning, slowly over lunch, never in the evening), on some days of the week.
 struct OpenTimeWindow {
   TimeWindow window;
+  std::uint8_t days = kEveryDay;  ///< `days: [mon, tue, ...]`
   OpenTimeSpec open_time;
   SourceLocation where;
+
+  bool holds(double time_of_day, int weekday) const {
+    return window.contains(time_of_day) && (days >> weekday & 1);
+  }
 };
 
 /// How a door's leaf moves (docs/simulation.md, "Doors"): a rigid leaf on a hinge that a
@@ -112,11 +123,11 @@ struct DoorSpec {
   SwingSpec swing;  ///< for DoorModel::Hinge
   SourceLocation where;
 
-  /// The open-time distribution for a request at time of day `t`: the window that holds t,
-  /// else open_time.
-  const OpenTimeSpec& openTimeAt(double t) const {
+  /// The open-time distribution for a request at time of day `t` on `weekday` (0 Monday ... 6
+  /// Sunday): the window that holds it, else open_time.
+  const OpenTimeSpec& openTimeAt(double t, int weekday) const {
     for (const auto& w : open_windows)
-      if (w.window.contains(t)) return w.open_time;
+      if (w.holds(t, weekday)) return w.open_time;
     return open_time;
   }
   Vec2 axis() const { return {std::cos(yaw), std::sin(yaw)}; }
@@ -246,8 +257,11 @@ struct WorldSpec {
   bool hasPeople() const { return !people.empty() || !crowds.empty(); }
   /// The door-state traces of a door, in its base open time and its windows (null-free).
   std::vector<const DoorTrace*> tracesOf(const DoorSpec& door) const;
-  /// Whether any door follows a door-state trace: then what a day holds depends on its date.
+  /// Whether any door follows a door-state trace.
   bool hasTraces() const;
+  /// Whether what a day holds depends on its date: a door follows a trace, or has a window on
+  /// some days of the week only.
+  bool dependsOnDate() const;
   /// Midnight (UTC) of the calendar's day 0 unless a config names a date: the first midnight of
   /// the earliest door-state trace, or 0 (1970-01-01) without one.
   std::int64_t calendarOrigin() const;
