@@ -167,6 +167,12 @@ target_include_directories(test_learning PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${P
 target_compile_definitions(test_learning PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")
 gtest_discover_tests(test_learning DISCOVERY_TIMEOUT 60)
 
+# Two weeks on a traced world end to end: the calendar, door_states.csv, the dated oracle and the
+# periodic learner's claims, recomputed by the deployment check.
+add_test(NAME cli.deploy_traced_weeks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/deploy_weeks.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/weeks)
+set_tests_properties(cli.deploy_traced_weeks PROPERTIES TIMEOUT 300)
+
 # tmprl experiment / merge / episode from the command line.
 add_test(NAME cli.experiment_smoke COMMAND ${FRESH} ${CMAKE_BINARY_DIR}/test-out/smoke ${EXPECT_EXIT} 0 "30 episodes"
   $<TARGET_FILE:tmprl> experiment ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml --out ${CMAKE_BINARY_DIR}/test-out/smoke)

@@ -37,6 +37,11 @@ def plan_label(plan):
     return "+".join(doors) if doors else "(none)"
 
 
+def number(v):
+    """A claim's number: one decimal, or three significant digits below 10."""
+    return f"{v:.3g}" if abs(v) < 10 else f"{v:.1f}"
+
+
 def mean(xs):
     return statistics.fmean(xs) if xs else float("nan")
 
@@ -305,7 +310,7 @@ def main(folder):
            "action at the failure reward); regret is an episode's cost minus the oracle plan's mean cost in "
            "the window of the episode's start.", "", "## Claims", ""]
     for c in claims:
-        nums = ", ".join(f"{k}: {v:.1f}" if isinstance(v, float) else f"{k}: {v}" for k, v in c["numbers"].items())
+        nums = ", ".join(f"{k}: {number(v)}" if isinstance(v, float) else f"{k}: {v}" for k, v in c["numbers"].items())
         out.append(f"- {c['claim']}: {mark(c['holds'])} ({nums})")
     out += ["", "## The oracle", ""]
     if oracle.dated():
@@ -319,12 +324,33 @@ def main(folder):
             cells = "; ".join(f"{plan_label(p)} {c:.1f}" for p, c in costs.items())
             out.append(f"| {task} | {lo // 3600:02d}:{lo % 3600 // 60:02d}–{hi // 3600:02d}:{hi % 3600 // 60:02d} "
                        f"| {plan_label(best)} | {cells} |")
-    out += ["", "## Regret and task time per day", "",
-            "| agent | " + " | ".join(f"day {d} regret / time (s)" for d in range(1, days + 1)) + " | cumulative regret (s) |",
-            "|---|" + "---|" * (days + 1)]
-    for a in agents:
-        out.append(f"| {a} | " + " | ".join(f"{per_day_regret[a][d]:.1f} / {per_day_time[a][d]:.1f}" for d in range(days))
-                   + f" | {cumulative[a][-1]:.0f} |")
+    if days <= 7:
+        out += ["", "## Regret and task time per day", "",
+                "| agent | " + " | ".join(f"day {d} regret / time (s)" for d in range(1, days + 1)) +
+                " | cumulative regret (s) |", "|---|" + "---|" * (days + 1)]
+        for a in agents:
+            out.append(f"| {a} | " + " | ".join(f"{per_day_regret[a][d]:.1f} / {per_day_time[a][d]:.1f}"
+                                                for d in range(days)) + f" | {cumulative[a][-1]:.0f} |")
+    else:
+        # Long deployments by week (figures.json keeps every day).
+        weeks = [list(range(w, min(w + 7, days + 1))) for w in range(1, days + 1, 7)]
+        out += ["", "## Regret and task time per week", "",
+                "Mean per task over the week's episodes; deployment/figures.json has every day.", "",
+                "| agent | " + " | ".join(f"week {k + 1} regret / time (s)" for k in range(len(weeks))) +
+                " | cumulative regret (s) |", "|---|" + "---|" * (len(weeks) + 1)]
+        for a in agents:
+            cells = []
+            for wk in weeks:
+                eps = [e for e in by_agent[a] if e["day"] in wk]
+                cells.append(f"{mean([e['regret'] for e in eps]):.1f} / {mean([float(e['sim_time']) for e in eps]):.1f}")
+            out.append(f"| {a} | " + " | ".join(cells) + f" | {cumulative[a][-1]:.0f} |")
+    if prediction:
+        out += ["", "## Predicting the doors", "",
+                f"Fitted on what tmp-rl-fremen saw of each traced door before the held-out week, asked for the "
+                f"doors' true states (door_states.csv) on it: mean squared error over {prediction['held-out rows']} "
+                "rows of door_predictions.csv (docs/deployment.md).", "",
+                "| predictor | squared error |", "|---|---|"]
+        out += [f"| {k} | {prediction[k]:.4f} |" for k in ("mean", "buckets", "fremen")]
     out += ["", "![cumulative regret](deployment/cumulative-regret.png)", "", "## Adaptation lag", "",
             "After each change of the oracle plan within a day: the episodes until an agent's plan is the "
             "oracle's (0: at once), over runs and days.", "",

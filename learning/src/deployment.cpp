@@ -51,37 +51,63 @@ std::vector<std::string> planThroughDoors(const std::vector<std::string>& doors)
   return actions;
 }
 
+namespace {
+
+// A unit of the oracle's work: one plan of one task on one day, in `windows` windows from
+// `first_window` (a calendar: all of them, in one world; else one), and the row of its first.
+struct OracleUnit {
+  const DeploymentTask* task;
+  int day;
+  std::size_t first_window, windows, plan, row;
+};
+
+// The units of every task, day and plan; rows are task x day x window x plan. Sets `rows`.
+std::vector<OracleUnit> oracleUnits(const Deployment& d, std::size_t windows, bool dated, std::size_t& rows) {
+  std::vector<OracleUnit> units;
+  rows = 0;
+  for (const auto& t : d.tasks)
+    for (int day = dated ? 1 : 0; day <= (dated ? d.days : 0); ++day) {
+      const std::size_t P = t.plans.size();
+      if (dated)
+        for (std::size_t p = 0; p < P; ++p) units.push_back({&t, day, 0, windows, p, rows + p});
+      else
+        for (std::size_t w = 0; w < windows; ++w)
+          for (std::size_t p = 0; p < P; ++p) units.push_back({&t, day, w, 1, p, rows + w * P + p});
+      rows += windows * P;
+    }
+  return units;
+}
+
+// The oracle plan of each task, day and window: the least mean cost (the first listed on a tie).
+void markOraclePlans(std::vector<OracleRow>& rows) {
+  for (std::size_t i = 0; i < rows.size();) {
+    std::size_t end = i, best = i;
+    while (end < rows.size() && rows[end].task == rows[i].task && rows[end].day == rows[i].day &&
+           rows[end].window.from == rows[i].window.from) {
+      if (rows[end].cost_mean < rows[best].cost_mean) best = end;
+      ++end;
+    }
+    rows[best].best = true;
+    i = end;
+  }
+}
+
+}  // namespace
+
 std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::WorldSpec& spec, int threads) {
   const Deployment& d = c.deployment;
   // On a calendar every day is its own (day 1..days); else one day stands for all (day 0).
   const bool dated = spec.dependsOnDate();
   const auto windows = dated ? changeWindows(spec, d.day_start, d.day_end, d.oracle_window)
                              : changeWindows(spec, d.day_start, d.day_end);
-  const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
-  // A unit of work: one plan of one task on one day, in every window (undated: in one window),
-  // measured in one world; rows are task x day x window x plan.
-  struct Unit {
-    const DeploymentTask* task;
-    int day;
-    std::size_t first_window, windows, plan, row;
-  };
-  std::vector<Unit> units;
-  std::size_t row = 0;
-  for (const auto& t : d.tasks)
-    for (int day = dated ? 1 : 0; day <= (dated ? d.days : 0); ++day) {
-      const std::size_t P = t.plans.size();
-      if (dated)
-        for (std::size_t p = 0; p < P; ++p) units.push_back({&t, day, 0, windows.size(), p, row + p});
-      else
-        for (std::size_t w = 0; w < windows.size(); ++w)
-          for (std::size_t p = 0; p < P; ++p) units.push_back({&t, day, w, 1, p, row + w * P + p});
-      row += windows.size() * P;
-    }
-  std::vector<OracleRow> rows(row);
+  const std::int64_t origin = d.calendarOrigin(spec);
+  std::size_t row_count = 0;
+  const auto units = oracleUnits(d, windows.size(), dated, row_count);
+  std::vector<OracleRow> rows(row_count);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < units.size();) {
-      const Unit& u = units[i];
+      const OracleUnit& u = units[i];
       const TaskSpec& task = c.tasks[u.task->task];
       const std::size_t P = u.task->plans.size();
       // Executions start in the middle of the window, each with its own seeded world; on a
@@ -105,35 +131,29 @@ std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::Wor
                 : clock_seeds.front();
       const auto ms = measurePlanAt(spec, planThroughDoors(u.task->plans[u.plan]), task.from,
                                     d.oracle_executions, world_seed, c.execution, clocks, clock_seeds);
-      for (std::size_t k = 0; k < ms.size(); ++k) {
-        const auto& m = ms[k];
-        rows[u.row + k * P] = {task.name,   u.day,        windows[u.first_window + k],
-                               m.plan,      m.executions, m.successes,
-                               m.cost_mean, m.time_mean,  false};
-      }
+      for (std::size_t k = 0; k < ms.size(); ++k)
+        rows[u.row + k * P] = {task.name,
+                               u.day,
+                               windows[u.first_window + k],
+                               ms[k].plan,
+                               ms[k].executions,
+                               ms[k].successes,
+                               ms[k].cost_mean,
+                               ms[k].time_mean,
+                               false};
     }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  // The oracle plan of each task, day and window: the least mean cost (the first listed on a tie).
-  for (std::size_t i = 0; i < rows.size();) {
-    std::size_t end = i, best = i;
-    while (end < rows.size() && rows[end].task == rows[i].task && rows[end].day == rows[i].day &&
-           rows[end].window.from == rows[i].window.from) {
-      if (rows[end].cost_mean < rows[best].cost_mean) best = end;
-      ++end;
-    }
-    rows[best].best = true;
-    i = end;
-  }
+  markOraclePlans(rows);
   return rows;
 }
 
 std::vector<DoorStateRow> doorStates(const ExperimentConfig& c, const world::WorldSpec& spec) {
   const Deployment& d = c.deployment;
-  const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
+  const std::int64_t origin = d.calendarOrigin(spec);
   constexpr std::int64_t kMinute = 60;
   std::vector<DoorStateRow> rows;
   for (std::size_t k = 0; k < spec.doors.size(); ++k) {

@@ -19,7 +19,7 @@ std::vector<DoorObservation> doorObservations(const ExperimentConfig& c, const w
                                               const std::vector<EpisodeRow>& episodes,
                                               const std::vector<ActionRow>& actions) {
   const Deployment& d = c.deployment;
-  const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
+  const std::int64_t origin = d.calendarOrigin(spec);
   std::map<int, const EpisodeRow*> starts;  // by episode
   for (const auto& e : episodes)
     if (e.agent == agent && e.run == run) starts[e.episode] = &e;
@@ -58,7 +58,7 @@ std::vector<DoorPredictionRow> predictHeldOut(const ExperimentConfig& c, const w
   const int first = heldOutFirstDay(d);
   std::vector<DoorPredictionRow> out;
   if (first == 0) return out;
-  const std::int64_t origin = d.start_date ? *d.start_date : spec.calendarOrigin();
+  const std::int64_t origin = d.calendarOrigin(spec);
   const double held_out_from =
       static_cast<double>(origin + d.calendarDay(first, origin) * world::kDaySeconds);
   const bool traced = spec.hasTraces();

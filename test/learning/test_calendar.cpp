@@ -103,6 +103,22 @@ TEST(Calendar, ADoorFollowsItsTraceOnTheDeploymentsDates) {
   EXPECT_EQ(states.size(), 3u);  // three days of four minutes, the trace's period 15 minutes
 }
 
+TEST(Calendar, WeekdaysOnlyStartsOnTheFirstWeekdayInPhysicsToo) {
+  // From a Saturday, weekdays only: day 1 is Monday 2026-01-12, and the door is answered.
+  const auto config = parseExperimentConfig(
+      tracedText("2026-01-10", 1, "10:00", "  weekdays_only: true\n", "[tmp]"), "weekdays.yaml");
+  const fs::path out = scratch("weekdays");
+  runExperiment(config, quiet(out));
+  int opened = 0;
+  for (const auto& a : readActionRows(out / "actions.csv"))
+    if (a.action == "open_door(door)") {
+      EXPECT_TRUE(succeeded(a.outcome)) << "episode " << a.episode;
+      opened += succeeded(a.outcome);
+    }
+  EXPECT_GT(opened, 0);
+  for (const auto& s : doorStates(config, experimentWorld(config))) EXPECT_EQ(s.state, 1);
+}
+
 TEST(Calendar, TheOracleMeasuresEveryDayOnItsDate) {
   const auto config = parseExperimentConfig(
       tracedText("2026-01-10", 3, "10:00", "  oracle_window: 120\n", "[tmp]"), "oracle.yaml");

@@ -147,12 +147,59 @@ def compare(folder, mine):
                      f"regret {e['regret']:.4f}, oracle plan {e['matches']}")
     report = open(os.path.join(folder, "report.md")).read()
     for agent, m in mine.items():
-        cells = " | ".join(f"{r:.1f} / {t:.1f}" for r, t in zip(m["regret_per_day"], m["task_time_per_day"]))
+        days = len(m["regret_per_day"])
+        if days <= 7:
+            cells = " | ".join(f"{r:.1f} / {t:.1f}" for r, t in zip(m["regret_per_day"], m["task_time_per_day"]))
+        else:  # by week, each the mean over its episodes
+            parts = []
+            for first in range(1, days + 1, 7):
+                week = [e for e in m["episodes"] if first <= e["day"] < first + 7]
+                parts.append(f"{sum(e['regret'] for e in week) / len(week):.1f} / "
+                             f"{sum(e['sim_time'] for e in week) / len(week):.1f}")
+            cells = " | ".join(parts)
         line = f"| {agent} | {cells} | {m['cumulative_regret'][-1]:.0f} |"
         if line not in report:
             fail(f"report.md has no line '{line}'")
+    check_calendar_claims(folder, mine)
     print(f"ok: {folder}: the oracle's choices, {sum(len(m['episodes']) for m in mine.values())} regrets and "
           f"{sum(len(m['lags']) + m['never_adapted'] for m in mine.values())} changes agree with the recomputation")
+
+
+def check_calendar_claims(folder, mine):
+    """The ground truth's rows are on their days' dates; the periodic learner's claims (when the
+    report has them) say what the last week's regrets and door_predictions.csv's errors give."""
+    states = os.path.join(folder, "door_states.csv")
+    if os.path.exists(states):
+        midnights = {}
+        for row in csv.DictReader(open(states)):
+            if row["state"] not in ("0", "1"):
+                fail(f"door_states.csv: state {row['state']}")
+            midnight = int(row["unix_time"]) - clock(row["time_of_day"])
+            if midnight % 86400 or midnights.setdefault(row["day"], midnight) != midnight:
+                fail(f"door_states.csv: {row} is not on day {row['day']}'s date")
+        days = sorted(midnights.items(), key=lambda kv: int(kv[0]))
+        if any(b[1] <= a[1] for a, b in zip(days, days[1:])):
+            fail("door_states.csv: the days' dates do not increase")
+    claims = json.load(open(os.path.join(folder, "claims.json")))
+    for c in claims:
+        if c["claim"].startswith("in the last week"):
+            days = max(e["day"] for m in mine.values() for e in m["episodes"])
+            for agent, value in c["numbers"].items():
+                week = [e["regret"] for e in mine[agent]["episodes"] if e["day"] > days - 7]
+                if not close(value, sum(week) / len(week)):
+                    fail(f"the last-week claim says {agent} {value}, recomputed {sum(week) / len(week)}")
+            ours = c["numbers"]["tmp-rl-fremen"]
+            if c["holds"] is not None and c["holds"] != all(ours < v for k, v in c["numbers"].items() if k != "tmp-rl-fremen"):
+                fail(f"the last-week claim is marked {c['holds']} for {c['numbers']}")
+        if c["claim"].startswith("predicting the doors"):
+            rows = list(csv.DictReader(open(os.path.join(folder, "door_predictions.csv"))))
+            errors = {k: sum((float(r[k]) - int(r["state"])) ** 2 for r in rows) / len(rows)
+                      for k in ("mean", "buckets", "fremen")}
+            for k, v in errors.items():
+                if not close(c["numbers"][k], v, 1e-9):
+                    fail(f"the prediction claim says {k} {c['numbers'][k]}, recomputed {v}")
+            if c["holds"] != (errors["fremen"] < errors["mean"] and errors["fremen"] < errors["buckets"]):
+                fail(f"the prediction claim is marked {c['holds']} for {errors}")
 
 
 # The hand-worked deployment: one task, two windows, two plans; a sketch in docs/deployment.md.

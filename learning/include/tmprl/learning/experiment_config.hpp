@@ -70,6 +70,10 @@ struct Deployment {
   /// The calendar day (whole days after `origin`, the midnight of the calendar's day 0) that
   /// deployment day `day` (1, 2, ...) falls on.
   int calendarDay(int day, std::int64_t origin) const;
+  /// The midnight of the calendar's day 0 in `world`: start_date, else the world's own.
+  std::int64_t calendarOrigin(const world::WorldSpec& world) const {
+    return start_date ? *start_date : world.calendarOrigin();
+  }
   /// The bucket of the working day that a moment falls in, of `buckets` equal slices.
   int bucketOf(double time_of_day, int buckets) const;
 };
