@@ -177,6 +177,27 @@ void readOpenTimes(Context& ctx, const YAML::Node& node, const std::string& path
   }
 }
 
+// The deployment's calendar, what --quick runs, the dated oracle's windows and the doors' open
+// times (docs/deployment.md, "The calendar").
+void readCalendar(Context& ctx, world::yaml::MapReader& m, Deployment& d) {
+  if (const YAML::Node sd = m.get("start_date"); sd.IsDefined()) {
+    const auto text = world::yaml::toString(ctx, sd, m.pathOf("start_date"));
+    d.start_date = text ? world::parseDate(*text) : std::nullopt;
+    if (text && !d.start_date)
+      ctx.error(sd, m.pathOf("start_date"), "start_date must be a date YYYY-MM-DD, not '" + *text + "'");
+  }
+  m.read("weekdays_only", d.weekdays_only);
+  m.read("quick_days", d.quick_days);
+  if (d.quick_days < 1)
+    ctx.error(m.get("quick_days"), m.pathOf("quick_days"), "quick_days must be at least 1");
+  m.read("quick_runs", d.quick_runs);
+  if (d.quick_runs < 1)
+    ctx.error(m.get("quick_runs"), m.pathOf("quick_runs"), "quick_runs must be at least 1");
+  m.readPositive("oracle_window", d.oracle_window);
+  if (const YAML::Node times = m.get("open_times"); times.IsDefined())
+    readOpenTimes(ctx, times, m.pathOf("open_times"), d);
+}
+
 // The world, resolved beside the config first, and the tasks against it.
 void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
   world::yaml::MapReader m(ctx, node, "deployment");
@@ -211,22 +232,7 @@ void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
     if (d.gap_min < 0 || d.gap_max < d.gap_min)
       ctx.error(g, m.pathOf("gap"), "gap is seconds, or [min, max] seconds with 0 <= min <= max");
   }
-  if (const YAML::Node sd = m.get("start_date"); sd.IsDefined()) {
-    const auto text = world::yaml::toString(ctx, sd, m.pathOf("start_date"));
-    d.start_date = text ? world::parseDate(*text) : std::nullopt;
-    if (text && !d.start_date)
-      ctx.error(sd, m.pathOf("start_date"), "start_date must be a date YYYY-MM-DD, not '" + *text + "'");
-  }
-  m.read("weekdays_only", d.weekdays_only);
-  m.read("quick_days", d.quick_days);
-  m.readPositive("oracle_window", d.oracle_window);
-  if (const YAML::Node traces = m.get("open_times"); traces.IsDefined())
-    readOpenTimes(ctx, traces, m.pathOf("open_times"), d);
-  if (d.quick_days < 1)
-    ctx.error(m.get("quick_days"), m.pathOf("quick_days"), "quick_days must be at least 1");
-  m.read("quick_runs", d.quick_runs);
-  if (d.quick_runs < 1)
-    ctx.error(m.get("quick_runs"), m.pathOf("quick_runs"), "quick_runs must be at least 1");
+  readCalendar(ctx, m, d);
   m.read("oracle_executions", d.oracle_executions);
   if (d.oracle_executions < 1)
     ctx.error(m.get("oracle_executions"), m.pathOf("oracle_executions"),
