@@ -9,6 +9,7 @@
 // per plan and window.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -93,12 +94,16 @@ void addDeployCommand(CLI::App& app) {
       const auto states = learning::doorStates(config, spec);
       learning::writeDoorStatesCsv((std::filesystem::path(dir) / "door_states.csv").string(), spec, states);
       // A learner with door models is scored on the held-out days against the truth.
-      const auto predictions = learning::predictHeldOut(
-          config, spec, learning::readEpisodeRows(std::filesystem::path(dir) / "episodes.csv"),
-          learning::readActionRows(std::filesystem::path(dir) / "actions.csv"), states);
-      if (!predictions.empty())
-        learning::writeDoorPredictionsCsv((std::filesystem::path(dir) / "door_predictions.csv").string(),
-                                          spec, predictions);
+      const bool scored =
+          learning::heldOutFirstDay(config.deployment) > 0 &&
+          std::find(config.door_models.begin(), config.door_models.end(), true) != config.door_models.end();
+      if (scored) {
+        const std::filesystem::path folder(dir);
+        learning::writeDoorPredictionsCsv(
+            (folder / "door_predictions.csv").string(), spec,
+            learning::predictHeldOut(config, spec, learning::readEpisodeRows(folder / "episodes.csv"),
+                                     learning::readActionRows(folder / "actions.csv"), states));
+      }
       learning::writeOracleCsv((std::filesystem::path(dir) / "oracle.csv").string(),
                                learning::measureOracle(config, spec, a->threads));
       const double oracle_s = secondsSince(o0);
