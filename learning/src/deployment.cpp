@@ -153,7 +153,6 @@ std::vector<OracleRow> measureOracle(const ExperimentConfig& c, const world::Wor
 
 std::vector<DoorStateRow> doorStates(const ExperimentConfig& c, const world::WorldSpec& spec) {
   const Deployment& d = c.deployment;
-  const std::int64_t origin = d.calendarOrigin(spec);
   constexpr std::int64_t kMinute = 60;
   std::vector<DoorStateRow> rows;
   for (std::size_t k = 0; k < spec.doors.size(); ++k) {
@@ -161,7 +160,7 @@ std::vector<DoorStateRow> doorStates(const ExperimentConfig& c, const world::Wor
     const auto traces = spec.tracesOf(door);
     const std::int64_t step = traces.empty() ? kMinute : traces.front()->period;
     for (int day = 1; day <= d.days; ++day) {
-      const std::int64_t midnight = origin + d.calendarDay(day, origin) * world::kDaySeconds;
+      const std::int64_t midnight = d.midnightOf(day, spec);
       const auto first = static_cast<std::int64_t>(std::ceil(d.day_start));
       for (std::int64_t t = first; static_cast<double>(t) < d.day_end; t += step) {
         const std::int64_t u = midnight + t;

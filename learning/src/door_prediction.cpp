@@ -19,7 +19,6 @@ std::vector<DoorObservation> doorObservations(const ExperimentConfig& c, const w
                                               const std::vector<EpisodeRow>& episodes,
                                               const std::vector<ActionRow>& actions) {
   const Deployment& d = c.deployment;
-  const std::int64_t origin = d.calendarOrigin(spec);
   std::map<int, const EpisodeRow*> starts;  // by episode
   for (const auto& e : episodes)
     if (e.agent == agent && e.run == run) starts[e.episode] = &e;
@@ -33,8 +32,7 @@ std::vector<DoorObservation> doorObservations(const ExperimentConfig& c, const w
     if (a.episode != episode) {
       episode = a.episode;
       const EpisodeRow& row = *e->second;
-      clock =
-          static_cast<double>(origin + d.calendarDay(row.day, origin) * world::kDaySeconds) + row.time_of_day;
+      clock = static_cast<double>(d.midnightOf(row.day, spec)) + row.time_of_day;
     }
     const std::string prefix = "open_door(";
     if (a.action.rfind(prefix, 0) == 0) {
@@ -58,9 +56,7 @@ std::vector<DoorPredictionRow> predictHeldOut(const ExperimentConfig& c, const w
   const int first = heldOutFirstDay(d);
   std::vector<DoorPredictionRow> out;
   if (first == 0) return out;
-  const std::int64_t origin = d.calendarOrigin(spec);
-  const double held_out_from =
-      static_cast<double>(origin + d.calendarDay(first, origin) * world::kDaySeconds);
+  const double held_out_from = static_cast<double>(d.midnightOf(first, spec));
   const bool traced = spec.hasTraces();
   for (int agent = 0; agent < static_cast<int>(c.agents.size()); ++agent) {
     if (!c.door_models.at(agent)) continue;

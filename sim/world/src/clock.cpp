@@ -44,10 +44,9 @@ std::string formatClock(double s) {
 }
 
 namespace {
-constexpr std::int64_t kDay = 86400;
 // Whole days since 1970-01-01 of unix time t (rounded down, also before 1970).
 std::int64_t daysSinceEpoch(std::int64_t t) {
-  return t >= 0 ? t / kDay : -((-t + kDay - 1) / kDay);
+  return t >= 0 ? t / kDaySeconds : -((-t + kDaySeconds - 1) / kDaySeconds);
 }
 bool leap(int y) {
   return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
@@ -70,7 +69,7 @@ std::optional<std::int64_t> parseDate(const std::string& text) {
   std::int64_t days = d - 1;
   for (int k = 1970; k < y; ++k) days += daysInYear(k);
   for (int k = 1; k < m; ++k) days += daysIn(y, k);
-  return days * kDay;
+  return days * kDaySeconds;
 }
 
 std::string formatDate(std::int64_t t) {

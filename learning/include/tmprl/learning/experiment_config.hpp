@@ -74,6 +74,11 @@ struct Deployment {
   std::int64_t calendarOrigin(const world::WorldSpec& world) const {
     return start_date ? *start_date : world.calendarOrigin();
   }
+  /// Unix midnight (UTC) of deployment day `day`'s date in `world`.
+  std::int64_t midnightOf(int day, const world::WorldSpec& world) const {
+    const std::int64_t origin = calendarOrigin(world);
+    return origin + calendarDay(day, origin) * world::kDaySeconds;
+  }
   /// The bucket of the working day that a moment falls in, of `buckets` equal slices.
   int bucketOf(double time_of_day, int buckets) const;
 };

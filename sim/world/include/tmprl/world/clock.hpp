@@ -10,6 +10,9 @@
 namespace tmprl::world {
 
 constexpr double kSecondsPerDay = 86400.0;
+/// Whole seconds of a day and of a week, for unix times (dates, door-state traces).
+constexpr std::int64_t kDaySeconds = 86400;
+constexpr std::int64_t kWeekSeconds = 7 * kDaySeconds;
 constexpr double kDefaultTimeOfDay = 9.0 * 3600.0;  ///< 09:00
 
 /// Seconds since midnight for "HH:MM" or "HH:MM:SS" (00:00 to 24:00); nullopt when malformed.

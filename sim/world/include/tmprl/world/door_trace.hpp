@@ -14,12 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "tmprl/world/clock.hpp"
 #include "tmprl/world/diagnostics.hpp"
 
 namespace tmprl::world {
-
-constexpr std::int64_t kDaySeconds = 86400;
-constexpr std::int64_t kWeekSeconds = 7 * kDaySeconds;
 
 struct DoorTrace {
   std::string file;                 ///< the file it was read from, as resolved
