@@ -37,6 +37,7 @@ add_executable(test_sim
   sim/test_lidar.cpp
   sim/test_world_physics.cpp
   sim/test_doors.cpp
+  sim/test_quiet_time.cpp
   sim/test_real_map_lidar.cpp
   sim/test_social_force.cpp
   sim/test_people.cpp
@@ -187,6 +188,8 @@ add_test(NAME cli.experiment_bad_shard_exits_2 COMMAND ${EXPECT_EXIT} 2 "--shard
   $<TARGET_FILE:tmprl> experiment ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml --out ${CMAKE_BINARY_DIR}/test-out/bad --shard 2/2)
 add_test(NAME cli.experiment_shards_merge_to_the_whole COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/shards_match.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml ${CMAKE_BINARY_DIR}/test-out/shards)
+add_test(NAME cli.quiet_jumps_change_no_outcome COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/quiet_jumps_match.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml ${CMAKE_BINARY_DIR}/test-out/quiet)
 add_test(NAME cli.episode_quick_look COMMAND ${FRESH} ${CMAKE_BINARY_DIR}/test-out/episode ${EXPECT_EXIT} 0 "approach(door_b) open_door(door_b) go_through(door_b)"
   $<TARGET_FILE:tmprl> episode slow_door --agent tmp --from west_end --to room_b --episodes 2 --out ${CMAKE_BINARY_DIR}/test-out/episode)
 add_test(NAME cli.bench_experiment_smoke COMMAND bash -c "\"$1\" bench experiment --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" experiment \"$2\""

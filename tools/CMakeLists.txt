@@ -25,6 +25,7 @@ add_executable(tmprl
   tmprl/bench/bench_replay.cpp
   tmprl/bench/bench_segmentation.cpp
   tmprl/bench/bench_sim.cpp
+  tmprl/bench/bench_wait.cpp
   tmprl/bench/bench_soak.cpp
   # Pictures, replays and videos.
   tmprl/media/pictures.cpp

@@ -1,6 +1,9 @@
 #include "tmprl/learning/executor.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "tmprl/check.hpp"
 
@@ -24,7 +27,17 @@ ActionStatus statusOf(planning::NavOutcome outcome) {
 }
 
 // While waiting at a door, a recording's frame every this many physics steps (20 Hz at 100 Hz).
-constexpr int kRecordEverySteps = 5;
+constexpr std::int64_t kRecordEverySteps = 5;
+
+// How many steps a wait may advance by from now and stay the wait that steps one at a time while
+// time() < until: all but the last of them must end before `until`.
+std::int64_t stepsWhileBefore(const sim::World& world, double until) {
+  const std::int64_t s0 = world.steps();
+  if (!std::isfinite(until)) return std::numeric_limits<std::int64_t>::max() / 4;
+  std::int64_t n = std::max<std::int64_t>(1, std::llround(std::floor(until / world.dt())) - s0 + 2);
+  while (n > 1 && static_cast<double>(s0 + n - 1) * world.dt() >= until) --n;
+  return n;
+}
 
 }  // namespace
 
@@ -88,10 +101,15 @@ ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning
       world_.requestOpen(a.door);
       const double give_up = t0 + params_.door_timeout;
       if (record_) record_->push_back({world_.time(), world_.robotPose()});
-      for (int step = 0; !world_.doorOpen(a.door) && world_.time() < give_up; ++step) {
-        world_.step();
+      // The world jumps over quiet time (World::advance) where it can, to the next recording
+      // frame at most; a door opens only at an event, which the jumps stop short of.
+      for (std::int64_t step = 0; !world_.doorOpen(a.door) && world_.time() < give_up;) {
+        std::int64_t budget = stepsWhileBefore(world_, give_up);
+        if (recorder_)  // up to and including the next step that ends with a frame
+          budget = std::min(budget, (kRecordEverySteps - step % kRecordEverySteps) % kRecordEverySteps + 1);
+        step += world_.advance(budget);
         samplePeople();
-        if (recorder_ && step % kRecordEverySteps == 0) recorder_->tick(world_, action_);
+        if (recorder_ && (step - 1) % kRecordEverySteps == 0) recorder_->tick(world_, action_);
       }
       if (recorder_) recorder_->tick(world_, action_);
       if (record_) record_->push_back({world_.time(), world_.robotPose()});

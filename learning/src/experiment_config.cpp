@@ -385,6 +385,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
     ctx.error(m.get("record"), "record", "record must be 'drawn', 'all' or 'none', not '" + c.record + "'");
   if (const YAML::Node t = m.get("time_of_day"); t.IsDefined())
     if (auto v = world::yaml::toTimeOfDay(ctx, t, "time_of_day")) c.time_of_day = *v;
+  m.read("quiet_jumps", c.quiet_jumps);
   if (c.runs < 1) ctx.error(m.get("runs"), "runs", "runs must be at least 1");
   if (c.episodes < 1) ctx.error(m.get("episodes"), "episodes", "episodes must be at least 1");
 

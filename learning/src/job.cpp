@@ -133,7 +133,7 @@ class Job {
         out_(parts, name_),
         planner_(c_.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain)
                                         : planning::makeNativePlanner(ctx.domain)),
-        world_(ctx.spec, c_.seed, calendarOf(c_)),
+        world_(ctx.spec, c_.seed, worldConfigOf(c_)),
         executor_(world_, motion, ctx.domain, c_.execution),
         params_(paramsOf(c_, agent_index_)),
         agent_(kind_, ctx.domain, *planner_, kind_ == AgentKind::TpRl ? nullptr : &motion, params_,
@@ -155,9 +155,10 @@ class Job {
   }
 
  private:
-  static sim::WorldConfig calendarOf(const ExperimentConfig& c) {
+  static sim::WorldConfig worldConfigOf(const ExperimentConfig& c) {
     sim::WorldConfig w;
     w.date = c.deployment.start_date;
+    w.quiet_jumps = c.quiet_jumps;
     return w;
   }
 

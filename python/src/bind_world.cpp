@@ -134,13 +134,15 @@ void bindSpec(py::module_& m) {
 void bindPhysics(py::module_& m) {
   py::class_<sim::World>(m, "World", "The Bullet world: the robot, its lidar, the doors, and people")
       .def(py::init([](const world::WorldSpec& spec, std::uint64_t seed,
-                       const std::optional<std::string>& time_of_day, const std::optional<std::string>& at) {
+                       const std::optional<std::string>& time_of_day, const std::optional<std::string>& at,
+                       bool quiet_jumps) {
              sim::WorldConfig c;
              c.time_of_day = timeOfDayArg(time_of_day, at).value_or(world::kDefaultTimeOfDay);
+             c.quiet_jumps = quiet_jumps;
              return std::make_unique<sim::World>(spec, seed, c);
            }),
            py::arg("spec"), py::arg("seed") = 1, py::kw_only(), py::arg("time_of_day") = py::none(),
-           py::arg("at") = py::none())
+           py::arg("at") = py::none(), py::arg("quiet_jumps") = true)
       .def_property_readonly("spec", &sim::World::spec, py::return_value_policy::reference_internal)
       .def(
           "step",
@@ -149,7 +151,10 @@ void bindPhysics(py::module_& m) {
           },
           py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(), "n physics steps of dt")
       .def("step_for", &sim::World::stepFor, py::arg("seconds"), py::call_guard<py::gil_scoped_release>(),
-           "Steps until at least `seconds` more simulated time has passed; returns the steps")
+           "Steps until at least `seconds` more simulated time has passed, jumping over quiet time "
+           "(the same outcome as stepping); returns the steps")
+      .def_property_readonly("steps_skipped", &sim::World::stepsSkipped,
+                             "Steps skipped over quiet time since construction or reset")
       .def("command", &sim::World::command, py::arg("v"), py::arg("w"),
            "The base's linear (m/s) and angular (rad/s) velocity command")
       .def(

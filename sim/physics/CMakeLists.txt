@@ -10,6 +10,7 @@ add_library(tmprl_sim
   src/walker_walls.cpp
   src/world.cpp
   src/world_lidar.cpp
+  src/quiet_time.cpp
   src/bullet_world.cpp
   src/robot_base.cpp
   src/door_leaves.cpp

@@ -113,3 +113,17 @@ TEST(Rng, NormalsInABatchAreTheNormalsOneByOne) {
     }
   }
 }
+
+// A lidar scan skipped over quiet time consumes its noise without computing it: the stream is
+// left where the normals would leave it, for every count (rejections included).
+TEST(Rng, SkippedNormalsLeaveTheStreamWhereTheNormalsDo) {
+  for (std::uint64_t seed : {0ull, 3ull, 42ull, 0xDEADBEEFull}) {
+    Rng drawn(seed), skipped(seed);
+    for (std::uint64_t n : {0ull, 1ull, 2ull, 5ull, 360ull, 3600ull}) {
+      std::vector<double> noise(n);
+      drawn.normals(noise.data(), n);
+      skipped.skipNormals(n);
+      ASSERT_EQ(drawn.next(), skipped.next()) << "seed " << seed << ", " << n << " normals skipped";
+    }
+  }
+}

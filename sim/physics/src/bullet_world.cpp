@@ -32,6 +32,34 @@ BulletWorld::~BulletWorld() {
     world.removeCollisionObject(world.getCollisionObjectArray()[i]);
 }
 
+// Quiet time. With the robot still and touching nothing, a btDiscreteDynamicsWorld step integrates
+// zero velocities (which, the robot's transform having stood still through the last step, leaves
+// it to the bit), finds no contact and solves nothing. What it still changes is in the
+// btDbvtBroadphase (Bullet 3.24, btDbvtBroadphase::collide and setAabb):
+//  - the robot's box is set each step, unchanged: m_updates_call goes up by one and is halved
+//    (an integer) in collide, as m_updates_done is; with m_updates_done at 0, m_updates_call
+//    stands still at 0 (0 -> 1 -> 0) or at 1 (1 -> 2 -> 1), and m_updates_ratio at 0;
+//  - collide optimises the dynamic tree by one pass: with the robot its only leaf, the leaf is
+//    taken out and put back (the same tree) and the tree's path counter m_opath goes up by one;
+//    the fixed tree is optimised only while m_fixedleft > 0;
+//  - m_stageCurrent alternates between the two stages, and the robot's proxy is listed in the
+//    stage before it: after an even number of steps both are where they were;
+//  - m_pid goes up by one; the pair clean-up, and its counter m_cid, run only if m_needcleanup.
+// So a resting step is a fixed point of everything but m_opath, m_pid and the stage's parity,
+// which skipRestingSteps advances. The test QuietTime.* compares skipped and stepped worlds bit
+// for bit, and the deployments' outputs are compared with quiet_jumps on and off.
+bool BulletWorld::atRest() const {
+  const btDbvtBroadphase& bp = broadphase;
+  return world.getNumConstraints() == 0 && bp.m_sets[0].m_leaves == 1 && bp.m_fixedleft == 0 &&
+         !bp.m_needcleanup && !bp.m_deferedcollide && bp.m_updates_call <= 1 && bp.m_updates_done == 0 &&
+         bp.m_updates_ratio == 0 && bp.m_dupdates == 0;
+}
+
+void BulletWorld::skipRestingSteps(std::int64_t n) {
+  broadphase.m_sets[0].m_opath += static_cast<decltype(broadphase.m_sets[0].m_opath)>(n);
+  broadphase.m_pid += static_cast<decltype(broadphase.m_pid)>(n);
+}
+
 btRigidBody* BulletWorld::addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& t, int kind,
                                     int index) {
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());

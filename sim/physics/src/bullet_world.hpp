@@ -7,6 +7,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
@@ -50,6 +51,12 @@ struct BulletWorld {
   btRigidBody* addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& t, int kind, int index);
   /// The walls (one body per box, or compound bodies by square on a large floor) and obstacles.
   void addStaticGeometry(const world::WorldSpec& spec);
+  /// Whether a step of Bullet would now change nothing but its counters, given a robot that stands
+  /// still touching nothing: no constraint, one dynamic proxy (the robot's), and the broadphase's
+  /// bookkeeping at its fixed point (docs/simulation.md, "Quiet time").
+  bool atRest() const;
+  /// What `n` such steps (an even number) do: the broadphase's counters move on, nothing else.
+  void skipRestingSteps(std::int64_t n);
   /// A box with the given half extents and a margin small enough for a door's thickness.
   static std::unique_ptr<btCollisionShape> box(double hx, double hy, double hz);
   /// An obstacle's shape: a box or an upright cylinder of the given height.

@@ -1,5 +1,6 @@
 #include "tmprl/sim/door_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tmprl::sim {
@@ -59,6 +60,13 @@ void DoorController::update(double now, std::vector<int>& opened) {
       opened.push_back(d);
     }
   }
+}
+
+double DoorController::nextOpening() const {
+  double next = std::numeric_limits<double>::infinity();
+  for (const Door& door : doors_)
+    if (door.state == DoorState::Opening) next = std::min(next, door.open_at);
+  return next;
 }
 
 void DoorController::openNow(int d, double now) {

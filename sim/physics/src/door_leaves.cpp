@@ -90,6 +90,21 @@ void DoorLeaves::applyAllVanishing(BulletWorld& bullet) {
     if (spec_.doors[d].model == world::DoorModel::Vanish) applyVanishing(bullet, d);
 }
 
+// A Shut or Open leaf is still; a Blocked one waits for a sweep that only the robot or a person
+// can clear. The closer of an open leaf that the robot went through counts from when the sweep
+// cleared, which closer() decides step by step: not quiet (it fires within closes_after).
+bool DoorLeaves::quiet() const {
+  for (std::size_t d = 0; d < leaves_.size(); ++d) {
+    if (spec_.doors[d].model != world::DoorModel::Hinge) continue;
+    const Leaf& leaf = leaves_[d];
+    if (leaf.state == LeafState::Opening || leaf.state == LeafState::Closing) return false;
+    if (leaf.state == LeafState::Open && leaf.passed && !leaf.propped &&
+        std::isfinite(spec_.doors[d].swing.closes_after))
+      return false;
+  }
+  return true;
+}
+
 bool DoorLeaves::open(int door) const {
   if (spec_.doors[door].model == world::DoorModel::Vanish) return controller_.isOpen(door);
   return leaves_[door].state == LeafState::Open;

@@ -44,6 +44,12 @@ class DoorLeaves {
   /// After it: the doors the controller opens now start to open, then each hinged leaf's step.
   void update(const LeafContext& at, std::vector<int>& opened);
 
+  /// Whether no leaf can move before the controller's next opening: none swings, and none is
+  /// open behind the robot with its closer counting (quiet time).
+  bool quiet() const;
+  /// When the next door asked opens (+inf for none).
+  double nextOpening() const { return controller_.nextOpening(); }
+
   bool open(int door) const;
   LeafState state(int door) const;
   double angle(int door) const;

@@ -1,6 +1,7 @@
 #include "robot_base.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace tmprl::sim::detail {
 
@@ -30,14 +31,40 @@ void RobotBase::build(BulletWorld& bullet, const world::Pose2& start) {
   bullet.world.addRigidBody(body_);
   bullet.shapes.push_back(std::move(shape));
   pose_.reset();
+  stood_still_ = false;
 }
 
 void RobotBase::applyCommand(double dt) {
+  before_step_ = body_->getWorldTransform();
   drive_.update(dt);
   const Twist t = drive_.twist();
   const world::Pose2 p = pose();
   body_->setLinearVelocity(btVector3(t.v * std::cos(p.yaw), t.v * std::sin(p.yaw), 0));
   body_->setAngularVelocity(btVector3(0, 0, t.omega));
+}
+
+namespace {
+// The same bits in every component that Bullet uses (not the vectors' padding).
+bool sameBits(const btTransform& a, const btTransform& b) {
+  auto same = [](const btVector3& x, const btVector3& y) {
+    return std::memcmp(x.m_floats, y.m_floats, 3 * sizeof(btScalar)) == 0;
+  };
+  return same(a.getOrigin(), b.getOrigin()) && same(a.getBasis()[0], b.getBasis()[0]) &&
+         same(a.getBasis()[1], b.getBasis()[1]) && same(a.getBasis()[2], b.getBasis()[2]);
+}
+}  // namespace
+
+void RobotBase::moved() {
+  pose_.reset();
+  stood_still_ = sameBits(before_step_, body_->getWorldTransform());
+}
+
+bool RobotBase::atRest() const {
+  const WheelSpeeds& w = drive_.wheels();
+  const Twist& c = drive_.commanded();
+  // +0 wheels stay +0 under a zero command (a -0 would turn +0 in the next update).
+  auto stopped = [](double x) { return x == 0.0 && !std::signbit(x); };
+  return stood_still_ && stopped(w.left) && stopped(w.right) && c.v == 0.0 && c.omega == 0.0;
 }
 
 world::Pose2 RobotBase::pose() const {
@@ -65,6 +92,7 @@ void RobotBase::teleport(BulletWorld& bullet, const world::Pose2& p) {
   body_->clearForces();
   bullet.world.updateSingleAabb(body_);
   drive_.reset();
+  stood_still_ = false;
 }
 
 }  // namespace tmprl::sim::detail

@@ -21,8 +21,12 @@ class RobotBase {
   const DiffDriveBase& drive() const { return drive_; }
   /// The wheels after dt, and the body's velocity from them (before the physics step).
   void applyCommand(double dt);
-  /// After a physics step (or a rebuild): the pose is read from the body again.
-  void moved() { pose_.reset(); }
+  /// After a physics step: the pose is read from the body again, and whether the step left the
+  /// body where it was, to the bit.
+  void moved();
+  /// The base stood still through the last step, its wheels stopped and commanded to stay so:
+  /// the next step will leave it as it is (quiet time).
+  bool atRest() const;
   /// Read from Bullet once per change of the body's transform: the Navigator and the world ask
   /// for it several times a step.
   world::Pose2 pose() const;
@@ -37,6 +41,8 @@ class RobotBase {
   DiffDriveBase drive_;
   btRigidBody* body_ = nullptr;  // the BulletWorld's
   mutable std::optional<world::Pose2> pose_;
+  btTransform before_step_;  // the body's transform as the last step began
+  bool stood_still_ = false;  // the last step left the transform as it was, bit for bit
 };
 
 }  // namespace tmprl::sim::detail

@@ -103,7 +103,7 @@ void World::step() {
 
 std::int64_t World::stepFor(double seconds) {
   const std::int64_t n = std::max<std::int64_t>(0, std::llround(std::ceil(seconds / config_.dt - 1e-9)));
-  for (std::int64_t i = 0; i < n; ++i) step();
+  for (std::int64_t i = 0; i < n;) i += advance(n - i);
   return n;
 }
 
@@ -246,6 +246,7 @@ void World::reset() {
   base_->drive().reset();
   steps_ = 0;
   scan_count_ = 0;
+  skipped_ = 0;
   scan_ = LidarScan{};
   // Rebuilding every Bullet object leaves no contact cache or solver state behind, so an
   // episode after reset is exactly an episode in a new world.

@@ -1,6 +1,7 @@
 // sim::World's lidar: a scan is the exact planar caster over Bullet's own collision objects at
 // their current poses, cut by the scan plane (and the walkers where the pedestrian model has
 // them); Bullet's rayTest is the slow reference it is checked and benchmarked against.
+#include <algorithm>
 #include <cmath>
 
 #include "bullet_world.hpp"
@@ -74,7 +75,7 @@ void World::buildScene(const Vec2& origin) {
     if (w.present() && plane <= w.body.height) scene.circles.push_back({w.position, w.body.radius});
 }
 
-void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise) {
+void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise, std::int64_t skipped) {
   const LidarSpec& lidar = spec_.robot.lidar;
   if (config_.lidar_backend == LidarBackend::PlanarCaster) buildScene(sensor.position);
   out.time = time();
@@ -89,7 +90,13 @@ void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise) {
       out.ranges[i] =
           static_cast<float>(bulletRayRange(sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
   }
-  if (noise == Noise::On) addRangeNoise(lidar, lidar_rng_, out.ranges);
+  if (noise == Noise::Off) return;
+  if (skipped > 0 && lidar.noise_stddev > 0.0) {  // addRangeNoise's draws: one per return
+    const auto returns = std::count_if(out.ranges.begin(), out.ranges.end(),
+                                       [&](float r) { return r < lidar.range_max; });
+    lidar_rng_.skipNormals(static_cast<std::uint64_t>(returns) * static_cast<std::uint64_t>(skipped));
+  }
+  addRangeNoise(lidar, lidar_rng_, out.ranges);
 }
 
 LidarScan World::scanNow() {

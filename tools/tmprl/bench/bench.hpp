@@ -62,5 +62,6 @@ nlohmann::json benchCrowd(const BenchOptions& options);
 nlohmann::json benchFloor(const BenchOptions& options);
 nlohmann::json benchReplay(const BenchOptions& options);
 nlohmann::json benchSegmentation(const BenchOptions& options);
+nlohmann::json benchWait(const BenchOptions& options);
 
 }  // namespace tmprl::cli

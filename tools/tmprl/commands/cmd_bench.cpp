@@ -38,7 +38,8 @@ void addBenchCommand(CLI::App& app) {
                                                        {"crowd", benchCrowd},
                                                        {"floor", benchFloor},
                                                        {"replay", benchReplay},
-                                                       {"segmentation", benchSegmentation}};
+                                                       {"segmentation", benchSegmentation},
+                                                       {"wait", benchWait}};
   auto* cmd = app.add_subcommand("bench", "Run one benchmark and print its figures as JSON");
   auto name = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();

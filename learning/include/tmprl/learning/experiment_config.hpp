@@ -106,6 +106,9 @@ struct ExperimentConfig {
   std::string record = "drawn";
   /// When every episode starts, seconds since midnight (`time_of_day: "HH:MM"`, default 09:00).
   double time_of_day = world::kDefaultTimeOfDay;
+  /// Whether the episodes' worlds jump over quiet time (sim::WorldConfig::quiet_jumps; the
+  /// outcomes are the same either way, which `quiet_jumps: false` is there to check).
+  bool quiet_jumps = true;
   Deployment deployment;
 
   /// The schedule actually run (the explicit one, or the single-task default).

@@ -44,6 +44,9 @@ class DoorController {
   bool isOpen(int d) const { return doors_[d].state == DoorState::Open; }
   /// When door d opens (or opened); +inf if not requested or never.
   double openTime(int d) const { return doors_[d].open_at; }
+  /// The earliest open time of the doors asked and not yet open (+inf for none): the next event
+  /// of the controller.
+  double nextOpening() const;
   int size() const { return static_cast<int>(doors_.size()); }
 
   /// Opens door d at `now` without a draw (someone propped it open): the random stream is not

@@ -50,6 +50,10 @@ struct WorldConfig {
   /// midnight of the earliest trace.
   std::optional<std::int64_t> date;
   SocialForceParams pedestrians;  ///< how people walk (docs/people.md)
+  /// Jump over quiet time (docs/simulation.md, "Quiet time"): while nothing can move before the
+  /// next event, advance() and stepFor() skip the steps up to it without simulating them, and
+  /// leave the world exactly as stepping would. Off: every step is simulated (to compare).
+  bool quiet_jumps = true;
 };
 
 /// One walker of the world: a person of `people:` or a member of a crowd ("NAME.K").
@@ -103,8 +107,19 @@ class World {
   // --- time ---------------------------------------------------------------------------------
   /// One physics step of dt: doors, motors, Bullet, then the lidar if a scan is due.
   void step();
-  /// Steps until at least `seconds` more simulated time has passed; returns the steps taken.
+  /// Steps until at least `seconds` more simulated time has passed, jumping over quiet time;
+  /// returns the steps advanced.
   std::int64_t stepFor(double seconds);
+  /// Advances by one step, or, while the world is quiet, by as many as it can skip before the
+  /// next event (an even number, at most `max_steps`): the world is then exactly as that many
+  /// step() calls would leave it. Returns the steps advanced (1 or more; 0 if max_steps < 1).
+  std::int64_t advance(std::int64_t max_steps);
+  /// Whether nothing can move now (docs/simulation.md, "Quiet time"): the robot has stood still
+  /// through the last step with its wheels stopped and commanded to stay, touching nothing; no
+  /// leaf swings or waits on its closer; nothing moves in Bullet; the world has no people.
+  bool quiet() const;
+  /// The steps that advance() skipped since construction or reset (a statistic).
+  std::int64_t stepsSkipped() const { return skipped_; }
   double time() const { return static_cast<double>(steps_) * config_.dt; }
   std::int64_t steps() const { return steps_; }
   double dt() const { return config_.dt; }
@@ -201,7 +216,12 @@ class World {
   struct Caster;  // the lidar's planar caster and its scratch scene (world_lidar.cpp)
   void buildPhysics();
   enum class Noise { Off, On };
-  void takeScan(LidarScan& out, const Pose2& sensor, Noise noise);
+  /// A scan from `sensor`; with noise, the noise of `skipped` scans like it, taken in quiet time
+  /// before this one, is drawn first and dropped (quiet_time.cpp).
+  void takeScan(LidarScan& out, const Pose2& sensor, Noise noise, std::int64_t skipped = 0);
+  /// How many of the next steps (at most max_steps, an even number) can be skipped: 0 unless quiet.
+  std::int64_t skippable(std::int64_t max_steps) const;
+  void skip(std::int64_t n);
   void buildScene(const Vec2& origin);
 
   WorldSpec spec_;
@@ -216,6 +236,7 @@ class World {
   std::int64_t steps_ = 0;
   std::int64_t scan_period_steps_ = 10;
   std::int64_t scan_count_ = 0;
+  std::int64_t skipped_ = 0;
   LidarScan scan_;
   std::unique_ptr<Caster> caster_;
   double time_of_day_at_start_ = world::kDefaultTimeOfDay;
