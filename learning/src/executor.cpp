@@ -105,11 +105,11 @@ ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning
       // frame at most; a door opens only at an event, which the jumps stop short of.
       for (std::int64_t step = 0; !world_.doorOpen(a.door) && world_.time() < give_up;) {
         std::int64_t budget = stepsWhileBefore(world_, give_up);
-        if (recorder_)  // up to and including the next step that ends with a frame
+        if (recording())  // up to and including the next step that ends with a frame
           budget = std::min(budget, (kRecordEverySteps - step % kRecordEverySteps) % kRecordEverySteps + 1);
         step += world_.advance(budget);
         samplePeople();
-        if (recorder_ && (step - 1) % kRecordEverySteps == 0) recorder_->tick(world_, action_);
+        if (recording() && (step - 1) % kRecordEverySteps == 0) recorder_->tick(world_, action_);
       }
       if (recorder_) recorder_->tick(world_, action_);
       if (record_) record_->push_back({world_.time(), world_.robotPose()});

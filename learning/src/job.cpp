@@ -230,7 +230,7 @@ class Job {
     samples_.push_back({world_.time(), world_.robotPose()});
     people_.clear();
     if (has_people_) executor_.recordPeople(&people_);  // from the episode's start
-    if (c_.record != "none")
+    if (mayKeepRecordings())
       recorder_.begin(world_,
                       fmt::format("{}, run {}, episode {}: {}", agent_name_, run_, episode_, task.name));
     EpisodeEnd end = runEpisode(r_, task, episode_, seed);
@@ -245,6 +245,11 @@ class Job {
     return row;
   }
 
+  // Whether an episode of this job can have its recording kept: with "drawn", only run 0's are.
+  // The others are not recorded at all (a recording costs nothing in outcomes, but a wait that
+  // is recorded jumps over quiet time only from frame to frame).
+  bool mayKeepRecordings() const { return c_.record == "all" || (c_.record == "drawn" && run_ == 0); }
+
   // The drive of each plan's first execution in this job, and of the job's last episode, are
   // `drawn`; their recordings are kept as the config's `record` says ("drawn": run 0's).
   void keep(const EpisodeEnd& end, bool drawn) {
@@ -253,7 +258,7 @@ class Job {
       world::writeTrajectoryCsv(file.string(), samples_);
       if (has_people_) world::writePeopleCsv(peopleFile(file.string()), people_);
     }
-    if (c_.record == "all" || (c_.record == "drawn" && drawn && run_ == 0)) {
+    if (mayKeepRecordings() && (drawn || c_.record == "all")) {
       recorder_.end(world_, toString(end.outcome));
       recorder_.write(recordings_ / fmt::format("{}-ep{:04d}.rec", name_, episode_));
     }

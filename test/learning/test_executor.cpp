@@ -46,7 +46,8 @@ namespace {
 std::vector<double> traceOf(const ActionOutcome& o, const world::Trajectory& poses, const Recording& rec) {
   std::vector<double> t{static_cast<double>(o.status), o.sim_time, o.reward, o.distance};
   for (const auto& s : poses) t.insert(t.end(), {s.t, s.pose.position.x(), s.pose.position.y(), s.pose.yaw});
-  for (const auto& f : rec.frames) t.insert(t.end(), {f.t, f.pose.position.x(), f.pose.position.y(), f.pose.yaw});
+  for (const auto& f : rec.frames)
+    t.insert(t.end(), {f.t, f.pose.position.x(), f.pose.position.y(), f.pose.yaw});
   for (const auto& s : rec.scans) {
     t.push_back(s.t);
     t.insert(t.end(), s.ranges.begin(), s.ranges.end());

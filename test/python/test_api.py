@@ -77,6 +77,21 @@ def test_doors_open_when_their_delay_has_passed():
         w.request_open(7)
 
 
+def test_step_for_jumps_over_quiet_time_to_the_same_world():
+    spec = tmprl.load_world("small")
+    worlds = [tmprl.World(spec, seed=3, quiet_jumps=jumps) for jumps in (True, False)]
+    for w in worlds:
+        w.request_open("door_b")  # N(60 s, 10 s): a long wait, standing still
+        w.step_for(90.0)
+        w.command(0.5, 0.2)
+        w.step_for(2.0)
+    (jumped, stepped) = worlds
+    assert jumped.steps_skipped > 5000 and stepped.steps_skipped == 0
+    assert jumped.pose() == stepped.pose() and jumped.time() == stepped.time()
+    assert jumped.door_open("door_b") and stepped.door_open("door_b")
+    assert np.array_equal(jumped.scan(), stepped.scan())  # the same noise, to the bit
+
+
 def test_a_hinged_leaf_swings_open_and_shut():
     w = tmprl.World(tmprl.load_world("office"), seed=2)
     assert w.leaf_state("door_1") == "shut"

@@ -36,8 +36,15 @@ World makeWorld(const WorldSpec& spec, bool jumps) {
 std::vector<double> fingerprint(const World& w) {
   const Pose2 p = w.robotPose();
   const Twist t = w.robotTwist();
-  std::vector<double> f{w.time(), static_cast<double>(w.steps()), static_cast<double>(w.scanCount()),
-                        p.position.x(), p.position.y(), p.yaw, t.v, t.omega, w.scan().time};
+  std::vector<double> f{w.time(),
+                        static_cast<double>(w.steps()),
+                        static_cast<double>(w.scanCount()),
+                        p.position.x(),
+                        p.position.y(),
+                        p.yaw,
+                        t.v,
+                        t.omega,
+                        w.scan().time};
   for (int d = 0; d < static_cast<int>(w.spec().doors.size()); ++d) {
     f.push_back(w.leafAngle(d));
     f.push_back(static_cast<double>(w.leafState(d)));
@@ -106,7 +113,8 @@ TEST(QuietTime, AJumpedWaitLeavesTheWorldAsTheSteppedOne) {
     World jumping = makeWorld(spec, true), stepping = makeWorld(spec, false);
     const Script a = run(jumping), b = run(stepping);
     ASSERT_EQ(a.prints.size(), b.prints.size());
-    for (std::size_t i = 0; i < a.prints.size(); ++i) ASSERT_TRUE(sameBits(a.prints[i], b.prints[i])) << "print " << i;
+    for (std::size_t i = 0; i < a.prints.size(); ++i)
+      ASSERT_TRUE(sameBits(a.prints[i], b.prints[i])) << "print " << i;
     EXPECT_EQ(stepping.stepsSkipped(), 0);
     // Nearly all of the first wait was skipped (it is quiet once the wheels have stopped).
     EXPECT_GT(jumping.stepsSkipped(), 0.9 * a.first_wait_steps);

@@ -19,8 +19,9 @@ bool World::quiet() const {
   if (!config_.quiet_jumps || people_) return false;  // people: not modelled as events (yet)
   if (!base_->atRest() || !doors_->quiet() || !bullet_->atRest()) return false;
   bool touching = false;  // a contact point, even one apart, is the solver's
-  detail::forEachContact(bullet_->dispatcher, base_->body(),
-                         [&](const btCollisionObject*, double closest) { touching |= std::isfinite(closest); });
+  detail::forEachContact(bullet_->dispatcher, base_->body(), [&](const btCollisionObject*, double closest) {
+    touching |= std::isfinite(closest);
+  });
   return !touching;
 }
 

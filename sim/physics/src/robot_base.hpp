@@ -41,7 +41,7 @@ class RobotBase {
   DiffDriveBase drive_;
   btRigidBody* body_ = nullptr;  // the BulletWorld's
   mutable std::optional<world::Pose2> pose_;
-  btTransform before_step_;  // the body's transform as the last step began
+  btTransform before_step_;   // the body's transform as the last step began
   bool stood_still_ = false;  // the last step left the transform as it was, bit for bit
 };
 

@@ -92,8 +92,8 @@ void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise, std::int6
   }
   if (noise == Noise::Off) return;
   if (skipped > 0 && lidar.noise_stddev > 0.0) {  // addRangeNoise's draws: one per return
-    const auto returns = std::count_if(out.ranges.begin(), out.ranges.end(),
-                                       [&](float r) { return r < lidar.range_max; });
+    const auto returns =
+        std::count_if(out.ranges.begin(), out.ranges.end(), [&](float r) { return r < lidar.range_max; });
     lidar_rng_.skipNormals(static_cast<std::uint64_t>(returns) * static_cast<std::uint64_t>(skipped));
   }
   addRangeNoise(lidar, lidar_rng_, out.ranges);

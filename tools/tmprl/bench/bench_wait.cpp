@@ -46,7 +46,8 @@ Wait waitAtDoor(const world::WorldSpec& spec, int door, std::uint64_t seed, bool
 }  // namespace
 
 nlohmann::json benchWait(const BenchOptions& options) {
-  world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
+  world::WorldSpec spec =
+      world::loadWorld(world::resolveWorldPath(options.world.empty() ? "office" : options.world));
   const int door = 0;
   spec.doors[door].open_time = {};
   spec.doors[door].open_time.mean = kWait;

@@ -62,6 +62,7 @@ class Executor {
 
  private:
   ActionOutcome drive(const world::Pose2& target);
+  bool recording() const { return recorder_ && recorder_->active(); }
   void samplePeople();
 
   sim::World& world_;
