@@ -94,6 +94,8 @@ add_test(NAME cli.plan_unknown_region_exits_2 COMMAND ${EXPECT_EXIT} 2 "unknown 
   $<TARGET_FILE:tmprl> plan small --from west_end --to attic)
 add_test(NAME cli.plan_office COMMAND ${EXPECT_EXIT} 0 "quality"
   $<TARGET_FILE:tmprl> plan office --from start_area --to target)
+add_test(NAME cli.bench_wait_smoke COMMAND bash -c "\"$1\" bench wait --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" wait \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/wait_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 add_test(NAME cli.bench_sim_smoke COMMAND bash -c "\"$1\" bench sim --scale 0.1 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" sim \"$2\""
   _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/sim_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 add_test(NAME cli.bench_plan_smoke COMMAND bash -c "\"$1\" bench plan --scale 0.25 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" plan \"$2\""

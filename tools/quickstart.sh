@@ -33,6 +33,7 @@ build/bin/tmprl render office --trajectory "$out/navigate-office.csv=start_area 
   --out "$out/navigate-office.png"
 build/bin/tmprl bench sim --out "$out/bench/sim.json"
 build/bin/tmprl bench nav --out "$out/bench/nav.json"
+build/bin/tmprl bench wait --out "$out/bench/wait.json"
 build/bin/tmprl bench experiment --out "$out/bench/experiment.json"
 build/bin/tmprl bench render --out "$out/bench/render.json"
 build/bin/tmprl bench realmap --out "$out/bench/realmap.json"

@@ -154,6 +154,13 @@ TEST(QuietTime, NothingIsSkippedWhileSomethingCanMove) {
   EXPECT_EQ(w.advance(100), 1);
   w.teleportRobot(Pose2{Vec2(4.0, 3.0), 0.0});
   EXPECT_TRUE(settle());
+  // A door put open at once moves its box in Bullet's broadphase, which then re-sorts its tree
+  // of still bodies for a few dozen steps: not quiet until that is done (the tree orders the
+  // pairs the robot meets later), though nothing visibly moves.
+  w.propOpen(0);
+  for (int i = 0; i < 3; ++i) w.step();
+  EXPECT_FALSE(w.quiet()) << "the broadphase still re-sorting";
+  EXPECT_TRUE(settle());
   w.closeDoor(0);
   w.propOpen(0);
   w.closeDoor(0);  // a hinged leaf swings shut

@@ -17,6 +17,12 @@ def check(name, j):
         # hinged against vanishing doors: the same commands, interleaved, three drives of each
         assert len(j["rtf_hinged_doors_runs"]) == len(j["rtf_vanishing_doors_runs"]) == 3, j
         assert j["rtf_hinged_over_vanishing"] > 0 and j["vanishing_same_commands"] is True, j
+    elif name == "wait":
+        # the jumped wait ended in the world the stepped one did, having skipped nearly all of it
+        assert j["same_world_after"] is True, j
+        assert abs(j["steps"] - j["wait_s"] * 100) <= 1 and abs(j["scans"] - j["steps"] / 10) <= 1, j
+        assert j["steps_skipped"] > 0.95 * j["steps"], j
+        assert j["cost_ratio"] > 0 and len(j["stepped_ms_runs"]) == len(j["jumped_ms_runs"]) >= 3, j
     elif name == "plan":
         assert j["problems"] > 0 and j["quality_mismatches"] == 0 and j["clingo_failures"] == 0, j
     elif name == "nav":
