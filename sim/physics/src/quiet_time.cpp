@@ -4,14 +4,13 @@
 // lidar's scans that fell in it are counted and the last of them is taken (after the noise of
 // the others is drawn and dropped, so the noise stream stays where stepping leaves it), and
 // Bullet's counters move on (BulletWorld::skipRestingSteps).
+#include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "bullet_world.hpp"
 #include "door_leaves.hpp"
 #include "robot_base.hpp"
 #include "tmprl/sim/world.hpp"
-#include "world_caster.hpp"
 
 namespace tmprl::sim {
 
@@ -36,7 +35,9 @@ std::int64_t World::skippable(std::int64_t max_steps) const {
     while (before > 0 && static_cast<double>(steps_ + before) * config_.dt >= next) --before;
     n = std::min(n, before);
   }
-  return n - n % 2;  // even: Bullet's broadphase alternates between two stages, step by step
+  // Even: Bullet's broadphase alternates between two stages, step by step; an even jump leaves
+  // them as they were (an odd one would only relabel them, but identical is the promise).
+  return n - n % 2;
 }
 
 void World::skip(std::int64_t n) {
