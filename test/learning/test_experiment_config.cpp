@@ -29,6 +29,8 @@ TEST(Experiment, BadConfigsGetFileLineColumnErrors) {
       "unknown task 'other'");
   expectError("world: slow_door\ntasks:\n  - {name: \"a,b\", from: west_end, to: room_b}\n",
               "bad.yaml:3:5: error: task name 'a,b' holds a comma or a line break");
+  expectError("world: slow_door\nquiet_jumps: maybe\ntasks: [{from: west_end, to: room_b}]\n",
+              "bad.yaml:2:14: error: expected true or false (quiet_jumps)");
   expectError("world: slow_door\ntime_of_day: \"10:75\"\ntasks: [{from: west_end, to: room_b}]\n",
               "bad.yaml:2:14: error: expected a time of day HH:MM or HH:MM:SS (00:00 to 24:00), not '10:75'");
 }
@@ -56,4 +58,8 @@ TEST(ExperimentConfig, DefaultsAndTheScheduleItRuns) {
   EXPECT_EQ(c.jobs(), 3);
   EXPECT_EQ(c.jobName(2), "job0002-tmp-rl-run000");
   EXPECT_EQ(c.source_text, "world: slow_door\ntasks: [{from: west_end, to: room_b}]\n");
+  EXPECT_TRUE(c.quiet_jumps);
+  EXPECT_FALSE(parseExperimentConfig(
+                   "world: slow_door\nquiet_jumps: false\ntasks: [{from: west_end, to: room_b}]\n", "q.yaml")
+                   .quiet_jumps);
 }
