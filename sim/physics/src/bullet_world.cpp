@@ -46,8 +46,8 @@ BulletWorld::~BulletWorld() {
 //    stage before it: after an even number of steps both are where they were;
 //  - m_pid goes up by one; the pair clean-up, and its counter m_cid, run only if m_needcleanup.
 // So a resting step is a fixed point of everything but m_opath, m_pid and the stage's parity,
-// which skipRestingSteps advances. The test QuietTime.* compares skipped and stepped worlds bit
-// for bit, and the deployments' outputs are compared with quiet_jumps on and off.
+// which skipRestingSteps advances. The tests QuietTime.* compare skipped and stepped worlds bit
+// for bit, and cli.quiet_jumps_change_no_outcome an experiment's files with quiet_jumps on and off.
 bool BulletWorld::atRest() const {
   const btDbvtBroadphase& bp = broadphase;
   return world.getNumConstraints() == 0 && bp.m_sets[0].m_leaves == 1 && bp.m_fixedleft == 0 &&
