@@ -15,15 +15,9 @@
 using namespace tmprl::sim;
 using namespace tmprl::world;
 
-namespace {
+using tmprl::test::twoRoomsWith;
 
-// The two rooms with a slow door: `keys` replaces its open time.
-WorldSpec twoRoomsWith(const std::string& keys) {
-  std::string text = tmprl::test::kTwoRooms;
-  const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
-  text.replace(text.find(old), old.size(), keys);
-  return parseWorld(text, "two_rooms.yaml", ".");
-}
+namespace {
 
 World makeWorld(const WorldSpec& spec, bool jumps) {
   WorldConfig c;

@@ -66,4 +66,13 @@ inline world::WorldSpec twoRooms(const std::string& extra = "") {
   return world::parseWorld(std::string(kTwoRooms) + extra, "two_rooms.yaml", ".");
 }
 
+/// The two rooms with the door's entry changed: `keys` replaces its open time (and may add keys of
+/// the door, such as its model or closer).
+inline world::WorldSpec twoRoomsWith(const std::string& keys) {
+  std::string text = kTwoRooms;
+  const std::string old = "    open_time: {mean: 2, stddev: 0.5}\n";
+  text.replace(text.find(old), old.size(), keys);
+  return world::parseWorld(text, "two_rooms.yaml", ".");
+}
+
 }  // namespace tmprl::test
