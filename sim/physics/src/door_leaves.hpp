@@ -47,8 +47,6 @@ class DoorLeaves {
   /// Whether no leaf can move before the controller's next opening: none swings, and none is
   /// open behind the robot with its closer counting (quiet time).
   bool quiet() const;
-  /// When the next door asked opens (+inf for none).
-  double nextOpening() const { return controller_.nextOpening(); }
 
   bool open(int door) const;
   LeafState state(int door) const;

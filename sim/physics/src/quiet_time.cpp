@@ -29,7 +29,7 @@ std::int64_t World::skippable(std::int64_t max_steps) const {
   std::int64_t n = max_steps;
   // The next event: the first step s whose time s * dt reaches a door's open time opens it (the
   // controller's test, DoorController::update). Every skipped step must end before it.
-  const double next = doors_->nextOpening();
+  const double next = doors_->controller().nextOpening();
   if (std::isfinite(next)) {
     std::int64_t before = std::max<std::int64_t>(0, std::llround(std::floor(next / config_.dt)) - steps_ + 1);
     while (before > 0 && static_cast<double>(steps_ + before) * config_.dt >= next) --before;

@@ -1,7 +1,6 @@
 // sim::World's lidar: a scan is the exact planar caster over Bullet's own collision objects at
 // their current poses, cut by the scan plane (and the walkers where the pedestrian model has
 // them); Bullet's rayTest is the slow reference it is checked and benchmarked against.
-#include <algorithm>
 #include <cmath>
 
 #include "bullet_world.hpp"
@@ -91,11 +90,7 @@ void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise, std::int6
           static_cast<float>(bulletRayRange(sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
   }
   if (noise == Noise::Off) return;
-  if (skipped > 0 && lidar.noise_stddev > 0.0) {  // addRangeNoise's draws: one per return
-    const auto returns =
-        std::count_if(out.ranges.begin(), out.ranges.end(), [&](float r) { return r < lidar.range_max; });
-    lidar_rng_.skipNormals(static_cast<std::uint64_t>(returns) * static_cast<std::uint64_t>(skipped));
-  }
+  skipRangeNoise(lidar, lidar_rng_, out.ranges, skipped);
   addRangeNoise(lidar, lidar_rng_, out.ranges);
 }
 
