@@ -23,6 +23,7 @@ add_executable(test_world
   world/test_map_repair.cpp
   world/test_segmentation.cpp
   world/test_import.cpp
+  world/test_fleet_spec.cpp
 )
 target_link_libraries(test_world PRIVATE tmprl::world tmprl_reference_grid GTest::gtest GTest::gtest_main)
 target_include_directories(test_world PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/world/src)
@@ -38,6 +39,7 @@ add_executable(test_sim
   sim/test_world_physics.cpp
   sim/test_doors.cpp
   sim/test_quiet_time.cpp
+  sim/test_fleet.cpp
   sim/test_real_map_lidar.cpp
   sim/test_social_force.cpp
   sim/test_people.cpp

@@ -31,6 +31,10 @@ Rng doors(std::uint64_t world_seed) {
 Rng lidar(std::uint64_t world_seed) {
   return Rng(derive(world_seed, "lidar"));
 }
+Rng lidar(std::uint64_t world_seed, int robot) {
+  return robot == 0 ? lidar(world_seed)
+                    : Rng(derive(derive(world_seed, "lidar"), static_cast<std::uint64_t>(robot)));
+}
 Rng people(std::uint64_t world_seed) {
   return Rng(derive(world_seed, "people"));
 }

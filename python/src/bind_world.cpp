@@ -131,6 +131,19 @@ void bindSpec(py::module_& m) {
         "A broken file raises LoadError with its file:line:col: error: messages.");
 }
 
+// A robot of the world by number or name.
+int robotOf(const sim::World& w, const py::object& robot) {
+  if (py::isinstance<py::str>(robot)) {
+    const std::string name = robot.cast<std::string>();
+    const int r = w.robotIndex(name);
+    if (r < 0) throw py::key_error("no robot '" + name + "'");
+    return r;
+  }
+  const int r = robot.cast<int>();
+  if (r < 0 || r >= w.robotCount()) throw py::index_error("no robot " + std::to_string(r));
+  return r;
+}
+
 void bindPhysics(py::module_& m) {
   py::class_<sim::World>(m, "World", "The Bullet world: the robot, its lidar, the doors, and people")
       .def(py::init([](const world::WorldSpec& spec, std::uint64_t seed,
@@ -155,10 +168,44 @@ void bindPhysics(py::module_& m) {
            "(the same outcome as stepping); returns the steps")
       .def_property_readonly("steps_skipped", &sim::World::stepsSkipped,
                              "Steps skipped over quiet time since construction or reset")
-      .def("command", &sim::World::command, py::arg("v"), py::arg("w"),
-           "The base's linear (m/s) and angular (rad/s) velocity command")
       .def(
-          "pose", [](const sim::World& w) { return toTuple(w.robotPose()); }, "(x, y, yaw)")
+          "command",
+          [](sim::World& w, double v, double omega, const py::object& robot) {
+            w.command(robotOf(w, robot), v, omega);
+          },
+          py::arg("v"), py::arg("w"), py::kw_only(), py::arg("robot") = 0,
+          "The base's linear (m/s) and angular (rad/s) velocity command; `robot`: a fleet's robot, by "
+          "number or name")
+      .def(
+          "pose",
+          [](const sim::World& w, const py::object& robot) {
+            return toTuple(w.robotPose(robotOf(w, robot)));
+          },
+          py::kw_only(), py::arg("robot") = 0, "(x, y, yaw)")
+      .def_property_readonly(
+          "robots",
+          [](const sim::World& w) {
+            py::list out;
+            for (int r = 0; r < w.robotCount(); ++r) out.append(w.robotName(r));
+            return out;
+          },
+          "The robots' names, in fleet order (['robot'] in a world of one robot)")
+      .def(
+          "robot_touches",
+          [](const sim::World& w) {
+            py::list out;
+            for (const sim::RobotTouch& t : w.robotTouches()) {
+              py::dict d;
+              d["time"] = t.time;
+              d["a"] = w.robotName(t.a);
+              d["b"] = w.robotName(t.b);
+              d["a_moving"] = t.a_moving;
+              d["b_moving"] = t.b_moving;
+              out.append(d);
+            }
+            return out;
+          },
+          "The touches between robots since construction or reset, as they began")
       .def("time", &sim::World::time, "Simulated seconds since construction or reset")
       .def_property_readonly("dt", &sim::World::dt)
       .def(
@@ -166,12 +213,13 @@ void bindPhysics(py::module_& m) {
           "HH:MM:SS")
       .def(
           "scan",
-          [](const sim::World& w) {
-            const auto& r = w.scan().ranges;
+          [](const sim::World& w, const py::object& robot) {
+            const auto& r = w.scan(robotOf(w, robot)).ranges;
             py::array_t<float> out(static_cast<py::ssize_t>(r.size()));
             std::copy(r.begin(), r.end(), out.mutable_data());
             return out;
           },
+          py::kw_only(), py::arg("robot") = 0,
           "The latest lidar scan's ranges in metres (float32; empty before the first)")
       .def(
           "scan_angles",
@@ -209,8 +257,11 @@ void bindPhysics(py::module_& m) {
           py::arg("door"), "A hinged leaf's angle from shut, radians")
       .def(
           "teleport",
-          [](sim::World& w, const py::object& where) { w.teleportRobot(placeOrPose(w.spec(), where)); },
-          py::arg("pose"), "Puts the robot, at rest, at (x, y, yaw) or at a named place")
+          [](sim::World& w, const py::object& where, const py::object& robot) {
+            w.teleportRobot(robotOf(w, robot), placeOrPose(w.spec(), where));
+          },
+          py::arg("pose"), py::kw_only(), py::arg("robot") = 0,
+          "Puts the robot, at rest, at (x, y, yaw) or at a named place")
       .def(
           "reset",
           [](sim::World& w, std::uint64_t seed, const std::optional<std::string>& time_of_day,

@@ -13,6 +13,7 @@ add_library(tmprl_sim
   src/quiet_time.cpp
   src/bullet_world.cpp
   src/robot_base.cpp
+  src/fleet.cpp
   src/door_leaves.cpp
   src/people_bridge.cpp
 )

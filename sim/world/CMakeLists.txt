@@ -8,6 +8,7 @@ add_library(tmprl_world
   src/geometry.cpp
   src/robot_model.cpp
   src/world_spec.cpp
+  src/robots_section.cpp
   src/world_sections.cpp
   src/map_section.cpp
   src/map_segment.cpp

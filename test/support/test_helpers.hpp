@@ -75,4 +75,15 @@ inline world::WorldSpec twoRoomsWith(const std::string& keys) {
   return world::parseWorld(text, "two_rooms.yaml", ".");
 }
 
+/// The two rooms with a fleet: `robots` is the `robots:` section, in place of the start.
+inline std::string twoRoomsFleetText(const std::string& robots) {
+  std::string text = kTwoRooms;
+  const std::string old = "start: {landmark: home}\n";
+  text.replace(text.find(old), old.size(), robots);
+  return text;
+}
+inline world::WorldSpec twoRoomsFleet(const std::string& robots) {
+  return world::parseWorld(twoRoomsFleetText(robots), "two_rooms.yaml", ".");
+}
+
 }  // namespace tmprl::test

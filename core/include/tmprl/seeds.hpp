@@ -21,8 +21,10 @@ std::uint64_t derive(std::uint64_t seed, std::string_view name);
 std::uint64_t derive(std::uint64_t seed, std::uint64_t index);
 
 // --- a world's streams (sim::World, from the world's seed) -------------------------------------
-Rng doors(std::uint64_t world_seed);   ///< the doors' open times
-Rng lidar(std::uint64_t world_seed);   ///< the lidar's range noise
+Rng doors(std::uint64_t world_seed);  ///< the doors' open times
+Rng lidar(std::uint64_t world_seed);  ///< the lidar's range noise
+/// Robot `robot`'s lidar noise in a fleet (docs/fleet.md): robot 0's is lidar(world_seed).
+Rng lidar(std::uint64_t world_seed, int robot);
 Rng people(std::uint64_t world_seed);  ///< the people's and crowds' walks
 
 // --- planning ---------------------------------------------------------------------------------

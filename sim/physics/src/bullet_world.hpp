@@ -34,12 +34,12 @@ struct BulletWorld {
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;
-  std::vector<btRigidBody*> doors;                         // by door index
-  std::vector<std::unique_ptr<btHingeConstraint>> hinges;  // by door index; null for vanishing doors
-  std::unique_ptr<btDefaultMotionState> robot_state;
-  std::unique_ptr<btRigidBody> robot;
-  std::map<int, std::unique_ptr<btRigidBody>> runtime;     // added at run time, by handle
-  std::vector<std::unique_ptr<btCollisionObject>> people;  // by walker; in the world while present
+  std::vector<btRigidBody*> doors;                                  // by door index
+  std::vector<std::unique_ptr<btHingeConstraint>> hinges;           // by door index; null for vanishing doors
+  std::vector<std::unique_ptr<btDefaultMotionState>> robot_states;  // by robot
+  std::vector<std::unique_ptr<btRigidBody>> robots;                 // by robot
+  std::map<int, std::unique_ptr<btRigidBody>> runtime;              // added at run time, by handle
+  std::vector<std::unique_ptr<btCollisionObject>> people;           // by walker; in the world while present
   std::vector<char> person_in_world;
 
   BulletWorld() = default;
@@ -51,8 +51,8 @@ struct BulletWorld {
   btRigidBody* addStatic(std::unique_ptr<btCollisionShape> shape, const btTransform& t, int kind, int index);
   /// The walls (one body per box, or compound bodies by square on a large floor) and obstacles.
   void addStaticGeometry(const world::WorldSpec& spec);
-  /// Whether a step of Bullet would now change nothing but its counters, given a robot that stands
-  /// still touching nothing: no constraint, one dynamic proxy (the robot's), and the broadphase's
+  /// Whether a step of Bullet would now change nothing but its counters, given one robot that
+  /// stands still touching nothing: no constraint, one dynamic proxy (the robot's), and the broadphase's
   /// bookkeeping at its fixed point (docs/simulation.md, "Quiet time").
   bool atRest() const;
   /// What `n` such steps (an even number) do: the broadphase's counters move on, nothing else.

@@ -53,7 +53,7 @@ void DoorLeaves::build(BulletWorld& bullet) {
   }
 }
 
-void DoorLeaves::buildProfiles(const Vec2& start) {
+void DoorLeaves::buildProfiles(const std::vector<Vec2>& starts) {
   leaves_.assign(spec_.doors.size(), Leaf{});
   for (std::size_t i = 0; i < spec_.doors.size(); ++i) {
     // The motor's profile: up to `cruise` at the torque's acceleration a, then slowing at
@@ -73,7 +73,8 @@ void DoorLeaves::buildProfiles(const Vec2& start) {
     const double disc = t * t - 4.0 * k * sw.open_angle;
     // Too weak a motor for the swing time: as fast as it can (the swing takes longer).
     leaf.cruise = disc > 0.0 ? (t - std::sqrt(disc)) / (2.0 * k) : t / (2.0 * k);
-    leaf.robot_side = (start - d.center).dot(d.normal()) < 0.0 ? -1 : 1;
+    for (const Vec2& start : starts)
+      leaf.robot_side.push_back((start - d.center).dot(d.normal()) < 0.0 ? -1 : 1);
   }
 }
 
@@ -207,7 +208,7 @@ void DoorLeaves::stepLeaf(const LeafContext& at, int d) {
   }
 }
 
-// Whether the robot (a Bullet contact) or a person (from the pedestrian model) touches the leaf
+// Whether a robot (a Bullet contact) or a person (from the pedestrian model) touches the leaf
 // ahead of it: one behind it, pushing it on, does not stop it.
 bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
   const auto& spec = spec_.doors[d];
@@ -215,10 +216,11 @@ bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
   const double heading = leaf.target > leaf.angle ? 1.0 : -1.0;
   auto ahead = [&](const Vec2& p) { return heading * (spec.angleAboutHinge(p) - leaf.angle) > 0.0; };
   bool touched = false;
-  if (ahead(at.robot_position))
-    forEachContact(at.bullet.dispatcher, at.robot, [&](const btCollisionObject* other, double closest) {
-      if (other == at.bullet.doors[d] && closest <= kLeafTouch) touched = true;
-    });
+  for (std::size_t r = 0; r < at.bodies.size() && !touched; ++r)
+    if (ahead(at.robots[r].position))
+      forEachContact(at.bullet.dispatcher, at.bodies[r], [&](const btCollisionObject* other, double closest) {
+        if (other == at.bullet.doors[d] && closest <= kLeafTouch) touched = true;
+      });
   if (at.people && !touched) {
     const Vec2 h = spec.hinge(), tip = h + spec.width * spec.leafDirection(leaf.angle);
     for (const auto& w : at.people->walkers())
@@ -229,19 +231,22 @@ bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
   return touched;
 }
 
-// The closer: the robot goes through (crosses the door's line within the doorway), then leaves
-// the sweep and the doorway; the leaf swings shut so as to be shut closes_after later.
+// The closer: a robot goes through (crosses the door's line within the doorway), then every robot
+// keeps out of the sweep and the doorway; the leaf swings shut so as to be shut closes_after later.
 void DoorLeaves::closer(const LeafContext& at, int d) {
   const auto& spec = spec_.doors[d];
   Leaf& leaf = leaves_[d];
-  const Vec2 rel = at.robot_position - spec.center;
-  const int side = rel.dot(spec.normal()) < 0.0 ? -1 : 1;
-  if (side != leaf.robot_side && std::abs(rel.dot(spec.axis())) < 0.5 * spec.width) leaf.passed = true;
-  leaf.robot_side = side;
+  for (std::size_t r = 0; r < at.robots.size(); ++r) {
+    const Vec2 rel = at.robots[r].position - spec.center;
+    const int side = rel.dot(spec.normal()) < 0.0 ? -1 : 1;
+    if (side != leaf.robot_side[r] && std::abs(rel.dot(spec.axis())) < 0.5 * spec.width) leaf.passed = true;
+    leaf.robot_side[r] = side;
+  }
   if (leaf.state != LeafState::Open || !leaf.passed || leaf.propped) return;
-  const bool clear = sweepClear(at, d, 0.0, spec.swing.open_angle) &&
-                     world::distanceToRect(at.robot_position, spec.center, spec.axis(), 0.5 * spec.width,
-                                           0.5 * spec.thickness) >= at.robot_radius + kSweepMargin;
+  bool clear = sweepClear(at, d, 0.0, spec.swing.open_angle);
+  for (const RobotDisc& r : at.robots)
+    clear = clear && world::distanceToRect(r.position, spec.center, spec.axis(), 0.5 * spec.width,
+                                           0.5 * spec.thickness) >= r.radius + kSweepMargin;
   if (!clear) {
     leaf.clear_since = -1.0;
     return;
@@ -255,11 +260,12 @@ void DoorLeaves::closer(const LeafContext& at, int d) {
   }
 }
 
-// Whether the robot and every person present keep clear of the leaf's sweep between two angles.
+// Whether every robot and every person present keep clear of the leaf's sweep between two angles.
 bool DoorLeaves::sweepClear(const LeafContext& at, int door, double from, double to) const {
   const auto& spec = spec_.doors[door];
   const double pad = 0.5 * spec.thickness + kSweepMargin;
-  if (spec.distanceToSweep(at.robot_position, from, to) < at.robot_radius + pad) return false;
+  for (const RobotDisc& r : at.robots)
+    if (spec.distanceToSweep(r.position, from, to) < r.radius + pad) return false;
   if (at.people)
     for (const auto& w : at.people->walkers())
       if (w.present() && spec.distanceToSweep(w.position, from, to) < w.body.radius + pad) return false;

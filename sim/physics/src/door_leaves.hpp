@@ -18,11 +18,10 @@ namespace tmprl::sim::detail {
 /// What a leaf's step needs of the rest of the world.
 struct LeafContext {
   BulletWorld& bullet;
-  const btCollisionObject* robot;
-  Vec2 robot_position;
-  double robot_radius;
-  const People* people;  ///< null in a world without people
-  double time;           ///< simulated seconds
+  const RobotDiscs& robots;                       ///< where each robot stands, by robot
+  const std::vector<const btRigidBody*>& bodies;  ///< each robot's body, by robot
+  const People* people;                           ///< null in a world without people
+  double time;                                    ///< simulated seconds
 };
 
 class DoorLeaves {
@@ -34,8 +33,8 @@ class DoorLeaves {
   void build(BulletWorld& bullet);
   /// Each vanishing door where the controller's state puts it.
   void applyAllVanishing(BulletWorld& bullet);
-  /// Each leaf's motor profile, shut, and the robot's side of each door from `start`.
-  void buildProfiles(const Vec2& start);
+  /// Each leaf's motor profile, shut, and each robot's side of each door from its start.
+  void buildProfiles(const std::vector<Vec2>& starts);
   DoorController& controller() { return controller_; }
   const DoorController& controller() const { return controller_; }
 
@@ -61,14 +60,14 @@ class DoorLeaves {
  private:
   struct Leaf {
     LeafState state = LeafState::Shut;
-    double angle = 0.0;         // rad from shut, toward open
-    double target = 0.0;        // the angle the motor drives to (while moving or blocked)
-    double cruise = 0.0;        // rad/s the motor turns the leaf at
-    double brake = 0.0;         // rad/s^2 it slows down with, near the target
-    int robot_side = 0;         // the side of the door's line the robot was on (closers)
-    bool passed = false;        // the robot went through since the leaf last opened
-    double clear_since = -1.0;  // when the robot and people last left the sweep, or -1
-    bool propped = false;       // held open (propOpen): the closer leaves it be
+    double angle = 0.0;           // rad from shut, toward open
+    double target = 0.0;          // the angle the motor drives to (while moving or blocked)
+    double cruise = 0.0;          // rad/s the motor turns the leaf at
+    double brake = 0.0;           // rad/s^2 it slows down with, near the target
+    std::vector<int> robot_side;  // by robot: the side of the door's line it was on (closers)
+    bool passed = false;          // a robot went through since the leaf last opened
+    double clear_since = -1.0;    // when the robots and people last left the sweep, or -1
+    bool propped = false;         // held open (propOpen): the closer leaves it be
   };
   const world::WorldSpec& spec_;
   DoorController controller_;

@@ -182,7 +182,7 @@ void People::fillBuckets() {
 
 // The social force on walker i (social_force.hpp): its goal, the others near it (from the
 // neighbour buckets, in index order within each), the robot, its nearest wall and closed doors.
-Vec2 People::acceleration(int i, const Vec2& goal, const world::Pose2& robot, double robot_radius,
+Vec2 People::acceleration(int i, const Vec2& goal, const RobotDiscs& robots,
                           const std::vector<char>& door_closed) {
   const Walker& w = walkers_[i];
   Vec2 a = drivingAcceleration(w.position, w.velocity, goal, w.speed, params_);
@@ -196,8 +196,9 @@ Vec2 People::acceleration(int i, const Vec2& goal, const world::Pose2& robot, do
         a += discRepulsion(w.position, w.velocity, w.body.radius, o.position, o.body.radius,
                            params_.person_strength, params_.person_range, params_);
       }
-  a += discRepulsion(w.position, w.velocity, w.body.radius, robot.position, robot_radius,
-                     params_.robot_strength, params_.robot_range, params_);
+  for (const RobotDisc& r : robots)
+    a += discRepulsion(w.position, w.velocity, w.body.radius, r.position, r.radius, params_.robot_strength,
+                       params_.robot_range, params_);
   const BoxIndex::Box* near_walls[2];
   for (int k = walls_.boxesNear(w.position, near_walls); k-- > 0;)
     a += wallRepulsion(w.position, w.body.radius, near_walls[k]->nearest(w.position), params_);
@@ -223,8 +224,9 @@ int People::presentCount() const {
       std::count_if(walkers_.begin(), walkers_.end(), [](const Walker& w) { return w.present(); }));
 }
 
-bool People::spotFree(const Vec2& p, double radius, const Vec2& robot, double robot_gap) const {
-  if ((p - robot).norm() < robot_gap) return false;
+bool People::spotFree(const Vec2& p, double radius, const RobotDiscs& robots, double robot_gap) const {
+  for (const RobotDisc& r : robots)
+    if ((p - r.position).norm() < robot_gap) return false;
   for (const Walker& o : walkers_)
     if (o.present() && (o.position - p).norm() < radius + o.body.radius + kSpotMargin) return false;
   return true;
@@ -241,7 +243,7 @@ void People::pickGoal(Walker& w) {
   } while (w.goal == w.at || !std::isfinite(map.dist[static_cast<std::size_t>(w.at) * map.size() + w.goal]));
 }
 
-void People::reset(Rng rng, double time_of_day, const Vec2& robot) {
+void People::reset(Rng rng, double time_of_day, const RobotDiscs& robots) {
   rng_ = rng;
   // Every draw in a fixed order: speeds first, then the walkers present at the start.
   for (Walker& w : walkers_) {
@@ -265,7 +267,7 @@ void People::reset(Rng rng, double time_of_day, const Vec2& robot) {
       // Somewhere in the crowd's regions, away from the robot and from the others.
       for (int attempt = 0; attempt < 4 * map.size() && map.size() > 0; ++attempt) {
         const int node = static_cast<int>(rng_.below(static_cast<std::uint64_t>(map.size())));
-        if (!spotFree(map.nodes[node], w.body.radius, robot, kStartRobotGap)) continue;
+        if (!spotFree(map.nodes[node], w.body.radius, robots, kStartRobotGap)) continue;
         w.at = node;
         w.position = map.nodes[node];
         w.state = Walker::State::Walking;
@@ -279,7 +281,7 @@ void People::reset(Rng rng, double time_of_day, const Vec2& robot) {
       const int first = static_cast<int>(rng_.below(static_cast<std::uint64_t>(n)));
       for (int k = 0; k < n; ++k) {
         const int i = (first + k) % n;
-        if (!spotFree(route[i], w.body.radius, robot, kStartRobotGap)) continue;
+        if (!spotFree(route[i], w.body.radius, robots, kStartRobotGap)) continue;
         w.position = route[i];
         w.waypoint = (i + 1) % n;
         w.state = Walker::State::Walking;
@@ -289,7 +291,7 @@ void People::reset(Rng rng, double time_of_day, const Vec2& robot) {
   }
 }
 
-void People::enterOrLeave(double time_of_day, const Vec2& robot, std::vector<int>& entered) {
+void People::enterOrLeave(double time_of_day, const RobotDiscs& robots, std::vector<int>& entered) {
   // A crowd's window opening schedules its members' entries, one every kEntryGap.
   for (std::size_t c = 0; c < spec_->crowds.size(); ++c) {
     const bool active = activeAt(spec_->crowds[c].active, time_of_day);
@@ -331,7 +333,7 @@ void People::enterOrLeave(double time_of_day, const Vec2& robot, std::vector<int
     } else {
       door = spec_->people[w.person].route.front();
     }
-    if (!spotFree(door, w.body.radius, robot, kEnterRobotGap)) continue;  // wait for the way to clear
+    if (!spotFree(door, w.body.radius, robots, kEnterRobotGap)) continue;  // wait for the way to clear
     w.position = door;
     w.velocity = Vec2::Zero();
     w.state = Walker::State::Walking;
@@ -346,7 +348,7 @@ void People::enterOrLeave(double time_of_day, const Vec2& robot, std::vector<int
   }
 }
 
-Vec2 People::target(Walker& w, double time_of_day, const Vec2& robot, double robot_radius) {
+Vec2 People::target(Walker& w, double time_of_day, const RobotDiscs& robots) {
   if (w.crowd < 0) {
     const auto& person = spec_->people[w.person];
     const int n = static_cast<int>(person.route.size());
@@ -373,10 +375,14 @@ Vec2 People::target(Walker& w, double time_of_day, const Vec2& robot, double rob
     return w.at == w.goal ? w.at : map.next[static_cast<std::size_t>(w.at) * n + w.goal];
   };
   int hop = nextHop();
-  // A member whose next point is where the robot stands goes elsewhere: people walk round a
+  // A member whose next point is where a robot stands goes elsewhere: people walk round a
   // robot in their way, they do not lean on it until it leaves.
-  const double robot_clear = w.body.radius + robot_radius + params_.arrival_distance;
-  if (w.state == Walker::State::Walking && hop >= 0 && (map.nodes[hop] - robot).norm() < robot_clear) {
+  auto robotAt = [&](const Vec2& point) {
+    for (const RobotDisc& r : robots)
+      if ((point - r.position).norm() < w.body.radius + r.radius + params_.arrival_distance) return true;
+    return false;
+  };
+  if (w.state == Walker::State::Walking && hop >= 0 && robotAt(map.nodes[hop])) {
     pickGoal(w);
     hop = nextHop();
   }
@@ -394,14 +400,14 @@ Vec2 People::target(Walker& w, double time_of_day, const Vec2& robot, double rob
   return map.nodes[hop];
 }
 
-void People::steer(double time_of_day, double period, const world::Pose2& robot, double robot_radius,
+void People::steer(double time_of_day, double period, const RobotDiscs& robots,
                    const std::vector<char>& door_closed, std::vector<int>& entered, std::vector<int>& left) {
-  enterOrLeave(time_of_day, robot.position, entered);
+  enterOrLeave(time_of_day, robots, entered);
   fillBuckets();
   for (int i = 0; i < static_cast<int>(walkers_.size()); ++i) {
     Walker& w = walkers_[i];
     if (!w.present()) continue;
-    const Vec2 goal = target(w, time_of_day, robot.position, robot_radius);
+    const Vec2 goal = target(w, time_of_day, robots);
     // Out through its door: a crowd member at its exit, a person back at its first waypoint.
     const bool out =
         w.state == Walker::State::Leaving &&
@@ -414,13 +420,13 @@ void People::steer(double time_of_day, double period, const world::Pose2& robot,
       left.push_back(i);
       continue;
     }
-    const Vec2 a = acceleration(i, goal, robot, robot_radius, door_closed);
+    const Vec2 a = acceleration(i, goal, robots, door_closed);
     w.velocity = integrateVelocity(w.velocity, a, period, w.speed, params_);
   }
   for (std::size_t i = 0; i < walkers_.size(); ++i) {
     Walker& w = walkers_[i];
-    near_[i] = w.present() && near(static_cast<int>(i), robot.position, robot_radius, kNearZone);
-    if (w.present() && !near_[i]) moveOne(w, period, robot, robot_radius, door_closed);
+    near_[i] = w.present() && near(static_cast<int>(i), robots, kNearZone);
+    if (w.present() && !near_[i]) moveOne(w, period, robots, door_closed);
   }
 }
 
@@ -435,13 +441,14 @@ bool pushOutOf(Vec2& p, const Vec2& q, double clear) {
 }
 }  // namespace
 
-bool People::near(int i, const Vec2& robot, double robot_radius, double zone) const {
+bool People::near(int i, const RobotDiscs& robots, double zone) const {
   const Walker& w = walkers_[i];
-  return (w.position - robot).norm() < w.body.radius + robot_radius + zone;
+  for (const RobotDisc& r : robots)
+    if ((w.position - r.position).norm() < w.body.radius + r.radius + zone) return true;
+  return false;
 }
 
-void People::moveOne(Walker& w, double dt, const world::Pose2& robot, double robot_radius,
-                     const std::vector<char>& door_closed) {
+void People::moveOne(Walker& w, double dt, const RobotDiscs& robots, const std::vector<char>& door_closed) {
   const Vec2 from = w.position;
   Vec2 p = from + dt * w.velocity;
   // Walls and obstacles (again after a push, for corners), closed doors, then the robot: a
@@ -455,15 +462,14 @@ void People::moveOne(Walker& w, double dt, const world::Pose2& robot, double rob
   }
   if (const int d = walls_.door(p); d >= 0 && door_closed[d])
     pushOutOf(p, doorBox(d).nearest(p), w.body.radius);
-  pushOutOf(p, robot.position, w.body.radius + robot_radius + kRobotGap);
+  for (const RobotDisc& r : robots) pushOutOf(p, r.position, w.body.radius + r.radius + kRobotGap);
   w.position = p;
   w.velocity = (p - from) / dt;
 }
 
-void People::move(double dt, const world::Pose2& robot, double robot_radius,
-                  const std::vector<char>& door_closed) {
+void People::move(double dt, const RobotDiscs& robots, const std::vector<char>& door_closed) {
   for (std::size_t i = 0; i < walkers_.size(); ++i)
-    if (walkers_[i].present() && near_[i]) moveOne(walkers_[i], dt, robot, robot_radius, door_closed);
+    if (walkers_[i].present() && near_[i]) moveOne(walkers_[i], dt, robots, door_closed);
 }
 
 }  // namespace tmprl::sim

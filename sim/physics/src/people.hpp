@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "robot_disc.hpp"
 #include "tmprl/rng.hpp"
 #include "tmprl/sim/social_force.hpp"
 #include "tmprl/world/world_spec.hpp"
@@ -107,22 +108,22 @@ class People {
   People(const world::WorldSpec& spec, const SocialForceParams& params);
 
   /// The walkers present at the start: those whose window holds `time_of_day` (absolute seconds
-  /// of day, which may run past midnight), placed away from the robot.
-  void reset(Rng rng, double time_of_day, const world::Vec2& robot);
+  /// of day, which may run past midnight), placed away from the robots.
+  void reset(Rng rng, double time_of_day, const RobotDiscs& robots);
 
   /// A steering tick (10 Hz): who enters (appended to `entered`, placed at their door) and leaves
   /// (`left`), and every present walker's velocity until the next tick, `period` seconds on, by
-  /// the social force. Walkers far from the robot (not near(), below) then move the whole
+  /// the social force. Walkers far from every robot (not near(), below) then move the whole
   /// period at once: they are where they should be at the next tick, when the lidar looks.
-  void steer(double time_of_day, double period, const world::Pose2& robot, double robot_radius,
+  void steer(double time_of_day, double period, const RobotDiscs& robots,
              const std::vector<char>& door_closed, std::vector<int>& entered, std::vector<int>& left);
-  /// One physics step of dt for the walkers near the robot: each moves at its velocity, kept
-  /// out of walls, obstacles, closed doors and the robot (it stops where it would overlap one,
-  /// and yields to the robot).
-  void move(double dt, const world::Pose2& robot, double robot_radius, const std::vector<char>& door_closed);
-  /// Whether walker i is within `zone` metres of touching the robot: such a walker moves every
+  /// One physics step of dt for the walkers near a robot: each moves at its velocity, kept out
+  /// of walls, obstacles, closed doors and the robots (it stops where it would overlap one, and
+  /// yields to the robot).
+  void move(double dt, const RobotDiscs& robots, const std::vector<char>& door_closed);
+  /// Whether walker i is within `zone` metres of touching some robot: such a walker moves every
   /// physics step, and is a body in the physics.
-  bool near(int i, const world::Vec2& robot, double robot_radius, double zone) const;
+  bool near(int i, const RobotDiscs& robots, double zone) const;
 
   const std::vector<Walker>& walkers() const { return walkers_; }
   /// The walkers' random stream as it stands (a world's reset without a seed goes on with it).
@@ -131,15 +132,14 @@ class People {
 
  private:
   bool shouldBeHere(const Walker& w, double time_of_day) const;
-  world::Vec2 target(Walker& w, double time_of_day, const world::Vec2& robot, double robot_radius);
-  void enterOrLeave(double time_of_day, const world::Vec2& robot, std::vector<int>& entered);
-  bool spotFree(const world::Vec2& p, double radius, const world::Vec2& robot, double robot_gap) const;
+  world::Vec2 target(Walker& w, double time_of_day, const RobotDiscs& robots);
+  void enterOrLeave(double time_of_day, const RobotDiscs& robots, std::vector<int>& entered);
+  bool spotFree(const world::Vec2& p, double radius, const RobotDiscs& robots, double robot_gap) const;
   void pickGoal(Walker& w);
   void fillBuckets();
-  void moveOne(Walker& w, double dt, const world::Pose2& robot, double robot_radius,
-               const std::vector<char>& door_closed);
+  void moveOne(Walker& w, double dt, const RobotDiscs& robots, const std::vector<char>& door_closed);
   BoxIndex::Box doorBox(int d) const;
-  world::Vec2 acceleration(int i, const world::Vec2& goal, const world::Pose2& robot, double robot_radius,
+  world::Vec2 acceleration(int i, const world::Vec2& goal, const RobotDiscs& robots,
                            const std::vector<char>& door_closed);
 
   const world::WorldSpec* spec_;
@@ -155,7 +155,7 @@ class People {
   std::vector<CrowdMap> maps_;  // by crowd
   std::vector<Walker> walkers_;
   std::vector<char> was_active_;  // by crowd: its window held at the last step
-  std::vector<char> near_;        // by walker: near the robot at the last tick
+  std::vector<char> near_;        // by walker: near a robot at the last tick
   Rng rng_;
 };
 

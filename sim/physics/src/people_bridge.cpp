@@ -18,7 +18,8 @@ constexpr double kTouchDistance = 0.005;
 PeopleBridge::PeopleBridge(const world::WorldSpec& spec, const SocialForceParams& params, double dt, Rng rng)
     : people_(spec, params), rng_(std::move(rng)) {
   steer_period_steps_ = std::max<std::int64_t>(1, std::llround(1.0 / (kSteeringRateHz * dt)));
-  touching_.assign(people_.walkers().size(), 0);
+  contacts_.assign(spec.robotCount(), PersonContacts{});
+  touching_.assign(spec.robotCount(), std::vector<char>(people_.walkers().size(), 0));
 }
 
 void PeopleBridge::build(BulletWorld& bullet) const {
@@ -41,27 +42,27 @@ void PeopleBridge::build(BulletWorld& bullet) const {
 }
 
 void PeopleBridge::reset() {
-  contacts_ = {};
+  std::fill(contacts_.begin(), contacts_.end(), PersonContacts{});
+  total_ = {};
   rng_ = people_.rng();  // the stream goes on
-  std::fill(touching_.begin(), touching_.end(), 0);
+  for (auto& t : touching_) std::fill(t.begin(), t.end(), 0);
 }
 
 void PeopleBridge::before(const WalkContext& at, const std::vector<char>& door_closed) {
   BulletWorld& ph = at.bullet;
-  if (at.steps == 0) people_.reset(rng_, at.time_of_day, at.robot_pose.position);
+  if (at.steps == 0) people_.reset(rng_, at.time_of_day, at.robots);
   if (at.steps % steer_period_steps_ == 0) {
     entered_.clear();
     left_.clear();
-    people_.steer(at.time_of_day, steer_period_steps_ * at.dt, at.robot_pose, at.robot_radius, door_closed,
-                  entered_, left_);
-    for (int i : left_) touching_[i] = 0;
+    people_.steer(at.time_of_day, steer_period_steps_ * at.dt, at.robots, door_closed, entered_, left_);
+    for (auto& t : touching_)
+      for (int i : left_) t[i] = 0;
   }
-  people_.move(at.dt, at.robot_pose, at.robot_radius, door_closed);
+  people_.move(at.dt, at.robots, door_closed);
   const auto& walkers = people_.walkers();
   for (std::size_t i = 0; i < walkers.size(); ++i) {
     const auto& w = walkers[i];
-    const bool wanted = w.present() && people_.near(static_cast<int>(i), at.robot_pose.position,
-                                                    at.robot_radius, kContactZone);
+    const bool wanted = w.present() && people_.near(static_cast<int>(i), at.robots, kContactZone);
     btCollisionObject* body = ph.people[i].get();
     if (!wanted) {
       if (ph.person_in_world[i]) {
@@ -79,7 +80,7 @@ void PeopleBridge::before(const WalkContext& at, const std::vector<char>& door_c
       continue;
     }
     where = planarTransform(w.position, 0.0, 0.5 * w.body.height);
-    // Walkers meet only the robot in Bullet: walls, doors and each other are the pedestrian
+    // Walkers meet only the robots in Bullet: walls, doors and each other are the pedestrian
     // model's, which keeps them out of walls and apart.
     ph.world.addCollisionObject(body, btBroadphaseProxy::CharacterFilter, btBroadphaseProxy::DefaultFilter);
     ph.person_in_world[i] = 1;
@@ -88,22 +89,25 @@ void PeopleBridge::before(const WalkContext& at, const std::vector<char>& door_c
 
 // A new touch is an event, the robot's when it was moving into the person faster than
 // kRobotMovingInto, else the person's.
-void PeopleBridge::after(const WalkContext& at, const btVector3& rv) {
+void PeopleBridge::after(const WalkContext& at) {
   const auto& walkers = people_.walkers();
-  std::vector<char> now(touching_.size(), 0);
-  forEachContact(at.bullet.dispatcher, at.robot, [&](const btCollisionObject* other, double closest) {
-    if (other->getUserIndex() == kPerson && closest <= kTouchDistance) now[other->getUserIndex2()] = 1;
-  });
-  const Vec2 here = at.robot_pose.position;
-  for (std::size_t i = 0; i < now.size(); ++i) {
-    if (now[i] && !touching_[i]) {
-      const Vec2 toward = (walkers[i].position - here).normalized();
-      if (Vec2(rv.x(), rv.y()).dot(toward) > kRobotMovingInto)
-        ++contacts_.robot_moving;
-      else
-        ++contacts_.robot_stopped;
+  for (std::size_t r = 0; r < at.bodies.size(); ++r) {
+    now_.assign(walkers.size(), 0);
+    forEachContact(at.bullet.dispatcher, at.bodies[r], [&](const btCollisionObject* other, double closest) {
+      if (other->getUserIndex() == kPerson && closest <= kTouchDistance) now_[other->getUserIndex2()] = 1;
+    });
+    const Vec2 here = at.robots[r].position;
+    const btVector3& rv = at.bodies[r]->getLinearVelocity();
+    std::vector<char>& touching = touching_[r];
+    for (std::size_t i = 0; i < now_.size(); ++i) {
+      if (now_[i] && !touching[i]) {
+        const Vec2 toward = (walkers[i].position - here).normalized();
+        const bool moving = Vec2(rv.x(), rv.y()).dot(toward) > kRobotMovingInto;
+        ++(moving ? contacts_[r].robot_moving : contacts_[r].robot_stopped);
+        ++(moving ? total_.robot_moving : total_.robot_stopped);
+      }
+      touching[i] = now_[i];
     }
-    touching_[i] = now[i];
   }
 }
 

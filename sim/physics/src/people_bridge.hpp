@@ -1,8 +1,8 @@
 #pragma once
 // The people as a part of sim::World (private to tmprl::sim; docs/people.md): the pedestrian
-// model (people.hpp) that walks everyone, and its bridge into Bullet. A walker near the robot is
-// a collision object where the model has it, so that the robot's contacts and its lidar meet it;
-// farther, only the lidar sees it, from the model. Each new robot-person touch is counted, and
+// model (people.hpp) that walks everyone, and its bridge into Bullet. A walker near a robot is a
+// collision object where the model has it, so that the robots' contacts and lidars meet it;
+// farther, only the lidars see it, from the model. Each new robot-person touch is counted, and
 // blamed on whoever moved into whom. The collision objects are the BulletWorld's.
 
 #include <memory>
@@ -17,11 +17,10 @@ namespace tmprl::sim::detail {
 /// What the walkers' step needs of the rest of the world.
 struct WalkContext {
   BulletWorld& bullet;
-  const btCollisionObject* robot;
-  Pose2 robot_pose;
-  double robot_radius;
-  std::int64_t steps;  ///< steps taken before this one
-  double time_of_day;  ///< seconds since the first midnight
+  const RobotDiscs& robots;                       ///< where each robot stands, by robot
+  const std::vector<const btRigidBody*>& bodies;  ///< each robot's body, by robot
+  std::int64_t steps;                             ///< steps taken before this one
+  double time_of_day;                             ///< seconds since the first midnight
   double dt;
 };
 
@@ -32,12 +31,14 @@ class PeopleBridge {
   /// A collision object per walker, not yet in the world.
   void build(BulletWorld& bullet) const;
   const People& people() const { return people_; }
-  const PersonContacts& contacts() const { return contacts_; }
+  /// Every robot's touches with people, and robot r's.
+  const PersonContacts& contacts() const { return total_; }
+  const PersonContacts& contacts(int robot) const { return contacts_.at(robot); }
   /// Before the physics step: at the first step everyone takes their place; at the steering
-  /// rate each walker steers; every step each moves, and those near the robot are put in Bullet.
+  /// rate each walker steers; every step each moves, and those near a robot are put in Bullet.
   void before(const WalkContext& at, const std::vector<char>& door_closed);
-  /// After it: the robot's new touches with people, each blamed.
-  void after(const WalkContext& at, const btVector3& robot_velocity);
+  /// After it: each robot's new touches with people, each blamed.
+  void after(const WalkContext& at);
   /// Episodes: the touches forgotten, the stream going on (reset) or derived afresh (reseed).
   void reset();
   void reseed(Rng rng) { rng_ = std::move(rng); }
@@ -46,9 +47,11 @@ class PeopleBridge {
   People people_;
   Rng rng_;
   std::int64_t steer_period_steps_ = 10;
-  PersonContacts contacts_;
-  std::vector<char> touching_;       // per walker: touching the robot after the last step
-  std::vector<int> entered_, left_;  // scratch
+  std::vector<PersonContacts> contacts_;  // by robot
+  PersonContacts total_;
+  std::vector<std::vector<char>> touching_;  // by robot, by walker: touching after the last step
+  std::vector<char> now_;                    // scratch
+  std::vector<int> entered_, left_;          // scratch
 };
 
 }  // namespace tmprl::sim::detail

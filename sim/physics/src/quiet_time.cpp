@@ -9,18 +9,19 @@
 
 #include "bullet_world.hpp"
 #include "door_leaves.hpp"
-#include "robot_base.hpp"
+#include "fleet.hpp"
 #include "tmprl/sim/world.hpp"
 
 namespace tmprl::sim {
 
 bool World::quiet() const {
-  if (!config_.quiet_jumps || people_) return false;  // people: not modelled as events (yet)
-  if (!base_->atRest() || !doors_->quiet() || !bullet_->atRest()) return false;
+  // People are not modelled as events (yet); nor are robots that wait for each other.
+  if (!config_.quiet_jumps || people_ || fleet_->size() > 1) return false;
+  if (!fleet_->atRest() || !doors_->quiet() || !bullet_->atRest()) return false;
   bool touching = false;  // a contact point, even one apart, is the solver's
-  detail::forEachContact(bullet_->dispatcher, base_->body(), [&](const btCollisionObject*, double closest) {
-    touching |= std::isfinite(closest);
-  });
+  detail::forEachContact(
+      bullet_->dispatcher, fleet_->base(0).body(),
+      [&](const btCollisionObject*, double closest) { touching |= std::isfinite(closest); });
   return !touching;
 }
 
@@ -52,7 +53,7 @@ void World::skip(std::int64_t n) {
   // through the stretch, so every scan in it had the same ranges before their noise.
   const std::int64_t end = steps_;
   steps_ -= steps_ % scan_period_steps_;
-  takeScan(scan_, robotPose(), config_.lidar_noise ? Noise::On : Noise::Off, scans - 1);
+  takeScan(scans_.front(), 0, robotPose(), config_.lidar_noise ? Noise::On : Noise::Off, scans - 1);
   steps_ = end;
   scan_count_ += scans;
 }

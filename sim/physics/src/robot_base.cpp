@@ -5,23 +5,25 @@
 
 namespace tmprl::sim::detail {
 
-void RobotBase::build(BulletWorld& bullet, const world::Pose2& start) {
+void RobotBase::build(BulletWorld& bullet, const world::Pose2& start, int index) {
   const world::RobotModel& m = model_;
   auto shape =
       std::make_unique<btCylinderShapeZ>(btVector3(m.footprint_radius, m.footprint_radius, 0.5 * m.height));
   shape->setMargin(0.01);
   btVector3 inertia(0, 0, 0);
   shape->calculateLocalInertia(m.mass, inertia);
-  bullet.robot_state =
-      std::make_unique<btDefaultMotionState>(planarTransform(start.position, start.yaw, 0.5 * m.height));
-  btRigidBody::btRigidBodyConstructionInfo info(m.mass, bullet.robot_state.get(), shape.get(), inertia);
+  bullet.robot_states.push_back(
+      std::make_unique<btDefaultMotionState>(planarTransform(start.position, start.yaw, 0.5 * m.height)));
+  btRigidBody::btRigidBodyConstructionInfo info(m.mass, bullet.robot_states.back().get(), shape.get(),
+                                                inertia);
   info.m_friction = 0.3;
   info.m_restitution = 0.0;
   info.m_linearDamping = 0.0;
   info.m_angularDamping = 0.0;
-  bullet.robot = std::make_unique<btRigidBody>(info);
-  body_ = bullet.robot.get();
+  bullet.robots.push_back(std::make_unique<btRigidBody>(info));
+  body_ = bullet.robots.back().get();
   body_->setUserIndex(kRobot);
+  body_->setUserIndex2(index);
   body_->setActivationState(DISABLE_DEACTIVATION);
   body_->setLinearFactor(btVector3(1, 1, 0));
   body_->setAngularFactor(btVector3(0, 0, 1));

@@ -15,8 +15,9 @@ class RobotBase {
  public:
   explicit RobotBase(const world::RobotModel& model) : model_(model), drive_(model) {}
 
-  /// Adds the robot's body to `bullet`, at rest at `start`.
-  void build(BulletWorld& bullet, const world::Pose2& start);
+  /// Adds the robot's body to `bullet`, at rest at `start`; `index` is its number in the fleet
+  /// (the body's user index 2).
+  void build(BulletWorld& bullet, const world::Pose2& start, int index);
   DiffDriveBase& drive() { return drive_; }
   const DiffDriveBase& drive() const { return drive_; }
   /// The wheels after dt, and the body's velocity from them (before the physics step).
@@ -35,6 +36,7 @@ class RobotBase {
   /// Puts the body at a pose, at rest, and the drive at rest.
   void teleport(BulletWorld& bullet, const world::Pose2& pose);
   btRigidBody* body() const { return body_; }
+  const world::RobotModel& model() const { return model_; }
 
  private:
   const world::RobotModel& model_;

@@ -9,8 +9,8 @@
 
 #include "bullet_world.hpp"
 #include "door_leaves.hpp"
+#include "fleet.hpp"
 #include "people_bridge.hpp"
-#include "robot_base.hpp"
 #include "tmprl/seeds.hpp"
 #include "world_caster.hpp"
 
@@ -41,26 +41,30 @@ const char* toString(LeafState s) {
 World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
     : spec_(std::move(spec)), config_(config) {
   if (!(config_.dt > 0.0)) throw std::invalid_argument("WorldConfig::dt must be > 0");
-  base_ = std::make_unique<detail::RobotBase>(spec_.robot);
+  fleet_ = std::make_unique<detail::Fleet>(spec_);
   doors_ = std::make_unique<detail::DoorLeaves>(spec_, seeds::doors(seed));
-  lidar_rng_ = seeds::lidar(seed);
+  for (int r = 0; r < fleet_->size(); ++r) lidar_rngs_.push_back(seeds::lidar(seed, r));
   time_of_day_at_start_ = config_.time_of_day;
   date_ = config_.date ? *config_.date : spec_.calendarOrigin();
   if (spec_.hasPeople())
     people_ =
         std::make_unique<detail::PeopleBridge>(spec_, config_.pedestrians, config_.dt, seeds::people(seed));
-  const LidarSpec& lidar = spec_.robot.lidar;
-  scan_period_steps_ = std::max<std::int64_t>(1, std::llround(1.0 / (lidar.rate_hz * config_.dt)));
-  double angle_min, increment;
-  lidarAngles(lidar, angle_min, increment);
-  caster_ = std::make_unique<Caster>(Caster{PlanarCaster(angle_min, increment, lidar.rays), {}});
+  for (int r = 0; r < fleet_->size(); ++r) {
+    const LidarSpec& lidar = spec_.robotModel(r).lidar;
+    scan_periods_.push_back(std::max<std::int64_t>(1, std::llround(1.0 / (lidar.rate_hz * config_.dt))));
+    double angle_min, increment;
+    lidarAngles(lidar, angle_min, increment);
+    casters_.push_back(std::make_unique<Caster>(Caster{PlanarCaster(angle_min, increment, lidar.rays), {}}));
+  }
+  scan_period_steps_ = scan_periods_.front();
+  scans_.resize(fleet_->size());
   buildPhysics();
 }
 
 World::~World() = default;
 
 // Every Bullet object in a fixed order (the order its results were recorded with): the walls and
-// obstacles, the doors, the robot; then the vanishing doors where their state puts them, the
+// obstacles, the doors, the robots; then the vanishing doors where their state puts them, the
 // leaves' motor profiles, and a body per walker.
 void World::buildPhysics() {
   bullet_ = std::make_unique<BulletWorld>();
@@ -70,35 +74,36 @@ void World::buildPhysics() {
   b.world.getSolverInfo().m_numIterations = config_.solver_iterations;
   b.addStaticGeometry(spec_);
   doors_->build(b);
-  base_->build(b, spec_.start);
+  fleet_->build(b);
   doors_->applyAllVanishing(b);
-  doors_->buildProfiles(spec_.start.position);
+  std::vector<Vec2> starts;
+  for (int r = 0; r < fleet_->size(); ++r) starts.push_back(spec_.robotStart(r).position);
+  doors_->buildProfiles(starts);
   if (people_) people_->build(b);
 }
 
 void World::step() {
-  base_->applyCommand(config_.dt);
-  const double radius = spec_.robot.footprint_radius;
+  fleet_->applyCommands(config_.dt);
   if (people_) {
     door_closed_.resize(spec_.doors.size());
     for (int d = 0; d < static_cast<int>(spec_.doors.size()); ++d) door_closed_[d] = !doorOpen(d);
-    people_->before({*bullet_, base_->body(), base_->pose(), radius, steps_, timeOfDay(), config_.dt},
+    people_->before({*bullet_, fleet_->discs(), fleet_->bodies(), steps_, timeOfDay(), config_.dt},
                     door_closed_);
   }
   doors_->drive(*bullet_, config_.dt);
   bullet_->world.stepSimulation(config_.dt, 1, config_.dt);
-  base_->moved();
+  fleet_->moved();
   ++steps_;
-  if (people_)
-    people_->after({*bullet_, base_->body(), base_->pose(), radius, steps_, timeOfDay(), config_.dt},
-                   base_->body()->getLinearVelocity());
-  doors_->update({*bullet_, base_->body(), base_->pose().position, radius,
-                  people_ ? &people_->people() : nullptr, time()},
+  const RobotDiscs& robots = fleet_->discs();
+  if (people_) people_->after({*bullet_, robots, fleet_->bodies(), steps_, timeOfDay(), config_.dt});
+  fleet_->countTouches(*bullet_, time());
+  doors_->update({*bullet_, robots, fleet_->bodies(), people_ ? &people_->people() : nullptr, time()},
                  opened_);
-  if (config_.lidar_enabled && steps_ % scan_period_steps_ == 0) {
-    takeScan(scan_, robotPose(), config_.lidar_noise ? Noise::On : Noise::Off);
-    ++scan_count_;
-  }
+  if (!config_.lidar_enabled) return;
+  for (int r = 0; r < fleet_->size(); ++r)
+    if (steps_ % scan_periods_[r] == 0)
+      takeScan(scans_[r], r, robotPose(r), config_.lidar_noise ? Noise::On : Noise::Off);
+  if (steps_ % scan_period_steps_ == 0) ++scan_count_;
 }
 
 std::int64_t World::stepFor(double seconds) {
@@ -110,24 +115,57 @@ std::int64_t World::stepFor(double seconds) {
 // --- the robot ----------------------------------------------------------------------------------
 
 void World::command(double v, double omega) {
-  base_->drive().command(v, omega);
+  command(0, v, omega);
 }
 const DiffDriveBase& World::base() const {
-  return base_->drive();
+  return base(0);
 }
 Pose2 World::robotPose() const {
-  return base_->pose();
+  return robotPose(0);
 }
 Twist World::robotTwist() const {
-  return base_->twist();
+  return robotTwist(0);
 }
 void World::teleportRobot(const Pose2& pose) {
-  base_->teleport(*bullet_, pose);
+  teleportRobot(0, pose);
+}
+std::vector<Contact> World::robotContacts(double threshold) const {
+  return robotContacts(0, threshold);
 }
 
-std::vector<Contact> World::robotContacts(double threshold) const {
+// --- the fleet ----------------------------------------------------------------------------------
+
+int World::robotCount() const {
+  return fleet_->size();
+}
+const std::string& World::robotName(int robot) const {
+  return fleet_->name(robot);
+}
+int World::robotIndex(const std::string& name) const {
+  return fleet_->find(name);
+}
+void World::command(int robot, double v, double omega) {
+  fleet_->base(robot).drive().command(v, omega);
+}
+const DiffDriveBase& World::base(int robot) const {
+  return fleet_->base(robot).drive();
+}
+Pose2 World::robotPose(int robot) const {
+  return fleet_->base(robot).pose();
+}
+Twist World::robotTwist(int robot) const {
+  return fleet_->base(robot).twist();
+}
+void World::teleportRobot(int robot, const Pose2& pose) {
+  fleet_->base(robot).teleport(*bullet_, pose);
+}
+const std::vector<RobotTouch>& World::robotTouches() const {
+  return fleet_->touches();
+}
+
+std::vector<Contact> World::robotContacts(int robot, double threshold) const {
   std::vector<Contact> out;
-  detail::forEachContact(bullet_->dispatcher, base_->body(),
+  detail::forEachContact(bullet_->dispatcher, fleet_->base(robot).body(),
                          [&](const btCollisionObject* other, double closest) {
                            if (!(closest <= threshold)) return;
                            Contact c;
@@ -145,6 +183,9 @@ std::vector<Contact> World::robotContacts(double threshold) const {
                                break;
                              case detail::kRuntimeObstacle:
                                c.with = "obstacle:" + runtime_obstacles_[idx].name;
+                               break;
+                             case detail::kRobot:
+                               c.with = "robot:" + fleet_->name(idx);
                                break;
                              default:
                                c.with = "body";
@@ -211,6 +252,11 @@ const PersonContacts& World::personContacts() const {
   static const PersonContacts none;
   return people_ ? people_->contacts() : none;
 }
+const PersonContacts& World::personContacts(int robot) const {
+  static const PersonContacts none;
+  if (robot < 0 || robot >= fleet_->size()) throw std::out_of_range("no robot " + std::to_string(robot));
+  return people_ ? people_->contacts(robot) : none;
+}
 
 // --- dynamic obstacles --------------------------------------------------------------------------
 
@@ -243,11 +289,11 @@ void World::reset() {
   runtime_obstacles_.clear();
   if (people_) people_->reset();
   doors_->controller().reset();
-  base_->drive().reset();
+  fleet_->reset();
   steps_ = 0;
   scan_count_ = 0;
   skipped_ = 0;
-  scan_ = LidarScan{};
+  std::fill(scans_.begin(), scans_.end(), LidarScan{});
   // Rebuilding every Bullet object leaves no contact cache or solver state behind, so an
   // episode after reset is exactly an episode in a new world.
   bullet_.reset();
@@ -260,7 +306,7 @@ void World::reset(std::uint64_t seed) {
 
 void World::reset(std::uint64_t seed, double time_of_day) {
   doors_->controller().reseed(seeds::doors(seed));
-  lidar_rng_ = seeds::lidar(seed);
+  for (int r = 0; r < fleet_->size(); ++r) lidar_rngs_[r] = seeds::lidar(seed, r);
   time_of_day_at_start_ = time_of_day;
   reset();
   if (people_) people_->reseed(seeds::people(seed));

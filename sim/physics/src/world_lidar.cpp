@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bullet_world.hpp"
+#include "fleet.hpp"
 #include "people_bridge.hpp"
 #include "world_caster.hpp"
 
@@ -47,13 +48,15 @@ void addToScene(PlanarScene& scene, const btCollisionShape* shape, const btTrans
 
 }  // namespace
 
-void World::buildScene(const Vec2& origin) {
-  PlanarScene& scene = caster_->scene;
+// The other robots of a fleet are bodies like any other: their cylinders cut the plane.
+void World::buildScene(int sensing, const Vec2& origin) {
+  PlanarScene& scene = casters_[sensing]->scene;
   scene.clear();
-  const double plane = spec_.robot.lidar.height;
+  const LidarSpec& lidar = spec_.robotModel(sensing).lidar;
+  const double plane = lidar.height;
   const btCollisionObjectArray& objects = bullet_->world.getCollisionObjectArray();
-  const btCollisionObject* robot = bullet_->robot.get();
-  const double range = spec_.robot.lidar.range_max;
+  const btCollisionObject* robot = fleet_->base(sensing).body();
+  const double range = lidar.range_max;
   for (int i = 0; i < objects.size(); ++i) {
     const btCollisionObject* obj = objects[i];
     if (obj == robot || obj->getUserIndex() == detail::kPerson) continue;  // walkers: below
@@ -74,35 +77,39 @@ void World::buildScene(const Vec2& origin) {
     if (w.present() && plane <= w.body.height) scene.circles.push_back({w.position, w.body.radius});
 }
 
-void World::takeScan(LidarScan& out, const Pose2& sensor, Noise noise, std::int64_t skipped) {
-  const LidarSpec& lidar = spec_.robot.lidar;
-  if (config_.lidar_backend == LidarBackend::PlanarCaster) buildScene(sensor.position);
+void World::takeScan(LidarScan& out, int robot, const Pose2& sensor, Noise noise, std::int64_t skipped) {
+  const LidarSpec& lidar = spec_.robotModel(robot).lidar;
+  if (config_.lidar_backend == LidarBackend::PlanarCaster) buildScene(robot, sensor.position);
   out.time = time();
   out.pose = sensor;
   lidarAngles(lidar, out.angle_min, out.angle_increment);
   out.range_max = lidar.range_max;
   if (config_.lidar_backend == LidarBackend::PlanarCaster) {
-    caster_->caster.cast(caster_->scene, sensor, lidar.range_max, out.ranges);
+    casters_[robot]->caster.cast(casters_[robot]->scene, sensor, lidar.range_max, out.ranges);
   } else {
     out.ranges.resize(lidar.rays);
     for (int i = 0; i < lidar.rays; ++i)
-      out.ranges[i] =
-          static_cast<float>(bulletRayRange(sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
+      out.ranges[i] = static_cast<float>(
+          bulletRayRange(robot, sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
   }
   if (noise == Noise::Off) return;
-  skipRangeNoise(lidar, lidar_rng_, out.ranges, skipped);
-  addRangeNoise(lidar, lidar_rng_, out.ranges);
+  skipRangeNoise(lidar, lidar_rngs_[robot], out.ranges, skipped);
+  addRangeNoise(lidar, lidar_rngs_[robot], out.ranges);
 }
 
 LidarScan World::scanNow() {
+  return scanNow(0);
+}
+
+LidarScan World::scanNow(int robot) {
   LidarScan s;
-  takeScan(s, robotPose(), config_.lidar_noise ? Noise::On : Noise::Off);
+  takeScan(s, robot, robotPose(robot), config_.lidar_noise ? Noise::On : Noise::Off);
   return s;
 }
 
 LidarScan World::scanFrom(const Pose2& sensor) {
   LidarScan s;
-  takeScan(s, sensor, Noise::Off);
+  takeScan(s, 0, sensor, Noise::Off);
   return s;
 }
 
@@ -119,10 +126,14 @@ struct RayIgnoring : btCollisionWorld::ClosestRayResultCallback {
 }  // namespace
 
 double World::bulletRayRange(const Vec2& from, double angle, double range_max) const {
-  const double z = spec_.robot.lidar.height;
+  return bulletRayRange(0, from, angle, range_max);
+}
+
+double World::bulletRayRange(int robot, const Vec2& from, double angle, double range_max) const {
+  const double z = spec_.robotModel(robot).lidar.height;
   const btVector3 a(from.x(), from.y(), z);
   const btVector3 b(from.x() + range_max * std::cos(angle), from.y() + range_max * std::sin(angle), z);
-  RayIgnoring cb(a, b, bullet_->robot.get());
+  RayIgnoring cb(a, b, fleet_->base(robot).body());
   bullet_->world.rayTest(a, b, cb);
   return cb.hasHit() ? cb.m_closestHitFraction * range_max : range_max;
 }

@@ -13,6 +13,16 @@ Rgba Palette::trajectory(std::size_t i) {
   return colours[i % (sizeof(colours) / sizeof(colours[0]))];
 }
 
+Rgba Palette::fleet(std::size_t r) {
+  static const Rgba colours[] = {robot,
+                                 {31, 119, 180, 255},
+                                 {148, 103, 189, 255},
+                                 {23, 190, 207, 255},
+                                 {140, 86, 75, 255},
+                                 {227, 119, 194, 255}};
+  return colours[r % (sizeof(colours) / sizeof(colours[0]))];
+}
+
 Rgba Palette::region(std::size_t i) {
   // Pastels, twelve of them, so that neighbours rarely share one.
   static const Rgba colours[] = {{174, 199, 232, 255}, {255, 187, 120, 255}, {152, 223, 138, 255},

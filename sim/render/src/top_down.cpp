@@ -173,17 +173,22 @@ void drawMarks(const MapPainter& paint, const TopDownScene& scene) {
     paint.fill(circle(p.position, p.radius, 20), Palette::person, 0.85f);
     paint.outline(circle(p.position, p.radius, 20), Palette::background, 1.0f);
   }
-  if (scene.robot) {
-    const double fr = w.robot.footprint_radius;
-    paint.fill(circle(scene.robot->position, fr), Palette::robot, 0.5f);
-    paint.outline(circle(scene.robot->position, fr), Palette::robot, 2.0f);
+  auto robot = [&](const Pose2& at, double fr, const Rgba& c) {
+    paint.fill(circle(at.position, fr), c, 0.5f);
+    paint.outline(circle(at.position, fr), c, 2.0f);
     glLineWidth(2.0f);
     colour(Palette::wall);
     glBegin(GL_LINES);
-    paint.vertex(scene.robot->position);
-    paint.vertex(scene.robot->position + fr * scene.robot->heading());
+    paint.vertex(at.position);
+    paint.vertex(at.position + fr * at.heading());
     glEnd();
+  };
+  for (std::size_t r = 0; r < scene.fleet.size(); ++r) {
+    const int n = static_cast<int>(r);
+    robot(scene.fleet[r], (n < w.robotCount() ? w.robotModel(n) : w.robot).footprint_radius,
+          Palette::fleet(r));
   }
+  if (scene.robot) robot(*scene.robot, w.robot.footprint_radius, Palette::robot);
 }
 
 // Region and landmark names, the title and the legend, drawn into the read-back image.
@@ -213,6 +218,11 @@ void drawText(Image& img, Font& font, const MapTransform& t, const TopDownScene&
       font.draw(img, static_cast<int>(c.x()) + 7, static_cast<int>(c.y()) - 5, l.name, small,
                 Palette::landmark);
     }
+  for (std::size_t r = 0; r < scene.fleet.size() && static_cast<int>(r) < w.robotCount(); ++r) {
+    const Eigen::Vector2d c = t.toPixel(scene.fleet[r].position);
+    font.draw(img, static_cast<int>(c.x()) + 9, static_cast<int>(c.y()) + small + 4,
+              w.robotName(static_cast<int>(r)), small, Palette::fleet(r));
+  }
   if (!scene.title.empty()) font.draw(img, kPad, kTitle - 8, scene.title, 18, kText);
   int ly = kTitle + 10;
   for (std::size_t i = 0; i < scene.trajectories.size(); ++i) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "robot_model_reader.hpp"
 #include "world_parse.hpp"
 
 #ifndef TMPRL_SOURCE_DATA_DIR
@@ -26,19 +25,8 @@ Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& 
   MapReader r(ctx, root, "");
   if (!r.valid()) return p;
   r.read("name", p.spec.name);
-  if (const YAML::Node robot = r.get("robot"); robot.IsDefined()) {
-    if (robot.IsScalar()) {
-      const std::filesystem::path model = base_dir / robot.Scalar();
-      try {
-        p.spec.robot = loadRobotModel(model);
-      } catch (const LoadError& e) {
-        for (const auto& d : e.diagnostics()) ctx.diagnostics().push_back(d);
-        ctx.error(robot, "robot", "cannot load robot model '" + model.string() + "'");
-      }
-    } else {
-      readRobotModel(ctx, robot, p.spec.robot, "robot");
-    }
-  }
+  if (const YAML::Node robot = r.get("robot"); robot.IsDefined())
+    readRobot(ctx, robot, base_dir, "robot", p.spec.robot);
   r.readPositive("wall_height", p.spec.wall_height);
   double wall_thickness = 0.1;
   r.readPositive("wall_thickness", wall_thickness);
@@ -55,7 +43,13 @@ Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& 
   if (const YAML::Node l = r.get("landmarks"); l.IsDefined()) readLandmarks(ctx, l, p);
   if (const YAML::Node pp = r.get("people"); pp.IsDefined()) readPeople(ctx, pp, p);
   if (const YAML::Node c = r.get("crowds"); c.IsDefined()) readCrowds(ctx, c, p);
-  if (const YAML::Node st = r.require("start"); st.IsDefined()) readStart(ctx, st, p);
+  if (const YAML::Node fleet = r.get("robots"); fleet.IsDefined()) {
+    readRobots(ctx, fleet, base_dir, p);
+    if (const YAML::Node st = r.get("start"); st.IsDefined())
+      ctx.error(st, "start", "a world with 'robots:' gives each robot its own start; remove 'start:'");
+  } else if (const YAML::Node st = r.require("start"); st.IsDefined()) {
+    readStart(ctx, st, p);
+  }
   r.finish();
   return p;
 }

@@ -48,6 +48,14 @@ void forEachEntry(yaml::Context& ctx, const YAML::Node& list, const std::string&
 NamesAt readNames(yaml::Context& ctx, const YAML::Node& list, const std::string& path, std::size_t min_size,
                   const std::string& error);
 
+/// A start as written: at a landmark, with an optional yaw that overrides the landmark's, or at
+/// a pose (then `landmark` is empty and the pose is already in the spec).
+struct StartAsWritten {
+  Where where;
+  std::string landmark;
+  std::optional<double> yaw;
+};
+
 /// How a door's leaf was written: what the file fixed, and where. What it leaves open the
 /// validation chooses (resolveDoors): a hinge and a side that give the leaf room to swing.
 struct DoorSwingAsWritten {
@@ -78,6 +86,9 @@ struct Parsed {
   bool start_auto = false;
   std::string suggested_start;
   std::optional<double> start_yaw;  ///< an explicit start yaw, overriding the landmark's
+  /// `robots:` (robots_section.cpp): where each robot was written, and its start as written.
+  std::vector<Where> robot_where;
+  std::vector<StartAsWritten> robot_starts;
   /// Regions [0, map_regions) came from a map's annotations: one that no door reaches is a
   /// note, not an error (real floors have rooms whose doors nobody annotated).
   std::size_t map_regions = 0;
@@ -119,6 +130,16 @@ void readDoors(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 std::optional<DoorModel> readDoorModel(yaml::Context& ctx, const YAML::Node& n, const std::string& path);
 void readLandmarks(yaml::Context& ctx, const YAML::Node& list, Parsed& p);
 void readStart(yaml::Context& ctx, const YAML::Node& n, Parsed& p);
+/// A start at `path`, `{landmark: NAME[, yaw: DEG]}` or `{pose: [x, y(, yaw)]}`: a pose goes to
+/// `pose`, the rest to `as_written`.
+void readStartAt(yaml::Context& ctx, const YAML::Node& n, const std::string& path, StartAsWritten& as_written,
+                 Pose2& pose);
+/// `robot:`: a model file (relative to the world's folder) or the model written inline.
+void readRobot(yaml::Context& ctx, const YAML::Node& n, const std::filesystem::path& base_dir,
+               const std::string& path, RobotModel& model);
+/// `robots:` (docs/fleet.md): each robot's name, model (the world's `robot:` if not given) and
+/// start. Call after `robot:` is read.
+void readRobots(yaml::Context& ctx, const YAML::Node& list, const std::filesystem::path& base_dir, Parsed& p);
 /// `map:`: static geometry, regions, doors and landmarks from a ROS map and BWI's files.
 void readMap(yaml::Context& ctx, const YAML::Node& n, const std::filesystem::path& base_dir, Parsed& p);
 
@@ -126,6 +147,17 @@ void readMap(yaml::Context& ctx, const YAML::Node& n, const std::filesystem::pat
 double distanceToWalls(const WorldSpec& spec, const Vec2& p, int* which = nullptr);
 /// Distance from p to the nearest obstacle (0 inside).
 double distanceToObstacles(const WorldSpec& spec, const Vec2& p);
+
+/// A pose a robot of footprint `radius` must be able to stand at: clear of walls and obstacles.
+void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const Vec2& p, const Where& w,
+                    const std::string& what, double radius);
+/// Resolves a start as written (its landmark, its yaw) into `pose` and `landmark`, and checks
+/// that it stands inside a region, clear for a robot of footprint `radius`.
+void resolveStart(std::vector<Diagnostic>& out, const WorldSpec& spec, const StartAsWritten& as_written,
+                  const std::string& what, double radius, Pose2& pose, int& landmark);
+/// The fleet (`robots:`): each start resolved and standable, no two robots overlapping; robot 0
+/// becomes the world's `robot` at `start`.
+void validateFleet(Parsed& p, std::vector<Diagnostic>& out);
 
 /// The geometric checks (docs/world-format.md); fills region_component and the notes.
 void validate(Parsed& p, std::vector<Diagnostic>& out);

@@ -295,29 +295,38 @@ void readLandmarks(Context& ctx, const YAML::Node& list, Parsed& p) {
   });
 }
 
+void readStartAt(Context& ctx, const YAML::Node& n, const std::string& path, StartAsWritten& as_written,
+                 Pose2& pose) {
+  MapReader r(ctx, n, path);
+  if (!r.valid()) return;
+  as_written.where = {r.where(), path};
+  const bool by_landmark = r.has("landmark"), by_pose = r.has("pose");
+  if (by_landmark == by_pose) {
+    r.get("landmark");
+    r.get("pose");
+    ctx.error(n, path, path + " needs exactly one of 'landmark' or 'pose'");
+  } else if (by_landmark) {
+    r.read("landmark", as_written.landmark, yaml::Key::Required);
+    as_written.where = {ctx.at(r.get("landmark")), path + ".landmark"};
+  } else if (auto at = yaml::toPose(ctx, r.get("pose"), path + ".pose", yaml::Yaw::Optional)) {
+    pose = *at;
+  }
+  if (const YAML::Node y = r.get("yaw"); y.IsDefined())
+    if (auto deg = yaml::toDouble(ctx, y, path + ".yaw")) as_written.yaw = wrapAngle(degToRad(*deg));
+  r.finish();
+}
+
 void readStart(Context& ctx, const YAML::Node& n, Parsed& p) {
   if (n.IsScalar() && n.Scalar() == "auto") {  // the validation chooses (chooseStart)
     p.start_auto = true;
     p.start_where = {ctx.at(n), "start"};
     return;
   }
-  MapReader r(ctx, n, "start");
-  if (!r.valid()) return;
-  p.start_where = {r.where(), "start"};
-  const bool by_landmark = r.has("landmark"), by_pose = r.has("pose");
-  if (by_landmark == by_pose) {
-    r.get("landmark");
-    r.get("pose");
-    ctx.error(n, "start", "start needs exactly one of 'landmark' or 'pose'");
-  } else if (by_landmark) {
-    r.read("landmark", p.start_landmark_name, yaml::Key::Required);
-    p.start_where = {ctx.at(r.get("landmark")), "start.landmark"};
-  } else if (auto pose = yaml::toPose(ctx, r.get("pose"), "start.pose", yaml::Yaw::Optional)) {
-    p.spec.start = *pose;
-  }
-  if (const YAML::Node y = r.get("yaw"); y.IsDefined())
-    if (auto deg = yaml::toDouble(ctx, y, "start.yaw")) p.start_yaw = wrapAngle(degToRad(*deg));
-  r.finish();
+  StartAsWritten start{{ctx.at(n), "start"}, {}, {}};
+  readStartAt(ctx, n, "start", start, p.spec.start);
+  p.start_where = start.where;
+  p.start_landmark_name = start.landmark;
+  p.start_yaw = start.yaw;
 }
 
 }  // namespace tmprl::world

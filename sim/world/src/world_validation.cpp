@@ -43,18 +43,6 @@ std::string fmtNum(double v) {
   return shortNumber(v, 3);
 }
 
-// A pose the robot must be able to stand at: inside a region and clear of walls and obstacles.
-void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const Vec2& p, const Where& w,
-                    const std::string& what) {
-  const double r = spec.robot.footprint_radius;
-  const double dw = distanceToWalls(spec, p), dob = distanceToObstacles(spec, p);
-  if (std::min(dw, dob) < r)
-    out.push_back({w.loc,
-                   what + " is " + fmtNum(std::min(dw, dob)) +
-                       " m from an obstacle, closer than the robot's radius " + fmtNum(r) + " m",
-                   w.path});
-}
-
 const double kDoorInWallTolerance = 0.05;  // metres between a door's end and its wall
 const double kSweepStandoff = 0.1;         // m beyond the robot's radius a derived pose keeps from a sweep
 const double kJambBand = 0.2;              // m either side of a door's line where its leaf may meet the wall
@@ -291,7 +279,7 @@ void placeApproaches(std::vector<Diagnostic>& out, const WorldSpec& s, DoorSpec&
            where.path});
     else if (d.reachable[k])  // an unreachable side is where the robot cannot stand
       checkStandable(out, s, d.approach[k].position, where,
-                     "approach pose of door '" + d.name + "' for '" + rname + "'");
+                     "approach pose of door '" + d.name + "' for '" + rname + "'", s.robot.footprint_radius);
   }
 }
 
@@ -449,6 +437,38 @@ void chooseStart(std::vector<Diagnostic>& out, Parsed& p) {
 
 }  // namespace
 
+// A pose a robot must be able to stand at: inside a region and clear of walls and obstacles.
+void checkStandable(std::vector<Diagnostic>& out, const WorldSpec& spec, const Vec2& p, const Where& w,
+                    const std::string& what, double radius) {
+  const double dw = distanceToWalls(spec, p), dob = distanceToObstacles(spec, p);
+  if (std::min(dw, dob) < radius)
+    out.push_back({w.loc,
+                   what + " is " + fmtNum(std::min(dw, dob)) +
+                       " m from an obstacle, closer than the robot's radius " + fmtNum(radius) + " m",
+                   w.path});
+}
+
+void resolveStart(std::vector<Diagnostic>& out, const WorldSpec& s, const StartAsWritten& as_written,
+                  const std::string& what, double radius, Pose2& pose, int& landmark) {
+  if (!as_written.landmark.empty()) {
+    // A landmark start stands where the landmark does, which validate() checks.
+    landmark = s.landmarkIndex(as_written.landmark);
+    if (landmark < 0) {
+      out.push_back({as_written.where.loc, what + " names an " + s.unknownLandmark(as_written.landmark),
+                     as_written.where.path});
+    } else {
+      const Pose2& at = s.landmarks[landmark].pose;
+      pose = Pose2{at.position, as_written.yaw.value_or(at.yaw)};
+    }
+    return;
+  }
+  if (as_written.yaw) pose.yaw = *as_written.yaw;
+  if (s.regionAt(pose.position) < 0)
+    out.push_back({as_written.where.loc, what + " pose is not inside any region", as_written.where.path});
+  else
+    checkStandable(out, s, pose.position, as_written.where, what + " pose", radius);
+}
+
 void validate(Parsed& p, std::vector<Diagnostic>& out) {
   WorldSpec& s = p.spec;
   if (p.start_auto) chooseStart(out, p);
@@ -460,24 +480,14 @@ void validate(Parsed& p, std::vector<Diagnostic>& out) {
       out.push_back({p.landmark_where[i].loc, "landmark '" + l.name + "' is not inside any region",
                      p.landmark_where[i].path});
     else
-      checkStandable(out, s, l.pose.position, p.landmark_where[i], "landmark '" + l.name + "'");
+      checkStandable(out, s, l.pose.position, p.landmark_where[i], "landmark '" + l.name + "'",
+                     s.robot.footprint_radius);
   }
-  if (!p.start_landmark_name.empty()) {
-    // A landmark start stands where the landmark does, which was checked above.
-    s.start_landmark = s.landmarkIndex(p.start_landmark_name);
-    if (s.start_landmark < 0) {
-      out.push_back({p.start_where.loc, "start names an " + s.unknownLandmark(p.start_landmark_name),
-                     p.start_where.path});
-    } else {
-      const Pose2& at = s.landmarks[s.start_landmark].pose;
-      s.start = Pose2{at.position, p.start_yaw.value_or(at.yaw)};
-    }
+  if (!p.robot_starts.empty()) {
+    validateFleet(p, out);
   } else {
-    if (p.start_yaw) s.start.yaw = *p.start_yaw;
-    if (s.regionAt(s.start.position) < 0)
-      out.push_back({p.start_where.loc, "start pose is not inside any region", p.start_where.path});
-    else
-      checkStandable(out, s, s.start.position, p.start_where, "start pose");
+    const StartAsWritten start{p.start_where, p.start_landmark_name, p.start_yaw};
+    resolveStart(out, s, start, "start", s.robot.footprint_radius, s.start, s.start_landmark);
   }
   resolveDoors(out, p);
   checkRegions(out, p);

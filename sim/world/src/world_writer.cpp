@@ -152,14 +152,28 @@ void writePeople(std::ostream& o, const WorldSpec& w) {
 
 // At a landmark (with the yaw written out when it turns the robot from the landmark's), or at a
 // pose of its own.
+std::string startText(const WorldSpec& w, const Pose2& start, int landmark) {
+  const LandmarkSpec* at = landmark >= 0 ? &w.landmarks[landmark] : nullptr;
+  if (at && at->pose.position == start.position && at->pose.yaw == start.yaw)
+    return "{landmark: " + at->name + "}";
+  if (at && at->pose.position == start.position)
+    return "{landmark: " + at->name + ", yaw: " + num(radToDeg(start.yaw)) + "}";
+  return "{pose: " + pose(start) + "}";
+}
+
+// The one robot's start, or the fleet: each robot's name, its model where the file named one
+// (else the world's), and its start.
 void writeStart(std::ostream& o, const WorldSpec& w) {
-  const LandmarkSpec* at = w.start_landmark >= 0 ? &w.landmarks[w.start_landmark] : nullptr;
-  if (at && at->pose.position == w.start.position && at->pose.yaw == w.start.yaw)
-    o << "start: {landmark: " << at->name << "}\n";
-  else if (at && at->pose.position == w.start.position)
-    o << "start: {landmark: " << at->name << ", yaw: " << num(radToDeg(w.start.yaw)) << "}\n";
-  else
-    o << "start: {pose: " << pose(w.start) << "}\n";
+  if (w.robots.empty()) {
+    o << "start: " << startText(w, w.start, w.start_landmark) << '\n';
+    return;
+  }
+  o << "robots:\n";
+  for (const auto& r : w.robots) {
+    o << "  - {name: " << r.name;
+    if (!r.model_ref.empty()) o << ", model: " << r.model_ref;
+    o << ", start: " << startText(w, r.start, r.start_landmark) << "}\n";
+  }
 }
 
 }  // namespace

@@ -90,6 +90,9 @@ void run(const RenderArgs& a) {
     scene.trajectories = drives;
     // With people, a moment is shown: the robot where it was then.
     if (!people.empty() && !timed.empty()) scene.robot = world::poseAt(timed.front(), a.at);
+    // A fleet's world without a drive: every robot where it starts, in its own colour.
+    if (!spec.robots.empty() && timed.empty() && a.scans.empty())
+      for (int r = 0; r < spec.robotCount(); ++r) scene.fleet.push_back(spec.robotStart(r));
     std::vector<world::LidarScan> scans;
     if (!a.scans.empty()) {
       // The last scan taken at or before --at, and the robot where it was taken.

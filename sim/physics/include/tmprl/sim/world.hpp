@@ -76,9 +76,17 @@ struct PersonContacts {
 };
 constexpr double kRobotMovingInto = 0.05;  ///< m/s
 
+/// A touch between two robots of a fleet, as it began (docs/fleet.md): robots a < b, and whether
+/// each drove into the other (its wheels carried it toward the other faster than kRobotMovingInto).
+struct RobotTouch {
+  double time = 0.0;  ///< simulated seconds
+  int a = 0, b = 0;
+  bool a_moving = false, b_moving = false;
+};
+
 /// What the robot touches at one moment.
 struct Contact {
-  std::string with;       ///< "wall", "door:<name>", "obstacle:<name>" or "body"
+  std::string with;       ///< "wall", "door:<name>", "obstacle:<name>", "robot:<name>" or "body"
   double distance = 0.0;  ///< negative when penetrating, metres
 };
 
@@ -89,7 +97,7 @@ const char* toString(LeafState s);
 
 namespace detail {  // the world's parts (src/): each in its own file
 struct BulletWorld;
-class RobotBase;
+class Fleet;
 class DoorLeaves;
 class PeopleBridge;
 }  // namespace detail
@@ -139,6 +147,8 @@ class World {
   int day() const { return day_; }
 
   // --- the robot ----------------------------------------------------------------------------
+  // In a world of several robots (a fleet, docs/fleet.md) these are robot 0's; the overloads
+  // below that take a robot's number are any robot's.
   void command(double v, double omega);
   const DiffDriveBase& base() const;
   Pose2 robotPose() const;
@@ -149,6 +159,26 @@ class World {
   /// Current contacts of the robot with anything, within `threshold` metres.
   std::vector<Contact> robotContacts(double threshold = 0.005) const;
   bool robotInContact(double threshold = 0.005) const { return !robotContacts(threshold).empty(); }
+
+  // --- the fleet ----------------------------------------------------------------------------
+  /// The robots, numbered from 0 in the order of the world's `robots:` (one, robot 0, without).
+  int robotCount() const;
+  const std::string& robotName(int robot) const;
+  /// The number of the robot of this name, or -1.
+  int robotIndex(const std::string& name) const;
+  void command(int robot, double v, double omega);
+  const DiffDriveBase& base(int robot) const;
+  Pose2 robotPose(int robot) const;
+  Twist robotTwist(int robot) const;
+  void teleportRobot(int robot, const Pose2& pose);
+  std::vector<Contact> robotContacts(int robot, double threshold) const;
+  /// Robot `robot`'s latest scan; every robot's lidar sees the other robots.
+  const LidarScan& scan(int robot) const { return scans_.at(robot); }
+  LidarScan scanNow(int robot);
+  /// Robot `robot`'s touches with people (personContacts() counts every robot's).
+  const PersonContacts& personContacts(int robot) const;
+  /// The touches between robots since construction or reset, in the order they began.
+  const std::vector<RobotTouch>& robotTouches() const;
 
   // --- doors --------------------------------------------------------------------------------
   /// open_door: asks the door controller; returns when the door will open (+inf for never).
@@ -182,11 +212,12 @@ class World {
   int peoplePresent() const;
   /// Appends those present now to `out`, stamped `t` (the caller's clock: a drive's time).
   void recordPeople(double t, world::PeopleRecord& out) const;
+  /// Every robot's touches with people (robot 0's in a world of one robot).
   const PersonContacts& personContacts() const;
 
   // --- lidar --------------------------------------------------------------------------------
   /// The latest scan taken at the lidar's rate (empty before the first).
-  const LidarScan& scan() const { return scan_; }
+  const LidarScan& scan() const { return scans_.front(); }
   /// Counts scans taken since construction or reset.
   std::int64_t scanCount() const { return scan_count_; }
   /// Takes a scan now from the robot's pose, noise as configured (does not replace scan()).
@@ -216,29 +247,32 @@ class World {
   struct Caster;  // the lidar's planar caster and its scratch scene (world_lidar.cpp)
   void buildPhysics();
   enum class Noise { Off, On };
-  /// A scan from `sensor`; with noise, the noise of `skipped` scans like it, taken in quiet time
-  /// before this one, is drawn first and dropped (quiet_time.cpp).
-  void takeScan(LidarScan& out, const Pose2& sensor, Noise noise, std::int64_t skipped = 0);
+  /// Robot `robot`'s lidar from `sensor`, its own body aside; with noise, the noise of `skipped`
+  /// scans like it, taken in quiet time before this one, is drawn first and dropped (quiet_time.cpp).
+  void takeScan(LidarScan& out, int robot, const Pose2& sensor, Noise noise, std::int64_t skipped = 0);
   /// How many of the next steps (at most max_steps, an even number) can be skipped: 0 unless quiet.
   std::int64_t skippable(std::int64_t max_steps) const;
   void skip(std::int64_t n);
-  void buildScene(const Vec2& origin);
+  void buildScene(int robot, const Vec2& origin);
+  /// bulletRayRange, ignoring robot `robot`'s body.
+  double bulletRayRange(int robot, const Vec2& from, double angle, double range_max) const;
 
   WorldSpec spec_;
   WorldConfig config_;
   // The parts: Bullet's objects (rebuilt on reset), the robot's base, the doors, the people
   // (null in a world without people).
   std::unique_ptr<detail::BulletWorld> bullet_;
-  std::unique_ptr<detail::RobotBase> base_;
+  std::unique_ptr<detail::Fleet> fleet_;
   std::unique_ptr<detail::DoorLeaves> doors_;
   std::unique_ptr<detail::PeopleBridge> people_;
-  Rng lidar_rng_;
+  std::vector<Rng> lidar_rngs_;  // by robot
   std::int64_t steps_ = 0;
-  std::int64_t scan_period_steps_ = 10;
+  std::int64_t scan_period_steps_ = 10;     // robot 0's
+  std::vector<std::int64_t> scan_periods_;  // by robot
   std::int64_t scan_count_ = 0;
   std::int64_t skipped_ = 0;
-  LidarScan scan_;
-  std::unique_ptr<Caster> caster_;
+  std::vector<LidarScan> scans_;                  // by robot
+  std::vector<std::unique_ptr<Caster>> casters_;  // by robot
   double time_of_day_at_start_ = world::kDefaultTimeOfDay;
   std::int64_t date_ = 0;  // unix midnight of the calendar's day 0
   int day_ = 0;

@@ -69,6 +69,9 @@ struct TopDownScene : SceneMoment {
   explicit TopDownScene(SceneMoment moment) : SceneMoment(std::move(moment)) {}
   std::vector<LabelledPath> trajectories;
   std::optional<Pose2> robot;
+  /// The robots of a fleet (docs/fleet.md), by number: each drawn in Palette::fleet(r), with its
+  /// name from the world. Empty: none (`robot` draws the one robot).
+  std::vector<Pose2> fleet;
   const LidarScan* scan = nullptr;
   bool scan_rays = false;  ///< also a faint ray from the sensor to each hit (replays)
   bool region_names = true;
@@ -109,6 +112,8 @@ struct Palette {
   static constexpr Rgba person{40, 40, 160, 255};
   /// The i-th trajectory colour.
   static Rgba trajectory(std::size_t i);
+  /// Robot r's colour in a fleet: robot 0 in the robot's orange, then colours of their own.
+  static Rgba fleet(std::size_t r);
   /// The i-th region's fill when regions are told apart (pale, so walls and doors stand out).
   static Rgba region(std::size_t i);
 };

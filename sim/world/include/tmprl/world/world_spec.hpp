@@ -211,6 +211,15 @@ struct RepairNote {
   std::string format() const;
 };
 
+/// One robot of a fleet (`robots:`; docs/fleet.md): its name, its model and where it starts.
+struct FleetRobotSpec {
+  std::string name;
+  RobotModel model;
+  std::string model_ref;  ///< the model as the world file names it (a path), or empty: the world's
+  Pose2 start;
+  int start_landmark = -1;  ///< the landmark it starts at, or -1 for a bare pose
+};
+
 struct WorldSpec {
   std::string name;
   std::string source_file;
@@ -225,6 +234,9 @@ struct WorldSpec {
   std::vector<CrowdSpec> crowds;
   Pose2 start;
   int start_landmark = -1;  ///< the landmark the robot starts at, or -1 for a bare pose
+  /// The fleet, in order (`robots:`): empty in a world of one robot, `robot` at `start`. Robot 0
+  /// is also `robot` at `start`, so that everything that knows one robot knows robot 0.
+  std::vector<FleetRobotSpec> robots;
 
   /// Derived by validation: regions with the same component id are connected without
   /// crossing a door (the paper's connected(R1, R2)); computed by flood fill with every
@@ -255,6 +267,12 @@ struct WorldSpec {
   std::optional<Pose2> placePose(const std::string& name, std::string* error = nullptr) const;
   /// Whether anyone ever walks in this world.
   bool hasPeople() const { return !people.empty() || !crowds.empty(); }
+  /// How many robots the world has: the fleet's, or one.
+  int robotCount() const { return robots.empty() ? 1 : static_cast<int>(robots.size()); }
+  /// Robot i's model, start and name ("robot" in a world of one robot).
+  const RobotModel& robotModel(int i) const { return robots.empty() ? robot : robots.at(i).model; }
+  const Pose2& robotStart(int i) const { return robots.empty() ? start : robots.at(i).start; }
+  std::string robotName(int i) const { return robots.empty() ? std::string("robot") : robots.at(i).name; }
   /// The door-state traces of a door, in its base open time and its windows (null-free).
   std::vector<const DoorTrace*> tracesOf(const DoorSpec& door) const;
   /// Whether any door follows a door-state trace.

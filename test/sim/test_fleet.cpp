@@ -1,0 +1,176 @@
+// Several robots in one world (docs/fleet.md): each drives on its own, every lidar sees the other
+// robots, touches between robots are counted with who moved into whom, a robot in a leaf's sweep
+// holds the leaf, people keep clear of every robot; and a world of one robot is as it was.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "support/test_helpers.hpp"
+#include "tmprl/sim/world.hpp"
+
+using namespace tmprl::sim;
+using namespace tmprl::world;
+using tmprl::test::twoRoomsFleet;
+
+namespace {
+
+// Two robots in the west room, alpha at home (2, 3) facing east, beta 2 m ahead of it.
+WorldSpec alphaAndBeta(const std::string& extra = "") {
+  return twoRoomsFleet(extra +
+                       "robots:\n"
+                       "  - {name: alpha, start: {landmark: home}}\n"
+                       "  - {name: beta, start: {pose: [4, 3, 180]}}\n");
+}
+
+// The range of the ray nearest straight ahead.
+double ahead(const LidarScan& s) {
+  int best = 0;
+  for (int i = 0; i < static_cast<int>(s.ranges.size()); ++i)
+    if (std::abs(wrapAngle(s.angleOf(i))) < std::abs(wrapAngle(s.angleOf(best)))) best = i;
+  return s.ranges[best];
+}
+
+}  // namespace
+
+TEST(Fleet, EachRobotIsABodyThatDrivesOnItsOwnCommands) {
+  World world(alphaAndBeta(), 1, {});
+  ASSERT_EQ(world.robotCount(), 2);
+  EXPECT_EQ(world.robotName(1), "beta");
+  EXPECT_EQ(world.robotIndex("beta"), 1);
+  EXPECT_EQ(world.robotIndex("gamma"), -1);
+  EXPECT_EQ(world.robotPose(1).position, Vec2(4, 3));
+  world.command(1, 0.0, 1.0);  // beta turns on the spot; alpha stands
+  world.stepFor(1.0);
+  EXPECT_EQ(world.robotPose(0).position, Vec2(2, 3));
+  EXPECT_GT(world.robotPose(1).yaw - (-kPi), 0.5) << "beta turned";
+  EXPECT_NEAR((world.robotPose(1).position - Vec2(4, 3)).norm(), 0.0, 1e-6);
+  world.teleportRobot(1, {{3, 1.5}, 0.0});
+  EXPECT_EQ(world.robotPose(1).position, Vec2(3, 1.5));
+  EXPECT_EQ(world.robotPose().position, Vec2(2, 3)) << "the one-robot API is robot 0's";
+}
+
+TEST(Fleet, EveryLidarSeesTheOtherRobots) {
+  WorldConfig config;
+  config.lidar_noise = false;
+  World world(alphaAndBeta(), 1, config);
+  world.stepFor(0.1);
+  // Alpha's lidar sees beta's body 2 m ahead (its near side, a radius short), beta sees alpha.
+  const double r = world.spec().robot.footprint_radius;
+  EXPECT_NEAR(ahead(world.scan(0)), 2.0 - r, 0.02);
+  EXPECT_NEAR(ahead(world.scan(1)), 2.0 - r, 0.02);
+  // With beta out of the way, alpha sees the closed door at x = 5 (3 m, less half its thickness).
+  world.teleportRobot(1, {{3, 1}, 0.0});
+  const LidarScan clear = world.scanNow(0);
+  EXPECT_NEAR(ahead(clear), 3.0 - 0.5 * world.spec().doors[0].thickness, 0.01);
+}
+
+TEST(Fleet, ATouchBetweenRobotsIsCountedWithWhoMovedIntoWhom) {
+  World world(alphaAndBeta(), 1, {});
+  world.command(0, 0.5, 0.0);  // alpha drives into beta, which stands
+  for (int i = 0; i < 600 && world.robotTouches().empty(); ++i) world.step();
+  ASSERT_EQ(world.robotTouches().size(), 1u);
+  const RobotTouch& t = world.robotTouches()[0];
+  EXPECT_EQ(t.a, 0);
+  EXPECT_EQ(t.b, 1);
+  EXPECT_TRUE(t.a_moving);
+  EXPECT_FALSE(t.b_moving);
+  bool saw_beta = false;
+  for (const Contact& c : world.robotContacts(0, 0.01)) saw_beta |= c.with == "robot:beta";
+  EXPECT_TRUE(saw_beta);
+  // Held against beta, the touch goes on: still one event.
+  world.stepFor(1.0);
+  EXPECT_EQ(world.robotTouches().size(), 1u);
+  // Apart, then beta drives into the standing alpha: a second touch, beta's.
+  world.command(0, 0.0, 0.0);
+  world.teleportRobot(0, {{2, 3}, 0.0});
+  world.stepFor(0.2);
+  world.command(1, 0.5, 0.0);
+  for (int i = 0; i < 600 && world.robotTouches().size() < 2; ++i) world.step();
+  ASSERT_EQ(world.robotTouches().size(), 2u);
+  EXPECT_FALSE(world.robotTouches()[1].a_moving);
+  EXPECT_TRUE(world.robotTouches()[1].b_moving);
+  world.reset();
+  EXPECT_TRUE(world.robotTouches().empty());
+  EXPECT_EQ(world.robotPose(1).position, Vec2(4, 3)) << "reset puts every robot at its start";
+}
+
+TEST(Fleet, ARobotInALeafsSweepHoldsTheLeaf) {
+  // Alpha asks the door open from the west; beta stands in the east room, in the leaf's sweep.
+  World world(twoRoomsFleet("robots:\n"
+                            "  - {name: alpha, start: {landmark: home}}\n"
+                            "  - {name: beta, start: {pose: [5.55, 3.05, 0]}}\n"),
+              3, {});
+  ASSERT_EQ(world.spec().doors[0].model, DoorModel::Hinge);
+  ASSERT_EQ(world.spec().doors[0].distanceToSweep(world.robotPose(1).position), 0.0);
+  world.requestOpen(0);
+  world.stepFor(8.0);
+  EXPECT_EQ(world.leafState(0), LeafState::Blocked);
+  EXPECT_LT((world.robotPose(1).position - Vec2(5.55, 3.05)).norm(), 0.05) << "beta was not pushed";
+  world.teleportRobot(1, {{8, 1}, 0.0});
+  world.stepFor(6.0);
+  EXPECT_EQ(world.leafState(0), LeafState::Open);
+}
+
+TEST(Fleet, PeopleKeepClearOfEveryRobot) {
+  // A person walks the west room's length along y = 3, through where beta stands.
+  World world(twoRoomsFleet("people:\n"
+                            "  - {name: walker, route: [[0.6, 3], [4.4, 3]], speed: 1.2}\n"
+                            "robots:\n"
+                            "  - {name: alpha, start: {pose: [8, 3, 180]}}\n"
+                            "  - {name: beta, start: {pose: [2.5, 3, 0]}}\n"),
+              5, {});
+  double closest = 1e9;
+  for (int i = 0; i < 3000; ++i) {
+    world.step();
+    for (const PersonState& p : world.people())
+      if (p.present)
+        closest = std::min(closest, (p.position - world.robotPose(1).position).norm() - p.radius);
+  }
+  const double r = world.spec().robotModel(1).footprint_radius;
+  EXPECT_GE(closest, r - 1e-6) << "the person never overlapped beta";
+  EXPECT_LT(closest, r + 0.5) << "but came close: beta stood in its way";
+  EXPECT_EQ(world.personContacts(1).robot_moving, 0);
+  EXPECT_EQ(world.personContacts().total(),
+            world.personContacts(0).total() + world.personContacts(1).total());
+}
+
+// Beta, behind the closed door in the east room, is out of alpha's sight: alpha's scans, noise and
+// all, are those of alpha alone, since each robot's noise has a stream of its own.
+TEST(Fleet, ARobotOutOfSightChangesNothingOfAnothersScans) {
+  auto scans = [](const std::string& robots) {
+    World world(twoRoomsFleet(robots), 4, {});
+    world.command(0, 0.0, 0.5);
+    std::vector<std::vector<float>> out;
+    for (int i = 0; i < 20; ++i) {
+      world.stepFor(0.1);
+      out.push_back(world.scan(0).ranges);
+    }
+    return out;
+  };
+  const auto alone = scans("robots:\n  - {name: alpha, start: {landmark: home}}\n");
+  const auto with_beta = scans(
+      "robots:\n  - {name: alpha, start: {landmark: home}}\n  - {name: beta, start: {landmark: away}}\n");
+  ASSERT_EQ(alone.size(), 20u);
+  EXPECT_EQ(alone, with_beta);
+}
+
+TEST(Fleet, AFleetIsNeverQuietAndSteppingItIsDeterministic) {
+  auto run = [](std::uint64_t seed) {
+    World world(alphaAndBeta(), seed, {});
+    world.command(0, 0.4, 0.2);
+    world.command(1, 0.3, -0.1);
+    world.stepFor(3.0);
+    world.command(0, 0.0, 0.0);
+    world.command(1, 0.0, 0.0);
+    world.stepFor(3.0);
+    EXPECT_FALSE(world.quiet());
+    EXPECT_EQ(world.stepsSkipped(), 0);
+    return std::make_pair(world.robotPose(1), world.scan(1).ranges);
+  };
+  const auto a = run(9), b = run(9);
+  EXPECT_EQ(a.first.position, b.first.position);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(run(10).second, a.second) << "each robot's lidar noise comes from the world's seed";
+}
