@@ -8,6 +8,9 @@ add_library(tmprl_planning
   src/pure_pursuit.cpp
   src/scan_points.cpp
   src/navigator.cpp
+  src/fleet_navigator.cpp
+  src/navigation_run.cpp
+  src/traffic.cpp
   src/drive_metrics.cpp
   src/symbolic_domain.cpp
   src/task_planner.cpp

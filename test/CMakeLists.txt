@@ -65,6 +65,7 @@ add_executable(test_planning
   planning/test_open_list.cpp
   planning/test_scan_points.cpp
   planning/test_navigator.cpp
+  planning/test_fleet_navigator.cpp
   planning/test_task_planner.cpp
   planning/test_real_map_navigation.cpp
   planning/test_crowds.cpp

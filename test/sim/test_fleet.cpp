@@ -114,9 +114,9 @@ TEST(Fleet, ARobotInALeafsSweepHoldsTheLeaf) {
 }
 
 TEST(Fleet, PeopleKeepClearOfEveryRobot) {
-  // A person walks the west room's length along y = 3, through where beta stands.
+  // A person walks to where beta stands, and back, along y = 3.
   World world(twoRoomsFleet("people:\n"
-                            "  - {name: walker, route: [[0.6, 3], [4.4, 3]], speed: 1.2}\n"
+                            "  - {name: walker, route: [[0.6, 3], [2.5, 3]], speed: 1.2, loop: false}\n"
                             "robots:\n"
                             "  - {name: alpha, start: {pose: [8, 3, 180]}}\n"
                             "  - {name: beta, start: {pose: [2.5, 3, 0]}}\n"),
@@ -131,9 +131,33 @@ TEST(Fleet, PeopleKeepClearOfEveryRobot) {
   const double r = world.spec().robotModel(1).footprint_radius;
   EXPECT_GE(closest, r - 1e-6) << "the person never overlapped beta";
   EXPECT_LT(closest, r + 0.5) << "but came close: beta stood in its way";
+  EXPECT_LT((world.robotPose(1).position - Vec2(2.5, 3)).norm(), 1e-3) << "nor pushed it";
   EXPECT_EQ(world.personContacts(1).robot_moving, 0);
   EXPECT_EQ(world.personContacts().total(),
             world.personContacts(0).total() + world.personContacts(1).total());
+}
+
+// Beta stands in the open doorway, where a person running through (2.5 m/s, faster than the
+// social force alone can stop) cannot go round it: the person stops at beta, and never pushes it.
+TEST(Fleet, APersonStopsAtARobotInADoorwayAndNeverPushesIt) {
+  World world(twoRoomsFleet("people:\n"
+                            "  - {name: walker, route: [[1.5, 3], [8.5, 3]], speed: 2.5, loop: false}\n"
+                            "robots:\n"
+                            "  - {name: alpha, start: {pose: [8, 1, 180]}}\n"
+                            "  - {name: beta, start: {pose: [5, 3, 0]}}\n"),
+              5, {});
+  world.propOpen(0);
+  double closest = 1e9;
+  for (int i = 0; i < 2000; ++i) {
+    world.step();
+    for (const PersonState& p : world.people())
+      if (p.present)
+        closest = std::min(closest, (p.position - world.robotPose(1).position).norm() - p.radius);
+  }
+  const double r = world.spec().robotModel(1).footprint_radius;
+  EXPECT_GE(closest, r - 1e-6) << "the person never overlapped beta";
+  EXPECT_LT(closest, r + 0.1) << "it walked up to beta";
+  EXPECT_LT((world.robotPose(1).position - Vec2(5, 3)).norm(), 1e-3) << "and never pushed it";
 }
 
 // Beta, behind the closed door in the east room, is out of alpha's sight: alpha's scans, noise and
@@ -154,6 +178,30 @@ TEST(Fleet, ARobotOutOfSightChangesNothingOfAnothersScans) {
       "robots:\n  - {name: alpha, start: {landmark: home}}\n  - {name: beta, start: {landmark: away}}\n");
   ASSERT_EQ(alone.size(), 20u);
   EXPECT_EQ(alone, with_beta);
+}
+
+// Each robot's noise is a stream of its own: the noise on alpha's rays (its scan less the same
+// scan without noise) is not beta's.
+TEST(Fleet, EachRobotsRangeNoiseIsItsOwn) {
+  auto scans = [](bool noise) {
+    WorldConfig config;
+    config.lidar_noise = noise;
+    World world(twoRoomsFleet("robots:\n  - {name: alpha, start: {landmark: home}}\n"
+                              "  - {name: beta, start: {landmark: away}}\n"),
+                4, config);
+    world.stepFor(0.1);
+    return std::make_pair(world.scan(0).ranges, world.scan(1).ranges);
+  };
+  const auto noisy = scans(true), clean = scans(false);
+  ASSERT_EQ(noisy.first.size(), noisy.second.size());
+  int differ = 0, noised = 0;
+  for (std::size_t i = 0; i < noisy.first.size(); ++i) {
+    const double a = noisy.first[i] - clean.first[i], b = noisy.second[i] - clean.second[i];
+    noised += a != 0.0 ? 1 : 0;
+    differ += std::abs(a - b) > 1e-4 ? 1 : 0;
+  }
+  EXPECT_GT(noised, 300);
+  EXPECT_GT(differ, 300) << "alpha's and beta's rays drew the same noise";
 }
 
 TEST(Fleet, AFleetIsNeverQuietAndSteppingItIsDeterministic) {

@@ -60,8 +60,8 @@ TEST(FleetSpec, BadFleetsAreErrorsAtTheirPlace) {
       errorOf("robots:\n  - {name: a, start: {landmark: home}}\n  - {name: a, start: {landmark: away}}\n"),
       "two_rooms.yaml:24:12: error: duplicate robot name 'a' (robots[1].name)");
   EXPECT_EQ(
-      errorOf("robots:\n  - {name: a, start: {landmark: home}}\n  - {name: b, start: {pose: [2.4, 3]}}\n"),
-      "two_rooms.yaml:24:22: error: robot 'b' starts -0.1 m from robot 'a', closer than 0.1 m between "
+      errorOf("robots:\n  - {name: a, start: {landmark: home}}\n  - {name: b, start: {pose: [2.55, 3]}}\n"),
+      "two_rooms.yaml:24:22: error: robot 'b' starts 0.05 m from robot 'a', closer than 0.1 m between "
       "their bodies (robots[1].start)");
   EXPECT_EQ(
       errorOf("robots:\n  - {name: a, start: {landmark: hall}}\n"),

@@ -16,6 +16,7 @@ constexpr double kLeafArrived = 0.004;                    // rad from its target
 constexpr double kWithinOpen = 2.0 * world::kPi / 180.0;  // rad: a swing's time is until it is this near
 constexpr double kLeafTouch = 0.002;                      // m: a contact this close stops a leaf
 constexpr double kSweepMargin = 0.05;  // m a body must keep from a sweep for the leaf to move on
+constexpr double kCloseBehind = 3.0;   // m from a doorway within which a robot coming holds the closer
 
 }  // namespace
 
@@ -232,14 +233,18 @@ bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
 }
 
 // The closer: a robot goes through (crosses the door's line within the doorway), then every robot
-// keeps out of the sweep and the doorway; the leaf swings shut so as to be shut closes_after later.
+// keeps out of the sweep and the doorway, and no other robot is coming toward it (robotComing);
+// the leaf swings shut so as to be shut closes_after later.
 void DoorLeaves::closer(const LeafContext& at, int d) {
   const auto& spec = spec_.doors[d];
   Leaf& leaf = leaves_[d];
   for (std::size_t r = 0; r < at.robots.size(); ++r) {
     const Vec2 rel = at.robots[r].position - spec.center;
     const int side = rel.dot(spec.normal()) < 0.0 ? -1 : 1;
-    if (side != leaf.robot_side[r] && std::abs(rel.dot(spec.axis())) < 0.5 * spec.width) leaf.passed = true;
+    if (side != leaf.robot_side[r] && std::abs(rel.dot(spec.axis())) < 0.5 * spec.width) {
+      leaf.passed = true;
+      leaf.passed_by = static_cast<int>(r);
+    }
     leaf.robot_side[r] = side;
   }
   if (leaf.state != LeafState::Open || !leaf.passed || leaf.propped) return;
@@ -247,7 +252,7 @@ void DoorLeaves::closer(const LeafContext& at, int d) {
   for (const RobotDisc& r : at.robots)
     clear = clear && world::distanceToRect(r.position, spec.center, spec.axis(), 0.5 * spec.width,
                                            0.5 * spec.thickness) >= r.radius + kSweepMargin;
-  if (!clear) {
+  if (!clear || robotComing(at, d)) {
     leaf.clear_since = -1.0;
     return;
   }
@@ -258,6 +263,19 @@ void DoorLeaves::closer(const LeafContext& at, int d) {
     leaf.clear_since = -1.0;
     startSwing(at.bullet, d, 0.0);
   }
+}
+
+// Whether a robot of the fleet other than the one that went through last comes toward the
+// doorway, near it: the closer waits for it (a door held open for the robot close behind).
+bool DoorLeaves::robotComing(const LeafContext& at, int door) const {
+  const auto& spec = spec_.doors[door];
+  for (std::size_t r = 0; r < at.robots.size(); ++r) {
+    if (static_cast<int>(r) == leaves_[door].passed_by) continue;
+    const Vec2 to_door = spec.center - at.robots[r].position;
+    if (to_door.norm() < kCloseBehind && at.robots[r].velocity.dot(to_door.normalized()) > kRobotMovingInto)
+      return true;
+  }
+  return false;
 }
 
 // Whether every robot and every person present keep clear of the leaf's sweep between two angles.

@@ -66,6 +66,7 @@ class DoorLeaves {
     double brake = 0.0;           // rad/s^2 it slows down with, near the target
     std::vector<int> robot_side;  // by robot: the side of the door's line it was on (closers)
     bool passed = false;          // a robot went through since the leaf last opened
+    int passed_by = -1;           // the robot that went through last
     double clear_since = -1.0;    // when the robots and people last left the sweep, or -1
     bool propped = false;         // held open (propOpen): the closer leaves it be
   };
@@ -81,6 +82,7 @@ class DoorLeaves {
   void putOnHinge(BulletWorld& bullet, int door);
   void holdLeaf(BulletWorld& bullet, int door, LeafState state, double angle);
   bool sweepClear(const LeafContext& at, int door, double from, double to) const;
+  bool robotComing(const LeafContext& at, int door) const;
 };
 
 }  // namespace tmprl::sim::detail

@@ -48,8 +48,10 @@ bool Fleet::atRest() const {
 }
 
 const RobotDiscs& Fleet::discs() {
-  for (int r = 0; r < size(); ++r)
-    discs_[r] = {bases_[r]->pose().position, bases_[r]->model().footprint_radius};
+  for (int r = 0; r < size(); ++r) {
+    const world::Pose2 p = bases_[r]->pose();
+    discs_[r] = {p.position, bases_[r]->model().footprint_radius, bases_[r]->drive().twist().v * p.heading()};
+  }
   return discs_;
 }
 

@@ -10,6 +10,7 @@ namespace tmprl::sim {
 struct RobotDisc {
   world::Vec2 position = world::Vec2::Zero();
   double radius = 0.25;
+  world::Vec2 velocity = world::Vec2::Zero();  ///< m/s, as its wheels drive it
 };
 /// Every robot of a world, in fleet order (one in a world of one robot).
 using RobotDiscs = std::vector<RobotDisc>;

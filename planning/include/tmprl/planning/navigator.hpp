@@ -84,6 +84,10 @@ struct NavResult {
   double path_length = 0.0;                     ///< m, of the first plan
   double distance_driven = 0.0;                 ///< m, integrated from the robot's motion
   int replans = 0;
+  /// In a fleet (FleetNavigator, docs/fleet.md): how often the robot gave way to another, and the
+  /// simulated seconds from each start of giving way until it went on (or the goal ended).
+  int gave_way = 0;
+  double giving_way_time = 0.0;
   double contact_time = 0.0;            ///< simulated seconds the robot touched anything
   sim::PersonContacts person_contacts;  ///< touches between the robot and people during the goal
   int blocked_door = -1;                ///< the door in the way, when Blocked
