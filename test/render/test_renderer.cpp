@@ -118,6 +118,29 @@ TEST(Renderer, PeopleAreDrawnWhereTheyStand) {
   EXPECT_GT(indigo(r.perspective(p)), without + 500);
 }
 
+// A fleet's robots (docs/fleet.md), each in its own colour where it stands.
+TEST(Renderer, EachRobotOfAFleetIsDrawnInItsColour) {
+  const WorldSpec w = tmprl::test::twoRoomsFleet(
+      "robots:\n  - {name: alpha, start: {landmark: home}}\n  - {name: beta, start: {landmark: away}}\n");
+  Renderer r(500, 400);
+  TopDownScene scene;
+  scene.world = &w;
+  scene.region_names = scene.landmark_names = false;
+  scene.fleet = {w.robotStart(0), w.robotStart(1)};
+  const Image map = r.topDown(scene);
+  // Beside the heading's line, half a radius off the centre: the fill, at half opacity over the floor.
+  auto onBody = [&](int robot) { return pixelAt(r, map, w.robotStart(robot).position + Vec2(0.0, 0.12)); };
+  auto blend = [](Rgba c) {
+    return Rgba{static_cast<std::uint8_t>((c.r + Palette::floor.r) / 2),
+                static_cast<std::uint8_t>((c.g + Palette::floor.g) / 2),
+                static_cast<std::uint8_t>((c.b + Palette::floor.b) / 2), 255};
+  };
+  EXPECT_LT(distance(onBody(0), blend(Palette::fleet(0))), 30);
+  EXPECT_LT(distance(onBody(1), blend(Palette::fleet(1))), 30);
+  EXPECT_GT(distance(Palette::fleet(0), Palette::fleet(1)), 200) << "colours told apart";
+  EXPECT_LT(distance(pixelAt(r, map, {8.0, 1.0}), Palette::floor), 10);  // away from both
+}
+
 TEST(Renderer, PngRoundTripsAndPerspectiveDrawsTheRobot) {
   const WorldSpec w = tmprl::test::twoRooms();
   Renderer r(320, 240);
