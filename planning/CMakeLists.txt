@@ -10,6 +10,7 @@ add_library(tmprl_planning
   src/navigator.cpp
   src/fleet_navigator.cpp
   src/navigation_run.cpp
+  src/right_of_way.cpp
   src/traffic.cpp
   src/drive_metrics.cpp
   src/symbolic_domain.cpp

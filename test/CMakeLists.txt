@@ -193,6 +193,8 @@ add_test(NAME cli.experiment_bad_shard_exits_2 COMMAND ${EXPECT_EXIT} 2 "--shard
   $<TARGET_FILE:tmprl> experiment ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml --out ${CMAKE_BINARY_DIR}/test-out/bad --shard 2/2)
 add_test(NAME cli.experiment_shards_merge_to_the_whole COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/shards_match.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml ${CMAKE_BINARY_DIR}/test-out/shards)
+add_test(NAME cli.fleet_navigates_gives_way_and_is_recorded COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/fleet_navigate.sh
+  $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/test-out/fleet-navigate)
 add_test(NAME cli.quiet_jumps_change_no_outcome COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/quiet_jumps_match.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR}/experiments/smoke.yaml ${CMAKE_BINARY_DIR}/test-out/quiet)
 add_test(NAME cli.episode_quick_look COMMAND ${FRESH} ${CMAKE_BINARY_DIR}/test-out/episode ${EXPECT_EXIT} 0 "approach(door_b) open_door(door_b) go_through(door_b)"
@@ -332,6 +334,10 @@ set_tests_properties(cli.deploy_quick_report_and_its_must_hold_claim PROPERTIES 
 
 add_test(NAME cli.bench_crowd_smoke COMMAND bash -c "\"$1\" bench crowd --scale 0.05 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" crowd \"$2\""
   _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/crowd_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
+# bench fleet: three robots of office-fleet through the class break, every goal reached, no touch
+# by a moving robot (docs/fleet.md).
+add_test(NAME cli.bench_fleet_smoke COMMAND bash -c "\"$1\" bench fleet --scale 0.3 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" fleet \"$2\""
+  _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/fleet_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)
 
 # Scale-out on a real one-node Slurm cluster (started and stopped by the test itself): a job
 # array merged equals one unsharded run, also after a task is killed and resubmitted alone;

@@ -16,6 +16,7 @@ add_executable(tmprl
   tmprl/commands/cmd_slurm.cpp
   # tmprl bench NAME: one benchmark per file.
   tmprl/bench/bench_crowd.cpp
+  tmprl/bench/bench_fleet.cpp
   tmprl/bench/bench_experiment.cpp
   tmprl/bench/bench_floor.cpp
   tmprl/bench/bench_nav.cpp

@@ -38,10 +38,14 @@ build/bin/tmprl bench experiment --out "$out/bench/experiment.json"
 build/bin/tmprl bench render --out "$out/bench/render.json"
 build/bin/tmprl bench realmap --out "$out/bench/realmap.json"
 build/bin/tmprl bench crowd --out "$out/bench/crowd.json"
+build/bin/tmprl bench fleet --out "$out/bench/fleet.json"
 build/bin/tmprl bench segmentation --out "$out/bench/segmentation.json"
 # Any building from its map: a real BWI floor imported from its SLAM map alone, drawn and checked.
 build/bin/tmprl import-ros worlds/maps/bwi-floors/1/1.yaml --out "$out/floor1/world.yaml" --picture "$out/floor1/world.png"
 build/bin/tmprl check "$out/floor1/world.yaml" > "$out/floor1/check.txt"
+# A fleet: the office's day with three robots (docs/fleet.md), checked and drawn, each robot in its colour.
+build/bin/tmprl check office-fleet > "$out/office-fleet-check.txt"
+build/bin/tmprl render office-fleet --out "$out/office-fleet.png"
 # The day: a class break in the office's north corridor, drawn with its people.
 build/bin/tmprl navigate office-day --from start_area --to door_top@corridor_n8 --doors closed --time-of-day 10:52 \
   --seed 1 --json --trajectory "$out/class-break.csv" --people "$out/class-break-people.csv" | tee "$out/class-break.json"

@@ -67,6 +67,11 @@ json headerJson(const RecordingHeader& h) {
            {"regions", regions},
            {"people", h.people},
            {"person_radius", h.person_radius}};
+  if (!h.fleet.empty()) {
+    json fleet = json::array();
+    for (const auto& r : h.fleet) fleet.push_back({{"name", r.name}, {"radius", r.radius}});
+    out["fleet"] = fleet;
+  }
   if (!h.cylinders.empty()) {
     json cylinders = json::array();
     for (const auto& c : h.cylinders) cylinders.push_back({fine(c.x), fine(c.y), fine(c.radius)});
@@ -86,6 +91,11 @@ json frameJson(const RecordedFrame& f, bool people) {
     json ps = json::array();
     for (const auto& p : f.people) ps.push_back(point(p));
     j["people"] = ps;
+  }
+  if (!f.others.empty()) {
+    json others = json::array();
+    for (const auto& p : f.others) others.push_back(pose(p));
+    j["others"] = others;
   }
   return j;
 }
@@ -138,6 +148,9 @@ RecordingHeader describe(const sim::World& world, const std::string& title) {
   h.lidar.range_max = lidar.range_max;
   sim::lidarAngles(lidar, h.lidar.angle_min, h.lidar.angle_increment);
   h.people = s.hasPeople();
+  if (!s.robots.empty())
+    for (int r = 0; r < s.robotCount(); ++r)
+      h.fleet.push_back({s.robotName(r), s.robotModel(r).footprint_radius});
   return h;
 }
 
@@ -202,6 +215,7 @@ void Recorder::tick(const sim::World& world, const std::string& action) {
           std::vector<std::uint8_t>(world.spec().doors.size()),
           static_cast<int>(actions_.size()) - 1,
           {},
+          {},
           {}};
   for (std::size_t d = 0; d < f.doors.size(); ++d) f.doors[d] = world.doorOpen(static_cast<int>(d)) ? 1 : 0;
   if (hinged_)
@@ -214,6 +228,7 @@ void Recorder::tick(const sim::World& world, const std::string& action) {
       header_.person_radius = p.radius;
     }
   }
+  for (int r = 1; r < world.robotCount(); ++r) f.others.push_back(world.robotPose(r));
   frames_.push_back(std::move(f));
   if (world.scanCount() != last_scan_ && !world.scan().ranges.empty()) {
     last_scan_ = world.scanCount();
@@ -236,7 +251,7 @@ Recording Recorder::recording() const {
   Recording r;
   r.header = header_;
   for (const auto& f : frames_)
-    r.frames.push_back({f.t, f.pose, f.doors, actions_[f.action], f.leaves, f.people});
+    r.frames.push_back({f.t, f.pose, f.doors, actions_[f.action], f.leaves, f.people, f.others});
   for (const auto& s : scans_)
     r.scans.push_back({s.t, s.from, std::vector<double>(s.ranges.begin(), s.ranges.end())});
   r.paths = paths_;

@@ -54,6 +54,9 @@ RecordingHeader headerFrom(const json& j, int version) {
   }
   h.people = j.value("people", false);
   h.person_radius = j.value("person_radius", 0.25);
+  if (j.contains("fleet"))
+    for (const auto& r : j.at("fleet"))
+      h.fleet.push_back({r.value("name", std::string()), r.value("radius", 0.25)});
   return h;
 }
 
@@ -68,6 +71,8 @@ RecordedFrame frameFrom(const json& j) {
     for (const auto& a : j.at("leaves")) f.leaves.push_back(a.get<double>());
   if (j.contains("people"))
     for (const auto& p : j.at("people")) f.people.push_back(vec(p));
+  if (j.contains("others"))
+    for (const auto& p : j.at("others")) f.others.push_back(poseOf(p));
   return f;
 }
 

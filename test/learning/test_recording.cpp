@@ -98,10 +98,45 @@ TEST(Recording, WhatIsWrittenIsReadBackTyped) {
   EXPECT_NEAR(back.duration(), 4.0, 1e-6);  // 40 ticks of 0.1 s
 }
 
+// A fleet's recording (docs/fleet.md) names its robots in the header and carries the other
+// robots' poses in every frame; a world of one robot's has neither key.
+TEST(Recording, AFleetsRecordingCarriesEveryRobot) {
+  const world::WorldSpec fleet =
+      world::loadWorld(std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/office-fleet.yaml");
+  sim::World world(fleet, 3);
+  Recorder rec;
+  rec.begin(world, "a fleet");
+  for (int k = 0; k < 20; ++k) {
+    world.command(1, 0.5, 0.0);  // beta drives east from the printer, the others stand
+    for (int i = 0; i < 10; ++i) world.step();
+    rec.tick(world, "drive");
+  }
+  rec.end(world, "reached");
+  const fs::path file = scratch("recording") / "fleet.rec";
+  rec.write(file);
+  const Recording back = readRecording(file);
+  ASSERT_EQ(back.header.fleet.size(), 3u);
+  EXPECT_EQ(back.header.fleet[2].name, "gamma");
+  EXPECT_EQ(back.header.fleet[1].radius, fleet.robotModel(1).footprint_radius);
+  ASSERT_EQ(back.frames.size(), 20u);
+  ASSERT_EQ(back.frames.back().others.size(), 2u);
+  EXPECT_NEAR(back.frames.back().others[0].position.x(), world.robotPose(1).position.x(), 1e-4);
+  EXPECT_GT(back.frames.back().others[0].position.x() - back.frames.front().others[0].position.x(), 0.5);
+  EXPECT_NEAR(back.frames.back().others[1].position.y(), fleet.robotStart(2).position.y(), 1e-4);
+
+  const Recording one = recordADrive(world::loadWorld(kCart), 5, 9 * 3600.0);
+  const fs::path single = scratch("recording") / "one.rec";
+  writeRecording(one, single);
+  for (const std::string& line : linesOf(single)) {
+    EXPECT_EQ(line.find("\"fleet\""), std::string::npos);
+    EXPECT_EQ(line.find("\"others\""), std::string::npos);
+  }
+}
+
 TEST(Recording, PoseBetweenFramesIsInterpolatedTheShortWayRound) {
   Recording r;
-  r.frames.push_back({0.0, world::Pose2{{0.0, 0.0}, M_PI - 0.1}, {}, "", {}, {}});
-  r.frames.push_back({1.0, world::Pose2{{2.0, 4.0}, -M_PI + 0.1}, {}, "", {}, {}});
+  r.frames.push_back({0.0, world::Pose2{{0.0, 0.0}, M_PI - 0.1}, {}, "", {}, {}, {}});
+  r.frames.push_back({1.0, world::Pose2{{2.0, 4.0}, -M_PI + 0.1}, {}, "", {}, {}, {}});
   const world::Pose2 mid = r.poseAt(0.5);
   EXPECT_NEAR(mid.position.x(), 1.0, 1e-12);
   EXPECT_NEAR(mid.position.y(), 2.0, 1e-12);

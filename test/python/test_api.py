@@ -199,3 +199,19 @@ def test_long_calls_release_the_gil():
     nav = tmprl.Navigator(w)
     w.reset(1)
     assert spins_beside(lambda: nav.navigate("door_top@corridor_n8", doors="closed")) > 5000
+
+
+def test_a_fleet_drives_each_robot_by_number_or_name():
+    w = tmprl.World(tmprl.load_world("office-fleet"), seed=2)
+    assert w.robots == ["alpha", "beta", "gamma"]
+    before = [w.pose(robot=r) for r in range(3)]
+    w.command(0.5, 0.0, robot="beta")
+    w.step(100)
+    assert w.pose(robot=0) == before[0] and w.pose() == before[0]  # alpha, robot 0, stands
+    assert w.pose(robot="beta")[0] > before[1][0] + 0.2  # beta drove east
+    assert w.scan(robot="gamma").shape == (360,)
+    assert w.robot_touches() == []
+    with pytest.raises(KeyError):
+        w.pose(robot="delta")
+    with pytest.raises(IndexError):
+        w.command(0.1, 0.0, robot=3)

@@ -54,6 +54,13 @@ def check(name, j):
         # person_step_us is a difference of two timings: on a loaded machine it can come out at
         # or below zero, so only its presence is checked.
         assert j["rtf"] > 0 and math.isfinite(j["person_step_us"]), j
+    elif name == "fleet":
+        fleet = j["fleet"]
+        assert fleet["robots"] == 3 and fleet["goals"] >= 3, fleet
+        assert fleet["outcomes"] == {"reached": fleet["goals"]}, fleet["outcomes"]
+        assert fleet["robot_touches_by_a_moving_robot"] == 0 and fleet["person_contacts_robot_moving"] == 0, fleet
+        assert j["one_robot"]["robots"] == 1 and j["rtf"] > 0 and j["rtf_one_robot"] > 0, j
+        assert abs(j["rtf_per_robot"] - 3 * j["rtf"]) < 1e-6 * j["rtf_per_robot"], j
     else:
         raise SystemExit(f"check_bench: no checks for '{name}'")
 

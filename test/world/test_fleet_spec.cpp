@@ -5,6 +5,7 @@
 #include <string>
 
 #include "support/test_helpers.hpp"
+#include "tmprl/world/world_loader.hpp"
 #include "tmprl/world/world_writer.hpp"
 
 using namespace tmprl::world;
@@ -89,4 +90,35 @@ TEST(FleetSpec, TheWriterWritesTheFleetBackAsItWasRead) {
   const std::string text = worldToYaml(w, "robot.yaml", "");
   EXPECT_NE(text.find(robots), std::string::npos) << text;
   EXPECT_EQ(text.find("\nstart:"), std::string::npos) << text;
+}
+
+// A variant (`extends:`): the office's day with three robots, its own name, the rest the day's.
+TEST(FleetSpec, AVariantExtendsAWorldWithItsOwnRobots) {
+  const WorldSpec day = loadWorld(tmprl::test::worldPath("office-day"));
+  const WorldSpec fleet = loadWorld(tmprl::test::worldPath("office-fleet"));
+  EXPECT_EQ(fleet.name, "office-fleet");
+  ASSERT_EQ(fleet.robotCount(), 3);
+  EXPECT_EQ(fleet.robotName(2), "gamma");
+  EXPECT_EQ(fleet.robotStart(1).position, day.landmarks[day.landmarkIndex("printer")].pose.position);
+  EXPECT_EQ(fleet.walls.size(), day.walls.size());
+  EXPECT_EQ(fleet.doors.size(), day.doors.size());
+  EXPECT_EQ(fleet.crowds.size(), day.crowds.size());
+  EXPECT_EQ(fleet.start.position, fleet.robotStart(0).position);
+}
+
+TEST(FleetSpec, AVariantMayNotRedrawTheBuilding) {
+  const std::string dir = std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds";
+  try {
+    parseWorld("extends: office-day.yaml\nwalls: []\n", "variant.yaml", dir);
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.diagnostics().front().format(), "variant.yaml:2:1: error: unknown key 'walls' (walls)");
+  }
+  try {
+    parseWorld("extends: nowhere.yaml\n", "variant.yaml", dir);
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.diagnostics().back().format(),
+              "variant.yaml:1:10: error: cannot load the world 'nowhere.yaml' this one extends (extends)");
+  }
 }

@@ -16,8 +16,59 @@ using yaml::Context;
 using yaml::indexPath;
 using yaml::MapReader;
 
+Parsed asParsed(WorldSpec spec);
+
+// `extends: FILE` (docs/world-format.md, "Variants"): the world of FILE, checked as it loads,
+// renamed, with its robots replaced by this file's `robot:`, `robots:` or `start:`.
+Parsed parseVariant(Context& ctx, MapReader& r, const std::filesystem::path& base_dir,
+                    const std::string& file_name) {
+  const YAML::Node base = r.get("extends");
+  Parsed p;
+  std::string base_file;
+  if (auto f = yaml::toString(ctx, base, "extends")) base_file = *f;
+  // A chain of variants longer than this is a cycle (a extends b extends a).
+  constexpr int kMostNested = 8;
+  static thread_local int nested = 0;
+  if (nested >= kMostNested) {
+    ctx.error(base, "extends", "worlds extend each other in a cycle (or more than 8 deep)");
+    return p;
+  }
+  struct Nest {
+    Nest() { ++nested; }
+    ~Nest() { --nested; }
+  } nest;
+  try {
+    WorldSpec spec = loadWorld(resolveDataPath(base_file, base_dir));
+    spec.robots.clear();
+    p = asParsed(std::move(spec));
+  } catch (const LoadError& e) {
+    for (const auto& d : e.diagnostics()) ctx.diagnostics().push_back(d);
+    ctx.error(base, "extends", "cannot load the world '" + base_file + "' this one extends");
+    return p;
+  }
+  p.base_dir = base_dir;
+  p.spec.source_file = file_name;
+  p.spec.name = std::filesystem::path(file_name).stem().string();
+  r.read("name", p.spec.name);
+  if (const YAML::Node robot = r.get("robot"); robot.IsDefined())
+    readRobot(ctx, robot, base_dir, "robot", p.spec.robot);
+  if (const YAML::Node fleet = r.get("robots"); fleet.IsDefined()) {
+    readRobots(ctx, fleet, base_dir, p);
+    if (const YAML::Node st = r.get("start"); st.IsDefined())
+      ctx.error(st, "start", "a world with 'robots:' gives each robot its own start; remove 'start:'");
+  } else if (const YAML::Node st = r.get("start"); st.IsDefined()) {
+    readStart(ctx, st, p);
+  }
+  r.finish();  // any other key is unknown in a variant
+  return p;
+}
+
 Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& base_dir,
              const std::string& file_name) {
+  {
+    MapReader variant(ctx, root, "");
+    if (variant.valid() && variant.has("extends")) return parseVariant(ctx, variant, base_dir, file_name);
+  }
   Parsed p;
   p.base_dir = base_dir;
   p.spec.source_file = file_name;
@@ -76,7 +127,10 @@ WorldSpec loadWorld(const std::filesystem::path& file) {
   return parseWorld(text, file.string(), file.parent_path());
 }
 
-void validateWorld(WorldSpec& spec) {
+namespace {
+
+// A built spec as parsed, with no places to point at in a file: for checking it again.
+Parsed asParsed(WorldSpec spec) {
   Parsed p;
   p.spec = std::move(spec);
   const Where none{{p.spec.source_file, 0, 0}, ""};
@@ -112,6 +166,13 @@ void validateWorld(WorldSpec& spec) {
     for (int r : c.regions) names.push_back({p.spec.regions.at(r).name, none});
     p.crowd_regions.push_back(names);
   }
+  return p;
+}
+
+}  // namespace
+
+void validateWorld(WorldSpec& spec) {
+  Parsed p = asParsed(std::move(spec));
   std::vector<Diagnostic> out;
   validate(p, out);
   if (!out.empty()) throw LoadError(out);

@@ -58,6 +58,7 @@ nlohmann::json benchExperiment(const BenchOptions& options);
 nlohmann::json benchRender(const BenchOptions& options);
 nlohmann::json benchRealmap(const BenchOptions& options);
 nlohmann::json benchSoak(const BenchOptions& options);
+nlohmann::json benchFleet(const BenchOptions& options);
 nlohmann::json benchCrowd(const BenchOptions& options);
 nlohmann::json benchFloor(const BenchOptions& options);
 nlohmann::json benchReplay(const BenchOptions& options);

@@ -28,18 +28,14 @@ nlohmann::json machineInfo() {
 
 void addBenchCommand(CLI::App& app) {
   using Bench = nlohmann::json (*)(const BenchOptions&);
-  static const std::map<std::string, Bench> benches = {{"sim", benchSim},
-                                                       {"plan", benchPlan},
-                                                       {"nav", benchNav},
-                                                       {"experiment", benchExperiment},
-                                                       {"render", benchRender},
-                                                       {"realmap", benchRealmap},
-                                                       {"soak", benchSoak},
-                                                       {"crowd", benchCrowd},
-                                                       {"floor", benchFloor},
-                                                       {"replay", benchReplay},
-                                                       {"segmentation", benchSegmentation},
-                                                       {"wait", benchWait}};
+  static const std::map<std::string, Bench> benches = {
+      {"sim", benchSim},       {"plan", benchPlan},
+      {"nav", benchNav},       {"experiment", benchExperiment},
+      {"render", benchRender}, {"realmap", benchRealmap},
+      {"soak", benchSoak},     {"crowd", benchCrowd},
+      {"fleet", benchFleet},   {"floor", benchFloor},
+      {"replay", benchReplay}, {"segmentation", benchSegmentation},
+      {"wait", benchWait}};
   auto* cmd = app.add_subcommand("bench", "Run one benchmark and print its figures as JSON");
   auto name = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();

@@ -99,6 +99,14 @@ void printSummary(const world::WorldSpec& w) {
   std::cout << fmt::format("start: ({:.2f}, {:.2f}, {:.0f} deg){}\n", w.start.position.x(),
                            w.start.position.y(), world::radToDeg(w.start.yaw),
                            w.start_landmark >= 0 ? " at landmark " + w.landmarks[w.start_landmark].name : "");
+  if (!w.robots.empty()) {
+    std::cout << fmt::format("robots: {} (a fleet; robot 0's start is the start above)\n", w.robots.size());
+    for (const auto& r : w.robots)
+      std::cout << fmt::format(
+          "  {:<16} {}, starts at ({:.2f}, {:.2f}, {:.0f} deg){}\n", r.name, r.model.name,
+          r.start.position.x(), r.start.position.y(), world::radToDeg(r.start.yaw),
+          r.start_landmark >= 0 ? " at landmark " + w.landmarks[r.start_landmark].name : "");
+  }
   printPeople(w);
   // Connectivity: groups of regions joined without crossing a door.
   std::map<int, std::vector<std::string>> groups;

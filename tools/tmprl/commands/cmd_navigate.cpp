@@ -1,7 +1,8 @@
 // tmprl navigate WORLD --from PLACE --to PLACE --seed N [--time-of-day HH:MM]: one navigation goal,
 // headless. Prints the outcome, the simulated time, the path length, the distance driven and
 // touches with people (or JSON). Exit code 0 when the goal is reached, 3 for any other outcome,
-// 2 for bad input.
+// 2 for bad input. In a fleet's world, --also ROBOT=PLACE drives other robots at the same time
+// (docs/fleet.md): exit 0 when every goal is reached.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,7 @@
 #include "commands.hpp"
 #include "tmprl/learning/recording.hpp"
 #include "tmprl/planning/drive_metrics.hpp"
+#include "tmprl/planning/fleet_navigator.hpp"
 #include "tmprl/planning/navigator.hpp"
 #include "tmprl/render/renderer.hpp"
 #include "tmprl/world/world_loader.hpp"
@@ -32,6 +34,7 @@ struct NavigateArgs {
   std::string at = "09:00";
   std::string people;
   std::string record;
+  std::vector<std::string> also;  ///< ROBOT=PLACE: a fleet's other robots, driving at once
 };
 
 // People files (world/trajectory.hpp): every walker present at each control tick.
@@ -149,6 +152,85 @@ void report(const world::WorldSpec& spec, const NavigateArgs& a, const planning:
         metrics.time_personal, metrics.time_social);
 }
 
+// A fleet's goals at once: robot 0 to --to, each --also ROBOT=PLACE robot to its place, with the
+// FleetNavigator (docs/fleet.md). --record records every robot.
+void runFleet(const world::WorldSpec& spec, const NavigateArgs& a, sim::World& world,
+              planning::MotionPlanner& planner) {
+  std::vector<std::optional<planning::NavGoal>> goals(world.robotCount());
+  std::vector<std::string> places(world.robotCount());
+  goals[0] = goalOf(spec, a, place(spec, a.to));
+  places[0] = a.to;
+  for (const std::string& item : a.also) {
+    const auto eq = item.find('=');
+    const int robot = eq == std::string::npos ? -1 : world.robotIndex(item.substr(0, eq));
+    if (robot < 0)
+      throw ExitError(2, "--also takes ROBOT=PLACE with a robot of the world's fleet, not '" + item + "'");
+    if (robot == 0)
+      throw ExitError(2, "--also: robot " + world.robotName(0) + " is robot 0, which --to drives");
+    places[robot] = item.substr(eq + 1);
+    goals[robot] = goalOf(spec, a, place(spec, places[robot]));
+  }
+  if (a.doors == "open") world.stepFor(world.requestAllOpen() - world.time() + world.dt());
+  const std::string clock = world::formatTimeOfDay(world.timeOfDay());
+  learning::Recorder recording;
+  const std::string action = "fleet: " + std::to_string(a.also.size() + 1) + " goals";
+  if (!a.record.empty()) recording.begin(world, spec.name + ": " + action);
+  planning::FleetNavigator fleet(world, planner);
+  for (int r = 0; r < world.robotCount(); ++r)
+    if (goals[r]) fleet.start(r, *goals[r]);
+  std::vector<std::optional<planning::NavResult>> results(world.robotCount());
+  const std::int64_t frame_steps = std::max<std::int64_t>(1, std::llround(0.05 / world.dt()));  // 20 Hz
+  while (fleet.driving()) {
+    if (recording.active() && world.steps() % frame_steps == 0) recording.tick(world, action);
+    for (auto& [robot, result] : fleet.step()) results[robot] = std::move(result);
+  }
+  bool all = true;
+  nlohmann::json robots = nlohmann::json::array();
+  for (int r = 0; r < world.robotCount(); ++r) {
+    if (!results[r]) continue;
+    const planning::NavResult& n = *results[r];
+    all = all && n.outcome == planning::NavOutcome::Reached;
+    robots.push_back(
+        {{"robot", world.robotName(r)},
+         {"to", places[r]},
+         {"outcome", toString(n.outcome)},
+         {"sim_time_s", n.sim_time},
+         {"path_length_m", n.path_length},
+         {"distance_driven_m", n.distance_driven},
+         {"gave_way", n.gave_way},
+         {"giving_way_s", n.giving_way_time},
+         {"final_pose", {n.final_pose.position.x(), n.final_pose.position.y(), n.final_pose.yaw}}});
+  }
+  int moving = 0;
+  for (const auto& t : world.robotTouches()) moving += t.a_moving || t.b_moving ? 1 : 0;
+  if (recording.active()) {
+    recording.tick(world, action);
+    recording.end(
+        world, all ? "reached" : toString(results[0] ? results[0]->outcome : planning::NavOutcome::NoPath));
+    recording.write(a.record);
+  }
+  if (a.json) {
+    std::cout << nlohmann::json{{"world", spec.name},
+                                {"seed", a.seed},
+                                {"time_of_day", clock},
+                                {"robots", robots},
+                                {"robot_touches", world.robotTouches().size()},
+                                {"robot_touches_by_a_moving_robot", moving}}
+                     .dump(2)
+              << '\n';
+  } else {
+    for (const auto& r : robots)
+      std::cout << fmt::format("{}: {} to {} in {:.2f} s, {:.2f} m driven, gave way {} times ({:.1f} s)\n",
+                               r["robot"].get<std::string>(), r["outcome"].get<std::string>(),
+                               r["to"].get<std::string>(), r["sim_time_s"].get<double>(),
+                               r["distance_driven_m"].get<double>(), r["gave_way"].get<int>(),
+                               r["giving_way_s"].get<double>());
+    std::cout << fmt::format("touches between robots: {} ({} by a moving robot)\n",
+                             world.robotTouches().size(), moving);
+  }
+  if (!all) throw ExitError(3, "");
+}
+
 void run(const NavigateArgs& a) {
   const world::WorldSpec spec = world::loadWorld(world::resolveWorldPath(a.world));
   const world::Pose2 from = a.from.empty() ? spec.start : place(spec, a.from);
@@ -161,6 +243,12 @@ void run(const NavigateArgs& a) {
   sim::World world(spec, a.seed, world_config);
   world.teleportRobot(from);
   planning::MotionPlanner planner(spec, a.seed);
+  if (!a.also.empty()) {
+    if (!a.trajectory.empty() || !a.scans.empty() || !a.people.empty())
+      throw ExitError(2, "--also drives a fleet: --trajectory, --scans and --people are for one robot");
+    runFleet(spec, a, world, planner);
+    return;
+  }
 
   planning::NavigatorConfig config;
   config.record_trajectory = true;  // for the metrics; written out only with --trajectory
@@ -220,6 +308,9 @@ void addNavigateCommand(CLI::App& app) {
                   "Record the drive for `tmprl replay` (poses, scans, doors, the path; docs/rendering.md)");
   cmd->add_option("--people", args->people,
                   "Write the people's positions (t,name,x,y,radius) at every control step");
+  cmd->add_option("--also", args->also,
+                  "In a fleet's world: ROBOT=PLACE, another robot driving to PLACE at the same time "
+                  "(repeatable; docs/fleet.md)");
   cmd->callback([args] { run(*args); });
 }
 

@@ -154,6 +154,16 @@ constexpr const char* kPage = R"HTML(<!doctype html>
       g.beginPath(); g.arc(px(q[0]), py(q[1]), (head.person_radius || 0.25) * scale, 0, 2 * Math.PI);
       g.fillStyle = "rgba(40, 40, 160, 0.85)"; g.fill();
     });
+    // A fleet's other robots (robots 1, 2, ...), each in its colour, at the frame's poses.
+    const fleetColours = ["#ff7f0e", "#1f77b4", "#9467bd", "#17becf", "#8c564b", "#e377c2"];
+    (frame.others || []).forEach((o, k) => {
+      const r = ((head.fleet || [])[k + 1] || head.robot).radius * scale;
+      g.beginPath(); g.arc(px(o[0]), py(o[1]), r, 0, 2 * Math.PI);
+      g.fillStyle = fleetColours[(k + 1) % fleetColours.length]; g.fill();
+      g.strokeStyle = "#333"; g.lineWidth = 1.5; g.stroke();
+      g.beginPath(); g.moveTo(px(o[0]), py(o[1]));
+      g.lineTo(px(o[0]) + r * Math.cos(o[2]), py(o[1]) - r * Math.sin(o[2])); g.stroke();
+    });
     const rx = px(pose[0]), ry = py(pose[1]), rr = head.robot.radius * scale;
     g.beginPath(); g.arc(rx, ry, rr, 0, 2 * Math.PI);
     g.fillStyle = "#ff7f0e"; g.fill(); g.strokeStyle = "#7a3a00"; g.lineWidth = 1.5; g.stroke();

@@ -67,6 +67,13 @@ world::WorldSpec recordedWorld(const Recording& r) {
     }
     w.doors.push_back(door);
   }
+  // A fleet's robots, by name and footprint, for drawing each in its colour.
+  for (const auto& f : h.fleet) {
+    world::FleetRobotSpec robot;
+    robot.name = f.name;
+    robot.model.footprint_radius = f.radius;
+    w.robots.push_back(robot);
+  }
   for (const auto& g : h.regions) {
     world::RegionSpec region;
     region.name = g.name;
@@ -104,7 +111,12 @@ render::Image ReplayFrames::at(double t) {
     return renderer_.perspective(scene);
   }
   render::TopDownScene scene(std::move(moment));
-  scene.robot = pose;
+  if (r_.header.fleet.empty()) {
+    scene.robot = pose;
+  } else {  // every robot of the fleet in its colour, the recorded one (robot 0) first
+    scene.fleet.push_back(pose);
+    for (const auto& p : frame.others) scene.fleet.push_back(p);
+  }
   scene.landmark_names = false;
   const int pi = r_.pathAt(t);
   if (view_.path && pi >= 0)

@@ -3,7 +3,8 @@
 // episode, typed here and written and read by this module alone. On disk (gzip) it is one JSON
 // object per line: the header (the world as drawn: walls, cylinders, doors, regions, the robot
 // and its lidar); then, in time order, a frame per control tick ({"t", "pose", "doors",
-// "action", "leaves" with hinged doors, "people" where anyone walks}), a scan at the lidar's rate
+// "action", "leaves" with hinged doors, "people" where anyone walks, "others" in a fleet: the other
+// robots' poses}), a scan at the lidar's rate
 // ({"t", "scan", "from"}) and each planned path ({"t", "path"}); the last line, {"end": true,
 // "outcome", "sim_time"}, marks a complete file. Times are simulated seconds from the start of
 // the recording; lengths are rounded to a tenth of a millimetre, ranges to a millimetre.
@@ -71,6 +72,13 @@ struct RecordingHeader {
   std::vector<Region> regions;
   bool people = false;  ///< the world has people: frames carry their positions
   double person_radius = 0.25;
+  /// A fleet's robots (docs/fleet.md), robot 0 (the recorded one) first: frames carry the others'
+  /// poses. Empty in a world of one robot.
+  struct FleetRobot {
+    std::string name;
+    double radius = 0.25;
+  };
+  std::vector<FleetRobot> fleet;
 };
 
 struct RecordedFrame {
@@ -78,8 +86,9 @@ struct RecordedFrame {
   world::Pose2 pose;
   std::vector<std::uint8_t> doors;  ///< per door, 1 when open
   std::string action;
-  std::vector<double> leaves;       ///< per door, the leaf's angle (worlds with hinged doors)
-  std::vector<world::Vec2> people;  ///< those present (worlds with people)
+  std::vector<double> leaves;        ///< per door, the leaf's angle (worlds with hinged doors)
+  std::vector<world::Vec2> people;   ///< those present (worlds with people)
+  std::vector<world::Pose2> others;  ///< robots 1, 2, ... of a fleet
 };
 struct RecordedScan {
   double t = 0.0;
@@ -135,6 +144,7 @@ class Recorder {
     int action;
     std::vector<world::Vec2> people;
     std::vector<double> leaves;
+    std::vector<world::Pose2> others;
   };
   struct Scan {
     double t;
