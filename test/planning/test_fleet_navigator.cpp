@@ -109,14 +109,12 @@ Crossings crossings(const char* world_text, double west_x, double east_x, int n,
   return c;
 }
 
-}  // namespace
-
-TEST(FleetNavigator, AHundredSeededHeadOnCrossingsInACorridorOneRobotWideAllEndAtTheirGoals) {
-  const Crossings c = crossings(kCorridor, 2.5, 17.5, 100, 100);
+// A hundred crossings: every goal reached, robot 1 the one that gives way, nobody driving into anybody.
+void expectEveryCrossingEndsAtItsGoals(const char* where, const Crossings& c) {
   std::printf(
-      "corridor: %d reached, %d blocked, %d other; beta gave way %d times (%.0f s), alpha %d; %d touches "
+      "%s: %d reached, %d blocked, %d other; beta gave way %d times (%.0f s), alpha %d; %d touches "
       "(%d by a moving robot); slowest %.1f s\n",
-      c.reached, c.blocked, c.other, c.beta_gave_way, c.giving_way_time, c.alpha_gave_way, c.touches,
+      where, c.reached, c.blocked, c.other, c.beta_gave_way, c.giving_way_time, c.alpha_gave_way, c.touches,
       c.moving_touches, c.slowest);
   EXPECT_EQ(c.reached, 200);
   EXPECT_EQ(c.moving_touches, 0);
@@ -124,17 +122,14 @@ TEST(FleetNavigator, AHundredSeededHeadOnCrossingsInACorridorOneRobotWideAllEndA
   EXPECT_GE(c.beta_gave_way, 50) << "the robots met";
 }
 
+}  // namespace
+
+TEST(FleetNavigator, AHundredSeededHeadOnCrossingsInACorridorOneRobotWideAllEndAtTheirGoals) {
+  expectEveryCrossingEndsAtItsGoals("corridor", crossings(kCorridor, 2.5, 17.5, 100, 100));
+}
+
 TEST(FleetNavigator, AHundredSeededHeadOnCrossingsThroughADoorwayAllEndAtTheirGoals) {
-  const Crossings c = crossings(kDoorway, 2.0, 8.0, 100, 200);
-  std::printf(
-      "doorway: %d reached, %d blocked, %d other; beta gave way %d times (%.0f s), alpha %d; %d touches "
-      "(%d by a moving robot); slowest %.1f s\n",
-      c.reached, c.blocked, c.other, c.beta_gave_way, c.giving_way_time, c.alpha_gave_way, c.touches,
-      c.moving_touches, c.slowest);
-  EXPECT_EQ(c.reached, 200);
-  EXPECT_EQ(c.moving_touches, 0);
-  EXPECT_EQ(c.alpha_gave_way, 0) << "robot 0 has the right of way";
-  EXPECT_GE(c.beta_gave_way, 50) << "the robots met";
+  expectEveryCrossingEndsAtItsGoals("doorway", crossings(kDoorway, 2.0, 8.0, 100, 200));
 }
 
 // A door with a closer (shut 1 s after the sweep is clear) stays open for the robot close behind:

@@ -32,6 +32,18 @@ double ahead(const LidarScan& s) {
   return s.ranges[best];
 }
 
+// Over `steps` steps, the least distance from a person's body to robot `robot`'s centre.
+double closestPersonOver(World& world, int robot, int steps) {
+  double closest = 1e9;
+  for (int i = 0; i < steps; ++i) {
+    world.step();
+    for (const PersonState& p : world.people())
+      if (p.present)
+        closest = std::min(closest, (p.position - world.robotPose(robot).position).norm() - p.radius);
+  }
+  return closest;
+}
+
 }  // namespace
 
 TEST(Fleet, EachRobotIsABodyThatDrivesOnItsOwnCommands) {
@@ -121,13 +133,7 @@ TEST(Fleet, PeopleKeepClearOfEveryRobot) {
                             "  - {name: alpha, start: {pose: [8, 3, 180]}}\n"
                             "  - {name: beta, start: {pose: [2.5, 3, 0]}}\n"),
               5, {});
-  double closest = 1e9;
-  for (int i = 0; i < 3000; ++i) {
-    world.step();
-    for (const PersonState& p : world.people())
-      if (p.present)
-        closest = std::min(closest, (p.position - world.robotPose(1).position).norm() - p.radius);
-  }
+  const double closest = closestPersonOver(world, 1, 3000);
   const double r = world.spec().robotModel(1).footprint_radius;
   EXPECT_GE(closest, r - 1e-6) << "the person never overlapped beta";
   EXPECT_LT(closest, r + 0.5) << "but came close: beta stood in its way";
@@ -147,13 +153,7 @@ TEST(Fleet, APersonStopsAtARobotInADoorwayAndNeverPushesIt) {
                             "  - {name: beta, start: {pose: [5, 3, 0]}}\n"),
               5, {});
   world.propOpen(0);
-  double closest = 1e9;
-  for (int i = 0; i < 2000; ++i) {
-    world.step();
-    for (const PersonState& p : world.people())
-      if (p.present)
-        closest = std::min(closest, (p.position - world.robotPose(1).position).norm() - p.radius);
-  }
+  const double closest = closestPersonOver(world, 1, 2000);
   const double r = world.spec().robotModel(1).footprint_radius;
   EXPECT_GE(closest, r - 1e-6) << "the person never overlapped beta";
   EXPECT_LT(closest, r + 0.1) << "it walked up to beta";

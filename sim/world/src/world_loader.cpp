@@ -18,6 +18,21 @@ using yaml::MapReader;
 
 Parsed asParsed(WorldSpec spec);
 
+// The world's robots: a fleet (`robots:`, each with its start) or one robot's `start:` (required
+// unless the world is a variant, which keeps its base's).
+void readRobotsOrStart(Context& ctx, MapReader& r, const std::filesystem::path& base_dir, yaml::Key start,
+                       Parsed& p) {
+  if (const YAML::Node fleet = r.get("robots"); fleet.IsDefined()) {
+    readRobots(ctx, fleet, base_dir, p);
+    if (const YAML::Node st = r.get("start"); st.IsDefined())
+      ctx.error(st, "start", "a world with 'robots:' gives each robot its own start; remove 'start:'");
+    return;
+  }
+  if (const YAML::Node st = start == yaml::Key::Required ? r.require("start") : r.get("start");
+      st.IsDefined())
+    readStart(ctx, st, p);
+}
+
 // `extends: FILE` (docs/world-format.md, "Variants"): the world of FILE, checked as it loads,
 // renamed, with its robots replaced by this file's `robot:`, `robots:` or `start:`.
 Parsed parseVariant(Context& ctx, MapReader& r, const std::filesystem::path& base_dir,
@@ -52,13 +67,7 @@ Parsed parseVariant(Context& ctx, MapReader& r, const std::filesystem::path& bas
   r.read("name", p.spec.name);
   if (const YAML::Node robot = r.get("robot"); robot.IsDefined())
     readRobot(ctx, robot, base_dir, "robot", p.spec.robot);
-  if (const YAML::Node fleet = r.get("robots"); fleet.IsDefined()) {
-    readRobots(ctx, fleet, base_dir, p);
-    if (const YAML::Node st = r.get("start"); st.IsDefined())
-      ctx.error(st, "start", "a world with 'robots:' gives each robot its own start; remove 'start:'");
-  } else if (const YAML::Node st = r.get("start"); st.IsDefined()) {
-    readStart(ctx, st, p);
-  }
+  readRobotsOrStart(ctx, r, base_dir, yaml::Key::Optional, p);
   r.finish();  // any other key is unknown in a variant
   return p;
 }
@@ -94,13 +103,7 @@ Parsed parse(Context& ctx, const YAML::Node& root, const std::filesystem::path& 
   if (const YAML::Node l = r.get("landmarks"); l.IsDefined()) readLandmarks(ctx, l, p);
   if (const YAML::Node pp = r.get("people"); pp.IsDefined()) readPeople(ctx, pp, p);
   if (const YAML::Node c = r.get("crowds"); c.IsDefined()) readCrowds(ctx, c, p);
-  if (const YAML::Node fleet = r.get("robots"); fleet.IsDefined()) {
-    readRobots(ctx, fleet, base_dir, p);
-    if (const YAML::Node st = r.get("start"); st.IsDefined())
-      ctx.error(st, "start", "a world with 'robots:' gives each robot its own start; remove 'start:'");
-  } else if (const YAML::Node st = r.require("start"); st.IsDefined()) {
-    readStart(ctx, st, p);
-  }
+  readRobotsOrStart(ctx, r, base_dir, yaml::Key::Required, p);
   r.finish();
   return p;
 }
