@@ -144,143 +144,155 @@ int robotOf(const sim::World& w, const py::object& robot) {
   return r;
 }
 
+// The world's clock and episodes: construction, stepping, the time of day, reset.
+void bindWorldTime(py::class_<sim::World>& cls) {
+  cls.def(py::init([](const world::WorldSpec& spec, std::uint64_t seed,
+                      const std::optional<std::string>& time_of_day, const std::optional<std::string>& at,
+                      bool quiet_jumps) {
+            sim::WorldConfig c;
+            c.time_of_day = timeOfDayArg(time_of_day, at).value_or(world::kDefaultTimeOfDay);
+            c.quiet_jumps = quiet_jumps;
+            return std::make_unique<sim::World>(spec, seed, c);
+          }),
+          py::arg("spec"), py::arg("seed") = 1, py::kw_only(), py::arg("time_of_day") = py::none(),
+          py::arg("at") = py::none(), py::arg("quiet_jumps") = true);
+  cls.def_property_readonly("spec", &sim::World::spec, py::return_value_policy::reference_internal);
+  cls.def(
+      "step",
+      [](sim::World& w, std::int64_t n) {
+        for (std::int64_t i = 0; i < n; ++i) w.step();
+      },
+      py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(), "n physics steps of dt");
+  cls.def("step_for", &sim::World::stepFor, py::arg("seconds"), py::call_guard<py::gil_scoped_release>(),
+          "Steps until at least `seconds` more simulated time has passed, jumping over quiet time "
+          "(the same outcome as stepping); returns the steps");
+  cls.def_property_readonly("steps_skipped", &sim::World::stepsSkipped,
+                            "Steps skipped over quiet time since construction or reset");
+  cls.def("time", &sim::World::time, "Simulated seconds since construction or reset");
+  cls.def_property_readonly("dt", &sim::World::dt);
+  cls.def(
+      "time_of_day", [](const sim::World& w) { return world::formatTimeOfDay(w.timeOfDay()); }, "HH:MM:SS");
+  cls.def(
+      "reset",
+      [](sim::World& w, std::uint64_t seed, const std::optional<std::string>& time_of_day,
+         const std::optional<std::string>& at) {
+        w.reset(seed, timeOfDayArg(time_of_day, at).value_or(w.timeOfDayAtStart()));
+      },
+      py::arg("seed"), py::kw_only(), py::arg("time_of_day") = py::none(), py::arg("at") = py::none(),
+      "Pristine again: robot at the start, doors closed, time zero, streams from `seed`");
+}
+
+// The robots: commands, poses, scans and touches, any robot of a fleet by number or name.
+void bindWorldRobots(py::class_<sim::World>& cls) {
+  cls.def(
+      "command",
+      [](sim::World& w, double v, double omega, const py::object& robot) {
+        w.command(robotOf(w, robot), v, omega);
+      },
+      py::arg("v"), py::arg("w"), py::kw_only(), py::arg("robot") = 0,
+      "The base's linear (m/s) and angular (rad/s) velocity command; `robot`: a fleet's robot, by "
+      "number or name");
+  cls.def(
+      "pose",
+      [](const sim::World& w, const py::object& robot) { return toTuple(w.robotPose(robotOf(w, robot))); },
+      py::kw_only(), py::arg("robot") = 0, "(x, y, yaw)");
+  cls.def_property_readonly(
+      "robots",
+      [](const sim::World& w) {
+        py::list out;
+        for (int r = 0; r < w.robotCount(); ++r) out.append(w.robotName(r));
+        return out;
+      },
+      "The robots' names, in fleet order (['robot'] in a world of one robot)");
+  cls.def(
+      "robot_touches",
+      [](const sim::World& w) {
+        py::list out;
+        for (const sim::RobotTouch& t : w.robotTouches()) {
+          py::dict d;
+          d["time"] = t.time;
+          d["a"] = w.robotName(t.a);
+          d["b"] = w.robotName(t.b);
+          d["a_moving"] = t.a_moving;
+          d["b_moving"] = t.b_moving;
+          out.append(d);
+        }
+        return out;
+      },
+      "The touches between robots since construction or reset, as they began");
+  cls.def(
+      "scan",
+      [](const sim::World& w, const py::object& robot) {
+        const auto& r = w.scan(robotOf(w, robot)).ranges;
+        py::array_t<float> out(static_cast<py::ssize_t>(r.size()));
+        std::copy(r.begin(), r.end(), out.mutable_data());
+        return out;
+      },
+      py::kw_only(), py::arg("robot") = 0,
+      "The latest lidar scan's ranges in metres (float32; empty before the first)");
+  cls.def(
+      "scan_angles",
+      [](const sim::World& w) {
+        const auto& s = w.scan();
+        py::array_t<float> out(static_cast<py::ssize_t>(s.ranges.size()));
+        for (std::size_t i = 0; i < s.ranges.size(); ++i)
+          out.mutable_data()[i] = static_cast<float>(s.angleOf(static_cast<int>(i)));
+        return out;
+      },
+      "The scan's ray angles, radians relative to the heading");
+  cls.def(
+      "teleport",
+      [](sim::World& w, const py::object& where, const py::object& robot) {
+        w.teleportRobot(robotOf(w, robot), placeOrPose(w.spec(), where));
+      },
+      py::arg("pose"), py::kw_only(), py::arg("robot") = 0,
+      "Puts the robot, at rest, at (x, y, yaw) or at a named place");
+  cls.def("in_contact", [](const sim::World& w) { return w.robotInContact(); });
+}
+
+// The doors and the people.
+void bindWorldDoorsAndPeople(py::class_<sim::World>& cls) {
+  cls.def(
+      "request_open",
+      [](sim::World& w, const py::object& door) {
+        const double t = w.requestOpen(doorOf(w.spec(), door));
+        return std::isfinite(t) ? t : std::numeric_limits<double>::infinity();
+      },
+      py::arg("door"), "Asks the door to open; returns the simulated time it will (inf: never)");
+  cls.def(
+      "door_open",
+      [](const sim::World& w, const py::object& door) { return w.doorOpen(doorOf(w.spec(), door)); },
+      py::arg("door"));
+  cls.def(
+      "close_door", [](sim::World& w, const py::object& door) { w.closeDoor(doorOf(w.spec(), door)); },
+      py::arg("door"), "Shuts the door now; a later request_open draws a new delay");
+  cls.def(
+      "leaf_state",
+      [](const sim::World& w, const py::object& door) {
+        return std::string(sim::toString(w.leafState(doorOf(w.spec(), door))));
+      },
+      py::arg("door"), "'shut', 'opening', 'open', 'closing' or 'blocked'");
+  cls.def(
+      "leaf_angle",
+      [](const sim::World& w, const py::object& door) { return w.leafAngle(doorOf(w.spec(), door)); },
+      py::arg("door"), "A hinged leaf's angle from shut, radians");
+  cls.def("person_contacts", [](const sim::World& w) { return contactsDict(w.personContacts()); });
+  cls.def(
+      "people",
+      [](const sim::World& w) {
+        py::list out;
+        for (const auto& p : w.people())
+          if (p.present) out.append(py::make_tuple(p.name, p.position.x(), p.position.y(), p.radius));
+        return out;
+      },
+      "Those present: (name, x, y, radius)");
+}
+
 void bindPhysics(py::module_& m) {
-  py::class_<sim::World>(m, "World", "The Bullet world: the robot, its lidar, the doors, and people")
-      .def(py::init([](const world::WorldSpec& spec, std::uint64_t seed,
-                       const std::optional<std::string>& time_of_day, const std::optional<std::string>& at,
-                       bool quiet_jumps) {
-             sim::WorldConfig c;
-             c.time_of_day = timeOfDayArg(time_of_day, at).value_or(world::kDefaultTimeOfDay);
-             c.quiet_jumps = quiet_jumps;
-             return std::make_unique<sim::World>(spec, seed, c);
-           }),
-           py::arg("spec"), py::arg("seed") = 1, py::kw_only(), py::arg("time_of_day") = py::none(),
-           py::arg("at") = py::none(), py::arg("quiet_jumps") = true)
-      .def_property_readonly("spec", &sim::World::spec, py::return_value_policy::reference_internal)
-      .def(
-          "step",
-          [](sim::World& w, std::int64_t n) {
-            for (std::int64_t i = 0; i < n; ++i) w.step();
-          },
-          py::arg("n") = 1, py::call_guard<py::gil_scoped_release>(), "n physics steps of dt")
-      .def("step_for", &sim::World::stepFor, py::arg("seconds"), py::call_guard<py::gil_scoped_release>(),
-           "Steps until at least `seconds` more simulated time has passed, jumping over quiet time "
-           "(the same outcome as stepping); returns the steps")
-      .def_property_readonly("steps_skipped", &sim::World::stepsSkipped,
-                             "Steps skipped over quiet time since construction or reset")
-      .def(
-          "command",
-          [](sim::World& w, double v, double omega, const py::object& robot) {
-            w.command(robotOf(w, robot), v, omega);
-          },
-          py::arg("v"), py::arg("w"), py::kw_only(), py::arg("robot") = 0,
-          "The base's linear (m/s) and angular (rad/s) velocity command; `robot`: a fleet's robot, by "
-          "number or name")
-      .def(
-          "pose",
-          [](const sim::World& w, const py::object& robot) {
-            return toTuple(w.robotPose(robotOf(w, robot)));
-          },
-          py::kw_only(), py::arg("robot") = 0, "(x, y, yaw)")
-      .def_property_readonly(
-          "robots",
-          [](const sim::World& w) {
-            py::list out;
-            for (int r = 0; r < w.robotCount(); ++r) out.append(w.robotName(r));
-            return out;
-          },
-          "The robots' names, in fleet order (['robot'] in a world of one robot)")
-      .def(
-          "robot_touches",
-          [](const sim::World& w) {
-            py::list out;
-            for (const sim::RobotTouch& t : w.robotTouches()) {
-              py::dict d;
-              d["time"] = t.time;
-              d["a"] = w.robotName(t.a);
-              d["b"] = w.robotName(t.b);
-              d["a_moving"] = t.a_moving;
-              d["b_moving"] = t.b_moving;
-              out.append(d);
-            }
-            return out;
-          },
-          "The touches between robots since construction or reset, as they began")
-      .def("time", &sim::World::time, "Simulated seconds since construction or reset")
-      .def_property_readonly("dt", &sim::World::dt)
-      .def(
-          "time_of_day", [](const sim::World& w) { return world::formatTimeOfDay(w.timeOfDay()); },
-          "HH:MM:SS")
-      .def(
-          "scan",
-          [](const sim::World& w, const py::object& robot) {
-            const auto& r = w.scan(robotOf(w, robot)).ranges;
-            py::array_t<float> out(static_cast<py::ssize_t>(r.size()));
-            std::copy(r.begin(), r.end(), out.mutable_data());
-            return out;
-          },
-          py::kw_only(), py::arg("robot") = 0,
-          "The latest lidar scan's ranges in metres (float32; empty before the first)")
-      .def(
-          "scan_angles",
-          [](const sim::World& w) {
-            const auto& s = w.scan();
-            py::array_t<float> out(static_cast<py::ssize_t>(s.ranges.size()));
-            for (std::size_t i = 0; i < s.ranges.size(); ++i)
-              out.mutable_data()[i] = static_cast<float>(s.angleOf(static_cast<int>(i)));
-            return out;
-          },
-          "The scan's ray angles, radians relative to the heading")
-      .def(
-          "request_open",
-          [](sim::World& w, const py::object& door) {
-            const double t = w.requestOpen(doorOf(w.spec(), door));
-            return std::isfinite(t) ? t : std::numeric_limits<double>::infinity();
-          },
-          py::arg("door"), "Asks the door to open; returns the simulated time it will (inf: never)")
-      .def(
-          "door_open",
-          [](const sim::World& w, const py::object& door) { return w.doorOpen(doorOf(w.spec(), door)); },
-          py::arg("door"))
-      .def(
-          "close_door", [](sim::World& w, const py::object& door) { w.closeDoor(doorOf(w.spec(), door)); },
-          py::arg("door"), "Shuts the door now; a later request_open draws a new delay")
-      .def(
-          "leaf_state",
-          [](const sim::World& w, const py::object& door) {
-            return std::string(sim::toString(w.leafState(doorOf(w.spec(), door))));
-          },
-          py::arg("door"), "'shut', 'opening', 'open', 'closing' or 'blocked'")
-      .def(
-          "leaf_angle",
-          [](const sim::World& w, const py::object& door) { return w.leafAngle(doorOf(w.spec(), door)); },
-          py::arg("door"), "A hinged leaf's angle from shut, radians")
-      .def(
-          "teleport",
-          [](sim::World& w, const py::object& where, const py::object& robot) {
-            w.teleportRobot(robotOf(w, robot), placeOrPose(w.spec(), where));
-          },
-          py::arg("pose"), py::kw_only(), py::arg("robot") = 0,
-          "Puts the robot, at rest, at (x, y, yaw) or at a named place")
-      .def(
-          "reset",
-          [](sim::World& w, std::uint64_t seed, const std::optional<std::string>& time_of_day,
-             const std::optional<std::string>& at) {
-            w.reset(seed, timeOfDayArg(time_of_day, at).value_or(w.timeOfDayAtStart()));
-          },
-          py::arg("seed"), py::kw_only(), py::arg("time_of_day") = py::none(), py::arg("at") = py::none(),
-          "Pristine again: robot at the start, doors closed, time zero, streams from `seed`")
-      .def("in_contact", [](const sim::World& w) { return w.robotInContact(); })
-      .def("person_contacts", [](const sim::World& w) { return contactsDict(w.personContacts()); })
-      .def(
-          "people",
-          [](const sim::World& w) {
-            py::list out;
-            for (const auto& p : w.people())
-              if (p.present) out.append(py::make_tuple(p.name, p.position.x(), p.position.y(), p.radius));
-            return out;
-          },
-          "Those present: (name, x, y, radius)");
+  py::class_<sim::World> cls(m, "World", "The Bullet world: the robot, its lidar, the doors, and people");
+  bindWorldTime(cls);
+  bindWorldRobots(cls);
+  bindWorldDoorsAndPeople(cls);
 }
 
 }  // namespace
