@@ -50,7 +50,10 @@ bool Fleet::atRest() const {
 const RobotDiscs& Fleet::discs() {
   for (int r = 0; r < size(); ++r) {
     const world::Pose2 p = bases_[r]->pose();
-    discs_[r] = {p.position, bases_[r]->model().footprint_radius, bases_[r]->drive().twist().v * p.heading()};
+    // The velocity is for the other robots of a fleet (a closer waits for one coming): a world of
+    // one robot does not pay for it on every step.
+    const Vec2 velocity = size() > 1 ? Vec2(bases_[r]->drive().twist().v * p.heading()) : Vec2::Zero();
+    discs_[r] = {p.position, bases_[r]->model().footprint_radius, velocity};
   }
   return discs_;
 }
