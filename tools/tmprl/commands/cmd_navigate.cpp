@@ -152,6 +152,54 @@ void report(const world::WorldSpec& spec, const NavigateArgs& a, const planning:
         metrics.time_personal, metrics.time_social);
 }
 
+// Each robot's goal as it ended, by robot (robots without a goal left out).
+nlohmann::json fleetResults(const sim::World& world,
+                            const std::vector<std::optional<planning::NavResult>>& results,
+                            const std::vector<std::string>& places) {
+  nlohmann::json robots = nlohmann::json::array();
+  for (int r = 0; r < world.robotCount(); ++r) {
+    if (!results[r]) continue;
+    const planning::NavResult& n = *results[r];
+    robots.push_back(
+        {{"robot", world.robotName(r)},
+         {"to", places[r]},
+         {"outcome", toString(n.outcome)},
+         {"sim_time_s", n.sim_time},
+         {"path_length_m", n.path_length},
+         {"distance_driven_m", n.distance_driven},
+         {"gave_way", n.gave_way},
+         {"giving_way_s", n.giving_way_time},
+         {"final_pose", {n.final_pose.position.x(), n.final_pose.position.y(), n.final_pose.yaw}}});
+  }
+  return robots;
+}
+
+// What a fleet's drive did, as JSON (--json) or as text: each robot's goal, and the touches.
+void reportFleet(const world::WorldSpec& spec, const NavigateArgs& a, const sim::World& world,
+                 const nlohmann::json& robots, const std::string& clock) {
+  int moving = 0;
+  for (const auto& t : world.robotTouches()) moving += t.a_moving || t.b_moving ? 1 : 0;
+  if (a.json) {
+    std::cout << nlohmann::json{{"world", spec.name},
+                                {"seed", a.seed},
+                                {"time_of_day", clock},
+                                {"robots", robots},
+                                {"robot_touches", world.robotTouches().size()},
+                                {"robot_touches_by_a_moving_robot", moving}}
+                     .dump(2)
+              << '\n';
+  } else {
+    for (const auto& r : robots)
+      std::cout << fmt::format("{}: {} to {} in {:.2f} s, {:.2f} m driven, gave way {} times ({:.1f} s)\n",
+                               r["robot"].get<std::string>(), r["outcome"].get<std::string>(),
+                               r["to"].get<std::string>(), r["sim_time_s"].get<double>(),
+                               r["distance_driven_m"].get<double>(), r["gave_way"].get<int>(),
+                               r["giving_way_s"].get<double>());
+    std::cout << fmt::format("touches between robots: {} ({} by a moving robot)\n",
+                             world.robotTouches().size(), moving);
+  }
+}
+
 // A fleet's goals at once: robot 0 to --to, each --also ROBOT=PLACE robot to its place, with the
 // FleetNavigator (docs/fleet.md). --record records every robot.
 void runFleet(const world::WorldSpec& spec, const NavigateArgs& a, sim::World& world,
@@ -184,50 +232,16 @@ void runFleet(const world::WorldSpec& spec, const NavigateArgs& a, sim::World& w
     if (recording.active() && world.steps() % frame_steps == 0) recording.tick(world, action);
     for (auto& [robot, result] : fleet.step()) results[robot] = std::move(result);
   }
+  const nlohmann::json robots = fleetResults(world, results, places);
   bool all = true;
-  nlohmann::json robots = nlohmann::json::array();
-  for (int r = 0; r < world.robotCount(); ++r) {
-    if (!results[r]) continue;
-    const planning::NavResult& n = *results[r];
-    all = all && n.outcome == planning::NavOutcome::Reached;
-    robots.push_back(
-        {{"robot", world.robotName(r)},
-         {"to", places[r]},
-         {"outcome", toString(n.outcome)},
-         {"sim_time_s", n.sim_time},
-         {"path_length_m", n.path_length},
-         {"distance_driven_m", n.distance_driven},
-         {"gave_way", n.gave_way},
-         {"giving_way_s", n.giving_way_time},
-         {"final_pose", {n.final_pose.position.x(), n.final_pose.position.y(), n.final_pose.yaw}}});
-  }
-  int moving = 0;
-  for (const auto& t : world.robotTouches()) moving += t.a_moving || t.b_moving ? 1 : 0;
+  for (const auto& r : robots) all = all && r["outcome"] == "reached";
   if (recording.active()) {
     recording.tick(world, action);
     recording.end(
         world, all ? "reached" : toString(results[0] ? results[0]->outcome : planning::NavOutcome::NoPath));
     recording.write(a.record);
   }
-  if (a.json) {
-    std::cout << nlohmann::json{{"world", spec.name},
-                                {"seed", a.seed},
-                                {"time_of_day", clock},
-                                {"robots", robots},
-                                {"robot_touches", world.robotTouches().size()},
-                                {"robot_touches_by_a_moving_robot", moving}}
-                     .dump(2)
-              << '\n';
-  } else {
-    for (const auto& r : robots)
-      std::cout << fmt::format("{}: {} to {} in {:.2f} s, {:.2f} m driven, gave way {} times ({:.1f} s)\n",
-                               r["robot"].get<std::string>(), r["outcome"].get<std::string>(),
-                               r["to"].get<std::string>(), r["sim_time_s"].get<double>(),
-                               r["distance_driven_m"].get<double>(), r["gave_way"].get<int>(),
-                               r["giving_way_s"].get<double>());
-    std::cout << fmt::format("touches between robots: {} ({} by a moving robot)\n",
-                             world.robotTouches().size(), moving);
-  }
+  reportFleet(spec, a, world, robots, clock);
   if (!all) throw ExitError(3, "");
 }
 
