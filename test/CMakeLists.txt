@@ -318,6 +318,10 @@ set_tests_properties(cli.a_day_world_from_the_command_line PROPERTIES TIMEOUT 30
 # The house check that CI runs (tools/house_check.py): each of its rules, broken once.
 add_test(NAME house.check_names_long_functions_big_files_cycles_and_stray_includes COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/tools/house_check.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-out/house)
+# Every mutant of tools/mutate.sh names code that exists (a refactor that moves it would leave the
+# mutation check testing nothing there).
+add_test(NAME house.every_mutant_names_code_that_exists COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mutants.py ${PROJECT_SOURCE_DIR}/tools/mutants.tsv ${PROJECT_SOURCE_DIR})
 
 # Behaviours of the program no other test covers: plan's exits and options, navigate --json on a
 # static world, a rendered PNG's content, import-ros --start, reproduce --world bwi-3ne --quick.
