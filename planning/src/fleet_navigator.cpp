@@ -39,13 +39,9 @@ void FleetNavigator::start(int robot, const NavGoal& goal) {
     throw std::logic_error("FleetNavigator: robot " + world_.robotName(robot) + " is driving");
   auto g = std::make_unique<Goal>();
   g->goal = goal;
-  DoorSet open = DoorSet::allClosed(world_.spec().doors.size());
-  if (goal.open)
-    open = *goal.open;
-  else
-    for (int d = 0; d < static_cast<int>(open.size()); ++d) open.set(d, world_.doorOpen(d));
   g->run = std::make_unique<detail::NavigationRun>(world_, planner_, configs_[robot], g->goal,
-                                                   std::move(open), robot, traffic_.get());
+                                                   goal.open ? *goal.open : openDoorsNow(world_), robot,
+                                                   traffic_.get());
   g->result = g->run->begin();
   g->wait = g->run->stepsToWait();
   goals_[robot] = std::move(g);

@@ -31,14 +31,14 @@ Navigator::Navigator(sim::World& world, MotionPlanner& planner, NavigatorConfig 
       std::min(config_.pursuit.desired_speed, world.spec().robot.maxLinearSpeed());
 }
 
-DoorSet Navigator::currentDoors() const {
-  DoorSet open = DoorSet::allClosed(world_.spec().doors.size());
-  for (int d = 0; d < static_cast<int>(open.size()); ++d) open.set(d, world_.doorOpen(d));
+DoorSet openDoorsNow(const sim::World& world) {
+  DoorSet open = DoorSet::allClosed(world.spec().doors.size());
+  for (int d = 0; d < static_cast<int>(open.size()); ++d) open.set(d, world.doorOpen(d));
   return open;
 }
 
 NavResult Navigator::navigate(const NavGoal& goal) {
-  detail::NavigationRun run(world_, planner_, config_, goal, goal.open ? *goal.open : currentDoors());
+  detail::NavigationRun run(world_, planner_, config_, goal, goal.open ? *goal.open : openDoorsNow(world_));
   std::optional<NavResult> result = run.begin();
   while (!result) {
     for (int k = 0; k < run.stepsToWait(); ++k) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "support/test_helpers.hpp"
 #include "tmprl/rng.hpp"
 
 #include "tmprl/planning/fleet_navigator.hpp"
@@ -42,22 +43,8 @@ landmarks:
   - {name: east_end, pose: [18, 3, 0]}
 )";
 
-// Two rooms 10 m x 6 m split at x = 5 by a wall whose doorway (1 m) is one robot wide.
-const char* kDoorway = R"(
-walls:
-  - [0, 0, 10, 0]
-  - [10, 0, 10, 6]
-  - [10, 6, 0, 6]
-  - [0, 6, 0, 0]
-  - [5, 0, 5, 2.5]
-  - [5, 3.5, 5, 6]
-regions:
-  - {name: west, rect: [0, 0, 5, 6]}
-  - {name: east, rect: [5, 0, 10, 6]}
-landmarks:
-  - {name: west_end, pose: [1, 3, 180]}
-  - {name: east_end, pose: [9, 3, 0]}
-)";
+// The shared two rooms (10 m x 6 m, split at x = 5) with no door in their 1 m doorway, one robot wide.
+const std::string kDoorway = tmprl::test::twoRoomsDoorwayText();
 
 // What n seeded head-on crossings gave: alpha from the west room to the east one, beta the other
 // way, each from and to a point drawn in its room (x within `room` of the ends, y in [1.5, 4.5]).
@@ -69,7 +56,7 @@ struct Crossings {
   double slowest = 0.0;
 };
 
-Crossings crossings(const char* world_text, double west_x, double east_x, int n, std::uint64_t seed0) {
+Crossings crossings(const std::string& world_text, double west_x, double east_x, int n, std::uint64_t seed0) {
   Crossings c;
   for (int i = 0; i < n; ++i) {
     const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(i);
@@ -82,7 +69,7 @@ Crossings crossings(const char* world_text, double west_x, double east_x, int n,
                   "robots:\n  - {name: alpha, start: {pose: [%.3f, %.3f, 0]}}\n"
                   "  - {name: beta, start: {pose: [%.3f, %.3f, 180]}}\n",
                   a0.x(), a0.y(), b0.x(), b0.y());
-    const world::WorldSpec spec = world::parseWorld(std::string(world_text) + robots, "crossing.yaml", ".");
+    const world::WorldSpec spec = world::parseWorld(world_text + robots, "crossing.yaml", ".");
     sim::World world(spec, seed, {});
     MotionPlanner planner(spec, seed);
     FleetNavigator fleet(world, planner);
@@ -135,7 +122,7 @@ TEST(FleetNavigator, AHundredSeededHeadOnCrossingsThroughADoorwayAllEndAtTheirGo
 // A door with a closer (shut 1 s after the sweep is clear) stays open for the robot close behind:
 // beta follows alpha through it, and finds it open (the synergy of a door another opened).
 TEST(FleetNavigator, ACloserHoldsTheDoorForTheRobotCloseBehind) {
-  const std::string text = std::string(kDoorway) +
+  const std::string text = kDoorway +
                            "doors:\n"
                            "  - {name: door, between: [west, east], center: [5, 3], yaw: 90, width: 1.0,\n"
                            "     open_time: {mean: 1, stddev: 0}, closes_after: 1}\n"

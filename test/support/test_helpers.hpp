@@ -75,6 +75,16 @@ inline world::WorldSpec twoRoomsWith(const std::string& keys) {
   return world::parseWorld(text, "two_rooms.yaml", ".");
 }
 
+/// The two rooms with an open doorway where the door was, and no start: for worlds that add their
+/// own `robots:` (and doors).
+inline std::string twoRoomsDoorwayText() {
+  std::string text = kTwoRooms;
+  const auto doors = text.find("doors:\n");
+  text.erase(doors, text.find("landmarks:\n") - doors);
+  text.erase(text.find("start: {landmark: home}\n"));
+  return text;
+}
+
 /// The two rooms with a fleet: `robots` is the `robots:` section, in place of the start.
 inline std::string twoRoomsFleetText(const std::string& robots) {
   std::string text = kTwoRooms;

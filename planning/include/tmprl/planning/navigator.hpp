@@ -96,6 +96,9 @@ struct NavResult {
   world::Trajectory trajectory;  ///< at the control rate, when recorded
 };
 
+/// The doors open in the world right now (a goal's default `open`).
+DoorSet openDoorsNow(const sim::World& world);
+
 class Navigator {
  public:
   Navigator(sim::World& world, MotionPlanner& planner, NavigatorConfig config = {});
@@ -104,8 +107,6 @@ class Navigator {
   NavResult navigate(const NavGoal& goal);
 
  private:
-  DoorSet currentDoors() const;
-
   sim::World& world_;
   MotionPlanner& planner_;
   NavigatorConfig config_;
