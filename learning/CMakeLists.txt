@@ -13,6 +13,8 @@ add_library(tmprl_learning
   src/files.cpp
   src/progress.cpp
   src/job.cpp
+  src/fleet_days.cpp
+  src/fleet_summary.cpp
   src/assemble.cpp
   src/experiment.cpp
   src/merge.cpp

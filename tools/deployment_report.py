@@ -25,6 +25,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fleet_report  # noqa: E402
+
 
 def seconds(hhmm):
     parts = [int(p) for p in hhmm.split(":")]
@@ -98,12 +101,13 @@ def load(folder):
 def adaptation_lags(rows, oracle):
     """Per change of the oracle plan (a window whose oracle plan differs from the previous
     window's, within a day): the episodes from the first one in the window until the first whose
-    plan is the oracle's. Returns (lags of the changes adapted to, changes never adapted to)."""
+    plan is the oracle's; in a fleet, per robot, in its own episodes. Returns (lags of the changes
+    adapted to, changes never adapted to)."""
     lags, missed = [], 0
     by_run_day = defaultdict(list)
-    for e in rows:
-        by_run_day[(e["run"], e["day"], e["task"])].append(e)
-    for (run, day, task), eps in by_run_day.items():
+    for e in rows:  # a fleet's robots each on their own (fleet_report.attach)
+        by_run_day[(e["run"], e["day"], e["task"], e.get("robot", ""))].append(e)
+    for (run, day, task, robot), eps in by_run_day.items():
         windows = oracle.of(task, day)
         for i in range(1, len(windows)):
             if windows[i][3] == windows[i - 1][3]:
@@ -170,7 +174,8 @@ def social_metrics(folder, agents):
     return out
 
 
-def write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag, social=None):
+def write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag, social=None,
+                  fleet=None):
     with open(os.path.join(pictures, "regret.csv"), "w", newline="") as f:
         out = csv.writer(f, lineterminator="\n")
         out.writerow(["agent", "run", "day", "episode", "task", "time_of_day", "window", "cost", "oracle_cost",
@@ -186,11 +191,14 @@ def write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_ti
     for a in agents:
         if social and a in social:
             figures[a]["social"] = {k: (v if v != float("inf") else None) for k, v in social[a].items()}
+        if fleet and a in fleet:
+            figures[a]["fleet"] = fleet[a]
     json.dump(figures, open(os.path.join(pictures, "figures.json"), "w"), indent=2)
 
 
 def main(folder):
     episodes, oracle = load(folder)
+    is_fleet = fleet_report.attach(folder, episodes)
     timing = json.load(open(os.path.join(folder, "deployment-timing.json")))
     pictures = os.path.join(folder, "deployment")
     os.makedirs(pictures, exist_ok=True)
@@ -294,9 +302,13 @@ def main(folder):
                        "holds": (prediction["fremen"] < prediction["mean"] and
                                  prediction["fremen"] < prediction["buckets"]) if prediction else None,
                        "numbers": prediction or {"held-out rows": 0}})
+    fleet = fleet_report.measures(episodes, agents) if is_fleet else None
+    if fleet:
+        claims += fleet_report.claims(agents, lag_mean, fleet)
+        fleet_report.picture(pictures, fleet)
     json.dump(claims, open(os.path.join(folder, "claims.json"), "w"), indent=2, default=float)
     social = social_metrics(folder, agents)
-    write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag, social)
+    write_figures(pictures, episodes, oracle, agents, per_day_regret, per_day_time, cumulative, lag, social, fleet)
 
     def mark(h):
         return "**holds**" if h is True else ("**does not hold**" if h is False else
@@ -359,6 +371,8 @@ def main(folder):
     for a in agents:
         lags, missed = lag[a]
         out.append(f"| {a} | {len(lags)} | {mean(lags):.2f} | {missed} |")
+    if fleet:
+        out += fleet_report.section(fleet, lag, lag_mean)
     if social:
         out += ["", "## Social navigation", "",
                 "Over each agent's drives (approach and go_through; docs/metrics.md has the definitions): mean "

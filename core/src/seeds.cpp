@@ -56,6 +56,9 @@ std::uint64_t exploration(std::uint64_t experiment_seed, const std::string& agen
 std::uint64_t deploymentTasks(std::uint64_t experiment_seed, int run) {
   return derive(experiment_seed, "deployment/" + std::to_string(run));
 }
+std::uint64_t fleetDay(std::uint64_t experiment_seed, int run, int day) {
+  return derive(experiment_seed, "fleet-day/" + std::to_string(run) + "/" + std::to_string(day));
+}
 std::uint64_t oracle(std::uint64_t experiment_seed, const std::string& task, int window) {
   return derive(experiment_seed, "oracle/" + task + "/" + std::to_string(window));
 }

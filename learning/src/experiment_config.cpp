@@ -63,6 +63,7 @@ void readAgents(Context& ctx, const YAML::Node& agents, ExperimentConfig& c) {
   c.agents.clear();
   c.time_buckets.clear();
   c.door_models.clear();
+  c.shared_learning.clear();
   if (!agents.IsSequence())
     ctx.error(agents, "agents", "agents must be a list such as [tmp, tp-rl, tmp-rl]");
   else
@@ -74,15 +75,18 @@ void readAgents(Context& ctx, const YAML::Node& agents, ExperimentConfig& c) {
         c.agents.push_back(*k);
         c.time_buckets.push_back(1);
         c.door_models.push_back(false);
+        c.shared_learning.push_back(false);
       } else if (const auto buckets = timeBucketsOf(*name)) {
         if (*buckets < 1) ctx.error(agents[i], path, "tmp-rl-tK needs K >= 1 time buckets, not " + *name);
         c.agents.push_back(AgentKind::TmpRl);
         c.time_buckets.push_back(*buckets);
         c.door_models.push_back(false);
+        c.shared_learning.push_back(false);
       } else if (*name == kFremenAgent) {
         c.agents.push_back(AgentKind::TmpRl);
         c.time_buckets.push_back(1);
         c.door_models.push_back(true);
+        c.shared_learning.push_back(false);
       } else {
         ctx.error(agents[i], path,
                   "unknown agent '" + *name + "' (expected tmp, tp-rl, tmp-rl, tmp-rl-tK or tmp-rl-fremen)");
@@ -198,6 +202,55 @@ void readCalendar(Context& ctx, world::yaml::MapReader& m, Deployment& d) {
     readOpenTimes(ctx, times, m.pathOf("open_times"), d);
 }
 
+// A fleet's robots, how they learn, and the doors' closers (docs/fleet.md, "Fleet deployments").
+// `fleet_learning: independent | shared | [independent, shared]`: with both, every agent runs
+// once in each way, the shared one named AGENT-shared.
+void readFleet(Context& ctx, world::yaml::MapReader& m, ExperimentConfig& c) {
+  Deployment& d = c.deployment;
+  d.robots_where = m.where();
+  if (const YAML::Node r = m.get("robots"); r.IsDefined()) {
+    d.robots_where = ctx.at(r);
+    m.read("robots", d.robots);
+    if (d.robots < 1) ctx.error(r, m.pathOf("robots"), "robots must be at least 1");
+  }
+  if (const YAML::Node ca = m.get("closes_after"); ca.IsDefined()) {
+    double s = 0.0;
+    m.readPositive("closes_after", s);
+    d.closes_after = s;
+  }
+  const YAML::Node fl = m.get("fleet_learning");
+  if (!fl.IsDefined()) return;
+  std::vector<bool> modes;
+  auto mode = [&](const YAML::Node& n, const std::string& path) {
+    const auto s = world::yaml::toString(ctx, n, path);
+    if (s && (*s == "independent" || *s == "shared"))
+      modes.push_back(*s == "shared");
+    else if (s)
+      ctx.error(n, path, "fleet_learning must be 'independent', 'shared' or a list of them, not '" + *s + "'");
+  };
+  if (fl.IsSequence())
+    for (std::size_t i = 0; i < fl.size(); ++i) mode(fl[i], world::yaml::indexPath(m.pathOf("fleet_learning"), i));
+  else
+    mode(fl, m.pathOf("fleet_learning"));
+  if (fl.IsSequence() && (fl.size() == 0 || fl.size() > 2 || (modes.size() == 2 && modes[0] == modes[1])))
+    ctx.error(fl, m.pathOf("fleet_learning"), "fleet_learning lists independent, shared or both, once each");
+  if (d.robots < 2 && std::find(modes.begin(), modes.end(), true) != modes.end())
+    ctx.error(fl, m.pathOf("fleet_learning"), "shared learning needs a fleet: robots must be at least 2");
+  if (modes.empty()) return;
+  const ExperimentConfig one = c;  // each agent, then again in each further mode
+  c.agents.clear();
+  c.time_buckets.clear();
+  c.door_models.clear();
+  c.shared_learning.clear();
+  for (std::size_t i = 0; i < one.agents.size(); ++i)
+    for (bool shared : modes) {
+      c.agents.push_back(one.agents[i]);
+      c.time_buckets.push_back(one.time_buckets[i]);
+      c.door_models.push_back(one.door_models[i]);
+      c.shared_learning.push_back(shared);
+    }
+}
+
 // The world, resolved beside the config first, and the tasks against it.
 void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
   world::yaml::MapReader m(ctx, node, "deployment");
@@ -233,6 +286,7 @@ void readDeployment(Context& ctx, const YAML::Node& node, ExperimentConfig& c) {
       ctx.error(g, m.pathOf("gap"), "gap is seconds, or [min, max] seconds with 0 <= min <= max");
   }
   readCalendar(ctx, m, d);
+  readFleet(ctx, m, c);
   m.read("oracle_executions", d.oracle_executions);
   if (d.oracle_executions < 1)
     ctx.error(m.get("oracle_executions"), m.pathOf("oracle_executions"),
@@ -288,6 +342,10 @@ void checkAgainstWorld(Context& ctx, const std::string& file_name, ExperimentCon
   }
   c.world = world_path.string();
   const world::WorldSpec w = world::loadWorld(c.world);
+  if (c.deployment.robots > w.robotCount())
+    ctx.error(c.deployment.robots_where, "deployment.robots",
+              fmt::format("robots is {}, but world '{}' has {} robot{} (docs/fleet.md: a world's robots: list)",
+                          c.deployment.robots, w.name, w.robotCount(), w.robotCount() == 1 ? "" : "s"));
   for (const auto& o : c.deployment.open_times)
     if (w.doorIndex(o.door) < 0) ctx.error(o.where, "deployment.open_times", w.unknownDoor(o.door));
   for (const auto& t : c.tasks) {
@@ -312,6 +370,13 @@ world::WorldSpec experimentWorld(const ExperimentConfig& c) {
     door.open_time = o.open_time;
     door.open_windows.clear();
   }
+  if (c.deployment.closes_after)
+    for (auto& door : spec.doors) door.swing.closes_after = *c.deployment.closes_after;
+  // Robot 0 is the world's robot at its start, so a fleet of one is a world of one robot.
+  if (c.deployment.robots <= 1)
+    spec.robots.clear();
+  else
+    spec.robots.resize(std::min<std::size_t>(spec.robots.size(), static_cast<std::size_t>(c.deployment.robots)));
   return spec;
 }
 
@@ -328,9 +393,11 @@ std::string ExperimentConfig::jobName(int job) const {
 }
 
 std::string ExperimentConfig::agentName(int agent) const {
-  if (agent < static_cast<int>(door_models.size()) && door_models[agent]) return kFremenAgent;
+  const bool shared = agent < static_cast<int>(shared_learning.size()) && shared_learning[agent];
+  const std::string suffix = shared ? "-shared" : "";
+  if (agent < static_cast<int>(door_models.size()) && door_models[agent]) return kFremenAgent + suffix;
   const int k = agent < static_cast<int>(time_buckets.size()) ? time_buckets[agent] : 1;
-  return k > 1 ? fmt::format("tmp-rl-t{}", k) : toString(agents[agent]);
+  return (k > 1 ? fmt::format("tmp-rl-t{}", k) : std::string(toString(agents[agent]))) + suffix;
 }
 
 int Deployment::calendarDay(int day, std::int64_t origin) const {

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "fleet_days.hpp"
 #include "tmprl/check.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/learning/results.hpp"
@@ -20,26 +21,34 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The two part files of one job, with their headers, flushed after every episode.
+// The part files of one job, with their headers, flushed after every episode: episodes and
+// actions, and in a fleet's deployment what each episode met of the other robots.
 class PartWriter {
  public:
-  PartWriter(const fs::path& dir, const std::string& name)
+  PartWriter(const fs::path& dir, const std::string& name, bool fleet)
       : episodes_(dir / (name + ".episodes.csv"), std::ios::trunc),
         actions_(dir / (name + ".actions.csv"), std::ios::trunc) {
     episodes_ << episodeCsvHeader() << '\n';
     actions_ << actionCsvHeader() << '\n';
+    if (fleet) {
+      fleet_.open(dir / (name + ".fleet.csv"), std::ios::trunc);
+      fleet_ << fleetCsvHeader() << '\n';
+    }
     flush();
   }
   void write(const EpisodeRow& row) { episodes_ << toCsv(row) << '\n'; }
   void write(const ActionRow& row) { actions_ << toCsv(row) << '\n'; }
+  void write(const FleetEpisodeRow& row) { fleet_ << toCsv(row) << '\n'; }
   void flush() {
     episodes_.flush();
     actions_.flush();
-    if (!episodes_ || !actions_) throw std::runtime_error("cannot write the experiment's part files");
+    if (fleet_.is_open()) fleet_.flush();
+    if (!episodes_ || !actions_ || (fleet_.is_open() && !fleet_))
+      throw std::runtime_error("cannot write the experiment's part files");
   }
 
  private:
-  std::ofstream episodes_, actions_;
+  std::ofstream episodes_, actions_, fleet_;
 };
 
 // Everything one job runs with.
@@ -130,7 +139,7 @@ class Job {
         recordings_(parts.parent_path() / "recordings"),
         budget_(budget),
         episodes_done_(episodes_done),
-        out_(parts, name_),
+        out_(parts, name_, c_.deployment.robots > 1),
         planner_(c_.planner == "clingo" ? planning::makeClingoPlanner(ctx.domain)
                                         : planning::makeNativePlanner(ctx.domain)),
         world_(ctx.spec, c_.seed, worldConfigOf(c_)),
@@ -149,7 +158,7 @@ class Job {
   }
 
   JobEnd run() {
-    const bool finished = c_.deployment.enabled ? runDays() : runSchedule();
+    const bool finished = c_.deployment.robots > 1 ? runFleet() : c_.deployment.enabled ? runDays() : runSchedule();
     if (finished) std::ofstream(parts_ / (name_ + ".done")) << episode_ << '\n';
     return {episode_, finished};
   }
@@ -216,6 +225,27 @@ class Job {
         t += row.sim_time + gap;
       }
     return true;
+  }
+
+  // A fleet's working days (fleet_days.hpp): every robot's episodes in one world per day.
+  bool runFleet() {
+    FleetJob job{ctx_,
+                 *planner_,
+                 r_.motion,
+                 kind_,
+                 params_,
+                 agent_name_,
+                 run_,
+                 c_.shared_learning.at(agent_index_),
+                 [&](const EpisodeRow& row, const FleetEpisodeRow& fleet) {
+                   out_.write(row);
+                   out_.write(fleet);
+                   out_.flush();
+                   ++episodes_done_;
+                   ++episode_;
+                 },
+                 [&](const ActionRow& row) { out_.write(row); }};
+    return runFleetDays(job, world_, [&] { return stopNow(); });
   }
 
   // One episode of `task` starting at `time_of_day` on `day`; is_last(row) when it is the job's last.

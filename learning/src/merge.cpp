@@ -59,8 +59,9 @@ void mergeShards(const std::vector<std::string>& dirs, const std::string& out_di
     for (const auto& pd : part_dirs)
       if (fs::exists(pd / (name + ".done"))) {
         if (fs::absolute(pd) != fs::absolute(parts))
-          for (const char* ext : {".episodes.csv", ".actions.csv", ".done"})
-            fs::copy_file(pd / (name + ext), parts / (name + ext), fs::copy_options::overwrite_existing);
+          for (const char* ext : {".episodes.csv", ".actions.csv", ".fleet.csv", ".done"})
+            if (fs::exists(pd / (name + ext)))  // .fleet.csv: a fleet's only
+              fs::copy_file(pd / (name + ext), parts / (name + ext), fs::copy_options::overwrite_existing);
         break;
       }
   }

@@ -230,8 +230,10 @@ std::optional<NavResult> NavigationRun::whenBlocked(const PursuitOutput& out, do
     if (const int other = mustGiveWayTo(); other >= 0 && startGivingWay(other, out.progress))
       return std::nullopt;
   // Something the map does not know: go round it if there is a way, else wait for it to clear.
-  // Waiting for obstacles that move (people) is progress; for a still one, it is not (Stuck, as
+  // Waiting for obstacles that move (people) is progress, and so is waiting behind another robot
+  // of the fleet (it may stand at a door, working); for a still one, it is not (Stuck, as
   // anywhere). A jam that lasts jam_timeout ends the goal Blocked.
+  if (traffic_ && robotAt(at)) last_progress_ = now;
   if (waiting_since_ < 0.0) {
     waiting_since_ = now;
     waited_on_ = unknownReturns();

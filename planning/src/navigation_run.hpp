@@ -39,6 +39,8 @@ class NavigationRun {
   /// The robot before this one, driving nearby, whose path comes through where this one stands:
   /// the one to give way to; -1 if none.
   int mustGiveWayTo() const;
+  /// Whether another robot of the fleet stands or drives within a passing gap of `at`.
+  bool robotAt(const Vec2& at) const;
   /// Drives off to a refuge clear of robot `other`'s path; false if none is found.
   bool startGivingWay(int other, double progress);
   /// The path on to the goal from `here` once the robot given way to has passed, or none yet.

@@ -65,6 +65,16 @@ int NavigationRun::mustGiveWayTo() const {
   return -1;
 }
 
+bool NavigationRun::robotAt(const Vec2& at) const {
+  for (int other = 0; other < world_.robotCount(); ++other) {
+    if (other == robot_) continue;
+    const double reach = world_.spec().robotModel(other).footprint_radius + config_.pursuit.footprint_radius +
+                         config_.pursuit.safety_margin + kPassingGap;
+    if ((world_.robotPose(other).position - at).norm() <= reach) return true;
+  }
+  return false;
+}
+
 // The refuge: first back along the way the robot came (free, since it came that way), the first
 // point that keeps a passing gap from the other robot and the rest of its path; failing that,
 // from where that way began, the nearest free point of the building (on a grid, inside a region)

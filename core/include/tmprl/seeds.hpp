@@ -41,6 +41,9 @@ std::uint64_t motion(std::uint64_t experiment_seed);
 std::uint64_t exploration(std::uint64_t experiment_seed, const std::string& agent, int run);
 /// The task draws of one run of a deployment: the same for every agent of the run.
 std::uint64_t deploymentTasks(std::uint64_t experiment_seed, int run);
+/// The world of day `day` of run `run` of a fleet's deployment (docs/fleet.md): one world for
+/// the whole day, reset at its start.
+std::uint64_t fleetDay(std::uint64_t experiment_seed, int run, int day);
 /// The oracle's executions of a task's plans in one window of the day.
 std::uint64_t oracle(std::uint64_t experiment_seed, const std::string& task, int window);
 /// The same on one day of a calendar (a world whose doors follow traces).

@@ -67,6 +67,14 @@ struct Deployment {
   std::vector<DoorOpenTimeOverride> open_times;
   /// On a calendar (doors that follow traces), the oracle's longest window, seconds.
   double oracle_window = 3600.0;
+  /// A fleet (docs/fleet.md, "Fleet deployments"): the first `robots` robots of the world work
+  /// the days together in one world; 1 is the deployment of one robot, as before.
+  int robots = 1;
+  world::SourceLocation robots_where;
+  /// Every door of the world gets a closer of this many seconds (`closes_after`); unset: the
+  /// world's own. In a fleet's world, which is not reset between tasks, a door without one
+  /// stays open for the rest of the day once opened.
+  std::optional<double> closes_after;
   /// The calendar day (whole days after `origin`, the midnight of the calendar's day 0) that
   /// deployment day `day` (1, 2, ...) falls on.
   int calendarDay(int day, std::int64_t origin) const;
@@ -92,6 +100,9 @@ struct ExperimentConfig {
   std::vector<int> time_buckets{1, 1, 1};
   /// Per agent, whether open_door's values come from FreMEn door models (tmp-rl-fremen).
   std::vector<bool> door_models{false, false, false};
+  /// Per agent, in a fleet, whether every robot's executions update one learner
+  /// (`fleet_learning: shared`, the agent's name ends in "-shared") or each robot has its own.
+  std::vector<bool> shared_learning{false, false, false};
   int fremen_order = 2;  ///< the door models' n (`learning: fremen_order`)
   int runs = 1;
   int episodes = 10;  ///< per run, when there is no schedule
@@ -116,7 +127,8 @@ struct ExperimentConfig {
   /// Episodes per run; for a deployment, which ends with its days, -1.
   int episodesPerRun() const;
   /// "tmp", "tp-rl", "tmp-rl", "tmp-rl-tK" for a time-aware tmp-rl with K buckets, or
-  /// "tmp-rl-fremen" for tmp-rl with door models.
+  /// "tmp-rl-fremen" for tmp-rl with door models; with "-shared" after it for a fleet's shared
+  /// learner.
   std::string agentName(int agent) const;
   /// Jobs are agent x run, numbered agent-major in config order: the unit of threads and shards.
   int jobs() const { return static_cast<int>(agents.size()) * runs; }
@@ -124,7 +136,9 @@ struct ExperimentConfig {
   std::string jobName(int job) const;
 };
 
-/// The config's world as the experiment runs it: loaded, with the deployment's door traces.
+/// The config's world as the experiment runs it: loaded, with the deployment's door traces and
+/// closers, and only the first `deployment.robots` robots of its fleet (none but robot 0: a
+/// world of one robot).
 world::WorldSpec experimentWorld(const ExperimentConfig& config);
 
 /// Loads and checks a config; throws world::LoadError with file:line:col diagnostics (the

@@ -1,0 +1,121 @@
+"""The fleet's part of a deployment report (docs/fleet.md, "Measures"), used by
+deployment_report.py when DIR/fleet.csv exists: each episode's robot and what it met of the other
+robots, the measures per agent (makespan, the sum of task times, conflicts, synergies, touches
+between robots by who drove into whom), the two fleet claims and a picture."""
+
+import csv
+import os
+import statistics
+from collections import defaultdict
+
+FIELDS = ("start_wait_s", "held_s", "giving_way_s", "conflict_s")
+COUNTS = ("gave_way", "synergies", "touches_driven", "touches_taken")
+
+
+def attach(folder, episodes):
+    """Adds each fleet.csv row's fields to its episode (by agent, run, episode). Returns whether
+    the deployment was a fleet's."""
+    path = os.path.join(folder, "fleet.csv")
+    if not os.path.exists(path):
+        return False
+    rows = {(r["agent"], int(r["run"]), int(r["episode"])): r for r in csv.DictReader(open(path))}
+    for e in episodes:
+        r = rows[(e["agent"], e["run"], e["episode"])]
+        e["robot"] = r["robot"]
+        for k in FIELDS:
+            e[k] = float(r[k])
+        for k in COUNTS:
+            e[k] = int(r[k])
+    return True
+
+
+def measures(episodes, agents):
+    """Per agent: the means over its (run, day) pairs of the makespan (first task's start to last
+    task's end), the sum of task times, the seconds lost to other robots and their parts, the
+    synergies and give-ways; the touches in all; the robots."""
+    out = {}
+    for a in agents:
+        days = defaultdict(list)
+        for e in episodes:
+            if e["agent"] == a:
+                days[(e["run"], e["day"])].append(e)
+        def per_day(f):
+            return statistics.fmean(f(eps) for eps in days.values())
+        m = {"robots": len({e["robot"] for eps in days.values() for e in eps}),
+             "episodes_per_day": per_day(len),
+             "makespan_s": per_day(lambda eps: max(e["t"] + float(e["sim_time"]) for e in eps) - min(e["t"] for e in eps)),
+             "task_time_sum_s": per_day(lambda eps: sum(float(e["sim_time"]) for e in eps))}
+        for k in FIELDS + ("gave_way", "synergies"):
+            m[k] = per_day(lambda eps, k=k: sum(e[k] for e in eps))
+        for k in ("touches_driven", "touches_taken"):
+            m[k] = sum(e[k] for eps in days.values() for e in eps)
+        out[a] = m
+    return out
+
+
+def claims(agents, lag_mean, fleet):
+    """The fleet's two claims: shared learning adapts in fewer episodes per robot than
+    independent learning, for each agent run both ways; no moving robot drives into another."""
+    out = []
+    for a in agents:
+        shared = a + "-shared"
+        if shared in agents:
+            x, y = lag_mean(shared), lag_mean(a)
+            known = x == x and y == y  # neither is nan: some change was seen
+            out.append({"claim": f"a fleet of {shared} adapts to a change in fewer episodes per robot than one of "
+                                 f"independent {a} learners",
+                        "holds": (x < y) if known else None,
+                        "numbers": {f"{shared} lag (episodes per robot)": x, f"{a} lag (episodes per robot)": y}})
+    driven = sum(m["touches_driven"] for m in fleet.values())
+    out.append({"claim": "no robot-robot contact is made by a moving robot (must hold)",
+                "holds": driven == 0,
+                "numbers": {"touches driven into another robot": driven,
+                            "touches taken standing": sum(m["touches_taken"] for m in fleet.values())}})
+    return out
+
+
+def picture(pictures, fleet):
+    import matplotlib.pyplot as plt
+    agents = list(fleet)
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.5))
+    bottom = [0.0] * len(agents)
+    for k, label in (("start_wait_s", "waiting at the start"), ("held_s", "held near a robot"),
+                     ("giving_way_s", "giving way")):
+        ys = [fleet[a][k] / fleet[a]["episodes_per_day"] for a in agents]
+        left.bar(agents, ys, bottom=bottom, label=label)
+        bottom = [b + y for b, y in zip(bottom, ys)]
+    left.set_ylabel("seconds lost to other robots, per task")
+    left.legend(fontsize=7)
+    right.bar(agents, [fleet[a]["synergies"] / fleet[a]["episodes_per_day"] for a in agents], color="tab:green")
+    right.set_ylabel("doors found opened by another robot, per task")
+    for ax in (left, right):
+        ax.tick_params(axis="x", labelsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(pictures, "fleet.png"), dpi=90)
+    plt.close(fig)
+
+
+def section(fleet, lag, lag_mean):
+    """The report's lines on the fleet."""
+    robots = max(m["robots"] for m in fleet.values())
+    out = ["", "## The fleet", "",
+           f"{robots} robots work one stream of tasks in one world, each task going to the robot free first "
+           "(docs/fleet.md). Regret above is against the **single-robot oracle, which ignores the other robots**: "
+           "a door that another robot opened can make an episode cheaper than the oracle's plan (negative "
+           "regret), and waiting for another robot dearer. Each figure is the mean over runs and days.", "",
+           "| agent | tasks per day | makespan (s) | sum of task times (s) | lost to other robots (s): start / "
+           "held / giving way / all | give-ways | synergies | touches driven / taken |",
+           "|---|---|---|---|---|---|---|---|"]
+    for a, m in fleet.items():
+        out.append(f"| {a} | {m['episodes_per_day']:.1f} | {m['makespan_s']:.0f} | {m['task_time_sum_s']:.0f} | "
+                   f"{m['start_wait_s']:.1f} / {m['held_s']:.1f} / {m['giving_way_s']:.1f} / {m['conflict_s']:.1f} | "
+                   f"{m['gave_way']:.1f} | {m['synergies']:.1f} | {m['touches_driven']} / {m['touches_taken']} |")
+    out += ["", "Adaptation lag per robot: after each change of the oracle plan, the episodes of each robot "
+            "until its plan is the oracle's.", "",
+            "| agent | changes adapted to (robot × change) | mean lag (episodes per robot) | never adapted to |",
+            "|---|---|---|---|"]
+    for a in fleet:
+        lags, missed = lag[a]
+        out.append(f"| {a} | {len(lags)} | {lag_mean(a):.2f} | {missed} |")
+    out += ["", "![the fleet](deployment/fleet.png)"]
+    return out
