@@ -160,6 +160,7 @@ add_executable(test_learning
   learning/test_job.cpp
   learning/test_runner.cpp
   learning/test_deployment.cpp
+  learning/test_fleet_deployment.cpp
   learning/test_merge.cpp
   learning/test_results_folder.cpp
   learning/test_agents.cpp
@@ -335,6 +336,10 @@ set_tests_properties(cli.plan_navigate_render_import_and_the_real_floor_reproduc
 add_test(NAME cli.deploy_quick_report_and_its_must_hold_claim COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/deploy.sh
   $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/deploy)
 set_tests_properties(cli.deploy_quick_report_and_its_must_hold_claim PROPERTIES TIMEOUT 300)
+# A fleet's quick deployment: three robots on office-fleet, its fleet measures, report and claims.
+add_test(NAME cli.fleet_deploy_quick_measures_and_claims COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/fleet_deploy.sh
+  $<TARGET_FILE:tmprl> ${TMPRL_SOURCE_DATA_DIR} ${CMAKE_BINARY_DIR}/test-out/fleet-deploy)
+set_tests_properties(cli.fleet_deploy_quick_measures_and_claims PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli.bench_crowd_smoke COMMAND bash -c "\"$1\" bench crowd --scale 0.05 --out \"$2\" > /dev/null && /usr/bin/python3 \"$3\" crowd \"$2\""
   _ $<TARGET_FILE:tmprl> ${CMAKE_BINARY_DIR}/bench/crowd_smoke.json ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_bench.py)

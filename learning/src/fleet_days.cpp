@@ -15,14 +15,14 @@
 namespace tmprl::learning {
 
 std::string fleetCsvHeader() {
-  return "agent,run,episode,robot,learner,start_wait_s,held_s,gave_way,giving_way_s,conflict_s,synergies,"
-         "touches_driven,touches_taken";
+  return "agent,run,episode,robot,learner,free_from_s,taken_s,start_wait_s,held_s,gave_way,giving_way_s,conflict_s,"
+         "synergies,touches_driven,touches_taken";
 }
 
 std::string toCsv(const FleetEpisodeRow& r) {
-  return fmt::format("{},{},{},{},{},{:.4f},{:.4f},{},{:.4f},{:.4f},{},{},{}", r.agent, r.run, r.episode, r.robot,
-                     r.learner, r.start_wait, r.held, r.gave_way, r.giving_way, r.conflict(), r.synergies,
-                     r.touches_driven, r.touches_taken);
+  return fmt::format("{},{},{},{},{},{:.2f},{:.2f},{:.4f},{:.4f},{},{:.4f},{:.4f},{},{},{}", r.agent, r.run,
+                     r.episode, r.robot, r.learner, r.free_from, r.taken, r.start_wait, r.held, r.gave_way,
+                     r.giving_way, r.conflict(), r.synergies, r.touches_driven, r.touches_taken);
 }
 
 FleetLearners::FleetLearners(int robots, bool shared, const std::function<std::unique_ptr<Agent>(int)>& make)
@@ -162,6 +162,8 @@ class FleetDays {
     m.fleet.episode = m.row.episode;
     m.fleet.robot = world_.robotName(r);
     m.fleet.learner = learners_.index(r);
+    m.fleet.free_from = m.free_at;
+    m.fleet.taken = m.row.time_of_day;
   }
 
   // Whether a robot of radius `radius` could stand at `at` now, clear of the other robots on the

@@ -31,6 +31,8 @@ struct FleetEpisodeRow {
   int run = 0, episode = 0;
   std::string robot;  ///< the robot's name
   int learner = 0;    ///< which learner planned it: 0 when shared, else the robot's number
+  double free_from = 0.0;   ///< time of day the robot was free for its next task (s since midnight)
+  double taken = 0.0;       ///< time of day it took this one
   double start_wait = 0.0;  ///< s waited for the start landmark to clear
   double held = 0.0;        ///< s of its drives slowed (below half its top speed) near another robot
   int gave_way = 0;         ///< times it gave way to another robot

@@ -11,7 +11,7 @@ namespace tmprl::learning {
 
 FleetEpisodeRow parseFleetCsv(const std::string& line) {
   const std::vector<std::string> f = splitCsvLine(line);
-  if (f.size() != 13) throw std::runtime_error("malformed fleet.csv row: " + line);
+  if (f.size() != 15) throw std::runtime_error("malformed fleet.csv row: " + line);
   FleetEpisodeRow r;
   try {
     r.agent = f[0];
@@ -19,14 +19,16 @@ FleetEpisodeRow parseFleetCsv(const std::string& line) {
     r.episode = std::stoi(f[2]);
     r.robot = f[3];
     r.learner = std::stoi(f[4]);
-    r.start_wait = std::stod(f[5]);
-    r.held = std::stod(f[6]);
-    r.gave_way = std::stoi(f[7]);
-    r.giving_way = std::stod(f[8]);
-    // f[9], the conflict, is their sum
-    r.synergies = std::stoi(f[10]);
-    r.touches_driven = std::stoi(f[11]);
-    r.touches_taken = std::stoi(f[12]);
+    r.free_from = std::stod(f[5]);
+    r.taken = std::stod(f[6]);
+    r.start_wait = std::stod(f[7]);
+    r.held = std::stod(f[8]);
+    r.gave_way = std::stoi(f[9]);
+    r.giving_way = std::stod(f[10]);
+    // f[11], the conflict, is their sum
+    r.synergies = std::stoi(f[12]);
+    r.touches_driven = std::stoi(f[13]);
+    r.touches_taken = std::stoi(f[14]);
   } catch (const std::logic_error&) {
     throw std::runtime_error("bad number in fleet.csv row: " + line);
   }

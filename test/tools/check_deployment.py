@@ -84,6 +84,7 @@ def recompute(folder):
     windows = Windows(list(csv.DictReader(open(os.path.join(folder, "oracle.csv")))))
     episodes = list(csv.DictReader(open(os.path.join(folder, "episodes.csv"))))
     days = max(int(e["day"]) for e in episodes)
+    fleet = fleet_rows(folder)
     agents = {}
     for e in episodes:
         index, oracle_cost, best = windows.find(e["task"], int(e["day"]), clock(e["time_of_day"]))
@@ -91,7 +92,8 @@ def recompute(folder):
         entry = {"run": int(e["run"]), "day": int(e["day"]), "episode": int(e["episode"]), "task": e["task"],
                  "window": index, "cost": cost, "sim_time": float(e["sim_time"]),
                  "regret": cost - oracle_cost if index is not None else float("nan"),
-                 "matches": index is not None and e["plan"] == best}
+                 "matches": index is not None and e["plan"] == best, "t": clock(e["time_of_day"]),
+                 "robot": fleet[(e["agent"], int(e["run"]), int(e["episode"]))]["robot"] if fleet else ""}
         agents.setdefault(e["agent"], []).append(entry)
     result = {}
     for agent, eps in agents.items():
@@ -106,9 +108,9 @@ def recompute(folder):
         lags, never = [], 0
         for run in runs:
             for day in range(1, days + 1):
-                for task in windows.tasks():
-                    ws = windows.on(task, day)
-                    mine = [e for e in eps if (e["run"], e["day"], e["task"]) == (run, day, task)]
+                for task, robot in [(t, r) for t in windows.tasks() for r in sorted({e["robot"] for e in eps})]:
+                    ws = windows.on(task, day)  # a fleet's robots each in their own episodes
+                    mine = [e for e in eps if (e["run"], e["day"], e["task"], e["robot"]) == (run, day, task, robot)]
                     for w in range(1, len(ws)):
                         if ws[w][3] == ws[w - 1][3]:
                             continue  # the oracle plan did not change here
@@ -161,8 +163,64 @@ def compare(folder, mine):
         if line not in report:
             fail(f"report.md has no line '{line}'")
     check_calendar_claims(folder, mine)
+    check_fleet(folder, mine)
     print(f"ok: {folder}: the oracle's choices, {sum(len(m['episodes']) for m in mine.values())} regrets and "
           f"{sum(len(m['lags']) + m['never_adapted'] for m in mine.values())} changes agree with the recomputation")
+
+
+def fleet_rows(folder):
+    """fleet.csv by (agent, run, episode), or None for a deployment of one robot."""
+    path = os.path.join(folder, "fleet.csv")
+    if not os.path.exists(path):
+        return None
+    return {(r["agent"], int(r["run"]), int(r["episode"])): r for r in csv.DictReader(open(path))}
+
+
+def check_fleet(folder, mine):
+    """A fleet's measures (docs/fleet.md): the makespan, the sum of task times, the conflicts and
+    synergies per (run, day), and the touches, against both summary.json's (written by tmprl) and
+    figures.json's (by the report); the fleet's claims against the recomputed lags and touches."""
+    fleet = fleet_rows(folder)
+    if fleet is None:
+        return
+    summary = json.load(open(os.path.join(folder, "summary.json")))["fleet"]
+    figures = json.load(open(os.path.join(folder, "deployment", "figures.json")))
+    lag_means = {}
+    for agent, m in mine.items():
+        days = {}
+        for e in m["episodes"]:
+            days.setdefault((e["run"], e["day"]), []).append(e)
+        row = lambda e: fleet[(agent, e["run"], e["episode"])]  # noqa: E731
+        want = {
+            "makespan_s": sum(max(e["t"] + e["sim_time"] for e in eps) - min(e["t"] for e in eps)
+                              for eps in days.values()) / len(days),
+            "task_time_sum_s": sum(sum(e["sim_time"] for e in eps) for eps in days.values()) / len(days),
+            "conflict_s": sum(sum(float(row(e)["conflict_s"]) for e in eps) for eps in days.values()) / len(days),
+            "synergies": sum(sum(int(row(e)["synergies"]) for e in eps) for eps in days.values()) / len(days)}
+        driven = sum(int(row(e)["touches_driven"]) for e in m["episodes"])
+        for source, figs in (("summary.json", summary[agent]), ("figures.json", figures[agent]["fleet"])):
+            for key, value in want.items():
+                # summary.json counts whole seconds of the clock less exactly than the report's file
+                if not abs(figs[key] - value) <= 1.0 + 1e-3 * abs(value):
+                    fail(f"{agent}: {source}'s fleet {key} {figs[key]} against {value} recomputed")
+        if summary[agent]["touches_driven_total"] != driven or figures[agent]["fleet"]["touches_driven"] != driven:
+            fail(f"{agent}: the touches driven into another robot are not {driven}")
+        worst = (max(m["lags"]) + 1) if m["lags"] else 1
+        counted = m["lags"] + [worst] * m["never_adapted"]
+        lag_means[agent] = sum(counted) / len(counted) if counted else float("nan")
+    claims = json.load(open(os.path.join(folder, "claims.json")))
+    touch = next(c for c in claims if c["claim"].startswith("no robot-robot contact"))
+    total = sum(int(r["touches_driven"]) for r in fleet.values())
+    if touch["holds"] != (total == 0):
+        fail(f"the touch claim says {touch['holds']} with {total} touches driven")
+    for agent in mine:
+        if agent + "-shared" not in mine:
+            continue
+        claim = next(c for c in claims if c["claim"].startswith(f"a fleet of {agent}-shared adapts"))
+        x, y = lag_means[agent + "-shared"], lag_means[agent]
+        if claim["holds"] != ((x < y) if x == x and y == y else None):
+            fail(f"the shared-learning claim says {claim['holds']} with lags {x} (shared) and {y}")
+    print(f"ok: {folder}: the fleet's measures in summary.json and figures.json and its claims agree")
 
 
 def check_calendar_claims(folder, mine):
