@@ -53,6 +53,9 @@ build/bin/tmprl render office-day --trajectory "$out/class-break.csv=class break
   --at 60 --out "$out/class-break.png"
 # A working day in the office's day: the four agents against the oracle (docs/deployment.md).
 build/bin/tmprl deploy experiments/office-day.yaml --quick --out "$out/deployment" --force
+# Three robots through one working day, each task to the robot free first, learning alone and
+# with one learner for the fleet: conflicts, synergies and the fleet's claims (docs/fleet.md).
+build/bin/tmprl deploy experiments/office-fleet.yaml --quick --out "$out/fleet-deployment" --force
 # From Python, when the module was built: Python's episode rate against C++'s; NavVectorEnv's
 # steps per second; and a lidar policy learned by evolution strategies against a random one and
 # the Navigator on held-out goals (docs/python.md, "Motion level").
