@@ -44,7 +44,7 @@ std::string fleetText(const std::string& fleet = "  robots: 2\n  fleet_learning:
   return "world: " + world +
          "\nagents: [tmp-rl]\nruns: 2\nseed: 3\ndeployment:\n" + fleet +
          "  closes_after: 5\n  days: 1\n  day: {from: \"08:00\", to: \"08:10\"}\n  gap: 30\n"
-         "  tasks:\n    - {name: into_room_b, from: west_end, to: room_b, weight: 2}\n"
+         "  tasks:\n    - {name: into_room_b, from: west_end, to: room_b, weight: 4}\n"
          "    - {name: back, from: desk_b, to: corridor}\n";
 }
 
@@ -129,15 +129,24 @@ TEST(FleetDeployment, EachTaskGoesToTheRobotFreeFirst) {
 
 TEST(FleetDeployment, DoorsOpenedForAnotherRobotAndNoTouchByAMovingRobot) {
   const auto fleet = readFleet(fleetRun());
-  int synergies = 0, driven = 0;
+  int synergies = 0, driven = 0, waited = 0;
+  double held = 0.0;
   std::set<int> learners_shared, learners_independent;
   for (const auto& f : fleet) {
     synergies += f.synergies;
     driven += f.touches_driven;
+    waited += f.start_wait > 0.0;
+    held += f.held;
+    EXPECT_NEAR(f.conflict(), f.start_wait + f.held + f.giving_way, 1e-9);
     (f.agent == "tmp-rl-shared" ? learners_shared : learners_independent).insert(f.learner);
   }
   EXPECT_GT(synergies, 0) << "no robot ever found a door opened for another";
   EXPECT_EQ(driven, 0);
+  EXPECT_GT(waited, 0) << "no robot waited for the start landmark to clear of another";
+  EXPECT_GT(held, 0.0) << "no drive was ever held up near another robot";
+  const auto episodes = readEpisodes(fleetRun());
+  const auto reached = std::count_if(episodes.begin(), episodes.end(), [](const EpisodeRow& e) { return e.success; });
+  EXPECT_GE(reached, 0.85 * static_cast<double>(episodes.size())) << "robots in each other's way";
   EXPECT_EQ(learners_shared, (std::set<int>{0}));
   EXPECT_EQ(learners_independent, (std::set<int>{0, 1}));
   const std::string summary = readFile(fleetRun() / "summary.json");
