@@ -15,7 +15,9 @@
 #include "learning/helpers.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/learning/merge.hpp"
+#include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/task_planner.hpp"
+#include "tmprl/seeds.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 using namespace tmprl;
@@ -177,6 +179,23 @@ TEST(FleetDeployment, ASharedLearnerIsOneSetOfValuesForEveryRobot) {
     else
       EXPECT_EQ(learners.of(0).value(s.key(), approach), before) << "robot 1's executions changed robot 0's values";
   }
+}
+
+TEST(FleetDeployment, ARobotLeavesTheFloorWhenItsTaskEnds) {
+  const auto c = parseExperimentConfig(fleetText(), "park.yaml");
+  const JobContext ctx(c);
+  sim::World world(ctx.spec, 1, {});
+  auto planner = planning::makeNativePlanner(ctx.domain);
+  planning::MotionPlanner motion(ctx.spec, seeds::motion(c.seed));
+  std::set<std::string> worked;
+  const FleetJob job{ctx, *planner, motion, AgentKind::TmpRl, c.agent, "tmp-rl", 0, false,
+                     [&](const EpisodeRow&, const FleetEpisodeRow& f) { worked.insert(f.robot); },
+                     [](const ActionRow&) {}};
+  ASSERT_TRUE(runFleetDays(job, world, [] { return false; }));
+  ASSERT_EQ(worked.size(), 2u);
+  // Off the floor, far outside the building, where no lidar, person or door sees it.
+  for (int r = 0; r < world.robotCount(); ++r)
+    EXPECT_LT(world.robotPose(r).position.x(), -500.0) << world.robotName(r) << " stayed on the floor";
 }
 
 TEST(FleetDeployment, AFleetOfOneIsTheDeploymentOfOneRobot) {

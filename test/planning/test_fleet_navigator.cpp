@@ -157,3 +157,31 @@ TEST(FleetNavigator, ACloserHoldsTheDoorForTheRobotCloseBehind) {
   EXPECT_TRUE(open_as_beta_crossed) << "the closer waited for beta";
   EXPECT_TRUE(shut_after) << "and shut behind it";
 }
+
+// A robot that stands on another's way, one robot wide (working at a door, say), is waited for as
+// people are: the robot behind queues (the jam timeout runs, not the stuck timeout) and drives on
+// once the way is clear, here after 25 s.
+TEST(FleetNavigator, ARobotQueuesBehindARobotThatStandsInItsWay) {
+  const world::WorldSpec spec = world::parseWorld(
+      std::string(kCorridor) +
+          "robots:\n  - {name: alpha, start: {pose: [11, 3, 0]}}\n  - {name: beta, start: {pose: [3, 3, 0]}}\n",
+      "queue.yaml", ".");
+  sim::World world(spec, 1, {});
+  MotionPlanner planner(spec, 1);
+  FleetNavigator fleet(world, planner);
+  fleet.start(1, NavGoal{{Vec2(17, 3), 0.0}, false, std::nullopt});
+  std::optional<NavResult> beta;
+  bool alpha_there = true;
+  while (fleet.driving()) {
+    if (alpha_there && world.time() >= 25.0) {
+      EXPECT_LT(world.robotPose(1).position.x(), 10.5) << "beta passed alpha in a corridor one robot wide";
+      world.teleportRobot(0, Pose2{Vec2(-100, -100), 0.0});  // alpha leaves
+      alpha_there = false;
+    }
+    for (auto& [robot, result] : fleet.step()) beta = result;
+  }
+  ASSERT_TRUE(beta.has_value());
+  EXPECT_EQ(beta->outcome, NavOutcome::Reached) << "at " << beta->sim_time << " s";
+  EXPECT_GT(beta->sim_time, 25.0);
+  EXPECT_TRUE(world.robotTouches().empty());
+}
