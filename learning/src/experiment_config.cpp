@@ -226,10 +226,12 @@ void readFleet(Context& ctx, world::yaml::MapReader& m, ExperimentConfig& c) {
     if (s && (*s == "independent" || *s == "shared"))
       modes.push_back(*s == "shared");
     else if (s)
-      ctx.error(n, path, "fleet_learning must be 'independent', 'shared' or a list of them, not '" + *s + "'");
+      ctx.error(n, path,
+                "fleet_learning must be 'independent', 'shared' or a list of them, not '" + *s + "'");
   };
   if (fl.IsSequence())
-    for (std::size_t i = 0; i < fl.size(); ++i) mode(fl[i], world::yaml::indexPath(m.pathOf("fleet_learning"), i));
+    for (std::size_t i = 0; i < fl.size(); ++i)
+      mode(fl[i], world::yaml::indexPath(m.pathOf("fleet_learning"), i));
   else
     mode(fl, m.pathOf("fleet_learning"));
   if (fl.IsSequence() && (fl.size() == 0 || fl.size() > 2 || (modes.size() == 2 && modes[0] == modes[1])))
@@ -343,9 +345,10 @@ void checkAgainstWorld(Context& ctx, const std::string& file_name, ExperimentCon
   c.world = world_path.string();
   const world::WorldSpec w = world::loadWorld(c.world);
   if (c.deployment.robots > w.robotCount())
-    ctx.error(c.deployment.robots_where, "deployment.robots",
-              fmt::format("robots is {}, but world '{}' has {} robot{} (docs/fleet.md: a world's robots: list)",
-                          c.deployment.robots, w.name, w.robotCount(), w.robotCount() == 1 ? "" : "s"));
+    ctx.error(
+        c.deployment.robots_where, "deployment.robots",
+        fmt::format("robots is {}, but world '{}' has {} robot{} (docs/fleet.md: a world's robots: list)",
+                    c.deployment.robots, w.name, w.robotCount(), w.robotCount() == 1 ? "" : "s"));
   for (const auto& o : c.deployment.open_times)
     if (w.doorIndex(o.door) < 0) ctx.error(o.where, "deployment.open_times", w.unknownDoor(o.door));
   for (const auto& t : c.tasks) {
@@ -376,7 +379,8 @@ world::WorldSpec experimentWorld(const ExperimentConfig& c) {
   if (c.deployment.robots <= 1)
     spec.robots.clear();
   else
-    spec.robots.resize(std::min<std::size_t>(spec.robots.size(), static_cast<std::size_t>(c.deployment.robots)));
+    spec.robots.resize(
+        std::min<std::size_t>(spec.robots.size(), static_cast<std::size_t>(c.deployment.robots)));
   return spec;
 }
 

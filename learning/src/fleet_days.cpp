@@ -15,7 +15,8 @@
 namespace tmprl::learning {
 
 std::string fleetCsvHeader() {
-  return "agent,run,episode,robot,learner,free_from_s,taken_s,start_wait_s,held_s,gave_way,giving_way_s,conflict_s,"
+  return "agent,run,episode,robot,learner,free_from_s,taken_s,start_wait_s,held_s,gave_way,giving_way_s,"
+         "conflict_s,"
          "synergies,touches_driven,touches_taken";
 }
 
@@ -81,13 +82,15 @@ class FleetDays {
         domain_(job.ctx.domain),
         world_(world),
         navigator_(world, job.motion),
-        learners_(world.robotCount(), job.shared, [&](int k) {
-          // Robot 0's learner (and a shared one) explores as a one-robot agent would.
-          const std::string stream = k == 0 ? job.agent_name : job.agent_name + "/" + world.robotName(k);
-          return std::make_unique<Agent>(job.kind, domain_, job.planner,
-                                         job.kind == AgentKind::TpRl ? nullptr : &job.motion, job.params,
-                                         Rng(seeds::exploration(c_.seed, stream, job.run)));
-        }),
+        learners_(world.robotCount(), job.shared,
+                  [&](int k) {
+                    // Robot 0's learner (and a shared one) explores as a one-robot agent would.
+                    const std::string stream =
+                        k == 0 ? job.agent_name : job.agent_name + "/" + world.robotName(k);
+                    return std::make_unique<Agent>(
+                        job.kind, domain_, job.planner, job.kind == AgentKind::TpRl ? nullptr : &job.motion,
+                        job.params, Rng(seeds::exploration(c_.seed, stream, job.run)));
+                  }),
         robots_(static_cast<std::size_t>(world.robotCount())),
         draws_(seeds::deploymentTasks(c_.seed, job.run)) {
     for (const auto& t : d_.tasks) total_weight_ += t.weight;
@@ -115,7 +118,8 @@ class FleetDays {
       if (!dispatch(stop_now)) return false;
       for (std::size_t r = 0; r < robots_.size(); ++r)
         if (robots_[r].phase == Phase::Lifting) lift(static_cast<int>(r));
-      const bool busy = std::any_of(robots_.begin(), robots_.end(), [](const Member& m) { return m.phase != Phase::Idle; });
+      const bool busy =
+          std::any_of(robots_.begin(), robots_.end(), [](const Member& m) { return m.phase != Phase::Idle; });
       if (!busy && world_.timeOfDay() >= d_.day_end) return true;
       for (auto& [r, result] : navigator_.step()) endDrive(r, result);
       afterStep();
@@ -277,8 +281,8 @@ class FleetDays {
     const world::Vec2 at = world_.robotPose(r).position;
     for (std::size_t o = 0; o < robots_.size(); ++o) {
       if (static_cast<int>(o) == r || !robots_[o].on_floor) continue;
-      const double reach =
-          model.footprint_radius + world_.spec().robotModel(static_cast<int>(o)).footprint_radius + kHeldWithin;
+      const double reach = model.footprint_radius +
+                           world_.spec().robotModel(static_cast<int>(o)).footprint_radius + kHeldWithin;
       if ((world_.robotPose(static_cast<int>(o)).position - at).norm() <= reach) return true;
     }
     return false;
@@ -292,7 +296,8 @@ class FleetDays {
     Agent& agent = learners_.of(r);
     if (a.type == planning::ActionType::OpenDoor)
       agent.observeDoor(a.door, m.asked_at, o.sim_time, o.success(), o.reward);
-    const bool terminal = !o.success() || next->in == m.task.goal_region || m.k + 1 == m.plan.plan.steps.size();
+    const bool terminal =
+        !o.success() || next->in == m.task.goal_region || m.k + 1 == m.plan.plan.steps.size();
     agent.observe(m.s.key(), a, o.reward, next->key(), successor(terminal));
     m.row.reward += o.reward;
     job_.write_action({job_.agent_name, job_.run, m.row.episode, static_cast<int>(m.k), domain_.actionName(a),
@@ -316,7 +321,8 @@ class FleetDays {
     row.sim_time = world_.time() - m.taken_at;
     row.plan = planning::planText(domain_, m.plan.plan);
     row.n_actions = static_cast<int>(m.plan.plan.size());
-    row.motion_length = planMotionLength(domain_, job_.motion, m.plan.plan, domain_.initialState(m.task.from_landmark));
+    row.motion_length =
+        planMotionLength(domain_, job_.motion, m.plan.plan, domain_.initialState(m.task.from_landmark));
     row.explored = m.plan.explored;
     row.quality = m.plan.plan.quality;
     row.tmp_iterations = m.plan.tmp_iterations;

@@ -29,8 +29,8 @@ namespace tmprl::learning {
 struct FleetEpisodeRow {
   std::string agent;
   int run = 0, episode = 0;
-  std::string robot;  ///< the robot's name
-  int learner = 0;    ///< which learner planned it: 0 when shared, else the robot's number
+  std::string robot;        ///< the robot's name
+  int learner = 0;          ///< which learner planned it: 0 when shared, else the robot's number
   double free_from = 0.0;   ///< time of day the robot was free for its next task (s since midnight)
   double taken = 0.0;       ///< time of day it took this one
   double start_wait = 0.0;  ///< s waited for the start landmark to clear

@@ -54,7 +54,8 @@ nlohmann::json fleetSummaryJson(const ExperimentConfig& c, const std::vector<Epi
   for (const auto& e : episodes) {
     const auto it = by_episode.find({e.agent, e.run, e.episode});
     if (it == by_episode.end())
-      throw std::runtime_error(fmt::format("fleet.csv has no row for {} run {} episode {}", e.agent, e.run, e.episode));
+      throw std::runtime_error(
+          fmt::format("fleet.csv has no row for {} run {} episode {}", e.agent, e.run, e.episode));
     const FleetEpisodeRow& f = *it->second;
     Day& d = days[e.agent][{e.run, e.day}];
     d.first_start = std::min(d.first_start, e.time_of_day);

@@ -158,7 +158,9 @@ class Job {
   }
 
   JobEnd run() {
-    const bool finished = c_.deployment.robots > 1 ? runFleet() : c_.deployment.enabled ? runDays() : runSchedule();
+    const bool finished = c_.deployment.robots > 1 ? runFleet()
+                          : c_.deployment.enabled  ? runDays()
+                                                   : runSchedule();
     if (finished) std::ofstream(parts_ / (name_ + ".done")) << episode_ << '\n';
     return {episode_, finished};
   }

@@ -43,8 +43,7 @@ fs::path fleetWorld() {
 // Ten minutes of two robots on one stream of two tasks, 30 s between a robot's tasks.
 std::string fleetText(const std::string& fleet = "  robots: 2\n  fleet_learning: [independent, shared]\n",
                       const std::string& world = fleetWorld().string()) {
-  return "world: " + world +
-         "\nagents: [tmp-rl]\nruns: 2\nseed: 3\ndeployment:\n" + fleet +
+  return "world: " + world + "\nagents: [tmp-rl]\nruns: 2\nseed: 3\ndeployment:\n" + fleet +
          "  closes_after: 5\n  days: 1\n  day: {from: \"08:00\", to: \"08:10\"}\n  gap: 30\n"
          "  tasks:\n    - {name: into_room_b, from: west_end, to: room_b, weight: 4}\n"
          "    - {name: back, from: desk_b, to: corridor}\n";
@@ -86,7 +85,8 @@ TEST(FleetDeployment, TheConfigNamesEachWayOfLearningAndChecksTheFleet) {
   EXPECT_EQ(experimentWorld(one).robotCount(), 1);
   EXPECT_TRUE(experimentWorld(one).robots.empty());
   const auto expectError = expectConfigError;
-  expectError(fleetText("  robots: 3\n"), "bad.yaml:6:11: error: robots is 3, but world 'slow_door_fleet' has 2 robots");
+  expectError(fleetText("  robots: 3\n"),
+              "bad.yaml:6:11: error: robots is 3, but world 'slow_door_fleet' has 2 robots");
   expectError(fleetText("  robots: 0\n"), "bad.yaml:6:11: error: robots must be at least 1");
   expectError(fleetText("  robots: 2\n  fleet_learning: together\n"),
               "bad.yaml:7:19: error: fleet_learning must be 'independent', 'shared' or a list of them");
@@ -147,12 +147,14 @@ TEST(FleetDeployment, DoorsOpenedForAnotherRobotAndNoTouchByAMovingRobot) {
   EXPECT_GT(waited, 0) << "no robot waited for the start landmark to clear of another";
   EXPECT_GT(held, 0.0) << "no drive was ever held up near another robot";
   const auto episodes = readEpisodes(fleetRun());
-  const auto reached = std::count_if(episodes.begin(), episodes.end(), [](const EpisodeRow& e) { return e.success; });
+  const auto reached =
+      std::count_if(episodes.begin(), episodes.end(), [](const EpisodeRow& e) { return e.success; });
   EXPECT_GE(reached, 0.85 * static_cast<double>(episodes.size())) << "robots in each other's way";
   EXPECT_EQ(learners_shared, (std::set<int>{0}));
   EXPECT_EQ(learners_independent, (std::set<int>{0, 1}));
   const std::string summary = readFile(fleetRun() / "summary.json");
-  for (const char* key : {"\"fleet\"", "\"makespan_s\"", "\"conflict_s\"", "\"synergies\"", "\"touches_driven_total\""})
+  for (const char* key :
+       {"\"fleet\"", "\"makespan_s\"", "\"conflict_s\"", "\"synergies\"", "\"touches_driven_total\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
 }
 
@@ -171,13 +173,15 @@ TEST(FleetDeployment, ASharedLearnerIsOneSetOfValuesForEveryRobot) {
   for (bool shared : {true, false}) {
     FleetLearners learners(2, shared, make);
     const double before = learners.of(0).value(s.key(), approach);
-    for (int k = 0; k < 5; ++k) learners.of(1).observe(s.key(), approach, -200.0, next->key(), Successor::Continues);
+    for (int k = 0; k < 5; ++k)
+      learners.of(1).observe(s.key(), approach, -200.0, next->key(), Successor::Continues);
     EXPECT_NE(learners.of(1).value(s.key(), approach), before) << "robot 1 learned nothing";
     if (shared)
       EXPECT_EQ(learners.of(0).value(s.key(), approach), learners.of(1).value(s.key(), approach))
           << "robot 0 does not plan with what robot 1 learned";
     else
-      EXPECT_EQ(learners.of(0).value(s.key(), approach), before) << "robot 1's executions changed robot 0's values";
+      EXPECT_EQ(learners.of(0).value(s.key(), approach), before)
+          << "robot 1's executions changed robot 0's values";
   }
 }
 
@@ -188,7 +192,14 @@ TEST(FleetDeployment, ARobotLeavesTheFloorWhenItsTaskEnds) {
   auto planner = planning::makeNativePlanner(ctx.domain);
   planning::MotionPlanner motion(ctx.spec, seeds::motion(c.seed));
   std::set<std::string> worked;
-  const FleetJob job{ctx, *planner, motion, AgentKind::TmpRl, c.agent, "tmp-rl", 0, false,
+  const FleetJob job{ctx,
+                     *planner,
+                     motion,
+                     AgentKind::TmpRl,
+                     c.agent,
+                     "tmp-rl",
+                     0,
+                     false,
                      [&](const EpisodeRow&, const FleetEpisodeRow& f) { worked.insert(f.robot); },
                      [](const ActionRow&) {}};
   ASSERT_TRUE(runFleetDays(job, world, [] { return false; }));
@@ -201,7 +212,10 @@ TEST(FleetDeployment, ARobotLeavesTheFloorWhenItsTaskEnds) {
 TEST(FleetDeployment, AFleetOfOneIsTheDeploymentOfOneRobot) {
   const fs::path fleet_of_one = scratch("fleet-one"), plain = scratch("fleet-plain");
   runExperiment(parseExperimentConfig(fleetText(""), "one.yaml"), quiet(fleet_of_one));
-  runExperiment(parseExperimentConfig(fleetText("", std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/slow_door.yaml"), "plain.yaml"), quiet(plain));
+  runExperiment(
+      parseExperimentConfig(fleetText("", std::string(TMPRL_SOURCE_DATA_DIR) + "/worlds/slow_door.yaml"),
+                            "plain.yaml"),
+      quiet(plain));
   EXPECT_EQ(readFile(fleet_of_one / "episodes.csv"), readFile(plain / "episodes.csv"));
   EXPECT_EQ(readFile(fleet_of_one / "actions.csv"), readFile(plain / "actions.csv"));
   EXPECT_FALSE(fs::exists(plain / "fleet.csv"));

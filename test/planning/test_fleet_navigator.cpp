@@ -162,10 +162,10 @@ TEST(FleetNavigator, ACloserHoldsTheDoorForTheRobotCloseBehind) {
 // people are: the robot behind queues (the jam timeout runs, not the stuck timeout) and drives on
 // once the way is clear, here after 25 s.
 TEST(FleetNavigator, ARobotQueuesBehindARobotThatStandsInItsWay) {
-  const world::WorldSpec spec = world::parseWorld(
-      std::string(kCorridor) +
-          "robots:\n  - {name: alpha, start: {pose: [11, 3, 0]}}\n  - {name: beta, start: {pose: [3, 3, 0]}}\n",
-      "queue.yaml", ".");
+  const world::WorldSpec spec = world::parseWorld(std::string(kCorridor) +
+                                                      "robots:\n  - {name: alpha, start: {pose: [11, 3, "
+                                                      "0]}}\n  - {name: beta, start: {pose: [3, 3, 0]}}\n",
+                                                  "queue.yaml", ".");
   sim::World world(spec, 1, {});
   MotionPlanner planner(spec, 1);
   FleetNavigator fleet(world, planner);
