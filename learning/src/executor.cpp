@@ -10,6 +10,21 @@
 namespace tmprl::learning {
 namespace {
 
+// While waiting at a door, a recording's frame every this many physics steps (20 Hz at 100 Hz).
+constexpr std::int64_t kRecordEverySteps = 5;
+
+// How many steps a wait may advance by from now and stay the wait that steps one at a time while
+// time() < until: all but the last of them must end before `until`.
+std::int64_t stepsWhileBefore(const sim::World& world, double until) {
+  const std::int64_t s0 = world.steps();
+  if (!std::isfinite(until)) return std::numeric_limits<std::int64_t>::max() / 4;
+  std::int64_t n = std::max<std::int64_t>(1, std::llround(std::floor(until / world.dt())) - s0 + 2);
+  while (n > 1 && static_cast<double>(s0 + n - 1) * world.dt() >= until) --n;
+  return n;
+}
+
+}  // namespace
+
 ActionStatus statusOf(planning::NavOutcome outcome) {
   switch (outcome) {
     case planning::NavOutcome::Reached:
@@ -25,21 +40,6 @@ ActionStatus statusOf(planning::NavOutcome outcome) {
   }
   TMPRL_CHECK(false, "a navigation outcome without an action status");
 }
-
-// While waiting at a door, a recording's frame every this many physics steps (20 Hz at 100 Hz).
-constexpr std::int64_t kRecordEverySteps = 5;
-
-// How many steps a wait may advance by from now and stay the wait that steps one at a time while
-// time() < until: all but the last of them must end before `until`.
-std::int64_t stepsWhileBefore(const sim::World& world, double until) {
-  const std::int64_t s0 = world.steps();
-  if (!std::isfinite(until)) return std::numeric_limits<std::int64_t>::max() / 4;
-  std::int64_t n = std::max<std::int64_t>(1, std::llround(std::floor(until / world.dt())) - s0 + 2);
-  while (n > 1 && static_cast<double>(s0 + n - 1) * world.dt() >= until) --n;
-  return n;
-}
-
-}  // namespace
 
 Executor::Executor(sim::World& world, planning::MotionPlanner& planner,
                    const planning::SymbolicDomain& domain, ExecutionParams params)

@@ -417,6 +417,15 @@ int Deployment::calendarDay(int day, std::int64_t origin) const {
   return offset;
 }
 
+std::size_t Deployment::drawTask(Rng& draws) const {
+  double total = 0.0;
+  for (const auto& t : tasks) total += t.weight;
+  double u = draws.uniform() * total;
+  std::size_t pick = 0;
+  while (pick + 1 < tasks.size() && u >= tasks[pick].weight) u -= tasks[pick++].weight;
+  return pick;
+}
+
 int Deployment::bucketOf(double time_of_day, int buckets) const {
   const double f = (world::timeOfDay(time_of_day) - day_start) / (day_end - day_start);
   return std::clamp(static_cast<int>(std::floor(f * buckets)), 0, buckets - 1);

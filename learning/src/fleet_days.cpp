@@ -9,6 +9,7 @@
 
 #include "tmprl/check.hpp"
 #include "tmprl/learning/deployment.hpp"
+#include "tmprl/learning/executor.hpp"
 #include "tmprl/planning/fleet_navigator.hpp"
 #include "tmprl/seeds.hpp"
 
@@ -36,22 +37,6 @@ namespace {
 // Where robot r waits off the floor: far outside any building, 10 m from the next parked robot.
 world::Pose2 parking(int r) {
   return {world::Vec2(-1000.0 - 10.0 * r, -1000.0), 0.0};
-}
-
-ActionStatus statusOf(planning::NavOutcome outcome) {
-  switch (outcome) {
-    case planning::NavOutcome::Reached:
-      return ActionStatus::Reached;
-    case planning::NavOutcome::Blocked:
-      return ActionStatus::Blocked;
-    case planning::NavOutcome::NoPath:
-      return ActionStatus::NoPath;
-    case planning::NavOutcome::Stuck:
-      return ActionStatus::Stuck;
-    case planning::NavOutcome::Timeout:
-      return ActionStatus::Timeout;
-  }
-  TMPRL_CHECK(false, "a navigation outcome without an action status");
 }
 
 enum class Phase { Idle, Lifting, Driving, Waiting };
@@ -92,9 +77,7 @@ class FleetDays {
                         job.params, Rng(seeds::exploration(c_.seed, stream, job.run)));
                   }),
         robots_(static_cast<std::size_t>(world.robotCount())),
-        draws_(seeds::deploymentTasks(c_.seed, job.run)) {
-    for (const auto& t : d_.tasks) total_weight_ += t.weight;
-  }
+        draws_(seeds::deploymentTasks(c_.seed, job.run)) {}
 
   bool run(const std::function<bool()>& stop_now) {
     for (int day = 1; day <= d_.days; ++day)
@@ -142,11 +125,9 @@ class FleetDays {
 
   // Robot r takes the stream's next task now; it is lifted onto the start once that is clear.
   void take(int r) {
-    double u = draws_.uniform() * total_weight_;
-    std::size_t pick = 0;
-    while (pick + 1 < d_.tasks.size() && u >= d_.tasks[pick].weight) u -= d_.tasks[pick++].weight;
+    const std::size_t pick = d_.drawTask(draws_);
     Member& m = robots_[r];
-    m.gap = d_.gap_max > d_.gap_min ? draws_.uniform(d_.gap_min, d_.gap_max) : d_.gap_min;
+    m.gap = d_.drawGap(draws_);
     const TaskSpec& ts = c_.tasks[d_.tasks[pick].task];
     m.task = Task{ts.name, job_.ctx.spec.landmarkIndex(ts.from), job_.ctx.spec.regionIndex(ts.to)};
     m.phase = Phase::Lifting;
@@ -348,7 +329,6 @@ class FleetDays {
   FleetLearners learners_;
   std::vector<Member> robots_;
   Rng draws_;
-  double total_weight_ = 0.0;
   std::uint64_t day_seed_ = 0;
   int day_ = 1;
   int episode_ = 0;

@@ -211,15 +211,11 @@ class Job {
   bool runDays() {
     const Deployment& d = c_.deployment;
     Rng draws(seeds::deploymentTasks(c_.seed, run_));
-    double total_weight = 0.0;
-    for (const auto& dt : d.tasks) total_weight += dt.weight;
     for (int day = 1; day <= d.days; ++day)
       for (double t = d.day_start; t < d.day_end;) {
         if (stopNow()) return false;
-        double u = draws.uniform() * total_weight;
-        std::size_t pick = 0;
-        while (pick + 1 < d.tasks.size() && u >= d.tasks[pick].weight) u -= d.tasks[pick++].weight;
-        const double gap = d.gap_max > d.gap_min ? draws.uniform(d.gap_min, d.gap_max) : d.gap_min;
+        const std::size_t pick = d.drawTask(draws);
+        const double gap = d.drawGap(draws);
         agent_.setBucket(d.bucketOf(t, params_.time_buckets));
         const EpisodeRow row = runOne(taskOf(c_.tasks[d.tasks[pick].task]), t, day, [&](const EpisodeRow& e) {
           return day == d.days && t + e.sim_time + gap >= d.day_end;

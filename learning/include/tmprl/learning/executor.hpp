@@ -34,6 +34,9 @@ struct ActionOutcome {
   bool success() const { return succeeded(status); }
 };
 
+/// The action status of a navigation's outcome.
+ActionStatus statusOf(planning::NavOutcome outcome);
+
 class Executor {
  public:
   Executor(sim::World& world, planning::MotionPlanner& planner, const planning::SymbolicDomain& domain,

@@ -89,6 +89,10 @@ struct Deployment {
   }
   /// The bucket of the working day that a moment falls in, of `buckets` equal slices.
   int bucketOf(double time_of_day, int buckets) const;
+  /// The stream's next task (an index into `tasks`), drawn by weight: one uniform from `draws`.
+  std::size_t drawTask(Rng& draws) const;
+  /// The gap after a task: a uniform in [gap_min, gap_max) (no draw when they are equal).
+  double drawGap(Rng& draws) const { return gap_max > gap_min ? draws.uniform(gap_min, gap_max) : gap_min; }
 };
 
 struct ExperimentConfig {
