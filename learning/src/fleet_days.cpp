@@ -10,6 +10,7 @@
 #include "tmprl/check.hpp"
 #include "tmprl/learning/deployment.hpp"
 #include "tmprl/learning/executor.hpp"
+#include "tmprl/planning/drive_metrics.hpp"
 #include "tmprl/planning/fleet_navigator.hpp"
 #include "tmprl/seeds.hpp"
 
@@ -54,6 +55,9 @@ struct Member {
   double taken_at = 0.0;   ///< world time the task was taken
   double action_t0 = 0.0;  ///< world time the action began
   double asked_at = 0.0;   ///< unix time open_door asked
+  planning::NavGoal goal;  ///< the drive's, for its metrics
+  std::int64_t drive_step0 = 0;
+  planning::DriveMetrics watch;  ///< the drive's people and touches
   EpisodeRow row;
   FleetEpisodeRow fleet;
 };
@@ -66,7 +70,14 @@ class FleetDays {
         d_(c_.deployment),
         domain_(job.ctx.domain),
         world_(world),
-        navigator_(world, job.motion),
+        navigator_(world, job.motion,
+                   [] {
+                     planning::NavigatorConfig c;
+                     c.record_trajectory = true;  // for the drives' metrics (docs/metrics.md)
+                     return c;
+                   }()),
+        tick_every_(std::max<std::int64_t>(
+            1, std::llround(1.0 / (planning::NavigatorConfig{}.control_rate_hz * world.dt())))),
         learners_(world.robotCount(), job.shared,
                   [&](int k) {
                     // Robot 0's learner (and a shared one) explores as a one-robot agent would.
@@ -212,6 +223,8 @@ class FleetDays {
     } else {
       goal.pose = door.approach[door.sideOf(m.s.in) == 0 ? 1 : 0];
     }
+    m.goal = goal;
+    m.drive_step0 = world_.steps();
     navigator_.start(r, goal);
     m.phase = Phase::Driving;
   }
@@ -225,6 +238,7 @@ class FleetDays {
     o.sim_time = result.sim_time;
     o.distance = result.distance_driven;
     o.reward = o.success() ? -result.sim_time : c_.execution.failure_reward;
+    o.metrics = m.watch.finish(world_, result, m.goal, r);
     endAction(r, o);
   }
 
@@ -233,6 +247,8 @@ class FleetDays {
     for (std::size_t r = 0; r < robots_.size(); ++r) {
       Member& m = robots_[r];
       if (m.phase == Phase::Driving && held(static_cast<int>(r))) m.fleet.held += world_.dt();
+      if (m.phase == Phase::Driving && (world_.steps() - m.drive_step0) % tick_every_ == 0)
+        m.watch.tick(world_, world_.time() - m.action_t0, static_cast<int>(r));
       if (m.phase != Phase::Waiting) continue;
       const int door = m.plan.plan.steps[m.k].action.door;
       const bool opened = world_.doorOpen(door);
@@ -282,7 +298,7 @@ class FleetDays {
     agent.observe(m.s.key(), a, o.reward, next->key(), successor(terminal));
     m.row.reward += o.reward;
     job_.write_action({job_.agent_name, job_.run, m.row.episode, static_cast<int>(m.k), domain_.actionName(a),
-                       o.status, o.reward, o.sim_time, o.distance, std::nullopt});
+                       o.status, o.reward, o.sim_time, o.distance, o.metrics});
     if (!o.success()) {
       m.row.success = false;
       endEpisode(r);
@@ -326,6 +342,7 @@ class FleetDays {
   const planning::SymbolicDomain& domain_;
   sim::World& world_;
   planning::FleetNavigator navigator_;
+  const std::int64_t tick_every_;  ///< physics steps between two control ticks of a drive
   FleetLearners learners_;
   std::vector<Member> robots_;
   Rng draws_;

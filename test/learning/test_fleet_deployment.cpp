@@ -152,6 +152,16 @@ TEST(FleetDeployment, DoorsOpenedForAnotherRobotAndNoTouchByAMovingRobot) {
   EXPECT_GE(reached, 0.85 * static_cast<double>(episodes.size())) << "robots in each other's way";
   EXPECT_EQ(learners_shared, (std::set<int>{0}));
   EXPECT_EQ(learners_independent, (std::set<int>{0, 1}));
+  // Every drive has its navigation and social-navigation metrics (docs/metrics.md), as one
+  // robot's drives do.
+  int drives = 0;
+  for (const auto& a : readActionRows(fleetRun() / "actions.csv")) {
+    if (a.action.rfind("open_door", 0) == 0) continue;
+    ++drives;
+    ASSERT_TRUE(a.metrics.has_value()) << a.agent << " episode " << a.episode << " " << a.action;
+    EXPECT_GE(a.metrics->spl, 0.0);
+  }
+  EXPECT_GT(drives, 0);
   const std::string summary = readFile(fleetRun() / "summary.json");
   for (const char* key :
        {"\"fleet\"", "\"makespan_s\"", "\"conflict_s\"", "\"synergies\"", "\"touches_driven_total\""})

@@ -17,18 +17,21 @@
 
 namespace tmprl::planning {
 
-/// What the robot touches now other than a person ("wall", "door:NAME", "obstacle:NAME"), or
-/// empty. People are left out: their touches are the world's contact events (PersonContacts).
-std::string touchedObstacle(const sim::World& world);
+/// What robot `robot` touches now other than a person or another robot ("wall", "door:NAME",
+/// "obstacle:NAME"), or empty. People and robots are left out: their touches are the world's
+/// contact events (PersonContacts, World::robotTouches).
+std::string touchedObstacle(const sim::World& world, int robot = 0);
 
 class DriveMetrics {
  public:
-  /// At a control tick, `elapsed` seconds into the drive (the clock of NavResult::trajectory).
-  void tick(const sim::World& world, double elapsed);
+  /// At a control tick, `elapsed` seconds into the drive (the clock of NavResult::trajectory);
+  /// `robot`: whose drive, in a fleet (docs/fleet.md).
+  void tick(const sim::World& world, double elapsed, int robot = 0);
   /// The drive's metrics: success is Reached, timeout is Timeout; the shortest path is the first
   /// plan's length (the planner's shortest way, 0 when there was none); person collisions are
   /// the drive's contact events with people; the record starts afresh.
-  world::NavMetrics finish(const sim::World& world, const NavResult& result, const NavGoal& goal);
+  world::NavMetrics finish(const sim::World& world, const NavResult& result, const NavGoal& goal,
+                           int robot = 0);
 
  private:
   world::PeopleRecord people_;
