@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <set>
 #include <tuple>
 
 #include "tmprl/check.hpp"
@@ -58,6 +59,7 @@ struct Member {
   planning::NavGoal goal;  ///< the drive's, for its metrics
   std::int64_t drive_step0 = 0;
   planning::DriveMetrics watch;  ///< the drive's people and touches
+  Recorder recorder;             ///< the episode's, when the job records
   EpisodeRow row;
   FleetEpisodeRow fleet;
 };
@@ -93,6 +95,7 @@ class FleetDays {
   bool run(const std::function<bool()>& stop_now) {
     for (int day = 1; day <= d_.days; ++day)
       if (!runDay(day, stop_now)) return false;
+    if (last_) last_->write(recordingFile(last_episode_));  // the job's last episode
     return true;
   }
 
@@ -184,6 +187,11 @@ class FleetDays {
     m.fleet.start_wait = world_.time() - m.taken_at;
     world_.teleportRobot(r, start);
     m.on_floor = true;
+    if (job_.record)
+      m.recorder.begin(world_,
+                       fmt::format("{}, run {}, episode {}: {} ({})", job_.agent_name, job_.run,
+                                   m.row.episode, m.task.name, world_.robotName(r)),
+                       r);
     Agent& agent = learners_.of(r);
     agent.setClock(world_.unixTime());  // door models predict for the moment of planning
     agent.setBucket(d_.bucketOf(world_.timeOfDay(), job_.params.time_buckets));
@@ -193,7 +201,7 @@ class FleetDays {
     m.row.success = !m.plan.plan.empty();
     if (m.plan.plan.empty()) {
       m.row.reward = c_.execution.failure_reward;
-      endEpisode(r);
+      endEpisode(r, ActionStatus::NoPath);
       return;
     }
     beginAction(r);
@@ -239,6 +247,7 @@ class FleetDays {
     o.distance = result.distance_driven;
     o.reward = o.success() ? -result.sim_time : c_.execution.failure_reward;
     o.metrics = m.watch.finish(world_, result, m.goal, r);
+    m.recorder.path(m.action_t0, result.path);
     endAction(r, o);
   }
 
@@ -249,6 +258,9 @@ class FleetDays {
       if (m.phase == Phase::Driving && held(static_cast<int>(r))) m.fleet.held += world_.dt();
       if (m.phase == Phase::Driving && (world_.steps() - m.drive_step0) % tick_every_ == 0)
         m.watch.tick(world_, world_.time() - m.action_t0, static_cast<int>(r));
+      if (job_.record && (m.phase == Phase::Driving || m.phase == Phase::Waiting) &&
+          world_.steps() % tick_every_ == 0)
+        m.recorder.tick(world_, domain_.actionName(m.plan.plan.steps[m.k].action));
       if (m.phase != Phase::Waiting) continue;
       const int door = m.plan.plan.steps[m.k].action.door;
       const bool opened = world_.doorOpen(door);
@@ -301,17 +313,38 @@ class FleetDays {
                        o.status, o.reward, o.sim_time, o.distance, o.metrics});
     if (!o.success()) {
       m.row.success = false;
-      endEpisode(r);
+      endEpisode(r, o.status);
       return;
     }
     m.s = *next;
     if (++m.k < m.plan.plan.steps.size())
       beginAction(r);
     else
-      endEpisode(r);
+      endEpisode(r, ActionStatus::Reached);
   }
 
-  void endEpisode(int r) {
+  std::filesystem::path recordingFile(int episode) const {
+    return job_.recordings / fmt::format("{}-ep{:04d}.rec", job_.job_name, episode);
+  }
+
+  // The episode's recording: kept for a plan's first execution in the job (or every episode with
+  // record_all), and held until the job ends while its episode is the job's latest.
+  void keep(Member& m, ActionStatus outcome) {
+    if (!job_.record) return;
+    const ActionStatus shown = m.row.success ? ActionStatus::Reached : outcome;
+    m.recorder.end(world_, toString(shown));
+    const bool written = plans_seen_.insert(m.row.plan).second || job_.record_all;
+    if (written) m.recorder.write(recordingFile(m.row.episode));
+    if (m.row.episode > last_episode_) {
+      last_episode_ = m.row.episode;
+      if (written)
+        last_.reset();
+      else
+        last_ = m.recorder;
+    }
+  }
+
+  void endEpisode(int r, ActionStatus outcome) {
     Member& m = robots_[r];
     EpisodeRow& row = m.row;
     row.success = row.success && m.s.in == m.task.goal_region;
@@ -324,6 +357,7 @@ class FleetDays {
     row.quality = m.plan.plan.quality;
     row.tmp_iterations = m.plan.tmp_iterations;
     job_.write_episode(row, m.fleet);
+    keep(m, outcome);
     park(r);
     m.phase = Phase::Idle;
     m.free_at = world_.timeOfDay() + m.gap;
@@ -350,7 +384,10 @@ class FleetDays {
   int day_ = 1;
   int episode_ = 0;
   std::size_t touches_seen_ = 0;
-  std::vector<int> last_asker_;  ///< per door, the robot that asked it open while it was closed
+  std::vector<int> last_asker_;       ///< per door, the robot that asked it open while it was closed
+  std::set<std::string> plans_seen_;  ///< the plans whose first execution was recorded
+  int last_episode_ = -1;             ///< the latest episode that ended
+  std::optional<Recorder> last_;      ///< its recording, while it is not yet written
 };
 
 }  // namespace

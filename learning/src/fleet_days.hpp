@@ -13,6 +13,7 @@
 //   FleetLearners learners(3, /*shared=*/true, make);  // one learner for all three
 //   runFleetDays(setup, world, sink, stop_now);
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -20,6 +21,7 @@
 
 #include "job.hpp"
 #include "tmprl/learning/agent.hpp"
+#include "tmprl/learning/recording.hpp"
 #include "tmprl/learning/results.hpp"
 #include "tmprl/sim/world.hpp"
 
@@ -73,6 +75,12 @@ struct FleetJob {
   bool shared = false;
   std::function<void(const EpisodeRow&, const FleetEpisodeRow&)> write_episode;
   std::function<void(const ActionRow&)> write_action;
+  /// Recordings for tmprl replay (docs/rendering.md), of the robot each episode was done by, the
+  /// others drawn with it: none when `record` is false; else each plan's first execution in the
+  /// job (every episode with `record_all`) and the job's last episode, as RECORDINGS/NAME-epNNNN.rec.
+  bool record = false, record_all = false;
+  std::filesystem::path recordings;
+  std::string job_name;
 };
 
 /// m between two footprints below which a robot is not lifted onto its start.

@@ -242,7 +242,11 @@ class Job {
                    ++episodes_done_;
                    ++episode_;
                  },
-                 [&](const ActionRow& row) { out_.write(row); }};
+                 [&](const ActionRow& row) { out_.write(row); },
+                 mayKeepRecordings(),
+                 c_.record == "all",
+                 recordings_,
+                 name_};
     return runFleetDays(job, world_, [&] { return stopNow(); });
   }
 

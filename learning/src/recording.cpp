@@ -117,13 +117,13 @@ json endJson(const Recording& r) {
 }
 
 // The world as it is drawn, rounded as it is written.
-RecordingHeader describe(const sim::World& world, const std::string& title) {
+RecordingHeader describe(const sim::World& world, const std::string& title, int robot) {
   const world::WorldSpec& s = world.spec();
   RecordingHeader h;
   h.title = title;
   h.world = s.name;
   h.time_of_day = world.timeOfDay();
-  h.robot_radius = s.robot.footprint_radius;
+  h.robot_radius = s.robotModel(robot).footprint_radius;
   for (const auto& w : s.walls) {
     const world::Vec2 u = w.axis();
     h.walls.push_back(
@@ -143,14 +143,16 @@ RecordingHeader describe(const sim::World& world, const std::string& title) {
     h.doors.push_back(door);
   }
   for (const auto& r : s.regions) h.regions.push_back({r.name, r.polygon});
-  const world::LidarSpec& lidar = s.robot.lidar;
+  const world::LidarSpec& lidar = s.robotModel(robot).lidar;
   h.lidar.rays = lidar.rays;
   h.lidar.range_max = lidar.range_max;
   sim::lidarAngles(lidar, h.lidar.angle_min, h.lidar.angle_increment);
   h.people = s.hasPeople();
-  if (!s.robots.empty())
+  if (!s.robots.empty()) {  // the recorded robot first, then the others in fleet order
+    h.fleet.push_back({s.robotName(robot), s.robotModel(robot).footprint_radius});
     for (int r = 0; r < s.robotCount(); ++r)
-      h.fleet.push_back({s.robotName(r), s.robotModel(r).footprint_radius});
+      if (r != robot) h.fleet.push_back({s.robotName(r), s.robotModel(r).footprint_radius});
+  }
   return h;
 }
 
@@ -195,10 +197,11 @@ world::Pose2 Recording::poseAt(double t) const {
 
 // --- Recorder -----------------------------------------------------------------------------------
 
-void Recorder::begin(const sim::World& world, const std::string& title) {
+void Recorder::begin(const sim::World& world, const std::string& title, int robot) {
   *this = Recorder();
   active_ = true;
-  header_ = describe(world, title);
+  robot_ = robot;
+  header_ = describe(world, title, robot);
   for (const auto& d : world.spec().doors) hinged_ = hinged_ || d.model == world::DoorModel::Hinge;
   t0_ = world.time();
   last_scan_ = world.scanCount();
@@ -211,7 +214,7 @@ void Recorder::tick(const sim::World& world, const std::string& action) {
   last_t_ = t;
   if (actions_.empty() || actions_.back() != action) actions_.push_back(action);
   Frame f{t,
-          world.robotPose(),
+          world.robotPose(robot_),
           std::vector<std::uint8_t>(world.spec().doors.size()),
           static_cast<int>(actions_.size()) - 1,
           {},
@@ -228,11 +231,12 @@ void Recorder::tick(const sim::World& world, const std::string& action) {
       header_.person_radius = p.radius;
     }
   }
-  for (int r = 1; r < world.robotCount(); ++r) f.others.push_back(world.robotPose(r));
+  for (int r = 0; r < world.robotCount(); ++r)
+    if (r != robot_) f.others.push_back(world.robotPose(r));
   frames_.push_back(std::move(f));
-  if (world.scanCount() != last_scan_ && !world.scan().ranges.empty()) {
+  if (world.scanCount() != last_scan_ && !world.scan(robot_).ranges.empty()) {
     last_scan_ = world.scanCount();
-    const world::LidarScan& s = world.scan();
+    const world::LidarScan& s = world.scan(robot_);
     scans_.push_back({s.time - t0_, s.pose, s.ranges});
   }
 }

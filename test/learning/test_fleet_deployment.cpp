@@ -15,6 +15,7 @@
 #include "learning/helpers.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/learning/merge.hpp"
+#include "tmprl/learning/recording.hpp"
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/task_planner.hpp"
 #include "tmprl/seeds.hpp"
@@ -166,6 +167,31 @@ TEST(FleetDeployment, DoorsOpenedForAnotherRobotAndNoTouchByAMovingRobot) {
   for (const char* key :
        {"\"fleet\"", "\"makespan_s\"", "\"conflict_s\"", "\"synergies\"", "\"touches_driven_total\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
+}
+
+TEST(FleetDeployment, RecordingsFollowTheRobotThatDidTheTask) {
+  const fs::path& out = fleetRun();
+  std::map<std::tuple<std::string, int, int>, std::string> robot_of;
+  for (const auto& f : readFleet(out)) robot_of[{f.agent, f.run, f.episode}] = f.robot;
+  const auto episodes = readEpisodes(out);
+  int recordings = 0;
+  for (const auto& e : episodes) {
+    const fs::path file = recordingFile(parseExperimentConfig(fleetText(), "fleet.yaml"), out.string(),
+                                        e.agent, e.run, e.episode);
+    if (!fs::exists(file)) continue;
+    EXPECT_EQ(e.run, 0) << "with record: drawn only run 0's are kept";
+    const Recording r = readRecording(file);
+    const std::string robot = robot_of.at({e.agent, e.run, e.episode});
+    ASSERT_EQ(r.header.fleet.size(), 2u);
+    EXPECT_EQ(r.header.fleet.front().name, robot) << "the recorded robot comes first";
+    ASSERT_FALSE(r.frames.empty());
+    EXPECT_EQ(r.frames.front().others.size(), 1u);
+    // It starts where the task starts: the robot was put onto the task's start landmark.
+    const world::Vec2 start = e.task == "into_room_b" ? world::Vec2(1, 1) : world::Vec2(30, 6);
+    EXPECT_LT((r.frames.front().pose.position - start).norm(), 0.05) << file;
+    ++recordings;
+  }
+  EXPECT_GE(recordings, 4) << "each plan's first execution and the last episode of run 0's jobs";
 }
 
 TEST(FleetDeployment, ASharedLearnerIsOneSetOfValuesForEveryRobot) {

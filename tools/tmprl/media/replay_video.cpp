@@ -113,7 +113,7 @@ render::Image ReplayFrames::at(double t) {
   render::TopDownScene scene(std::move(moment));
   if (r_.header.fleet.empty()) {
     scene.robot = pose;
-  } else {  // every robot of the fleet in its colour, the recorded one (robot 0) first
+  } else {  // every robot of the fleet in its colour, the recorded one first
     scene.fleet.push_back(pose);
     for (const auto& p : frame.others) scene.fleet.push_back(p);
   }

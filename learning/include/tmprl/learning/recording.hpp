@@ -72,7 +72,7 @@ struct RecordingHeader {
   std::vector<Region> regions;
   bool people = false;  ///< the world has people: frames carry their positions
   double person_radius = 0.25;
-  /// A fleet's robots (docs/fleet.md), robot 0 (the recorded one) first: frames carry the others'
+  /// A fleet's robots (docs/fleet.md), the recorded one first: frames carry the others'
   /// poses. Empty in a world of one robot.
   struct FleetRobot {
     std::string name;
@@ -88,7 +88,7 @@ struct RecordedFrame {
   std::string action;
   std::vector<double> leaves;        ///< per door, the leaf's angle (worlds with hinged doors)
   std::vector<world::Vec2> people;   ///< those present (worlds with people)
-  std::vector<world::Pose2> others;  ///< robots 1, 2, ... of a fleet
+  std::vector<world::Pose2> others;  ///< a fleet's other robots, in the header's order after the first
 };
 struct RecordedScan {
   double t = 0.0;
@@ -120,8 +120,9 @@ struct Recording {
 
 class Recorder {
  public:
-  /// Starts a recording at the world's current time, which becomes t = 0.
-  void begin(const sim::World& world, const std::string& title);
+  /// Starts a recording at the world's current time, which becomes t = 0, of robot `robot` (in a
+  /// fleet: the header's fleet and each frame's others then list the other robots after it).
+  void begin(const sim::World& world, const std::string& title, int robot = 0);
   bool active() const { return active_; }
   /// One control tick: the robot's pose, every door's state and the current action; the
   /// latest scan when the lidar took a new one since the last tick. One frame per time.
@@ -152,6 +153,7 @@ class Recorder {
     std::vector<float> ranges;
   };
   bool active_ = false;
+  int robot_ = 0;        // the recorded robot
   bool hinged_ = false;  // the world has hinged doors: frames carry leaf angles
   RecordingHeader header_;
   double t0_ = 0.0, last_t_ = -1.0;
