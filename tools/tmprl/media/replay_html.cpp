@@ -154,7 +154,7 @@ constexpr const char* kPage = R"HTML(<!doctype html>
       g.beginPath(); g.arc(px(q[0]), py(q[1]), (head.person_radius || 0.25) * scale, 0, 2 * Math.PI);
       g.fillStyle = "rgba(40, 40, 160, 0.85)"; g.fill();
     });
-    // A fleet's other robots (after the recorded one in the header), each in its colour, at the frame's poses.
+    // A fleet's other robots (robots 1, 2, ...), each in its colour, at the frame's poses.
     const fleetColours = ["#ff7f0e", "#1f77b4", "#9467bd", "#17becf", "#8c564b", "#e377c2"];
     (frame.others || []).forEach((o, k) => {
       const r = ((head.fleet || [])[k + 1] || head.robot).radius * scale;
