@@ -119,7 +119,8 @@ foreach(dir core/include sim/world/include sim/physics/include sim/render/includ
 endforeach()
 install(DIRECTORY worlds models experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl)
 install(DIRECTORY planning/asp DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl)
-install(PROGRAMS tools/plot_learning.py tools/paper_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl/tools)
+install(PROGRAMS tools/plot_learning.py tools/paper_report.py tools/deployment_report.py tools/fleet_report.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/tmprl/tools)
 install(EXPORT tmprlTargets NAMESPACE tmprl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tmprl)
 configure_package_config_file(cmake/tmprlConfig.cmake.in ${CMAKE_BINARY_DIR}/tmprlConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tmprl PATH_VARS CMAKE_INSTALL_DATADIR)

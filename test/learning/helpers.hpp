@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tmprl/learning/experiment.hpp"
+#include "tmprl/learning/merge.hpp"
 #include "tmprl/learning/results.hpp"
 
 namespace tmprl::test {
@@ -74,6 +75,35 @@ inline learning::RunOptions quiet(const fs::path& out) {
   o.out_dir = out.string();
   o.progress = false;
   return o;
+}
+
+// The config run on two threads into `out`.
+inline void runOnTwoThreads(const learning::ExperimentConfig& config, const fs::path& out) {
+  learning::RunOptions o = quiet(out);
+  o.threads = 2;
+  learning::runExperiment(config, o);
+}
+
+// The config run into `out`, killed after `episodes` episodes (the run says it was interrupted),
+// then resumed to its end.
+inline void runKilledAndResumed(const learning::ExperimentConfig& config, const fs::path& out, int episodes) {
+  learning::RunOptions killed = quiet(out);
+  killed.stop_after_episodes = episodes;
+  EXPECT_TRUE(learning::runExperiment(config, killed).interrupted);
+  learning::RunOptions resume = quiet(out);
+  resume.resume = true;
+  EXPECT_FALSE(learning::runExperiment(config, resume).interrupted);
+}
+
+// The config run as shard 0 of 2 into s0 and shard 1 into s1, merged into `merged`.
+inline void runInTwoShardsAndMerge(const learning::ExperimentConfig& config, const fs::path& s0,
+                                   const fs::path& s1, const fs::path& merged) {
+  learning::RunOptions a = quiet(s0), b = quiet(s1);
+  a.shards = b.shards = 2;
+  b.shard = 1;
+  learning::runExperiment(config, a);
+  learning::runExperiment(config, b);
+  learning::mergeShards({s0.string(), s1.string()}, merged.string());
 }
 
 }  // namespace tmprl::test

@@ -79,21 +79,9 @@ TEST(Deployment, SameFilesOnTwoThreadsAfterAKillAndFromMergedShards) {
   const fs::path one = scratch("d1"), two = scratch("d2"), cut = scratch("dcut"), s0 = scratch("ds0"),
                  s1 = scratch("ds1"), merged = scratch("dmerged");
   runExperiment(config, quiet(one));
-  RunOptions o2 = quiet(two);
-  o2.threads = 2;
-  runExperiment(config, o2);
-  RunOptions killed = quiet(cut);
-  killed.stop_after_episodes = 15;  // in the middle of the second job
-  EXPECT_TRUE(runExperiment(config, killed).interrupted);
-  RunOptions resume = quiet(cut);
-  resume.resume = true;
-  EXPECT_FALSE(runExperiment(config, resume).interrupted);
-  RunOptions a = quiet(s0), b = quiet(s1);
-  a.shards = b.shards = 2;
-  b.shard = 1;
-  runExperiment(config, a);
-  runExperiment(config, b);
-  mergeShards({s0.string(), s1.string()}, merged.string());
+  runOnTwoThreads(config, two);
+  runKilledAndResumed(config, cut, 15);  // in the middle of the second job
+  runInTwoShardsAndMerge(config, s0, s1, merged);
   const std::string episodes = readFile(one / "episodes.csv");
   ASSERT_NE(episodes.find(",2,08:0"), std::string::npos) << "day 2 is there";
   for (const fs::path& d : {two, cut, merged}) {

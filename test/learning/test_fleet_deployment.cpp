@@ -262,21 +262,9 @@ TEST(FleetDeployment, SameFilesOnTwoThreadsAfterAKillAndFromMergedShards) {
   const fs::path& one = fleetRun();
   const fs::path two = scratch("f2"), cut = scratch("fcut"), s0 = scratch("fs0"), s1 = scratch("fs1"),
                  merged = scratch("fmerged");
-  RunOptions o2 = quiet(two);
-  o2.threads = 2;
-  runExperiment(config, o2);
-  RunOptions killed = quiet(cut);
-  killed.stop_after_episodes = 30;  // in the second job
-  EXPECT_TRUE(runExperiment(config, killed).interrupted);
-  RunOptions resume = quiet(cut);
-  resume.resume = true;
-  EXPECT_FALSE(runExperiment(config, resume).interrupted);
-  RunOptions a = quiet(s0), b = quiet(s1);
-  a.shards = b.shards = 2;
-  b.shard = 1;
-  runExperiment(config, a);
-  runExperiment(config, b);
-  mergeShards({s0.string(), s1.string()}, merged.string());
+  runOnTwoThreads(config, two);
+  runKilledAndResumed(config, cut, 30);  // in the second job
+  runInTwoShardsAndMerge(config, s0, s1, merged);
   for (const fs::path& d : {two, cut, merged})
     for (const char* file : {"episodes.csv", "actions.csv", "fleet.csv"})
       EXPECT_EQ(readFile(d / file), readFile(one / file)) << d / file;

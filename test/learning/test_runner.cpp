@@ -20,15 +20,8 @@ TEST(Experiment, SameFilesForOneThreadTwoThreadsAndMergedShards) {
   const fs::path one = scratch("t1"), two = scratch("t2"), s0 = scratch("s0"), s1 = scratch("s1"),
                  merged = scratch("merged");
   runExperiment(config, quiet(one));
-  RunOptions o2 = quiet(two);
-  o2.threads = 2;
-  runExperiment(config, o2);
-  RunOptions a = quiet(s0), b = quiet(s1);
-  a.shards = b.shards = 2;
-  b.shard = 1;
-  runExperiment(config, a);
-  runExperiment(config, b);
-  mergeShards({s0.string(), s1.string()}, merged.string());
+  runOnTwoThreads(config, two);
+  runInTwoShardsAndMerge(config, s0, s1, merged);
   const std::string episodes = readFile(one / "episodes.csv");
   ASSERT_FALSE(episodes.empty());
   EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 1 + 3 * 2 * 4);
