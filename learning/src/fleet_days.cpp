@@ -11,9 +11,11 @@
 #include "tmprl/check.hpp"
 #include "tmprl/learning/deployment.hpp"
 #include "tmprl/learning/executor.hpp"
+#include "tmprl/learning/experiment.hpp"
 #include "tmprl/planning/drive_metrics.hpp"
 #include "tmprl/planning/fleet_navigator.hpp"
 #include "tmprl/seeds.hpp"
+#include "tmprl/world/trajectory.hpp"
 
 namespace tmprl::learning {
 
@@ -60,6 +62,9 @@ struct Member {
   std::int64_t drive_step0 = 0;
   planning::DriveMetrics watch;  ///< the drive's people and touches
   Recorder recorder;             ///< the episode's, when the job records
+  world::Trajectory samples;     ///< the robot's poses through the episode, for trajectories/
+  world::PeopleRecord people;    ///< everyone present, every kPeopleRecordPeriod
+  double last_people = -1e9;     ///< world time of the latest people sample
   EpisodeRow row;
   FleetEpisodeRow fleet;
 };
@@ -95,7 +100,8 @@ class FleetDays {
   bool run(const std::function<bool()>& stop_now) {
     for (int day = 1; day <= d_.days; ++day)
       if (!runDay(day, stop_now)) return false;
-    if (last_) last_->write(recordingFile(last_episode_));  // the job's last episode
+    if (last_.draw) draw(last_.episode, last_.samples, last_.people);  // the job's last episode
+    if (last_.record) last_.recorder.write(recordingFile(last_.episode));
     return true;
   }
 
@@ -187,6 +193,9 @@ class FleetDays {
     m.fleet.start_wait = world_.time() - m.taken_at;
     world_.teleportRobot(r, start);
     m.on_floor = true;
+    m.samples.assign(1, {world_.time(), start});
+    m.people.clear();
+    m.last_people = -1e9;
     if (job_.record)
       m.recorder.begin(world_,
                        fmt::format("{}, run {}, episode {}: {} ({})", job_.agent_name, job_.run,
@@ -217,6 +226,7 @@ class FleetDays {
     if (a.type == planning::ActionType::OpenDoor) {
       world_.command(r, 0.0, 0.0);
       m.asked_at = world_.unixTime();
+      m.samples.push_back({world_.time(), world_.robotPose(r)});
       const bool open_or_asked = world_.doors().state(a.door) != sim::DoorState::Closed;
       if (open_or_asked && last_asker_[a.door] >= 0 && last_asker_[a.door] != r) ++m.fleet.synergies;
       if (!open_or_asked) last_asker_[a.door] = r;
@@ -248,6 +258,7 @@ class FleetDays {
     o.reward = o.success() ? -result.sim_time : c_.execution.failure_reward;
     o.metrics = m.watch.finish(world_, result, m.goal, r);
     m.recorder.path(m.action_t0, result.path);
+    for (const auto& p : result.trajectory) m.samples.push_back({m.action_t0 + p.t, p.pose});
     endAction(r, o);
   }
 
@@ -258,13 +269,18 @@ class FleetDays {
       if (m.phase == Phase::Driving && held(static_cast<int>(r))) m.fleet.held += world_.dt();
       if (m.phase == Phase::Driving && (world_.steps() - m.drive_step0) % tick_every_ == 0)
         m.watch.tick(world_, world_.time() - m.action_t0, static_cast<int>(r));
-      if (job_.record && (m.phase == Phase::Driving || m.phase == Phase::Waiting) &&
-          world_.steps() % tick_every_ == 0)
+      const bool working = m.phase == Phase::Driving || m.phase == Phase::Waiting;
+      if (job_.people && working && world_.time() >= m.last_people + Executor::kPeopleRecordPeriod - 1e-9) {
+        m.last_people = world_.time();
+        world_.recordPeople(world_.time(), m.people);
+      }
+      if (job_.record && working && world_.steps() % tick_every_ == 0)
         m.recorder.tick(world_, domain_.actionName(m.plan.plan.steps[m.k].action));
       if (m.phase != Phase::Waiting) continue;
       const int door = m.plan.plan.steps[m.k].action.door;
       const bool opened = world_.doorOpen(door);
       if (!opened && world_.time() < m.action_t0 + c_.execution.door_timeout) continue;
+      m.samples.push_back({world_.time(), world_.robotPose(static_cast<int>(r))});
       ActionOutcome o;
       o.sim_time = world_.time() - m.action_t0;
       o.status = opened ? ActionStatus::Opened : ActionStatus::DoorTimeout;  // "late" or "never"
@@ -327,21 +343,30 @@ class FleetDays {
     return job_.recordings / fmt::format("{}-ep{:04d}.rec", job_.job_name, episode);
   }
 
-  // The episode's recording: kept for a plan's first execution in the job (or every episode with
-  // record_all), and held until the job ends while its episode is the job's latest.
+  // What an episode leaves to draw, as a one-robot job's do (job.cpp): a plan's first execution
+  // in the job is drawn (its drive in trajectories/, with its people) and, when the job records,
+  // recorded (every episode with record_all); the job's latest episode is held until the job
+  // ends, when it is its last.
   void keep(Member& m, ActionStatus outcome) {
-    if (!job_.record) return;
-    const ActionStatus shown = m.row.success ? ActionStatus::Reached : outcome;
-    m.recorder.end(world_, toString(shown));
-    const bool written = plans_seen_.insert(m.row.plan).second || job_.record_all;
-    if (written) m.recorder.write(recordingFile(m.row.episode));
-    if (m.row.episode > last_episode_) {
-      last_episode_ = m.row.episode;
-      if (written)
-        last_.reset();
-      else
-        last_ = m.recorder;
+    if (job_.record) m.recorder.end(world_, toString(m.row.success ? ActionStatus::Reached : outcome));
+    const bool first = plans_seen_.insert(m.row.plan).second;
+    if (first) draw(m.row.episode, m.samples, m.people);
+    const bool recorded = job_.record && (first || job_.record_all);
+    if (recorded) m.recorder.write(recordingFile(m.row.episode));
+    if (m.row.episode <= last_.episode) return;
+    last_ = Last{m.row.episode, !first, !recorded && job_.record};
+    if (last_.draw) {
+      last_.samples = m.samples;
+      last_.people = m.people;
     }
+    if (last_.record) last_.recorder = m.recorder;
+  }
+
+  void draw(int episode, const world::Trajectory& samples, const world::PeopleRecord& people) const {
+    const std::filesystem::path file =
+        job_.trajectories / fmt::format("{}-ep{:04d}.csv", job_.job_name, episode);
+    world::writeTrajectoryCsv(file.string(), samples);
+    if (job_.people) world::writePeopleCsv(peopleFile(file.string()), people);
   }
 
   void endEpisode(int r, ActionStatus outcome) {
@@ -385,9 +410,14 @@ class FleetDays {
   int episode_ = 0;
   std::size_t touches_seen_ = 0;
   std::vector<int> last_asker_;       ///< per door, the robot that asked it open while it was closed
-  std::set<std::string> plans_seen_;  ///< the plans whose first execution was recorded
-  int last_episode_ = -1;             ///< the latest episode that ended
-  std::optional<Recorder> last_;      ///< its recording, while it is not yet written
+  std::set<std::string> plans_seen_;  ///< the plans whose first execution was drawn
+  struct Last {                       ///< the latest episode that ended, and what it still owes
+    int episode = -1;
+    bool draw = false, record = false;
+    world::Trajectory samples;
+    world::PeopleRecord people;
+    Recorder recorder;
+  } last_;
 };
 
 }  // namespace

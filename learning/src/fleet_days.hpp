@@ -81,6 +81,10 @@ struct FleetJob {
   bool record = false, record_all = false;
   std::filesystem::path recordings;
   std::string job_name;
+  /// Drawn drives (each plan's first execution in the job, and its last episode) go to
+  /// TRAJECTORIES/NAME-epNNNN.csv, with the people present beside them when the world has people.
+  std::filesystem::path trajectories;
+  bool people = false;
 };
 
 /// m between two footprints below which a robot is not lifted onto its start.

@@ -246,7 +246,9 @@ class Job {
                  mayKeepRecordings(),
                  c_.record == "all",
                  recordings_,
-                 name_};
+                 name_,
+                 trajectories_,
+                 has_people_};
     return runFleetDays(job, world_, [&] { return stopNow(); });
   }
 

@@ -2,6 +2,7 @@
 // a shared learner is one set of values for every robot; a fleet of one is the deployment of one
 // robot; doors found opened for another robot and no touch by a moving robot; the same files on
 // one or two threads, after a kill and a resume, and from merged shards; the config's errors.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/task_planner.hpp"
 #include "tmprl/seeds.hpp"
+#include "tmprl/world/trajectory.hpp"
 #include "tmprl/world/world_loader.hpp"
 
 using namespace tmprl;
@@ -192,6 +194,36 @@ TEST(FleetDeployment, RecordingsFollowTheRobotThatDidTheTask) {
     ++recordings;
   }
   EXPECT_GE(recordings, 4) << "each plan's first execution and the last episode of run 0's jobs";
+}
+
+// As one robot's jobs do, each plan's first execution in a job is drawn, and its last episode:
+// the drive in trajectories/, from the task's start, with the people beside it.
+TEST(FleetDeployment, EachPlansFirstExecutionIsDrawn) {
+  const fs::path& out = fleetRun();
+  const auto config = parseExperimentConfig(fleetText(), "fleet.yaml");
+  std::map<std::pair<std::string, int>, std::vector<EpisodeRow>> jobs;
+  for (const auto& e : readEpisodes(out)) jobs[{e.agent, e.run}].push_back(e);
+  for (const auto& [job, rows] : jobs) {
+    const int agent = job.first == "tmp-rl" ? 0 : 1;
+    const std::string name = config.jobName(agent * config.runs + job.second);
+    std::set<std::string> plans;
+    int drawn = 0;
+    for (const auto& e : rows) {
+      plans.insert(e.plan);
+      const fs::path file = out / "trajectories" / fmt::format("{}-ep{:04d}.csv", name, e.episode);
+      if (!fs::exists(file)) continue;
+      ++drawn;
+      EXPECT_TRUE(fs::exists(peopleFile(file.string())) ||
+                  !world::loadWorld(fleetWorld().string()).hasPeople());
+      const world::Trajectory t = world::readTrajectoryCsv(file.string());
+      ASSERT_GE(t.size(), 2u) << file;
+      const world::Vec2 start = e.task == "into_room_b" ? world::Vec2(1, 1) : world::Vec2(30, 6);
+      EXPECT_LT((t.front().pose.position - start).norm(), 0.05) << file;
+      EXPECT_LE(t.back().t - t.front().t, e.sim_time + 0.011) << file;
+    }
+    EXPECT_GE(drawn, static_cast<int>(plans.size())) << name << ": a plan's first execution was not drawn";
+    EXPECT_LE(drawn, static_cast<int>(plans.size()) + 1) << name;
+  }
 }
 
 TEST(FleetDeployment, ASharedLearnerIsOneSetOfValuesForEveryRobot) {
