@@ -41,6 +41,14 @@ ActionStatus statusOf(planning::NavOutcome outcome) {
   TMPRL_CHECK(false, "a navigation outcome without an action status");
 }
 
+world::Pose2 navigationTarget(const planning::SymbolicDomain& domain, const planning::SymbolicState& s,
+                              const planning::Action& a) {
+  const auto& door = domain.world().doors[a.door];
+  if (a.type == planning::ActionType::Approach)
+    return door.approach[std::max(0, door.sideOf(domain.approachSide(s.in, a.door)))];
+  return door.approach[door.sideOf(s.in) == 0 ? 1 : 0];
+}
+
 Executor::Executor(sim::World& world, planning::MotionPlanner& planner,
                    const planning::SymbolicDomain& domain, ExecutionParams params)
     : world_(world),
@@ -84,17 +92,11 @@ ActionOutcome Executor::drive(const world::Pose2& target) {
 ActionOutcome Executor::execute(const planning::SymbolicState& s, const planning::Action& a) {
   TMPRL_CHECK(domain_.apply(s, a).has_value(),
               domain_.actionName(a) + " does not apply in state " + domain_.keyName(s.key()));
-  const auto& door = domain_.world().doors[a.door];
   if (recorder_) action_ = domain_.actionName(a);
   switch (a.type) {
-    case planning::ActionType::Approach: {
-      const int side = door.sideOf(domain_.approachSide(s.in, a.door));
-      return drive(door.approach[std::max(0, side)]);
-    }
-    case planning::ActionType::GoThrough: {
-      const int here = door.sideOf(s.in);
-      return drive(door.approach[here == 0 ? 1 : 0]);
-    }
+    case planning::ActionType::Approach:
+    case planning::ActionType::GoThrough:
+      return drive(navigationTarget(domain_, s, a));
     case planning::ActionType::OpenDoor: {
       const double t0 = world_.time();
       world_.command(0.0, 0.0);

@@ -171,8 +171,8 @@ class FleetDays {
     m.fleet.taken = m.row.time_of_day;
   }
 
-  // Whether a robot of radius `radius` could stand at `at` now, clear of the other robots on the
-  // floor and of everyone present.
+  // Whether robot r could stand at `at` now, clear of the other robots on the floor and of
+  // everyone present.
   bool clear(int r, const world::Vec2& at) const {
     const double radius = world_.spec().robotModel(r).footprint_radius;
     for (std::size_t o = 0; o < robots_.size(); ++o) {
@@ -221,7 +221,6 @@ class FleetDays {
     const planning::Action& a = m.plan.plan.steps[m.k].action;
     TMPRL_CHECK(domain_.apply(m.s, a).has_value(),
                 "the planner's plan has " + domain_.actionName(a) + " where it does not apply");
-    const auto& door = domain_.world().doors[a.door];
     m.action_t0 = world_.time();
     if (a.type == planning::ActionType::OpenDoor) {
       world_.command(r, 0.0, 0.0);
@@ -235,12 +234,7 @@ class FleetDays {
       return;
     }
     planning::NavGoal goal;  // the doors as they are now: closed ones are obstacles
-    if (a.type == planning::ActionType::Approach) {
-      const int side = door.sideOf(domain_.approachSide(m.s.in, a.door));
-      goal.pose = door.approach[std::max(0, side)];
-    } else {
-      goal.pose = door.approach[door.sideOf(m.s.in) == 0 ? 1 : 0];
-    }
+    goal.pose = navigationTarget(domain_, m.s, a);
     m.goal = goal;
     m.drive_step0 = world_.steps();
     navigator_.start(r, goal);

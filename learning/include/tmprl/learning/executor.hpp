@@ -37,6 +37,11 @@ struct ActionOutcome {
 /// The action status of a navigation's outcome.
 ActionStatus statusOf(planning::NavOutcome outcome);
 
+/// Where navigation action `a` (approach or go_through) drives to from symbolic state `s`: the
+/// approach pose of its door on the side approach(D) leads to, or on the far side.
+world::Pose2 navigationTarget(const planning::SymbolicDomain& domain, const planning::SymbolicState& s,
+                              const planning::Action& a);
+
 class Executor {
  public:
   Executor(sim::World& world, planning::MotionPlanner& planner, const planning::SymbolicDomain& domain,
