@@ -302,7 +302,7 @@ def main(folder):
                        "holds": (prediction["fremen"] < prediction["mean"] and
                                  prediction["fremen"] < prediction["buckets"]) if prediction else None,
                        "numbers": prediction or {"held-out rows": 0}})
-    fleet = fleet_report.measures(episodes, agents) if is_fleet else None
+    fleet = fleet_report.measures(folder, agents) if is_fleet else None
     if fleet:
         claims += fleet_report.claims(agents, lag_mean, fleet)
         fleet_report.picture(pictures, fleet)

@@ -1,54 +1,37 @@
 """The fleet's part of a deployment report (docs/fleet.md, "Measures"), used by
 deployment_report.py when DIR/fleet.csv exists: each episode's robot and what it met of the other
-robots, the measures per agent (makespan, the sum of task times, conflicts, synergies, touches
-between robots by who drove into whom), the two fleet claims and a picture."""
+robots, the measures per agent that tmprl wrote to summary.json (makespan, the sum of task times,
+conflicts, synergies, touches between robots by who drove into whom), the two fleet claims and a
+picture."""
 
 import csv
+import json
 import os
-import statistics
-from collections import defaultdict
-
-FIELDS = ("start_wait_s", "held_s", "giving_way_s", "conflict_s")
-COUNTS = ("gave_way", "synergies", "touches_driven", "touches_taken")
 
 
 def attach(folder, episodes):
-    """Adds each fleet.csv row's fields to its episode (by agent, run, episode). Returns whether
-    the deployment was a fleet's."""
+    """Adds each episode's robot from fleet.csv (by agent, run, episode), for the adaptation lag
+    per robot. Returns whether the deployment was a fleet's."""
     path = os.path.join(folder, "fleet.csv")
     if not os.path.exists(path):
         return False
-    rows = {(r["agent"], int(r["run"]), int(r["episode"])): r for r in csv.DictReader(open(path))}
+    robots = {(r["agent"], int(r["run"]), int(r["episode"])): r["robot"] for r in csv.DictReader(open(path))}
     for e in episodes:
-        r = rows[(e["agent"], e["run"], e["episode"])]
-        e["robot"] = r["robot"]
-        for k in FIELDS:
-            e[k] = float(r[k])
-        for k in COUNTS:
-            e[k] = int(r[k])
+        e["robot"] = robots[(e["agent"], e["run"], e["episode"])]
     return True
 
 
-def measures(episodes, agents):
-    """Per agent: the means over its (run, day) pairs of the makespan (first task's start to last
-    task's end), the sum of task times, the seconds lost to other robots and their parts, the
-    synergies and give-ways; the touches in all; the robots."""
+def measures(folder, agents):
+    """Per agent, the fleet's measures that tmprl wrote to summary.json's "fleet" (the means over
+    its (run, day) pairs of the makespan, the sum of task times, the seconds lost to other robots
+    and their parts, the synergies and give-ways; the touches in all; the robots), under the
+    report's names."""
+    written = json.load(open(os.path.join(folder, "summary.json")))["fleet"]
     out = {}
     for a in agents:
-        days = defaultdict(list)
-        for e in episodes:
-            if e["agent"] == a:
-                days[(e["run"], e["day"])].append(e)
-        def per_day(f):
-            return statistics.fmean(f(eps) for eps in days.values())
-        m = {"robots": len({e["robot"] for eps in days.values() for e in eps}),
-             "episodes_per_day": per_day(len),
-             "makespan_s": per_day(lambda eps: max(e["t"] + float(e["sim_time"]) for e in eps) - min(e["t"] for e in eps)),
-             "task_time_sum_s": per_day(lambda eps: sum(float(e["sim_time"]) for e in eps))}
-        for k in FIELDS + ("gave_way", "synergies"):
-            m[k] = per_day(lambda eps, k=k: sum(e[k] for e in eps))
-        for k in ("touches_driven", "touches_taken"):
-            m[k] = sum(e[k] for eps in days.values() for e in eps)
+        m = dict(written[a])
+        m["touches_driven"] = m.pop("touches_driven_total")
+        m["touches_taken"] = m.pop("touches_taken_total")
         out[a] = m
     return out
 
