@@ -348,7 +348,10 @@ class FleetDays {
     const bool recorded = job_.record && (first || job_.record_all);
     if (recorded) m.recorder.write(recordingFile(m.row.episode));
     if (m.row.episode <= last_.episode) return;
-    last_ = Last{m.row.episode, !first, !recorded && job_.record};
+    last_ = Last{};
+    last_.episode = m.row.episode;
+    last_.draw = !first;
+    last_.record = !recorded && job_.record;
     if (last_.draw) {
       last_.samples = m.samples;
       last_.people = m.people;
@@ -357,6 +360,7 @@ class FleetDays {
   }
 
   void draw(int episode, const world::Trajectory& samples, const world::PeopleRecord& people) const {
+    if (job_.trajectories.empty()) return;  // the job draws nothing
     const std::filesystem::path file =
         job_.trajectories / fmt::format("{}-ep{:04d}.csv", job_.job_name, episode);
     world::writeTrajectoryCsv(file.string(), samples);

@@ -82,7 +82,8 @@ struct FleetJob {
   std::filesystem::path recordings;
   std::string job_name;
   /// Drawn drives (each plan's first execution in the job, and its last episode) go to
-  /// TRAJECTORIES/NAME-epNNNN.csv, with the people present beside them when the world has people.
+  /// TRAJECTORIES/NAME-epNNNN.csv, with the people present beside them when the world has people;
+  /// none when `trajectories` is empty.
   std::filesystem::path trajectories;
   bool people = false;
 };

@@ -260,6 +260,9 @@ TEST(FleetDeployment, ARobotLeavesTheFloorWhenItsTaskEnds) {
   auto planner = planning::makeNativePlanner(ctx.domain);
   planning::MotionPlanner motion(ctx.spec, seeds::motion(c.seed));
   std::set<std::string> worked;
+  // A job given no trajectories/ draws nothing (it once drew into the working directory).
+  const fs::path cwd = fs::current_path(), here = scratch("fleet-park-cwd");
+  fs::current_path(here);
   const FleetJob job{ctx,
                      *planner,
                      motion,
@@ -270,8 +273,11 @@ TEST(FleetDeployment, ARobotLeavesTheFloorWhenItsTaskEnds) {
                      false,
                      [&](const EpisodeRow&, const FleetEpisodeRow& f) { worked.insert(f.robot); },
                      [](const ActionRow&) {}};
-  ASSERT_TRUE(runFleetDays(job, world, [] { return false; }));
+  const bool ran = runFleetDays(job, world, [] { return false; });
+  fs::current_path(cwd);
+  ASSERT_TRUE(ran);
   ASSERT_EQ(worked.size(), 2u);
+  EXPECT_TRUE(fs::is_empty(here)) << "a job without trajectories/ wrote files where it ran";
   // Off the floor, far outside the building, where no lidar, person or door sees it.
   for (int r = 0; r < world.robotCount(); ++r)
     EXPECT_LT(world.robotPose(r).position.x(), -500.0) << world.robotName(r) << " stayed on the floor";
