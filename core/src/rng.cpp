@@ -79,15 +79,4 @@ void Rng::normals(double* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = us[i] * std::sqrt(-2.0 * logs[i] / ss[i]);
 }
 
-void Rng::skipNormals(std::uint64_t n) {
-  // The candidates of normals() with the same arithmetic, so that each is kept or not as there.
-  std::uint64_t kept = 0;
-  while (kept < n) {
-    const double u = 2.0 * uniform() - 1.0;
-    const double v = 2.0 * uniform() - 1.0;
-    const double s = u * u + v * v;
-    kept += static_cast<std::uint64_t>(s < 1.0 && s != 0.0);
-  }
-}
-
 }  // namespace tmprl

@@ -28,12 +28,12 @@ std::uint64_t derive(std::uint64_t seed, std::uint64_t index) {
 Rng doors(std::uint64_t world_seed) {
   return Rng(derive(world_seed, "doors"));
 }
-Rng lidar(std::uint64_t world_seed) {
-  return Rng(derive(world_seed, "lidar"));
+std::uint64_t lidar(std::uint64_t world_seed, int robot) {
+  const std::uint64_t first = derive(world_seed, "lidar");
+  return robot == 0 ? first : derive(first, static_cast<std::uint64_t>(robot));
 }
-Rng lidar(std::uint64_t world_seed, int robot) {
-  return robot == 0 ? lidar(world_seed)
-                    : Rng(derive(derive(world_seed, "lidar"), static_cast<std::uint64_t>(robot)));
+Rng lidarScan(std::uint64_t lidar_seed, std::uint64_t scan) {
+  return Rng(derive(lidar_seed, scan));
 }
 Rng people(std::uint64_t world_seed) {
   return Rng(derive(world_seed, "people"));

@@ -17,7 +17,7 @@ TEST(Rng, SameSeedSameSequence) {
 }
 
 TEST(Rng, NamedStreamsDiffer) {
-  Rng doors = tmprl::seeds::doors(7), lidar = tmprl::seeds::lidar(7);
+  Rng doors = tmprl::seeds::doors(7), lidar = tmprl::seeds::lidarScan(tmprl::seeds::lidar(7), 0);
   int equal = 0;
   for (int i = 0; i < 1000; ++i) equal += doors.next() == lidar.next();
   EXPECT_EQ(equal, 0);
@@ -110,20 +110,6 @@ TEST(Rng, NormalsInABatchAreTheNormalsOneByOne) {
             << "seed " << seed << ", draw " << i << " of " << n;
       }
       ASSERT_EQ(one.next(), batch.next()) << "the streams part after a batch of " << n;
-    }
-  }
-}
-
-// A lidar scan skipped over quiet time consumes its noise without computing it: the stream is
-// left where the normals would leave it, for every count (rejections included).
-TEST(Rng, SkippedNormalsLeaveTheStreamWhereTheNormalsDo) {
-  for (std::uint64_t seed : {0ull, 3ull, 42ull, 0xDEADBEEFull}) {
-    Rng drawn(seed), skipped(seed);
-    for (std::uint64_t n : {0ull, 1ull, 2ull, 5ull, 360ull, 3600ull}) {
-      std::vector<double> noise(n);
-      drawn.normals(noise.data(), n);
-      skipped.skipNormals(n);
-      ASSERT_EQ(drawn.next(), skipped.next()) << "seed " << seed << ", " << n << " normals skipped";
     }
   }
 }

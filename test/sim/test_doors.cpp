@@ -45,13 +45,33 @@ TEST(Doors, AHingedLeafOpensToItsAngleInItsSwingTime) {
     ASSERT_GT(reached, 0.0) << "never came within 2 degrees of open";
     std::printf("swing: %.3f s to within 2 degrees, for a swing time of %.3f s; at rest at %.3f degrees\n",
                 reached - answered, door.swing.swing_time, bulletAngle(world, 0) / kDeg);
-    EXPECT_NEAR(reached - answered, door.swing.swing_time, 0.1 * door.swing.swing_time);
+    // The motor's torque limit is in the profile: without it the leaf comes 3 % early.
+    EXPECT_NEAR(reached - answered, door.swing.swing_time, 0.01 * door.swing.swing_time);
     EXPECT_EQ(world.leafState(0), LeafState::Open);
     EXPECT_TRUE(world.doorOpen(0));
     EXPECT_NEAR(bulletAngle(world, 0), door.swing.open_angle, 2.0 * kDeg);
     // The leaf turned about its hinge: its centre is half a width from it.
     EXPECT_NEAR((world.leafPose(0).position - door.hinge()).norm(), 0.5 * door.width, 1e-3);
   }
+}
+
+// A light leaf on a strong motor turns several times its braking distance in a step near the
+// end of its swing: it ends on its open angle and never turns past it (into what stands beyond).
+TEST(Doors, AStrongMotorNeverTurnsTheLeafPastOpen) {
+  World world(twoRoomsWith("    open_time: {mean: 1, stddev: 0}\n    leaf_mass: 1\n    max_torque: 400\n"
+                           "    swing_time: 0.3\n"),
+              3, {});
+  const DoorSpec& door = world.spec().doors[0];
+  const double answered = world.requestOpen(0);
+  double widest = 0.0;
+  while (world.time() < answered + 2.0) {
+    world.step();
+    widest = std::max(widest, bulletAngle(world, 0));
+  }
+  std::printf("strong motor: widest %.4f degrees for %.1f open\n", widest / kDeg,
+              door.swing.open_angle / kDeg);
+  EXPECT_EQ(world.leafState(0), LeafState::Open);
+  EXPECT_LE(widest, door.swing.open_angle + 1e-4);
 }
 
 TEST(Doors, TheRobotInTheArcStopsTheLeafAndIsNotPushed) {
@@ -71,7 +91,8 @@ TEST(Doors, TheRobotInTheArcStopsTheLeafAndIsNotPushed) {
               (world.robotPose().position - placed.position).norm(), world.robotTwist().v);
   EXPECT_GT(angle, 5.0 * kDeg) << "the leaf moved";
   EXPECT_LT(angle, door.swing.open_angle - 10.0 * kDeg) << "and stopped against the robot";
-  EXPECT_LT((world.robotPose().position - placed.position).norm(), 0.05);
+  // It stops short of the robot, before touching it (it used to push it by a step's contact).
+  EXPECT_LT((world.robotPose().position - placed.position).norm(), 0.002);
   EXPECT_LT(std::abs(world.robotTwist().v), 1e-3);
   EXPECT_LT(std::abs(world.robotTwist().omega), 1e-3);
   // Out of the way, the leaf goes on to open.

@@ -5,6 +5,8 @@
 
 #include "planar_caster.hpp"
 #include "support/test_helpers.hpp"
+#include "tmprl/seeds.hpp"
+#include "tmprl/sim/lidar.hpp"
 #include "tmprl/sim/world.hpp"
 
 using tmprl::Rng;
@@ -218,6 +220,25 @@ TEST(Lidar, NoiseHasTheModelsStandardDeviation) {
   }
   EXPECT_NEAR(s / n, 0.0, 0.001);
   EXPECT_NEAR(std::sqrt(s2 / n), noisy.spec().robot.lidar.noise_stddev, 0.0005);
+}
+
+// Scan n's noise is drawn from a stream of its own, seeds::lidarScan(lidar seed, n), numbered
+// from the world's seeding: so a scan that quiet time skips costs nothing (docs/simulation.md).
+TEST(Lidar, EachScanHasTheNoiseOfItsOwnNumber) {
+  World exact(tmprl::test::twoRooms(), 1, noiseless());
+  World noisy(tmprl::test::twoRooms(), 1, {});
+  const LidarScan truth = exact.scanNow();
+  std::vector<std::vector<float>> got;
+  for (std::uint64_t n = 0; n < 4; ++n) {
+    std::vector<float> want = truth.ranges;
+    Rng rng = tmprl::seeds::lidarScan(tmprl::seeds::lidar(1), n);
+    tmprl::sim::addRangeNoise(noisy.spec().robot.lidar, rng, want);
+    got.push_back(noisy.scanNow().ranges);
+    EXPECT_EQ(got.back(), want) << "scan " << n;
+  }
+  EXPECT_NE(got[0], got[1]) << "two scans drew the same noise";
+  noisy.reset(1);
+  EXPECT_EQ(noisy.scanNow().ranges, got[0]) << "reset(seed) numbers the scans from 0 again";
 }
 
 TEST(Lidar, ScansAtItsRateWhileStepping) {

@@ -15,7 +15,7 @@ def check(name, j):
         assert j["scans_compared"] > 0 and j["lidar_vs_raytest_within_1cm"] > 0.5, j
         assert j["lidar_vs_raytest_median_abs_diff_m"] < 0.01, j
         # hinged against vanishing doors: the same commands, interleaved, three drives of each
-        assert len(j["rtf_hinged_doors_runs"]) == len(j["rtf_vanishing_doors_runs"]) == 3, j
+        assert len(j["rtf_hinged_doors_runs"]) == len(j["rtf_vanishing_doors_runs"]) == len(j["rtf_runs"]) == 3, j
         assert j["rtf_hinged_over_vanishing"] > 0 and j["vanishing_same_commands"] is True, j
     elif name == "wait":
         # the jumped wait ended in the world the stepped one did, having skipped nearly all of it

@@ -25,9 +25,6 @@ class Rng {
   /// n standard normals into out: to the bit the numbers of n calls of normal(), and the
   /// stream left where they leave it, in about half the time (the lidar draws one per return).
   void normals(double* out, std::size_t n);
-  /// Leaves the stream where n calls of normal() would, without computing the numbers: the
-  /// polar method's candidates and their acceptance only (a skipped lidar scan's noise).
-  void skipNormals(std::uint64_t n);
 
  private:
   std::uint64_t s_[4];

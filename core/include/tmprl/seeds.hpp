@@ -22,9 +22,12 @@ std::uint64_t derive(std::uint64_t seed, std::uint64_t index);
 
 // --- a world's streams (sim::World, from the world's seed) -------------------------------------
 Rng doors(std::uint64_t world_seed);  ///< the doors' open times
-Rng lidar(std::uint64_t world_seed);  ///< the lidar's range noise
-/// Robot `robot`'s lidar noise in a fleet (docs/fleet.md): robot 0's is lidar(world_seed).
-Rng lidar(std::uint64_t world_seed, int robot);
+/// The seed of robot `robot`'s lidar noise (robot 0's is the world's; docs/fleet.md). Each of
+/// its scans draws from a stream of its own, lidarScan(that seed, the scan's number): a scan
+/// that is not taken (quiet time, docs/simulation.md) costs nothing and moves no other scan.
+std::uint64_t lidar(std::uint64_t world_seed, int robot = 0);
+/// The noise of a robot's `scan`-th noisy scan (counted from 0 at the world's seeding).
+Rng lidarScan(std::uint64_t lidar_seed, std::uint64_t scan);
 Rng people(std::uint64_t world_seed);  ///< the people's and crowds' walks
 
 // --- planning ---------------------------------------------------------------------------------

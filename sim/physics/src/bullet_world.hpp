@@ -35,7 +35,6 @@ struct BulletWorld {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;
   std::vector<btRigidBody*> doors;                                  // by door index
-  std::vector<std::unique_ptr<btHingeConstraint>> hinges;           // by door index; null for vanishing doors
   std::vector<std::unique_ptr<btDefaultMotionState>> robot_states;  // by robot
   std::vector<std::unique_ptr<btRigidBody>> robots;                 // by robot
   std::map<int, std::unique_ptr<btRigidBody>> runtime;              // added at run time, by handle

@@ -1,5 +1,6 @@
 #include "door_leaves.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tmprl::sim::detail {
@@ -15,39 +16,44 @@ constexpr int kLeafMask = btBroadphaseProxy::DefaultFilter;
 constexpr double kLeafArrived = 0.004;                    // rad from its target at which a leaf has arrived
 constexpr double kWithinOpen = 2.0 * world::kPi / 180.0;  // rad: a swing's time is until it is this near
 constexpr double kLeafTouch = 0.002;                      // m: a contact this close stops a leaf
+constexpr double kLeafFriction = 0.3;                     // a held leaf's, as a wall's
 constexpr double kSweepMargin = 0.05;  // m a body must keep from a sweep for the leaf to move on
 constexpr double kCloseBehind = 3.0;   // m from a doorway within which a robot coming holds the closer
+
+// Whether p is within `reach` of some point of a leaf at any angle (of the disc of its width about
+// the hinge): the cheap test before the exact ones, which take an arctangent and a sine. Every
+// point of the leaf's box lies within width + thickness of the hinge, and of its sweep within width.
+bool withinReach(const world::DoorSpec& door, const Vec2& p, double reach) {
+  const double r = door.width + reach;
+  return (p - door.hinge()).squaredNorm() < r * r;
+}
 
 }  // namespace
 
 void DoorLeaves::build(BulletWorld& bullet) {
   const double h = spec_.wall_height;
   bullet.doors.clear();
-  bullet.hinges.clear();
   for (std::size_t i = 0; i < spec_.doors.size(); ++i) {
     const auto& d = spec_.doors[i];
     if (d.model == world::DoorModel::Vanish) {
       bullet.doors.push_back(bullet.addStatic(BulletWorld::box(0.5 * d.width, 0.5 * d.thickness, 0.5 * h),
                                               planarTransform(d.center, d.yaw, 0.5 * h), kDoor,
                                               static_cast<int>(i)));
-      bullet.hinges.push_back(nullptr);
       continue;
     }
     // A hinged leaf: a box whose local x runs from the hinge (at -width/2) to its free end. It
-    // starts shut and static; it is a dynamic body on its hinge only while the motor turns it.
+    // starts shut and static; it is a kinematic body only while its motor turns it (drive).
     const Pose2 shut = d.leafPose(0.0);
     auto shape = BulletWorld::box(0.5 * d.width, 0.5 * d.thickness, 0.5 * h);
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
     info.m_startWorldTransform = planarTransform(shut.position, shut.yaw, 0.5 * h);
-    info.m_friction = 0.3;
+    info.m_friction = kLeafFriction;
     info.m_restitution = 0.0;
     auto body = std::make_unique<btRigidBody>(info);
     body->setUserIndex(kDoor);
     body->setUserIndex2(static_cast<int>(i));
     bullet.world.addRigidBody(body.get(), kLeafGroup, kLeafMask);
     body->forceActivationState(ISLAND_SLEEPING);
-    bullet.hinges.push_back(std::make_unique<btHingeConstraint>(*body, btVector3(-0.5 * d.width, 0, 0),
-                                                                btVector3(0, 0, d.swingSign())));
     bullet.doors.push_back(body.get());
     bullet.shapes.push_back(std::move(shape));
     bullet.statics.push_back(std::move(body));
@@ -68,6 +74,7 @@ void DoorLeaves::buildProfiles(const std::vector<Vec2>& starts) {
         sw.mass * (d.width * d.width + d.thickness * d.thickness) / 12.0 + sw.mass * 0.25 * d.width * d.width;
     const double accel = sw.max_torque / inertia;
     Leaf& leaf = leaves_[i];
+    leaf.accel = accel;
     leaf.brake = 0.5 * accel;
     const double k = 0.5 / accel + 0.5 / leaf.brake;
     const double t = sw.swing_time + std::sqrt(2.0 * leaf.brake * kWithinOpen) / leaf.brake;
@@ -162,14 +169,27 @@ void DoorLeaves::close(BulletWorld& bullet, int door) {
 }
 
 // The motor of each moving leaf: toward its target at `cruise`, slowing at `brake` so that it
-// comes to rest there (v = sqrt(2 brake |e|) near the end), with at most max_torque.
-void DoorLeaves::drive(BulletWorld& bullet, double dt) {
-  for (std::size_t d = 0; d < leaves_.size(); ++d) {
-    const Leaf& leaf = leaves_[d];
+// comes to rest there (v = sqrt(2 brake |e|) near the end), its speed changing by at most
+// max_torque / I a second. The leaf is moved there kinematically, unless that step would bring it
+// within touch of a robot or a person ahead of it: then it stops where it is, blocked.
+void DoorLeaves::drive(const LeafContext& at, double dt) {
+  for (int d = 0; d < static_cast<int>(leaves_.size()); ++d) {
+    Leaf& leaf = leaves_[d];
     if (leaf.state != LeafState::Opening && leaf.state != LeafState::Closing) continue;
     const double e = leaf.target - leaf.angle;
     const double v = std::copysign(std::min(leaf.cruise, std::sqrt(2.0 * leaf.brake * std::abs(e))), e);
-    bullet.hinges[d]->enableAngularMotor(true, v, spec_.doors[d].swing.max_torque * dt);
+    const double speed = leaf.speed + std::clamp(v - leaf.speed, -leaf.accel * dt, leaf.accel * dt);
+    // A step that would reach the target (or pass it) ends on it.
+    const double next =
+        std::abs(speed * dt) >= std::abs(e) && speed * e > 0.0 ? leaf.target : leaf.angle + speed * dt;
+    if (blockedAhead(at, d, next)) {
+      holdLeaf(at.bullet, d, LeafState::Blocked, leaf.angle);
+      continue;
+    }
+    leaf.speed = speed;
+    leaf.angle = next;
+    const Pose2 pose = spec_.doors[d].leafPose(next);
+    at.bullet.doors[d]->setWorldTransform(planarTransform(pose.position, pose.yaw, 0.5 * spec_.wall_height));
   }
 }
 
@@ -189,14 +209,11 @@ void DoorLeaves::update(const LeafContext& at, std::vector<int>& opened) {
   }
 }
 
-// What the step did to a hinged leaf: where it turned to, whether it met the robot or a person
-// (it stops there, Blocked, until its sweep is clear again), whether it arrived.
+// After the step, for a hinged leaf: whether the robot drove into it or a person walked into it
+// ahead of it (it stops there, Blocked, until its sweep is clear again), whether it arrived.
 void DoorLeaves::stepLeaf(const LeafContext& at, int d) {
-  const auto& spec = spec_.doors[d];
   Leaf& leaf = leaves_[d];
   if (leaf.state == LeafState::Opening || leaf.state == LeafState::Closing) {
-    const Pose2 p = pose(at.bullet, d);
-    leaf.angle = spec.swingSign() * world::wrapAngle(p.yaw - spec.leafPose(0.0).yaw);
     if (touchedAhead(at, d))
       holdLeaf(at.bullet, d, LeafState::Blocked, leaf.angle);
     else if (std::abs(leaf.target - leaf.angle) < kLeafArrived)
@@ -209,6 +226,25 @@ void DoorLeaves::stepLeaf(const LeafContext& at, int d) {
   }
 }
 
+// Whether turning the leaf on to `next` would bring it within touch of a robot or a person ahead
+// of it (on the side it turns toward; one behind it does not stop it).
+bool DoorLeaves::blockedAhead(const LeafContext& at, int d, double next) const {
+  const auto& spec = spec_.doors[d];
+  const Leaf& leaf = leaves_[d];
+  const double heading = leaf.target > leaf.angle ? 1.0 : -1.0;
+  const double pad = 0.5 * spec.thickness + kLeafTouch;
+  auto stops = [&](const Vec2& p, double radius) {
+    return withinReach(spec, p, radius + pad) && heading * (spec.angleAboutHinge(p) - leaf.angle) > 0.0 &&
+           spec.distanceToSweep(p, leaf.angle, next) < radius + pad;
+  };
+  for (const RobotDisc& r : at.robots)
+    if (stops(r.position, r.radius)) return true;
+  if (at.people)
+    for (const auto& w : at.people->walkers())
+      if (w.present() && stops(w.position, w.body.radius)) return true;
+  return false;
+}
+
 // Whether a robot (a Bullet contact) or a person (from the pedestrian model) touches the leaf
 // ahead of it: one behind it, pushing it on, does not stop it.
 bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
@@ -218,14 +254,16 @@ bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
   auto ahead = [&](const Vec2& p) { return heading * (spec.angleAboutHinge(p) - leaf.angle) > 0.0; };
   bool touched = false;
   for (std::size_t r = 0; r < at.bodies.size() && !touched; ++r)
-    if (ahead(at.robots[r].position))
+    if (withinReach(spec, at.robots[r].position, at.robots[r].radius + spec.thickness + kLeafTouch) &&
+        ahead(at.robots[r].position))
       forEachContact(at.bullet.dispatcher, at.bodies[r], [&](const btCollisionObject* other, double closest) {
         if (other == at.bullet.doors[d] && closest <= kLeafTouch) touched = true;
       });
   if (at.people && !touched) {
     const Vec2 h = spec.hinge(), tip = h + spec.width * spec.leafDirection(leaf.angle);
     for (const auto& w : at.people->walkers())
-      if (w.present() && ahead(w.position) &&
+      if (w.present() && withinReach(spec, w.position, w.body.radius + spec.thickness + kLeafTouch) &&
+          ahead(w.position) &&
           world::distanceToSegment(w.position, h, tip) < w.body.radius + 0.5 * spec.thickness + kLeafTouch)
         touched = true;
   }
@@ -305,23 +343,16 @@ void DoorLeaves::startSwing(BulletWorld& bullet, int door, double target) {
   if (was == LeafState::Shut || was == LeafState::Open) putOnHinge(bullet, door);  // else already on it
 }
 
-// Makes a held leaf a dynamic body on its hinge, at rest, for the motor to turn.
+// Makes a held leaf a kinematic body, at rest, for its motor to turn (drive).
 void DoorLeaves::putOnHinge(BulletWorld& bullet, int door) {
   btRigidBody* body = bullet.doors[door];
-  const world::SwingSpec& sw = spec_.doors[door].swing;
+  leaves_[door].speed = 0.0;
   bullet.world.removeRigidBody(body);
-  btVector3 inertia(0, 0, 0);
-  body->getCollisionShape()->calculateLocalInertia(sw.mass, inertia);
-  body->setMassProps(sw.mass, inertia);
-  body->updateInertiaTensor();
-  body->setLinearFactor(btVector3(1, 1, 0));
-  body->setAngularFactor(btVector3(0, 0, 1));
-  body->setLinearVelocity(btVector3(0, 0, 0));
-  body->setAngularVelocity(btVector3(0, 0, 0));
-  body->setDamping(0.0, 0.0);
+  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  body->setFriction(0.0);  // a moving leaf pushes what leans on it, and drags nothing along
+  body->setInterpolationWorldTransform(body->getWorldTransform());
   bullet.world.addRigidBody(body, kLeafGroup, kLeafMask);
   body->forceActivationState(DISABLE_DEACTIVATION);
-  bullet.world.addConstraint(bullet.hinges[door].get(), true);
 }
 
 // Stops a leaf where it is, `angle` from shut, as a static body (as rigid as a wall).
@@ -331,10 +362,11 @@ void DoorLeaves::holdLeaf(BulletWorld& bullet, int door, LeafState state, double
   leaf.state = state;
   leaf.angle = angle;
   if (!moving) return;
+  leaf.speed = 0.0;
   btRigidBody* body = bullet.doors[door];
-  bullet.world.removeConstraint(bullet.hinges[door].get());
   bullet.world.removeRigidBody(body);
-  body->setMassProps(0.0, btVector3(0, 0, 0));
+  body->setCollisionFlags(body->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+  body->setFriction(kLeafFriction);
   body->setLinearVelocity(btVector3(0, 0, 0));
   body->setAngularVelocity(btVector3(0, 0, 0));
   const Pose2 pose = spec_.doors[door].leafPose(angle);

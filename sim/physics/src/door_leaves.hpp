@@ -1,10 +1,11 @@
 #pragma once
 // The doors as a part of sim::World (private to tmprl::sim; docs/simulation.md, "Doors"): the door
 // controller that decides when each door opens, and each door's body. A vanishing door is a box
-// that drops out of reach once open; a hinged door's leaf is a box on a btHingeConstraint whose
-// torque-limited motor swings it, that stops against the robot or a person ahead of it and
-// moves on once its sweep is clear, and that a closer swings shut behind the robot. A leaf that
-// is held still is a static body, as rigid as a wall. The bodies are the BulletWorld's.
+// that drops out of reach once open; a hinged door's leaf is a box that a torque-limited motor
+// swings about its hinge (a kinematic body, moved along the motor's profile), that stops short of
+// the robot or a person ahead of it and moves on once its sweep is clear, and that a closer
+// swings shut behind the robot. A leaf that is held still is a static body, as rigid as a wall.
+// The bodies are the BulletWorld's.
 
 #include <vector>
 
@@ -38,8 +39,8 @@ class DoorLeaves {
   DoorController& controller() { return controller_; }
   const DoorController& controller() const { return controller_; }
 
-  /// Before the physics step: each moving leaf's motor command.
-  void drive(BulletWorld& bullet, double dt);
+  /// Before the physics step: each moving leaf turned on by its motor's profile (or blocked).
+  void drive(const LeafContext& at, double dt);
   /// After it: the doors the controller opens now start to open, then each hinged leaf's step.
   void update(const LeafContext& at, std::vector<int>& opened);
 
@@ -62,6 +63,8 @@ class DoorLeaves {
     LeafState state = LeafState::Shut;
     double angle = 0.0;           // rad from shut, toward open
     double target = 0.0;          // the angle the motor drives to (while moving or blocked)
+    double speed = 0.0;           // rad/s it turns at now, toward open (while moving)
+    double accel = 0.0;           // rad/s^2 the motor's torque can change that by
     double cruise = 0.0;          // rad/s the motor turns the leaf at
     double brake = 0.0;           // rad/s^2 it slows down with, near the target
     std::vector<int> robot_side;  // by robot: the side of the door's line it was on (closers)
@@ -77,6 +80,7 @@ class DoorLeaves {
   void applyVanishing(BulletWorld& bullet, int door);
   void stepLeaf(const LeafContext& at, int door);
   bool touchedAhead(const LeafContext& at, int door) const;
+  bool blockedAhead(const LeafContext& at, int door, double next) const;
   void closer(const LeafContext& at, int door);
   void startSwing(BulletWorld& bullet, int door, double target);
   void putOnHinge(BulletWorld& bullet, int door);

@@ -134,18 +134,10 @@ void PlanarCaster::cast(const PlanarScene& scene, const Pose2& sensor, double ra
   for (int i = 0; i < n_; ++i) out[i] = static_cast<float>(best_[i]);
 }
 
-namespace {
-// The noise's draws: one normal per return (a range short of range_max), none without noise.
-std::size_t noiseDraws(const LidarSpec& spec, const std::vector<float>& ranges) {
-  if (spec.noise_stddev <= 0.0) return 0;
+void addRangeNoise(const LidarSpec& spec, Rng& rng, std::vector<float>& ranges) {
+  if (spec.noise_stddev <= 0.0) return;
   std::size_t returns = 0;
   for (float r : ranges) returns += r < spec.range_max ? 1 : 0;
-  return returns;
-}
-}  // namespace
-
-void addRangeNoise(const LidarSpec& spec, Rng& rng, std::vector<float>& ranges) {
-  const std::size_t returns = noiseDraws(spec, ranges);
   if (returns == 0) return;
   // One normal per return, in ray order (drawn in one batch: the same numbers, faster).
   std::vector<double> noise(returns);
@@ -156,11 +148,6 @@ void addRangeNoise(const LidarSpec& spec, Rng& rng, std::vector<float>& ranges) 
     const double noisy = r + spec.noise_stddev * noise[k++];
     r = static_cast<float>(std::clamp(noisy, spec.range_min, spec.range_max));
   }
-}
-
-void skipRangeNoise(const LidarSpec& spec, Rng& rng, const std::vector<float>& ranges, std::int64_t scans) {
-  if (scans > 0)
-    rng.skipNormals(static_cast<std::uint64_t>(noiseDraws(spec, ranges)) * static_cast<std::uint64_t>(scans));
 }
 
 }  // namespace tmprl::sim

@@ -1,9 +1,9 @@
 // sim::World's quiet time (docs/simulation.md, "Quiet time"): while nothing can move before the
 // next event, the world skips the steps up to it instead of simulating them. A skipped stretch
 // leaves the world exactly as the steps would have: the clock and the step count move on, the
-// lidar's scans that fell in it are counted and the last of them is taken (after the noise of
-// the others is drawn and dropped, so the noise stream stays where stepping leaves it), and
-// Bullet's counters move on (BulletWorld::skipRestingSteps).
+// lidar's scans that fell in it are counted and the last of them is taken (each scan's noise is
+// a stream of its own, by its number, so the others need not be drawn), and Bullet's counters
+// move on (BulletWorld::skipRestingSteps).
 #include <algorithm>
 #include <cmath>
 

@@ -43,7 +43,7 @@ World::World(WorldSpec spec, std::uint64_t seed, WorldConfig config)
   if (!(config_.dt > 0.0)) throw std::invalid_argument("WorldConfig::dt must be > 0");
   fleet_ = std::make_unique<detail::Fleet>(spec_);
   doors_ = std::make_unique<detail::DoorLeaves>(spec_, seeds::doors(seed));
-  for (int r = 0; r < fleet_->size(); ++r) lidar_rngs_.push_back(seeds::lidar(seed, r));
+  for (int r = 0; r < fleet_->size(); ++r) lidar_noise_.push_back({seeds::lidar(seed, r), 0});
   time_of_day_at_start_ = config_.time_of_day;
   date_ = config_.date ? *config_.date : spec_.calendarOrigin();
   if (spec_.hasPeople())
@@ -90,7 +90,8 @@ void World::step() {
     people_->before({*bullet_, fleet_->discs(), fleet_->bodies(), steps_, timeOfDay(), config_.dt},
                     door_closed_);
   }
-  doors_->drive(*bullet_, config_.dt);
+  doors_->drive({*bullet_, fleet_->discs(), fleet_->bodies(), people_ ? &people_->people() : nullptr, time()},
+                config_.dt);
   bullet_->world.stepSimulation(config_.dt, 1, config_.dt);
   fleet_->moved();
   ++steps_;
@@ -306,7 +307,7 @@ void World::reset(std::uint64_t seed) {
 
 void World::reset(std::uint64_t seed, double time_of_day) {
   doors_->controller().reseed(seeds::doors(seed));
-  for (int r = 0; r < fleet_->size(); ++r) lidar_rngs_[r] = seeds::lidar(seed, r);
+  for (int r = 0; r < fleet_->size(); ++r) lidar_noise_[r] = {seeds::lidar(seed, r), 0};
   time_of_day_at_start_ = time_of_day;
   reset();
   if (people_) people_->reseed(seeds::people(seed));

@@ -6,6 +6,7 @@
 #include "bullet_world.hpp"
 #include "fleet.hpp"
 #include "people_bridge.hpp"
+#include "tmprl/seeds.hpp"
 #include "world_caster.hpp"
 
 namespace tmprl::sim {
@@ -93,8 +94,10 @@ void World::takeScan(LidarScan& out, int robot, const Pose2& sensor, Noise noise
           bulletRayRange(robot, sensor.position, sensor.yaw + out.angleOf(i), lidar.range_max));
   }
   if (noise == Noise::Off) return;
-  skipRangeNoise(lidar, lidar_rngs_[robot], out.ranges, skipped);
-  addRangeNoise(lidar, lidar_rngs_[robot], out.ranges);
+  LidarNoise& n = lidar_noise_[robot];
+  n.scans += static_cast<std::uint64_t>(skipped);
+  Rng rng = seeds::lidarScan(n.seed, n.scans++);
+  addRangeNoise(lidar, rng, out.ranges);
 }
 
 LidarScan World::scanNow() {

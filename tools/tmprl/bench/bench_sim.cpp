@@ -1,6 +1,7 @@
 // bench sim: the real-time factor of headless stepping with the robot driving, 100 Hz
 // physics, a 360-ray lidar at 10 Hz and every door of the world (half of them swinging open
-// and shut again every 30 s; the same commands with vanishing doors for comparison, interleaved);
+// and shut again every 30 s; its commands replayed with the doors as written and with vanishing
+// doors, for comparison, interleaved);
 // µs per lidar scan against a naive loop of Bullet rayTest calls, and µs per physics step. Wall-clock time is
 // read here only, never in the simulation.
 #include <algorithm>
@@ -97,12 +98,15 @@ DriveResult drive(const world::WorldSpec& spec, std::uint64_t seed, sim::LidarBa
 }
 
 // The same drive (the same commands at the same ticks) with every door vanishing as it opens
-// (the first door model): what hinged leaves cost. Interleaved with drives like the first,
-// three of each, so that both meet the same machine; the ratio is of the medians.
+// (the first door model): what hinged leaves cost. The first drive's commands are replayed in
+// the world as written and in the one whose doors vanish, three times each, interleaved, so that
+// both meet the same machine and neither pays for the wander's own reading of the scans; the
+// ratio is of the medians. The wander itself is timed too, three drives, for `rtf`.
 struct DoorModels {
-  int hinged = 0;  // doors with a leaf in the world as written
-  std::vector<double> hinged_rtfs, vanishing_rtfs;
-  bool same_commands = true;  // every vanishing drive was given the first drive's commands
+  int hinged = 0;                                   // doors with a leaf in the world as written
+  std::vector<double> wander_rtfs;                  // the lidar-reactive drive, hinged doors
+  std::vector<double> hinged_rtfs, vanishing_rtfs;  // its commands replayed
+  bool same_commands = true;  // every replay was given the first drive's commands, and gave them
 };
 
 DoorModels compareDoorModels(const world::WorldSpec& spec, std::uint64_t seed, double sim_seconds,
@@ -113,16 +117,21 @@ DoorModels compareDoorModels(const world::WorldSpec& spec, std::uint64_t seed, d
     out.hinged += d.model == world::DoorModel::Hinge ? 1 : 0;
     d.model = world::DoorModel::Vanish;
   }
-  auto same = [](const sim::Twist& a, const sim::Twist& b) { return a.v == b.v && a.omega == b.omega; };
-  out.hinged_rtfs.push_back(first.rtf);
+  auto same = [&](const DriveResult& r) {
+    auto eq = [](const sim::Twist& a, const sim::Twist& b) { return a.v == b.v && a.omega == b.omega; };
+    return r.commands.size() == first.commands.size() &&
+           std::equal(r.commands.begin(), r.commands.end(), first.commands.begin(), eq);
+  };
+  out.wander_rtfs.push_back(first.rtf);
   for (int round = 0; round < 3; ++round) {
+    const DriveResult h = drive(spec, seed, sim::LidarBackend::PlanarCaster, sim_seconds, &first.commands);
     const DriveResult v =
         drive(vanishing, seed, sim::LidarBackend::PlanarCaster, sim_seconds, &first.commands);
+    out.hinged_rtfs.push_back(h.rtf);
     out.vanishing_rtfs.push_back(v.rtf);
-    out.same_commands = out.same_commands && v.commands.size() == first.commands.size() &&
-                        std::equal(v.commands.begin(), v.commands.end(), first.commands.begin(), same);
+    out.same_commands = out.same_commands && same(h) && same(v);
     if (round < 2)
-      out.hinged_rtfs.push_back(drive(spec, seed, sim::LidarBackend::PlanarCaster, sim_seconds).rtf);
+      out.wander_rtfs.push_back(drive(spec, seed, sim::LidarBackend::PlanarCaster, sim_seconds).rtf);
   }
   return out;
 }
@@ -138,7 +147,8 @@ nlohmann::json benchSim(const BenchOptions& options) {
   const DriveResult ours = drive(spec, options.seed, sim::LidarBackend::PlanarCaster, 600.0 * scale);
   const DriveResult naive = drive(spec, options.seed, sim::LidarBackend::BulletRayTest, 60.0 * scale);
   const DoorModels doors = compareDoorModels(spec, options.seed, 600.0 * scale, ours);
-  const double hinged_rtf = median(doors.hinged_rtfs), vanishing_rtf = median(doors.vanishing_rtfs);
+  const double hinged_rtf = median(doors.wander_rtfs);
+  const double replayed_rtf = median(doors.hinged_rtfs), vanishing_rtf = median(doors.vanishing_rtfs);
 
   // 2. µs per physics step, lidar off, driving in circles.
   double step_us;
@@ -203,10 +213,12 @@ nlohmann::json benchSim(const BenchOptions& options) {
       {"hinged_doors", doors.hinged},
       {"rtf_hinged_target", 2000.0},
       {"rtf_vs_hinged_target", hinged_rtf / 2000.0},
+      {"rtf_runs", doors.wander_rtfs},
+      {"rtf_hinged_doors", replayed_rtf},
       {"rtf_hinged_doors_runs", doors.hinged_rtfs},
       {"rtf_vanishing_doors", vanishing_rtf},
       {"rtf_vanishing_doors_runs", doors.vanishing_rtfs},
-      {"rtf_hinged_over_vanishing", hinged_rtf / vanishing_rtf},
+      {"rtf_hinged_over_vanishing", replayed_rtf / vanishing_rtf},
       {"rtf_hinged_over_vanishing_target", 0.85},
       {"vanishing_same_commands", doors.same_commands},
       {"sim_seconds", ours.sim_seconds},

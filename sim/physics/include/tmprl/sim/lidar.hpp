@@ -27,8 +27,5 @@ void lidarAngles(const LidarSpec& spec, double& angle_min, double& increment);
 
 /// Adds Gaussian noise to each finite return and clamps to [range_min, range_max].
 void addRangeNoise(const LidarSpec& spec, Rng& rng, std::vector<float>& ranges);
-/// Leaves `rng` where `scans` calls of addRangeNoise on scans with these ranges (before noise)
-/// would, without computing their noise: scans skipped in quiet time (docs/simulation.md).
-void skipRangeNoise(const LidarSpec& spec, Rng& rng, const std::vector<float>& ranges, std::int64_t scans);
 
 }  // namespace tmprl::sim

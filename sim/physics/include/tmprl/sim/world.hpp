@@ -247,8 +247,9 @@ class World {
   struct Caster;  // the lidar's planar caster and its scratch scene (world_lidar.cpp)
   void buildPhysics();
   enum class Noise { Off, On };
-  /// Robot `robot`'s lidar from `sensor`, its own body aside; with noise, the noise of `skipped`
-  /// scans like it, taken in quiet time before this one, is drawn first and dropped (quiet_time.cpp).
+  /// Robot `robot`'s lidar from `sensor`, its own body aside; with noise, the scan after the
+  /// `skipped` ones that quiet time did not take (quiet_time.cpp): each noisy scan has its own
+  /// noise stream, by its number (seeds::lidarScan).
   void takeScan(LidarScan& out, int robot, const Pose2& sensor, Noise noise, std::int64_t skipped = 0);
   /// How many of the next steps (at most max_steps, an even number) can be skipped: 0 unless quiet.
   std::int64_t skippable(std::int64_t max_steps) const;
@@ -265,7 +266,11 @@ class World {
   std::unique_ptr<detail::Fleet> fleet_;
   std::unique_ptr<detail::DoorLeaves> doors_;
   std::unique_ptr<detail::PeopleBridge> people_;
-  std::vector<Rng> lidar_rngs_;  // by robot
+  struct LidarNoise {
+    std::uint64_t seed = 0;   // seeds::lidar
+    std::uint64_t scans = 0;  // noisy scans numbered so far, taken or skipped
+  };
+  std::vector<LidarNoise> lidar_noise_;  // by robot
   std::int64_t steps_ = 0;
   std::int64_t scan_period_steps_ = 10;     // robot 0's
   std::vector<std::int64_t> scan_periods_;  // by robot
