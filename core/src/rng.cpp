@@ -60,23 +60,27 @@ double Rng::normal() {
   return u * std::sqrt(-2.0 * std::log(s) / s);
 }
 
-void Rng::normals(double* out, std::size_t n) {
-  // normal()'s draws and arithmetic in two passes. First every candidate pair in turn, kept or
-  // not without a branch (a rejected one is overwritten by the next), until n are kept: the
-  // stream ends where n calls of normal() leave it. Then the logarithms and roots, which do
-  // not depend on one another and so overlap in the pipeline.
-  std::vector<double> us(n), ss(n), logs(n);
+void Rng::normalPairs(double* out, std::size_t n) {
+  // The candidates in turn, each kept or not without a branch (a rejected one is overwritten by
+  // the next); then the logarithms and roots, which do not depend on one another.
+  const std::size_t pairs = (n + 1) / 2;
+  std::vector<double> us(pairs), vs(pairs), ss(pairs), logs(pairs);
   std::size_t kept = 0;
-  while (kept < n) {
+  while (kept < pairs) {
     const double u = 2.0 * uniform() - 1.0;
     const double v = 2.0 * uniform() - 1.0;
     const double s = u * u + v * v;
     us[kept] = u;
+    vs[kept] = v;
     ss[kept] = s;
     kept += static_cast<std::size_t>(s < 1.0 && s != 0.0);
   }
-  for (std::size_t i = 0; i < n; ++i) logs[i] = std::log(ss[i]);
-  for (std::size_t i = 0; i < n; ++i) out[i] = us[i] * std::sqrt(-2.0 * logs[i] / ss[i]);
+  for (std::size_t i = 0; i < pairs; ++i) logs[i] = std::log(ss[i]);
+  for (std::size_t i = 0; i < pairs; ++i) {
+    const double f = std::sqrt(-2.0 * logs[i] / ss[i]);
+    out[2 * i] = us[i] * f;
+    if (2 * i + 1 < n) out[2 * i + 1] = vs[i] * f;
+  }
 }
 
 }  // namespace tmprl

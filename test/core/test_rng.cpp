@@ -97,19 +97,41 @@ TEST(Rng, BelowCoversRange) {
 }
 
 // The lidar draws its noise in batches: the same numbers, bit for bit, as one call at a time,
-// and the stream left in the same place (batch sizes of a scan, and the edge cases).
-TEST(Rng, NormalsInABatchAreTheNormalsOneByOne) {
+// A batch of normals is the polar method's pairs, both variates of each, in order (the last
+// pair's second dropped for an odd count), and they are standard normals, the two of a pair
+// uncorrelated.
+TEST(Rng, NormalPairsAreBothVariatesOfThePolarMethod) {
   for (std::uint64_t seed : {0ull, 1ull, 42ull, 0xDEADBEEFull}) {
-    Rng one(seed), batch(seed);
-    for (std::size_t n : {0u, 1u, 2u, 7u, 360u, 1000u}) {
+    for (std::size_t n : {0u, 1u, 2u, 7u, 360u}) {
+      Rng by_hand(seed), batch(seed);
       std::vector<double> got(n);
-      batch.normals(got.data(), n);
-      for (std::size_t i = 0; i < n; ++i) {
-        const double want = one.normal();
-        ASSERT_EQ(std::memcmp(&got[i], &want, sizeof want), 0)
-            << "seed " << seed << ", draw " << i << " of " << n;
+      batch.normalPairs(got.data(), n);
+      for (std::size_t i = 0; i < n; i += 2) {
+        double u, v, s;
+        do {
+          u = 2.0 * by_hand.uniform() - 1.0;
+          v = 2.0 * by_hand.uniform() - 1.0;
+          s = u * u + v * v;
+        } while (s >= 1.0 || s == 0.0);
+        const double f = std::sqrt(-2.0 * std::log(s) / s);
+        ASSERT_EQ(got[i], u * f) << "seed " << seed << ", draw " << i << " of " << n;
+        if (i + 1 < n) {
+          ASSERT_EQ(got[i + 1], v * f) << "seed " << seed << ", draw " << i + 1 << " of " << n;
+        }
       }
-      ASSERT_EQ(one.next(), batch.next()) << "the streams part after a batch of " << n;
     }
   }
+  Rng r(7);
+  std::vector<double> z(400000);
+  r.normalPairs(z.data(), z.size());
+  double m = 0, m2 = 0, cross = 0;
+  for (std::size_t i = 0; i < z.size(); i += 2) {
+    m += z[i] + z[i + 1];
+    m2 += z[i] * z[i] + z[i + 1] * z[i + 1];
+    cross += z[i] * z[i + 1];
+  }
+  const double count = static_cast<double>(z.size());
+  EXPECT_NEAR(m / count, 0.0, 0.01);
+  EXPECT_NEAR(m2 / count, 1.0, 0.01);
+  EXPECT_NEAR(cross / (0.5 * count), 0.0, 0.01);
 }

@@ -22,9 +22,11 @@ class Rng {
   std::uint64_t below(std::uint64_t n);  ///< uniform integer in [0, n), n > 0
   double normal();                       ///< standard normal
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
-  /// n standard normals into out: to the bit the numbers of n calls of normal(), and the
-  /// stream left where they leave it, in about half the time (the lidar draws one per return).
-  void normals(double* out, std::size_t n);
+  /// n standard normals into out, both of the polar method's variates of each accepted pair
+  /// (u f, v f with f = sqrt(-2 ln s / s)), the last pair's second dropped when n is odd: half
+  /// the draws, logarithms and roots of n calls of normal(). For a stream that ends with the
+  /// batch, such as a lidar scan's noise (seeds::lidarScan), whose second variate is no hidden state.
+  void normalPairs(double* out, std::size_t n);
 
  private:
   std::uint64_t s_[4];

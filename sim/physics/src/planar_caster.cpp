@@ -139,9 +139,9 @@ void addRangeNoise(const LidarSpec& spec, Rng& rng, std::vector<float>& ranges) 
   std::size_t returns = 0;
   for (float r : ranges) returns += r < spec.range_max ? 1 : 0;
   if (returns == 0) return;
-  // One normal per return, in ray order (drawn in one batch: the same numbers, faster).
+  // One normal per return, in ray order, both variates of each of the polar method's pairs.
   std::vector<double> noise(returns);
-  rng.normals(noise.data(), returns);
+  rng.normalPairs(noise.data(), returns);
   std::size_t k = 0;
   for (auto& r : ranges) {
     if (r >= spec.range_max) continue;
