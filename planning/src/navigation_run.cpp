@@ -107,14 +107,12 @@ void NavigationRun::readScan() {
   if (scan.time < t0_) return;
   const Pose2 pose = world_.robotPose(robot_);
   const Vec2 heading = pose.heading();
-  for (const Vec2& q :
-       returns_.within(pose.position, config_.caution_distance + config_.pursuit.footprint_radius)) {
+  const double reach = config_.caution_distance + config_.pursuit.footprint_radius;
+  for (const Vec2& q : returns_.withinAhead(pose.position, reach, pose.yaw)) {
     const Vec2 d = q - pose.position;
     const double dist = d.norm();
-    if (dist >= nearest_unknown_ || dist > config_.caution_distance + config_.pursuit.footprint_radius ||
-        d.dot(heading) <= 0.0)
-      continue;
-    if (field_.clearance(q, open_, kKnownReturn) >= kKnownReturn) nearest_unknown_ = dist;
+    if (dist >= nearest_unknown_ || dist > reach || d.dot(heading) <= 0.0) continue;
+    if (field_.pointFree(q, kKnownReturn, open_)) nearest_unknown_ = dist;  // not the map
   }
 }
 
@@ -132,8 +130,7 @@ std::vector<Vec2> NavigationRun::unknownReturns() {
   std::unordered_set<std::int64_t> cells;
   const Vec2 here = world_.robotPose(robot_).position;
   for (const Vec2& q : returns_.within(here, kUnknownHorizon)) {
-    if ((q - here).norm() >= kUnknownHorizon || field_.clearance(q, open_, kKnownReturn) < kKnownReturn)
-      continue;
+    if ((q - here).norm() >= kUnknownHorizon || !field_.pointFree(q, kKnownReturn, open_)) continue;
     const auto cx = static_cast<std::int64_t>(std::floor(q.x() / kReturnCell));
     const auto cy = static_cast<std::int64_t>(std::floor(q.y() / kReturnCell));
     if (cells.insert(cx * 1000003 + cy).second) unknown.push_back(q);

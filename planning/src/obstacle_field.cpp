@@ -231,9 +231,18 @@ double ObstacleField::clearance(const Vec2& p, const DoorSet& open, double cap) 
   return best;
 }
 
+// clearance(p, open, radius) >= radius, stopping at the first present core nearer than radius.
 bool ObstacleField::pointFree(const Vec2& p, double radius, const DoorSet& open) const {
   checkDoors(open);
-  return clearance(p, open, radius) >= radius;
+  if (radius > max_radius_) throw std::invalid_argument("ObstacleField: clearance cap above max_radius");
+  const int ix = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / bucket_)), 0, nx_ - 1);
+  const int iy = std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / bucket_)), 0, ny_ - 1);
+  const int b = bucketIndex(ix, iy);
+  for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) {
+    const Core& c = cores_[items_[i]];
+    if (present(c, open) && !c.clearlyBeyond(p, p, radius) && c.distance(p) < radius) return false;
+  }
+  return true;
 }
 
 // Calls visit(bucket) for every bucket the segment passes through (Amanatides-Woo), in order,

@@ -9,6 +9,7 @@ constexpr double kSlack = 1e-6;  // m: rounding in r_i and in |p_s - c| is far b
 constexpr double kBin = 0.5;     // m: returns are filed by range in bins this wide
 constexpr double kBinsPerMetre = 1.0 / kBin;
 constexpr int kWord = 64;
+constexpr double kBehind = 1e-6;  // cos of a ray's angle below -kBehind: clearly behind the sensor
 }  // namespace
 
 // Each bin holds a bit per ray: a query ORs the bins its range window overlaps and walks the
@@ -27,9 +28,27 @@ void LazyScanPoints::reset(const world::LidarScan& scan) {
     const int b = std::min(bins_ - 1, static_cast<int>(r * kBinsPerMetre));
     masks_[static_cast<std::size_t>(b) * words_ + i / kWord] |= std::uint64_t{1} << (i % kWord);
   }
+  // The rays ahead depend only on the scan's geometry: made again only when it changes.
+  if (ahead_rays_ != scan_.ranges.size() || ahead_min_ != scan_.angle_min ||
+      ahead_increment_ != scan_.angle_increment) {
+    ahead_rays_ = scan_.ranges.size();
+    ahead_min_ = scan_.angle_min;
+    ahead_increment_ = scan_.angle_increment;
+    ahead_.assign(words_, 0);
+    for (int i = 0; i < n; ++i)
+      if (!(std::cos(scan_.angleOf(i)) < -kBehind)) ahead_[i / kWord] |= std::uint64_t{1} << (i % kWord);
+  }
 }
 
 const std::vector<Vec2>& LazyScanPoints::within(const Vec2& centre, double radius) {
+  return collect(centre, radius, false);
+}
+
+const std::vector<Vec2>& LazyScanPoints::withinAhead(const Vec2& centre, double radius, double yaw) {
+  return collect(centre, radius, centre == scan_.pose.position && yaw == scan_.pose.yaw);
+}
+
+const std::vector<Vec2>& LazyScanPoints::collect(const Vec2& centre, double radius, bool ahead_only) {
   out_.clear();
   if (bins_ == 0) return out_;
   const double offset = (scan_.pose.position - centre).norm();
@@ -42,6 +61,8 @@ const std::vector<Vec2>& LazyScanPoints::within(const Vec2& centre, double radiu
   candidates_.assign(words_, 0);
   for (int b = b0; b <= b1; ++b)
     for (int w = 0; w < words_; ++w) candidates_[w] |= masks_[static_cast<std::size_t>(b) * words_ + w];
+  if (ahead_only)
+    for (int w = 0; w < words_; ++w) candidates_[w] &= ahead_[w];
   for (int w = 0; w < words_; ++w)
     for (std::uint64_t bits = candidates_[w]; bits != 0; bits &= bits - 1) {
       const int i = w * kWord + __builtin_ctzll(bits);
