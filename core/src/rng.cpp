@@ -60,26 +60,74 @@ double Rng::normal() {
   return u * std::sqrt(-2.0 * std::log(s) / s);
 }
 
-void Rng::normalPairs(double* out, std::size_t n) {
-  // The candidates in turn, each kept or not without a branch (a rejected one is overwritten by
-  // the next); then the logarithms and roots, which do not depend on one another.
-  const std::size_t pairs = (n + 1) / 2;
-  std::vector<double> us(pairs), vs(pairs), ss(pairs), logs(pairs);
-  std::size_t kept = 0;
-  while (kept < pairs) {
-    const double u = 2.0 * uniform() - 1.0;
-    const double v = 2.0 * uniform() - 1.0;
-    const double s = u * u + v * v;
-    us[kept] = u;
-    vs[kept] = v;
-    ss[kept] = s;
-    kept += static_cast<std::size_t>(s < 1.0 && s != 0.0);
+namespace {
+
+// The ziggurat's 128 layers of equal area v under the density f(x) = exp(-x^2/2), the base
+// layer holding the tail beyond r (Marsaglia and Tsang, "The Ziggurat Method for Generating
+// Random Variables", 2000). Layer i's point x = j * w[i] for the signed 32-bit j; it lies inside
+// the curve outright when |j| < k[i], and f[i] is the density at the layer's right edge.
+struct Ziggurat {
+  static constexpr double kR = 3.442619855899;          // where the tail begins
+  static constexpr double kArea = 9.91256303526217e-3;  // of every layer
+  std::uint32_t k[128];
+  double w[128], f[128];
+
+  Ziggurat() {
+    const double m = 2147483648.0;  // 2^31
+    double d = kR, t = kR;
+    const double q = kArea / std::exp(-0.5 * d * d);
+    k[0] = static_cast<std::uint32_t>((d / q) * m);
+    k[1] = 0;
+    w[0] = q / m;
+    w[127] = d / m;
+    f[0] = 1.0;
+    f[127] = std::exp(-0.5 * d * d);
+    for (int i = 126; i >= 1; --i) {
+      d = std::sqrt(-2.0 * std::log(kArea / d + std::exp(-0.5 * d * d)));
+      k[i + 1] = static_cast<std::uint32_t>((d / t) * m);
+      t = d;
+      f[i] = std::exp(-0.5 * d * d);
+      w[i] = d / m;
+    }
   }
-  for (std::size_t i = 0; i < pairs; ++i) logs[i] = std::log(ss[i]);
-  for (std::size_t i = 0; i < pairs; ++i) {
-    const double f = std::sqrt(-2.0 * logs[i] / ss[i]);
-    out[2 * i] = us[i] * f;
-    if (2 * i + 1 < n) out[2 * i + 1] = vs[i] * f;
+};
+
+const Ziggurat& ziggurat() {
+  static const Ziggurat z;
+  return z;
+}
+
+}  // namespace
+
+void Rng::zigguratNormals(double* out, std::size_t n) {
+  const Ziggurat& z = ziggurat();
+  for (std::size_t k = 0; k < n; ++k) {
+    for (;;) {
+      const std::uint64_t bits = next();
+      const int layer = static_cast<int>(bits & 127u);
+      const auto j = static_cast<std::int32_t>(static_cast<std::uint32_t>(bits >> 32));
+      const double x = j * z.w[layer];
+      const std::uint32_t magnitude =
+          j < 0 ? 0u - static_cast<std::uint32_t>(j) : static_cast<std::uint32_t>(j);
+      if (magnitude < z.k[layer]) {  // inside the curve: most draws end here
+        out[k] = x;
+        break;
+      }
+      if (layer == 0) {  // the tail beyond r, by Marsaglia's exponential method
+        double tx, ty;
+        do {
+          tx = -std::log(1.0 - uniform()) / Ziggurat::kR;
+          ty = -std::log(1.0 - uniform());
+        } while (ty + ty < tx * tx);
+        out[k] = j > 0 ? Ziggurat::kR + tx : -(Ziggurat::kR + tx);
+        break;
+      }
+      // The wedge between the layer's rectangle and the curve.
+      if (z.f[layer] + uniform() * (z.f[layer - 1] - z.f[layer]) < std::exp(-0.5 * x * x)) {
+        out[k] = x;
+        break;
+      }
+    }
   }
 }
 

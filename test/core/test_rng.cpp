@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -97,41 +98,42 @@ TEST(Rng, BelowCoversRange) {
 }
 
 // The lidar draws its noise in batches: the same numbers, bit for bit, as one call at a time,
-// A batch of normals is the polar method's pairs, both variates of each, in order (the last
-// pair's second dropped for an odd count), and they are standard normals, the two of a pair
-// uncorrelated.
-TEST(Rng, NormalPairsAreBothVariatesOfThePolarMethod) {
-  for (std::uint64_t seed : {0ull, 1ull, 42ull, 0xDEADBEEFull}) {
-    for (std::size_t n : {0u, 1u, 2u, 7u, 360u}) {
-      Rng by_hand(seed), batch(seed);
-      std::vector<double> got(n);
-      batch.normalPairs(got.data(), n);
-      for (std::size_t i = 0; i < n; i += 2) {
-        double u, v, s;
-        do {
-          u = 2.0 * by_hand.uniform() - 1.0;
-          v = 2.0 * by_hand.uniform() - 1.0;
-          s = u * u + v * v;
-        } while (s >= 1.0 || s == 0.0);
-        const double f = std::sqrt(-2.0 * std::log(s) / s);
-        ASSERT_EQ(got[i], u * f) << "seed " << seed << ", draw " << i << " of " << n;
-        if (i + 1 < n) {
-          ASSERT_EQ(got[i + 1], v * f) << "seed " << seed << ", draw " << i + 1 << " of " << n;
-        }
-      }
-    }
-  }
+// The ziggurat's normals are standard normals: their empirical distribution is within the
+// Kolmogorov-Smirnov bound of the normal's (1.63 / sqrt(n), the 1 % level), tails included, and
+// neighbours are uncorrelated (its layer and its point come from separate bits of a draw).
+TEST(Rng, ZigguratNormalsAreStandardNormals) {
   Rng r(7);
-  std::vector<double> z(400000);
-  r.normalPairs(z.data(), z.size());
-  double m = 0, m2 = 0, cross = 0;
-  for (std::size_t i = 0; i < z.size(); i += 2) {
-    m += z[i] + z[i + 1];
-    m2 += z[i] * z[i] + z[i + 1] * z[i + 1];
-    cross += z[i] * z[i + 1];
+  std::vector<double> z(1000000);
+  r.zigguratNormals(z.data(), 250000);  // in several batches, as the lidar draws them
+  r.zigguratNormals(z.data() + 250000, 750000);
+  double m = 0, m2 = 0, m4 = 0, lag = 0;
+  int beyond3 = 0, beyond4 = 0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    m += z[i];
+    m2 += z[i] * z[i];
+    m4 += z[i] * z[i] * z[i] * z[i];
+    if (i > 0) lag += z[i] * z[i - 1];
+    beyond3 += std::abs(z[i]) > 3.0 ? 1 : 0;
+    beyond4 += std::abs(z[i]) > 4.0 ? 1 : 0;
   }
-  const double count = static_cast<double>(z.size());
-  EXPECT_NEAR(m / count, 0.0, 0.01);
-  EXPECT_NEAR(m2 / count, 1.0, 0.01);
-  EXPECT_NEAR(cross / (0.5 * count), 0.0, 0.01);
+  const double n = static_cast<double>(z.size());
+  EXPECT_NEAR(m / n, 0.0, 0.005);
+  EXPECT_NEAR(m2 / n, 1.0, 0.005);
+  EXPECT_NEAR(m4 / n, 3.0, 0.05);
+  EXPECT_NEAR(lag / n, 0.0, 0.005);
+  EXPECT_NEAR(beyond3 / n, 0.0026998, 0.0003);  // 2 (1 - Phi(3))
+  EXPECT_NEAR(beyond4 / n, 6.334e-5, 0.00004);  // 2 (1 - Phi(4)): the tail beyond r is drawn
+  std::sort(z.begin(), z.end());
+  double ks = 0.0;
+  for (std::size_t i = 0; i < z.size(); i += 97) {
+    const double cdf = 0.5 * std::erfc(-z[i] / std::sqrt(2.0));
+    ks = std::max({ks, std::abs(cdf - i / n), std::abs(cdf - (i + 1) / n)});
+  }
+  EXPECT_LT(ks, 1.63 / std::sqrt(n));
+  // The same seed, the same numbers.
+  Rng a(11), b(11);
+  std::vector<double> x(1000), y(1000);
+  a.zigguratNormals(x.data(), x.size());
+  b.zigguratNormals(y.data(), y.size());
+  EXPECT_EQ(x, y);
 }

@@ -336,7 +336,7 @@ TEST(WorldPhysics, GoldenHashOfAFixedDrive) {
     const char* platform;
   };
   constexpr Golden kGoldens[] = {
-      {0x91e549485aa5b635ull, 0x8ef2a293fae9a434ull, "AMD EPYC, glibc 2.36, Debian 12"},
+      {0x91e549485aa5b635ull, 0x6bbbed112cdeaf7bull, "AMD EPYC, glibc 2.36, Debian 12"},
   };
   // The vanishing door: its golden predates hinged leaves, and the model is kept as it was.
   World world(tmprl::test::twoRooms("door_model: vanish\n"), 2026, {});

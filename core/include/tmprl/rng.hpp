@@ -22,11 +22,12 @@ class Rng {
   std::uint64_t below(std::uint64_t n);  ///< uniform integer in [0, n), n > 0
   double normal();                       ///< standard normal
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
-  /// n standard normals into out, both of the polar method's variates of each accepted pair
-  /// (u f, v f with f = sqrt(-2 ln s / s)), the last pair's second dropped when n is odd: half
-  /// the draws, logarithms and roots of n calls of normal(). For a stream that ends with the
-  /// batch, such as a lidar scan's noise (seeds::lidarScan), whose second variate is no hidden state.
-  void normalPairs(double* out, std::size_t n);
+  /// n standard normals into out by Marsaglia and Tsang's ziggurat (128 layers): one 64-bit draw
+  /// each, its low 7 bits choosing the layer and its high 32 the point (so the two are
+  /// independent), with a logarithm or an exponential only in the wedges and the tail, about one
+  /// draw in forty. Faster than normal() by several times and not the same numbers: for a
+  /// lidar scan's noise (docs/simulation.md, "Lidar").
+  void zigguratNormals(double* out, std::size_t n);
 
  private:
   std::uint64_t s_[4];

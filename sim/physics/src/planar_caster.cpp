@@ -139,9 +139,10 @@ void addRangeNoise(const LidarSpec& spec, Rng& rng, std::vector<float>& ranges) 
   std::size_t returns = 0;
   for (float r : ranges) returns += r < spec.range_max ? 1 : 0;
   if (returns == 0) return;
-  // One normal per return, in ray order, both variates of each of the polar method's pairs.
-  std::vector<double> noise(returns);
-  rng.normalPairs(noise.data(), returns);
+  // One normal per return, in ray order, from the ziggurat.
+  thread_local std::vector<double> noise;
+  noise.resize(returns);
+  rng.zigguratNormals(noise.data(), returns);
   std::size_t k = 0;
   for (auto& r : ranges) {
     if (r >= spec.range_max) continue;
