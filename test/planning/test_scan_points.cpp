@@ -68,6 +68,39 @@ TEST(ScanPoints, WithinGivesEveryReturnInReachBitForBitAndInRayOrder) {
   }
 }
 
+// Asked for the returns ahead, from the scan's own pose or any other, the lazy points leave out
+// none that lies ahead ((q - c) . heading > 0), and from the scan's pose they leave out the rays
+// clearly behind before computing them.
+TEST(ScanPoints, WithinAheadLeavesOutNoReturnAhead) {
+  tmprl::Rng rng(12);
+  std::size_t asked_from_scan = 0, left_out = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const LidarScan scan = randomScan(rng);
+    LazyScanPoints lazy;
+    lazy.reset(scan);
+    for (int query = 0; query < 4; ++query) {
+      const bool own = query % 2 == 0;
+      const tmprl::world::Pose2 at =
+          own ? scan.pose
+              : tmprl::world::Pose2{scan.pose.position + Vec2(rng.uniform(-1, 1), rng.uniform(-1, 1)),
+                                    rng.uniform(-3.2, 3.2)};
+      const double radius = rng.uniform(0.1, 6.0);
+      const std::vector<Vec2> every = lazy.within(at.position, radius);
+      const std::vector<Vec2> ahead = lazy.withinAhead(at.position, radius, at.yaw);
+      for (const Vec2& q : every) {
+        if ((q - at.position).dot(at.heading()) <= 0.0) continue;
+        EXPECT_TRUE(std::any_of(ahead.begin(), ahead.end(), [&](const Vec2& g) { return sameBits(g, q); }))
+            << "a return ahead was left out";
+      }
+      if (own) {
+        ++asked_from_scan;
+        left_out += every.size() - ahead.size();
+      }
+    }
+  }
+  EXPECT_GT(left_out, asked_from_scan) << "from the scan's own pose, returns behind are left out";
+}
+
 TEST(ScanPoints, PurePursuitAskingByAreaDecidesAsWithEveryReturn) {
   tmprl::Rng rng(5);
   int blocked = 0, changed = 0;
