@@ -217,12 +217,17 @@ void ObstacleField::checkDoors(const DoorSet& open) const {
       "a DoorSet of " + std::to_string(open.size()) + " doors for a field of " + std::to_string(doors_));
 }
 
+// The bucket that lists every core within max_radius of p (outside the grid, none is).
+int ObstacleField::bucketOf(const Vec2& p) const {
+  const int ix = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / bucket_)), 0, nx_ - 1);
+  const int iy = std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / bucket_)), 0, ny_ - 1);
+  return bucketIndex(ix, iy);
+}
+
 double ObstacleField::clearance(const Vec2& p, const DoorSet& open, double cap) const {
   checkDoors(open);
   if (cap > max_radius_) throw std::invalid_argument("ObstacleField: clearance cap above max_radius");
-  const int ix = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / bucket_)), 0, nx_ - 1);
-  const int iy = std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / bucket_)), 0, ny_ - 1);
-  const int b = bucketIndex(ix, iy);
+  const int b = bucketOf(p);
   double best = cap;
   for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) {
     const Core& c = cores_[items_[i]];
@@ -235,9 +240,7 @@ double ObstacleField::clearance(const Vec2& p, const DoorSet& open, double cap) 
 bool ObstacleField::pointFree(const Vec2& p, double radius, const DoorSet& open) const {
   checkDoors(open);
   if (radius > max_radius_) throw std::invalid_argument("ObstacleField: clearance cap above max_radius");
-  const int ix = std::clamp(static_cast<int>(std::floor((p.x() - origin_.x()) / bucket_)), 0, nx_ - 1);
-  const int iy = std::clamp(static_cast<int>(std::floor((p.y() - origin_.y()) / bucket_)), 0, ny_ - 1);
-  const int b = bucketIndex(ix, iy);
+  const int b = bucketOf(p);
   for (std::uint32_t i = start_[b]; i < start_[b + 1]; ++i) {
     const Core& c = cores_[items_[i]];
     if (present(c, open) && !c.clearlyBeyond(p, p, radius) && c.distance(p) < radius) return false;

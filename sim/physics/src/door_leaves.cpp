@@ -226,16 +226,21 @@ void DoorLeaves::stepLeaf(const LeafContext& at, int d) {
   }
 }
 
+// Whether p is ahead of the leaf: on the side it turns toward.
+bool DoorLeaves::turnsToward(int d, const Vec2& p) const {
+  const Leaf& leaf = leaves_[d];
+  const double heading = leaf.target > leaf.angle ? 1.0 : -1.0;
+  return heading * (spec_.doors[d].angleAboutHinge(p) - leaf.angle) > 0.0;
+}
+
 // Whether turning the leaf on to `next` would bring it within touch of a robot or a person ahead
 // of it (on the side it turns toward; one behind it does not stop it).
 bool DoorLeaves::blockedAhead(const LeafContext& at, int d, double next) const {
   const auto& spec = spec_.doors[d];
-  const Leaf& leaf = leaves_[d];
-  const double heading = leaf.target > leaf.angle ? 1.0 : -1.0;
   const double pad = 0.5 * spec.thickness + kLeafTouch;
   auto stops = [&](const Vec2& p, double radius) {
-    return withinReach(spec, p, radius + pad) && heading * (spec.angleAboutHinge(p) - leaf.angle) > 0.0 &&
-           spec.distanceToSweep(p, leaf.angle, next) < radius + pad;
+    return withinReach(spec, p, radius + pad) && turnsToward(d, p) &&
+           spec.distanceToSweep(p, leaves_[d].angle, next) < radius + pad;
   };
   for (const RobotDisc& r : at.robots)
     if (stops(r.position, r.radius)) return true;
@@ -250,12 +255,10 @@ bool DoorLeaves::blockedAhead(const LeafContext& at, int d, double next) const {
 bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
   const auto& spec = spec_.doors[d];
   const Leaf& leaf = leaves_[d];
-  const double heading = leaf.target > leaf.angle ? 1.0 : -1.0;
-  auto ahead = [&](const Vec2& p) { return heading * (spec.angleAboutHinge(p) - leaf.angle) > 0.0; };
   bool touched = false;
   for (std::size_t r = 0; r < at.bodies.size() && !touched; ++r)
     if (withinReach(spec, at.robots[r].position, at.robots[r].radius + spec.thickness + kLeafTouch) &&
-        ahead(at.robots[r].position))
+        turnsToward(d, at.robots[r].position))
       forEachContact(at.bullet.dispatcher, at.bodies[r], [&](const btCollisionObject* other, double closest) {
         if (other == at.bullet.doors[d] && closest <= kLeafTouch) touched = true;
       });
@@ -263,7 +266,7 @@ bool DoorLeaves::touchedAhead(const LeafContext& at, int d) const {
     const Vec2 h = spec.hinge(), tip = h + spec.width * spec.leafDirection(leaf.angle);
     for (const auto& w : at.people->walkers())
       if (w.present() && withinReach(spec, w.position, w.body.radius + spec.thickness + kLeafTouch) &&
-          ahead(w.position) &&
+          turnsToward(d, w.position) &&
           world::distanceToSegment(w.position, h, tip) < w.body.radius + 0.5 * spec.thickness + kLeafTouch)
         touched = true;
   }

@@ -81,6 +81,7 @@ class DoorLeaves {
   void stepLeaf(const LeafContext& at, int door);
   bool touchedAhead(const LeafContext& at, int door) const;
   bool blockedAhead(const LeafContext& at, int door, double next) const;
+  bool turnsToward(int door, const Vec2& p) const;
   void closer(const LeafContext& at, int door);
   void startSwing(BulletWorld& bullet, int door, double target);
   void putOnHinge(BulletWorld& bullet, int door);

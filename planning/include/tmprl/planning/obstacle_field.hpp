@@ -116,6 +116,7 @@ class ObstacleField {
   }
   void checkDoors(const DoorSet& open) const;
   int bucketIndex(int ix, int iy) const { return iy * nx_ + ix; }
+  int bucketOf(const Vec2& p) const;
   template <class Visit>
   bool visitAlong(const Vec2& a, const Vec2& b, Visit&& visit) const;
 
