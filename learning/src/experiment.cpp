@@ -150,7 +150,7 @@ std::string trajectoryFile(const ExperimentConfig& c, const std::string& dir, co
     if (c.agentName(i) == agent) index = i;
   if (index < 0) throw std::invalid_argument("the experiment has no agent " + agent);
   const std::string job = c.jobName(index * c.runs + run);
-  return (fs::path(dir) / "trajectories" / fmt::format("{}-ep{:04d}.csv", job, episode)).string();
+  return episodeFile(fs::path(dir) / "trajectories", job, episode, "csv").string();
 }
 
 std::string recordingFile(const ExperimentConfig& c, const std::string& dir, const std::string& agent,

@@ -334,7 +334,7 @@ class FleetDays {
   }
 
   std::filesystem::path recordingFile(int episode) const {
-    return job_.recordings / fmt::format("{}-ep{:04d}.rec", job_.job_name, episode);
+    return episodeFile(job_.recordings, job_.job_name, episode, "rec");
   }
 
   // What an episode leaves to draw, as a one-robot job's do (job.cpp): a plan's first execution
@@ -361,10 +361,8 @@ class FleetDays {
 
   void draw(int episode, const world::Trajectory& samples, const world::PeopleRecord& people) const {
     if (job_.trajectories.empty()) return;  // the job draws nothing
-    const std::filesystem::path file =
-        job_.trajectories / fmt::format("{}-ep{:04d}.csv", job_.job_name, episode);
-    world::writeTrajectoryCsv(file.string(), samples);
-    if (job_.people) world::writePeopleCsv(peopleFile(file.string()), people);
+    writeDrawnDrive(episodeFile(job_.trajectories, job_.job_name, episode, "csv"), samples,
+                    job_.people ? &people : nullptr);
   }
 
   void endEpisode(int r, ActionStatus outcome) {

@@ -287,14 +287,12 @@ class Job {
   // The drive of each plan's first execution in this job, and of the job's last episode, are
   // `drawn`; their recordings are kept as the config's `record` says ("drawn": run 0's).
   void keep(const EpisodeEnd& end, bool drawn) {
-    if (drawn) {
-      const fs::path file = trajectories_ / fmt::format("{}-ep{:04d}.csv", name_, episode_);
-      world::writeTrajectoryCsv(file.string(), samples_);
-      if (has_people_) world::writePeopleCsv(peopleFile(file.string()), people_);
-    }
+    if (drawn)
+      writeDrawnDrive(episodeFile(trajectories_, name_, episode_, "csv"), samples_,
+                      has_people_ ? &people_ : nullptr);
     if (mayKeepRecordings() && (drawn || c_.record == "all")) {
       recorder_.end(world_, toString(end.outcome));
-      recorder_.write(recordings_ / fmt::format("{}-ep{:04d}.rec", name_, episode_));
+      recorder_.write(episodeFile(recordings_, name_, episode_, "rec"));
     }
   }
 
@@ -329,6 +327,16 @@ JobContext::JobContext(const ExperimentConfig& c) : config(c), spec(experimentWo
 JobEnd runJob(const JobContext& ctx, int job, planning::MotionPlanner& motion, const fs::path& parts,
               std::atomic<int>& budget, std::atomic<int>& episodes_done) {
   return Job(ctx, job, motion, parts, budget, episodes_done).run();
+}
+
+fs::path episodeFile(const fs::path& dir, const std::string& job, int episode, const char* ext) {
+  return dir / fmt::format("{}-ep{:04d}.{}", job, episode, ext);
+}
+
+void writeDrawnDrive(const fs::path& file, const world::Trajectory& samples,
+                     const world::PeopleRecord* people) {
+  world::writeTrajectoryCsv(file.string(), samples);
+  if (people) world::writePeopleCsv(peopleFile(file.string()), *people);
 }
 
 }  // namespace tmprl::learning

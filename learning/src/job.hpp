@@ -12,6 +12,7 @@
 #include "tmprl/learning/experiment_config.hpp"
 #include "tmprl/planning/motion_planner.hpp"
 #include "tmprl/planning/symbolic_domain.hpp"
+#include "tmprl/world/trajectory.hpp"
 #include "tmprl/world/world_spec.hpp"
 
 namespace tmprl::learning {
@@ -36,5 +37,14 @@ struct JobEnd {
 };
 JobEnd runJob(const JobContext& context, int job, planning::MotionPlanner& motion,
               const std::filesystem::path& parts, std::atomic<int>& budget, std::atomic<int>& episodes_done);
+
+/// An episode's file in one of a job's folders: DIR/JOB-epNNNN.EXT (trajectories/ for "csv",
+/// recordings/ for "rec"), for one robot's jobs and a fleet's alike.
+std::filesystem::path episodeFile(const std::filesystem::path& dir, const std::string& job, int episode,
+                                  const char* ext);
+/// A drawn drive: its poses into `file`, and, given `people`, everyone present beside it
+/// (peopleFile(file)).
+void writeDrawnDrive(const std::filesystem::path& file, const world::Trajectory& samples,
+                     const world::PeopleRecord* people);
 
 }  // namespace tmprl::learning
