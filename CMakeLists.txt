@@ -64,15 +64,16 @@ add_library(tmprl_ompl INTERFACE)
 target_include_directories(tmprl_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 target_link_libraries(tmprl_ompl INTERFACE ${OMPL_LIBRARY})
 
-# Off-screen rendering and models: OSMesa, FreeType, libpng, assimp.
+# Off-screen rendering and models: Cairo (maps), OSMesa (perspective views, in a module loaded
+# on first use: sim/render/CMakeLists.txt), FreeType, libpng, assimp.
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 find_package(assimp REQUIRED)
 add_library(tmprl_render_deps INTERFACE)
-target_include_directories(tmprl_render_deps SYSTEM INTERFACE ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(tmprl_render_deps INTERFACE ${OSMESA_LINK_LIBRARIES} Freetype::Freetype PNG::PNG assimp::assimp)
+target_link_libraries(tmprl_render_deps INTERFACE PkgConfig::CAIRO Freetype::Freetype PNG::PNG assimp::assimp ${CMAKE_DL_LIBS})
 
 add_library(tmprl_bullet INTERFACE)
 target_include_directories(tmprl_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})

@@ -53,6 +53,7 @@ gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
 add_executable(test_render render/test_renderer.cpp)
 target_link_libraries(test_render PRIVATE tmprl::render GTest::gtest GTest::gtest_main)
+add_dependencies(test_render tmprl_render_gl)
 target_include_directories(test_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_render PRIVATE
   TMPRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,6 +2,7 @@
 # subcommand, bench/ one file per benchmark, media/ the pictures, the replays (viewer page, video).
 add_executable(tmprl
   tmprl/main.cpp
+  tmprl/child_process.cpp
   # One subcommand per file.
   tmprl/commands/cmd_bench.cpp
   tmprl/commands/cmd_check.cpp
@@ -41,4 +42,5 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswsc
 target_link_libraries(tmprl PRIVATE PkgConfig::FFMPEG)
 target_link_libraries(tmprl PRIVATE tmprl::learning tmprl::planning tmprl::sim tmprl::render tmprl::world tmprl_reference_grid tmprl_reference_paths
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+add_dependencies(tmprl tmprl_render_gl)  # loaded by its first perspective picture
 target_compile_definitions(tmprl PRIVATE TMPRL_SOURCE_DATA_DIR="${TMPRL_SOURCE_DATA_DIR}")

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libbullet-dev libompl-dev libboost-dev libeigen3-dev libassimp-dev
-  libosmesa6-dev libgl-dev libfreetype-dev fonts-dejavu-core
+  libcairo2-dev libosmesa6-dev libgl-dev libfreetype-dev fonts-dejavu-core   # maps; perspective views
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libpng-dev gringo python3 python3-matplotlib

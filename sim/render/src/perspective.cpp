@@ -1,12 +1,17 @@
 // A lit perspective snapshot: the floor, walls, obstacles and closed doors extruded to their
 // heights, the people, the robot by its mesh (or a cylinder), its trail on the floor, from behind and above.
+// Drawn with OSMesa, in the module libtmprl_render_gl.so, which the renderer loads on first use
+// (renderer_impl.hpp).
+#include <GL/osmesa.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "renderer_impl.hpp"
+#include "gl_draw.hpp"
+#include "perspective_view.hpp"
 
 namespace tmprl::render {
 namespace {
@@ -69,12 +74,30 @@ void drawRobot(const PerspectiveScene& scene) {
   glPopMatrix();
 }
 
-}  // namespace
+// An OSMesa context and its frame.
+class GlPerspective final : public PerspectiveView {
+ public:
+  GlPerspective(int width, int height)
+      : context_(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr)),
+        buffer_(4u * width * height),
+        width_(width),
+        height_(height) {
+    if (!context_) throw std::runtime_error("OSMesa could not create a context (libosmesa6)");
+  }
+  ~GlPerspective() override { OSMesaDestroyContext(context_); }
+  GlPerspective(const GlPerspective&) = delete;
+  GlPerspective& operator=(const GlPerspective&) = delete;
+  Image draw(const PerspectiveScene& scene) override;
 
-Image Renderer::perspective(const PerspectiveScene& scene) {
-  if (!scene.world) throw std::invalid_argument("Renderer: no world");
+ private:
+  OSMesaContext context_;
+  std::vector<std::uint8_t> buffer_;
+  int width_, height_;
+};
+
+Image GlPerspective::draw(const PerspectiveScene& scene) {
   const WorldSpec& w = *scene.world;
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
+  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
     throw std::runtime_error("OSMesa could not make its context current");
   glViewport(0, 0, width_, height_);
   glMatrixMode(GL_PROJECTION);
@@ -153,9 +176,12 @@ Image Renderer::perspective(const PerspectiveScene& scene) {
   glDisable(GL_LIGHTING);
   glDisable(GL_COLOR_MATERIAL);
 
-  Image img = readBack(impl_->buffer, width_, height_);
-  if (!scene.title.empty()) impl_->font.draw(img, kPad, kTitle - 8, scene.title, 18, {20, 20, 20, 255});
-  return img;
+  return readBack(buffer_, width_, height_);
 }
 
+}  // namespace
 }  // namespace tmprl::render
+
+extern "C" tmprl::render::PerspectiveView* tmprl_render_gl_make_perspective_view(int width, int height) {
+  return new tmprl::render::GlPerspective(width, height);
+}

@@ -1,7 +1,6 @@
 // The top-down map: regions, walls, obstacles and doors by state, drives with start and end
-// marks, landmarks, a scan's hits, the people, the robot; then names, the title and the legend as text.
-#include <GL/osmesa.h>
-
+// marks, landmarks, a scan's hits, the people, the robot, drawn with Cairo (map_painter.hpp); then
+// names, the title and the legend as text.
 #include <algorithm>
 #include <stdexcept>
 
@@ -41,23 +40,6 @@ MapTransform fit(const WorldSpec& w, const std::optional<std::pair<Vec2, Vec2>>&
   return t;
 }
 
-// Pixel coordinates, y down, flat colours with blending, a white frame.
-void beginFlat(int width, int height) {
-  glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, height, 0, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glClearColor(1, 1, 1, 1);
-  glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-}
-
 }  // namespace
 
 double SceneMoment::leafAngle(std::size_t d) const {
@@ -76,7 +58,7 @@ void drawStructure(const MapPainter& paint, const TopDownScene& scene) {
                           : r.kind == "corridor" ? Palette::corridor
                                                  : Palette::floor);
   }
-  for (const auto& r : w.regions) paint.outline(r.polygon, kRegionOutline, 1.0f);
+  for (const auto& r : w.regions) paint.outline(r.polygon, kRegionOutline, 1.0);
   for (const auto& b : wallBoxes(w)) paint.quad(b, Palette::wall);
   for (const auto& o : w.obstacles) {
     if (o.shape == ObstacleSpec::Shape::Box)
@@ -95,12 +77,12 @@ void drawStructure(const MapPainter& paint, const TopDownScene& scene) {
       // A hinged leaf off its frame: the doorway pale, the sweep's rim faint, the leaf at its
       // angle (green once open, amber while it moves or stands stopped short).
       const double angle = scene.leafAngle(d);
-      paint.fill(Polygon(c.begin(), c.end()), open ? Palette::door_open : Palette::door_moving, 0.25f);
+      paint.fill(Polygon(c.begin(), c.end()), open ? Palette::door_open : Palette::door_moving, 0.25);
       std::vector<Vec2> rim;
       for (int k = 0; k <= kRimSegments; ++k)
         rim.push_back(door.hinge() +
                       door.width * door.leafDirection(door.swing.open_angle * k / kRimSegments));
-      paint.polyline(rim, kSweepRim, 1.0f, 1.0f);
+      paint.polyline(rim, kSweepRim, 1.0, 1.0);
       const Pose2 leaf = door.leafPose(angle);
       paint.quad(rectCorners(leaf.position, leaf.heading(), 0.5 * door.width,
                              std::max(0.5 * door.thickness, min_half_thickness)),
@@ -109,8 +91,8 @@ void drawStructure(const MapPainter& paint, const TopDownScene& scene) {
     }
     if (open) {
       // An open door: its doorway outlined, with a pale fill, so the way through shows.
-      paint.fill(Polygon(c.begin(), c.end()), Palette::door_open, 0.35f);
-      paint.outline(Polygon(c.begin(), c.end()), Palette::door_open, 2.0f);
+      paint.fill(Polygon(c.begin(), c.end()), Palette::door_open, 0.35);
+      paint.outline(Polygon(c.begin(), c.end()), Palette::door_open, 2.0);
     } else {
       paint.quad(c, Palette::door_closed);
     }
@@ -119,17 +101,15 @@ void drawStructure(const MapPainter& paint, const TopDownScene& scene) {
 
 void drawPaths(const MapPainter& paint, const std::vector<LabelledPath>& paths) {
   const double mark = paint.transform().metres(kMarkRadius);
-  glEnable(GL_LINE_SMOOTH);
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const auto& t = paths[i];
     const Rgba c = t.colour.value_or(Palette::trajectory(i));
-    paint.polyline(t.points, c, 3.0f, 0.9f);
+    paint.polyline(t.points, c, 3.0, 0.9);
     if (!t.points.empty()) {
       paint.fill(circle(t.points.front(), mark, 16), c);
-      paint.outline(circle(t.points.back(), mark, 16), c, 2.0f);
+      paint.outline(circle(t.points.back(), mark, 16), c, 2.0);
     }
   }
-  glDisable(GL_LINE_SMOOTH);
 }
 
 void drawMarks(const MapPainter& paint, const TopDownScene& scene) {
@@ -148,40 +128,32 @@ void drawMarks(const MapPainter& paint, const TopDownScene& scene) {
         if (d.reachable[k])
           paint.fill(arrow, Palette::door_closed);
         else
-          paint.outline(arrow, Palette::door_closed, 1.5f);
+          paint.outline(arrow, Palette::door_closed, 1.5);
       }
-  if (scene.scan && scene.scan_rays) {  // faint rays from the sensor to each hit
-    glLineWidth(1.0f);
-    colour(Palette::scan, 0.18f);
-    glBegin(GL_LINES);
-    for (int i = 0; i < static_cast<int>(scene.scan->ranges.size()); ++i)
-      if (scene.scan->ranges[i] < scene.scan->range_max) {
-        paint.vertex(scene.scan->pose.position);
-        paint.vertex(scene.scan->point(i));
-      }
-    glEnd();
-  }
   if (scene.scan) {
-    glPointSize(3.0f);
-    colour(Palette::scan);
-    glBegin(GL_POINTS);
-    for (int i = 0; i < static_cast<int>(scene.scan->ranges.size()); ++i)
-      if (scene.scan->ranges[i] < scene.scan->range_max) paint.vertex(scene.scan->point(i));
-    glEnd();
+    const LidarScan& scan = *scene.scan;
+    std::vector<Vec2> hits;
+    for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
+      if (scan.ranges[i] < scan.range_max) hits.push_back(scan.point(i));
+    if (scene.scan_rays) {
+      // What the scan saw, shaded faintly: the sensor, then each ray's hit in ray order (a ray
+      // with none goes back to the sensor). One star-shaped polygon, where a stroke per ray
+      // would cost more than the rest of the map.
+      Polygon seen{scan.pose.position};
+      for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
+        seen.push_back(scan.ranges[i] < scan.range_max ? scan.point(i) : scan.pose.position);
+      paint.fill(seen, Palette::scan, 0.18);
+    }
+    paint.dots(hits, Palette::scan, 3.0);
   }
   for (const auto& p : scene.people) {
-    paint.fill(circle(p.position, p.radius, 20), Palette::person, 0.85f);
-    paint.outline(circle(p.position, p.radius, 20), Palette::background, 1.0f);
+    paint.fill(circle(p.position, p.radius, 20), Palette::person, 0.85);
+    paint.outline(circle(p.position, p.radius, 20), Palette::background, 1.0);
   }
   auto robot = [&](const Pose2& at, double fr, const Rgba& c) {
-    paint.fill(circle(at.position, fr), c, 0.5f);
-    paint.outline(circle(at.position, fr), c, 2.0f);
-    glLineWidth(2.0f);
-    colour(Palette::wall);
-    glBegin(GL_LINES);
-    paint.vertex(at.position);
-    paint.vertex(at.position + fr * at.heading());
-    glEnd();
+    paint.fill(circle(at.position, fr), c, 0.5);
+    paint.outline(circle(at.position, fr), c, 2.0);
+    paint.segment(at.position, at.position + fr * at.heading(), Palette::wall, 2.0);
   };
   for (std::size_t r = 0; r < scene.fleet.size(); ++r) {
     const int n = static_cast<int>(r);
@@ -241,15 +213,14 @@ void drawText(Image& img, Font& font, const MapTransform& t, const TopDownScene&
 
 Image Renderer::topDown(const TopDownScene& scene) {
   if (!scene.world) throw std::invalid_argument("Renderer: no world");
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
-    throw std::runtime_error("OSMesa could not make its context current");
   impl_->map = fit(*scene.world, scene.view, width_, height_);
-  beginFlat(width_, height_);
-  const MapPainter paint(impl_->map, height_);
+  cairo_t* cr = impl_->canvas.begin();
+  const MapPainter paint(cr, impl_->map);
   drawStructure(paint, scene);
   drawPaths(paint, scene.trajectories);
   drawMarks(paint, scene);
-  Image img = readBack(impl_->buffer, width_, height_);
+  cairo_destroy(cr);
+  Image img = impl_->canvas.image();
   drawText(img, impl_->font, impl_->map, scene);
   return img;
 }

@@ -184,7 +184,7 @@ void reproduce(const ReproduceArgs& args, const fs::path& out) {
     // One episode per agent to watch: the last of run 0, as a video (10x) and a viewer page.
     const auto t_replays = std::chrono::steady_clock::now();
     writeAgentReplays(learning::loadExperimentConfig((out / "main" / "config.yaml").string()), out / "main",
-                      out);
+                      out, threads);
     timing["replays_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_replays).count();
   }
   if (!sc.transfer_config.empty()) {

@@ -7,12 +7,11 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <memory>
 #include <sstream>
 #include <stdexcept>
 
+#include "child_process.hpp"
 #include "commands.hpp"
-#include "tmprl/render/mesh.hpp"
 #include "tmprl/world/trajectory.hpp"
 #include "tmprl/world/world_loader.hpp"
 
@@ -61,21 +60,32 @@ void drawEpisode(render::Renderer& renderer, const world::WorldSpec& spec, const
   render::writePng(png, renderer.topDown(one));
 }
 
-// A perspective snapshot halfway through a recorded episode.
-void drawSnapshot(render::Renderer& renderer, const world::WorldSpec& spec, const std::string& file,
-                  const std::string& png) {
+// A perspective snapshot halfway through a recorded episode, drawn by `tmprl render
+// --perspective` as a child process: the perspective renderer loads OSMesa and LLVM (some 60 MB
+// resident), which then stay with the process that loaded them.
+void drawSnapshot(const ExperimentConfig& c, const std::string& file, const std::string& png) {
   const world::Trajectory t = world::readTrajectoryCsv(file);
   const double at = t.empty() ? 0.0 : 0.5 * t.back().t;
-  std::unique_ptr<render::Mesh> mesh;
-  if (!spec.robot.mesh.empty()) mesh = std::make_unique<render::Mesh>(render::loadMesh(spec.robot.mesh));
-  render::PerspectiveScene snap;
-  snap.world = &spec;
-  snap.robot = world::poseAt(t, at);
-  snap.robot_mesh = mesh.get();
-  snap.trail = render::LabelledPath{world::positions(t), "", std::nullopt};
-  snap.people = peopleFiguresBeside(spec, file, at);
-  snap.title = fmt::format("t = {:.1f} s", at);
-  render::writePng(png, renderer.perspective(snap));
+  std::vector<std::string> args{"render",
+                                c.world,
+                                "--trajectory",
+                                file,
+                                "--perspective",
+                                "--at",
+                                fmt::format("{:.17g}", at),
+                                "--title",
+                                fmt::format("t = {:.1f} s", at),
+                                "--width",
+                                std::to_string(kMapWidth),
+                                "--height",
+                                std::to_string(kMapHeight),
+                                "--out",
+                                png};
+  if (const std::string people = learning::peopleFile(file); fs::exists(people)) {
+    args.push_back("--people");
+    args.push_back(people);
+  }
+  runSelf(args, "the perspective snapshot " + png);
 }
 
 }  // namespace
@@ -147,7 +157,7 @@ std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const
   }
   if (!last_file.empty()) {
     written.push_back((images / "snapshot.png").string());
-    drawSnapshot(renderer, spec, last_file, written.back());
+    drawSnapshot(c, last_file, written.back());
   }
   return written;
 }

@@ -58,7 +58,11 @@ long writeReplayVideo(const Recording& recording, const ReplayView& view, const 
 /// For each agent of an experiment's results in `dir`: the last episode of run 0, from its
 /// recording, as replays/AGENT.mp4 (10x, top view) and replays/AGENT.html under `out`.
 /// Agents without that recording are skipped. Returns how many were written.
+///
+/// Each agent's replay is a `tmprl replay` of its own (this program again, as a child process),
+/// at most `parallel` at a time: a video's encoder and frames (some 60 MB at 1280x720) are
+/// given back when it ends, not kept in the heap of the process that runs the experiments.
 int writeAgentReplays(const learning::ExperimentConfig& config, const std::filesystem::path& dir,
-                      const std::filesystem::path& out);
+                      const std::filesystem::path& out, int parallel = 1);
 
 }  // namespace tmprl::cli

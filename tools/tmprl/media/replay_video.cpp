@@ -1,5 +1,7 @@
 // The video of `tmprl replay --video` (and --gif): a recording drawn frame by frame off-screen
-// (OSMesa) and encoded in-process (video.cpp). Frame k shows simulated time k * speed / fps.
+// (the renderer's map, or its perspective view) and encoded in-process (video.cpp). Frame k
+// shows simulated time k * speed / fps. An experiment's replays are each such a command, run
+// as a child process (writeAgentReplays).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "child_process.hpp"
 #include "commands.hpp"
 #include "media/replay.hpp"
 #include "media/video.hpp"
@@ -160,7 +163,7 @@ long writeReplayVideo(const Recording& r, const ReplayView& view, const std::str
 }
 
 int writeAgentReplays(const learning::ExperimentConfig& c, const std::filesystem::path& dir,
-                      const std::filesystem::path& out) {
+                      const std::filesystem::path& out, int parallel) {
   // Run 0's last episode of each agent, from episodes.csv (a deployment's count varies).
   std::map<std::string, int> last;
   std::ifstream csv(dir / "episodes.csv");
@@ -174,15 +177,27 @@ int writeAgentReplays(const learning::ExperimentConfig& c, const std::filesystem
     std::getline(fields, episode, ',');
     if (run == "0") last[agent] = std::max(last[agent], std::stoi(episode));
   }
+  std::filesystem::create_directories(out / "replays");
+  std::vector<std::pair<pid_t, std::string>> running;  // (child, agent)
+  std::vector<std::string> failed;
+  auto reap = [&] {
+    if (!exitedWell(running.front().first)) failed.push_back(running.front().second);
+    running.erase(running.begin());
+  };
   int written = 0;
   for (const auto& [agent, episode] : last) {
     const std::filesystem::path rec = learning::recordingFile(c, dir.string(), agent, 0, episode);
     if (!std::filesystem::exists(rec)) continue;
-    const Recording r = learning::readRecording(rec);
-    writeReplayVideo(r, ReplayView{}, (out / "replays" / (agent + ".mp4")).string(), 10.0, 30);
-    writeAtomically(out / "replays" / (agent + ".html"), replayHtml(r));
+    if (static_cast<int>(running.size()) >= std::max(1, parallel)) reap();
+    running.emplace_back(
+        startSelf({"replay", rec.string(), "--video", (out / "replays" / (agent + ".mp4")).string(), "--html",
+                   (out / "replays" / (agent + ".html")).string(), "--speed", "10", "--fps", "30"}),
+        agent);
     ++written;
   }
+  while (!running.empty()) reap();
+  if (!failed.empty())
+    throw ExitError(1, "the replay of " + failed.front() + " failed (tmprl replay, above)");
   return written;
 }
 

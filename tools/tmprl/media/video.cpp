@@ -105,6 +105,9 @@ VideoEncoder::VideoEncoder(const VideoOptions& options) : impl_(std::make_unique
     av_opt_set(m.codec->priv_data, "preset", "veryfast", 0);
     av_opt_set(m.codec->priv_data, "tune", "animation", 0);
     av_opt_set(m.codec->priv_data, "crf", "23", 0);
+    // A look-ahead of 3 frames, not veryfast's 10: x264 holds 20 MB less at 1280x720, and
+    // a replay's frames change little from one to the next.
+    av_opt_set(m.codec->priv_data, "x264-params", "rc-lookahead=3", 0);
   }
   if (m.format->oformat->flags & AVFMT_GLOBALHEADER) m.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   if ((rc = avcodec_open2(m.codec, enc, nullptr)) < 0) m.fail("cannot open the encoder", rc);
@@ -120,7 +123,7 @@ VideoEncoder::VideoEncoder(const VideoOptions& options) : impl_(std::make_unique
   m.frame->height = options.height;
   if ((rc = av_frame_get_buffer(m.frame, 0)) < 0) m.fail("frame buffer", rc);
   m.sws = sws_getContext(options.width, options.height, AV_PIX_FMT_RGBA, options.width, options.height,
-                         m.codec->pix_fmt, SWS_BILINEAR, nullptr, nullptr, nullptr);
+                         m.codec->pix_fmt, SWS_POINT, nullptr, nullptr, nullptr);
   if (!m.sws) m.fail("no colour conversion to the encoder's format", 0);
 }
 
