@@ -1,7 +1,6 @@
 #include "tmprl/learning/experiment.hpp"
 
 #include <fmt/format.h>
-#include <malloc.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
@@ -110,10 +109,6 @@ ExperimentReport runExperiment(const ExperimentConfig& c, const RunOptions& opti
         }
         const auto j0 = Clock::now();
         const JobEnd end = runJob(context, jobs[i], *motion, parts, budget, episodes_done);
-        // A job's worlds, episodes and recordings are freed by now; glibc keeps freed pages of
-        // each thread's arena resident unless asked, and over a long experiment the arenas'
-        // holes grew the process by twice its live heap (docs/performance.md).
-        malloc_trim(0);
         job_seconds[i] = {c.jobName(jobs[i]), secondsSince(j0)};
         if (!end.finished) return;  // interrupted
         ++jobs_done;

@@ -106,6 +106,42 @@ json scanJson(const RecordedScan& s) {
   return {{"t", fine(s.t)}, {"scan", ranges}, {"from", pose(s.from)}};
 }
 
+// A range rounded to the millimetre, as json(std::round(r * 1e3) / 1e3).dump() writes it: the
+// shortest decimal that reads back as that double, which for a whole number of millimetres m is
+// m / 1000 itself, written without trailing zeros but with at least one decimal ("10.0",
+// "3.25", "-0.0"). A scan's 360 ranges are most of a recording; formatted here, not through
+// a json array of doubles, writeRecording takes half the time (Recording.ScanLinesAreJsonDumps
+// checks the two agree).
+void appendMillimetres(std::string& out, double r) {
+  const double v = std::round(r * 1e3);
+  if (!std::isfinite(v) || std::abs(v) >= 1e12) {
+    out += json(v / 1e3).dump();
+    return;
+  }
+  const auto m = static_cast<long long>(std::abs(v));
+  if (std::signbit(v)) out += '-';
+  out += std::to_string(m / 1000);
+  out += '.';
+  const int frac = static_cast<int>(m % 1000);
+  const char digits[3] = {static_cast<char>('0' + frac / 100), static_cast<char>('0' + frac / 10 % 10),
+                          static_cast<char>('0' + frac % 10)};
+  int n = 3;
+  while (n > 1 && digits[n - 1] == '0') --n;
+  out.append(digits, static_cast<std::size_t>(n));
+}
+
+// scanJson(s).dump(), written directly (the keys in json's order: from, scan, t).
+std::string scanLine(const RecordedScan& s) {
+  std::string line = "{\"from\":" + pose(s.from).dump() + ",\"scan\":[";
+  line.reserve(line.size() + 6 * s.ranges.size() + 32);
+  for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+    if (i > 0) line += ',';
+    appendMillimetres(line, s.ranges[i]);
+  }
+  line += "],\"t\":" + json(fine(s.t)).dump() + "}";
+  return line;
+}
+
 json pathJson(const RecordedPath& p) {
   json pts = json::array();
   for (const auto& q : p.points) pts.push_back(point(q));
@@ -291,7 +327,7 @@ void writeRecording(const Recording& r, const fs::path& file) {
   std::size_t s = 0, p = 0;
   auto flushUpTo = [&](double t) {
     for (; p < r.paths.size() && r.paths[p].t <= t; ++p) out << pathJson(r.paths[p]).dump() << '\n';
-    for (; s < r.scans.size() && r.scans[s].t <= t; ++s) out << scanJson(r.scans[s]).dump() << '\n';
+    for (; s < r.scans.size() && r.scans[s].t <= t; ++s) out << scanLine(r.scans[s]) << '\n';
   };
   for (const auto& f : r.frames) {
     out << frameJson(f, r.header.people).dump() << '\n';

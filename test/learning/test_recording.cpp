@@ -218,3 +218,42 @@ TEST(Recording, AnExperimentsRecordingsEndWithTheActionStatusThatEndedThem) {
     EXPECT_NEAR(r.sim_time, row.sim_time, 1e-3);
   }
 }
+
+// writeRecording formats a scan's ranges itself, for speed: each scan line must be the very
+// text json gives for it (recordingJson's scans), whatever the ranges, to the byte.
+TEST(Recording, ScanLinesAreJsonDumps) {
+  Recording r;
+  r.header.title = "ranges";
+  r.frames.push_back({});
+  Rng rng(11);
+  std::vector<double> edge{0.0,    -0.0,   0.0004, 0.0005, 0.001, 0.01,  0.1,     0.999,
+                           1.0,    1.0005, 2.5,    3.2,    3.25,  3.217, 9.9995,  10.0,
+                           29.999, 30.0,   123.4,  1000.0, -0.25, -1.5,  -0.0004, 1e9 + 0.25};
+  RecordedScan first;
+  first.t = 0.0;
+  first.ranges = edge;
+  r.scans.push_back(first);
+  for (int k = 0; k < 200; ++k) {  // noisy ranges, and whole millimetres, centimetres and metres
+    RecordedScan s;
+    s.t = 0.0;
+    s.from = {{rng.uniform(-50, 50), rng.uniform(-50, 50)}, rng.uniform(-3.2, 3.2)};
+    for (int i = 0; i < 360; ++i) {
+      const double x = rng.uniform(0.0, 31.0);
+      s.ranges.push_back(i % 4 == 0   ? x
+                         : i % 4 == 1 ? std::round(x * 1e3) / 1e3
+                         : i % 4 == 2 ? std::round(x * 1e2) / 1e2
+                                      : std::round(x));
+    }
+    r.scans.push_back(s);
+  }
+  const fs::path file =
+      fs::temp_directory_path() / ("tmprl-scan-lines-" + std::to_string(::getpid()) + ".rec");
+  writeRecording(r, file);
+  std::vector<std::string> written;
+  for (const auto& line : linesOf(file))
+    if (line.find("\"scan\":") != std::string::npos) written.push_back(line);
+  fs::remove(file);
+  const nlohmann::json expected = recordingJson(r)["scans"];
+  ASSERT_EQ(written.size(), expected.size());
+  for (std::size_t k = 0; k < written.size(); ++k) ASSERT_EQ(written[k], expected[k].dump()) << "scan " << k;
+}

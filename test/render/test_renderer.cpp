@@ -1,9 +1,11 @@
 // The off-screen renderer, checked by its pixels; meshes through assimp; trajectory files.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "support/test_helpers.hpp"
 #include "tmprl/render/mesh.hpp"
@@ -24,6 +26,14 @@ int distance(Rgba a, Rgba b) {
 Rgba pixelAt(const Renderer& r, const Image& img, const Vec2& p) {
   const Eigen::Vector2d q = r.toPixel(p);
   return img.at(static_cast<int>(q.x()), static_cast<int>(q.y()));
+}
+
+// Whether the process has mapped a shared library whose name holds `name`.
+bool mapped(const std::string& name) {
+  std::ifstream maps("/proc/self/maps");
+  std::stringstream all;
+  all << maps.rdbuf();
+  return all.str().find(name) != std::string::npos;
 }
 
 fs::path tempFile(const std::string& name) {
@@ -272,4 +282,63 @@ TEST(Mesh, MissingOrCorruptMeshesNameTheFile) {
     EXPECT_NE(std::string(e.what()).find(":2:7: error: mesh file"), std::string::npos) << e.what();
   }
   fs::remove(model);
+}
+
+// A region that is not convex is filled inside only: its notch stays background.
+TEST(Renderer, AConcaveRegionIsFilledOnlyInside) {
+  WorldSpec w = tmprl::test::twoRooms();  // 10 x 6
+  w.regions.resize(1);
+  w.regions[0].kind = "corridor";
+  w.regions[0].polygon = {{0.5, 0.5}, {4.5, 0.5}, {4.5, 1.5}, {1.5, 1.5}, {1.5, 5.5}, {0.5, 5.5}};  // an L
+  Renderer r(500, 400);
+  TopDownScene scene;
+  scene.world = &w;
+  scene.region_names = scene.landmark_names = false;
+  const Image map = r.topDown(scene);
+  EXPECT_LT(distance(pixelAt(r, map, {3.0, 1.0}), Palette::corridor), 6);  // its foot
+  EXPECT_LT(distance(pixelAt(r, map, {1.0, 4.0}), Palette::corridor), 6);  // its upright
+  EXPECT_EQ(pixelAt(r, map, {3.0, 3.5}), Palette::background);             // the notch
+}
+
+// A replay's scan shades the area it saw, out to each hit, and marks the hits.
+TEST(Renderer, AScanShadesTheAreaItSawOutToItsHits) {
+  const WorldSpec w = tmprl::test::twoRooms();
+  Renderer r(500, 400);
+  LidarScan scan;
+  scan.pose = {{2.5, 3.0}, 0.0};
+  scan.angle_min = -M_PI;
+  scan.angle_increment = 2 * M_PI / 360;
+  scan.range_max = 10.0;
+  scan.ranges.assign(360, 1.0f);  // a ring of hits a metre round the sensor
+  TopDownScene scene;
+  scene.world = &w;
+  scene.region_names = scene.landmark_names = false;
+  scene.scan = &scan;
+  const Image dots = r.topDown(scene);
+  scene.scan_rays = true;
+  const Image seen = r.topDown(scene);
+  const Vec2 inside{3.0, 3.0}, beyond{4.0, 3.0}, hit{2.5, 4.0};
+  EXPECT_LT(distance(pixelAt(r, dots, inside), Palette::floor), 6) << "without rays, only the hits";
+  EXPECT_LT(distance(pixelAt(r, dots, hit), Palette::scan), 60);
+  EXPECT_GT(distance(pixelAt(r, seen, inside), Palette::floor), 30) << "the area seen is shaded";
+  EXPECT_GT(pixelAt(r, seen, inside).r, pixelAt(r, seen, inside).b) << "in the scan's orange";
+  EXPECT_LT(distance(pixelAt(r, seen, beyond), Palette::floor), 6) << "beyond the hits, nothing";
+}
+
+// Maps are drawn with Cairo; OSMesa (and LLVM with it) is loaded by the first perspective
+// picture only (renderer_impl.hpp).
+TEST(Renderer, OnlyAPerspectivePictureLoadsOSMesa) {
+  if (mapped("libOSMesa")) GTEST_SKIP() << "an earlier test in this process drew in perspective";
+  const WorldSpec w = tmprl::test::twoRooms();
+  Renderer r(320, 240);
+  TopDownScene scene;
+  scene.world = &w;
+  r.topDown(scene);
+  EXPECT_FALSE(mapped("libOSMesa"));
+  EXPECT_FALSE(mapped("libLLVM"));
+  PerspectiveScene p;
+  p.world = &w;
+  p.robot = {{2, 3}, 0.0};
+  r.perspective(p);
+  EXPECT_TRUE(mapped("libOSMesa"));
 }

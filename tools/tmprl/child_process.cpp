@@ -36,8 +36,4 @@ bool exitedWell(pid_t pid) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-void runSelf(const std::vector<std::string>& args, const std::string& what) {
-  if (!exitedWell(startSelf(args))) throw ExitError(1, what + " failed (tmprl " + args.front() + ", above)");
-}
-
 }  // namespace tmprl::cli

@@ -14,7 +14,5 @@ namespace tmprl::cli {
 pid_t startSelf(const std::vector<std::string>& args);
 /// Waits for a child of startSelf; true when it exited 0.
 bool exitedWell(pid_t pid);
-/// startSelf, then waits; throws ExitError(1) naming `what` unless the child exited 0.
-void runSelf(const std::vector<std::string>& args, const std::string& what);
 
 }  // namespace tmprl::cli

@@ -5,8 +5,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -61,9 +63,9 @@ void drawEpisode(render::Renderer& renderer, const world::WorldSpec& spec, const
 }
 
 // A perspective snapshot halfway through a recorded episode, drawn by `tmprl render
-// --perspective` as a child process: the perspective renderer loads OSMesa and LLVM (some 60 MB
-// resident), which then stay with the process that loaded them.
-void drawSnapshot(const ExperimentConfig& c, const std::string& file, const std::string& png) {
+// --perspective` as a child process (waited for with exitedWell): the perspective renderer loads OSMesa and
+// LLVM (some 60 MB resident), which then stay with the process that loaded them.
+pid_t startSnapshot(const ExperimentConfig& c, const std::string& file, const std::string& png) {
   const world::Trajectory t = world::readTrajectoryCsv(file);
   const double at = t.empty() ? 0.0 : 0.5 * t.back().t;
   std::vector<std::string> args{"render",
@@ -85,7 +87,7 @@ void drawSnapshot(const ExperimentConfig& c, const std::string& file, const std:
     args.push_back("--people");
     args.push_back(people);
   }
-  runSelf(args, "the perspective snapshot " + png);
+  return startSelf(args);
 }
 
 }  // namespace
@@ -133,31 +135,40 @@ std::vector<std::string> renderExperimentImages(const ExperimentConfig& c, const
   fs::create_directories(images);
   const world::WorldSpec spec = learning::experimentWorld(c);
   const std::vector<EpisodeRow> rows = learning::readEpisodeRows(fs::path(dir) / "episodes.csv");
+  // Each agent's last episode of run 0, and its drive where it was recorded.
+  std::vector<const EpisodeRow*> last(c.agents.size(), nullptr);
+  std::vector<std::string> last_traj(c.agents.size());
+  std::string snapshot_of;  // the last agent's recorded last episode
+  for (int i = 0; i < static_cast<int>(c.agents.size()); ++i) {
+    for (const auto& r : rows)
+      if (r.agent == c.agentName(i) && r.run == 0) last[i] = &r;
+    if (!last[i]) continue;
+    last_traj[i] = learning::trajectoryFile(c, dir, c.agentName(i), 0, last[i]->episode);
+    if (fs::exists(last_traj[i])) snapshot_of = last_traj[i];
+  }
+  // The snapshot is drawn by a child process while the maps are drawn here.
+  std::optional<pid_t> snapshot;
+  const std::string snapshot_png = (images / "snapshot.png").string();
+  if (!snapshot_of.empty()) snapshot = startSnapshot(c, snapshot_of, snapshot_png);
   render::Renderer renderer(kMapWidth, kMapHeight);
   std::vector<std::string> written;
-  std::string last_file;
   for (int i = 0; i < static_cast<int>(c.agents.size()); ++i) {
+    if (!last[i]) continue;
     const std::string agent = c.agentName(i);
-    const EpisodeRow* last = nullptr;
-    for (const auto& r : rows)
-      if (r.agent == agent && r.run == 0) last = &r;
-    if (!last) continue;
     render::TopDownScene map;
     map.world = &spec;
     map.trajectories = planTrajectories(c, dir, agent, 0);
     map.title = fmt::format("{}: the {} distinct plans of run 0", agent, map.trajectories.size());
     written.push_back((images / (agent + "-plans.png")).string());
     render::writePng(written.back(), renderer.topDown(map));
-
-    const std::string last_traj = learning::trajectoryFile(c, dir, agent, 0, last->episode);
-    if (!fs::exists(last_traj)) continue;
+    if (!fs::exists(last_traj[i])) continue;
     written.push_back((images / (agent + "-last-episode.png")).string());
-    drawEpisode(renderer, spec, last_traj, *last, written.back());
-    last_file = last_traj;
+    drawEpisode(renderer, spec, last_traj[i], *last[i], written.back());
   }
-  if (!last_file.empty()) {
-    written.push_back((images / "snapshot.png").string());
-    drawSnapshot(c, last_file, written.back());
+  if (snapshot) {
+    if (!exitedWell(*snapshot))
+      throw ExitError(1, "the perspective snapshot " + snapshot_png + " failed (tmprl render, above)");
+    written.push_back(snapshot_png);
   }
   return written;
 }
@@ -166,10 +177,13 @@ void experimentPictures(const ExperimentConfig& config, const std::string& out) 
   // The runs are over and their planners freed; give that memory back before the renderer
   // takes its own, so that the two peaks do not stack (docs/performance.md).
   malloc_trim(0);
-  const auto images = renderExperimentImages(config, out);
   const std::string script = dataDirectory() + "/tools/plot_learning.py";
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' > /dev/null";
-  const int rc = std::system(cmd.c_str());
+  // The plots are drawn by Python while the maps are drawn here: neither reads what the other
+  // writes, and on two cores the one no longer waits for the other.
+  auto plots = std::async(std::launch::async, [&cmd] { return std::system(cmd.c_str()); });
+  const auto images = renderExperimentImages(config, out);
+  const int rc = plots.get();
   std::cerr << fmt::format("tmprl: {} maps in {}/images/{}\n", images.size(), out,
                            rc == 0 ? ", plots in " + out + "/" : "; the plots failed (" + script + ")");
 }
