@@ -15,7 +15,6 @@
 #include "commands.hpp"
 #include "media/replay.hpp"
 #include "media/video.hpp"
-#include "tmprl/atomic_file.hpp"
 #include "tmprl/learning/experiment.hpp"
 #include "tmprl/render/renderer.hpp"
 
