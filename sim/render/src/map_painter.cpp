@@ -18,11 +18,15 @@ void MapPainter::source(const Rgba& c, double alpha) const {
   cairo_set_source_rgba(cr_, c.r / 255.0, c.g / 255.0, c.b / 255.0, alpha * c.a / 255.0);
 }
 
+void MapPainter::trace(const std::vector<Vec2>& points, bool closed) const {
+  moveTo(points.front());
+  for (std::size_t i = 1; i < points.size(); ++i) lineTo(points[i]);
+  if (closed) cairo_close_path(cr_);
+}
+
 void MapPainter::fill(const Polygon& poly, const Rgba& c, double alpha) const {
   if (poly.size() < 3) return;
-  moveTo(poly.front());
-  for (std::size_t i = 1; i < poly.size(); ++i) lineTo(poly[i]);
-  cairo_close_path(cr_);
+  trace(poly, true);
   cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_EVEN_ODD);
   source(c, alpha);
   cairo_fill(cr_);
@@ -30,9 +34,7 @@ void MapPainter::fill(const Polygon& poly, const Rgba& c, double alpha) const {
 
 void MapPainter::outline(const Polygon& poly, const Rgba& c, double width) const {
   if (poly.size() < 2) return;
-  moveTo(poly.front());
-  for (std::size_t i = 1; i < poly.size(); ++i) lineTo(poly[i]);
-  cairo_close_path(cr_);
+  trace(poly, true);
   cairo_set_line_width(cr_, width);
   source(c, 1.0);
   cairo_stroke(cr_);
@@ -44,8 +46,7 @@ void MapPainter::quad(const std::array<Vec2, 4>& q, const Rgba& c) const {
 
 void MapPainter::polyline(const std::vector<Vec2>& points, const Rgba& c, double width, double alpha) const {
   if (points.size() < 2) return;
-  moveTo(points.front());
-  for (std::size_t i = 1; i < points.size(); ++i) lineTo(points[i]);
+  trace(points, false);
   cairo_set_line_width(cr_, width);
   cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);

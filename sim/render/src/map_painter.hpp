@@ -42,6 +42,8 @@ class MapPainter {
   void dots(const std::vector<Vec2>& points, const Rgba& c, double size) const;
 
  private:
+  /// The points as Cairo's current path, closed or not.
+  void trace(const std::vector<Vec2>& points, bool closed) const;
   void moveTo(const Vec2& p) const;
   void lineTo(const Vec2& p) const;
   void source(const Rgba& c, double alpha) const;
