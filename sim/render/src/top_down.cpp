@@ -131,19 +131,21 @@ void drawMarks(const MapPainter& paint, const TopDownScene& scene) {
           paint.outline(arrow, Palette::door_closed, 1.5);
       }
   if (scene.scan) {
+    // The hits, and what the scan saw: the sensor, then each ray's hit in ray order (a ray with
+    // none goes back to the sensor), one star-shaped polygon shaded faintly where a stroke per
+    // ray would cost more than the rest of the map.
     const LidarScan& scan = *scene.scan;
     std::vector<Vec2> hits;
-    for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
-      if (scan.ranges[i] < scan.range_max) hits.push_back(scan.point(i));
-    if (scene.scan_rays) {
-      // What the scan saw, shaded faintly: the sensor, then each ray's hit in ray order (a ray
-      // with none goes back to the sensor). One star-shaped polygon, where a stroke per ray
-      // would cost more than the rest of the map.
-      Polygon seen{scan.pose.position};
-      for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i)
-        seen.push_back(scan.ranges[i] < scan.range_max ? scan.point(i) : scan.pose.position);
-      paint.fill(seen, Palette::scan, 0.18);
+    Polygon seen{scan.pose.position};
+    for (int i = 0; i < static_cast<int>(scan.ranges.size()); ++i) {
+      if (!(scan.ranges[i] < scan.range_max)) {
+        seen.push_back(scan.pose.position);
+        continue;
+      }
+      hits.push_back(scan.point(i));
+      seen.push_back(hits.back());
     }
+    if (scene.scan_rays) paint.fill(seen, Palette::scan, 0.18);
     paint.dots(hits, Palette::scan, 3.0);
   }
   for (const auto& p : scene.people) {

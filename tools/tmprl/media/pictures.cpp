@@ -63,8 +63,8 @@ void drawEpisode(render::Renderer& renderer, const world::WorldSpec& spec, const
 }
 
 // A perspective snapshot halfway through a recorded episode, drawn by `tmprl render
-// --perspective` as a child process (waited for with exitedWell): the perspective renderer loads OSMesa and
-// LLVM (some 60 MB resident), which then stay with the process that loaded them.
+// --perspective` as a child process (waited for with exitedWell): the perspective renderer
+// loads OSMesa and LLVM (some 60 MB resident), which then stay with the process that loaded them.
 pid_t startSnapshot(const ExperimentConfig& c, const std::string& file, const std::string& png) {
   const world::Trajectory t = world::readTrajectoryCsv(file);
   const double at = t.empty() ? 0.0 : 0.5 * t.back().t;
