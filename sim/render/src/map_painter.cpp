@@ -32,12 +32,15 @@ void MapPainter::fill(const Polygon& poly, const Rgba& c, double alpha) const {
   cairo_fill(cr_);
 }
 
-void MapPainter::outline(const Polygon& poly, const Rgba& c, double width) const {
-  if (poly.size() < 2) return;
-  trace(poly, true);
+void MapPainter::stroke(const std::vector<Vec2>& points, bool closed, const Rgba& c, double width) const {
+  trace(points, closed);
   cairo_set_line_width(cr_, width);
   source(c, 1.0);
   cairo_stroke(cr_);
+}
+
+void MapPainter::outline(const Polygon& poly, const Rgba& c, double width) const {
+  if (poly.size() >= 2) stroke(poly, true, c, width);
 }
 
 void MapPainter::quad(const std::array<Vec2, 4>& q, const Rgba& c) const {
@@ -57,11 +60,7 @@ void MapPainter::polyline(const std::vector<Vec2>& points, const Rgba& c, double
 }
 
 void MapPainter::segment(const Vec2& a, const Vec2& b, const Rgba& c, double width) const {
-  moveTo(a);
-  lineTo(b);
-  cairo_set_line_width(cr_, width);
-  source(c, 1.0);
-  cairo_stroke(cr_);
+  stroke({a, b}, false, c, width);
 }
 
 void MapPainter::dots(const std::vector<Vec2>& points, const Rgba& c, double size) const {

@@ -44,6 +44,8 @@ class MapPainter {
  private:
   /// The points as Cairo's current path, closed or not.
   void trace(const std::vector<Vec2>& points, bool closed) const;
+  /// Traces the points and strokes them, opaque, `width` pixels wide.
+  void stroke(const std::vector<Vec2>& points, bool closed, const Rgba& c, double width) const;
   void moveTo(const Vec2& p) const;
   void lineTo(const Vec2& p) const;
   void source(const Rgba& c, double alpha) const;
